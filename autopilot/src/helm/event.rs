@@ -1,0 +1,81 @@
+//! What the helm reports: attempts started, succeeded, failed or abandoned.
+
+use sailing::Tack;
+use serde::{Deserialize, Serialize};
+
+/// Why an attempt ended without being recorded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AbandonReason {
+    /// The navigation gave a different order.
+    NewOrder,
+    /// A human took control.
+    Manual,
+}
+
+/// One event of the helm, stamped with the step's time.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "event", rename_all = "snake_case")]
+pub enum HelmEvent {
+    /// An attempt of a procedure started.
+    AttemptStarted {
+        /// Time of the step, s.
+        time: f64,
+        /// Procedure name.
+        procedure: &'static str,
+        /// Its initial position in the configured list.
+        index: usize,
+        /// The tack sought.
+        to: Tack,
+        /// 1 for the first attempt of this order, 2 for the first fallback, ...
+        attempt: u32,
+    },
+    /// The attempt brought the boat onto the new tack before the timeout.
+    AttemptSucceeded {
+        /// Time of the step, s.
+        time: f64,
+        /// Procedure name.
+        procedure: &'static str,
+        /// Its initial position.
+        index: usize,
+        /// Seconds from the attempt's start, the time recorded.
+        duration: f64,
+    },
+    /// The attempt timed out; 1.5 x timeout was recorded and the next procedure starts.
+    AttemptFailed {
+        /// Time of the step, s.
+        time: f64,
+        /// Procedure name.
+        procedure: &'static str,
+        /// Its initial position.
+        index: usize,
+        /// Seconds the attempt ran.
+        duration: f64,
+        /// The time recorded for it.
+        recorded: f64,
+    },
+    /// The attempt was cut off; nothing was recorded.
+    AttemptAbandoned {
+        /// Time of the step, s.
+        time: f64,
+        /// Procedure name.
+        procedure: &'static str,
+        /// Its initial position.
+        index: usize,
+        /// Seconds the attempt ran.
+        elapsed: f64,
+        /// Why.
+        reason: AbandonReason,
+    },
+    /// The change of tack ordered is done.
+    TackCompleted {
+        /// Time of the step, s.
+        time: f64,
+        /// The tack reached.
+        to: Tack,
+        /// Seconds from the order to completion, fallbacks included.
+        duration: f64,
+        /// Attempts made, the successful one included.
+        attempts: u32,
+    },
+}

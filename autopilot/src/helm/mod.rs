@@ -1,0 +1,407 @@
+//! The helming layer: heading control, sail trim, tack procedures and their adaptive choice.
+//!
+//! [`Helm::step`] is one deterministic control step: the boat's state, the mode and the
+//! navigation's order in; rudder, sheet and events out. It owns no clock: time comes in with
+//! the inputs, and randomness through the generator passed to each step.
+
+pub mod completion;
+pub mod event;
+pub mod mode;
+pub mod order;
+pub mod pid;
+pub mod procedure;
+pub mod sail;
+pub mod selector;
+
+pub use completion::CompletionWindow;
+pub use event::{AbandonReason, HelmEvent};
+pub use mode::Mode;
+pub use order::{HelmState, Order};
+pub use selector::{PaperSelector, SelectionStrategy, UnitRandom};
+
+use crate::config::BoatConfig;
+use pid::HeadingPid;
+use procedure::{Demand, ManoeuvreState, Steer, TackProcedure};
+use sail::SailTable;
+use sailing::{Tack, wrap_360};
+
+/// The inputs of one helming step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HelmInput {
+    /// Time of the step, seconds (monotonic).
+    pub time: f64,
+    /// Compass heading, degrees.
+    pub heading: f64,
+    /// Apparent wind angle from the bow, degrees, positive over starboard.
+    pub apparent_wind_angle: f64,
+    /// Boat speed, m/s.
+    pub speed: f64,
+    /// Who steers.
+    pub mode: Mode,
+    /// The navigation's order.
+    pub order: Order,
+}
+
+/// The servo demands of one step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HelmCommand {
+    /// Rudder angle, degrees, positive turns the bow to starboard, within the rudder limit.
+    pub rudder_deg: f64,
+    /// Sheet, 0 fully in to 1 fully out.
+    pub sheet: f64,
+}
+
+/// The outputs of one helming step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HelmOutput {
+    /// What to send to the servos; `None` in manual mode (the helm commands nothing).
+    pub command: Option<HelmCommand>,
+    /// What the helm is doing now.
+    pub state: HelmState,
+    /// What happened during this step.
+    pub events: Vec<HelmEvent>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Attempt {
+    procedure: usize,
+    started: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Manoeuvre {
+    to: Tack,
+    order_started: f64,
+    attempts: u32,
+    attempt: Attempt,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Phase {
+    Off,
+    Holding,
+    Manoeuvring(Manoeuvre),
+    OnTack(Tack),
+}
+
+/// What the PID was last asked to do, so that it is reset when its task changes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum SteerSource {
+    None,
+    Heading,
+    WindAngle,
+    Open,
+}
+
+/// The helm: holds a heading, trims the sail, and changes tack by its procedures.
+#[derive(Debug)]
+pub struct Helm {
+    pid: HeadingPid,
+    sail: SailTable,
+    window: CompletionWindow,
+    rudder_limit: f64,
+    procedures: Vec<Box<dyn TackProcedure>>,
+    selector: Box<dyn SelectionStrategy>,
+    phase: Phase,
+    steer_source: SteerSource,
+}
+
+/// A configuration that names a procedure no build knows (validation prevents it).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("tack.procedures: unknown procedure {0:?}")]
+pub struct UnknownProcedure(pub String);
+
+impl Helm {
+    /// A helm from a validated configuration, with the paper's selector.
+    pub fn new(config: &BoatConfig) -> Result<Self, UnknownProcedure> {
+        let selector = PaperSelector::new(
+            config.tack.procedures.len(),
+            config.tack.timeout_s,
+            config.tack.exploration,
+        );
+        Self::with_selector(config, Box::new(selector))
+    }
+
+    /// A helm from a validated configuration and a selection strategy.
+    pub fn with_selector(
+        config: &BoatConfig,
+        selector: Box<dyn SelectionStrategy>,
+    ) -> Result<Self, UnknownProcedure> {
+        let params = config.procedure_params();
+        let procedures = config
+            .tack
+            .procedures
+            .iter()
+            .map(|n| procedure::build(n, &params).ok_or_else(|| UnknownProcedure(n.clone())))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Self {
+            pid: HeadingPid::new(config.helm.pid, config.helm.rudder_limit_deg),
+            sail: config.sail_table(),
+            window: CompletionWindow {
+                beating_angle_deg: config.helm.beating_angle_deg,
+                max_angle_deg: config.helm.completion_max_deg,
+            },
+            rudder_limit: config.helm.rudder_limit_deg,
+            procedures,
+            selector,
+            phase: Phase::Off,
+            steer_source: SteerSource::None,
+        })
+    }
+
+    /// The selection strategy, for telemetry.
+    pub fn selector(&self) -> &dyn SelectionStrategy {
+        self.selector.as_ref()
+    }
+
+    /// The selection strategy, to reset or restore its statistics.
+    pub fn selector_mut(&mut self) -> &mut dyn SelectionStrategy {
+        self.selector.as_mut()
+    }
+
+    /// The names of the procedures in their configured order.
+    pub fn procedure_names(&self) -> Vec<&'static str> {
+        self.procedures.iter().map(|p| p.name()).collect()
+    }
+
+    /// The completion window in use.
+    pub fn completion_window(&self) -> CompletionWindow {
+        self.window
+    }
+
+    /// The procedure of the attempt under way, if any.
+    pub fn current_procedure(&self) -> Option<&'static str> {
+        match self.phase {
+            Phase::Manoeuvring(m) => Some(self.procedures[m.attempt.procedure].name()),
+            _ => None,
+        }
+    }
+
+    /// What the helm is doing.
+    pub fn state(&self) -> HelmState {
+        match self.phase {
+            Phase::Off => HelmState::Off,
+            Phase::Holding => HelmState::Holding,
+            Phase::Manoeuvring(m) => HelmState::Manoeuvring { to: m.to },
+            Phase::OnTack(t) => HelmState::OnTack { tack: t },
+        }
+    }
+
+    /// One control step.
+    pub fn step(&mut self, input: &HelmInput, rng: &mut dyn UnitRandom) -> HelmOutput {
+        let mut events = Vec::new();
+        if input.mode == Mode::Manual {
+            self.abandon(input.time, AbandonReason::Manual, &mut events);
+            self.phase = Phase::Off;
+            self.set_source(SteerSource::None);
+            return HelmOutput {
+                command: None,
+                state: HelmState::Off,
+                events,
+            };
+        }
+        if self.phase == Phase::Off {
+            // Back in Auto: start clean.
+            self.phase = Phase::Holding;
+        }
+
+        let demand = match input.order {
+            Order::Hold { heading } => {
+                self.abandon(input.time, AbandonReason::NewOrder, &mut events);
+                self.phase = Phase::Holding;
+                SteerDemand {
+                    steer: SteerTarget::Heading(heading),
+                    sheet_offset: 0.0,
+                }
+            }
+            Order::ChangeTack { to } => self.change_tack(input, to, rng, &mut events),
+        };
+        let command = self.command(input, demand);
+        HelmOutput {
+            command: Some(command),
+            state: self.state(),
+            events,
+        }
+    }
+
+    fn change_tack(
+        &mut self,
+        input: &HelmInput,
+        to: Tack,
+        rng: &mut dyn UnitRandom,
+        events: &mut Vec<HelmEvent>,
+    ) -> SteerDemand {
+        match self.phase {
+            Phase::Manoeuvring(m) if m.to == to => {}
+            Phase::OnTack(t) if t == to => {}
+            _ => {
+                self.abandon(input.time, AbandonReason::NewOrder, events);
+                if self.window.is_complete(input.apparent_wind_angle, to) {
+                    // Already there: nothing to try, nothing to record.
+                    self.phase = Phase::OnTack(to);
+                } else {
+                    let first = self.selector.begin_order(rng);
+                    let m = Manoeuvre {
+                        to,
+                        order_started: input.time,
+                        attempts: 0,
+                        attempt: Attempt {
+                            procedure: first,
+                            started: input.time,
+                        },
+                    };
+                    self.phase = Phase::Manoeuvring(m);
+                    self.start_attempt(input.time, first, events);
+                }
+            }
+        }
+
+        if let Phase::Manoeuvring(mut m) = self.phase {
+            let elapsed = input.time - m.attempt.started;
+            let timeout = self.selector.timeout();
+            if self.window.is_complete(input.apparent_wind_angle, to) && elapsed <= timeout {
+                self.selector.record_success(elapsed);
+                events.push(HelmEvent::AttemptSucceeded {
+                    time: input.time,
+                    procedure: self.procedures[m.attempt.procedure].name(),
+                    index: m.attempt.procedure,
+                    duration: elapsed,
+                });
+                events.push(HelmEvent::TackCompleted {
+                    time: input.time,
+                    to,
+                    duration: input.time - m.order_started,
+                    attempts: m.attempts,
+                });
+                self.phase = Phase::OnTack(to);
+            } else if elapsed >= timeout {
+                let (next, recorded) = self.selector.record_failure();
+                events.push(HelmEvent::AttemptFailed {
+                    time: input.time,
+                    procedure: self.procedures[m.attempt.procedure].name(),
+                    index: m.attempt.procedure,
+                    duration: elapsed,
+                    recorded,
+                });
+                m.attempt = Attempt {
+                    procedure: next,
+                    started: input.time,
+                };
+                self.phase = Phase::Manoeuvring(m);
+                self.start_attempt(input.time, next, events);
+            }
+        }
+
+        match self.phase {
+            Phase::Manoeuvring(m) => {
+                let state = ManoeuvreState {
+                    heading: input.heading,
+                    apparent_wind_angle: input.apparent_wind_angle,
+                    speed: input.speed,
+                    elapsed: input.time - m.attempt.started,
+                    to,
+                };
+                SteerDemand::from(self.procedures[m.attempt.procedure].step(&state))
+            }
+            // On the new tack, close hauled until the navigation gives a heading.
+            _ => SteerDemand::from(Demand {
+                steer: Steer::WindAngle(to.sign() * self.window.beating_angle_deg),
+                sheet_offset: 0.0,
+            }),
+        }
+    }
+
+    fn start_attempt(&mut self, time: f64, procedure: usize, events: &mut Vec<HelmEvent>) {
+        let Phase::Manoeuvring(mut m) = self.phase else {
+            return;
+        };
+        m.attempts += 1;
+        self.phase = Phase::Manoeuvring(m);
+        self.procedures[procedure].begin(m.to);
+        self.set_source(SteerSource::None);
+        events.push(HelmEvent::AttemptStarted {
+            time,
+            procedure: self.procedures[procedure].name(),
+            index: procedure,
+            to: m.to,
+            attempt: m.attempts,
+        });
+    }
+
+    fn abandon(&mut self, time: f64, reason: AbandonReason, events: &mut Vec<HelmEvent>) {
+        if let Phase::Manoeuvring(m) = self.phase {
+            self.selector.abandon();
+            events.push(HelmEvent::AttemptAbandoned {
+                time,
+                procedure: self.procedures[m.attempt.procedure].name(),
+                index: m.attempt.procedure,
+                elapsed: time - m.attempt.started,
+                reason,
+            });
+            self.phase = Phase::Holding;
+        }
+    }
+
+    fn set_source(&mut self, source: SteerSource) {
+        if self.steer_source != source {
+            self.pid.reset();
+            self.steer_source = source;
+        }
+    }
+
+    fn command(&mut self, input: &HelmInput, demand: SteerDemand) -> HelmCommand {
+        let rudder = match demand.steer {
+            SteerTarget::Heading(goal) => {
+                self.set_source(SteerSource::Heading);
+                self.pid.update(input.time, goal, input.heading)
+            }
+            SteerTarget::WindAngle(angle) => {
+                self.set_source(SteerSource::WindAngle);
+                // The wind comes from heading + apparent angle; hold `angle` from it.
+                let goal = wrap_360(input.heading + input.apparent_wind_angle - angle);
+                self.pid.update(input.time, goal, input.heading)
+            }
+            SteerTarget::Rudder(fraction) => {
+                self.set_source(SteerSource::Open);
+                fraction.clamp(-1.0, 1.0) * self.rudder_limit
+            }
+        };
+        let rudder = if rudder.is_finite() {
+            rudder.clamp(-self.rudder_limit, self.rudder_limit)
+        } else {
+            0.0
+        };
+        HelmCommand {
+            rudder_deg: rudder,
+            sheet: self
+                .sail
+                .sheet(input.apparent_wind_angle, demand.sheet_offset),
+        }
+    }
+}
+
+/// A steering demand resolved to what the helm controls.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum SteerTarget {
+    Heading(f64),
+    WindAngle(f64),
+    Rudder(f64),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct SteerDemand {
+    steer: SteerTarget,
+    sheet_offset: f64,
+}
+
+impl From<Demand> for SteerDemand {
+    fn from(d: Demand) -> Self {
+        Self {
+            steer: match d.steer {
+                Steer::Rudder(f) => SteerTarget::Rudder(f),
+                Steer::WindAngle(a) => SteerTarget::WindAngle(a),
+            },
+            sheet_offset: d.sheet_offset,
+        }
+    }
+}

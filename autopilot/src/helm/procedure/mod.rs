@@ -1,0 +1,139 @@
+//! Tack procedures: small state machines that turn the boat's state into rudder and sheet
+//! demands while the boat changes tack.
+//!
+//! Each procedure lives in its own module behind [`TackProcedure`]. The selector knows them
+//! only by their position in the configured list, so adding a procedure means writing a module
+//! and registering its name in [`build`]; the selector is untouched.
+
+mod basic_jibe;
+mod basic_tack;
+mod increase_angle;
+mod sheet_out;
+
+pub use basic_jibe::BasicJibe;
+pub use basic_tack::BasicTack;
+pub use increase_angle::TackIncreaseAngleToWind;
+pub use sheet_out::TackSheetOut;
+
+use sailing::Tack;
+use serde::{Deserialize, Serialize};
+
+/// What a procedure sees of the boat at each step of an attempt.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ManoeuvreState {
+    /// Compass heading, degrees.
+    pub heading: f64,
+    /// Apparent wind angle from the bow, degrees, positive over starboard.
+    pub apparent_wind_angle: f64,
+    /// Boat speed, m/s.
+    pub speed: f64,
+    /// Seconds since this attempt started.
+    pub elapsed: f64,
+    /// The tack being sought.
+    pub to: Tack,
+}
+
+/// How a procedure wants the boat steered.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Steer {
+    /// A rudder angle as a fraction of the rudder limit, `[-1, 1]`, positive to starboard.
+    Rudder(f64),
+    /// Hold this signed apparent wind angle with the heading controller.
+    WindAngle(f64),
+}
+
+/// A procedure's demand for one step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Demand {
+    /// Steering.
+    pub steer: Steer,
+    /// Offset added to the sail table's sheet (0.2 for the procedures that sheet out).
+    pub sheet_offset: f64,
+}
+
+/// The rudder fraction that turns the bow through the wind towards tack `to` (a tack):
+/// towards the side the wind comes from now, that is away from the new tack's side.
+pub fn tack_rudder(to: Tack) -> f64 {
+    -to.sign()
+}
+
+/// The rudder fraction that turns the bow away from the wind, through downwind (a jibe).
+pub fn jibe_rudder(to: Tack) -> f64 {
+    to.sign()
+}
+
+/// A tack procedure: a state machine run from the start of an attempt to its end.
+pub trait TackProcedure: std::fmt::Debug + Send {
+    /// The procedure's name as written in the configuration.
+    fn name(&self) -> &'static str;
+    /// Starts a fresh attempt towards tack `to`, forgetting any earlier attempt.
+    fn begin(&mut self, to: Tack);
+    /// The demand for one step of the attempt.
+    fn step(&mut self, state: &ManoeuvreState) -> Demand;
+}
+
+/// Parameters the procedures read from the boat configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProcedureParams {
+    /// Sheet offset of the procedures that sheet out (TackSheetOut, BasicJibe).
+    pub sheet_out_offset: f64,
+    /// TackIncreaseAngleToWind: the apparent wind angle to bear away to, degrees.
+    pub bear_away_angle_deg: f64,
+    /// TackIncreaseAngleToWind: how long to hold it before tacking, seconds.
+    pub bear_away_duration_s: f64,
+}
+
+impl Default for ProcedureParams {
+    fn default() -> Self {
+        Self {
+            sheet_out_offset: 0.2,
+            bear_away_angle_deg: 80.0,
+            bear_away_duration_s: 4.0,
+        }
+    }
+}
+
+/// The names of every procedure [`build`] knows.
+pub const NAMES: &[&str] = &[
+    BasicTack::NAME,
+    TackSheetOut::NAME,
+    TackIncreaseAngleToWind::NAME,
+    BasicJibe::NAME,
+];
+
+/// A procedure by name, or `None` when the name is unknown.
+pub fn build(name: &str, params: &ProcedureParams) -> Option<Box<dyn TackProcedure>> {
+    Some(match name {
+        BasicTack::NAME => Box::new(BasicTack),
+        TackSheetOut::NAME => Box::new(TackSheetOut::new(params.sheet_out_offset)),
+        TackIncreaseAngleToWind::NAME => Box::new(TackIncreaseAngleToWind::new(
+            params.bear_away_angle_deg,
+            params.bear_away_duration_s,
+        )),
+        BasicJibe::NAME => Box::new(BasicJibe::new(params.sheet_out_offset)),
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_name_builds() {
+        for name in NAMES {
+            let p = build(name, &ProcedureParams::default()).expect("known");
+            assert_eq!(p.name(), *name);
+        }
+        assert!(build("Capsize", &ProcedureParams::default()).is_none());
+    }
+
+    #[test]
+    fn rudder_directions() {
+        // From port tack (wind over port) to starboard: a tack turns to port.
+        assert_eq!(tack_rudder(Tack::Starboard), -1.0);
+        assert_eq!(jibe_rudder(Tack::Starboard), 1.0);
+        assert_eq!(tack_rudder(Tack::Port), 1.0);
+    }
+}

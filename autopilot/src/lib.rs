@@ -1,0 +1,11 @@
+//! Windward's autopilot core.
+//!
+//! Everything here is sans-IO: navigation, helming, the tack selector and the modes are plain
+//! functions of their inputs, the time and a random generator passed in. The runtimes (the batch
+//! simulator, the real-time runtime on the boat) wrap this core.
+
+pub use sailing::{angle, tack, wind};
+
+pub mod config;
+pub mod helm;
+pub mod navigation;

@@ -1,0 +1,70 @@
+//! A simple kinematic boat for testing the helm without the simulator: it turns at a rate
+//! proportional to the rudder and moves at a fixed speed, in a steady true wind.
+
+#![allow(dead_code)]
+
+use autopilot::helm::{Helm, HelmInput, HelmOutput, Mode, Order, UnitRandom};
+use sailing::{TrueWind, Velocity, wrap_360};
+
+/// Degrees per second of turn per degree of rudder.
+pub const TURN_GAIN: f64 = 0.5;
+
+/// The kinematic boat.
+pub struct KinematicBoat {
+    pub heading: f64,
+    pub speed: f64,
+    pub wind: TrueWind,
+    pub time: f64,
+    pub dt: f64,
+}
+
+impl KinematicBoat {
+    pub fn new(heading: f64) -> Self {
+        Self {
+            heading,
+            speed: 0.7,
+            wind: TrueWind {
+                direction: 0.0,
+                speed: 3.0,
+            },
+            time: 0.0,
+            dt: 0.1,
+        }
+    }
+
+    pub fn apparent_wind_angle(&self) -> f64 {
+        self.wind
+            .to_apparent(
+                self.heading,
+                Velocity::from_course(self.heading, self.speed),
+            )
+            .angle
+    }
+
+    pub fn input(&self, mode: Mode, order: Order) -> HelmInput {
+        HelmInput {
+            time: self.time,
+            heading: self.heading,
+            apparent_wind_angle: self.apparent_wind_angle(),
+            speed: self.speed,
+            mode,
+            order,
+        }
+    }
+
+    /// One helm step, then the boat moves by the rudder commanded.
+    pub fn step(
+        &mut self,
+        helm: &mut Helm,
+        mode: Mode,
+        order: Order,
+        rng: &mut dyn UnitRandom,
+    ) -> HelmOutput {
+        let out = helm.step(&self.input(mode, order), rng);
+        if let Some(c) = out.command {
+            self.heading = wrap_360(self.heading + TURN_GAIN * c.rudder_deg * self.dt);
+        }
+        self.time += self.dt;
+        out
+    }
+}
