@@ -1,0 +1,114 @@
+//! Random numbers for the simulator: one portable generator per subsystem, Gaussian samples
+//! and the Ornstein-Uhlenbeck process used for gusts, wind shifts and correlated GPS error.
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// The random streams of the simulator, one per subsystem, so that adding a draw in one
+/// (say, the GPS) does not change the weather of the same seed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stream {
+    /// Gusts and shifts.
+    Weather = 1,
+    /// Wave phases and directions.
+    Waves = 2,
+    /// GPS noise, jumps and dropouts.
+    Gps = 3,
+    /// IMU noise.
+    Imu = 4,
+    /// Vane noise.
+    Vane = 5,
+    /// Battery monitor noise.
+    Battery = 6,
+    /// Camera noise.
+    Camera = 7,
+}
+
+/// A generator for one subsystem of a run seeded with `seed`.
+pub fn stream_rng(seed: u64, stream: Stream) -> ChaCha8Rng {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(stream as u64);
+    rng
+}
+
+/// A uniform sample in `[0, 1)`.
+pub fn uniform(rng: &mut ChaCha8Rng) -> f64 {
+    rng.random::<f64>()
+}
+
+/// A standard normal sample (Box-Muller, one of the pair).
+pub fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
+    // 1 - u is in (0, 1], so the logarithm is finite.
+    let u1 = 1.0 - uniform(rng);
+    let u2 = uniform(rng);
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+}
+
+/// An Ornstein-Uhlenbeck process: a mean-reverting random walk with a stationary standard
+/// deviation `sigma` and a correlation time `tau`, updated exactly for any step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OrnsteinUhlenbeck {
+    /// Current value (zero mean).
+    pub value: f64,
+}
+
+impl OrnsteinUhlenbeck {
+    /// A process started at a draw from its stationary distribution.
+    pub fn new(sigma: f64, rng: &mut ChaCha8Rng) -> Self {
+        Self {
+            value: sigma * gaussian(rng),
+        }
+    }
+
+    /// Advances by `dt` seconds; `tau <= 0` makes it white noise of deviation `sigma`.
+    pub fn step(&mut self, sigma: f64, tau: f64, dt: f64, rng: &mut ChaCha8Rng) -> f64 {
+        let n = gaussian(rng);
+        if tau <= 0.0 {
+            self.value = sigma * n;
+        } else {
+            let decay = (-dt / tau).exp();
+            self.value = self.value * decay + sigma * (1.0 - decay * decay).sqrt() * n;
+        }
+        self.value
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gaussian_has_unit_variance() {
+        let mut rng = stream_rng(7, Stream::Weather);
+        let n = 20_000;
+        let xs: Vec<f64> = (0..n).map(|_| gaussian(&mut rng)).collect();
+        let mean = xs.iter().sum::<f64>() / n as f64;
+        let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
+        assert!(mean.abs() < 0.03, "{mean}");
+        assert!((var - 1.0).abs() < 0.05, "{var}");
+    }
+
+    #[test]
+    fn streams_differ_and_repeat() {
+        let a = uniform(&mut stream_rng(1, Stream::Gps));
+        let b = uniform(&mut stream_rng(1, Stream::Imu));
+        assert_ne!(a, b);
+        assert_eq!(a, uniform(&mut stream_rng(1, Stream::Gps)));
+    }
+
+    #[test]
+    fn ou_keeps_its_deviation_and_correlation() {
+        let mut rng = stream_rng(3, Stream::Weather);
+        let mut p = OrnsteinUhlenbeck::new(2.0, &mut rng);
+        let xs: Vec<f64> = (0..50_000)
+            .map(|_| p.step(2.0, 5.0, 0.1, &mut rng))
+            .collect();
+        let var = xs.iter().map(|x| x * x).sum::<f64>() / xs.len() as f64;
+        assert!((var.sqrt() - 2.0).abs() < 0.25, "{}", var.sqrt());
+        // Lag of one time constant (50 steps): correlation about e^-1.
+        let lag = 50;
+        let cov = xs.windows(lag + 1).map(|w| w[0] * w[lag]).sum::<f64>() / xs.len() as f64;
+        let rho = cov / var;
+        assert!((rho - (-1f64).exp()).abs() < 0.12, "{rho}");
+    }
+}

@@ -1,0 +1,286 @@
+//! Sensor models: each samples the ground truth on its own schedule with its own noise and
+//! keeps its latest sample, which is what [`crate::Readings`] reports (see the freshness rule
+//! in [`crate::boat`]). Scripted faults silence, freeze or corrupt them.
+
+use super::TruthState;
+use super::faults::FaultSchedule;
+use super::noise::{OrnsteinUhlenbeck, Stream, gaussian, stream_rng, uniform};
+use super::scenario::{FaultKind, SensorConfig};
+use crate::boat::{BatteryReading, FixQuality, GpsFix, ImuReading, ObstacleSighting, VaneReading};
+use crate::geo::LocalFrame;
+use rand_chacha::ChaCha8Rng;
+use sailing::{wrap_180, wrap_360};
+
+/// An obstacle in the simulated world: a circle on the water.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SimObstacle {
+    /// Centre, m east of the origin.
+    pub x: f64,
+    /// Centre, m north of the origin.
+    pub y: f64,
+    /// Radius, m.
+    pub radius: f64,
+}
+
+/// When a periodic sensor is next due: sample times are multiples of its period.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Schedule {
+    period: f64,
+    next: u64,
+}
+
+impl Schedule {
+    fn new(rate_hz: f64) -> Self {
+        Self {
+            period: 1.0 / rate_hz,
+            next: 0,
+        }
+    }
+
+    fn is_due(&self, t: f64) -> bool {
+        t + 1e-9 >= self.next as f64 * self.period
+    }
+
+    /// Whether a sample is due at `t` (at most one per call; catches up without bursts).
+    fn due(&mut self, t: f64) -> bool {
+        // A small tolerance so that a 0.2 s period lands on the 0.2 s physics step.
+        if t + 1e-9 >= self.next as f64 * self.period {
+            self.next = ((t + 1e-9) / self.period).floor() as u64 + 1;
+            true
+        } else {
+            false
+        }
+    }
+}
+
+/// All the sensors of the boat.
+#[derive(Debug, Clone)]
+pub struct Sensors {
+    config: SensorConfig,
+    frame: LocalFrame,
+    gps_due: Schedule,
+    imu_due: Schedule,
+    vane_due: Schedule,
+    battery_due: Schedule,
+    camera_due: Schedule,
+    gps_rng: ChaCha8Rng,
+    imu_rng: ChaCha8Rng,
+    vane_rng: ChaCha8Rng,
+    battery_rng: ChaCha8Rng,
+    camera_rng: ChaCha8Rng,
+    gps_error: (OrnsteinUhlenbeck, OrnsteinUhlenbeck),
+    stuck_vane: Option<f64>,
+    /// Latest GPS fix.
+    pub gps: Option<GpsFix>,
+    /// Latest IMU sample.
+    pub imu: Option<ImuReading>,
+    /// Latest vane sample.
+    pub vane: Option<VaneReading>,
+    /// Latest battery sample.
+    pub battery: Option<BatteryReading>,
+    /// Latest camera frame's sightings.
+    pub obstacles: Vec<ObstacleSighting>,
+}
+
+impl Sensors {
+    /// The sensors of a scenario, for a seed, reporting positions around `frame`'s origin.
+    pub fn new(config: &SensorConfig, frame: LocalFrame, seed: u64) -> Self {
+        let mut gps_rng = stream_rng(seed, Stream::Gps);
+        let gps_error = (
+            OrnsteinUhlenbeck::new(1.0, &mut gps_rng),
+            OrnsteinUhlenbeck::new(1.0, &mut gps_rng),
+        );
+        Self {
+            config: config.clone(),
+            frame,
+            gps_due: Schedule::new(config.gps.rate),
+            imu_due: Schedule::new(config.imu.rate),
+            vane_due: Schedule::new(config.vane.rate),
+            battery_due: Schedule::new(config.battery.rate),
+            camera_due: Schedule::new(config.camera.rate),
+            gps_rng,
+            imu_rng: stream_rng(seed, Stream::Imu),
+            vane_rng: stream_rng(seed, Stream::Vane),
+            battery_rng: stream_rng(seed, Stream::Battery),
+            camera_rng: stream_rng(seed, Stream::Camera),
+            gps_error,
+            stuck_vane: None,
+            gps: None,
+            imu: None,
+            vane: None,
+            battery: None,
+            obstacles: Vec::new(),
+        }
+    }
+
+    /// Whether any sensor has a sample due at `t`.
+    pub fn any_due(&self, t: f64) -> bool {
+        [
+            &self.gps_due,
+            &self.imu_due,
+            &self.vane_due,
+            &self.battery_due,
+            &self.camera_due,
+        ]
+        .iter()
+        .any(|s| s.is_due(t))
+    }
+
+    /// Takes the samples due at the truth's time.
+    pub fn sample(
+        &mut self,
+        truth: &TruthState,
+        battery: (f64, f64),
+        obstacles: &[SimObstacle],
+        faults: &FaultSchedule,
+    ) {
+        let t = truth.time;
+        if self.gps_due.due(t) {
+            self.sample_gps(truth, faults);
+        }
+        if self.imu_due.due(t) && !faults.active(FaultKind::ImuLost, t) {
+            let c = &self.config.imu;
+            let r = &mut self.imu_rng;
+            self.imu = Some(ImuReading {
+                time: t,
+                heading: wrap_360(truth.heading + c.heading_noise * gaussian(r)),
+                rate_of_turn: truth.yaw_rate + c.rate_noise * gaussian(r),
+                roll: truth.heel + c.roll_noise * gaussian(r),
+            });
+        }
+        if self.vane_due.due(t) {
+            self.sample_vane(truth, faults);
+        }
+        if self.battery_due.due(t) {
+            let c = &self.config.battery;
+            let r = &mut self.battery_rng;
+            self.battery = Some(BatteryReading {
+                time: t,
+                voltage: battery.0 + c.voltage_noise * gaussian(r),
+                current: battery.1 + c.current_noise * gaussian(r),
+            });
+        }
+        if self.camera_due.due(t) && !faults.active(FaultKind::CameraLost, t) {
+            self.sample_camera(truth, obstacles);
+        }
+    }
+
+    fn sample_gps(&mut self, truth: &TruthState, faults: &FaultSchedule) {
+        let t = truth.time;
+        let c = &self.config.gps;
+        let r = &mut self.gps_rng;
+        // The correlated error wanders whether or not a fix gets through.
+        let dt = 1.0 / c.rate;
+        let ex = self.gps_error.0.step(1.0, c.position_time_constant, dt, r) * c.position_noise;
+        let ey = self.gps_error.1.step(1.0, c.position_time_constant, dt, r) * c.position_noise;
+        let dropped = uniform(r) < c.dropout_probability;
+        if faults.active(FaultKind::GpsLost, t) || dropped {
+            return;
+        }
+        if faults.active(FaultKind::GpsNoFix, t) {
+            let (lat, lon) = self.gps.map_or((0.0, 0.0), |g| (g.lat, g.lon));
+            self.gps = Some(GpsFix {
+                time: t,
+                lat,
+                lon,
+                speed_over_ground: 0.0,
+                course_over_ground: 0.0,
+                quality: FixQuality::NoFix,
+                satellites: 2,
+            });
+            return;
+        }
+        let jumps = faults.find(FaultKind::GpsJumps, t);
+        let (jump_p, jump_max) = match jumps {
+            Some(f) => (1.0, f.magnitude.unwrap_or(20.0)),
+            None => (c.jump_probability, c.jump_max),
+        };
+        let (mut jx, mut jy) = (0.0, 0.0);
+        if uniform(r) < jump_p {
+            let d = jump_max * uniform(r).sqrt();
+            let a = uniform(r) * std::f64::consts::TAU;
+            jx = d * a.sin();
+            jy = d * a.cos();
+        }
+        let (lat, lon) = self.frame.to_lat_lon(truth.x + ex + jx, truth.y + ey + jy);
+        let ve = truth.velocity_over_ground.east + c.velocity_noise * gaussian(r);
+        let vn = truth.velocity_over_ground.north + c.velocity_noise * gaussian(r);
+        let v = sailing::Velocity {
+            east: ve,
+            north: vn,
+        };
+        self.gps = Some(GpsFix {
+            time: t,
+            lat,
+            lon,
+            speed_over_ground: v.speed(),
+            course_over_ground: v.course(),
+            quality: FixQuality::Fix3d,
+            satellites: c.satellites,
+        });
+    }
+
+    fn sample_vane(&mut self, truth: &TruthState, faults: &FaultSchedule) {
+        let t = truth.time;
+        if faults.active(FaultKind::VaneLost, t) {
+            return;
+        }
+        let c = &self.config.vane;
+        let r = &mut self.vane_rng;
+        let measured = wrap_180(truth.apparent_wind.angle + c.angle_noise * gaussian(r));
+        let angle = if faults.active(FaultKind::VaneStuck, t) {
+            *self.stuck_vane.get_or_insert(
+                self.vane
+                    .map_or(measured, |v: VaneReading| v.apparent_wind_angle),
+            )
+        } else {
+            self.stuck_vane = None;
+            measured
+        };
+        let speed = c
+            .reports_speed
+            .then(|| (truth.apparent_wind.speed + c.speed_noise * gaussian(r)).max(0.0));
+        self.vane = Some(VaneReading {
+            time: t,
+            apparent_wind_angle: angle,
+            apparent_wind_speed: speed,
+        });
+    }
+
+    fn sample_camera(&mut self, truth: &TruthState, obstacles: &[SimObstacle]) {
+        let c = &self.config.camera;
+        let r = &mut self.camera_rng;
+        self.obstacles.clear();
+        for o in obstacles {
+            let (dx, dy) = (o.x - truth.x, o.y - truth.y);
+            let range = (dx.hypot(dy) - o.radius).max(0.0);
+            let bearing = wrap_180(dx.atan2(dy).to_degrees() - truth.heading);
+            if range <= c.range && bearing.abs() <= c.half_field_of_view {
+                self.obstacles.push(ObstacleSighting {
+                    time: truth.time,
+                    bearing: wrap_180(bearing + c.bearing_noise * gaussian(r)),
+                    range: (range + c.range_noise * gaussian(r)).max(0.0),
+                });
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn schedules_land_on_their_period() {
+        let mut s = Schedule::new(5.0);
+        let due: Vec<u32> = (0..=50)
+            .filter(|i| s.due(f64::from(*i) * 0.02))
+            .map(|i| i as u32)
+            .collect();
+        assert_eq!(due, vec![0, 10, 20, 30, 40, 50]);
+        let mut s = Schedule::new(20.0);
+        let n = (0..500).filter(|i| s.due(f64::from(*i) * 0.02)).count();
+        // 10 s at 20 Hz sampled on a 50 Hz grid.
+        assert!((199..=201).contains(&n), "{n}");
+    }
+}

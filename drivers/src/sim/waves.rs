@@ -1,0 +1,293 @@
+//! Waves: a sum of a few deep-water sinusoidal components of random phase, their horizontal
+//! orbital velocity at any point and depth, and their height for the added resistance.
+//!
+//! A component of amplitude `a` and angular frequency `w` has the wavenumber `k = w^2 / g`
+//! (deep water) and a horizontal orbital velocity of amplitude `a w e^(-k z)` at depth `z`,
+//! along its direction of travel. With `n` equal components the significant height is
+//! `Hs = 4 sqrt(n a^2 / 2)`, so the RMS orbital speed at the surface is `pi Hs / (2 T)` and
+//! its peaks reach about `pi Hs / T`.
+
+use super::noise::{Stream, stream_rng, uniform};
+use super::scenario::WavesConfig;
+use super::weather::Schedule;
+
+/// Gravity, m/s2.
+pub const G: f64 = 9.81;
+
+/// Relative periods of the components: spread about the peak period.
+const PERIOD_FACTORS: [f64; 8] = [1.0, 0.86, 1.17, 0.93, 1.08, 0.8, 1.25, 0.97];
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Component {
+    /// Unit vector of travel (east, north).
+    dir: (f64, f64),
+    period_factor: f64,
+    phase: f64,
+    /// Angular frequency now, rad/s.
+    omega: f64,
+    /// Wavenumber now, rad/m.
+    k: f64,
+    /// `e^(-k z)` at the cached depths.
+    decay: [f64; DEPTH_CACHE],
+}
+
+/// How many depths keep their decay factors cached.
+const DEPTH_CACHE: usize = 4;
+
+/// The wave field.
+#[derive(Debug, Clone)]
+pub struct Waves {
+    components: Vec<Component>,
+    height: Schedule,
+    period: Schedule,
+    /// Mean direction the waves come from, compass degrees.
+    from: f64,
+    amplitude: f64,
+    omega: f64,
+    /// Unit vector of the mean travel (east, north).
+    travel: (f64, f64),
+    /// Depths whose decay factors are cached (NaN: unused slot).
+    depths: [f64; DEPTH_CACHE],
+}
+
+/// The sea at one point of the hull at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct OrbitalVelocity {
+    /// East, m/s.
+    pub east: f64,
+    /// North, m/s.
+    pub north: f64,
+}
+
+impl Waves {
+    /// The waves of a scenario; `wind_from` is used when the waves have no direction of their own.
+    pub fn new(
+        config: &WavesConfig,
+        keyframes: &[super::scenario::Keyframe],
+        wind_from: f64,
+        seed: u64,
+    ) -> Self {
+        let mut rng = stream_rng(seed, Stream::Waves);
+        let from = config.direction.unwrap_or(wind_from);
+        let n = config.components.clamp(1, 8) as usize;
+        let components = (0..n)
+            .map(|i| {
+                let off = if n == 1 {
+                    0.0
+                } else {
+                    config.spread * (2.0 * uniform(&mut rng) - 1.0)
+                };
+                // Travel is away from where the waves come from.
+                let towards = (from + 180.0 + off).to_radians();
+                Component {
+                    dir: (towards.sin(), towards.cos()),
+                    period_factor: PERIOD_FACTORS[i],
+                    phase: uniform(&mut rng) * std::f64::consts::TAU,
+                    omega: 0.0,
+                    k: 0.0,
+                    decay: [1.0; DEPTH_CACHE],
+                }
+            })
+            .collect();
+        let height = Schedule::new(
+            config.height,
+            keyframes
+                .iter()
+                .filter_map(|k| k.wave_height.map(|h| (k.time, h))),
+        );
+        let period = Schedule::new(
+            config.period,
+            keyframes
+                .iter()
+                .filter_map(|k| k.wave_period.map(|p| (k.time, p))),
+        );
+        let towards = (from + 180.0).to_radians();
+        let mut w = Self {
+            components,
+            height,
+            period,
+            from,
+            amplitude: 0.0,
+            omega: 0.0,
+            travel: (towards.sin(), towards.cos()),
+            depths: [f64::NAN; DEPTH_CACHE],
+        };
+        w.advance(0.0, 0.0);
+        w
+    }
+
+    /// Caches the decay factors of up to four depths that will be asked for at every step
+    /// (the hull's, keel's and rudder's), so that [`Waves::orbital_velocities`] need not
+    /// compute exponentials for them.
+    pub fn cache_depths(&mut self, depths: &[f64]) {
+        for (slot, d) in self.depths.iter_mut().zip(depths) {
+            *slot = *d;
+        }
+        self.update_decay();
+    }
+
+    fn update_decay(&mut self) {
+        for c in &mut self.components {
+            for (f, d) in c.decay.iter_mut().zip(&self.depths) {
+                *f = if d.is_nan() { 1.0 } else { (-c.k * d).exp() };
+            }
+        }
+    }
+
+    /// Moves the field on by `dt` to time `t`: phases advance at each component's frequency, so
+    /// a scripted change of period never makes the sea jump.
+    pub fn advance(&mut self, t: f64, dt: f64) {
+        let hs = self.height.at(t);
+        let period = self.period.at(t).max(0.1);
+        let n = self.components.len() as f64;
+        self.amplitude = hs / (4.0 * (n / 2.0).sqrt());
+        let omega = std::f64::consts::TAU / period;
+        if omega != self.omega {
+            self.omega = omega;
+            for c in &mut self.components {
+                c.omega = omega / c.period_factor;
+                c.k = c.omega * c.omega / G;
+            }
+            self.update_decay();
+        }
+        for c in &mut self.components {
+            c.phase += c.omega * dt;
+            if c.phase > std::f64::consts::TAU {
+                c.phase -= std::f64::consts::TAU;
+            }
+        }
+    }
+
+    /// Unit vector (east, north) of the waves' mean travel.
+    pub fn travel(&self) -> (f64, f64) {
+        self.travel
+    }
+
+    /// Whether there are waves at all now.
+    pub fn is_flat(&self) -> bool {
+        self.amplitude <= 0.0
+    }
+
+    /// The significant height now, m.
+    pub fn height(&self) -> f64 {
+        self.amplitude * 4.0 * (self.components.len() as f64 / 2.0).sqrt()
+    }
+
+    /// The peak period now, s.
+    pub fn period(&self) -> f64 {
+        std::f64::consts::TAU / self.omega
+    }
+
+    /// Mean direction the waves come from, compass degrees.
+    pub fn from_direction(&self) -> f64 {
+        self.from
+    }
+
+    /// Horizontal orbital velocity at `(x, y)` (m east, north) and `depth` m below the surface.
+    pub fn orbital_velocity(&self, x: f64, y: f64, depth: f64) -> OrbitalVelocity {
+        self.orbital_velocities(x, y, &[depth])[0]
+    }
+
+    /// Horizontal orbital velocities at `(x, y)` and several depths below it (one phase
+    /// evaluation per component for all the depths).
+    pub fn orbital_velocities<const N: usize>(
+        &self,
+        x: f64,
+        y: f64,
+        depths: &[f64; N],
+    ) -> [OrbitalVelocity; N] {
+        let mut out = [OrbitalVelocity::default(); N];
+        if self.is_flat() {
+            return out;
+        }
+        // Cached slot of each depth, if any.
+        let mut slots = [usize::MAX; N];
+        for (slot, d) in slots.iter_mut().zip(depths) {
+            if let Some(i) = self.depths.iter().position(|c| c == d) {
+                *slot = i;
+            }
+        }
+        for c in &self.components {
+            let u = self.amplitude * c.omega * (c.k * (c.dir.0 * x + c.dir.1 * y) - c.phase).cos();
+            for ((v, depth), slot) in out.iter_mut().zip(depths).zip(&slots) {
+                let decay = match c.decay.get(*slot) {
+                    Some(f) => *f,
+                    None => (-c.k * depth).exp(),
+                };
+                let s = u * decay;
+                v.east += s * c.dir.0;
+                v.north += s * c.dir.1;
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn waves(h: f64, t: f64) -> Waves {
+        let c = WavesConfig {
+            height: h,
+            period: t,
+            direction: Some(0.0),
+            components: 3,
+            spread: 0.0,
+        };
+        Waves::new(&c, &[], 90.0, 4)
+    }
+
+    #[test]
+    fn cached_depths_give_the_same_velocities() {
+        let mut w = waves(0.18, 1.3);
+        w.advance(3.3, 0.02);
+        let before = w.orbital_velocities(1.0, -2.0, &[0.1, 0.2]);
+        w.cache_depths(&[0.2, 0.1]);
+        let after = w.orbital_velocities(1.0, -2.0, &[0.1, 0.2]);
+        for (a, b) in before.iter().zip(&after) {
+            assert!((a.north - b.north).abs() < 1e-12 && (a.east - b.east).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn flat_water_has_no_orbital_velocity() {
+        let w = waves(0.0, 1.3);
+        assert_eq!(
+            w.orbital_velocity(1.0, 2.0, 0.0),
+            OrbitalVelocity::default()
+        );
+        assert!(w.is_flat());
+    }
+
+    #[test]
+    fn orbital_speed_matches_pi_h_over_t_and_decays_with_depth() {
+        let mut w = waves(0.18, 1.3);
+        let (mut sum2, mut sum2_deep, mut peak) = (0.0, 0.0, 0.0f64);
+        let n = 20_000;
+        for i in 0..n {
+            w.advance(i as f64 * 0.02, 0.02);
+            let v = w.orbital_velocity(0.0, 0.0, 0.0);
+            // Waves from the north travel south: velocity along north only.
+            assert!(v.east.abs() < 1e-12);
+            sum2 += v.north * v.north;
+            let d = w.orbital_velocity(0.0, 0.0, 0.3);
+            sum2_deep += d.north * d.north;
+            peak = peak.max(v.north.abs());
+        }
+        let rms = (sum2 / n as f64).sqrt();
+        let expected = std::f64::consts::PI * 0.18 / (2.0 * 1.3);
+        assert!(
+            (rms - expected).abs() < 0.1 * expected,
+            "{rms} vs {expected}"
+        );
+        assert!(peak > 1.5 * expected, "{peak}");
+        let rms_deep = (sum2_deep / n as f64).sqrt();
+        // k at 1.3 s is about 2.4 /m: e^(-0.7) ~ 0.5 at 0.3 m.
+        assert!(
+            rms_deep < 0.6 * rms && rms_deep > 0.35 * rms,
+            "{rms_deep} {rms}"
+        );
+        assert!((w.height() - 0.18).abs() < 1e-12);
+    }
+}

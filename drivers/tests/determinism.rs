@@ -1,0 +1,47 @@
+//! Same scenario, start, obstacles and seed: a bit-identical run. Another seed: another run.
+mod common;
+use common::*;
+use drivers::{Boat, Readings, SimObstacle, Simulator, TruthState};
+
+fn run(name: &str, seed: u64) -> Vec<(TruthState, Readings)> {
+    let sc = scenario(name);
+    let obstacles = vec![SimObstacle {
+        x: -20.0,
+        y: 25.0,
+        radius: 2.0,
+    }];
+    let mut sim = Simulator::new(&sc, start(310.0, 0.6), obstacles, seed);
+    let mut out = Vec::new();
+    for i in 0..3000 {
+        let t = sim.truth();
+        let heading = if (i / 300) % 2 == 0 { 310.0 } else { 50.0 };
+        sim.command(hold_heading(&t, heading));
+        // An odd advance now and then: remainders are carried deterministically too.
+        sim.advance(if i % 7 == 0 { 0.13 } else { 0.1 });
+        if i % 10 == 0 {
+            out.push((sim.truth(), sim.readings()));
+        }
+    }
+    out
+}
+
+fn bits(v: &[(TruthState, Readings)]) -> String {
+    // Debug prints f64 exactly (shortest round-trip form), so equal strings mean equal bits.
+    format!("{v:?}")
+}
+
+#[test]
+fn same_seed_same_run_bit_for_bit() {
+    for name in ["light-chop", "shifty", "dying-breeze"] {
+        let a = run(name, 42);
+        let b = run(name, 42);
+        assert_eq!(bits(&a), bits(&b), "{name}");
+    }
+}
+
+#[test]
+fn another_seed_another_run() {
+    let a = run("light-chop", 1);
+    let b = run("light-chop", 2);
+    assert_ne!(a.last().map(|x| x.0.x), b.last().map(|x| x.0.x));
+}
