@@ -6,6 +6,11 @@
 
 pub use sailing::{angle, tack, wind};
 
+pub mod cli;
 pub mod config;
+pub mod eval;
 pub mod helm;
 pub mod navigation;
+pub mod pilot;
+pub mod sim;
+pub mod stats;

@@ -164,6 +164,11 @@ impl Helm {
         self.procedures.iter().map(|p| p.name()).collect()
     }
 
+    /// The sail table in use.
+    pub fn sail_table(&self) -> &SailTable {
+        &self.sail
+    }
+
     /// The completion window in use.
     pub fn completion_window(&self) -> CompletionWindow {
         self.window

@@ -13,7 +13,7 @@
 
 use std::collections::VecDeque;
 
-use sailing::{ApparentWind, CircularMean, Velocity, wrap_180};
+use sailing::{ApparentWind, Velocity, wrap_180};
 
 /// One reading of the wind instruments with the boat's motion.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -66,9 +66,54 @@ impl Default for WindEstimatorConfig {
 #[derive(Debug, Clone, Copy)]
 struct Entry {
     time_s: f64,
-    direction: f64,
+    sin: f64,
+    cos: f64,
     speed: Option<f64>,
 }
+
+impl Entry {
+    fn new(time_s: f64, direction: f64, speed: Option<f64>) -> Self {
+        let (sin, cos) = direction.to_radians().sin_cos();
+        Self {
+            time_s,
+            sin,
+            cos,
+            speed,
+        }
+    }
+}
+
+/// Running sums over the window, so that each reading costs O(1) and not O(window).
+#[derive(Debug, Clone, Copy, Default)]
+struct Sums {
+    sin: f64,
+    cos: f64,
+    speed: f64,
+    speeds: usize,
+}
+
+impl Sums {
+    fn add(&mut self, e: &Entry) {
+        self.sin += e.sin;
+        self.cos += e.cos;
+        if let Some(v) = e.speed {
+            self.speed += v;
+            self.speeds += 1;
+        }
+    }
+
+    fn remove(&mut self, e: &Entry) {
+        self.sin -= e.sin;
+        self.cos -= e.cos;
+        if let Some(v) = e.speed {
+            self.speed -= v;
+            self.speeds -= 1;
+        }
+    }
+}
+
+/// The running sums are recomputed from the window this often, so rounding never accumulates.
+const RESUM_EVERY: u32 = 1024;
 
 /// Sliding-window estimator of the planning wind. Feed it every reading with
 /// [`WindEstimator::update`].
@@ -76,6 +121,8 @@ struct Entry {
 pub struct WindEstimator {
     config: WindEstimatorConfig,
     entries: VecDeque<Entry>,
+    sums: Sums,
+    since_resum: u32,
     /// Time of the first sample since the last reset (for the warm-up).
     since_s: Option<f64>,
 }
@@ -86,6 +133,8 @@ impl WindEstimator {
         Self {
             config,
             entries: VecDeque::new(),
+            sums: Sums::default(),
+            since_resum: 0,
             since_s: None,
         }
     }
@@ -93,6 +142,8 @@ impl WindEstimator {
     /// Forgets every sample.
     pub fn reset(&mut self) {
         self.entries.clear();
+        self.sums = Sums::default();
+        self.since_resum = 0;
         self.since_s = None;
     }
 
@@ -126,22 +177,32 @@ impl WindEstimator {
             _ => None,
         };
         let entry = match true_wind {
-            Some(tw) => Entry {
-                time_s: s.time_s,
-                direction: tw.direction,
-                speed: Some(tw.speed),
-            },
-            None => Entry {
-                time_s: s.time_s,
-                direction: sailing::wrap_360(s.heading_deg + s.apparent_angle_deg),
-                speed: None,
-            },
+            Some(tw) => Entry::new(s.time_s, tw.direction, Some(tw.speed)),
+            None => Entry::new(
+                s.time_s,
+                sailing::wrap_360(s.heading_deg + s.apparent_angle_deg),
+                None,
+            ),
         };
         self.since_s.get_or_insert(s.time_s);
+        self.sums.add(&entry);
         self.entries.push_back(entry);
         let oldest_kept = s.time_s - self.config.window_s;
-        while self.entries.front().is_some_and(|e| e.time_s < oldest_kept) {
+        while let Some(e) = self.entries.front().copied() {
+            if e.time_s >= oldest_kept {
+                break;
+            }
+            self.sums.remove(&e);
             self.entries.pop_front();
+        }
+        self.since_resum += 1;
+        if self.since_resum >= RESUM_EVERY {
+            self.since_resum = 0;
+            let mut sums = Sums::default();
+            for e in &self.entries {
+                sums.add(e);
+            }
+            self.sums = sums;
         }
         self.estimate()
     }
@@ -154,18 +215,22 @@ impl WindEstimator {
         if newest.time_s - since < self.config.warmup_s {
             return None;
         }
-        let mean: CircularMean = self.entries.iter().map(|e| e.direction).collect();
-        let direction = mean.mean()?;
-        let speeds: Vec<f64> = self.entries.iter().filter_map(|e| e.speed).collect();
-        let speed = if speeds.is_empty() {
-            None
-        } else {
-            Some(speeds.iter().sum::<f64>() / speeds.len() as f64)
-        };
+        let n = self.entries.len() as f64;
+        let Sums {
+            sin,
+            cos,
+            speed,
+            speeds,
+        } = self.sums;
+        if sin.abs() < 1e-9 * n && cos.abs() < 1e-9 * n {
+            return None;
+        }
+        let direction = sailing::wrap_360(sin.atan2(cos).to_degrees());
+        let speed = (speeds > 0).then(|| speed / speeds as f64);
         Some(WindEstimate {
             direction,
             speed,
-            concentration: mean.concentration(),
+            concentration: (sin.hypot(cos) / n).min(1.0),
             samples: self.entries.len(),
         })
     }

@@ -4,10 +4,12 @@
 //! told the outcome of every attempt, and names the next procedure after a failure. The paper's
 //! Algorithm 1 is [`PaperSelector`]; other strategies implement the same [`SelectionStrategy`].
 
+mod fixed;
 mod paper;
 mod random;
 
-pub use paper::PaperSelector;
+pub use fixed::FixedSelector;
+pub use paper::{HISTORY_LEN, PaperSelector};
 pub use random::{Scripted, UnitRandom};
 
 use serde::{Deserialize, Serialize};

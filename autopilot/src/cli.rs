@@ -1,0 +1,142 @@
+//! The command line: `autopilot sim` and `autopilot eval`.
+
+use crate::config::BoatConfig;
+use crate::eval::{self, EvalOptions};
+use crate::sim::{self, SimOptions, StrategyChoice};
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+/// Windward's autopilot.
+#[derive(Debug, Parser)]
+#[command(name = "autopilot", version, about)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Sail a mission on the simulated boat and print a summary.
+    Sim {
+        /// Weather and sea scenario (TOML), e.g. assets/scenarios/light-chop.toml.
+        #[arg(long)]
+        scenario: PathBuf,
+        /// Mission (TOML), e.g. assets/missions/paper-trial.toml.
+        #[arg(long)]
+        mission: PathBuf,
+        /// Boat configuration (TOML).
+        #[arg(long, default_value = "assets/boat.toml")]
+        config: PathBuf,
+        /// Seed of every random process (weather, sensors, exploration).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Simulated seconds to sail.
+        #[arg(long, default_value_t = 600.0)]
+        duration: f64,
+        /// Control steps per second.
+        #[arg(long, default_value_t = 10.0)]
+        control_hz: f64,
+        /// Run at wall-clock speed instead of as fast as possible.
+        #[arg(long)]
+        realtime: bool,
+        /// Print the summary as one JSON document (schema in README.md).
+        #[arg(long)]
+        json: bool,
+        /// Selection strategy: `paper`, or `fixed:NAME` to always try one procedure.
+        #[arg(long, default_value = "paper")]
+        strategy: String,
+    },
+    /// Monte Carlo comparison of selection strategies over scenarios and seeds.
+    Eval {
+        /// Folder of scenario files.
+        #[arg(long, default_value = "assets/scenarios")]
+        scenarios: PathBuf,
+        /// Seeds per scenario and strategy.
+        #[arg(long, default_value_t = 100)]
+        seeds: u64,
+        /// Mission sailed in every run.
+        #[arg(long, default_value = "assets/missions/paper-trial.toml")]
+        mission: PathBuf,
+        /// Boat configuration (TOML).
+        #[arg(long, default_value = "assets/boat.toml")]
+        config: PathBuf,
+        /// Simulated seconds per run.
+        #[arg(long, default_value_t = 600.0)]
+        duration: f64,
+        /// Worker threads (default: every core).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Print the results as one JSON document (schema in README.md).
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// Parses the command line and runs it.
+pub fn main() -> Result<(), String> {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Sim {
+            scenario,
+            mission,
+            config,
+            seed,
+            duration,
+            control_hz,
+            realtime,
+            json,
+            strategy,
+        } => {
+            let boat = BoatConfig::load(&config).map_err(|e| e.to_string())?;
+            let strategy = StrategyChoice::parse(&strategy, &boat)?;
+            let opts = SimOptions {
+                seed,
+                duration,
+                control_hz,
+                realtime,
+                strategy,
+                progress: !json,
+            };
+            let setup = sim::Setup::load(&scenario, &mission, boat)?;
+            let report = sim::run(&setup, &opts)?;
+            if json {
+                let text = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
+                println!("{text}");
+            } else {
+                print!("{}", report.summary());
+            }
+            Ok(())
+        }
+        Command::Eval {
+            scenarios,
+            seeds,
+            mission,
+            config,
+            duration,
+            threads,
+            json,
+        } => {
+            let boat = BoatConfig::load(&config).map_err(|e| e.to_string())?;
+            let opts = EvalOptions {
+                seeds,
+                duration,
+                threads: threads.unwrap_or_else(|| {
+                    std::thread::available_parallelism()
+                        .map(|n| n.get())
+                        .unwrap_or(1)
+                }),
+                progress: !json,
+            };
+            let results = eval::run(&scenarios, &mission, &boat, &opts)?;
+            if json {
+                let text = serde_json::to_string_pretty(&results).map_err(|e| e.to_string())?;
+                println!("{text}");
+            } else {
+                print!("{}", results.table());
+            }
+            Ok(())
+        }
+    }
+}

@@ -1,0 +1,317 @@
+//! `autopilot eval`: Monte Carlo comparison of the selection strategies over scenarios and seeds.
+//!
+//! Every strategy sails the same mission on every scenario with the same seeds, so each
+//! comparison is paired on common random numbers: for a given seed the weather, the sea and the
+//! sensor noise are the same whichever strategy helms. Per run the figures are means over its
+//! tack orders; per scenario and strategy they are means over seeds with 95 % confidence
+//! intervals, and differences against the paper's selector are paired by seed.
+//!
+//! The oracle is the fixed procedure with the lowest mean time per order on the scenario, chosen
+//! after the fact from the fixed runs: it knows the best procedure of the scenario (not of each
+//! moment, which matters where the weather changes during the run).
+
+use crate::config::BoatConfig;
+use crate::sim::{self, OrderOutcome, SimOptions, StrategyChoice};
+use crate::stats::{Estimate, paired_difference};
+use serde::{Deserialize, Serialize};
+use std::fmt::Write;
+use std::io::IsTerminal;
+use std::path::Path;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// The version of the JSON document.
+pub const SCHEMA: &str = "windward.eval/1";
+
+/// How to evaluate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EvalOptions {
+    /// Seeds per scenario and strategy (seeds 1..=N).
+    pub seeds: u64,
+    /// Simulated seconds per run.
+    pub duration: f64,
+    /// Worker threads.
+    pub threads: usize,
+    /// Show progress on standard error when it is a terminal.
+    pub progress: bool,
+}
+
+/// The figures of one run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RunFigures {
+    /// Mean seconds from order to completion (NaN without an order).
+    pub time_per_order: f64,
+    /// Failed attempts per order.
+    pub failed_per_order: f64,
+    /// Distance made good lost per order, m.
+    pub distance_lost: f64,
+    /// Orders counted.
+    pub orders: f64,
+}
+
+/// One strategy on one scenario.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StrategyResult {
+    /// `paper`, `fixed:NAME` or `oracle`.
+    pub strategy: String,
+    /// Mean time per tack order, s.
+    pub time_per_order: Estimate,
+    /// Failed attempts per tack order.
+    pub failed_per_order: Estimate,
+    /// Distance made good lost per tack order, m.
+    pub distance_lost_m: Estimate,
+    /// Tack orders per run.
+    pub orders_per_run: Estimate,
+    /// Paired difference of time per order against the paper's selector, s (negative: faster).
+    pub time_vs_paper: Option<Estimate>,
+}
+
+/// Every strategy on one scenario.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ScenarioResult {
+    /// Scenario name.
+    pub scenario: String,
+    /// The fixed procedure the oracle uses here.
+    pub oracle: String,
+    /// One row per strategy, the oracle last.
+    pub strategies: Vec<StrategyResult>,
+}
+
+/// The document `autopilot eval --json` prints.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EvalResults {
+    /// `windward.eval/1`.
+    pub schema: String,
+    /// Mission name.
+    pub mission: String,
+    /// Seeds per cell.
+    pub seeds: u64,
+    /// Simulated seconds per run.
+    pub duration_s: f64,
+    /// Per scenario.
+    pub scenarios: Vec<ScenarioResult>,
+}
+
+/// The figures of one sail's report. An order still under way at the end counts (with the time
+/// it had run, a lower bound) once it has run longer than the timeout, so that a strategy
+/// stuck on a hopeless manoeuvre is not flattered by leaving it unfinished.
+pub fn figures(report: &sim::SimReport, timeout: f64) -> RunFigures {
+    let counted: Vec<_> = report
+        .orders
+        .iter()
+        .filter(|o| {
+            o.outcome == OrderOutcome::Completed
+                || (o.outcome == OrderOutcome::Unfinished && o.duration >= timeout)
+        })
+        .collect();
+    let n = counted.len() as f64;
+    let mean = |f: &dyn Fn(&sim::TackOrderRecord) -> f64| {
+        if counted.is_empty() {
+            f64::NAN
+        } else {
+            counted.iter().map(|o| f(o)).sum::<f64>() / n
+        }
+    };
+    RunFigures {
+        time_per_order: mean(&|o| o.duration),
+        failed_per_order: mean(&|o| f64::from(o.failed_attempts)),
+        distance_lost: mean(&|o| o.distance_lost),
+        orders: n,
+    }
+}
+
+/// Runs the evaluation.
+pub fn run(
+    scenarios_dir: &Path,
+    mission: &Path,
+    boat: &BoatConfig,
+    opts: &EvalOptions,
+) -> Result<EvalResults, String> {
+    if opts.seeds == 0 {
+        return Err("--seeds: must be at least 1".to_string());
+    }
+    let mut files: Vec<_> = std::fs::read_dir(scenarios_dir)
+        .map_err(|e| format!("{}: cannot list: {e}", scenarios_dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        return Err(format!(
+            "{}: no scenario (*.toml) found",
+            scenarios_dir.display()
+        ));
+    }
+    let setups = files
+        .iter()
+        .map(|f| sim::Setup::load(f, mission, boat.clone()))
+        .collect::<Result<Vec<_>, _>>()?;
+    let config = &setups[0].boat;
+    let mut strategies = vec![StrategyChoice::Paper];
+    strategies.extend((0..config.tack.procedures.len()).map(StrategyChoice::Fixed));
+
+    let jobs: Vec<(usize, usize, u64)> = (0..setups.len())
+        .flat_map(|s| {
+            (0..strategies.len()).flat_map(move |k| (1..=opts.seeds).map(move |seed| (s, k, seed)))
+        })
+        .collect();
+    let results: Mutex<Vec<Option<Result<RunFigures, String>>>> =
+        Mutex::new(vec![None; jobs.len()]);
+    let next = AtomicUsize::new(0);
+    let done = AtomicUsize::new(0);
+    let show = opts.progress && std::io::stderr().is_terminal();
+    std::thread::scope(|scope| {
+        for _ in 0..opts.threads.max(1) {
+            scope.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(&(s, k, seed)) = jobs.get(i) else {
+                        break;
+                    };
+                    let setup = &setups[s];
+                    let o = SimOptions {
+                        seed,
+                        duration: opts.duration,
+                        strategy: strategies[k].clone(),
+                        ..SimOptions::default()
+                    };
+                    let r = sim::run(setup, &o).map(|rep| figures(&rep, setup.boat.tack.timeout_s));
+                    if let Ok(mut v) = results.lock() {
+                        v[i] = Some(r);
+                    }
+                    let d = done.fetch_add(1, Ordering::Relaxed) + 1;
+                    if show && (d.is_multiple_of(10) || d == jobs.len()) {
+                        eprint!("\reval: {d}/{} runs", jobs.len());
+                    }
+                }
+            });
+        }
+    });
+    if show {
+        eprintln!();
+    }
+    let results = results
+        .into_inner()
+        .map_err(|_| "a worker thread panicked".to_string())?;
+
+    let seeds = opts.seeds as usize;
+    let mut out = Vec::new();
+    for (s, setup) in setups.iter().enumerate() {
+        let mut cell = Vec::new();
+        for k in 0..strategies.len() {
+            let mut v = Vec::with_capacity(seeds);
+            for seed in 0..seeds {
+                let i = (s * strategies.len() + k) * seeds + seed;
+                match &results[i] {
+                    Some(Ok(f)) => v.push(*f),
+                    Some(Err(e)) => return Err(e.clone()),
+                    None => return Err("a run did not finish".to_string()),
+                }
+            }
+            cell.push(v);
+        }
+        let col = |runs: &[RunFigures], f: fn(&RunFigures) -> f64| -> Vec<f64> {
+            runs.iter().map(f).collect()
+        };
+        let row =
+            |name: String, runs: &[RunFigures], paper: Option<&[RunFigures]>| StrategyResult {
+                strategy: name,
+                time_per_order: Estimate::of(&col(runs, |r| r.time_per_order)),
+                failed_per_order: Estimate::of(&col(runs, |r| r.failed_per_order)),
+                distance_lost_m: Estimate::of(&col(runs, |r| r.distance_lost)),
+                orders_per_run: Estimate::of(&col(runs, |r| r.orders)),
+                time_vs_paper: paper.map(|p| {
+                    paired_difference(
+                        &col(runs, |r| r.time_per_order),
+                        &col(p, |r| r.time_per_order),
+                    )
+                }),
+            };
+        let mut rows: Vec<StrategyResult> = strategies
+            .iter()
+            .enumerate()
+            .map(|(k, st)| {
+                let paper = if k == 0 {
+                    None
+                } else {
+                    Some(cell[0].as_slice())
+                };
+                row(st.name(&setup.boat), &cell[k], paper)
+            })
+            .collect();
+        // The oracle: the best fixed procedure here.
+        let best = (1..strategies.len())
+            .min_by(|&a, &b| {
+                let m = |k: usize| {
+                    let e = rows[k].time_per_order.mean;
+                    if e.is_finite() { e } else { f64::INFINITY }
+                };
+                m(a).total_cmp(&m(b))
+            })
+            .unwrap_or(0);
+        let oracle_name = rows[best].strategy.clone();
+        rows.push(row(
+            "oracle".to_string(),
+            &cell[best],
+            Some(cell[0].as_slice()),
+        ));
+        out.push(ScenarioResult {
+            scenario: setup.scenario.name.clone(),
+            oracle: oracle_name
+                .strip_prefix("fixed:")
+                .unwrap_or(&oracle_name)
+                .to_string(),
+            strategies: rows,
+        });
+    }
+    Ok(EvalResults {
+        schema: SCHEMA.to_string(),
+        mission: setups[0].mission.name().to_string(),
+        seeds: opts.seeds,
+        duration_s: opts.duration,
+        scenarios: out,
+    })
+}
+
+impl EvalResults {
+    /// The human-readable table.
+    pub fn table(&self) -> String {
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            "{} seeds x {} s of `{}` per cell; means with 95 % confidence intervals",
+            self.seeds, self.duration_s, self.mission
+        );
+        let ci = |e: &Estimate, d: usize| {
+            if e.mean.is_finite() {
+                format!("{:.*} ± {:.*}", d, e.mean, d, e.ci95)
+            } else {
+                "-".to_string()
+            }
+        };
+        for sc in &self.scenarios {
+            let _ = writeln!(s, "\n{} (oracle: {})", sc.scenario, sc.oracle);
+            let _ = writeln!(
+                s,
+                "  {:<32} {:>16} {:>14} {:>14} {:>10} {:>18}",
+                "strategy", "time/order s", "failed/order", "dmg lost m", "orders", "vs paper s"
+            );
+            for r in &sc.strategies {
+                let _ = writeln!(
+                    s,
+                    "  {:<32} {:>16} {:>14} {:>14} {:>10} {:>18}",
+                    r.strategy,
+                    ci(&r.time_per_order, 1),
+                    ci(&r.failed_per_order, 2),
+                    ci(&r.distance_lost_m, 1),
+                    format!("{:.1}", r.orders_per_run.mean),
+                    r.time_vs_paper
+                        .as_ref()
+                        .map(|e| ci(e, 1))
+                        .unwrap_or_else(|| "-".into()),
+                );
+            }
+        }
+        s
+    }
+}

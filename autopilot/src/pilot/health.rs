@@ -1,0 +1,240 @@
+//! Sensor health: which readings are fresh enough to steer by, and the faults to report.
+//!
+//! A sensor is healthy while its latest sample is younger than its limit. The wind vane is also
+//! declared stuck when its reading has not changed at all for a while although the boat turned.
+//! Every change of health is reported once, as a [`FaultEvent`].
+
+use drivers::boat::Readings;
+use sailing::signed_difference;
+use serde::{Deserialize, Serialize};
+
+/// The sensors whose health is tracked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Sensor {
+    /// The GPS receiver.
+    Gps,
+    /// The IMU (heading, rate of turn).
+    Imu,
+    /// The wind vane.
+    Vane,
+}
+
+impl Sensor {
+    /// The lowercase name used in telemetry.
+    pub fn name(self) -> &'static str {
+        match self {
+            Sensor::Gps => "gps",
+            Sensor::Imu => "imu",
+            Sensor::Vane => "vane",
+        }
+    }
+}
+
+/// A sensor fault raised or cleared.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "event", rename_all = "snake_case")]
+pub enum FaultEvent {
+    /// The sensor stopped being usable.
+    FaultRaised {
+        /// Time, s.
+        time: f64,
+        /// Which sensor.
+        sensor: Sensor,
+        /// What is wrong.
+        what: String,
+    },
+    /// The sensor is usable again.
+    FaultCleared {
+        /// Time, s.
+        time: f64,
+        /// Which sensor.
+        sensor: Sensor,
+    },
+}
+
+/// Age limits and the stuck-vane rule.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HealthLimits {
+    /// Oldest usable GPS fix, s.
+    pub gps_max_age: f64,
+    /// Oldest usable IMU sample, s.
+    pub imu_max_age: f64,
+    /// Oldest usable vane sample, s.
+    pub vane_max_age: f64,
+    /// A vane reading unchanged for this long while the boat turned is stuck, s.
+    pub vane_stuck_after: f64,
+    /// How much the boat must have turned meanwhile, degrees.
+    pub vane_stuck_turn: f64,
+}
+
+impl Default for HealthLimits {
+    fn default() -> Self {
+        Self {
+            gps_max_age: 2.0,
+            imu_max_age: 1.0,
+            vane_max_age: 1.0,
+            vane_stuck_after: 5.0,
+            vane_stuck_turn: 20.0,
+        }
+    }
+}
+
+/// Where the heading came from at this step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HeadingSource {
+    /// The IMU.
+    Imu,
+    /// The GPS course over ground (the IMU is down and the boat moves).
+    GpsCourse,
+    /// Nothing fresh: the last known heading, held.
+    Stale,
+}
+
+/// The health of every sensor, updated at each step.
+#[derive(Debug, Clone)]
+pub struct SensorHealth {
+    limits: HealthLimits,
+    faulty: [Option<String>; 3],
+    vane_last: Option<(f64, f64, f64)>,
+}
+
+/// What the health check lets the autopilot use this step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Usable {
+    /// The heading to steer by and where it came from; `None` before any heading was known.
+    pub heading: Option<(f64, HeadingSource)>,
+    /// The apparent wind angle from a healthy vane.
+    pub apparent_wind_angle: Option<f64>,
+    /// The GPS fix, when fresh and with a position.
+    pub gps: bool,
+}
+
+fn index(s: Sensor) -> usize {
+    match s {
+        Sensor::Gps => 0,
+        Sensor::Imu => 1,
+        Sensor::Vane => 2,
+    }
+}
+
+impl SensorHealth {
+    /// Every sensor presumed absent until it speaks.
+    pub fn new(limits: HealthLimits) -> Self {
+        Self {
+            limits,
+            faulty: [None, None, None],
+            vane_last: None,
+        }
+    }
+
+    /// Whether a sensor is faulty now, and why.
+    pub fn fault(&self, s: Sensor) -> Option<&str> {
+        self.faulty[index(s)].as_deref()
+    }
+
+    /// Checks the readings; reports changes in `events`; `last_heading` is the heading used at
+    /// the previous step.
+    pub fn update(
+        &mut self,
+        r: &Readings,
+        last_heading: Option<f64>,
+        events: &mut Vec<FaultEvent>,
+    ) -> Usable {
+        let now = r.time;
+        let l = self.limits;
+
+        let gps_problem = match &r.gps {
+            None => Some("no fix received".to_string()),
+            Some(f) if now - f.time > l.gps_max_age => {
+                Some(format!("no fix for {:.1} s", now - f.time))
+            }
+            Some(f) if !f.quality.has_position() => Some("fix without a position".to_string()),
+            Some(f) if !(f.lat.is_finite() && f.lon.is_finite()) => {
+                Some("position not a number".to_string())
+            }
+            Some(_) => None,
+        };
+        let imu_problem = match &r.imu {
+            None => Some("no sample received".to_string()),
+            Some(i) if now - i.time > l.imu_max_age => {
+                Some(format!("silent for {:.1} s", now - i.time))
+            }
+            Some(i) if !i.heading.is_finite() => Some("heading not a number".to_string()),
+            Some(_) => None,
+        };
+        let mut vane_problem = match &r.vane {
+            None => Some("no sample received".to_string()),
+            Some(v) if now - v.time > l.vane_max_age => {
+                Some(format!("silent for {:.1} s", now - v.time))
+            }
+            Some(v) if !v.apparent_wind_angle.is_finite() => Some("angle not a number".to_string()),
+            Some(_) => None,
+        };
+
+        let heading = if imu_problem.is_none() {
+            r.imu.as_ref().map(|i| (i.heading, HeadingSource::Imu))
+        } else {
+            None
+        }
+        .or_else(|| match (&r.gps, gps_problem.is_none()) {
+            (Some(f), true) if f.speed_over_ground > 0.3 && f.course_over_ground.is_finite() => {
+                Some((f.course_over_ground, HeadingSource::GpsCourse))
+            }
+            _ => None,
+        })
+        .or_else(|| last_heading.map(|h| (h, HeadingSource::Stale)));
+
+        // A stuck vane: the very same reading for a while, although the boat turned.
+        if let (Some(v), None) = (&r.vane, &vane_problem) {
+            let h = heading.map(|(h, _)| h).unwrap_or(0.0);
+            match self.vane_last {
+                Some((angle, since, h0)) if angle == v.apparent_wind_angle => {
+                    if now - since > l.vane_stuck_after
+                        && signed_difference(h, h0).abs() > l.vane_stuck_turn
+                    {
+                        vane_problem = Some(format!(
+                            "stuck at {angle:.1} deg for {:.0} s while the boat turned",
+                            now - since
+                        ));
+                    }
+                }
+                _ => self.vane_last = Some((v.apparent_wind_angle, now, h)),
+            }
+        }
+
+        self.set(Sensor::Gps, gps_problem, now, events);
+        self.set(Sensor::Imu, imu_problem, now, events);
+        self.set(Sensor::Vane, vane_problem, now, events);
+
+        Usable {
+            heading,
+            apparent_wind_angle: if self.fault(Sensor::Vane).is_none() {
+                r.vane.as_ref().map(|v| v.apparent_wind_angle)
+            } else {
+                None
+            },
+            gps: self.fault(Sensor::Gps).is_none(),
+        }
+    }
+
+    fn set(&mut self, s: Sensor, problem: Option<String>, time: f64, ev: &mut Vec<FaultEvent>) {
+        let slot = &mut self.faulty[index(s)];
+        match (&slot, problem) {
+            (None, Some(what)) => {
+                ev.push(FaultEvent::FaultRaised {
+                    time,
+                    sensor: s,
+                    what: what.clone(),
+                });
+                *slot = Some(what);
+            }
+            (Some(_), None) => {
+                ev.push(FaultEvent::FaultCleared { time, sensor: s });
+                *slot = None;
+            }
+            _ => {}
+        }
+    }
+}

@@ -1,0 +1,285 @@
+//! The autopilot's one control step: sensor health, planning wind, navigation and helm tied
+//! together, from the boat's readings to its servo commands.
+//!
+//! [`Autopilot::step`] is deterministic and sans-IO: the readings carry the time, and the only
+//! randomness (the selector's exploration) comes from a generator seeded at construction.
+
+pub mod health;
+
+use crate::config::BoatConfig;
+use crate::helm::{Helm, HelmEvent, HelmInput, HelmState, Mode, SelectionStrategy};
+use crate::navigation::events::Obstacle;
+use crate::navigation::geo::{LatLon, LocalFrame, Point};
+use crate::navigation::mission::Mission;
+use crate::navigation::runner::{NavInput, NavOutput, Navigator};
+use crate::navigation::steering::NavConfig;
+use crate::navigation::wind_estimate::{
+    WindEstimate, WindEstimator, WindEstimatorConfig, WindSample,
+};
+use drivers::boat::{Commands, Controller, Readings};
+use health::{FaultEvent, HeadingSource, HealthLimits, SensorHealth};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use sailing::{Velocity, wrap_180};
+
+/// Sightings older than this are ignored, s.
+const OBSTACLE_MAX_AGE_S: f64 = 1.0;
+
+/// Sheet used when the autopilot cannot tell the wind's angle: eased, so the boat slows.
+const SAFE_SHEET: f64 = 0.8;
+
+/// Why the autopilot is steering a fallback instead of helming normally.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Degraded {
+    /// No usable heading: the rudder is centred.
+    NoHeading,
+    /// Neither the vane nor a wind estimate: the rudder holds the heading, the sheet is eased.
+    NoWindAngle,
+}
+
+/// Everything one step produced.
+#[derive(Debug, Clone)]
+pub struct PilotOutput {
+    /// Servo commands; `None` while a human steers.
+    pub commands: Option<Commands>,
+    /// Who steers.
+    pub mode: Mode,
+    /// The helm's state after this step.
+    pub helm_state: HelmState,
+    /// The helm's events of this step.
+    pub helm_events: Vec<HelmEvent>,
+    /// The navigation's output (order, task, events).
+    pub nav: NavOutput,
+    /// Sensor faults raised or cleared at this step.
+    pub faults: Vec<FaultEvent>,
+    /// Where the heading came from, if any.
+    pub heading: Option<(f64, HeadingSource)>,
+    /// The apparent wind angle the helm used, if any (from the vane, or from the estimate).
+    pub apparent_wind_angle: Option<f64>,
+    /// The planning wind.
+    pub wind: Option<WindEstimate>,
+    /// Set when a fallback steers instead of the helm.
+    pub degraded: Option<Degraded>,
+    /// The boat's position in the mission's frame, when the GPS is usable.
+    pub position: Option<Point>,
+}
+
+/// The autopilot core.
+#[derive(Debug)]
+pub struct Autopilot {
+    helm: Helm,
+    navigator: Navigator,
+    frame: LocalFrame,
+    wind: WindEstimator,
+    health: SensorHealth,
+    rng: ChaCha8Rng,
+    helm_state: HelmState,
+    last_heading: Option<f64>,
+    last_hold: f64,
+    safe_pid: crate::helm::pid::HeadingPid,
+}
+
+impl Autopilot {
+    /// An autopilot sailing `mission` with the boat `config` (the mission's `[tack]` overrides
+    /// already applied, see [`apply_mission_overrides`]), the selection `strategy`, and the
+    /// generator seeded from `seed`.
+    pub fn new(
+        config: &BoatConfig,
+        mission: &Mission,
+        strategy: Box<dyn SelectionStrategy>,
+        seed: u64,
+    ) -> Result<Self, String> {
+        let helm = Helm::with_selector(config, strategy).map_err(|e| e.to_string())?;
+        let nav_config = NavConfig {
+            beating_angle: config.helm.beating_angle_deg,
+            ..NavConfig::default()
+        };
+        let navigator = Navigator::new(mission, nav_config).map_err(|e| e.to_string())?;
+        Ok(Self {
+            helm,
+            frame: mission.frame(),
+            navigator,
+            wind: WindEstimator::new(WindEstimatorConfig::default()),
+            health: SensorHealth::new(HealthLimits::default()),
+            // A stream of its own, so that the boat's randomness and the autopilot's never mix.
+            rng: ChaCha8Rng::seed_from_u64(seed ^ 0x5749_4e44_5741_5244),
+            helm_state: HelmState::Off,
+            last_heading: None,
+            last_hold: 0.0,
+            safe_pid: crate::helm::pid::HeadingPid::new(
+                config.helm.pid,
+                config.helm.rudder_limit_deg,
+            ),
+        })
+    }
+
+    /// The helm, for its selector's statistics.
+    pub fn helm(&self) -> &Helm {
+        &self.helm
+    }
+
+    /// The helm, to reset or restore its statistics.
+    pub fn helm_mut(&mut self) -> &mut Helm {
+        &mut self.helm
+    }
+
+    /// The navigation, to jump to a task or restart the mission.
+    pub fn navigator_mut(&mut self) -> &mut Navigator {
+        &mut self.navigator
+    }
+
+    /// The mission's local frame.
+    pub fn frame(&self) -> LocalFrame {
+        self.frame
+    }
+
+    /// One control step.
+    pub fn step(&mut self, r: &Readings) -> PilotOutput {
+        let mut faults = Vec::new();
+        let usable = self.health.update(r, self.last_heading, &mut faults);
+        let mode = match r.control {
+            Controller::Human => Mode::Manual,
+            Controller::Autopilot => Mode::Auto,
+        };
+        let gps = r.gps.as_ref().filter(|_| usable.gps);
+        let position = gps.map(|f| self.frame.to_local(LatLon::new(f.lat, f.lon)));
+        let velocity =
+            gps.map(|f| Velocity::from_course(f.course_over_ground, f.speed_over_ground));
+        let speed = gps.map(|f| f.speed_over_ground).unwrap_or(0.0);
+
+        let heading = usable.heading;
+        if let Some((h, source)) = heading
+            && source != HeadingSource::Stale
+        {
+            self.last_heading = Some(h);
+        }
+        // The planning wind learns only from trustworthy readings.
+        let wind = if let (Some((h, HeadingSource::Imu | HeadingSource::GpsCourse)), Some(awa)) =
+            (heading, usable.apparent_wind_angle)
+        {
+            self.wind.update(WindSample {
+                time_s: r.time,
+                apparent_angle_deg: awa,
+                apparent_speed: r.vane.as_ref().and_then(|v| v.apparent_wind_speed),
+                heading_deg: h,
+                velocity,
+            })
+        } else {
+            self.wind.estimate()
+        };
+        let awa = usable.apparent_wind_angle.or_else(|| {
+            let (h, _) = heading?;
+            Some(wrap_180(wind?.direction - h))
+        });
+
+        let obstacles = r
+            .obstacles
+            .iter()
+            .filter(|o| r.time - o.time <= OBSTACLE_MAX_AGE_S)
+            .map(|o| Obstacle {
+                bearing_deg: o.bearing,
+                range_m: o.range,
+            })
+            .collect();
+        let nav = self.navigator.step(&NavInput {
+            time_s: r.time,
+            position,
+            heading_deg: heading.map(|(h, _)| h).unwrap_or(0.0),
+            velocity,
+            wind_direction: wind.map(|w| w.direction),
+            obstacles,
+            helm: self.helm_state,
+        });
+        if let crate::helm::Order::Hold { heading } = nav.order {
+            self.last_hold = heading;
+        }
+
+        let degraded = match (heading, awa) {
+            (None | Some((_, HeadingSource::Stale)), _) => Some(Degraded::NoHeading),
+            (_, None) => Some(Degraded::NoWindAngle),
+            _ => None,
+        };
+        // The helm runs only on trustworthy inputs; otherwise it is treated as not in control,
+        // so a sensor fault never records a tack attempt.
+        let helm_mode = if degraded.is_some() {
+            Mode::Manual
+        } else {
+            mode
+        };
+        let helm_out = self.helm.step(
+            &HelmInput {
+                time: r.time,
+                heading: heading.map(|(h, _)| h).unwrap_or(0.0),
+                apparent_wind_angle: awa.unwrap_or(0.0),
+                speed,
+                mode: helm_mode,
+                order: nav.order,
+            },
+            &mut self.rng,
+        );
+        self.helm_state = helm_out.state;
+
+        let commands = match (mode, degraded) {
+            (Mode::Manual, _) => None,
+            (Mode::Auto, None) => helm_out.command.map(|c| Commands {
+                rudder_deg: c.rudder_deg,
+                sheet: c.sheet,
+            }),
+            (Mode::Auto, Some(Degraded::NoHeading)) => Some(Commands {
+                rudder_deg: 0.0,
+                sheet: awa.map(|a| self_sheet(&self.helm, a)).unwrap_or(SAFE_SHEET),
+            }),
+            (Mode::Auto, Some(Degraded::NoWindAngle)) => {
+                let h = heading.map(|(h, _)| h).unwrap_or(0.0);
+                Some(Commands {
+                    rudder_deg: self.safe_pid.update(r.time, self.last_hold, h),
+                    sheet: SAFE_SHEET,
+                })
+            }
+        };
+        if degraded != Some(Degraded::NoWindAngle) {
+            self.safe_pid.reset();
+        }
+
+        PilotOutput {
+            commands,
+            mode,
+            helm_state: helm_out.state,
+            helm_events: helm_out.events,
+            nav,
+            faults,
+            heading,
+            apparent_wind_angle: awa,
+            wind,
+            degraded,
+            position,
+        }
+    }
+}
+
+fn self_sheet(helm: &Helm, awa: f64) -> f64 {
+    helm.sail_table().sheet(awa, 0.0)
+}
+
+/// The boat configuration with a mission's `[tack]` overrides applied, validated again.
+pub fn apply_mission_overrides(
+    config: &BoatConfig,
+    mission: &Mission,
+) -> Result<BoatConfig, String> {
+    let mut c = config.clone();
+    if let Some(t) = mission.tack() {
+        if let Some(v) = t.timeout_s {
+            c.tack.timeout_s = v;
+        }
+        if let Some(v) = t.exploration {
+            c.tack.exploration = v;
+        }
+        if let Some(v) = &t.procedures {
+            c.tack.procedures = v.clone();
+        }
+    }
+    c.validate()
+        .map_err(|(key, rule)| format!("{} [tack] overrides: {key}: {rule}", mission.source()))?;
+    Ok(c)
+}

@@ -1,0 +1,288 @@
+//! The batch simulator: the autopilot core sailing a mission on the simulated boat, faster than
+//! real time (or at wall-clock speed with `--realtime`), and the report of the sail.
+
+pub mod ledger;
+pub mod report;
+
+pub use ledger::{LedgerSample, OrderOutcome, TackLedger, TackOrderRecord};
+pub use report::{ProcedureSummary, SimReport};
+
+use crate::config::BoatConfig;
+use crate::helm::procedure;
+use crate::helm::selector::{FixedSelector, PaperSelector, SelectionStrategy};
+use crate::navigation::events::NavEvent;
+use crate::navigation::geo::LatLon;
+use crate::navigation::mission::Mission;
+use crate::pilot::{Autopilot, apply_mission_overrides};
+use drivers::boat::Boat;
+use drivers::sim::{Scenario, SimObstacle, SimStart, Simulator};
+use std::io::{IsTerminal, Write};
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+/// Which selection strategy the helm uses.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StrategyChoice {
+    /// The paper's Algorithm 1.
+    Paper,
+    /// Always the procedure at this position of the configured list.
+    Fixed(usize),
+}
+
+impl StrategyChoice {
+    /// Parses `paper` or `fixed:NAME`, NAME one of the configured procedures.
+    pub fn parse(text: &str, config: &BoatConfig) -> Result<Self, String> {
+        if text == "paper" {
+            return Ok(Self::Paper);
+        }
+        if let Some(name) = text.strip_prefix("fixed:") {
+            return config
+                .tack
+                .procedures
+                .iter()
+                .position(|p| p == name)
+                .map(Self::Fixed)
+                .ok_or_else(|| {
+                    format!(
+                        "--strategy: {name:?} is not in tack.procedures ({})",
+                        config.tack.procedures.join(", ")
+                    )
+                });
+        }
+        Err(format!(
+            "--strategy: expected `paper` or `fixed:NAME` (NAME one of {}), got {text:?}",
+            procedure::NAMES.join(", ")
+        ))
+    }
+
+    /// The name in reports: `paper` or `fixed:NAME`.
+    pub fn name(&self, config: &BoatConfig) -> String {
+        match self {
+            Self::Paper => "paper".to_string(),
+            Self::Fixed(i) => format!(
+                "fixed:{}",
+                config
+                    .tack
+                    .procedures
+                    .get(*i)
+                    .map(String::as_str)
+                    .unwrap_or("?")
+            ),
+        }
+    }
+
+    /// A fresh selector of this strategy.
+    pub fn build(&self, config: &BoatConfig) -> Box<dyn SelectionStrategy> {
+        let n = config.tack.procedures.len();
+        match self {
+            Self::Paper => Box::new(PaperSelector::new(
+                n,
+                config.tack.timeout_s,
+                config.tack.exploration,
+            )),
+            Self::Fixed(i) => Box::new(FixedSelector::new(*i, n, config.tack.timeout_s)),
+        }
+    }
+}
+
+/// How to run a sail.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimOptions {
+    /// Seed of the boat's and the autopilot's random processes.
+    pub seed: u64,
+    /// Simulated seconds.
+    pub duration: f64,
+    /// Control steps per second.
+    pub control_hz: f64,
+    /// At wall-clock speed.
+    pub realtime: bool,
+    /// The selection strategy.
+    pub strategy: StrategyChoice,
+    /// Show a progress bar on standard error when it is a terminal.
+    pub progress: bool,
+}
+
+impl Default for SimOptions {
+    fn default() -> Self {
+        Self {
+            seed: 1,
+            duration: 600.0,
+            control_hz: 10.0,
+            realtime: false,
+            strategy: StrategyChoice::Paper,
+            progress: false,
+        }
+    }
+}
+
+/// A scenario, a mission and a boat, loaded and checked.
+#[derive(Debug, Clone)]
+pub struct Setup {
+    /// The weather and sea.
+    pub scenario: Scenario,
+    /// The mission.
+    pub mission: Mission,
+    /// The boat configuration, with the mission's overrides applied.
+    pub boat: BoatConfig,
+}
+
+impl Setup {
+    /// Loads the files; every error names its file.
+    pub fn load(scenario: &Path, mission: &Path, boat: BoatConfig) -> Result<Self, String> {
+        let scenario = Scenario::load(scenario).map_err(|e| e.to_string())?;
+        let mission = Mission::load(mission).map_err(|e| e.to_string())?;
+        let boat = apply_mission_overrides(&boat, &mission)?;
+        Ok(Self {
+            scenario,
+            mission,
+            boat,
+        })
+    }
+
+    /// Where the boat starts, in the simulator's terms.
+    pub fn start(&self) -> SimStart {
+        let frame = self.mission.frame();
+        let origin = frame.origin();
+        let (x, y, heading) = match self.mission.start() {
+            Some(s) => {
+                let p = frame.to_local(LatLon::new(s.lat, s.lon));
+                (p.x, p.y, s.heading)
+            }
+            None => (0.0, 0.0, 45.0),
+        };
+        SimStart {
+            origin_lat: origin.lat,
+            origin_lon: origin.lon,
+            x,
+            y,
+            heading,
+            ..SimStart::default()
+        }
+    }
+
+    /// The mission's obstacles, placed on the simulated water.
+    pub fn obstacles(&self) -> Vec<SimObstacle> {
+        let frame = self.mission.frame();
+        self.mission
+            .obstacles()
+            .iter()
+            .map(|o| {
+                let p = frame.to_local(LatLon::new(o.lat, o.lon));
+                SimObstacle {
+                    x: p.x,
+                    y: p.y,
+                    radius: o.radius,
+                }
+            })
+            .collect()
+    }
+}
+
+/// Sails the setup once and reports.
+pub fn run(setup: &Setup, opts: &SimOptions) -> Result<SimReport, String> {
+    if !(opts.control_hz.is_finite() && opts.control_hz > 0.0 && opts.control_hz <= 100.0) {
+        return Err(format!(
+            "--control-hz: must be within (0, 100], got {}",
+            opts.control_hz
+        ));
+    }
+    if !(opts.duration.is_finite() && opts.duration >= 0.0) {
+        return Err(format!(
+            "--duration: must be a number of seconds >= 0, got {}",
+            opts.duration
+        ));
+    }
+    let boat = &setup.boat;
+    let mut sim = Simulator::new(&setup.scenario, setup.start(), setup.obstacles(), opts.seed);
+    let mut pilot = Autopilot::new(boat, &setup.mission, opts.strategy.build(boat), opts.seed)?;
+    let names: Vec<String> = boat.tack.procedures.clone();
+    let mut report = SimReport::new(setup, opts, &names);
+    let mut ledger = TackLedger::new();
+
+    let dt = 1.0 / opts.control_hz;
+    let steps = (opts.duration * opts.control_hz).round() as u64;
+    let wall_start = Instant::now();
+    let mut progress = Progress::new(opts.progress && steps > 0, steps);
+    let mut last = sample(&sim);
+    for k in 0..steps {
+        let readings = sim.readings();
+        let out = pilot.step(&readings);
+        if let Some(c) = out.commands {
+            sim.command(c);
+        }
+        last = sample(&sim);
+        ledger.step(last, &out.helm_events);
+        for e in &out.helm_events {
+            report.record_helm_event(e);
+        }
+        for e in &out.nav.events {
+            if let NavEvent::MarkReached { name } = e {
+                report.record_mark(readings.time, name);
+            }
+        }
+        report.faults.extend(out.faults);
+        let before = sim.truth();
+        sim.advance(dt);
+        let after = sim.truth();
+        report.distance_sailed_m += (after.x - before.x).hypot(after.y - before.y);
+        progress.tick(k + 1);
+        if opts.realtime {
+            let due = wall_start + Duration::from_secs_f64((k + 1) as f64 * dt);
+            let now = Instant::now();
+            if due > now {
+                std::thread::sleep(due - now);
+            }
+        }
+    }
+    progress.finish();
+    report.finish(ledger.finish(last), &sim.truth(), pilot.helm());
+    Ok(report)
+}
+
+fn sample(sim: &Simulator) -> LedgerSample {
+    let t = sim.truth();
+    LedgerSample {
+        time: t.time,
+        x: t.x,
+        y: t.y,
+        wind_direction: t.true_wind.direction,
+        wind_speed: t.true_wind.speed,
+    }
+}
+
+/// A progress bar on standard error, only when it is a terminal.
+struct Progress {
+    on: bool,
+    total: u64,
+    shown: u64,
+}
+
+impl Progress {
+    fn new(wanted: bool, total: u64) -> Self {
+        Self {
+            on: wanted && total >= 20_000 && std::io::stderr().is_terminal(),
+            total,
+            shown: 0,
+        }
+    }
+
+    fn tick(&mut self, done: u64) {
+        if !self.on {
+            return;
+        }
+        let pct = done * 100 / self.total;
+        if pct > self.shown {
+            self.shown = pct;
+            let bar = "#".repeat((pct / 2) as usize);
+            let mut e = std::io::stderr();
+            let _ = write!(e, "\r[{bar:<50}] {pct:3}%");
+            let _ = e.flush();
+        }
+    }
+
+    fn finish(&self) {
+        if self.on {
+            eprintln!();
+        }
+    }
+}
