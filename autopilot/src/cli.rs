@@ -32,9 +32,9 @@ pub enum Command {
         /// Seed of every random process (weather, sensors, exploration).
         #[arg(long, default_value_t = 1)]
         seed: u64,
-        /// Simulated seconds to sail.
-        #[arg(long, default_value_t = 600.0)]
-        duration: f64,
+        /// Simulated seconds to sail (default: the scenario's `duration`).
+        #[arg(long)]
+        duration: Option<f64>,
         /// Control steps per second.
         #[arg(long, default_value_t = 10.0)]
         control_hz: f64,
@@ -62,9 +62,9 @@ pub enum Command {
         /// Boat configuration (TOML).
         #[arg(long, default_value = "assets/boat.toml")]
         config: PathBuf,
-        /// Simulated seconds per run.
-        #[arg(long, default_value_t = 600.0)]
-        duration: f64,
+        /// Simulated seconds per run (default: each scenario's `duration`).
+        #[arg(long)]
+        duration: Option<f64>,
         /// Worker threads (default: every core).
         #[arg(long)]
         threads: Option<usize>,
@@ -91,15 +91,15 @@ pub fn main() -> Result<(), String> {
         } => {
             let boat = BoatConfig::load(&config).map_err(|e| e.to_string())?;
             let strategy = StrategyChoice::parse(&strategy, &boat)?;
+            let setup = sim::Setup::load(&scenario, &mission, boat)?;
             let opts = SimOptions {
                 seed,
-                duration,
+                duration: duration.unwrap_or(setup.scenario.duration),
                 control_hz,
                 realtime,
                 strategy,
                 progress: !json,
             };
-            let setup = sim::Setup::load(&scenario, &mission, boat)?;
             let report = sim::run(&setup, &opts)?;
             if json {
                 let text = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;

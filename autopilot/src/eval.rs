@@ -28,8 +28,8 @@ pub const SCHEMA: &str = "windward.eval/1";
 pub struct EvalOptions {
     /// Seeds per scenario and strategy (seeds 1..=N).
     pub seeds: u64,
-    /// Simulated seconds per run.
-    pub duration: f64,
+    /// Simulated seconds per run; `None`: each scenario's own `duration`.
+    pub duration: Option<f64>,
     /// Worker threads.
     pub threads: usize,
     /// Show progress on standard error when it is a terminal.
@@ -86,8 +86,8 @@ pub struct EvalResults {
     pub mission: String,
     /// Seeds per cell.
     pub seeds: u64,
-    /// Simulated seconds per run.
-    pub duration_s: f64,
+    /// Simulated seconds per run (null: each scenario's own duration).
+    pub duration_s: Option<f64>,
     /// Per scenario.
     pub scenarios: Vec<ScenarioResult>,
 }
@@ -171,7 +171,7 @@ pub fn run(
                     let setup = &setups[s];
                     let o = SimOptions {
                         seed,
-                        duration: opts.duration,
+                        duration: opts.duration.unwrap_or(setup.scenario.duration),
                         strategy: strategies[k].clone(),
                         ..SimOptions::default()
                     };
@@ -279,8 +279,12 @@ impl EvalResults {
         let mut s = String::new();
         let _ = writeln!(
             s,
-            "{} seeds x {} s of `{}` per cell; means with 95 % confidence intervals",
-            self.seeds, self.duration_s, self.mission
+            "{} seeds x {} of `{}` per cell; means with 95 % confidence intervals",
+            self.seeds,
+            self.duration_s
+                .map(|d| format!("{d} s"))
+                .unwrap_or_else(|| "each scenario's duration".to_string()),
+            self.mission
         );
         let ci = |e: &Estimate, d: usize| {
             if e.mean.is_finite() {

@@ -13,9 +13,9 @@ use crate::helm::selector::{FixedSelector, PaperSelector, SelectionStrategy};
 use crate::navigation::events::NavEvent;
 use crate::navigation::geo::LatLon;
 use crate::navigation::mission::Mission;
-use crate::pilot::{Autopilot, apply_mission_overrides};
+use crate::pilot::{Autopilot, PilotOutput, apply_mission_overrides};
 use drivers::boat::Boat;
-use drivers::sim::{Scenario, SimObstacle, SimStart, Simulator};
+use drivers::sim::{Scenario, SimObstacle, SimStart, Simulator, TruthState};
 use std::io::{IsTerminal, Write};
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -178,53 +178,103 @@ impl Setup {
     }
 }
 
+/// One sail under way, stepped by the caller: the batch loop of [`run`], exposed so that tests
+/// can watch every step.
+pub struct Sail {
+    sim: Simulator,
+    pilot: Autopilot,
+    report: SimReport,
+    ledger: TackLedger,
+    last: LedgerSample,
+    dt: f64,
+}
+
+impl Sail {
+    /// A sail of `setup` with these options (the duration is the caller's to respect).
+    pub fn new(setup: &Setup, opts: &SimOptions) -> Result<Self, String> {
+        if !(opts.control_hz.is_finite() && opts.control_hz > 0.0 && opts.control_hz <= 100.0) {
+            return Err(format!(
+                "--control-hz: must be within (0, 100], got {}",
+                opts.control_hz
+            ));
+        }
+        if !(opts.duration.is_finite() && opts.duration >= 0.0) {
+            return Err(format!(
+                "--duration: must be a number of seconds >= 0, got {}",
+                opts.duration
+            ));
+        }
+        let boat = &setup.boat;
+        let sim = Simulator::new(&setup.scenario, setup.start(), setup.obstacles(), opts.seed);
+        let pilot = Autopilot::new(boat, &setup.mission, opts.strategy.build(boat), opts.seed)?;
+        let report = SimReport::new(setup, opts, &boat.tack.procedures);
+        let last = sample(&sim);
+        Ok(Self {
+            sim,
+            pilot,
+            report,
+            ledger: TackLedger::new(),
+            last,
+            dt: 1.0 / opts.control_hz,
+        })
+    }
+
+    /// One control step: read the boat, run the autopilot, command, advance the physics.
+    pub fn step(&mut self) -> PilotOutput {
+        let readings = self.sim.readings();
+        let out = self.pilot.step(&readings);
+        if let Some(c) = out.commands {
+            self.sim.command(c);
+        }
+        self.last = sample(&self.sim);
+        self.ledger.step(self.last, &out.helm_events);
+        for e in &out.helm_events {
+            self.report.record_helm_event(e);
+        }
+        for e in &out.nav.events {
+            if let NavEvent::MarkReached { name } = e {
+                self.report.record_mark(readings.time, name);
+            }
+        }
+        self.report.faults.extend(out.faults.iter().cloned());
+        let before = self.sim.truth();
+        self.sim.advance(self.dt);
+        let after = self.sim.truth();
+        self.report.distance_sailed_m += (after.x - before.x).hypot(after.y - before.y);
+        out
+    }
+
+    /// The simulated boat's ground truth.
+    pub fn truth(&self) -> TruthState {
+        self.sim.truth()
+    }
+
+    /// The autopilot.
+    pub fn pilot(&self) -> &Autopilot {
+        &self.pilot
+    }
+
+    /// Ends the sail and returns its report.
+    pub fn finish(self) -> SimReport {
+        let mut report = self.report;
+        report.finish(
+            self.ledger.finish(self.last),
+            &self.sim.truth(),
+            self.pilot.helm(),
+        );
+        report
+    }
+}
+
 /// Sails the setup once and reports.
 pub fn run(setup: &Setup, opts: &SimOptions) -> Result<SimReport, String> {
-    if !(opts.control_hz.is_finite() && opts.control_hz > 0.0 && opts.control_hz <= 100.0) {
-        return Err(format!(
-            "--control-hz: must be within (0, 100], got {}",
-            opts.control_hz
-        ));
-    }
-    if !(opts.duration.is_finite() && opts.duration >= 0.0) {
-        return Err(format!(
-            "--duration: must be a number of seconds >= 0, got {}",
-            opts.duration
-        ));
-    }
-    let boat = &setup.boat;
-    let mut sim = Simulator::new(&setup.scenario, setup.start(), setup.obstacles(), opts.seed);
-    let mut pilot = Autopilot::new(boat, &setup.mission, opts.strategy.build(boat), opts.seed)?;
-    let names: Vec<String> = boat.tack.procedures.clone();
-    let mut report = SimReport::new(setup, opts, &names);
-    let mut ledger = TackLedger::new();
-
+    let mut sail = Sail::new(setup, opts)?;
     let dt = 1.0 / opts.control_hz;
     let steps = (opts.duration * opts.control_hz).round() as u64;
     let wall_start = Instant::now();
     let mut progress = Progress::new(opts.progress && steps > 0, steps);
-    let mut last = sample(&sim);
     for k in 0..steps {
-        let readings = sim.readings();
-        let out = pilot.step(&readings);
-        if let Some(c) = out.commands {
-            sim.command(c);
-        }
-        last = sample(&sim);
-        ledger.step(last, &out.helm_events);
-        for e in &out.helm_events {
-            report.record_helm_event(e);
-        }
-        for e in &out.nav.events {
-            if let NavEvent::MarkReached { name } = e {
-                report.record_mark(readings.time, name);
-            }
-        }
-        report.faults.extend(out.faults);
-        let before = sim.truth();
-        sim.advance(dt);
-        let after = sim.truth();
-        report.distance_sailed_m += (after.x - before.x).hypot(after.y - before.y);
+        sail.step();
         progress.tick(k + 1);
         if opts.realtime {
             let due = wall_start + Duration::from_secs_f64((k + 1) as f64 * dt);
@@ -235,8 +285,7 @@ pub fn run(setup: &Setup, opts: &SimOptions) -> Result<SimReport, String> {
         }
     }
     progress.finish();
-    report.finish(ledger.finish(last), &sim.truth(), pilot.helm());
-    Ok(report)
+    Ok(sail.finish())
 }
 
 fn sample(sim: &Simulator) -> LedgerSample {

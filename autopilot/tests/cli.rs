@@ -1,0 +1,137 @@
+//! The command line as scripts use it: flags, the JSON documents, and errors that say where.
+
+use std::path::Path;
+use std::process::Command;
+
+fn autopilot(args: &[&str]) -> std::process::Output {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    Command::new(env!("CARGO_BIN_EXE_autopilot"))
+        .current_dir(root)
+        .args(args)
+        .output()
+        .expect("run autopilot")
+}
+
+#[test]
+fn sim_json_follows_its_schema() {
+    let out = autopilot(&[
+        "sim",
+        "--scenario",
+        "assets/scenarios/medium-flat.toml",
+        "--mission",
+        "assets/missions/paper-trial.toml",
+        "--duration",
+        "120",
+        "--seed",
+        "3",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON document");
+    assert_eq!(v["schema"], "windward.sim/1");
+    assert_eq!(v["scenario"], "medium-flat");
+    assert_eq!(v["seed"], 3);
+    assert_eq!(v["duration_s"], 120.0);
+    assert_eq!(v["procedures"].as_array().map(Vec::len), Some(4));
+    for key in [
+        "count",
+        "completed",
+        "abandoned",
+        "unfinished",
+        "mean_time_s",
+    ] {
+        assert!(v["tack_orders"].get(key).is_some(), "tack_orders.{key}");
+    }
+    assert!(v["orders"].is_array() && v["marks_reached"].is_array());
+    assert!(v["distance_sailed_m"].as_f64().is_some_and(|d| d > 10.0));
+}
+
+#[test]
+fn sim_summary_names_the_procedures() {
+    let out = autopilot(&[
+        "sim",
+        "--scenario",
+        "assets/scenarios/light-chop.toml",
+        "--mission",
+        "assets/missions/paper-trial.toml",
+        "--duration",
+        "200",
+    ]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    for name in [
+        "BasicTack",
+        "TackSheetOut",
+        "TackIncreaseAngleToWind",
+        "BasicJibe",
+    ] {
+        assert!(text.contains(name), "{text}");
+    }
+    assert!(text.contains("tack orders:") && text.contains("marks reached:"));
+}
+
+#[test]
+fn eval_json_compares_every_strategy_with_intervals() {
+    let out = autopilot(&[
+        "eval",
+        "--seeds",
+        "3",
+        "--duration",
+        "120",
+        "--threads",
+        "2",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(v["schema"], "windward.eval/1");
+    let scenarios = v["scenarios"].as_array().expect("scenarios");
+    assert!(scenarios.len() >= 6);
+    for sc in scenarios {
+        let rows = sc["strategies"].as_array().expect("rows");
+        let names: Vec<&str> = rows.iter().filter_map(|r| r["strategy"].as_str()).collect();
+        assert_eq!(names.first(), Some(&"paper"));
+        assert_eq!(names.last(), Some(&"oracle"));
+        assert_eq!(rows.len(), 6, "{names:?}");
+        assert_eq!(rows[0]["time_per_order"]["n"], 3);
+        assert!(rows[1]["time_vs_paper"]["mean"].is_number());
+    }
+}
+
+#[test]
+fn bad_input_is_refused_with_its_place() {
+    let out = autopilot(&[
+        "sim",
+        "--scenario",
+        "assets/scenarios/medium-flat.toml",
+        "--mission",
+        "assets/missions/nope.toml",
+    ]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("nope.toml"), "{err}");
+
+    let out = autopilot(&[
+        "sim",
+        "--scenario",
+        "assets/scenarios/medium-flat.toml",
+        "--mission",
+        "assets/missions/paper-trial.toml",
+        "--strategy",
+        "fixed:Capsize",
+    ]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--strategy") && err.contains("Capsize"),
+        "{err}"
+    );
+}

@@ -1,0 +1,195 @@
+//! Missions sailed by the whole autopilot on the simulated boat.
+
+use autopilot::navigation::events::NavEvent;
+use autopilot::sim::{self, Sail, StrategyChoice};
+use windward_tests::{asset, data, opts, setup, setup_paths};
+
+#[test]
+fn same_scenario_mission_and_seed_give_the_same_run_bit_for_bit() {
+    let s = setup("light-chop", "paper-trial");
+    let a = sim::run(&s, &opts(7, 300.0)).expect("run");
+    let b = sim::run(&s, &opts(7, 300.0)).expect("run");
+    let ja = serde_json::to_string(&a).expect("json");
+    let jb = serde_json::to_string(&b).expect("json");
+    assert_eq!(ja, jb);
+    // Bit for bit, down to the final position.
+    assert_eq!(a.final_state.x.to_bits(), b.final_state.x.to_bits());
+    assert!(a.tack_orders.count > 0, "no tack in 300 s: {}", a.summary());
+    let c = sim::run(&s, &opts(8, 300.0)).expect("run");
+    assert_ne!(a.final_state.x.to_bits(), c.final_state.x.to_bits());
+}
+
+#[test]
+fn the_papers_mission_is_sailed_in_medium_flat() {
+    let r = sim::run(&setup("medium-flat", "paper-trial"), &opts(1, 600.0)).expect("run");
+    let a = r.marks_reached.iter().filter(|m| m.name == "A").count();
+    let b = r.marks_reached.iter().filter(|m| m.name == "B").count();
+    assert!(a >= 3 && b >= 3, "{}", r.summary());
+    assert!(r.tack_orders.completed >= 5, "{}", r.summary());
+    assert_eq!(r.tack_orders.unfinished, 0);
+}
+
+/// Station keeping on the real physics: the boat shuttles inside the 5 m circle, but a tack
+/// from a reach sometimes ends in irons and the boat drifts out while the helm falls back to
+/// the next procedure; the GPS wanders by about 1.5 m too. Measured over 5 seeds (seed: share
+/// of the time inside 5 m, farthest): 0.76 / 10.5 m, 0.81 / 10.4 m, 0.83 / 9.3 m,
+/// 0.82 / 10.3 m, 0.60 / 14.2 m.
+#[test]
+fn station_keeping_stays_inside_its_radius() {
+    let s = setup("medium-flat", "station-keeping");
+    let station = s.mission.waypoint_local("S").expect("S");
+    let mut shares = Vec::new();
+    for seed in 1..=5 {
+        let mut sail = Sail::new(&s, &opts(seed, 900.0)).expect("sail");
+        let mut arrived = None;
+        let (mut inside, mut counted) = (0usize, 0usize);
+        let mut max_out: f64 = 0.0;
+        for _ in 0..9000 {
+            let out = sail.step();
+            let t = sail.truth();
+            if out
+                .nav
+                .events
+                .iter()
+                .any(|e| matches!(e, NavEvent::StationReached { .. }))
+            {
+                arrived = Some(t.time);
+            }
+            if let Some(t0) = arrived
+                && t.time > t0 + 20.0
+                && t.time < t0 + 290.0
+            {
+                let d = (t.x - station.x).hypot(t.y - station.y);
+                counted += 1;
+                if d <= 5.0 {
+                    inside += 1;
+                }
+                max_out = max_out.max(d);
+            }
+        }
+        assert!(arrived.is_some(), "seed {seed}: never reached the station");
+        assert!(max_out < 15.0, "seed {seed}: strayed {max_out:.1} m");
+        shares.push(inside as f64 / counted as f64);
+    }
+    let mean = shares.iter().sum::<f64>() / shares.len() as f64;
+    assert!(
+        mean > 0.7,
+        "inside the 5 m radius {mean:.2} of the time: {shares:?}"
+    );
+}
+
+#[test]
+fn an_obstacle_sends_the_boat_to_the_alternative_mark() {
+    let s = setup("medium-flat", "obstacle");
+    let mut sail = Sail::new(&s, &opts(2, 300.0)).expect("sail");
+    let mut avoided = false;
+    let mut reached = Vec::new();
+    for _ in 0..3000 {
+        let out = sail.step();
+        for e in &out.nav.events {
+            match e {
+                NavEvent::ObstacleAvoided { .. } => avoided = true,
+                NavEvent::MarkReached { name } => reached.push(name.clone()),
+                _ => {}
+            }
+        }
+    }
+    assert!(avoided, "the obstacle was never seen");
+    assert_eq!(
+        reached.first().map(String::as_str),
+        Some("ALT"),
+        "{reached:?}"
+    );
+    assert!(!reached.iter().any(|m| m == "N"));
+}
+
+#[test]
+fn the_safety_zone_brings_the_boat_back() {
+    let s = setup("medium-flat", "safety-zone");
+    let mut sail = Sail::new(&s, &opts(4, 400.0)).expect("sail");
+    let (mut left, mut back) = (None, None);
+    for _ in 0..4000 {
+        let out = sail.step();
+        for e in &out.nav.events {
+            match e {
+                NavEvent::LeftSafetyZone => left = left.or(Some(sail.truth().time)),
+                NavEvent::ReenteredSafetyZone => back = back.or(Some(sail.truth().time)),
+                _ => {}
+            }
+        }
+    }
+    let (l, b) = (left.expect("never outside"), back.expect("never came back"));
+    assert!(b > l && b - l < 200.0, "left at {l}, back at {b}");
+}
+
+#[test]
+fn basic_tack_succeeds_clearly_less_often_in_light_chop() {
+    let rate = |scenario: &str| {
+        let s = setup(scenario, "paper-trial");
+        let (mut ok, mut all) = (0u32, 0u32);
+        for seed in 1..=8 {
+            let o = autopilot::sim::SimOptions {
+                strategy: StrategyChoice::Fixed(0),
+                ..opts(seed, 300.0)
+            };
+            let r = sim::run(&s, &o).expect("run");
+            let p = &r.procedures[0];
+            assert_eq!(p.name, "BasicTack");
+            ok += p.successes;
+            all += p.successes + p.failures;
+        }
+        assert!(all >= 8, "too few attempts in {scenario}: {all}");
+        f64::from(ok) / f64::from(all)
+    };
+    let chop = rate("light-chop");
+    let flat = rate("medium-flat");
+    assert!(flat > 0.9, "medium-flat {flat:.2}");
+    assert!(
+        chop < flat - 0.25,
+        "light-chop {chop:.2} vs medium-flat {flat:.2}"
+    );
+}
+
+#[test]
+fn scripted_sensor_faults_are_reported_and_the_boat_stays_safe() {
+    let s = setup_paths(data("faults.toml"), asset("missions/paper-trial.toml"));
+    let mut sail = Sail::new(&s, &opts(5, 600.0)).expect("sail");
+    let mut raised = std::collections::BTreeSet::new();
+    let mut cleared = std::collections::BTreeSet::new();
+    let mut max_dist: f64 = 0.0;
+    let mut marks_after = 0;
+    for _ in 0..6000 {
+        let out = sail.step();
+        for f in &out.faults {
+            match f {
+                autopilot::pilot::health::FaultEvent::FaultRaised { sensor, .. } => {
+                    raised.insert(sensor.name());
+                }
+                autopilot::pilot::health::FaultEvent::FaultCleared { sensor, .. } => {
+                    cleared.insert(sensor.name());
+                }
+            }
+        }
+        let t = sail.truth();
+        assert!(t.x.is_finite() && t.y.is_finite());
+        max_dist = max_dist.max(t.x.hypot(t.y));
+        if t.time > 450.0 {
+            marks_after += out
+                .nav
+                .events
+                .iter()
+                .filter(|e| matches!(e, NavEvent::MarkReached { .. }))
+                .count();
+        }
+    }
+    for s in ["imu", "gps", "vane"] {
+        assert!(raised.contains(s), "{s} fault not reported: {raised:?}");
+        assert!(
+            cleared.contains(s),
+            "{s} recovery not reported: {cleared:?}"
+        );
+    }
+    // A safe course: the boat never ran off, and it went back to work after the faults.
+    assert!(max_dist < 80.0, "wandered {max_dist:.0} m from the course");
+    assert!(marks_after > 0, "no mark reached after the faults cleared");
+}
