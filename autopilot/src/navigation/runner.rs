@@ -276,6 +276,20 @@ impl Navigator {
         self.queued.push(NavEvent::Jumped { index: 0 });
     }
 
+    /// The operator's "tack now": a change to the other tack is ordered at once, whatever the
+    /// task would decide. Returns the tack ordered, or `None` when a change of tack is already
+    /// under way or the tack the boat is on is not known yet.
+    pub fn tack_now(&mut self, now_s: f64) -> Option<Tack> {
+        if self.pending.is_some() {
+            return None;
+        }
+        let to = self.tack?.opposite();
+        self.pending = Some(to);
+        self.last_decision_s = Some(now_s);
+        self.queued.push(NavEvent::TackDecided { to });
+        Some(to)
+    }
+
     /// One step of the navigation.
     pub fn step(&mut self, input: &NavInput) -> NavOutput {
         let mut events = std::mem::take(&mut self.queued);

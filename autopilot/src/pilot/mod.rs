@@ -129,6 +129,11 @@ impl Autopilot {
         &mut self.navigator
     }
 
+    /// The navigation.
+    pub fn navigator(&self) -> &Navigator {
+        &self.navigator
+    }
+
     /// The mission's local frame.
     pub fn frame(&self) -> LocalFrame {
         self.frame

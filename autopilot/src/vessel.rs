@@ -1,0 +1,281 @@
+//! The whole boat as the ground station sees it: the autopilot core, the modes, the parameters
+//! and the commands from a ground station, in one sans-IO state machine.
+//!
+//! The runtimes feed [`Vessel::command`] with what the link decoded and call [`Vessel::step`] at
+//! the control rate; nothing here waits, reads a clock or touches a socket.
+
+use crate::config::BoatConfig;
+use crate::helm::Helm;
+use crate::modes::VehicleMode;
+use crate::modes::{InControl, ManualDemand, ModeConfig, ModeDecision, ModeInputs, ModeLogic};
+use crate::navigation::mission::Mission;
+use crate::params::{Affects, ParamError, Params, RcMapping};
+use crate::pilot::{Autopilot, PilotOutput};
+use crate::sim::StrategyChoice;
+use drivers::boat::{Commands, Controller, Readings};
+
+/// The sheet in Hold: fully eased, the boat luffs.
+pub const HOLD_SHEET: f64 = 1.0;
+
+/// A ground station's command, already decoded by the link.
+#[derive(Debug, Clone, PartialEq)]
+pub enum GroundCommand {
+    /// Change mode.
+    SetMode(VehicleMode),
+    /// Change tack now.
+    TackNow,
+    /// Start the mission again at its first task.
+    RestartMission,
+    /// Move to this task of the mission (0-based).
+    JumpToTask(usize),
+    /// Forget the selector's statistics.
+    ResetSelector,
+    /// An RC override: pulse widths per channel number (1-based); `None` leaves a channel.
+    RcOverride(Vec<(u8, u16)>),
+    /// A ground station's heartbeat.
+    GcsHeartbeat,
+    /// Set a parameter.
+    SetParam {
+        /// Its name.
+        name: String,
+        /// Its value.
+        value: f64,
+    },
+}
+
+/// The result of a command.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CommandOutcome {
+    /// Done.
+    Accepted,
+    /// Refused, with the reason.
+    Refused(String),
+}
+
+/// One step of the vessel.
+#[derive(Debug, Clone)]
+pub struct VesselStep {
+    /// The servo commands; `None` while a human holds the transmitter.
+    pub commands: Option<Commands>,
+    /// The autopilot core's output (run in every mode, so that the navigation and the sensor
+    /// health go on; its helm is off except in Auto).
+    pub pilot: PilotOutput,
+    /// The mode decision.
+    pub modes: ModeDecision,
+}
+
+/// The vessel.
+#[derive(Debug)]
+pub struct Vessel {
+    pilot: Autopilot,
+    modes: ModeLogic,
+    params: Params,
+    mission: Mission,
+    strategy: StrategyChoice,
+    seed: u64,
+    now: f64,
+    last_gcs: Option<f64>,
+    requested: Option<VehicleMode>,
+    last_sheet: f64,
+}
+
+impl Vessel {
+    /// A vessel sailing `mission` with the boat `config` (mission overrides applied).
+    pub fn new(
+        config: BoatConfig,
+        modes: ModeConfig,
+        mission: Mission,
+        strategy: StrategyChoice,
+        seed: u64,
+    ) -> Result<Self, String> {
+        let pilot = Autopilot::new(&config, &mission, strategy.build(&config), seed)?;
+        Ok(Self {
+            pilot,
+            modes: ModeLogic::new(modes),
+            params: Params {
+                boat: config,
+                modes,
+                rc: RcMapping::default(),
+            },
+            mission,
+            strategy,
+            seed,
+            now: 0.0,
+            last_gcs: None,
+            requested: None,
+            last_sheet: 0.5,
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The helm, for telemetry of the selector.
+    pub fn helm(&self) -> &Helm {
+        self.pilot.helm()
+    }
+
+    /// The autopilot core.
+    pub fn pilot(&self) -> &Autopilot {
+        &self.pilot
+    }
+
+    /// The mission.
+    pub fn mission(&self) -> &Mission {
+        &self.mission
+    }
+
+    /// The effective mode.
+    pub fn mode(&self) -> VehicleMode {
+        self.modes.mode()
+    }
+
+    /// Applies a ground station's command at time `now` (the time of the last step is used
+    /// when the command comes between steps).
+    pub fn command(&mut self, cmd: GroundCommand) -> CommandOutcome {
+        let now = self.now;
+        match cmd {
+            GroundCommand::SetMode(m) => {
+                self.requested = Some(m);
+                CommandOutcome::Accepted
+            }
+            GroundCommand::TackNow => {
+                if self.modes.mode() != VehicleMode::Auto {
+                    return CommandOutcome::Refused("tack now needs Auto".into());
+                }
+                match self.pilot.navigator_mut().tack_now(now) {
+                    Some(_) => CommandOutcome::Accepted,
+                    None => CommandOutcome::Refused(
+                        "a change of tack is under way, or the tack is not known yet".into(),
+                    ),
+                }
+            }
+            GroundCommand::RestartMission => {
+                self.pilot.navigator_mut().restart();
+                CommandOutcome::Accepted
+            }
+            GroundCommand::JumpToTask(i) => match self.pilot.navigator_mut().jump_to(i) {
+                Ok(()) => CommandOutcome::Accepted,
+                Err(e) => CommandOutcome::Refused(e.to_string()),
+            },
+            GroundCommand::ResetSelector => {
+                self.pilot.helm_mut().selector_mut().reset_statistics();
+                CommandOutcome::Accepted
+            }
+            GroundCommand::RcOverride(channels) => {
+                let limit = self.params.boat.helm.rudder_limit_deg;
+                let rc = self.params.rc;
+                let mut demand = ManualDemand {
+                    rudder_deg: None,
+                    sheet: None,
+                };
+                for (ch, us) in channels {
+                    if ch == rc.rudder_channel {
+                        demand.rudder_deg = Some(RcMapping::rudder_from_us(us, limit));
+                    } else if ch == rc.sheet_channel {
+                        demand.sheet = Some(RcMapping::sheet_from_us(us));
+                    }
+                }
+                self.modes.rc_override(now, demand);
+                CommandOutcome::Accepted
+            }
+            GroundCommand::GcsHeartbeat => {
+                self.last_gcs = Some(now);
+                CommandOutcome::Accepted
+            }
+            GroundCommand::SetParam { name, value } => match self.set_param(&name, value) {
+                Ok(()) => CommandOutcome::Accepted,
+                Err(e) => CommandOutcome::Refused(e.to_string()),
+            },
+        }
+    }
+
+    /// Sets a parameter and applies it; on refusal nothing changes.
+    pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+        let before = self.params.clone();
+        let affects = self.params.set(name, value)?;
+        match affects {
+            Affects::Modes => self.modes.set_config(self.params.modes),
+            Affects::Rc => {}
+            Affects::Helm => {
+                if let Err(why) = self.rebuild_pilot() {
+                    self.params = before;
+                    return Err(ParamError::Refused {
+                        name: name.to_string(),
+                        why,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Rebuilds the autopilot core from the parameters. The navigation restarts where it was
+    /// (same task index); the selector starts with the new settings.
+    fn rebuild_pilot(&mut self) -> Result<(), String> {
+        let config = &self.params.boat;
+        let task = self.pilot.navigator().task_index();
+        let mut pilot = Autopilot::new(
+            config,
+            &self.mission,
+            self.strategy.build(config),
+            self.seed,
+        )?;
+        pilot
+            .navigator_mut()
+            .jump_to(task)
+            .map_err(|e| e.to_string())?;
+        self.pilot = pilot;
+        Ok(())
+    }
+
+    /// One control step with the boat's readings.
+    pub fn step(&mut self, readings: &Readings) -> VesselStep {
+        self.now = readings.time;
+        let decision = self.modes.step(&ModeInputs {
+            time: readings.time,
+            rc_human: readings.control == Controller::Human,
+            requested: self.requested.take(),
+            last_gcs_heartbeat: self.last_gcs,
+        });
+        let autopilot_steers =
+            decision.in_control == InControl::Autopilot && decision.mode == VehicleMode::Auto;
+        let pilot = if autopilot_steers {
+            self.pilot.step(readings)
+        } else {
+            // Not the helm's turn: it must command and record nothing.
+            let mut r = readings.clone();
+            r.control = Controller::Human;
+            self.pilot.step(&r)
+        };
+        let commands = match (decision.in_control, decision.mode) {
+            (InControl::RcTransmitter, _) => None,
+            (InControl::GroundStation, _) => {
+                let d = self.modes.manual_demand(readings.time);
+                let rudder = d.and_then(|d| d.rudder_deg).unwrap_or(0.0);
+                if let Some(s) = d.and_then(|d| d.sheet) {
+                    self.last_sheet = s;
+                }
+                Some(Commands {
+                    rudder_deg: rudder,
+                    sheet: self.last_sheet,
+                })
+            }
+            (InControl::Autopilot, VehicleMode::Hold) => Some(Commands {
+                rudder_deg: 0.0,
+                sheet: HOLD_SHEET,
+            }),
+            (InControl::Autopilot, _) => pilot.commands,
+        };
+        if let Some(c) = commands {
+            self.last_sheet = c.sheet;
+        }
+        VesselStep {
+            commands,
+            pilot,
+            modes: decision,
+        }
+    }
+}

@@ -1,0 +1,183 @@
+//! The vessel on the simulated boat: modes, takeover, failsafe, commands and parameters.
+
+use autopilot::config::BoatConfig;
+use autopilot::helm::HelmState;
+use autopilot::modes::{InControl, ModeConfig, ModeEvent, VehicleMode};
+use autopilot::navigation::events::NavEvent;
+use autopilot::sim::{Setup, StrategyChoice};
+use autopilot::vessel::{CommandOutcome, GroundCommand, Vessel, VesselStep};
+use drivers::boat::Boat;
+use drivers::sim::Simulator;
+use std::path::Path;
+
+struct Rig {
+    sim: Simulator,
+    vessel: Vessel,
+}
+
+impl Rig {
+    fn new() -> Self {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets");
+        let boat = BoatConfig::load(root.join("boat.toml")).expect("boat");
+        let setup = Setup::load(
+            &root.join("scenarios/medium-flat.toml"),
+            &root.join("missions/paper-trial.toml"),
+            boat,
+        )
+        .expect("setup");
+        let sim = Simulator::new(&setup.scenario, setup.start(), setup.obstacles(), 1);
+        let vessel = Vessel::new(
+            setup.boat.clone(),
+            ModeConfig::default(),
+            setup.mission.clone(),
+            StrategyChoice::Paper,
+            1,
+        )
+        .expect("vessel");
+        Self { sim, vessel }
+    }
+
+    fn step(&mut self) -> VesselStep {
+        let r = self.sim.readings();
+        let out = self.vessel.step(&r);
+        if let Some(c) = out.commands {
+            self.sim.command(c);
+        }
+        self.sim.advance(0.1);
+        out
+    }
+
+    fn run(&mut self, seconds: f64) -> Vec<VesselStep> {
+        (0..(seconds * 10.0) as usize)
+            .map(|_| self.step())
+            .collect()
+    }
+}
+
+fn attempts(v: &Vessel) -> u32 {
+    v.helm()
+        .selector()
+        .ranking()
+        .iter()
+        .map(|r| r.attempts)
+        .sum()
+}
+
+#[test]
+fn ground_station_takeover_relays_the_override_and_records_nothing() {
+    let mut rig = Rig::new();
+    rig.run(5.0);
+    assert_eq!(
+        rig.vessel
+            .command(GroundCommand::SetMode(VehicleMode::Manual)),
+        CommandOutcome::Accepted
+    );
+    let before = attempts(&rig.vessel);
+    let mut last = None;
+    for _ in 0..200 {
+        rig.vessel.command(GroundCommand::GcsHeartbeat);
+        rig.vessel
+            .command(GroundCommand::RcOverride(vec![(1, 2000), (3, 1200)]));
+        let s = rig.step();
+        assert_eq!(s.modes.in_control, InControl::GroundStation);
+        assert_eq!(s.pilot.helm_state, HelmState::Off);
+        last = s.commands;
+    }
+    let c = last.expect("commands");
+    assert_eq!(c.rudder_deg, 40.0);
+    assert!((c.sheet - 0.2).abs() < 1e-9);
+    assert_eq!(attempts(&rig.vessel), before);
+    // The override stops: it expires and the rudder is centred.
+    let steps = rig.run(2.0);
+    assert!(steps.iter().any(|s| {
+        s.modes
+            .events
+            .iter()
+            .any(|e| matches!(e, ModeEvent::OverrideExpired { .. }))
+    }));
+    assert_eq!(
+        steps.last().and_then(|s| s.commands).map(|c| c.rudder_deg),
+        Some(0.0)
+    );
+}
+
+#[test]
+fn losing_the_ground_station_in_manual_returns_to_auto() {
+    let mut rig = Rig::new();
+    rig.vessel.command(GroundCommand::GcsHeartbeat);
+    rig.vessel
+        .command(GroundCommand::SetMode(VehicleMode::Manual));
+    rig.step();
+    assert_eq!(rig.vessel.mode(), VehicleMode::Manual);
+    let steps = rig.run(6.0);
+    assert!(steps.iter().any(|s| s.modes.gcs_lost));
+    assert_eq!(rig.vessel.mode(), VehicleMode::Auto);
+    let s = rig.step();
+    assert_eq!(s.modes.in_control, InControl::Autopilot);
+    assert!(s.commands.is_some());
+}
+
+#[test]
+fn hold_centres_the_rudder_and_eases_the_sheet() {
+    let mut rig = Rig::new();
+    rig.vessel
+        .command(GroundCommand::SetMode(VehicleMode::Hold));
+    let s = rig.step();
+    let c = s.commands.expect("commands");
+    assert_eq!((c.rudder_deg, c.sheet), (0.0, 1.0));
+    assert_eq!(s.pilot.helm_state, HelmState::Off);
+}
+
+#[test]
+fn tack_now_orders_a_change_of_tack() {
+    let mut rig = Rig::new();
+    // Sail until the navigation knows the tack and no tack is under way.
+    let mut ok = false;
+    for _ in 0..600 {
+        rig.step();
+        if rig.vessel.command(GroundCommand::TackNow) == CommandOutcome::Accepted {
+            ok = true;
+            break;
+        }
+    }
+    assert!(ok, "tack now never accepted");
+    let steps = rig.run(20.0);
+    assert!(steps.iter().any(|s| {
+        s.pilot
+            .nav
+            .events
+            .iter()
+            .any(|e| matches!(e, NavEvent::TackCompleted { .. }))
+    }));
+}
+
+#[test]
+fn parameters_apply_or_are_refused() {
+    let mut rig = Rig::new();
+    rig.run(1.0);
+    assert_eq!(
+        rig.vessel.command(GroundCommand::SetParam {
+            name: "TACK_TIMEOUT".into(),
+            value: 12.0
+        }),
+        CommandOutcome::Accepted
+    );
+    assert_eq!(rig.vessel.helm().selector().timeout(), 12.0);
+    assert_eq!(rig.vessel.params().get("TACK_TIMEOUT"), Some(12.0));
+    let r = rig.vessel.command(GroundCommand::SetParam {
+        name: "TACK_EXPLORE".into(),
+        value: 2.0,
+    });
+    assert!(matches!(r, CommandOutcome::Refused(ref why) if why.contains("TACK_EXPLORE")));
+    assert_eq!(rig.vessel.params().get("TACK_EXPLORE"), Some(0.3));
+    assert!(matches!(
+        rig.vessel.command(GroundCommand::JumpToTask(99)),
+        CommandOutcome::Refused(_)
+    ));
+    assert_eq!(
+        rig.vessel.command(GroundCommand::JumpToTask(1)),
+        CommandOutcome::Accepted
+    );
+    let s = rig.step();
+    assert_eq!(s.pilot.nav.task_index, 1);
+}
