@@ -4,7 +4,9 @@
 //!   [`Boat`] trait every backend implements;
 //! - [`sim`]: the simulated Black Python (IOM class), its weather, sea, sensors and scripted
 //!   faults, read from scenario files;
-//! - [`geo`]: local metric coordinates and latitude / longitude.
+//! - [`geo`]: local metric coordinates and latitude / longitude;
+//! - [`hw`]: the real boat's drivers (GPS, IMU, wind vane, battery, servos, RC multiplexer)
+//!   and, with the `rpi` feature, the Raspberry Pi backend.
 //!
 //! Conventions are those of the `sailing` crate: degrees, compass headings (0 north,
 //! clockwise), wind directions where the wind comes from, apparent wind angles signed positive
@@ -12,6 +14,7 @@
 
 pub mod boat;
 pub mod geo;
+pub mod hw;
 pub mod sim;
 
 pub use boat::{
