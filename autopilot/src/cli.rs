@@ -38,15 +38,39 @@ pub enum Command {
         /// Control steps per second.
         #[arg(long, default_value_t = 10.0)]
         control_hz: f64,
-        /// Run at wall-clock speed instead of as fast as possible.
+        /// Run at wall-clock speed and serve the link, instead of as fast as possible.
         #[arg(long)]
         realtime: bool,
+        /// With --realtime: a link address to serve, repeatable (`udpin:HOST:PORT`,
+        /// `udpout:HOST:PORT`, `serial:DEVICE:BAUD`); default `udpin:127.0.0.1:14550`.
+        #[arg(long = "link", value_name = "ADDRESS")]
+        links: Vec<String>,
+        /// With --realtime: the signing key file; commands must then be signed.
+        #[arg(long, value_name = "FILE")]
+        signing_key: Option<PathBuf>,
         /// Print the summary as one JSON document (schema in README.md).
         #[arg(long)]
         json: bool,
         /// Selection strategy: `paper`, or `fixed:NAME` to always try one procedure.
         #[arg(long, default_value = "paper")]
         strategy: String,
+    },
+    /// Sail the real boat: the headless runtime on the Raspberry Pi's hardware.
+    Run {
+        /// The run configuration (TOML), e.g. assets/black-python.toml.
+        #[arg(long)]
+        config: PathBuf,
+    },
+    /// Calibrate a sensor and write the result to the run configuration.
+    Calibrate {
+        /// What to calibrate: `wind-vane`.
+        what: String,
+        /// The run configuration (TOML) to update.
+        #[arg(long)]
+        config: PathBuf,
+        /// Seconds to sample while the vane is turned through full circles.
+        #[arg(long, default_value_t = 30.0)]
+        seconds: f64,
     },
     /// Monte Carlo comparison of selection strategies over scenarios and seeds.
     Eval {
@@ -86,9 +110,24 @@ pub fn main() -> Result<(), String> {
             duration,
             control_hz,
             realtime,
+            links,
+            signing_key,
             json,
             strategy,
         } => {
+            if realtime {
+                return crate::runtime::cli::sim_realtime(crate::runtime::cli::RealtimeArgs {
+                    scenario,
+                    mission,
+                    config,
+                    seed,
+                    duration,
+                    control_hz,
+                    links,
+                    signing_key,
+                    strategy,
+                });
+            }
             let boat = BoatConfig::load(&config).map_err(|e| e.to_string())?;
             let strategy = StrategyChoice::parse(&strategy, &boat)?;
             let setup = sim::Setup::load(&scenario, &mission, boat)?;
@@ -109,6 +148,12 @@ pub fn main() -> Result<(), String> {
             }
             Ok(())
         }
+        Command::Run { config } => crate::runtime::cli::run_boat(&config),
+        Command::Calibrate {
+            what,
+            config,
+            seconds,
+        } => crate::runtime::cli::calibrate(&what, &config, seconds),
         Command::Eval {
             scenarios,
             seeds,

@@ -42,11 +42,10 @@ pub enum Affects {
     Helm,
     /// The mode settings changed.
     Modes,
-    /// The RC override mapping changed.
-    Rc,
 }
 
-/// How a ground station's RC override maps onto the servos.
+/// How a ground station's RC override maps onto the servos (the channels are the link's
+/// settings, fixed at start: `[link]` of the run configuration).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RcMapping {
@@ -215,20 +214,6 @@ const SPECS: &[ParamSpec] = &[
         10.0,
         "RC override expiry, s",
     ),
-    spec(
-        "RC_RUD_CH",
-        ParamKind::Int,
-        1.0,
-        18.0,
-        "RC override channel of the rudder",
-    ),
-    spec(
-        "RC_SHEET_CH",
-        ParamKind::Int,
-        1.0,
-        18.0,
-        "RC override channel of the sheet",
-    ),
 ];
 
 const fn spec(
@@ -310,8 +295,6 @@ impl Params {
             "FS_GCS_ACTION" => f64::from(self.modes.gcs_action.code()),
             "FS_GCS_ALL" => f64::from(u8::from(self.modes.gcs_failsafe_in_all_modes)),
             "RC_TIMEOUT" => self.modes.rc_override_timeout_s,
-            "RC_RUD_CH" => f64::from(self.rc.rudder_channel),
-            "RC_SHEET_CH" => f64::from(self.rc.sheet_channel),
             _ => {
                 let slot = procedure_slot(name)?;
                 match b.tack.procedures.get(slot) {
@@ -385,25 +368,12 @@ impl Params {
                 next.modes.rc_override_timeout_s = value;
                 Affects::Modes
             }
-            "RC_RUD_CH" => {
-                next.rc.rudder_channel = value as u8;
-                Affects::Rc
-            }
-            "RC_SHEET_CH" => {
-                next.rc.sheet_channel = value as u8;
-                Affects::Rc
-            }
             _ => {
                 let slot = procedure_slot(name).ok_or_else(|| ParamError::Unknown(name.into()))?;
                 set_procedure(&mut b.tack.procedures, slot, value as usize).map_err(refuse)?;
                 Affects::Helm
             }
         };
-        if next.rc.rudder_channel == next.rc.sheet_channel {
-            return Err(refuse(
-                "the rudder and the sheet need different RC channels".to_string(),
-            ));
-        }
         next.boat
             .validate()
             .map_err(|(key, rule)| refuse(format!("{key}: {rule}")))?;
@@ -499,10 +469,6 @@ mod tests {
         ));
         assert!(p.set("TACK_TIMEOUT", f64::NAN).is_err());
         assert!(p.set("FS_GCS_ACTION", 3.0).is_err());
-        assert!(
-            p.set("RC_RUD_CH", 3.0).is_err(),
-            "same channel as the sheet"
-        );
         assert!(p.set("HELM_BEAT_ANG", 50.5).is_ok());
         assert!(p.set("TACK_PROC1", 1.5).is_err());
         assert_eq!(p.set("NOPE", 1.0), Err(ParamError::Unknown("NOPE".into())));

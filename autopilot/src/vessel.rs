@@ -30,8 +30,14 @@ pub enum GroundCommand {
     JumpToTask(usize),
     /// Forget the selector's statistics.
     ResetSelector,
-    /// An RC override: pulse widths per channel number (1-based); `None` leaves a channel.
-    RcOverride(Vec<(u8, u16)>),
+    /// An RC override, already sorted by the link into the rudder's and the sheet's pulses
+    /// (microseconds); `None` leaves that servo as it was.
+    RcOverride {
+        /// Rudder pulse: 1000 full port, 1500 centre, 2000 full starboard.
+        rudder_us: Option<u16>,
+        /// Sheet pulse: 1000 fully in, 2000 fully out.
+        sheet_us: Option<u16>,
+    },
     /// A ground station's heartbeat.
     GcsHeartbeat,
     /// Set a parameter.
@@ -164,20 +170,15 @@ impl Vessel {
                 self.pilot.helm_mut().selector_mut().reset_statistics();
                 CommandOutcome::Accepted
             }
-            GroundCommand::RcOverride(channels) => {
+            GroundCommand::RcOverride {
+                rudder_us,
+                sheet_us,
+            } => {
                 let limit = self.params.boat.helm.rudder_limit_deg;
-                let rc = self.params.rc;
-                let mut demand = ManualDemand {
-                    rudder_deg: None,
-                    sheet: None,
+                let demand = ManualDemand {
+                    rudder_deg: rudder_us.map(|us| RcMapping::rudder_from_us(us, limit)),
+                    sheet: sheet_us.map(RcMapping::sheet_from_us),
                 };
-                for (ch, us) in channels {
-                    if ch == rc.rudder_channel {
-                        demand.rudder_deg = Some(RcMapping::rudder_from_us(us, limit));
-                    } else if ch == rc.sheet_channel {
-                        demand.sheet = Some(RcMapping::sheet_from_us(us));
-                    }
-                }
                 self.modes.rc_override(now, demand);
                 CommandOutcome::Accepted
             }
@@ -198,7 +199,6 @@ impl Vessel {
         let affects = self.params.set(name, value)?;
         match affects {
             Affects::Modes => self.modes.set_config(self.params.modes),
-            Affects::Rc => {}
             Affects::Helm => {
                 if let Err(why) = self.rebuild_pilot() {
                     self.params = before;

@@ -76,8 +76,10 @@ fn ground_station_takeover_relays_the_override_and_records_nothing() {
     let mut last = None;
     for _ in 0..200 {
         rig.vessel.command(GroundCommand::GcsHeartbeat);
-        rig.vessel
-            .command(GroundCommand::RcOverride(vec![(1, 2000), (3, 1200)]));
+        rig.vessel.command(GroundCommand::RcOverride {
+            rudder_us: Some(2000),
+            sheet_us: Some(1200),
+        });
         let s = rig.step();
         assert_eq!(s.modes.in_control, InControl::GroundStation);
         assert_eq!(s.pilot.helm_state, HelmState::Off);

@@ -1,0 +1,161 @@
+<?xml version="1.0"?>
+<!-- Windward's MAVLink dialect: common.xml plus what a sailing robot with a
+     learning tack selector needs. See README.md beside this file. -->
+<mavlink>
+  <include>common.xml</include>
+  <dialect>44</dialect>
+  <enums>
+    <enum name="WINDWARD_TACK_EVENT_KIND">
+      <description>What happened in a tack manoeuvre.</description>
+      <entry value="0" name="WINDWARD_TACK_EVENT_STARTED">
+        <description>An attempt with a procedure started.</description>
+      </entry>
+      <entry value="1" name="WINDWARD_TACK_EVENT_SUCCEEDED">
+        <description>The attempt reached the new tack; duration is its time.</description>
+      </entry>
+      <entry value="2" name="WINDWARD_TACK_EVENT_FAILED">
+        <description>The attempt timed out; the next procedure follows.</description>
+      </entry>
+      <entry value="3" name="WINDWARD_TACK_EVENT_ABANDONED">
+        <description>The attempt was interrupted by a new order (not recorded).</description>
+      </entry>
+      <entry value="4" name="WINDWARD_TACK_EVENT_COMPLETED">
+        <description>The whole manoeuvre is over, the boat is on the new tack.</description>
+      </entry>
+    </enum>
+    <enum name="WINDWARD_TACK">
+      <description>A tack: which side the wind comes over.</description>
+      <entry value="0" name="WINDWARD_TACK_UNKNOWN">
+        <description>Not known (no wind reading).</description>
+      </entry>
+      <entry value="1" name="WINDWARD_TACK_PORT">
+        <description>Wind over the port side.</description>
+      </entry>
+      <entry value="2" name="WINDWARD_TACK_STARBOARD">
+        <description>Wind over the starboard side.</description>
+      </entry>
+    </enum>
+    <enum name="WINDWARD_HELM_STATE">
+      <description>The helm's state.</description>
+      <entry value="0" name="WINDWARD_HELM_OFF">
+        <description>The helm commands nothing (manual).</description>
+      </entry>
+      <entry value="1" name="WINDWARD_HELM_HOLDING">
+        <description>Holding a heading.</description>
+      </entry>
+      <entry value="2" name="WINDWARD_HELM_MANOEUVRING">
+        <description>Tacking or jibing with a procedure.</description>
+      </entry>
+      <entry value="3" name="WINDWARD_HELM_ON_TACK">
+        <description>Sailing a tack at an angle to the wind.</description>
+      </entry>
+    </enum>
+    <enum name="WINDWARD_TASK_KIND">
+      <description>Kind of the mission task being run.</description>
+      <entry value="0" name="WINDWARD_TASK_NONE">
+        <description>No task (no mission, or not in Auto).</description>
+      </entry>
+      <entry value="1" name="WINDWARD_TASK_TO_WAYPOINT">
+        <description>Sail to a waypoint.</description>
+      </entry>
+      <entry value="2" name="WINDWARD_TASK_KEEP_STATION">
+        <description>Keep station near a marker.</description>
+      </entry>
+      <entry value="3" name="WINDWARD_TASK_OBSTACLE_WAYPOINTS">
+        <description>Waypoint with an alternative when an obstacle is seen.</description>
+      </entry>
+      <entry value="4" name="WINDWARD_TASK_RETURN_TO_SAFETY_ZONE">
+        <description>Return inside the safety zone.</description>
+      </entry>
+      <entry value="5" name="WINDWARD_TASK_START_TIMER">
+        <description>Start a timer that jumps to a label.</description>
+      </entry>
+    </enum>
+    <enum name="WINDWARD_CONTROL">
+      <description>Who is in control of the boat.</description>
+      <entry value="0" name="WINDWARD_CONTROL_AUTOPILOT">
+        <description>The autopilot steers.</description>
+      </entry>
+      <entry value="1" name="WINDWARD_CONTROL_RC">
+        <description>A human on the RC transmitter (the multiplexer selected the radio).</description>
+      </entry>
+      <entry value="2" name="WINDWARD_CONTROL_GCS">
+        <description>A ground station took over (RC_CHANNELS_OVERRIDE in manual).</description>
+      </entry>
+    </enum>
+    <enum name="MAV_CMD">
+      <description>Windward commands, sent with COMMAND_LONG or COMMAND_INT.</description>
+      <entry value="44100" name="MAV_CMD_WINDWARD_TACK_NOW" hasLocation="false" isDestination="false">
+        <description>Change tack now (Auto only): the helm starts a tack manoeuvre with its selector.</description>
+        <param index="1">Empty</param>
+        <param index="2">Empty</param>
+        <param index="3">Empty</param>
+        <param index="4">Empty</param>
+        <param index="5">Empty</param>
+        <param index="6">Empty</param>
+        <param index="7">Empty</param>
+      </entry>
+      <entry value="44101" name="MAV_CMD_WINDWARD_RESET_SELECTOR" hasLocation="false" isDestination="false">
+        <description>Forget the tack selector's statistics (every procedure untested again).</description>
+        <param index="1">Empty</param>
+        <param index="2">Empty</param>
+        <param index="3">Empty</param>
+        <param index="4">Empty</param>
+        <param index="5">Empty</param>
+        <param index="6">Empty</param>
+        <param index="7">Empty</param>
+      </entry>
+    </enum>
+  </enums>
+  <messages>
+    <message id="168" name="WIND">
+      <description>Wind estimate. Same id, name and fields as ardupilotmega.xml's WIND, so tools that know
+        ArduPilot's dialect decode it; defined here because common.xml lacks it.</description>
+      <field type="float" name="direction" units="deg">Wind direction (that wind is coming from).</field>
+      <field type="float" name="speed" units="m/s">Wind speed in ground plane.</field>
+      <field type="float" name="speed_z" units="m/s">Vertical wind speed.</field>
+    </message>
+    <message id="44000" name="WINDWARD_PROCEDURE">
+      <description>One tack procedure of the selector's list, one message per procedure, in the current order.</description>
+      <field type="uint8_t" name="index">Position in the selector's current order (0 = tried first).</field>
+      <field type="uint8_t" name="count">Number of procedures in the list.</field>
+      <field type="char[24]" name="name">Procedure name, NUL padded.</field>
+      <field type="float" name="weight">Sort weight (lowest first).</field>
+      <field type="float" name="mean" units="s">Mean of the last times; NaN when none.</field>
+      <field type="float[10]" name="last_times" units="s">Last attempt times, oldest first; only times_count are valid.</field>
+      <field type="uint8_t" name="times_count">Number of valid entries in last_times.</field>
+      <field type="uint16_t" name="attempts">Attempts recorded.</field>
+      <field type="uint16_t" name="successes">Attempts that succeeded.</field>
+      <field type="uint16_t" name="failures">Attempts that timed out.</field>
+      <field type="uint8_t" name="initial_position">Position in the configured list (InitPos).</field>
+      <field type="uint8_t" name="running">1 while this procedure is the one being attempted.</field>
+    </message>
+    <message id="44001" name="WINDWARD_TACK_EVENT">
+      <description>A tack manoeuvre event.</description>
+      <field type="uint32_t" name="time_boot_ms" units="ms">Time since boot.</field>
+      <field type="float" name="duration" units="s">Time since the attempt (or the manoeuvre for COMPLETED) started.</field>
+      <field type="uint8_t" name="kind" enum="WINDWARD_TACK_EVENT_KIND">What happened.</field>
+      <field type="uint8_t" name="procedure_index">Procedure's position in the configured list.</field>
+      <field type="char[24]" name="procedure_name">Procedure name, NUL padded.</field>
+      <field type="uint8_t" name="tack" enum="WINDWARD_TACK">The tack the manoeuvre goes to.</field>
+      <field type="uint8_t" name="attempt">Attempt number within the manoeuvre, from 1.</field>
+    </message>
+    <message id="44002" name="WINDWARD_SAILING_STATE">
+      <description>Sailing state: wind, helm, task, selector settings, who is in control.</description>
+      <field type="uint32_t" name="time_boot_ms" units="ms">Time since boot.</field>
+      <field type="float" name="apparent_wind_angle" units="deg">Apparent wind angle, signed from the bow, positive over starboard.</field>
+      <field type="float" name="apparent_wind_speed" units="m/s">Apparent wind speed.</field>
+      <field type="float" name="true_wind_direction" units="deg">True wind direction, where it comes from, compass.</field>
+      <field type="float" name="true_wind_speed" units="m/s">True wind speed.</field>
+      <field type="float" name="rudder" units="deg">Rudder angle, positive turns the bow to starboard.</field>
+      <field type="float" name="sheet">Sheet, 0 fully in, 1 fully out.</field>
+      <field type="float" name="selector_timeout" units="s">Selector's attempt timeout.</field>
+      <field type="float" name="selector_exploration">Selector's exploration coefficient.</field>
+      <field type="uint16_t" name="task_index">Index of the current mission task.</field>
+      <field type="uint8_t" name="helm_state" enum="WINDWARD_HELM_STATE">Helm state.</field>
+      <field type="uint8_t" name="task_kind" enum="WINDWARD_TASK_KIND">Kind of the current task.</field>
+      <field type="uint8_t" name="control" enum="WINDWARD_CONTROL">Who is in control.</field>
+      <field type="uint8_t" name="tack" enum="WINDWARD_TACK">Current tack.</field>
+    </message>
+  </messages>
+</mavlink>

@@ -1,0 +1,378 @@
+//! The real-time runtime: the vessel driven at the control rate by a tokio timer, the boat
+//! (simulated or real) read and commanded at each tick, and the link served beside it.
+//!
+//! The control loop never waits on the link: uplink items are drained with `try_recv`, and
+//! telemetry and events go out with `try_send` (dropped and counted when the link is behind).
+
+pub mod cli;
+pub mod params_table;
+pub mod run_config;
+pub mod telemetry;
+
+use crate::config::BoatConfig;
+use crate::modes::{ModeConfig, VehicleMode};
+use crate::sim::{Setup, StrategyChoice};
+use crate::vessel::{CommandOutcome, GroundCommand, Vessel};
+use drivers::boat::{Boat, Commands, Readings};
+use drivers::sim::Simulator;
+use link::{
+    CommandRequest, CommandResult, Downlink, LinkAddress, LinkConfig, LinkHandle, LinkServer,
+    RcChannels, Severity, Signing, SigningConfig, SigningKey, Transport, Uplink,
+};
+use std::future::Future;
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::time::Duration;
+use tokio::sync::oneshot;
+use tokio::task::JoinHandle;
+
+/// What the runtime drives: the boat behind the boat interface, and its clock.
+pub trait Backend: Send {
+    /// The latest readings (their `time` is the boat's clock).
+    fn readings(&mut self) -> Readings;
+    /// Sends servo commands.
+    fn command(&mut self, c: Commands);
+    /// Called once per control period after the commands: a simulator advances its physics.
+    fn tick(&mut self, _dt: f64) {}
+}
+
+/// The simulated boat as a backend: its physics advance one control period per tick.
+pub struct SimBackend(pub Simulator);
+
+impl Backend for SimBackend {
+    fn readings(&mut self) -> Readings {
+        self.0.readings()
+    }
+    fn command(&mut self, c: Commands) {
+        self.0.command(c);
+    }
+    fn tick(&mut self, dt: f64) {
+        self.0.advance(dt);
+    }
+}
+
+/// How the link is set up.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinkOptions {
+    /// Addresses to serve (`udpin:HOST:PORT`, `udpout:HOST:PORT`, `serial:DEVICE:BAUD`).
+    pub addresses: Vec<String>,
+    /// MAVLink system id of the boat.
+    pub system_id: u8,
+    /// RC override channels of the rudder and the sheet.
+    pub rc_channels: (u8, u8),
+    /// Signing key file; with one, state-changing commands must be signed.
+    pub signing_key: Option<PathBuf>,
+    /// Where the signing timestamp persists (default: beside the key, `.timestamp`).
+    pub signing_timestamp: Option<PathBuf>,
+    /// Allow unsigned read-only traffic (heartbeats, parameter reads) with a key configured.
+    pub allow_unsigned_read_only: bool,
+}
+
+impl Default for LinkOptions {
+    fn default() -> Self {
+        Self {
+            addresses: vec!["udpin:127.0.0.1:14550".to_string()],
+            system_id: 1,
+            rc_channels: (1, 3),
+            signing_key: None,
+            signing_timestamp: None,
+            allow_unsigned_read_only: true,
+        }
+    }
+}
+
+/// A link opened for a vessel.
+pub struct OpenLink {
+    /// The handle the control loop uses.
+    pub handle: LinkHandle,
+    /// The link's task.
+    pub task: JoinHandle<()>,
+    /// The address the first `udpin` transport bound (useful with port 0).
+    pub udp_addr: Option<SocketAddr>,
+}
+
+fn unix_now() -> Duration {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap_or_default()
+}
+
+/// Opens the link for `vessel` on the addresses of `opts`. Must run within a tokio runtime.
+pub async fn open_link(
+    vessel: &Vessel,
+    opts: &LinkOptions,
+    shutdown: impl Future<Output = ()> + Send + 'static,
+) -> Result<OpenLink, String> {
+    let mut transports = Vec::new();
+    let mut udp_addr = None;
+    for a in &opts.addresses {
+        let address: LinkAddress = a.parse().map_err(|e| format!("--link {a}: {e}"))?;
+        let t = Transport::open(&address)
+            .await
+            .map_err(|e| format!("--link {a}: {e}"))?;
+        if let (Transport::UdpIn(s), None) = (&t, udp_addr) {
+            udp_addr = s.local_addr().ok();
+        }
+        transports.push(t);
+    }
+    let signing = match &opts.signing_key {
+        None => None,
+        Some(path) => {
+            let key = SigningKey::load(path).map_err(|e| e.to_string())?;
+            let ts = opts
+                .signing_timestamp
+                .clone()
+                .unwrap_or_else(|| path.with_extension("timestamp"));
+            let config = SigningConfig {
+                allow_unsigned_read_only: opts.allow_unsigned_read_only,
+                ..SigningConfig::new(key)
+            };
+            let store = Box::new(link::signing::FileTimestampStore::new(ts.clone()));
+            Some(
+                Signing::new(config, store, unix_now())
+                    .map_err(|e| format!("{}: signing timestamp: {e}", ts.display()))?,
+            )
+        }
+    };
+    let params = vessel.params();
+    let config = LinkConfig {
+        system_id: opts.system_id,
+        rc_channels: RcChannels {
+            rudder: opts.rc_channels.0,
+            sheet: opts.rc_channels.1,
+        },
+        rc_timeout: Duration::from_secs_f64(params.modes.rc_override_timeout_s),
+        gcs_timeout: Duration::from_secs_f64(params.modes.gcs_timeout_s),
+        params: params_table::param_table(params)?,
+        ..LinkConfig::default()
+    };
+    let (handle, task) = LinkServer::start(config, signing, transports, shutdown);
+    Ok(OpenLink {
+        handle,
+        task,
+        udp_addr,
+    })
+}
+
+fn ack(req: &CommandRequest, outcome: &CommandOutcome) -> Vec<Downlink> {
+    let mut out = Vec::new();
+    let result = match outcome {
+        CommandOutcome::Accepted => CommandResult::Accepted,
+        CommandOutcome::Refused(why) => {
+            out.push(Downlink::StatusText {
+                severity: Severity::Warning,
+                text: format!("refused: {why}"),
+            });
+            CommandResult::Denied
+        }
+    };
+    if let Some(a) = req.ack(result) {
+        out.insert(0, a);
+    }
+    out
+}
+
+/// Applies one uplink item to the vessel; returns what to send back.
+pub fn handle_uplink(vessel: &mut Vessel, u: Uplink) -> Vec<Downlink> {
+    match u {
+        Uplink::RcOverride(o) => {
+            vessel.command(GroundCommand::RcOverride {
+                rudder_us: o.rudder_us,
+                sheet_us: o.sheet_us,
+            });
+            Vec::new()
+        }
+        Uplink::RcOverrideExpired => Vec::new(),
+        Uplink::GcsHeartbeat { .. } | Uplink::GcsConnected { .. } => {
+            vessel.command(GroundCommand::GcsHeartbeat);
+            Vec::new()
+        }
+        Uplink::GcsLost { .. } => Vec::new(),
+        Uplink::Command(req) => {
+            let cmd = match req.command {
+                link::Command::SetMode(m) => match VehicleMode::from_custom_mode(m.custom_mode()) {
+                    Some(mode) => GroundCommand::SetMode(mode),
+                    None => {
+                        return ack(
+                            &req,
+                            &CommandOutcome::Refused(format!(
+                                "mode {} is not a Windward mode (0 Manual, 4 Hold, 10 Auto)",
+                                m.custom_mode()
+                            )),
+                        );
+                    }
+                },
+                link::Command::TackNow => GroundCommand::TackNow,
+                link::Command::RestartMission => GroundCommand::RestartMission,
+                link::Command::JumpToTask(n) => GroundCommand::JumpToTask(usize::from(n)),
+                link::Command::ResetSelector => GroundCommand::ResetSelector,
+            };
+            let outcome = vessel.command(cmd);
+            ack(&req, &outcome)
+        }
+        Uplink::ParamChanged { name, value, .. } => {
+            let before = vessel.params().get(&name);
+            match vessel.command(GroundCommand::SetParam {
+                name: name.clone(),
+                value: f64::from(value),
+            }) {
+                CommandOutcome::Accepted => Vec::new(),
+                CommandOutcome::Refused(why) => {
+                    // The link stored it already: put the old value back, and say why.
+                    let mut out = vec![Downlink::StatusText {
+                        severity: Severity::Warning,
+                        text: format!("param refused: {why}"),
+                    }];
+                    if let Some(v) = before {
+                        out.push(Downlink::ParamUpdate {
+                            name,
+                            value: v as f32,
+                        });
+                    }
+                    out
+                }
+            }
+        }
+    }
+}
+
+/// Runs the control loop until `shutdown` resolves: read, step, command, publish.
+pub async fn control_loop<B: Backend>(
+    vessel: &mut Vessel,
+    boat: &mut B,
+    link: &mut LinkHandle,
+    control_hz: f64,
+    shutdown: impl Future<Output = ()>,
+) {
+    let dt = 1.0 / control_hz;
+    let mut interval = tokio::time::interval(Duration::from_secs_f64(dt));
+    interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+    tokio::pin!(shutdown);
+    loop {
+        tokio::select! {
+            _ = &mut shutdown => break,
+            _ = interval.tick() => {}
+        }
+        // Everything that came in since the last tick, without waiting.
+        while let Ok(u) = link.uplink.try_recv() {
+            for d in handle_uplink(vessel, u) {
+                link.downlink.send(d);
+            }
+        }
+        let r = boat.readings();
+        let step = vessel.step(&r);
+        if let Some(c) = step.commands {
+            boat.command(c);
+        }
+        boat.tick(dt);
+        link.downlink
+            .send(Downlink::Telemetry(Box::new(telemetry::telemetry(
+                vessel, &r, &step,
+            ))));
+        for d in telemetry::events(r.time, &step) {
+            link.downlink.send(d);
+        }
+    }
+}
+
+/// Options of a simulated boat run in real time with its link.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimHostOptions {
+    /// Scenario file.
+    pub scenario: PathBuf,
+    /// Mission file.
+    pub mission: PathBuf,
+    /// Boat configuration file.
+    pub config: PathBuf,
+    /// Seed.
+    pub seed: u64,
+    /// Link addresses.
+    pub links: Vec<String>,
+}
+
+/// A simulated boat sailing in real time, serving its link, until shut down.
+pub struct SimHost {
+    udp_addr: Option<SocketAddr>,
+    stop: Option<oneshot::Sender<()>>,
+    task: JoinHandle<()>,
+}
+
+impl SimHost {
+    /// The address the first `udpin` link bound.
+    pub fn udp_addr(&self) -> Option<SocketAddr> {
+        self.udp_addr
+    }
+
+    /// Stops the boat and its link, and waits for them.
+    pub async fn shutdown(mut self) {
+        if let Some(s) = self.stop.take() {
+            let _ = s.send(());
+        }
+        let _ = (&mut self.task).await;
+    }
+
+    /// Waits until the boat stops by itself (it does not, unless its link fails).
+    pub async fn wait(self) {
+        let _ = self.task.await;
+    }
+}
+
+/// A vessel and its simulated boat from files.
+pub fn sim_vessel(
+    scenario: &std::path::Path,
+    mission: &std::path::Path,
+    config: &std::path::Path,
+    seed: u64,
+    strategy: &str,
+) -> Result<(Vessel, SimBackend), String> {
+    let boat = BoatConfig::load(config).map_err(|e| e.to_string())?;
+    let strategy = StrategyChoice::parse(strategy, &boat)?;
+    let setup = Setup::load(scenario, mission, boat)?;
+    let sim = Simulator::new(&setup.scenario, setup.start(), setup.obstacles(), seed);
+    let vessel = Vessel::new(
+        setup.boat.clone(),
+        ModeConfig::default(),
+        setup.mission.clone(),
+        strategy,
+        seed,
+    )?;
+    Ok((vessel, SimBackend(sim)))
+}
+
+/// Starts a simulated boat in real time with its link (within a tokio runtime).
+pub async fn start_sim(opts: SimHostOptions) -> Result<SimHost, String> {
+    let (mut vessel, mut boat) = sim_vessel(
+        &opts.scenario,
+        &opts.mission,
+        &opts.config,
+        opts.seed,
+        "paper",
+    )?;
+    let (stop_link_tx, stop_link_rx) = oneshot::channel::<()>();
+    let link_opts = LinkOptions {
+        addresses: opts.links.clone(),
+        ..LinkOptions::default()
+    };
+    let OpenLink {
+        mut handle,
+        task: link_task,
+        udp_addr,
+    } = open_link(&vessel, &link_opts, async {
+        let _ = stop_link_rx.await;
+    })
+    .await?;
+    let (stop_tx, stop_rx) = oneshot::channel::<()>();
+    let task = tokio::spawn(async move {
+        control_loop(&mut vessel, &mut boat, &mut handle, 10.0, async {
+            let _ = stop_rx.await;
+        })
+        .await;
+        let _ = stop_link_tx.send(());
+        let _ = link_task.await;
+    });
+    Ok(SimHost {
+        udp_addr,
+        stop: Some(stop_tx),
+        task,
+    })
+}

@@ -1,0 +1,169 @@
+//! The configuration of `autopilot run` on the boat: one TOML file naming the boat
+//! configuration and the mission, and holding the link, modes and hardware settings.
+//!
+//! Paths inside are relative to the file itself. Unknown keys are refused; every error names
+//! the file and the key.
+
+use crate::modes::ModeConfig;
+use drivers::hw::config::HwConfig;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// `[link]` of the run configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LinkSection {
+    /// Addresses served.
+    pub addresses: Vec<String>,
+    /// MAVLink system id.
+    pub system_id: u8,
+    /// RC override channel of the rudder (1-18).
+    pub rudder_channel: u8,
+    /// RC override channel of the sheet (1-18).
+    pub sheet_channel: u8,
+    /// Signing key file (32 bytes, 64 hex digits, or a passphrase); none: no signing.
+    pub signing_key: Option<PathBuf>,
+    /// Accept unsigned read-only traffic when signing.
+    pub allow_unsigned_read_only: bool,
+}
+
+impl Default for LinkSection {
+    fn default() -> Self {
+        Self {
+            addresses: vec!["udpin:0.0.0.0:14550".into()],
+            system_id: 1,
+            rudder_channel: 1,
+            sheet_channel: 3,
+            signing_key: None,
+            allow_unsigned_read_only: true,
+        }
+    }
+}
+
+/// The whole run configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunConfig {
+    /// The boat configuration file (helming parameters).
+    pub boat: PathBuf,
+    /// The mission file.
+    pub mission: PathBuf,
+    /// Where the selector's statistics persist.
+    #[serde(default)]
+    pub statistics: Option<PathBuf>,
+    /// Control steps per second.
+    #[serde(default = "default_hz")]
+    pub control_hz: f64,
+    /// The link.
+    #[serde(default)]
+    pub link: LinkSection,
+    /// Modes and failsafes.
+    #[serde(default)]
+    pub modes: ModeConfig,
+    /// The hardware: pins, buses, addresses, calibrations.
+    #[serde(default)]
+    pub hardware: HwConfig,
+}
+
+fn default_hz() -> f64 {
+    10.0
+}
+
+impl RunConfig {
+    /// Reads and checks a run configuration; relative paths are made relative to its folder.
+    pub fn load(path: &Path) -> Result<Self, String> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+        let mut c: RunConfig = toml::from_str(&text)
+            .map_err(|e| format!("{}: {}", path.display(), e.to_string().trim_end()))?;
+        let dir = path.parent().unwrap_or(Path::new("."));
+        let fix = |p: &mut PathBuf| {
+            if p.is_relative() {
+                *p = dir.join(&*p);
+            }
+        };
+        fix(&mut c.boat);
+        fix(&mut c.mission);
+        if let Some(s) = &mut c.statistics {
+            fix(s);
+        }
+        if let Some(k) = &mut c.link.signing_key {
+            fix(k);
+        }
+        let bad = |key: &str, rule: String| Err(format!("{}: {key}: {rule}", path.display()));
+        if !(c.control_hz.is_finite() && c.control_hz > 0.0 && c.control_hz <= 100.0) {
+            return bad(
+                "control_hz",
+                format!("must be within (0, 100], got {}", c.control_hz),
+            );
+        }
+        for (key, ch) in [
+            ("link.rudder_channel", c.link.rudder_channel),
+            ("link.sheet_channel", c.link.sheet_channel),
+        ] {
+            if !(1..=18).contains(&ch) {
+                return bad(key, format!("must be an RC channel 1-18, got {ch}"));
+            }
+        }
+        if c.link.rudder_channel == c.link.sheet_channel {
+            return bad(
+                "link.sheet_channel",
+                "must differ from link.rudder_channel".into(),
+            );
+        }
+        if c.link.addresses.is_empty() {
+            return bad("link.addresses", "must list at least one address".into());
+        }
+        for (i, a) in c.link.addresses.iter().enumerate() {
+            if let Err(e) = a.parse::<link::LinkAddress>() {
+                return bad(&format!("link.addresses[{i}]"), e.to_string());
+            }
+        }
+        if !(c.modes.gcs_timeout_s.is_finite() && c.modes.gcs_timeout_s > 0.0) {
+            return bad("modes.gcs_timeout_s", "must be > 0".into());
+        }
+        if !(c.modes.rc_override_timeout_s.is_finite() && c.modes.rc_override_timeout_s > 0.0) {
+            return bad("modes.rc_override_timeout_s", "must be > 0".into());
+        }
+        c.hardware
+            .validate()
+            .map_err(|e| format!("{}: hardware.{e}", path.display()))?;
+        Ok(c)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_black_python_config_loads() {
+        let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/black-python.toml");
+        let c = RunConfig::load(&p).expect("assets/black-python.toml");
+        assert!(c.boat.ends_with("boat.toml") && c.boat.is_absolute() || c.boat.exists());
+        assert!(c.mission.exists(), "{}", c.mission.display());
+        assert_eq!(c.control_hz, 10.0);
+    }
+
+    #[test]
+    fn errors_name_the_key() {
+        let dir = std::env::temp_dir().join(format!("windward-runcfg-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("dir");
+        let p = dir.join("bad.toml");
+        std::fs::write(
+            &p,
+            "boat = \"b.toml\"\nmission = \"m.toml\"\n[link]\nrudder_channel = 3\n",
+        )
+        .expect("write");
+        let e = RunConfig::load(&p).expect_err("same channel");
+        assert!(e.contains("link.sheet_channel"), "{e}");
+        std::fs::write(
+            &p,
+            "boat = \"b.toml\"\nmission = \"m.toml\"\n[link]\naddresses = [\"tcp:x\"]\n",
+        )
+        .expect("write");
+        let e = RunConfig::load(&p).expect_err("bad address");
+        assert!(e.contains("link.addresses[0]"), "{e}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}

@@ -1,0 +1,325 @@
+//! The vessel's state and events mapped onto the link's telemetry and downlink messages.
+
+use crate::helm::{HelmEvent, HelmState};
+use crate::modes::{InControl, ModeEvent, VehicleMode};
+use crate::navigation::events::{NavEvent, TaskKind};
+use crate::params::RcMapping;
+use crate::pilot::health::FaultEvent;
+use crate::vessel::{Vessel, VesselStep};
+use drivers::boat::{FixQuality, Readings};
+use link::telemetry::{
+    Attitude, GpsFix, GpsRaw, Health, MissionProgress, Nav, Position, Power, Servos, Status,
+    SystemStatus,
+};
+use link::windward::{self, Procedure, SailingState, TackEvent, TackEventKind, Wind};
+use link::{Downlink, RoverMode, Severity, Telemetry};
+use sailing::wrap_360;
+
+fn rover_mode(m: VehicleMode) -> RoverMode {
+    RoverMode::from_custom_mode(m.custom_mode())
+}
+
+fn helm_state(s: HelmState) -> (windward::HelmState, Option<sailing::Tack>) {
+    match s {
+        HelmState::Off => (windward::HelmState::Off, None),
+        HelmState::Holding => (windward::HelmState::Holding, None),
+        HelmState::Manoeuvring { to } => (windward::HelmState::Manoeuvring, Some(to)),
+        HelmState::OnTack { tack } => (windward::HelmState::OnTack, Some(tack)),
+    }
+}
+
+fn task_kind(k: TaskKind, returning: bool) -> windward::TaskKind {
+    if returning {
+        return windward::TaskKind::ReturnToSafetyZone;
+    }
+    match k {
+        TaskKind::ToWaypoint => windward::TaskKind::ToWaypoint,
+        TaskKind::KeepStation => windward::TaskKind::KeepStation,
+        TaskKind::ObstacleWaypoints => windward::TaskKind::ObstacleWaypoints,
+        TaskKind::StartTimer => windward::TaskKind::StartTimer,
+        _ => windward::TaskKind::None,
+    }
+}
+
+/// The telemetry of one step.
+pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry {
+    let pilot = &step.pilot;
+    let helm = vessel.helm();
+    let limit = vessel.params().boat.helm.rudder_limit_deg;
+    let heading = pilot.heading.map(|(h, _)| h);
+    let gps = r.gps.as_ref();
+    let fix = |q: FixQuality| match q {
+        FixQuality::NoFix => GpsFix::NoFix,
+        FixQuality::Fix2d => GpsFix::Fix2d,
+        _ => GpsFix::Fix3d,
+    };
+    let (helm_state, tack) = helm_state(pilot.helm_state);
+    let names = helm.procedure_names();
+    let ranking = helm.selector().ranking();
+    let running = helm.current_procedure();
+    let procedures = ranking
+        .iter()
+        .enumerate()
+        .map(|(order, e)| {
+            let name = names.get(e.procedure).copied().unwrap_or("?");
+            let mean = if e.times.is_empty() {
+                f32::NAN
+            } else {
+                (e.times.iter().sum::<f64>() / e.times.len() as f64) as f32
+            };
+            Procedure {
+                index: order as u8,
+                count: ranking.len() as u8,
+                name: name.to_string(),
+                weight: e.weight as f32,
+                mean,
+                last_times: e.times.iter().map(|t| *t as f32).collect(),
+                attempts: e.attempts.min(u32::from(u16::MAX)) as u16,
+                successes: e.successes.min(u32::from(u16::MAX)) as u16,
+                failures: e.failures.min(u32::from(u16::MAX)) as u16,
+                initial_position: e.procedure as u8,
+                running: running == Some(name),
+            }
+        })
+        .collect();
+    let commands = step.commands;
+    let nav = &pilot.nav;
+    let target = nav.target.as_ref();
+    let (target_bearing, distance) = match (target, pilot.position) {
+        (Some(t), Some(p)) => (p.bearing_to(t.point), p.distance_to(t.point)),
+        _ => (heading.unwrap_or(0.0), 0.0),
+    };
+    let nav_bearing = match nav.order {
+        crate::helm::Order::Hold { heading } => heading,
+        crate::helm::Order::ChangeTack { .. } => heading.unwrap_or(0.0),
+    };
+    let control = match step.modes.in_control {
+        InControl::Autopilot => windward::Control::Autopilot,
+        InControl::RcTransmitter => windward::Control::Rc,
+        InControl::GroundStation => windward::Control::Gcs,
+    };
+    let wind = pilot.wind;
+    Telemetry {
+        time_boot_ms: (r.time.max(0.0) * 1000.0) as u32,
+        status: Status {
+            mode: rover_mode(step.modes.mode),
+            armed: true,
+            system_status: if pilot.degraded.is_some() || step.modes.gcs_lost {
+                SystemStatus::Critical
+            } else {
+                SystemStatus::Active
+            },
+        },
+        position: gps.filter(|f| f.quality.has_position()).map(|f| {
+            let v = sailing::Velocity::from_course(f.course_over_ground, f.speed_over_ground);
+            Position {
+                lat_deg: f.lat,
+                lon_deg: f.lon,
+                heading_deg: heading.unwrap_or(f.course_over_ground) as f32,
+                v_north: v.north as f32,
+                v_east: v.east as f32,
+            }
+        }),
+        gps: gps.map(|f| GpsRaw {
+            fix: fix(f.quality),
+            lat_deg: f.lat,
+            lon_deg: f.lon,
+            speed: f.speed_over_ground as f32,
+            course_deg: wrap_360(f.course_over_ground) as f32,
+            hdop: None,
+            satellites: Some(f.satellites),
+        }),
+        attitude: r.imu.as_ref().map(|i| Attitude {
+            roll_deg: i.roll as f32,
+            pitch_deg: 0.0,
+            heading_deg: i.heading as f32,
+            yaw_rate_dps: i.rate_of_turn as f32,
+        }),
+        wind: wind.map(|w| Wind {
+            direction: w.direction as f32,
+            speed: w.speed.unwrap_or(0.0) as f32,
+            speed_z: 0.0,
+        }),
+        power: r.battery.as_ref().map(|b| Power {
+            voltage: b.voltage as f32,
+            current: Some(b.current as f32),
+            remaining_pct: None,
+            load_pct: 0.0,
+        }),
+        health: Health {
+            gps: Some(pilot.position.is_some()),
+            compass: Some(matches!(
+                pilot.heading,
+                Some((_, crate::pilot::health::HeadingSource::Imu))
+            )),
+        },
+        servos: commands.map(|c| Servos {
+            rudder_us: RcMapping::rudder_to_us(c.rudder_deg, limit),
+            sheet_us: RcMapping::sheet_to_us(c.sheet),
+        }),
+        nav: Some(Nav {
+            nav_bearing_deg: wrap_360(nav_bearing) as f32,
+            target_bearing_deg: wrap_360(target_bearing) as f32,
+            wp_distance_m: distance as f32,
+            xtrack_error_m: 0.0,
+        }),
+        mission: Some(MissionProgress {
+            current: nav.task_index as u16,
+            total: vessel.pilot().navigator().task_count() as u16,
+            active: step.modes.mode == VehicleMode::Auto,
+        }),
+        sailing: Some(SailingState {
+            time_boot_ms: (r.time.max(0.0) * 1000.0) as u32,
+            apparent_wind_angle: pilot.apparent_wind_angle.unwrap_or(f64::NAN) as f32,
+            apparent_wind_speed: r
+                .vane
+                .as_ref()
+                .and_then(|v| v.apparent_wind_speed)
+                .unwrap_or(f64::NAN) as f32,
+            true_wind_direction: wind.map(|w| w.direction).unwrap_or(f64::NAN) as f32,
+            true_wind_speed: wind.and_then(|w| w.speed).unwrap_or(f64::NAN) as f32,
+            rudder: commands.map(|c| c.rudder_deg).unwrap_or(f64::NAN) as f32,
+            sheet: commands.map(|c| c.sheet).unwrap_or(f64::NAN) as f32,
+            selector_timeout: helm.selector().timeout() as f32,
+            selector_exploration: vessel.params().boat.tack.exploration as f32,
+            task_index: nav.task_index as u16,
+            helm_state,
+            task_kind: task_kind(nav.task_kind, nav.returning_to_safety_zone),
+            control,
+            tack: tack.or(nav.tack),
+        }),
+        procedures,
+    }
+}
+
+/// The downlink messages for the events of one step: tack events, and STATUSTEXT for faults,
+/// modes and navigation.
+pub fn events(time: f64, step: &VesselStep) -> Vec<Downlink> {
+    let ms = (time.max(0.0) * 1000.0) as u32;
+    let mut out = Vec::new();
+    let tack_event = |kind, index: usize, name: &str, duration: f64, tack, attempt: u32| {
+        Downlink::TackEvent(TackEvent {
+            time_boot_ms: ms,
+            duration: duration as f32,
+            kind,
+            procedure_index: index as u8,
+            procedure_name: name.to_string(),
+            tack,
+            attempt: attempt.min(255) as u8,
+        })
+    };
+    for e in &step.pilot.helm_events {
+        out.push(match e {
+            HelmEvent::AttemptStarted {
+                procedure,
+                index,
+                to,
+                attempt,
+                ..
+            } => tack_event(
+                TackEventKind::Started,
+                *index,
+                procedure,
+                0.0,
+                Some(*to),
+                *attempt,
+            ),
+            HelmEvent::AttemptSucceeded {
+                procedure,
+                index,
+                duration,
+                ..
+            } => tack_event(
+                TackEventKind::Succeeded,
+                *index,
+                procedure,
+                *duration,
+                None,
+                0,
+            ),
+            HelmEvent::AttemptFailed {
+                procedure,
+                index,
+                duration,
+                ..
+            } => tack_event(TackEventKind::Failed, *index, procedure, *duration, None, 0),
+            HelmEvent::AttemptAbandoned {
+                procedure,
+                index,
+                elapsed,
+                ..
+            } => tack_event(
+                TackEventKind::Abandoned,
+                *index,
+                procedure,
+                *elapsed,
+                None,
+                0,
+            ),
+            HelmEvent::TackCompleted {
+                to,
+                duration,
+                attempts,
+                ..
+            } => tack_event(
+                TackEventKind::Completed,
+                255,
+                "",
+                *duration,
+                Some(*to),
+                *attempts,
+            ),
+        });
+    }
+    let text = |severity, text: String| Downlink::StatusText { severity, text };
+    for f in &step.pilot.faults {
+        out.push(match f {
+            FaultEvent::FaultRaised { sensor, what, .. } => text(
+                Severity::Warning,
+                format!("{} fault: {what}", sensor.name()),
+            ),
+            FaultEvent::FaultCleared { sensor, .. } => {
+                text(Severity::Info, format!("{} back", sensor.name()))
+            }
+        });
+    }
+    for e in &step.modes.events {
+        out.push(match e {
+            ModeEvent::ModeChanged { mode, why, .. } => {
+                text(Severity::Notice, format!("mode {}: {why}", mode.name()))
+            }
+            ModeEvent::ControlChanged { to, .. } => text(
+                Severity::Notice,
+                match to {
+                    InControl::Autopilot => "autopilot in control".to_string(),
+                    InControl::RcTransmitter => "RC transmitter in control".to_string(),
+                    InControl::GroundStation => "ground station in control".to_string(),
+                },
+            ),
+            ModeEvent::GcsLost { .. } => text(Severity::Critical, "ground station lost".into()),
+            ModeEvent::GcsRegained { .. } => text(Severity::Info, "ground station back".into()),
+            ModeEvent::OverrideExpired { .. } => text(
+                Severity::Warning,
+                "RC override expired: rudder centred".into(),
+            ),
+        });
+    }
+    for e in &step.pilot.nav.events {
+        let t = match e {
+            NavEvent::MarkReached { name } => Some(format!("mark {name} reached")),
+            NavEvent::StationReached { name } => Some(format!("on station at {name}")),
+            NavEvent::TaskStarted { index, kind, .. } => Some(format!("task {index} ({kind})")),
+            NavEvent::ObstacleAvoided { .. } => Some("obstacle: alternative mark".to_string()),
+            NavEvent::LeftSafetyZone => Some("left the safety zone".to_string()),
+            NavEvent::ReenteredSafetyZone => Some("back in the safety zone".to_string()),
+            NavEvent::TimerFired { .. } => Some("timer fired".to_string()),
+            NavEvent::PositionLost => Some("navigation: position lost".to_string()),
+            NavEvent::WindLost => Some("navigation: wind unknown".to_string()),
+            _ => None,
+        };
+        if let Some(t) = t {
+            out.push(text(Severity::Info, t));
+        }
+    }
+    out
+}

@@ -1,0 +1,513 @@
+//! The sans-IO link: frames and time in, uplink items and frames out. No socket, no clock, no
+//! task: the server feeds it, and the tests drive it with explicit times.
+
+use std::collections::VecDeque;
+use std::time::Duration;
+
+use mavlink::dialects::common::MavType;
+use mavlink::dialects::common::{
+    MavMessage, MavParamType, PARAM_VALUE_DATA, RC_CHANNELS_OVERRIDE_DATA,
+};
+
+use crate::dialect::{CommandAck, CommandResult, DecodeError, Message, TackEvent};
+use crate::frame::{Frame, Header, encode_v2};
+use crate::gcs::{DEFAULT_GCS_TIMEOUT, GcsEvent, GcsTracker};
+use crate::params::{ParamError, ParamTable};
+use crate::parser::{FrameError, FrameParser};
+use crate::rc::{RcChannels, RcOverrideState};
+use crate::signing::{Signing, Verdict};
+use crate::stats::{LinkStats, RateMeter};
+use crate::telemetry::{Severity, Telemetry, TelemetryEncoder, TelemetryRates, status_text};
+use crate::uplink::{AckTarget, Command, CommandRequest, Uplink, command_from};
+
+/// The current time, twice: a monotonic clock (any origin) for rates and timeouts, and the wall
+/// clock (since the Unix epoch) for signing timestamps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Now {
+    /// Monotonic time.
+    pub mono: Duration,
+    /// Wall-clock time since the Unix epoch.
+    pub unix: Duration,
+}
+
+/// One item from the owner to the link.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Downlink {
+    /// The latest telemetry (sent at the configured rates).
+    Telemetry(Box<Telemetry>),
+    /// An event or fault, sent at once as STATUSTEXT.
+    StatusText {
+        /// Severity.
+        severity: Severity,
+        /// Text (chunked when longer than 50 bytes).
+        text: String,
+    },
+    /// A tack event, sent at once.
+    TackEvent(TackEvent),
+    /// The answer to a command.
+    CommandAck {
+        /// Whom to answer.
+        target: AckTarget,
+        /// The result.
+        result: CommandResult,
+    },
+    /// The owner changed a parameter itself: update the table and tell the ground.
+    ParamUpdate {
+        /// Name.
+        name: String,
+        /// New value.
+        value: f32,
+    },
+    /// Any other message, sent as is.
+    Message(Message),
+}
+
+impl CommandRequest {
+    /// The downlink item acknowledging this command with `result` (None when the message that
+    /// carried it has no acknowledgement).
+    pub fn ack(&self, result: CommandResult) -> Option<Downlink> {
+        self.ack
+            .map(|target| Downlink::CommandAck { target, result })
+    }
+}
+
+/// Link settings.
+#[derive(Debug, Clone)]
+pub struct LinkConfig {
+    /// Our system id (default 1).
+    pub system_id: u8,
+    /// Our component id (default 1, MAV_COMP_ID_AUTOPILOT1).
+    pub component_id: u8,
+    /// Telemetry rates.
+    pub rates: TelemetryRates,
+    /// RC channels of the rudder and the sheet (also the servo outputs in SERVO_OUTPUT_RAW).
+    pub rc_channels: RcChannels,
+    /// RC override timeout (default 1 s).
+    pub rc_timeout: Duration,
+    /// Ground-station heartbeat loss timeout (default 5 s).
+    pub gcs_timeout: Duration,
+    /// The parameters.
+    pub params: ParamTable,
+    /// PARAM_VALUE messages sent per poll while streaming the list (default 20).
+    pub param_burst: usize,
+}
+
+impl Default for LinkConfig {
+    fn default() -> Self {
+        Self {
+            system_id: 1,
+            component_id: 1,
+            rates: TelemetryRates::default(),
+            rc_channels: RcChannels::default(),
+            rc_timeout: Duration::from_secs(1),
+            gcs_timeout: DEFAULT_GCS_TIMEOUT,
+            params: ParamTable::new(),
+            param_burst: 20,
+        }
+    }
+}
+
+/// Frames to send; every frame goes to every peer of every transport.
+pub type Outgoing = Vec<u8>;
+
+/// The sans-IO link.
+#[derive(Debug)]
+pub struct LinkCore {
+    system_id: u8,
+    component_id: u8,
+    seq: u8,
+    param_burst: usize,
+    signing: Option<Signing>,
+    encoder: TelemetryEncoder,
+    telemetry: Telemetry,
+    params: ParamTable,
+    param_stream: VecDeque<usize>,
+    rc: RcOverrideState,
+    gcs: GcsTracker,
+    stats: LinkStats,
+    rates: RateMeter,
+    status_id: u16,
+    out: Vec<Outgoing>,
+    uplink: Vec<Uplink>,
+}
+
+fn for_us(target_system: u8, us: u8) -> bool {
+    target_system == 0 || target_system == us
+}
+
+impl LinkCore {
+    /// A link with `config`, signing when `signing` is given.
+    pub fn new(config: LinkConfig, signing: Option<Signing>) -> Self {
+        Self {
+            system_id: config.system_id,
+            component_id: config.component_id,
+            seq: 0,
+            param_burst: config.param_burst.max(1),
+            signing,
+            encoder: TelemetryEncoder::new(config.rates, config.rc_channels),
+            telemetry: Telemetry::default(),
+            params: config.params,
+            param_stream: VecDeque::new(),
+            rc: RcOverrideState::new(config.rc_channels, config.rc_timeout),
+            gcs: GcsTracker::new(config.gcs_timeout),
+            stats: LinkStats::default(),
+            rates: RateMeter::default(),
+            status_id: 0,
+            out: Vec::new(),
+            uplink: Vec::new(),
+        }
+    }
+
+    /// Frames waiting to be sent (drained).
+    pub fn take_outgoing(&mut self) -> Vec<Outgoing> {
+        std::mem::take(&mut self.out)
+    }
+
+    /// Uplink items for the owner (drained).
+    pub fn take_uplink(&mut self) -> Vec<Uplink> {
+        std::mem::take(&mut self.uplink)
+    }
+
+    /// The statistics.
+    pub fn stats(&self) -> &LinkStats {
+        &self.stats
+    }
+
+    /// Mutable statistics, for the transports' drop counters.
+    pub fn stats_mut(&mut self) -> &mut LinkStats {
+        &mut self.stats
+    }
+
+    /// The parameter table.
+    pub fn params(&self) -> &ParamTable {
+        &self.params
+    }
+
+    /// Feeds received bytes through `parser` (one per transport or peer); `at_end` when the
+    /// input is complete (a datagram).
+    pub fn receive_bytes(
+        &mut self,
+        now: Now,
+        parser: &mut FrameParser,
+        bytes: &[u8],
+        at_end: bool,
+    ) {
+        self.stats.rx_bytes += bytes.len() as u64;
+        parser.push(bytes);
+        loop {
+            let item = if at_end {
+                parser.next_at_end()
+            } else {
+                parser.next()
+            };
+            match item {
+                None => break,
+                Some(Ok(frame)) => self.receive(now, &frame),
+                Some(Err(e)) => self.count_error(&e),
+            }
+        }
+    }
+
+    fn count_error(&mut self, e: &FrameError) {
+        let s = &mut self.stats;
+        match e {
+            FrameError::Garbage(n) => s.garbage_bytes += *n as u64,
+            FrameError::BadCrc { .. } => s.crc_errors += 1,
+            FrameError::UnknownMessage(_) | FrameError::UnsupportedFlags(_) => {
+                s.unknown_messages += 1
+            }
+            FrameError::Truncated { .. } => s.truncated += 1,
+        }
+    }
+
+    /// Handles one frame.
+    pub fn receive(&mut self, now: Now, frame: &Frame) {
+        let h = frame.header;
+        if h.sysid == self.system_id && h.compid == self.component_id {
+            return; // our own frames echoed back
+        }
+        self.stats.rx_frames += 1;
+        self.stats
+            .streams
+            .entry((h.sysid, h.compid))
+            .or_default()
+            .record(h.seq);
+        let signed = match &mut self.signing {
+            None => true,
+            Some(s) => match s.check(frame, now.unix) {
+                Ok(v) => v == Verdict::Signed,
+                Err(_) => {
+                    self.stats.refused = s.refusals();
+                    return;
+                }
+            },
+        };
+        let msg = match frame.message() {
+            Ok(m) => m,
+            Err(DecodeError::UnknownMessage(_)) => {
+                self.stats.unknown_messages += 1;
+                return;
+            }
+            Err(_) => {
+                self.stats.decode_errors += 1;
+                return;
+            }
+        };
+        self.dispatch(now, h, signed, msg);
+    }
+
+    fn dispatch(&mut self, now: Now, h: Header, signed: bool, msg: Message) {
+        let us = self.system_id;
+        let ack = |command| AckTarget {
+            command,
+            sysid: h.sysid,
+            compid: h.compid,
+        };
+        match msg {
+            Message::CommandLong(c) if for_us(c.target_system, us) => {
+                self.command(
+                    now,
+                    ack(c.command),
+                    command_from(c.command, c.params[0], c.params[1]),
+                );
+            }
+            Message::CommandInt(c) if for_us(c.target_system, us) => {
+                self.command(
+                    now,
+                    ack(c.command),
+                    command_from(c.command, c.params[0], c.params[1]),
+                );
+            }
+            Message::Common(m) => match *m {
+                MavMessage::HEARTBEAT(hb) if hb.mavtype == MavType::MAV_TYPE_GCS && signed => {
+                    self.uplink.push(Uplink::GcsHeartbeat { sysid: h.sysid });
+                    if let Some(GcsEvent::Connected { sysid }) =
+                        self.gcs.heartbeat(h.sysid, now.mono)
+                    {
+                        self.uplink.push(Uplink::GcsConnected { sysid });
+                    }
+                }
+                MavMessage::RC_CHANNELS_OVERRIDE(rc) if for_us(rc.target_system, us) => {
+                    let o = self.rc.apply(&raw_channels(&rc), now.mono);
+                    self.uplink.push(Uplink::RcOverride(o));
+                }
+                // Superseded messages, still sent by older ground stations.
+                #[allow(deprecated)]
+                MavMessage::SET_MODE(m) if for_us(m.target_system, us) => {
+                    let mode = crate::telemetry::RoverMode::from_custom_mode(m.custom_mode);
+                    self.uplink.push(Uplink::Command(CommandRequest {
+                        command: Command::SetMode(mode),
+                        ack: Some(ack(11)),
+                    }));
+                }
+                #[allow(deprecated)]
+                MavMessage::MISSION_SET_CURRENT(m) if for_us(m.target_system, us) => {
+                    self.uplink.push(Uplink::Command(CommandRequest {
+                        command: Command::JumpToTask(m.seq),
+                        ack: None,
+                    }));
+                }
+                MavMessage::PARAM_REQUEST_LIST(m) if for_us(m.target_system, us) => {
+                    self.param_stream = (0..self.params.len()).collect();
+                    self.stream_params(now);
+                }
+                MavMessage::PARAM_REQUEST_READ(m) if for_us(m.target_system, us) => {
+                    let index = if m.param_index >= 0 {
+                        Some(m.param_index as usize).filter(|&i| i < self.params.len())
+                    } else {
+                        self.params
+                            .index_of(m.param_id.to_str().unwrap_or_default())
+                    };
+                    if let Some(i) = index {
+                        self.send_param(now, i);
+                    }
+                }
+                MavMessage::PARAM_SET(m) if for_us(m.target_system, us) => {
+                    let name = m.param_id.to_str().unwrap_or_default().to_owned();
+                    self.param_set(now, &name, m.param_value);
+                }
+                _ => {}
+            },
+            _ => {}
+        }
+    }
+
+    fn command(&mut self, now: Now, target: AckTarget, c: Result<Command, CommandResult>) {
+        match c {
+            Ok(command) => self.uplink.push(Uplink::Command(CommandRequest {
+                command,
+                ack: Some(target),
+            })),
+            Err(result) => self.send_ack(now, target, result),
+        }
+    }
+
+    fn send_ack(&mut self, now: Now, target: AckTarget, result: CommandResult) {
+        let m = CommandAck::new(target.command, result, target.sysid, target.compid);
+        self.send(now, &Message::CommandAck(m));
+    }
+
+    fn param_set(&mut self, now: Now, name: &str, value: f32) {
+        match self.params.set(name, value) {
+            Ok(index) => {
+                self.send_param(now, index);
+                self.uplink.push(Uplink::ParamChanged {
+                    index: index as u16,
+                    name: name.to_owned(),
+                    value,
+                });
+            }
+            Err(ParamError::Unknown(_)) => {
+                self.status(now, Severity::Warning, &format!("no parameter {name}"));
+            }
+            Err(e) => {
+                if let Some(i) = self.params.index_of(name) {
+                    self.send_param(now, i);
+                }
+                self.status(now, Severity::Warning, &e.to_string());
+            }
+        }
+    }
+
+    fn send_param(&mut self, now: Now, index: usize) {
+        let Some(p) = self.params.get(index) else {
+            return;
+        };
+        let m = MavMessage::PARAM_VALUE(PARAM_VALUE_DATA {
+            param_value: p.value(),
+            param_count: self.params.len() as u16,
+            param_index: index as u16,
+            param_id: p.name().into(),
+            param_type: param_type(p.ty()),
+        });
+        self.send(now, &m.into());
+    }
+
+    fn stream_params(&mut self, now: Now) {
+        for _ in 0..self.param_burst {
+            let Some(i) = self.param_stream.pop_front() else {
+                break;
+            };
+            self.send_param(now, i);
+        }
+    }
+
+    fn status(&mut self, now: Now, severity: Severity, text: &str) {
+        self.status_id = self.status_id.wrapping_add(1);
+        for m in status_text(severity, text, self.status_id) {
+            self.send(now, &m);
+        }
+    }
+
+    /// Frames and sends a message (signed when a key is configured).
+    pub fn send(&mut self, now: Now, msg: &Message) {
+        let header = Header {
+            seq: self.seq,
+            sysid: self.system_id,
+            compid: self.component_id,
+        };
+        let payload = msg.encode();
+        let frame = match &mut self.signing {
+            Some(s) => {
+                let mut sign = |part: &[u8]| s.sign(now.unix, part);
+                encode_v2(header, msg.id(), &payload, Some(&mut sign))
+            }
+            None => encode_v2(header, msg.id(), &payload, None),
+        };
+        if let Ok(bytes) = frame {
+            self.seq = self.seq.wrapping_add(1);
+            self.stats.tx_frames += 1;
+            self.stats.tx_bytes += bytes.len() as u64;
+            self.out.push(bytes);
+        }
+    }
+
+    /// Handles one item from the owner.
+    pub fn downlink(&mut self, now: Now, d: Downlink) {
+        match d {
+            Downlink::Telemetry(t) => self.telemetry = *t,
+            Downlink::StatusText { severity, text } => self.status(now, severity, &text),
+            Downlink::TackEvent(e) => self.send(now, &Message::TackEvent(e)),
+            Downlink::CommandAck { target, result } => self.send_ack(now, target, result),
+            Downlink::ParamUpdate { name, value } => match self.params.set(&name, value) {
+                Ok(i) => self.send_param(now, i),
+                Err(e) => self.status(now, Severity::Error, &e.to_string()),
+            },
+            Downlink::Message(m) => self.send(now, &m),
+        }
+    }
+
+    /// Periodic work: telemetry due, the parameter stream, ground-station loss, RC override
+    /// expiry, rates, timestamp persistence. Call it often (every 10 ms or so).
+    pub fn poll(&mut self, now: Now) {
+        for m in self.encoder.poll(now.mono, &self.telemetry) {
+            self.send(now, &m);
+        }
+        self.stream_params(now);
+        for e in self.gcs.poll(now.mono) {
+            if let GcsEvent::Lost { sysid } = e {
+                self.uplink.push(Uplink::GcsLost { sysid });
+            }
+        }
+        if self.rc.expire(now.mono) {
+            self.uplink.push(Uplink::RcOverrideExpired);
+        }
+        self.stats.gcs = self
+            .gcs
+            .peers()
+            .map(|(sysid, p)| (sysid, now.mono.saturating_sub(p.last_seen)))
+            .collect();
+        if let Some(s) = &mut self.signing {
+            self.stats.refused = s.refusals();
+            if let Err(e) = s.maybe_persist(now.mono) {
+                let text = format!("signing timestamp not saved: {e}");
+                self.status(now, Severity::Error, &text);
+            }
+        }
+        self.rates.update(now.mono, &mut self.stats);
+    }
+
+    /// At shutdown: persists the signing timestamp.
+    pub fn shutdown(&mut self) -> std::io::Result<()> {
+        match &mut self.signing {
+            Some(s) => s.persist(),
+            None => Ok(()),
+        }
+    }
+}
+
+fn raw_channels(rc: &RC_CHANNELS_OVERRIDE_DATA) -> [u16; 18] {
+    [
+        rc.chan1_raw,
+        rc.chan2_raw,
+        rc.chan3_raw,
+        rc.chan4_raw,
+        rc.chan5_raw,
+        rc.chan6_raw,
+        rc.chan7_raw,
+        rc.chan8_raw,
+        rc.chan9_raw,
+        rc.chan10_raw,
+        rc.chan11_raw,
+        rc.chan12_raw,
+        rc.chan13_raw,
+        rc.chan14_raw,
+        rc.chan15_raw,
+        rc.chan16_raw,
+        rc.chan17_raw,
+        rc.chan18_raw,
+    ]
+}
+
+fn param_type(t: crate::params::ParamType) -> MavParamType {
+    use crate::params::ParamType as P;
+    match t {
+        P::U8 => MavParamType::MAV_PARAM_TYPE_UINT8,
+        P::I8 => MavParamType::MAV_PARAM_TYPE_INT8,
+        P::U16 => MavParamType::MAV_PARAM_TYPE_UINT16,
+        P::I16 => MavParamType::MAV_PARAM_TYPE_INT16,
+        P::U32 => MavParamType::MAV_PARAM_TYPE_UINT32,
+        P::I32 => MavParamType::MAV_PARAM_TYPE_INT32,
+        P::F32 => MavParamType::MAV_PARAM_TYPE_REAL32,
+    }
+}

@@ -1,0 +1,254 @@
+//! The running link: tokio tasks around a [`LinkCore`], and the channel API its owner uses.
+//!
+//! ```text
+//! transports ──Inbound──▶ link task (LinkCore) ──Uplink (bounded, try_send)──▶ owner
+//!            ◀──frames───            ▲
+//!                                    └──Downlink (bounded; owner try_sends, drops counted)── owner
+//! ```
+//! The owner never awaits: it sends with [`DownlinkSender::send`] (non-blocking) and drains
+//! [`LinkHandle::uplink`] with `try_recv`. A flood of inbound packets fills the uplink channel,
+//! whose lossy items (RC overrides, heartbeats) are then dropped and counted, while commands and
+//! parameter changes wait in a queue inside the link task.
+
+use std::collections::VecDeque;
+use std::future::Future;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::{Duration, SystemTime, UNIX_EPOCH};
+
+use tokio::sync::{mpsc, watch};
+use tokio::task::JoinHandle;
+use tokio::time::{Instant, MissedTickBehavior};
+
+use crate::address::LinkAddress;
+use crate::core::{Downlink, LinkConfig, LinkCore, Now};
+use crate::parser::FrameParser;
+use crate::signing::Signing;
+use crate::stats::LinkStats;
+use crate::telemetry::Telemetry;
+use crate::transport::{self, Inbound, OpenError, Transport, Writer};
+use crate::uplink::Uplink;
+
+/// Capacity of the uplink and downlink channels.
+pub const CHANNEL_CAPACITY: usize = 256;
+/// Most commands and parameter changes held while the owner's channel is full.
+const PENDING_CAPACITY: usize = 1024;
+/// Period of the link task's poll (telemetry schedule, timeouts).
+const POLL_PERIOD: Duration = Duration::from_millis(10);
+
+/// Why a link could not start.
+#[derive(Debug, thiserror::Error)]
+pub enum StartError {
+    /// A transport could not be opened.
+    #[error(transparent)]
+    Open(#[from] OpenError),
+}
+
+/// The owner's sending side: never blocks; drops (and counts) when the link lags.
+#[derive(Debug, Clone)]
+pub struct DownlinkSender {
+    tx: mpsc::Sender<Downlink>,
+    dropped: Arc<AtomicU64>,
+}
+
+impl DownlinkSender {
+    /// Queues an item; false (and counted) when the channel is full or the link stopped.
+    pub fn send(&self, d: Downlink) -> bool {
+        let ok = self.tx.try_send(d).is_ok();
+        if !ok {
+            self.dropped.fetch_add(1, Ordering::Relaxed);
+        }
+        ok
+    }
+
+    /// Queues the latest telemetry.
+    pub fn telemetry(&self, t: Telemetry) -> bool {
+        self.send(Downlink::Telemetry(Box::new(t)))
+    }
+
+    /// Items dropped so far.
+    pub fn dropped(&self) -> u64 {
+        self.dropped.load(Ordering::Relaxed)
+    }
+}
+
+/// What the owner holds of a running link.
+#[derive(Debug)]
+pub struct LinkHandle {
+    /// Commands and events from the ground (drain with `try_recv`).
+    pub uplink: mpsc::Receiver<Uplink>,
+    /// Telemetry and events to the ground.
+    pub downlink: DownlinkSender,
+    /// Statistics, refreshed every poll (10 ms).
+    pub stats: watch::Receiver<LinkStats>,
+}
+
+/// Starts links.
+#[derive(Debug, Clone, Copy)]
+pub struct LinkServer;
+
+fn unix_now() -> Duration {
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .unwrap_or_default()
+}
+
+impl LinkServer {
+    /// Opens every address, then starts the link on them (see [`start`](Self::start)).
+    pub async fn open(
+        config: LinkConfig,
+        signing: Option<Signing>,
+        addresses: &[LinkAddress],
+        shutdown: impl Future<Output = ()> + Send + 'static,
+    ) -> Result<(LinkHandle, JoinHandle<()>), StartError> {
+        let mut transports = Vec::with_capacity(addresses.len());
+        for a in addresses {
+            transports.push(Transport::open(a).await?);
+        }
+        Ok(Self::start(config, signing, transports, shutdown))
+    }
+
+    /// Starts the link on already opened transports (tests bind port 0). Must be called within
+    /// a tokio runtime. The task ends when `shutdown` completes, or when the owner drops both
+    /// channel ends; it persists the signing timestamp on the way out.
+    pub fn start(
+        config: LinkConfig,
+        signing: Option<Signing>,
+        transports: Vec<Transport>,
+        shutdown: impl Future<Output = ()> + Send + 'static,
+    ) -> (LinkHandle, JoinHandle<()>) {
+        let (in_tx, in_rx) = mpsc::channel(CHANNEL_CAPACITY);
+        let writers: Vec<Writer> = transports
+            .into_iter()
+            .enumerate()
+            .map(|(i, t)| transport::spawn(i, t, in_tx.clone()))
+            .collect();
+        drop(in_tx);
+        let (up_tx, up_rx) = mpsc::channel(CHANNEL_CAPACITY);
+        let (down_tx, down_rx) = mpsc::channel(CHANNEL_CAPACITY);
+        let (stats_tx, stats_rx) = watch::channel(LinkStats::default());
+        let dropped = Arc::new(AtomicU64::new(0));
+        let task = LinkTask {
+            core: LinkCore::new(config, signing),
+            parsers: (0..writers.len()).map(|_| FrameParser::new()).collect(),
+            writers,
+            up_tx,
+            pending: VecDeque::new(),
+            stats_tx,
+            dropped: dropped.clone(),
+            start: Instant::now(),
+        };
+        let handle = tokio::spawn(task.run(in_rx, down_rx, shutdown));
+        let link = LinkHandle {
+            uplink: up_rx,
+            downlink: DownlinkSender {
+                tx: down_tx,
+                dropped,
+            },
+            stats: stats_rx,
+        };
+        (link, handle)
+    }
+}
+
+struct LinkTask {
+    core: LinkCore,
+    writers: Vec<Writer>,
+    parsers: Vec<FrameParser>,
+    up_tx: mpsc::Sender<Uplink>,
+    pending: VecDeque<Uplink>,
+    stats_tx: watch::Sender<LinkStats>,
+    dropped: Arc<AtomicU64>,
+    start: Instant,
+}
+
+impl LinkTask {
+    fn now(&self) -> Now {
+        Now {
+            mono: self.start.elapsed(),
+            unix: unix_now(),
+        }
+    }
+
+    async fn run(
+        mut self,
+        mut inbound: mpsc::Receiver<Inbound>,
+        mut downlink: mpsc::Receiver<Downlink>,
+        shutdown: impl Future<Output = ()> + Send + 'static,
+    ) {
+        let mut tick = tokio::time::interval(POLL_PERIOD);
+        tick.set_missed_tick_behavior(MissedTickBehavior::Delay);
+        let mut shutdown = std::pin::pin!(shutdown);
+        let mut downlink_open = true;
+        loop {
+            tokio::select! {
+                () = &mut shutdown => break,
+                Some(inb) = inbound.recv() => self.inbound(inb),
+                d = downlink.recv(), if downlink_open => match d {
+                    Some(d) => { let now = self.now(); self.core.downlink(now, d); }
+                    None => downlink_open = false,
+                },
+                _ = tick.tick() => {
+                    let now = self.now();
+                    self.core.poll(now);
+                    self.core.stats_mut().downlink_dropped = self.dropped.load(Ordering::Relaxed);
+                    self.stats_tx.send_replace(self.core.stats().clone());
+                    if !downlink_open && self.up_tx.is_closed() {
+                        break;
+                    }
+                }
+            }
+            self.flush();
+        }
+        let _ = self.core.shutdown();
+        self.flush();
+    }
+
+    fn inbound(&mut self, inb: Inbound) {
+        let now = self.now();
+        let Some(parser) = self.parsers.get_mut(inb.transport) else {
+            return;
+        };
+        if let (Some(peer), Some(w)) = (inb.peer, self.writers.get_mut(inb.transport)) {
+            w.saw_peer(peer);
+        }
+        // A datagram is complete; a serial read is part of a stream.
+        let at_end = inb.peer.is_some();
+        self.core.receive_bytes(now, parser, &inb.bytes, at_end);
+    }
+
+    fn flush(&mut self) {
+        for bytes in self.core.take_outgoing() {
+            let mut dropped = 0;
+            for w in &self.writers {
+                dropped += w.send(&bytes);
+            }
+            self.core.stats_mut().tx_dropped += dropped;
+        }
+        let mut lost = 0u64;
+        while let Some(u) = self.pending.pop_front() {
+            if let Err(e) = self.up_tx.try_send(u) {
+                self.pending.push_front(e.into_inner());
+                break;
+            }
+        }
+        for u in self.core.take_uplink() {
+            if !self.pending.is_empty() {
+                if u.is_lossy() || self.pending.len() >= PENDING_CAPACITY {
+                    lost += 1;
+                } else {
+                    self.pending.push_back(u);
+                }
+                continue;
+            }
+            match self.up_tx.try_send(u) {
+                Ok(()) => {}
+                Err(mpsc::error::TrySendError::Full(u)) if !u.is_lossy() => {
+                    self.pending.push_back(u)
+                }
+                Err(_) => lost += 1,
+            }
+        }
+        self.core.stats_mut().uplink_dropped += lost;
+    }
+}

@@ -1,0 +1,163 @@
+//! Link statistics: frames and bytes each way, errors, refusals, loss from sequence numbers,
+//! rates, and drops at the channels.
+
+use std::collections::BTreeMap;
+use std::time::Duration;
+
+use crate::signing::RefusalCounts;
+
+/// Received and lost frames of one (sysid, compid) sender, from its sequence numbers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct StreamStats {
+    /// Frames received.
+    pub received: u64,
+    /// Frames missing between those received (sequence gaps).
+    pub lost: u64,
+    last_seq: Option<u8>,
+}
+
+impl StreamStats {
+    /// Records a frame with sequence number `seq`.
+    pub fn record(&mut self, seq: u8) {
+        if let Some(last) = self.last_seq {
+            self.lost += u64::from(seq.wrapping_sub(last.wrapping_add(1)));
+        }
+        self.last_seq = Some(seq);
+        self.received += 1;
+    }
+
+    /// Lost / (received + lost), 0 when nothing came.
+    pub fn loss_ratio(&self) -> f64 {
+        let total = self.received + self.lost;
+        if total == 0 {
+            0.0
+        } else {
+            self.lost as f64 / total as f64
+        }
+    }
+}
+
+/// A snapshot of a link's counters.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct LinkStats {
+    /// Frames received with a good checksum.
+    pub rx_frames: u64,
+    /// Bytes received.
+    pub rx_bytes: u64,
+    /// Frames sent.
+    pub tx_frames: u64,
+    /// Bytes sent.
+    pub tx_bytes: u64,
+    /// Frames with a bad checksum.
+    pub crc_errors: u64,
+    /// Bytes skipped while searching for a frame start.
+    pub garbage_bytes: u64,
+    /// Frames of a message id the dialect does not know.
+    pub unknown_messages: u64,
+    /// Frames cut short.
+    pub truncated: u64,
+    /// Frames whose payload did not decode (e.g. an invalid enum value).
+    pub decode_errors: u64,
+    /// Frames refused by the signing policy, by reason.
+    pub refused: RefusalCounts,
+    /// Per (sysid, compid) sender: received and lost frames.
+    pub streams: BTreeMap<(u8, u8), StreamStats>,
+    /// Telemetry or events the owner could not queue (downlink channel full).
+    pub downlink_dropped: u64,
+    /// Uplink items dropped because the owner did not drain its channel.
+    pub uplink_dropped: u64,
+    /// Frames a transport could not take (socket or serial queue full).
+    pub tx_dropped: u64,
+    /// Received bytes per second over the last second.
+    pub rx_bytes_per_s: f64,
+    /// Sent bytes per second over the last second.
+    pub tx_bytes_per_s: f64,
+    /// Received frames per second over the last second.
+    pub rx_frames_per_s: f64,
+    /// Sent frames per second over the last second.
+    pub tx_frames_per_s: f64,
+    /// Ground stations seen: system id and time since their last heartbeat.
+    pub gcs: Vec<(u8, Duration)>,
+}
+
+impl LinkStats {
+    /// Frames lost over all senders.
+    pub fn lost_frames(&self) -> u64 {
+        self.streams.values().map(|s| s.lost).sum()
+    }
+}
+
+/// Computes the per-second rates from counters sampled at least a second apart.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct RateMeter {
+    at: Option<Duration>,
+    rx_bytes: u64,
+    tx_bytes: u64,
+    rx_frames: u64,
+    tx_frames: u64,
+}
+
+impl RateMeter {
+    pub(crate) fn update(&mut self, now: Duration, s: &mut LinkStats) {
+        let Some(at) = self.at else {
+            *self = Self {
+                at: Some(now),
+                ..Self::snapshot(s)
+            };
+            return;
+        };
+        let dt = now.saturating_sub(at).as_secs_f64();
+        if dt < 1.0 {
+            return;
+        }
+        s.rx_bytes_per_s = (s.rx_bytes - self.rx_bytes) as f64 / dt;
+        s.tx_bytes_per_s = (s.tx_bytes - self.tx_bytes) as f64 / dt;
+        s.rx_frames_per_s = (s.rx_frames - self.rx_frames) as f64 / dt;
+        s.tx_frames_per_s = (s.tx_frames - self.tx_frames) as f64 / dt;
+        *self = Self {
+            at: Some(now),
+            ..Self::snapshot(s)
+        };
+    }
+
+    fn snapshot(s: &LinkStats) -> Self {
+        Self {
+            at: None,
+            rx_bytes: s.rx_bytes,
+            tx_bytes: s.tx_bytes,
+            rx_frames: s.rx_frames,
+            tx_frames: s.tx_frames,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn loss_from_sequence_gaps_with_wrap() {
+        let mut s = StreamStats::default();
+        for seq in [250u8, 251, 253, 254, 255, 0, 3] {
+            s.record(seq);
+        }
+        assert_eq!(s.received, 7);
+        assert_eq!(s.lost, 1 + 2);
+        assert!((s.loss_ratio() - 0.3).abs() < 1e-9);
+    }
+
+    #[test]
+    fn rates_over_a_second() {
+        let mut m = RateMeter::default();
+        let mut s = LinkStats::default();
+        m.update(Duration::ZERO, &mut s);
+        s.tx_bytes = 500;
+        s.tx_frames = 10;
+        m.update(Duration::from_millis(500), &mut s);
+        assert_eq!(s.tx_bytes_per_s, 0.0, "not yet a second");
+        s.tx_bytes = 1000;
+        m.update(Duration::from_secs(2), &mut s);
+        assert_eq!(s.tx_bytes_per_s, 500.0);
+        assert_eq!(s.tx_frames_per_s, 5.0);
+    }
+}

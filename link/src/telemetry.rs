@@ -1,0 +1,888 @@
+//! What the boat reports, as plain data the autopilot fills, and the encoder that turns it into
+//! MAVLink messages at configured rates.
+//!
+//! | data | message(s) | default rate |
+//! |---|---|---|
+//! | mode, armed, status | HEARTBEAT (MAV_TYPE_SURFACE_BOAT, MAV_AUTOPILOT_ARDUPILOTMEGA, Rover mode numbers) | 1 Hz |
+//! | position | GLOBAL_POSITION_INT | 2 Hz |
+//! | gps | GPS_RAW_INT | 1 Hz |
+//! | attitude | ATTITUDE | 2 Hz |
+//! | position + attitude + sheet | VFR_HUD | 1 Hz |
+//! | wind | WIND | 1 Hz |
+//! | health, battery | SYS_STATUS | 1 Hz; BATTERY_STATUS 0.2 Hz |
+//! | servos | SERVO_OUTPUT_RAW | 2 Hz |
+//! | nav | NAV_CONTROLLER_OUTPUT | 1 Hz |
+//! | mission | MISSION_CURRENT | 1 Hz |
+//! | sailing | WINDWARD_SAILING_STATE | 2 Hz |
+//! | procedures | WINDWARD_PROCEDURE, one per procedure | 0.2 Hz, and at once on a change |
+//!
+//! About 650 B/s unsigned, 950 B/s signed: within a 57,600-baud radio's budget.
+
+use std::time::Duration;
+
+use mavlink::dialects::common::{
+    ATTITUDE_DATA, BATTERY_STATUS_DATA, GLOBAL_POSITION_INT_DATA, GPS_RAW_INT_DATA, GpsFixType,
+    HEARTBEAT_DATA, MISSION_CURRENT_DATA, MavAutopilot, MavBatteryFault, MavBatteryFunction,
+    MavBatteryType, MavMessage, MavModeFlag, MavSeverity, MavState, MavSysStatusSensor,
+    MavSysStatusSensorExtended, MavType, MissionState, NAV_CONTROLLER_OUTPUT_DATA,
+    SERVO_OUTPUT_RAW_DATA, STATUSTEXT_DATA, SYS_STATUS_DATA, VFR_HUD_DATA,
+};
+
+use crate::dialect::{Message, Procedure, SailingState, Wind};
+use crate::rc::RcChannels;
+
+/// A mode, numbered as ArduPilot Rover numbers its modes in HEARTBEAT.custom_mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum RoverMode {
+    /// 0: a human (RC or a ground station's override) steers.
+    #[default]
+    Manual,
+    /// 4: stop and hold (for a sailboat: head to wind or drift).
+    Hold,
+    /// 5: loiter around a point.
+    Loiter,
+    /// 10: the mission.
+    Auto,
+    /// 11: return to launch.
+    Rtl,
+    /// 15: guided by a ground station.
+    Guided,
+    /// Another custom mode number.
+    Other(u32),
+}
+
+impl RoverMode {
+    /// The custom_mode number.
+    pub fn custom_mode(self) -> u32 {
+        match self {
+            Self::Manual => 0,
+            Self::Hold => 4,
+            Self::Loiter => 5,
+            Self::Auto => 10,
+            Self::Rtl => 11,
+            Self::Guided => 15,
+            Self::Other(n) => n,
+        }
+    }
+
+    /// From a custom_mode number.
+    pub fn from_custom_mode(n: u32) -> Self {
+        match n {
+            0 => Self::Manual,
+            4 => Self::Hold,
+            5 => Self::Loiter,
+            10 => Self::Auto,
+            11 => Self::Rtl,
+            15 => Self::Guided,
+            n => Self::Other(n),
+        }
+    }
+
+    /// HEARTBEAT.base_mode flags for this mode, as ArduPilot Rover sets them.
+    pub fn base_mode(self, armed: bool) -> u8 {
+        let mut f = MavModeFlag::MAV_MODE_FLAG_CUSTOM_MODE_ENABLED;
+        f |= match self {
+            Self::Manual => MavModeFlag::MAV_MODE_FLAG_MANUAL_INPUT_ENABLED,
+            Self::Hold => MavModeFlag::MAV_MODE_FLAG_STABILIZE_ENABLED,
+            Self::Loiter | Self::Auto | Self::Rtl | Self::Guided => {
+                MavModeFlag::MAV_MODE_FLAG_AUTO_ENABLED
+                    | MavModeFlag::MAV_MODE_FLAG_GUIDED_ENABLED
+                    | MavModeFlag::MAV_MODE_FLAG_STABILIZE_ENABLED
+            }
+            Self::Other(_) => MavModeFlag::empty(),
+        };
+        if armed {
+            f |= MavModeFlag::MAV_MODE_FLAG_SAFETY_ARMED;
+        }
+        f.bits()
+    }
+}
+
+/// HEARTBEAT.system_status.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum SystemStatus {
+    /// Booting.
+    Boot,
+    /// Ready, not sailing.
+    Standby,
+    /// Sailing.
+    #[default]
+    Active,
+    /// A failsafe is in force.
+    Critical,
+    /// Emergency.
+    Emergency,
+}
+
+/// Mode and state for HEARTBEAT.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Status {
+    /// The mode.
+    pub mode: RoverMode,
+    /// Whether the actuators are live.
+    pub armed: bool,
+    /// System status.
+    pub system_status: SystemStatus,
+}
+
+/// Fused position and velocity (GLOBAL_POSITION_INT).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Position {
+    /// Latitude, deg.
+    pub lat_deg: f64,
+    /// Longitude, deg.
+    pub lon_deg: f64,
+    /// Heading, deg compass.
+    pub heading_deg: f32,
+    /// Velocity north, m/s.
+    pub v_north: f32,
+    /// Velocity east, m/s.
+    pub v_east: f32,
+}
+
+/// GPS fix quality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum GpsFix {
+    /// No receiver.
+    NoGps,
+    /// Receiver, no fix.
+    #[default]
+    NoFix,
+    /// 2D fix.
+    Fix2d,
+    /// 3D fix.
+    Fix3d,
+}
+
+/// The receiver's raw solution (GPS_RAW_INT).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GpsRaw {
+    /// Fix quality.
+    pub fix: GpsFix,
+    /// Latitude, deg.
+    pub lat_deg: f64,
+    /// Longitude, deg.
+    pub lon_deg: f64,
+    /// Speed over ground, m/s.
+    pub speed: f32,
+    /// Course over ground, deg.
+    pub course_deg: f32,
+    /// Horizontal dilution of precision, None when unknown.
+    pub hdop: Option<f32>,
+    /// Satellites used, None when unknown.
+    pub satellites: Option<u8>,
+}
+
+/// Attitude (ATTITUDE): roll, pitch, heading and yaw rate.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Attitude {
+    /// Roll (heel), deg, positive to starboard.
+    pub roll_deg: f32,
+    /// Pitch, deg, positive bow up.
+    pub pitch_deg: f32,
+    /// Heading, deg compass.
+    pub heading_deg: f32,
+    /// Yaw rate, deg/s, positive clockwise.
+    pub yaw_rate_dps: f32,
+}
+
+/// Battery and load (SYS_STATUS, BATTERY_STATUS).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Power {
+    /// Battery voltage, V.
+    pub voltage: f32,
+    /// Current, A, None when not measured.
+    pub current: Option<f32>,
+    /// Remaining charge, %, None when unknown.
+    pub remaining_pct: Option<u8>,
+    /// Processor load, % (0..100).
+    pub load_pct: f32,
+}
+
+/// Sensor health for SYS_STATUS: each present sensor and whether it is healthy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Health {
+    /// GPS present / healthy.
+    pub gps: Option<bool>,
+    /// Compass or IMU present / healthy.
+    pub compass: Option<bool>,
+}
+
+/// Actuator outputs (SERVO_OUTPUT_RAW), pulse widths in us.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Servos {
+    /// Rudder pulse, us.
+    pub rudder_us: u16,
+    /// Sheet (sail winch) pulse, us.
+    pub sheet_us: u16,
+}
+
+/// Navigation (NAV_CONTROLLER_OUTPUT).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Nav {
+    /// Heading the helm is steering, deg.
+    pub nav_bearing_deg: f32,
+    /// Bearing to the target waypoint, deg.
+    pub target_bearing_deg: f32,
+    /// Distance to the waypoint, m.
+    pub wp_distance_m: f32,
+    /// Cross-track error, m.
+    pub xtrack_error_m: f32,
+}
+
+/// Mission progress (MISSION_CURRENT).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct MissionProgress {
+    /// Current task index.
+    pub current: u16,
+    /// Number of tasks.
+    pub total: u16,
+    /// Whether the mission is running (Auto).
+    pub active: bool,
+}
+
+/// Everything the boat reports periodically. The owner fills what it has; None is not sent.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Telemetry {
+    /// Time since boot, ms.
+    pub time_boot_ms: u32,
+    /// Mode and state.
+    pub status: Status,
+    /// Fused position.
+    pub position: Option<Position>,
+    /// Raw GPS.
+    pub gps: Option<GpsRaw>,
+    /// Attitude.
+    pub attitude: Option<Attitude>,
+    /// True wind: direction (from) and speed.
+    pub wind: Option<Wind>,
+    /// Battery and load.
+    pub power: Option<Power>,
+    /// Sensor health.
+    pub health: Health,
+    /// Actuator outputs.
+    pub servos: Option<Servos>,
+    /// Navigation.
+    pub nav: Option<Nav>,
+    /// Mission progress.
+    pub mission: Option<MissionProgress>,
+    /// Sailing state (WINDWARD_SAILING_STATE).
+    pub sailing: Option<SailingState>,
+    /// The selector's procedure list, in its current order (WINDWARD_PROCEDURE each).
+    pub procedures: Vec<Procedure>,
+}
+
+/// Rates, Hz; 0 turns a stream off.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TelemetryRates {
+    /// HEARTBEAT.
+    pub heartbeat: f32,
+    /// GLOBAL_POSITION_INT.
+    pub position: f32,
+    /// GPS_RAW_INT.
+    pub gps: f32,
+    /// ATTITUDE.
+    pub attitude: f32,
+    /// VFR_HUD.
+    pub vfr_hud: f32,
+    /// WIND.
+    pub wind: f32,
+    /// SYS_STATUS.
+    pub sys_status: f32,
+    /// BATTERY_STATUS.
+    pub battery: f32,
+    /// SERVO_OUTPUT_RAW.
+    pub servos: f32,
+    /// NAV_CONTROLLER_OUTPUT.
+    pub nav: f32,
+    /// MISSION_CURRENT.
+    pub mission: f32,
+    /// WINDWARD_SAILING_STATE.
+    pub sailing: f32,
+    /// WINDWARD_PROCEDURE (the whole list).
+    pub procedures: f32,
+}
+
+impl Default for TelemetryRates {
+    fn default() -> Self {
+        Self {
+            heartbeat: 1.0,
+            position: 2.0,
+            gps: 1.0,
+            attitude: 2.0,
+            vfr_hud: 1.0,
+            wind: 1.0,
+            sys_status: 1.0,
+            battery: 0.2,
+            servos: 2.0,
+            nav: 1.0,
+            mission: 1.0,
+            sailing: 2.0,
+            procedures: 0.2,
+        }
+    }
+}
+
+const STREAMS: usize = 13;
+
+/// Turns [`Telemetry`] into messages when each stream is due.
+#[derive(Debug, Clone)]
+pub struct TelemetryEncoder {
+    periods: [Option<Duration>; STREAMS],
+    next_due: [Duration; STREAMS],
+    servo_channels: RcChannels,
+    last_procedures: Vec<Procedure>,
+}
+
+fn period(hz: f32) -> Option<Duration> {
+    (hz.is_finite() && hz > 0.0).then(|| Duration::from_secs_f32(1.0 / hz))
+}
+
+fn deg_e7(deg: f64) -> i32 {
+    (deg * 1e7).round() as i32
+}
+
+fn cdeg_heading(deg: f32) -> u16 {
+    (deg.rem_euclid(360.0) * 100.0).round() as u16 % 36000
+}
+
+impl TelemetryEncoder {
+    /// An encoder at `rates`; SERVO_OUTPUT_RAW puts the rudder and sheet on the servo outputs
+    /// numbered like `servo_channels` (1..=16).
+    pub fn new(rates: TelemetryRates, servo_channels: RcChannels) -> Self {
+        let r = rates;
+        let periods = [
+            r.heartbeat,
+            r.position,
+            r.gps,
+            r.attitude,
+            r.vfr_hud,
+            r.wind,
+            r.sys_status,
+            r.battery,
+            r.servos,
+            r.nav,
+            r.mission,
+            r.sailing,
+            r.procedures,
+        ]
+        .map(period);
+        Self {
+            periods,
+            next_due: [Duration::ZERO; STREAMS],
+            servo_channels,
+            last_procedures: Vec::new(),
+        }
+    }
+
+    /// The messages due at `now` (any monotonic clock) for the telemetry `t`.
+    pub fn poll(&mut self, now: Duration, t: &Telemetry) -> Vec<Message> {
+        let mut out = Vec::new();
+        let mut due = [false; STREAMS];
+        for (i, d) in due.iter_mut().enumerate() {
+            if let Some(p) = self.periods[i]
+                && now >= self.next_due[i]
+            {
+                *d = true;
+                // Keep the schedule, but never queue a burst after a pause.
+                self.next_due[i] = (self.next_due[i] + p).max(now);
+            }
+        }
+        if due[0] {
+            out.push(heartbeat(&t.status));
+        }
+        if due[1]
+            && let Some(p) = &t.position
+        {
+            out.push(global_position(t.time_boot_ms, p));
+        }
+        if due[2]
+            && let Some(g) = &t.gps
+        {
+            out.push(gps_raw(t.time_boot_ms, g));
+        }
+        if due[3]
+            && let Some(a) = &t.attitude
+        {
+            out.push(attitude(t.time_boot_ms, a));
+        }
+        if due[4] && (t.position.is_some() || t.attitude.is_some()) {
+            out.push(vfr_hud(t));
+        }
+        if due[5]
+            && let Some(w) = t.wind
+        {
+            out.push(Message::Wind(w));
+        }
+        if due[6] {
+            out.push(sys_status(t));
+        }
+        if due[7]
+            && let Some(p) = &t.power
+        {
+            out.push(battery(p));
+        }
+        if due[8]
+            && let Some(s) = &t.servos
+        {
+            out.push(self.servo_output(t.time_boot_ms, s));
+        }
+        if due[9]
+            && let Some(n) = &t.nav
+        {
+            out.push(nav(n));
+        }
+        if due[10]
+            && let Some(m) = &t.mission
+        {
+            out.push(mission(m));
+        }
+        if due[11]
+            && let Some(s) = t.sailing
+        {
+            out.push(Message::SailingState(s));
+        }
+        let changed = t.procedures != self.last_procedures;
+        if (due[12] || changed) && !t.procedures.is_empty() {
+            out.extend(t.procedures.iter().cloned().map(Message::Procedure));
+            self.last_procedures.clone_from(&t.procedures);
+        }
+        out
+    }
+
+    fn servo_output(&self, time_boot_ms: u32, s: &Servos) -> Message {
+        let mut raw = [0u16; 16];
+        for (ch, us) in [
+            (self.servo_channels.rudder, s.rudder_us),
+            (self.servo_channels.sheet, s.sheet_us),
+        ] {
+            if let Some(slot) = raw.get_mut(usize::from(ch).wrapping_sub(1)) {
+                *slot = us;
+            }
+        }
+        MavMessage::SERVO_OUTPUT_RAW(SERVO_OUTPUT_RAW_DATA {
+            time_usec: time_boot_ms.wrapping_mul(1000),
+            servo1_raw: raw[0],
+            servo2_raw: raw[1],
+            servo3_raw: raw[2],
+            servo4_raw: raw[3],
+            servo5_raw: raw[4],
+            servo6_raw: raw[5],
+            servo7_raw: raw[6],
+            servo8_raw: raw[7],
+            port: 0,
+            servo9_raw: raw[8],
+            servo10_raw: raw[9],
+            servo11_raw: raw[10],
+            servo12_raw: raw[11],
+            servo13_raw: raw[12],
+            servo14_raw: raw[13],
+            servo15_raw: raw[14],
+            servo16_raw: raw[15],
+        })
+        .into()
+    }
+}
+
+/// HEARTBEAT for a status.
+pub fn heartbeat(s: &Status) -> Message {
+    MavMessage::HEARTBEAT(HEARTBEAT_DATA {
+        custom_mode: s.mode.custom_mode(),
+        mavtype: MavType::MAV_TYPE_SURFACE_BOAT,
+        autopilot: MavAutopilot::MAV_AUTOPILOT_ARDUPILOTMEGA,
+        base_mode: MavModeFlag::from_bits_truncate(s.mode.base_mode(s.armed)),
+        system_status: match s.system_status {
+            SystemStatus::Boot => MavState::MAV_STATE_BOOT,
+            SystemStatus::Standby => MavState::MAV_STATE_STANDBY,
+            SystemStatus::Active => MavState::MAV_STATE_ACTIVE,
+            SystemStatus::Critical => MavState::MAV_STATE_CRITICAL,
+            SystemStatus::Emergency => MavState::MAV_STATE_EMERGENCY,
+        },
+        mavlink_version: 3,
+    })
+    .into()
+}
+
+fn global_position(time_boot_ms: u32, p: &Position) -> Message {
+    MavMessage::GLOBAL_POSITION_INT(GLOBAL_POSITION_INT_DATA {
+        time_boot_ms,
+        lat: deg_e7(p.lat_deg),
+        lon: deg_e7(p.lon_deg),
+        alt: 0,
+        relative_alt: 0,
+        vx: (p.v_north * 100.0).round() as i16,
+        vy: (p.v_east * 100.0).round() as i16,
+        vz: 0,
+        hdg: cdeg_heading(p.heading_deg),
+    })
+    .into()
+}
+
+fn gps_raw(time_boot_ms: u32, g: &GpsRaw) -> Message {
+    MavMessage::GPS_RAW_INT(GPS_RAW_INT_DATA {
+        time_usec: u64::from(time_boot_ms) * 1000,
+        lat: deg_e7(g.lat_deg),
+        lon: deg_e7(g.lon_deg),
+        eph: g
+            .hdop
+            .map_or(u16::MAX, |h| (h * 100.0).round().clamp(0.0, 65534.0) as u16),
+        epv: u16::MAX,
+        vel: (g.speed * 100.0).round().clamp(0.0, 65534.0) as u16,
+        cog: cdeg_heading(g.course_deg),
+        fix_type: match g.fix {
+            GpsFix::NoGps => GpsFixType::GPS_FIX_TYPE_NO_GPS,
+            GpsFix::NoFix => GpsFixType::GPS_FIX_TYPE_NO_FIX,
+            GpsFix::Fix2d => GpsFixType::GPS_FIX_TYPE_2D_FIX,
+            GpsFix::Fix3d => GpsFixType::GPS_FIX_TYPE_3D_FIX,
+        },
+        satellites_visible: g.satellites.unwrap_or(u8::MAX),
+        ..Default::default()
+    })
+    .into()
+}
+
+fn attitude(time_boot_ms: u32, a: &Attitude) -> Message {
+    let yaw = a.heading_deg.rem_euclid(360.0);
+    let yaw = if yaw > 180.0 { yaw - 360.0 } else { yaw };
+    MavMessage::ATTITUDE(ATTITUDE_DATA {
+        time_boot_ms,
+        roll: a.roll_deg.to_radians(),
+        pitch: a.pitch_deg.to_radians(),
+        yaw: yaw.to_radians(),
+        rollspeed: 0.0,
+        pitchspeed: 0.0,
+        yawspeed: a.yaw_rate_dps.to_radians(),
+    })
+    .into()
+}
+
+fn vfr_hud(t: &Telemetry) -> Message {
+    let speed = t.position.map_or(0.0, |p| p.v_north.hypot(p.v_east));
+    let heading = t
+        .attitude
+        .map(|a| a.heading_deg)
+        .or(t.position.map(|p| p.heading_deg));
+    let throttle = t.sailing.map_or(0.0, |s| s.sheet * 100.0);
+    MavMessage::VFR_HUD(VFR_HUD_DATA {
+        airspeed: t.sailing.map_or(0.0, |s| s.apparent_wind_speed),
+        groundspeed: speed,
+        alt: 0.0,
+        climb: 0.0,
+        heading: heading.map_or(0, |h| (h.rem_euclid(360.0).round() as i16) % 360),
+        throttle: throttle.round().clamp(0.0, 100.0) as u16,
+    })
+    .into()
+}
+
+fn sys_status(t: &Telemetry) -> Message {
+    let mut present = MavSysStatusSensor::empty();
+    let mut healthy = MavSysStatusSensor::empty();
+    for (flag, state) in [
+        (MavSysStatusSensor::MAV_SYS_STATUS_SENSOR_GPS, t.health.gps),
+        (
+            MavSysStatusSensor::MAV_SYS_STATUS_SENSOR_3D_MAG,
+            t.health.compass,
+        ),
+    ] {
+        if let Some(ok) = state {
+            present |= flag;
+            if ok {
+                healthy |= flag;
+            }
+        }
+    }
+    let p = t.power.unwrap_or_default();
+    MavMessage::SYS_STATUS(SYS_STATUS_DATA {
+        onboard_control_sensors_present: present,
+        onboard_control_sensors_enabled: present,
+        onboard_control_sensors_health: healthy,
+        load: (p.load_pct * 10.0).round().clamp(0.0, 1000.0) as u16,
+        voltage_battery: if t.power.is_some() {
+            (p.voltage * 1000.0).round().clamp(0.0, 65534.0) as u16
+        } else {
+            u16::MAX
+        },
+        current_battery: p
+            .current
+            .map_or(-1, |a| (a * 100.0).round().clamp(-32768.0, 32767.0) as i16),
+        battery_remaining: p.remaining_pct.map_or(-1, |r| r.min(100) as i8),
+        // The generated Default of a bitmask is its first flag, not empty.
+        onboard_control_sensors_present_extended: MavSysStatusSensorExtended::empty(),
+        onboard_control_sensors_enabled_extended: MavSysStatusSensorExtended::empty(),
+        onboard_control_sensors_health_extended: MavSysStatusSensorExtended::empty(),
+        ..Default::default()
+    })
+    .into()
+}
+
+fn battery(p: &Power) -> Message {
+    let mut voltages = [u16::MAX; 10];
+    voltages[0] = (p.voltage * 1000.0).round().clamp(0.0, 65534.0) as u16;
+    MavMessage::BATTERY_STATUS(BATTERY_STATUS_DATA {
+        current_consumed: -1,
+        energy_consumed: -1,
+        temperature: i16::MAX,
+        voltages,
+        current_battery: p
+            .current
+            .map_or(-1, |a| (a * 100.0).round().clamp(-32768.0, 32767.0) as i16),
+        id: 0,
+        battery_function: MavBatteryFunction::MAV_BATTERY_FUNCTION_ALL,
+        mavtype: MavBatteryType::MAV_BATTERY_TYPE_LIPO,
+        battery_remaining: p.remaining_pct.map_or(-1, |r| r.min(100) as i8),
+        fault_bitmask: MavBatteryFault::empty(),
+        ..Default::default()
+    })
+    .into()
+}
+
+fn nav(n: &Nav) -> Message {
+    let b = |d: f32| {
+        let d = d.rem_euclid(360.0);
+        (if d > 180.0 { d - 360.0 } else { d }).round() as i16
+    };
+    MavMessage::NAV_CONTROLLER_OUTPUT(NAV_CONTROLLER_OUTPUT_DATA {
+        nav_roll: 0.0,
+        nav_pitch: 0.0,
+        alt_error: 0.0,
+        aspd_error: 0.0,
+        xtrack_error: n.xtrack_error_m,
+        nav_bearing: b(n.nav_bearing_deg),
+        target_bearing: b(n.target_bearing_deg),
+        wp_dist: n.wp_distance_m.round().clamp(0.0, 65535.0) as u16,
+    })
+    .into()
+}
+
+fn mission(m: &MissionProgress) -> Message {
+    MavMessage::MISSION_CURRENT(MISSION_CURRENT_DATA {
+        seq: m.current,
+        total: m.total,
+        mission_state: if m.total == 0 {
+            MissionState::MISSION_STATE_NO_MISSION
+        } else if m.active {
+            MissionState::MISSION_STATE_ACTIVE
+        } else {
+            MissionState::MISSION_STATE_PAUSED
+        },
+        ..Default::default()
+    })
+    .into()
+}
+
+/// STATUSTEXT severities.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Severity {
+    /// 0.
+    Emergency,
+    /// 1.
+    Alert,
+    /// 2.
+    Critical,
+    /// 3.
+    Error,
+    /// 4.
+    Warning,
+    /// 5.
+    Notice,
+    /// 6.
+    Info,
+    /// 7.
+    Debug,
+}
+
+/// STATUSTEXT messages for a text (cut into 50-byte chunks when longer, with an id, as MAVLink 2
+/// allows; at most 4 chunks).
+pub fn status_text(severity: Severity, text: &str, id: u16) -> Vec<Message> {
+    let sev = match severity {
+        Severity::Emergency => MavSeverity::MAV_SEVERITY_EMERGENCY,
+        Severity::Alert => MavSeverity::MAV_SEVERITY_ALERT,
+        Severity::Critical => MavSeverity::MAV_SEVERITY_CRITICAL,
+        Severity::Error => MavSeverity::MAV_SEVERITY_ERROR,
+        Severity::Warning => MavSeverity::MAV_SEVERITY_WARNING,
+        Severity::Notice => MavSeverity::MAV_SEVERITY_NOTICE,
+        Severity::Info => MavSeverity::MAV_SEVERITY_INFO,
+        Severity::Debug => MavSeverity::MAV_SEVERITY_DEBUG,
+    };
+    let mut chunks = Vec::new();
+    let mut rest = text;
+    while !rest.is_empty() && chunks.len() < 4 {
+        let mut end = rest.len().min(50);
+        while !rest.is_char_boundary(end) {
+            end -= 1;
+        }
+        chunks.push(&rest[..end]);
+        rest = &rest[end..];
+    }
+    if chunks.is_empty() {
+        chunks.push("");
+    }
+    let single = chunks.len() == 1;
+    chunks
+        .into_iter()
+        .enumerate()
+        .map(|(i, c)| {
+            MavMessage::STATUSTEXT(STATUSTEXT_DATA {
+                severity: sev,
+                text: c.into(),
+                id: if single { 0 } else { id },
+                chunk_seq: i as u8,
+            })
+            .into()
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(ms: &[Message]) -> Vec<&'static str> {
+        ms.iter().map(Message::name).collect()
+    }
+
+    fn full() -> Telemetry {
+        Telemetry {
+            time_boot_ms: 1000,
+            status: Status {
+                mode: RoverMode::Auto,
+                armed: true,
+                system_status: SystemStatus::Active,
+            },
+            position: Some(Position {
+                lat_deg: 50.9,
+                lon_deg: -1.4,
+                heading_deg: 45.0,
+                v_north: 0.5,
+                v_east: 0.5,
+            }),
+            gps: Some(GpsRaw::default()),
+            attitude: Some(Attitude::default()),
+            wind: Some(Wind::default()),
+            power: Some(Power {
+                voltage: 7.4,
+                ..Power::default()
+            }),
+            health: Health::default(),
+            servos: Some(Servos {
+                rudder_us: 1500,
+                sheet_us: 1200,
+            }),
+            nav: Some(Nav::default()),
+            mission: Some(MissionProgress {
+                current: 1,
+                total: 3,
+                active: true,
+            }),
+            sailing: Some(SailingState::default()),
+            procedures: vec![Procedure::default(); 4],
+        }
+    }
+
+    #[test]
+    fn rover_mode_numbers() {
+        assert_eq!(RoverMode::Manual.custom_mode(), 0);
+        assert_eq!(RoverMode::Hold.custom_mode(), 4);
+        assert_eq!(RoverMode::Auto.custom_mode(), 10);
+        assert_eq!(RoverMode::from_custom_mode(10), RoverMode::Auto);
+        assert_eq!(RoverMode::Manual.base_mode(false), 1 | 64);
+        assert_eq!(RoverMode::Auto.base_mode(true), 1 | 4 | 8 | 16 | 128);
+    }
+
+    #[test]
+    fn heartbeat_at_one_hertz() {
+        let mut e = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
+        let t = Telemetry::default();
+        let mut beats = 0;
+        for ms in (0..10_000).step_by(10) {
+            beats += e
+                .poll(Duration::from_millis(ms), &t)
+                .iter()
+                .filter(|m| m.name() == "HEARTBEAT")
+                .count();
+        }
+        assert_eq!(beats, 10);
+    }
+
+    #[test]
+    fn everything_first_then_by_rate_and_procedures_on_change() {
+        let mut e = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
+        let mut t = full();
+        let first = e.poll(Duration::ZERO, &t);
+        assert_eq!(first.len(), 12 + 4, "{:?}", names(&first));
+        let soon = e.poll(Duration::from_millis(100), &t);
+        assert!(soon.is_empty(), "{:?}", names(&soon));
+        t.procedures[0].attempts = 1;
+        let changed = e.poll(Duration::from_millis(200), &t);
+        assert_eq!(names(&changed), vec!["WINDWARD_PROCEDURE"; 4]);
+    }
+
+    #[test]
+    fn default_telemetry_fits_the_radio_budget() {
+        use crate::frame::{Header, encode_v2};
+        let mut e = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
+        let t = full();
+        let mut bytes = 0usize;
+        // Ten seconds at the control rate; signed frames carry 13 more bytes each.
+        for ms in (0..10_000).step_by(100) {
+            for m in e.poll(Duration::from_millis(ms), &t) {
+                let f = encode_v2(Header::default(), m.id(), &m.encode(), None).expect("known");
+                bytes += f.len() + 13;
+            }
+        }
+        let per_s = bytes / 10;
+        assert!(per_s <= 1000, "{per_s} B/s");
+    }
+
+    #[test]
+    fn servo_outputs_on_configured_channels() {
+        let e = TelemetryEncoder::new(
+            TelemetryRates::default(),
+            RcChannels {
+                rudder: 2,
+                sheet: 9,
+            },
+        );
+        let m = e.servo_output(
+            0,
+            &Servos {
+                rudder_us: 1600,
+                sheet_us: 1300,
+            },
+        );
+        let Message::Common(c) = m else {
+            panic!("common")
+        };
+        let MavMessage::SERVO_OUTPUT_RAW(s) = *c else {
+            panic!("servo")
+        };
+        assert_eq!((s.servo1_raw, s.servo2_raw, s.servo9_raw), (0, 1600, 1300));
+    }
+
+    #[test]
+    fn bitmask_defaults_are_empty() {
+        let t = full();
+        let Message::Common(m) = sys_status(&t) else {
+            panic!("common")
+        };
+        let MavMessage::SYS_STATUS(s) = *m else {
+            panic!("sys")
+        };
+        assert!(s.onboard_control_sensors_present_extended.is_empty());
+        let Message::Common(m) = battery(&Power::default()) else {
+            panic!("common")
+        };
+        let MavMessage::BATTERY_STATUS(b) = *m else {
+            panic!("battery")
+        };
+        assert!(b.fault_bitmask.is_empty());
+    }
+
+    #[test]
+    fn long_status_text_is_chunked() {
+        let long = "x".repeat(120);
+        let ms = status_text(Severity::Warning, &long, 7);
+        assert_eq!(ms.len(), 3);
+        assert_eq!(status_text(Severity::Info, "short", 7).len(), 1);
+    }
+}

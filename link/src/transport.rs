@@ -1,0 +1,235 @@
+//! Transports: UDP sockets (tokio) and serial ports (the `serialport` crate on two threads).
+//!
+//! Every transport delivers what it reads as [`Inbound`] on one channel to the link task, and
+//! takes frames to send without ever blocking it (`try_send`; a full queue drops and counts).
+
+use std::io::{Read, Write};
+use std::net::SocketAddr;
+use std::sync::Arc;
+use std::sync::mpsc as std_mpsc;
+use std::time::Duration;
+
+use tokio::net::UdpSocket;
+use tokio::sync::mpsc;
+
+use crate::address::LinkAddress;
+
+/// Bytes read by a transport.
+#[derive(Debug)]
+pub struct Inbound {
+    /// Index of the transport in the server's list.
+    pub transport: usize,
+    /// The UDP peer, None for serial.
+    pub peer: Option<SocketAddr>,
+    /// The bytes (one datagram for UDP).
+    pub bytes: Vec<u8>,
+}
+
+/// Why a transport could not be opened.
+#[derive(Debug, thiserror::Error)]
+pub enum OpenError {
+    /// A UDP bind or address resolution failed.
+    #[error("{address}: {source}")]
+    Udp {
+        /// The address.
+        address: LinkAddress,
+        /// The error.
+        source: std::io::Error,
+    },
+    /// The serial port could not be opened.
+    #[error("{address}: {source}")]
+    Serial {
+        /// The address.
+        address: LinkAddress,
+        /// The error.
+        source: serialport::Error,
+    },
+}
+
+/// An opened transport, before the server starts its tasks.
+pub enum Transport {
+    /// Listening UDP socket: replies go to every peer that sent us something.
+    UdpIn(UdpSocket),
+    /// UDP socket sending to a fixed address.
+    UdpOut(UdpSocket, SocketAddr),
+    /// A serial port.
+    Serial(Box<dyn serialport::SerialPort>),
+}
+
+impl std::fmt::Debug for Transport {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::UdpIn(s) => write!(f, "UdpIn({:?})", s.local_addr().ok()),
+            Self::UdpOut(_, to) => write!(f, "UdpOut({to})"),
+            Self::Serial(p) => write!(f, "Serial({:?})", p.name()),
+        }
+    }
+}
+
+impl Transport {
+    /// Opens an address: binds `udpin`, binds an ephemeral port for `udpout` (resolving its
+    /// host), opens a serial port.
+    pub async fn open(address: &LinkAddress) -> Result<Self, OpenError> {
+        let udp_err = |source| OpenError::Udp {
+            address: address.clone(),
+            source,
+        };
+        match address {
+            LinkAddress::UdpIn(a) => Ok(Self::UdpIn(
+                UdpSocket::bind(a.as_str()).await.map_err(udp_err)?,
+            )),
+            LinkAddress::UdpOut(a) => {
+                let to = tokio::net::lookup_host(a.as_str())
+                    .await
+                    .map_err(udp_err)?
+                    .next()
+                    .ok_or_else(|| {
+                        udp_err(std::io::Error::new(
+                            std::io::ErrorKind::NotFound,
+                            "no address",
+                        ))
+                    })?;
+                let local = if to.is_ipv4() { "0.0.0.0:0" } else { "[::]:0" };
+                let sock = UdpSocket::bind(local).await.map_err(udp_err)?;
+                Ok(Self::UdpOut(sock, to))
+            }
+            LinkAddress::Serial { device, baud } => {
+                let port = serialport::new(device, *baud)
+                    .timeout(Duration::from_millis(100))
+                    .open()
+                    .map_err(|source| OpenError::Serial {
+                        address: address.clone(),
+                        source,
+                    })?;
+                Ok(Self::Serial(port))
+            }
+        }
+    }
+}
+
+/// The sending half of a running transport.
+#[derive(Debug)]
+pub(crate) enum Writer {
+    UdpIn {
+        sock: Arc<UdpSocket>,
+        peers: Vec<SocketAddr>,
+    },
+    UdpOut {
+        sock: Arc<UdpSocket>,
+        to: SocketAddr,
+    },
+    Serial(std_mpsc::SyncSender<Vec<u8>>),
+}
+
+/// Most UDP peers replied to on one listening socket.
+const MAX_PEERS: usize = 16;
+
+impl Writer {
+    /// Sends a frame to every peer; returns the number of copies dropped.
+    pub(crate) fn send(&self, bytes: &[u8]) -> u64 {
+        match self {
+            Self::UdpIn { sock, peers } => peers
+                .iter()
+                .filter(|p| sock.try_send_to(bytes, **p).is_err())
+                .count() as u64,
+            Self::UdpOut { sock, to } => u64::from(sock.try_send_to(bytes, *to).is_err()),
+            Self::Serial(tx) => u64::from(tx.try_send(bytes.to_vec()).is_err()),
+        }
+    }
+
+    /// Remembers a peer of a listening socket.
+    pub(crate) fn saw_peer(&mut self, peer: SocketAddr) {
+        if let Self::UdpIn { peers, .. } = self
+            && !peers.contains(&peer)
+        {
+            if peers.len() >= MAX_PEERS {
+                peers.remove(0);
+            }
+            peers.push(peer);
+        }
+    }
+}
+
+/// Starts the reading side of a transport (a tokio task for UDP, threads for serial) and
+/// returns its writer.
+pub(crate) fn spawn(index: usize, t: Transport, inbound: mpsc::Sender<Inbound>) -> Writer {
+    match t {
+        Transport::UdpIn(sock) => {
+            let sock = Arc::new(sock);
+            tokio::spawn(udp_reader(index, sock.clone(), inbound));
+            Writer::UdpIn {
+                sock,
+                peers: Vec::new(),
+            }
+        }
+        Transport::UdpOut(sock, to) => {
+            let sock = Arc::new(sock);
+            tokio::spawn(udp_reader(index, sock.clone(), inbound));
+            Writer::UdpOut { sock, to }
+        }
+        Transport::Serial(port) => {
+            let (tx, rx) = std_mpsc::sync_channel::<Vec<u8>>(64);
+            match port.try_clone() {
+                Ok(mut reader) => {
+                    std::thread::spawn(move || {
+                        let mut buf = [0u8; 512];
+                        loop {
+                            match reader.read(&mut buf) {
+                                Ok(0) => {}
+                                Ok(n) => {
+                                    let item = Inbound {
+                                        transport: index,
+                                        peer: None,
+                                        bytes: buf[..n].to_vec(),
+                                    };
+                                    if inbound.blocking_send(item).is_err() {
+                                        break;
+                                    }
+                                }
+                                Err(e) if e.kind() == std::io::ErrorKind::TimedOut => {
+                                    if inbound.is_closed() {
+                                        break;
+                                    }
+                                }
+                                Err(_) => break,
+                            }
+                        }
+                    });
+                }
+                Err(_) => drop(inbound),
+            }
+            let mut writer = port;
+            std::thread::spawn(move || {
+                while let Ok(bytes) = rx.recv() {
+                    if writer.write_all(&bytes).is_err() {
+                        break;
+                    }
+                }
+            });
+            Writer::Serial(tx)
+        }
+    }
+}
+
+async fn udp_reader(index: usize, sock: Arc<UdpSocket>, inbound: mpsc::Sender<Inbound>) {
+    let mut buf = vec![0u8; 2048];
+    loop {
+        match sock.recv_from(&mut buf).await {
+            Ok((n, peer)) => {
+                let item = Inbound {
+                    transport: index,
+                    peer: Some(peer),
+                    bytes: buf[..n].to_vec(),
+                };
+                // Awaiting here only slows this reader (the kernel drops datagrams when it
+                // lags); the control loop never waits on it.
+                if inbound.send(item).await.is_err() {
+                    break;
+                }
+            }
+            // ICMP "connection refused" from a peer that went away: keep listening.
+            Err(_) if !inbound.is_closed() => tokio::time::sleep(Duration::from_millis(10)).await,
+            Err(_) => break,
+        }
+    }
+}

@@ -1,0 +1,156 @@
+//! What comes up from the ground, as link-level types the autopilot maps onto its inputs.
+//!
+//! | message | becomes |
+//! |---|---|
+//! | RC_CHANNELS_OVERRIDE | [`Uplink::RcOverride`] (the override then in force), later [`Uplink::RcOverrideExpired`] |
+//! | COMMAND_LONG / COMMAND_INT MAV_CMD_DO_SET_MODE (176), SET_MODE | [`Command::SetMode`] (param2 / custom_mode) |
+//! | MAV_CMD_WINDWARD_TACK_NOW (44100) | [`Command::TackNow`] |
+//! | MAV_CMD_MISSION_START (300), param1 = 0 | [`Command::RestartMission`] |
+//! | MAV_CMD_MISSION_START param1 = n > 0, MAV_CMD_DO_SET_MISSION_CURRENT (224) param1 = n, MISSION_SET_CURRENT | [`Command::JumpToTask`] |
+//! | MAV_CMD_WINDWARD_RESET_SELECTOR (44101) | [`Command::ResetSelector`] |
+//! | PARAM_SET accepted by the table | [`Uplink::ParamChanged`] (the link answers PARAM_* itself) |
+//! | HEARTBEAT of a MAV_TYPE_GCS | [`Uplink::GcsHeartbeat`], [`Uplink::GcsConnected`], later [`Uplink::GcsLost`] |
+//!
+//! Commands carry an [`AckTarget`]: the owner answers with `Downlink::CommandAck` once it has
+//! accepted or denied the command. Unknown commands are answered UNSUPPORTED by the link.
+
+use crate::dialect::CommandResult;
+use crate::dialect::command::{
+    MAV_CMD_DO_SET_MISSION_CURRENT, MAV_CMD_DO_SET_MODE, MAV_CMD_MISSION_START,
+    MAV_CMD_WINDWARD_RESET_SELECTOR, MAV_CMD_WINDWARD_TACK_NOW,
+};
+use crate::rc::RcOverride;
+use crate::telemetry::RoverMode;
+
+/// A command from a ground station.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Command {
+    /// Change mode (Rover custom mode numbers).
+    SetMode(RoverMode),
+    /// Change tack now.
+    TackNow,
+    /// Restart the mission from its first task.
+    RestartMission,
+    /// Jump to task n.
+    JumpToTask(u16),
+    /// Forget the tack selector's statistics.
+    ResetSelector,
+}
+
+/// Whom to acknowledge a command to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct AckTarget {
+    /// The command number acknowledged (the message id 11 for SET_MODE, as ArduPilot does).
+    pub command: u16,
+    /// Sender's system id.
+    pub sysid: u8,
+    /// Sender's component id.
+    pub compid: u8,
+}
+
+/// A command and whom to acknowledge it to (None: the message has no acknowledgement).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct CommandRequest {
+    /// The command.
+    pub command: Command,
+    /// The acknowledgement's target.
+    pub ack: Option<AckTarget>,
+}
+
+/// One item from the link to its owner.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Uplink {
+    /// The RC override in force after an RC_CHANNELS_OVERRIDE.
+    RcOverride(RcOverride),
+    /// The override expired (no RC_CHANNELS_OVERRIDE for the timeout).
+    RcOverrideExpired,
+    /// A command.
+    Command(CommandRequest),
+    /// A parameter was set by a ground station (already validated and stored in the table).
+    ParamChanged {
+        /// Its index.
+        index: u16,
+        /// Its name.
+        name: String,
+        /// Its new value.
+        value: f32,
+    },
+    /// A ground station's heartbeat.
+    GcsHeartbeat {
+        /// Its system id.
+        sysid: u8,
+    },
+    /// A ground station appeared (or came back).
+    GcsConnected {
+        /// Its system id.
+        sysid: u8,
+    },
+    /// A ground station's heartbeats stopped for the timeout.
+    GcsLost {
+        /// Its system id.
+        sysid: u8,
+    },
+}
+
+impl Uplink {
+    /// Whether the item may be dropped when the owner's channel is full (a newer one follows
+    /// soon): RC overrides and heartbeats. Others are queued until delivered.
+    pub fn is_lossy(&self) -> bool {
+        matches!(self, Self::RcOverride(_) | Self::GcsHeartbeat { .. })
+    }
+}
+
+/// The command a COMMAND_LONG / COMMAND_INT asks for, from its number and first two params;
+/// Err with the MAV_RESULT to answer at once.
+pub fn command_from(command: u16, param1: f32, param2: f32) -> Result<Command, CommandResult> {
+    let index = |p: f32| {
+        if p.is_finite() && p >= 0.0 && p <= f32::from(u16::MAX) {
+            Ok(p.round() as u16)
+        } else {
+            Err(CommandResult::Denied)
+        }
+    };
+    match command {
+        MAV_CMD_DO_SET_MODE => {
+            if !param2.is_finite() || param2 < 0.0 || param2 > u32::MAX as f32 {
+                return Err(CommandResult::Denied);
+            }
+            Ok(Command::SetMode(RoverMode::from_custom_mode(
+                param2.round() as u32,
+            )))
+        }
+        MAV_CMD_WINDWARD_TACK_NOW => Ok(Command::TackNow),
+        MAV_CMD_WINDWARD_RESET_SELECTOR => Ok(Command::ResetSelector),
+        MAV_CMD_MISSION_START => match index(param1)? {
+            0 => Ok(Command::RestartMission),
+            n => Ok(Command::JumpToTask(n)),
+        },
+        MAV_CMD_DO_SET_MISSION_CURRENT => Ok(Command::JumpToTask(index(param1)?)),
+        _ => Err(CommandResult::Unsupported),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn commands_map() {
+        assert_eq!(
+            command_from(176, 1.0, 10.0),
+            Ok(Command::SetMode(RoverMode::Auto))
+        );
+        assert_eq!(
+            command_from(176, 1.0, 4.0),
+            Ok(Command::SetMode(RoverMode::Hold))
+        );
+        assert_eq!(command_from(176, 1.0, -1.0), Err(CommandResult::Denied));
+        assert_eq!(command_from(44100, 0.0, 0.0), Ok(Command::TackNow));
+        assert_eq!(command_from(44101, 0.0, 0.0), Ok(Command::ResetSelector));
+        assert_eq!(command_from(300, 0.0, 0.0), Ok(Command::RestartMission));
+        assert_eq!(command_from(300, 2.0, 0.0), Ok(Command::JumpToTask(2)));
+        assert_eq!(command_from(224, 3.0, 0.0), Ok(Command::JumpToTask(3)));
+        assert_eq!(command_from(224, f32::NAN, 0.0), Err(CommandResult::Denied));
+        assert_eq!(command_from(400, 1.0, 0.0), Err(CommandResult::Unsupported));
+    }
+}

@@ -1,0 +1,354 @@
+//! The sans-IO link driven with explicit times: parameters, RC override, commands, heartbeat
+//! loss, signing policy.
+
+use std::time::Duration;
+
+use link::core::{Downlink, LinkConfig, LinkCore, Now};
+use link::dialect::command::{CommandLong, MAV_CMD_WINDWARD_TACK_NOW};
+use link::dialect::{CommandAck, CommandResult, Message};
+use link::frame::{Header, encode_v2};
+use link::signing::{EPOCH_2015_UNIX_S, MemoryTimestampStore, Signing, SigningConfig, SigningKey};
+use link::{Command, FrameParser, ParamDef, ParamTable, ParamType, RcOverride, Uplink};
+use mavlink::dialects::common::{
+    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavParamType, MavState, MavType,
+    PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA, PARAM_SET_DATA, RC_CHANNELS_OVERRIDE_DATA,
+};
+
+const GCS: Header = Header {
+    seq: 0,
+    sysid: 255,
+    compid: 190,
+};
+
+fn at(ms: u64) -> Now {
+    Now {
+        mono: Duration::from_millis(ms),
+        unix: Duration::from_secs(EPOCH_2015_UNIX_S + 100_000) + Duration::from_millis(ms),
+    }
+}
+
+fn params() -> ParamTable {
+    let mut t = ParamTable::new();
+    for (name, v) in [("SEL_TIMEOUT", 30.0), ("SEL_EXPLORE", 0.3), ("HDG_KP", 0.5)] {
+        t.add(ParamDef::new(name, v, ParamType::F32, 0.0, 100.0))
+            .expect("valid");
+    }
+    t
+}
+
+fn core() -> LinkCore {
+    LinkCore::new(
+        LinkConfig {
+            params: params(),
+            ..LinkConfig::default()
+        },
+        None,
+    )
+}
+
+fn frame(msg: Message) -> Vec<u8> {
+    encode_v2(GCS, msg.id(), &msg.encode(), None).expect("known")
+}
+
+fn feed(c: &mut LinkCore, now: Now, msg: Message) {
+    c.receive_bytes(now, &mut FrameParser::new(), &frame(msg), true);
+}
+
+fn sent(c: &mut LinkCore) -> Vec<Message> {
+    c.take_outgoing()
+        .iter()
+        .flat_map(|b| FrameParser::new().parse_all(b))
+        .filter_map(|f| f.ok()?.message().ok())
+        .collect()
+}
+
+fn param_values(ms: &[Message]) -> Vec<(String, f32, u16, u16)> {
+    ms.iter()
+        .filter_map(|m| match m {
+            Message::Common(c) => match c.as_ref() {
+                MavMessage::PARAM_VALUE(p) => Some((
+                    p.param_id.to_str().unwrap_or_default().to_owned(),
+                    p.param_value,
+                    p.param_index,
+                    p.param_count,
+                )),
+                _ => None,
+            },
+            _ => None,
+        })
+        .collect()
+}
+
+fn param_set(name: &str, v: f32) -> Message {
+    MavMessage::PARAM_SET(PARAM_SET_DATA {
+        param_value: v,
+        target_system: 1,
+        target_component: 1,
+        param_id: name.into(),
+        param_type: MavParamType::MAV_PARAM_TYPE_REAL32,
+    })
+    .into()
+}
+
+#[test]
+fn param_list_read_set() {
+    let mut c = core();
+    feed(
+        &mut c,
+        at(0),
+        MavMessage::PARAM_REQUEST_LIST(PARAM_REQUEST_LIST_DATA {
+            target_system: 1,
+            target_component: 1,
+        })
+        .into(),
+    );
+    let v = param_values(&sent(&mut c));
+    assert_eq!(
+        v.iter().map(|p| (p.2, p.3)).collect::<Vec<_>>(),
+        vec![(0, 3), (1, 3), (2, 3)]
+    );
+
+    let read = |index: i16, name: &str| -> Message {
+        MavMessage::PARAM_REQUEST_READ(PARAM_REQUEST_READ_DATA {
+            param_index: index,
+            target_system: 1,
+            target_component: 1,
+            param_id: name.into(),
+        })
+        .into()
+    };
+    feed(&mut c, at(10), read(-1, "HDG_KP"));
+    assert_eq!(
+        param_values(&sent(&mut c)),
+        vec![("HDG_KP".into(), 0.5, 2, 3)]
+    );
+    feed(&mut c, at(20), read(1, ""));
+    assert_eq!(param_values(&sent(&mut c))[0].0, "SEL_EXPLORE");
+    feed(&mut c, at(20), read(9, ""));
+    assert!(sent(&mut c).is_empty(), "no such index: no answer");
+
+    feed(&mut c, at(30), param_set("SEL_TIMEOUT", 20.0));
+    assert_eq!(
+        param_values(&sent(&mut c)),
+        vec![("SEL_TIMEOUT".into(), 20.0, 0, 3)]
+    );
+    assert_eq!(
+        c.take_uplink(),
+        vec![Uplink::ParamChanged {
+            index: 0,
+            name: "SEL_TIMEOUT".into(),
+            value: 20.0
+        }]
+    );
+
+    // Refused: the old value comes back, with a STATUSTEXT saying why; nothing goes up.
+    feed(&mut c, at(40), param_set("SEL_TIMEOUT", 500.0));
+    let out = sent(&mut c);
+    assert_eq!(param_values(&out), vec![("SEL_TIMEOUT".into(), 20.0, 0, 3)]);
+    assert!(out.iter().any(|m| m.name() == "STATUSTEXT"));
+    assert!(c.take_uplink().is_empty());
+}
+
+fn rc(ch1: u16, ch3: u16) -> Message {
+    MavMessage::RC_CHANNELS_OVERRIDE(RC_CHANNELS_OVERRIDE_DATA {
+        chan1_raw: ch1,
+        chan2_raw: u16::MAX,
+        chan3_raw: ch3,
+        chan4_raw: u16::MAX,
+        chan5_raw: u16::MAX,
+        chan6_raw: u16::MAX,
+        chan7_raw: u16::MAX,
+        chan8_raw: u16::MAX,
+        target_system: 1,
+        target_component: 1,
+        ..Default::default()
+    })
+    .into()
+}
+
+#[test]
+fn rc_override_then_expiry() {
+    let mut c = core();
+    feed(&mut c, at(0), rc(1600, 1400));
+    assert_eq!(
+        c.take_uplink(),
+        vec![Uplink::RcOverride(RcOverride {
+            rudder_us: Some(1600),
+            sheet_us: Some(1400)
+        })]
+    );
+    feed(&mut c, at(200), rc(1700, u16::MAX));
+    assert_eq!(
+        c.take_uplink(),
+        vec![Uplink::RcOverride(RcOverride {
+            rudder_us: Some(1700),
+            sheet_us: Some(1400)
+        })]
+    );
+    c.poll(at(900));
+    assert!(c.take_uplink().is_empty());
+    c.poll(at(1000)); // sheet (set at 0) expired, rudder (200) still live
+    assert!(c.take_uplink().is_empty());
+    c.poll(at(1200));
+    assert_eq!(c.take_uplink(), vec![Uplink::RcOverrideExpired]);
+}
+
+fn gcs_heartbeat() -> Message {
+    MavMessage::HEARTBEAT(HEARTBEAT_DATA {
+        custom_mode: 0,
+        mavtype: MavType::MAV_TYPE_GCS,
+        autopilot: MavAutopilot::MAV_AUTOPILOT_INVALID,
+        base_mode: MavModeFlag::empty(),
+        system_status: MavState::MAV_STATE_ACTIVE,
+        mavlink_version: 3,
+    })
+    .into()
+}
+
+#[test]
+fn gcs_heartbeat_loss() {
+    let mut c = core();
+    feed(&mut c, at(0), gcs_heartbeat());
+    assert_eq!(
+        c.take_uplink(),
+        vec![
+            Uplink::GcsHeartbeat { sysid: 255 },
+            Uplink::GcsConnected { sysid: 255 }
+        ]
+    );
+    feed(&mut c, at(1000), gcs_heartbeat());
+    assert_eq!(c.take_uplink(), vec![Uplink::GcsHeartbeat { sysid: 255 }]);
+    c.poll(at(5999));
+    assert!(c.take_uplink().is_empty());
+    c.poll(at(6000));
+    assert_eq!(c.take_uplink(), vec![Uplink::GcsLost { sysid: 255 }]);
+    assert_eq!(c.stats().gcs, vec![(255, Duration::from_secs(5))]);
+}
+
+fn command(cmd: u16, p2: f32) -> Message {
+    Message::CommandLong(CommandLong {
+        target_system: 1,
+        target_component: 1,
+        command: cmd,
+        confirmation: 0,
+        params: [1.0, p2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    })
+}
+
+#[test]
+fn commands_go_up_and_the_owner_acks() {
+    let mut c = core();
+    feed(&mut c, at(0), command(176, 10.0));
+    let up = c.take_uplink();
+    let [Uplink::Command(req)] = up.as_slice() else {
+        panic!("{up:?}")
+    };
+    assert_eq!(req.command, Command::SetMode(link::RoverMode::Auto));
+    let ack = req.ack(CommandResult::Accepted).expect("acked");
+    c.downlink(at(1), ack);
+    let out = sent(&mut c);
+    assert_eq!(
+        out,
+        vec![Message::CommandAck(CommandAck::new(
+            176,
+            CommandResult::Accepted,
+            255,
+            190
+        ))]
+    );
+    // Unknown: answered by the link.
+    feed(&mut c, at(2), command(31000, 0.0));
+    assert!(c.take_uplink().is_empty());
+    assert_eq!(
+        sent(&mut c),
+        vec![Message::CommandAck(CommandAck::new(
+            31000,
+            CommandResult::Unsupported,
+            255,
+            190
+        ))]
+    );
+    // For another system: ignored.
+    feed(
+        &mut c,
+        at(3),
+        Message::CommandLong(CommandLong {
+            target_system: 9,
+            command: MAV_CMD_WINDWARD_TACK_NOW,
+            ..CommandLong::default()
+        }),
+    );
+    assert!(c.take_uplink().is_empty());
+}
+
+#[test]
+fn telemetry_and_events_go_out() {
+    let mut c = core();
+    c.downlink(at(0), Downlink::Telemetry(Box::default()));
+    c.poll(at(0));
+    let out = sent(&mut c);
+    assert!(out.iter().any(|m| m.name() == "HEARTBEAT"), "{out:?}");
+    c.downlink(
+        at(1),
+        Downlink::TackEvent(link::windward::TackEvent::default()),
+    );
+    assert_eq!(
+        sent(&mut c).first().map(Message::name),
+        Some("WINDWARD_TACK_EVENT")
+    );
+}
+
+#[test]
+fn with_a_key_unsigned_commands_are_refused_and_counted() {
+    let key = SigningKey::from_passphrase("k");
+    let now = at(0);
+    let signing = Signing::new(
+        SigningConfig::new(key.clone()),
+        Box::new(MemoryTimestampStore::new()),
+        now.unix,
+    )
+    .expect("new");
+    let mut c = LinkCore::new(
+        LinkConfig {
+            params: params(),
+            ..LinkConfig::default()
+        },
+        Some(signing),
+    );
+    feed(&mut c, now, command(44100, 0.0));
+    feed(&mut c, now, rc(1500, 1500));
+    feed(&mut c, now, param_set("HDG_KP", 1.0));
+    assert!(c.take_uplink().is_empty());
+    assert_eq!(c.stats().refused.unsigned, 3);
+    assert_eq!(c.params().by_name("HDG_KP").map(|p| p.value()), Some(0.5));
+    // An unsigned heartbeat is accepted but does not make a controlling ground station.
+    feed(&mut c, now, gcs_heartbeat());
+    assert!(c.take_uplink().is_empty());
+    // Signed by the ground station: obeyed.
+    let mut gcs = Signing::new(
+        SigningConfig {
+            link_id: 3,
+            ..SigningConfig::new(key)
+        },
+        Box::new(MemoryTimestampStore::new()),
+        now.unix,
+    )
+    .expect("new");
+    let m = command(44100, 0.0);
+    let mut sign = |part: &[u8]| gcs.sign(now.unix, part);
+    let bytes = encode_v2(GCS, m.id(), &m.encode(), Some(&mut sign)).expect("known");
+    c.receive_bytes(now, &mut FrameParser::new(), &bytes, true);
+    let up = c.take_uplink();
+    assert!(
+        matches!(up.as_slice(), [Uplink::Command(r)] if r.command == Command::TackNow),
+        "{up:?}"
+    );
+    // Replayed: refused.
+    c.receive_bytes(now, &mut FrameParser::new(), &bytes, true);
+    assert!(c.take_uplink().is_empty());
+    assert_eq!(c.stats().refused.replay, 1);
+    // Our own frames are signed.
+    c.poll(at(0));
+    let out = c.take_outgoing();
+    assert!(!out.is_empty() && out.iter().all(|f| f[2] & 1 == 1));
+}

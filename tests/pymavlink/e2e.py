@@ -1,0 +1,207 @@
+#!/usr/bin/env python3
+"""End-to-end check of Windward's link with a real MAVLink peer: pymavlink.
+
+Drives `autopilot sim --realtime` over UDP on loopback, with the Windward dialect generated
+from assets/mavlink/windward.xml by pymavlink's own mavgen:
+  1. heartbeat (surface boat, Auto = ArduPilot Rover mode 10);
+  2. the parameter protocol: list, set and read back, a refused value answered with the old one;
+  3. manual takeover, then an RC override that moves SERVO_OUTPUT_RAW;
+  4. back to Auto, a tack command, and the tack events it produces;
+  5. with signing on: an unsigned and a replayed command are refused, a signed one obeyed.
+
+Usage: e2e.py AUTOPILOT_BINARY REPO_ROOT.  Prints one line per check, then 'N passed, 0 failed'.
+"""
+import os
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+AUTOPILOT, ROOT = sys.argv[1], sys.argv[2]
+os.environ["MAVLINK20"] = "1"
+
+from pymavlink import mavutil  # noqa: E402
+from pymavlink.generator import mavgen  # noqa: E402
+
+PASSED = []
+
+
+def check(name, ok, detail=""):
+    if not ok:
+        print(f"FAIL {name}: {detail}", flush=True)
+        print(f"{len(PASSED)} passed, 1 failed", flush=True)
+        sys.exit(1)
+    PASSED.append(name)
+    print(f"ok   {name}", flush=True)
+
+
+def generate_dialect(out_dir):
+    xml = os.path.join(ROOT, "assets", "mavlink", "windward.xml")
+    opts = mavgen.Opts(out_dir + "/windward.py", wire_protocol="2.0", language="Python3",
+                       validate=False, strict_units=False)
+    mavgen.mavgen(opts, [xml])
+    sys.path.insert(0, out_dir)
+    import windward  # noqa: F401
+    mavutil.mavlink = windward
+    mavutil.current_dialect = "windward"
+    return windward
+
+
+def free_port():
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def start(port, extra=()):
+    cmd = [AUTOPILOT, "sim", "--realtime", "--duration", "300",
+           "--scenario", "assets/scenarios/medium-flat.toml",
+           "--mission", "assets/missions/paper-trial.toml",
+           "--link", f"udpin:127.0.0.1:{port}", *extra]
+    return subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+
+
+def connect(port):
+    conn = mavutil.mavlink_connection(f"udpout:127.0.0.1:{port}", source_system=255,
+                                      source_component=190)
+    stop = threading.Event()
+
+    def beat():
+        while not stop.is_set():
+            conn.mav.heartbeat_send(mavutil.mavlink.MAV_TYPE_GCS,
+                                    mavutil.mavlink.MAV_AUTOPILOT_INVALID, 0, 0, 0)
+            time.sleep(0.5)
+
+    threading.Thread(target=beat, daemon=True).start()
+    return conn, stop
+
+
+def wait(conn, mtype, cond=lambda m: True, timeout=10.0):
+    end = time.time() + timeout
+    while time.time() < end:
+        m = conn.recv_match(type=mtype, blocking=True, timeout=0.5)
+        if m is not None and m.get_srcSystem() == 1 and cond(m):
+            return m
+    return None
+
+
+def set_mode(conn, mode):
+    conn.mav.command_long_send(1, 1, mavutil.mavlink.MAV_CMD_DO_SET_MODE, 0,
+                               mavutil.mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, mode,
+                               0, 0, 0, 0, 0)
+
+
+def unsigned_session(port):
+    conn, stop = connect(port)
+    hb = wait(conn, "HEARTBEAT", timeout=15)
+    check("heartbeat seen", hb is not None, "no HEARTBEAT from system 1")
+    check("surface boat", hb.type == mavutil.mavlink.MAV_TYPE_SURFACE_BOAT, hb)
+    check("mode Auto (10)", hb.custom_mode == 10, hb.custom_mode)
+
+    conn.mav.param_request_list_send(1, 1)
+    names, count, end = set(), None, time.time() + 15
+    while time.time() < end and (count is None or len(names) < count):
+        m = wait(conn, "PARAM_VALUE", timeout=2)
+        if m is not None:
+            names.add(m.param_id)
+            count = m.param_count
+    check("parameters listed", count is not None and len(names) == count and "TACK_TIMEOUT" in names,
+          f"{len(names)} of {count}")
+    conn.mav.param_set_send(1, 1, b"TACK_TIMEOUT", 20.0, mavutil.mavlink.MAV_PARAM_TYPE_REAL32)
+    m = wait(conn, "PARAM_VALUE", lambda m: m.param_id == "TACK_TIMEOUT")
+    check("parameter set", m is not None and abs(m.param_value - 20.0) < 1e-6, m)
+    conn.mav.param_request_read_send(1, 1, b"TACK_TIMEOUT", -1)
+    m = wait(conn, "PARAM_VALUE", lambda m: m.param_id == "TACK_TIMEOUT")
+    check("parameter read back", m is not None and abs(m.param_value - 20.0) < 1e-6, m)
+    conn.mav.param_set_send(1, 1, b"TACK_EXPLORE", 5.0, mavutil.mavlink.MAV_PARAM_TYPE_REAL32)
+    m = wait(conn, "PARAM_VALUE", lambda m: m.param_id == "TACK_EXPLORE")
+    check("invalid value refused, old value sent back",
+          m is not None and abs(m.param_value - 0.3) < 1e-6, m)
+
+    set_mode(conn, 0)
+    ack = wait(conn, "COMMAND_ACK", lambda m: m.command == mavutil.mavlink.MAV_CMD_DO_SET_MODE)
+    check("takeover acknowledged", ack is not None and ack.result == 0, ack)
+    hb = wait(conn, "HEARTBEAT", lambda m: m.custom_mode == 0, timeout=5)
+    check("autopilot reports Manual", hb is not None)
+    moved = None
+    end = time.time() + 6
+    while time.time() < end and moved is None:
+        conn.mav.rc_channels_override_send(1, 1, 2000, 65535, 1200, 65535, 65535, 65535, 65535, 65535)
+        m = conn.recv_match(type="SERVO_OUTPUT_RAW", blocking=True, timeout=0.1)
+        if m is not None and m.servo1_raw >= 1990:
+            moved = m
+    check("RC override moves SERVO_OUTPUT_RAW", moved is not None, "rudder never at 2000 us")
+
+    set_mode(conn, 10)
+    hb = wait(conn, "HEARTBEAT", lambda m: m.custom_mode == 10, timeout=5)
+    check("back in Auto", hb is not None)
+    event = None
+    end = time.time() + 40
+    while time.time() < end and event is None:
+        conn.mav.command_long_send(1, 1, 44100, 0, 0, 0, 0, 0, 0, 0, 0)
+        m = wait(conn, "WINDWARD_TACK_EVENT", timeout=2)
+        if m is not None:
+            event = m
+    check("tack command produces tack events", event is not None, "no WINDWARD_TACK_EVENT")
+    stop.set()
+    conn.close()
+
+
+def signed_session(port, key):
+    conn, stop = connect(port)
+    check("signed boat still heard", wait(conn, "HEARTBEAT", timeout=15) is not None)
+    set_mode(conn, 4)  # unsigned: must be refused
+    time.sleep(1.5)
+    hb = wait(conn, "HEARTBEAT", timeout=3)
+    check("unsigned command refused", hb is not None and hb.custom_mode == 10, hb)
+
+    conn.setup_signing(key, sign_outgoing=True, link_id=1)
+    hold = conn.mav.command_long_encode(1, 1, mavutil.mavlink.MAV_CMD_DO_SET_MODE, 0,
+                                        mavutil.mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, 4,
+                                        0, 0, 0, 0, 0)
+    hold_bytes = hold.pack(conn.mav)
+    conn.write(hold_bytes)
+    hb = wait(conn, "HEARTBEAT", lambda m: m.custom_mode == 4, timeout=5)
+    check("signed command obeyed", hb is not None)
+    set_mode(conn, 10)
+    hb = wait(conn, "HEARTBEAT", lambda m: m.custom_mode == 10, timeout=5)
+    check("signed return to Auto", hb is not None)
+    conn.write(hold_bytes)  # the same signed frame again: a replay
+    time.sleep(1.5)
+    hb = wait(conn, "HEARTBEAT", timeout=3)
+    check("replayed command refused", hb is not None and hb.custom_mode == 10, hb)
+    stop.set()
+    conn.close()
+
+
+def main():
+    with tempfile.TemporaryDirectory() as tmp:
+        generate_dialect(tmp)
+        port = free_port()
+        p = start(port)
+        try:
+            unsigned_session(port)
+        finally:
+            p.terminate()
+            p.wait(timeout=10)
+        key = os.urandom(32)
+        key_path = os.path.join(tmp, "signing.key")
+        fd = os.open(key_path, os.O_WRONLY | os.O_CREAT, 0o600)
+        os.write(fd, key)
+        os.close(fd)
+        port = free_port()
+        p = start(port, ["--signing-key", key_path])
+        try:
+            signed_session(port, key)
+        finally:
+            p.terminate()
+            p.wait(timeout=10)
+    print(f"{len(PASSED)} passed, 0 failed", flush=True)
+
+
+if __name__ == "__main__":
+    main()
