@@ -48,6 +48,9 @@ pub enum Command {
         /// With --realtime: the signing key file; commands must then be signed.
         #[arg(long, value_name = "FILE")]
         signing_key: Option<PathBuf>,
+        /// With --realtime: log every frame sent and received to this .tlog.
+        #[arg(long, value_name = "FILE")]
+        tlog: Option<PathBuf>,
         /// Print the summary as one JSON document (schema in README.md).
         #[arg(long)]
         json: bool,
@@ -112,6 +115,7 @@ pub fn main() -> Result<(), String> {
             realtime,
             links,
             signing_key,
+            tlog,
             json,
             strategy,
         } => {
@@ -125,6 +129,7 @@ pub fn main() -> Result<(), String> {
                     control_hz,
                     links,
                     signing_key,
+                    tlog,
                     strategy,
                 });
             }

@@ -1,6 +1,6 @@
 //! Interoperability with a real MAVLink peer: tests/pymavlink/e2e.py drives
 //! `autopilot sim --realtime` with pymavlink (heartbeat and mode, parameters, manual takeover
-//! and RC override, tack command and events, signing: unsigned and replayed commands refused).
+//! and RC override, tack command and events, signing: unsigned and replayed commands refused; the .tlog the boat wrote).
 //!
 //! CI installs pymavlink (`.ci/run`); there the test fails without it. Elsewhere, without
 //! Python or pymavlink, it says so and passes without checking anything.
@@ -35,5 +35,5 @@ fn pymavlink_drives_the_simulated_boat() {
         out.status.success(),
         "pymavlink end-to-end failed:\n{stdout}\n{stderr}"
     );
-    assert!(stdout.contains("17 passed, 0 failed"), "{stdout}");
+    assert!(stdout.contains("18 passed, 0 failed"), "{stdout}");
 }

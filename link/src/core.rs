@@ -90,6 +90,8 @@ pub struct LinkConfig {
     pub params: ParamTable,
     /// PARAM_VALUE messages sent per poll while streaming the list (default 20).
     pub param_burst: usize,
+    /// Log every frame sent and received to a .tlog.
+    pub tlog: Option<crate::tlog::TlogConfig>,
 }
 
 impl Default for LinkConfig {
@@ -103,6 +105,7 @@ impl Default for LinkConfig {
             gcs_timeout: DEFAULT_GCS_TIMEOUT,
             params: ParamTable::new(),
             param_burst: 20,
+            tlog: None,
         }
     }
 }
@@ -129,6 +132,7 @@ pub struct LinkCore {
     status_id: u16,
     out: Vec<Outgoing>,
     uplink: Vec<Uplink>,
+    received: Option<Vec<Vec<u8>>>,
 }
 
 fn for_us(target_system: u8, us: u8) -> bool {
@@ -155,7 +159,16 @@ impl LinkCore {
             status_id: 0,
             out: Vec::new(),
             uplink: Vec::new(),
+            received: config.tlog.is_some().then(Vec::new),
         }
+    }
+
+    /// The frames received since the last call, as bytes, when the link logs (drained).
+    pub fn take_received(&mut self) -> Vec<Vec<u8>> {
+        self.received
+            .as_mut()
+            .map(std::mem::take)
+            .unwrap_or_default()
     }
 
     /// Frames waiting to be sent (drained).
@@ -227,6 +240,9 @@ impl LinkCore {
             return; // our own frames echoed back
         }
         self.stats.rx_frames += 1;
+        if let Some(log) = &mut self.received {
+            log.push(frame.bytes().to_vec());
+        }
         self.stats
             .streams
             .entry((h.sysid, h.compid))

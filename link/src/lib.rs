@@ -28,6 +28,7 @@ pub mod server;
 pub mod signing;
 pub mod stats;
 pub mod telemetry;
+pub mod tlog;
 pub mod transport;
 pub mod uplink;
 

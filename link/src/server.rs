@@ -10,6 +10,7 @@
 //! whose lossy items (RC overrides, heartbeats) are then dropped and counted, while commands and
 //! parameter changes wait in a queue inside the link task.
 
+use crate::tlog::TlogWriter;
 use std::collections::VecDeque;
 use std::future::Future;
 use std::sync::Arc;
@@ -128,7 +129,16 @@ impl LinkServer {
         let (down_tx, down_rx) = mpsc::channel(CHANNEL_CAPACITY);
         let (stats_tx, stats_rx) = watch::channel(LinkStats::default());
         let dropped = Arc::new(AtomicU64::new(0));
+        let tlog = config.tlog.clone().and_then(|c| match TlogWriter::open(c) {
+            Ok(w) => Some(w),
+            Err(e) => {
+                eprintln!("link: cannot open the flight log: {e}");
+                None
+            }
+        });
         let task = LinkTask {
+            tlog,
+            last_sync: Duration::ZERO,
             core: LinkCore::new(config, signing),
             parsers: (0..writers.len()).map(|_| FrameParser::new()).collect(),
             writers,
@@ -152,6 +162,8 @@ impl LinkServer {
 }
 
 struct LinkTask {
+    tlog: Option<TlogWriter>,
+    last_sync: Duration,
     core: LinkCore,
     writers: Vec<Writer>,
     parsers: Vec<FrameParser>,
@@ -193,6 +205,12 @@ impl LinkTask {
                     self.core.poll(now);
                     self.core.stats_mut().downlink_dropped = self.dropped.load(Ordering::Relaxed);
                     self.stats_tx.send_replace(self.core.stats().clone());
+                    if let Some(w) = &mut self.tlog
+                        && self.start.elapsed() >= self.last_sync + Duration::from_secs(1)
+                    {
+                        let _ = w.sync();
+                        self.last_sync = self.start.elapsed();
+                    }
                     if !downlink_open && self.up_tx.is_closed() {
                         break;
                     }
@@ -202,6 +220,9 @@ impl LinkTask {
         }
         let _ = self.core.shutdown();
         self.flush();
+        if let Some(w) = &mut self.tlog {
+            let _ = w.sync();
+        }
     }
 
     fn inbound(&mut self, inb: Inbound) {
@@ -215,10 +236,30 @@ impl LinkTask {
         // A datagram is complete; a serial read is part of a stream.
         let at_end = inb.peer.is_some();
         self.core.receive_bytes(now, parser, &inb.bytes, at_end);
+        let received = self.core.take_received();
+        self.log(&received);
+    }
+
+    fn log(&mut self, frames: &[Vec<u8>]) {
+        if frames.is_empty() {
+            return;
+        }
+        let us = unix_now().as_micros() as u64;
+        if let Some(w) = &mut self.tlog {
+            for f in frames {
+                if let Err(e) = w.write(us, f) {
+                    eprintln!("link: flight log write failed, logging stops: {e}");
+                    self.tlog = None;
+                    break;
+                }
+            }
+        }
     }
 
     fn flush(&mut self) {
-        for bytes in self.core.take_outgoing() {
+        let outgoing = self.core.take_outgoing();
+        self.log(&outgoing);
+        for bytes in outgoing {
             let mut dropped = 0;
             for w in &self.writers {
                 dropped += w.send(&bytes);

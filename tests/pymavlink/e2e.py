@@ -7,7 +7,8 @@ from assets/mavlink/windward.xml by pymavlink's own mavgen:
   2. the parameter protocol: list, set and read back, a refused value answered with the old one;
   3. manual takeover, then an RC override that moves SERVO_OUTPUT_RAW;
   4. back to Auto, a tack command, and the tack events it produces;
-  5. with signing on: an unsigned and a replayed command are refused, a signed one obeyed.
+  5. with signing on: an unsigned and a replayed command are refused, a signed one obeyed;
+  6. pymavlink reads the .tlog the boat wrote of everything it sent and received.
 
 Usage: e2e.py AUTOPILOT_BINARY REPO_ROOT.  Prints one line per check, then 'N passed, 0 failed'.
 """
@@ -55,6 +56,19 @@ def free_port():
     port = s.getsockname()[1]
     s.close()
     return port
+
+
+def read_tlog(path):
+    log = mavutil.mavlink_connection(path)
+    counts = {}
+    while True:
+        m = log.recv_match()
+        if m is None:
+            break
+        counts[m.get_type()] = counts.get(m.get_type(), 0) + 1
+    check("pymavlink reads the boat's .tlog",
+          counts.get("HEARTBEAT", 0) >= 5 and counts.get("WINDWARD_SAILING_STATE", 0) >= 5
+          and counts.get("COMMAND_LONG", 0) >= 1 and counts.get("BAD_DATA", 0) == 0, counts)
 
 
 def start(port, extra=()):
@@ -182,12 +196,14 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         generate_dialect(tmp)
         port = free_port()
-        p = start(port)
+        tlog = os.path.join(tmp, "flight.tlog")
+        p = start(port, ["--tlog", tlog])
         try:
             unsigned_session(port)
         finally:
             p.terminate()
             p.wait(timeout=10)
+        read_tlog(tlog)
         key = os.urandom(32)
         key_path = os.path.join(tmp, "signing.key")
         fd = os.open(key_path, os.O_WRONLY | os.O_CREAT, 0o600)

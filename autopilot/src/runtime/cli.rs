@@ -22,6 +22,8 @@ pub struct RealtimeArgs {
     pub links: Vec<String>,
     /// Signing key.
     pub signing_key: Option<PathBuf>,
+    /// Flight log.
+    pub tlog: Option<PathBuf>,
     /// Selection strategy.
     pub strategy: String,
 }
@@ -76,6 +78,7 @@ pub fn sim_realtime(a: RealtimeArgs) -> Result<(), String> {
                 a.links.clone()
             },
             signing_key: a.signing_key.clone(),
+            tlog: a.tlog.clone(),
             ..LinkOptions::default()
         };
         let OpenLink {
@@ -171,6 +174,7 @@ mod hardware {
                 signing_key: c.link.signing_key.clone(),
                 signing_timestamp: None,
                 allow_unsigned_read_only: c.link.allow_unsigned_read_only,
+                tlog: c.link.tlog.clone(),
             };
             let OpenLink {
                 mut handle, task, ..

@@ -66,6 +66,8 @@ pub struct LinkOptions {
     pub signing_timestamp: Option<PathBuf>,
     /// Allow unsigned read-only traffic (heartbeats, parameter reads) with a key configured.
     pub allow_unsigned_read_only: bool,
+    /// Log every frame sent and received to this .tlog (rotated at 64 MiB, 5 kept).
+    pub tlog: Option<PathBuf>,
 }
 
 impl Default for LinkOptions {
@@ -77,9 +79,15 @@ impl Default for LinkOptions {
             signing_key: None,
             signing_timestamp: None,
             allow_unsigned_read_only: true,
+            tlog: None,
         }
     }
 }
+
+/// Size at which the boat's flight log rotates.
+pub const TLOG_MAX_BYTES: u64 = 64 * 1024 * 1024;
+/// Rotated flight logs kept.
+pub const TLOG_KEEP: usize = 5;
 
 /// A link opened for a vessel.
 pub struct OpenLink {
@@ -144,6 +152,11 @@ pub async fn open_link(
         rc_timeout: Duration::from_secs_f64(params.modes.rc_override_timeout_s),
         gcs_timeout: Duration::from_secs_f64(params.modes.gcs_timeout_s),
         params: params_table::param_table(params)?,
+        tlog: opts.tlog.clone().map(|path| link::tlog::TlogConfig {
+            path,
+            max_bytes: TLOG_MAX_BYTES,
+            keep: TLOG_KEEP,
+        }),
         ..LinkConfig::default()
     };
     let (handle, task) = LinkServer::start(config, signing, transports, shutdown);

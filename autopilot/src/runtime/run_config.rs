@@ -25,6 +25,8 @@ pub struct LinkSection {
     pub signing_key: Option<PathBuf>,
     /// Accept unsigned read-only traffic when signing.
     pub allow_unsigned_read_only: bool,
+    /// The flight log (.tlog of every frame sent and received, rotated at 64 MiB).
+    pub tlog: Option<PathBuf>,
 }
 
 impl Default for LinkSection {
@@ -36,6 +38,7 @@ impl Default for LinkSection {
             sheet_channel: 3,
             signing_key: None,
             allow_unsigned_read_only: true,
+            tlog: None,
         }
     }
 }
@@ -89,6 +92,9 @@ impl RunConfig {
         }
         if let Some(k) = &mut c.link.signing_key {
             fix(k);
+        }
+        if let Some(t) = &mut c.link.tlog {
+            fix(t);
         }
         let bad = |key: &str, rule: String| Err(format!("{}: {key}: {rule}", path.display()));
         if !(c.control_hz.is_finite() && c.control_hz > 0.0 && c.control_hz <= 100.0) {
