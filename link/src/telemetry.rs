@@ -442,7 +442,12 @@ impl TelemetryEncoder {
         {
             out.push(Message::SailingState(s));
         }
-        let changed = t.procedures != self.last_procedures;
+        // Compared as encoded: a NaN mean (never tried) must not count as a change.
+        let changed = t.procedures.len() != self.last_procedures.len()
+            || t.procedures
+                .iter()
+                .zip(&self.last_procedures)
+                .any(|(a, b)| a.encode() != b.encode());
         if (due[12] || changed) && !t.procedures.is_empty() {
             out.extend(t.procedures.iter().cloned().map(Message::Procedure));
             self.last_procedures.clone_from(&t.procedures);
@@ -802,6 +807,29 @@ mod tests {
                 .count();
         }
         assert_eq!(beats, 10);
+    }
+
+    #[test]
+    fn an_untried_procedures_nan_mean_is_not_a_change() {
+        let mut e = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
+        let mut t = Telemetry::default();
+        t.procedures = vec![
+            Procedure {
+                mean: f32::NAN,
+                ..Procedure::default()
+            };
+            4
+        ];
+        let count = |m: &[Message]| {
+            m.iter()
+                .filter(|m| matches!(m, Message::Procedure(_)))
+                .count()
+        };
+        assert_eq!(count(&e.poll(Duration::from_millis(0), &t)), 4);
+        for i in 1..40 {
+            let out = e.poll(Duration::from_millis(i * 100), &t);
+            assert_eq!(count(&out), 0, "resent at {} ms", i * 100);
+        }
     }
 
     #[test]

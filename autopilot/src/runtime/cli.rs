@@ -66,6 +66,7 @@ pub fn sim_realtime(a: RealtimeArgs) -> Result<(), String> {
             a.control_hz
         ));
     }
+    super::init_logging();
     let (mut vessel, mut boat) =
         sim_vessel(&a.scenario, &a.mission, &a.config, a.seed, &a.strategy)?;
     let rt = runtime()?;
@@ -118,7 +119,9 @@ pub fn sim_realtime(a: RealtimeArgs) -> Result<(), String> {
 
 /// `autopilot run --config FILE`: the boat on its hardware.
 pub fn run_boat(config: &Path) -> Result<(), String> {
+    super::init_logging();
     let c = super::run_config::RunConfig::load(config)?;
+    tracing::info!(config = %config.display(), "autopilot run");
     hardware::run(c)
 }
 

@@ -283,9 +283,53 @@ pub async fn control_loop<B: Backend>(
                 vessel, &r, &step,
             ))));
         for d in telemetry::events(r.time, &step) {
+            log_event(r.time, &d);
             link.downlink.send(d);
         }
     }
+}
+
+/// Logs an event with tracing as it goes down the link.
+fn log_event(time: f64, d: &Downlink) {
+    match d {
+        Downlink::StatusText { severity, text } => match severity {
+            Severity::Emergency | Severity::Alert | Severity::Critical | Severity::Error => {
+                tracing::error!(time, "{text}")
+            }
+            Severity::Warning => tracing::warn!(time, "{text}"),
+            _ => tracing::info!(time, "{text}"),
+        },
+        Downlink::TackEvent(e) => tracing::info!(
+            time,
+            kind = ?e.kind,
+            procedure = %e.procedure_name,
+            duration = e.duration,
+            attempt = e.attempt,
+            "tack event"
+        ),
+        _ => {}
+    }
+}
+
+/// Sets up logging to standard error; the level comes from `RUST_LOG` (error, warn, info,
+/// debug, trace; default info). Calling it twice is harmless.
+pub fn init_logging() {
+    let level = match std::env::var("RUST_LOG")
+        .unwrap_or_default()
+        .to_ascii_lowercase()
+        .as_str()
+    {
+        "error" => tracing::Level::ERROR,
+        "warn" => tracing::Level::WARN,
+        "debug" => tracing::Level::DEBUG,
+        "trace" => tracing::Level::TRACE,
+        _ => tracing::Level::INFO,
+    };
+    let _ = tracing_subscriber::fmt()
+        .with_max_level(level)
+        .with_writer(std::io::stderr)
+        .with_ansi(false)
+        .try_init();
 }
 
 /// Options of a simulated boat run in real time with its link.
