@@ -1,0 +1,239 @@
+//! Keys to [`Action`]s: a pure function of the key and the input mode, so it is tested without a
+//! terminal.
+
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+
+/// What the operator asked for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Action {
+    /// Leave the console.
+    Quit,
+    /// Show or hide the key list.
+    ToggleHelp,
+    /// Close the dialog or overlay on top.
+    Close,
+    /// Take over (MANUAL by the console) or hand back (AUTO).
+    ToggleTakeover,
+    /// Switch the boat to HOLD.
+    Hold,
+    /// Switch the boat to AUTO.
+    Auto,
+    /// Rudder one step: -1 to port, +1 to starboard.
+    Rudder(i8),
+    /// Sheet one step: -1 in, +1 out.
+    Sheet(i8),
+    /// Centre the rudder.
+    Centre,
+    /// Order a tack now.
+    TackNow,
+    /// Start a `g` + digit jump.
+    GotoPrefix,
+    /// Jump to task n.
+    GotoTask(u16),
+    /// Jump to the previous task.
+    PrevTask,
+    /// Jump to the next task.
+    NextTask,
+    /// Restart the mission from its first task.
+    RestartMission,
+    /// Ask to reset the selector's statistics (opens a confirmation).
+    AskResetSelector,
+    /// Confirm the dialog.
+    Confirm,
+    /// Open the parameter editor.
+    OpenParams,
+    /// Ask the boat for its parameter list again.
+    RefreshParams,
+    /// Select the previous parameter.
+    ParamUp,
+    /// Select the next parameter.
+    ParamDown,
+    /// Edit the selected parameter.
+    ParamEdit,
+    /// A character typed into the value being edited.
+    Input(char),
+    /// Erase the last character typed.
+    Backspace,
+    /// Send the value being edited.
+    Submit,
+    /// Switch the side pane between the map and the charts (compact layout).
+    ToggleView,
+}
+
+/// Which keys mean what, by what is on screen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputMode {
+    /// The console itself.
+    Normal,
+    /// After `g`: a digit.
+    Goto,
+    /// The key list.
+    Help,
+    /// A yes / no question.
+    Confirm,
+    /// The parameter list.
+    Params,
+    /// Typing a parameter value.
+    ParamEdit,
+}
+
+/// The action of a key press in a mode, None for keys that mean nothing there.
+pub fn key_to_action(mode: InputMode, key: KeyEvent) -> Option<Action> {
+    if key.kind == KeyEventKind::Release {
+        return None;
+    }
+    if key.modifiers.contains(KeyModifiers::CONTROL) && key.code == KeyCode::Char('c') {
+        return Some(Action::Quit);
+    }
+    use Action as A;
+    use KeyCode as K;
+    match mode {
+        InputMode::Normal => Some(match key.code {
+            K::Char('q') => A::Quit,
+            K::Char('?') => A::ToggleHelp,
+            K::Esc => A::Close,
+            K::Char('m') => A::ToggleTakeover,
+            K::Char('o') => A::Hold,
+            K::Char('a') => A::Auto,
+            K::Left | K::Char('h') => A::Rudder(-1),
+            K::Right | K::Char('l') => A::Rudder(1),
+            K::Up | K::Char('k') => A::Sheet(-1),
+            K::Down | K::Char('j') => A::Sheet(1),
+            K::Char('c') => A::Centre,
+            K::Char('t') => A::TackNow,
+            K::Char('g') => A::GotoPrefix,
+            K::Char('[') => A::PrevTask,
+            K::Char(']') => A::NextTask,
+            K::Char('r') => A::RestartMission,
+            K::Char('R') => A::AskResetSelector,
+            K::Char('p') => A::OpenParams,
+            K::Char('v') => A::ToggleView,
+            _ => return None,
+        }),
+        InputMode::Goto => match key.code {
+            K::Char(c) if c.is_ascii_digit() => Some(A::GotoTask(u16::from(c as u8 - b'0'))),
+            _ => Some(A::Close),
+        },
+        InputMode::Help => match key.code {
+            K::Char('q') => Some(A::Quit),
+            _ => Some(A::Close),
+        },
+        InputMode::Confirm => match key.code {
+            K::Char('y') | K::Char('Y') | K::Enter => Some(A::Confirm),
+            _ => Some(A::Close),
+        },
+        InputMode::Params => Some(match key.code {
+            K::Esc | K::Char('p') => A::Close,
+            K::Char('q') => A::Quit,
+            K::Up | K::Char('k') => A::ParamUp,
+            K::Down | K::Char('j') => A::ParamDown,
+            K::Enter | K::Char('e') => A::ParamEdit,
+            K::Char('r') => A::RefreshParams,
+            K::Char('?') => A::ToggleHelp,
+            _ => return None,
+        }),
+        InputMode::ParamEdit => Some(match key.code {
+            K::Esc => A::Close,
+            K::Enter => A::Submit,
+            K::Backspace => A::Backspace,
+            K::Char(c) if c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E') => {
+                A::Input(c)
+            }
+            _ => return None,
+        }),
+    }
+}
+
+/// Every key, for the `?` list: (keys, what they do).
+pub const KEY_HELP: &[(&str, &str)] = &[
+    ("m", "take over (MANUAL by the console) / hand back (AUTO)"),
+    ("h l  Left Right", "rudder to port / starboard (manual)"),
+    ("k j  Up Down", "sheet in / out (manual)"),
+    ("c", "centre the rudder"),
+    ("t", "tack now"),
+    ("g 0-9", "jump to task n"),
+    ("[ ]", "previous / next task"),
+    ("r", "restart the mission"),
+    ("a  o", "mode AUTO / HOLD"),
+    ("p", "parameter editor (j k select, Enter edit, r reload)"),
+    ("R", "reset the selector's statistics (asks first)"),
+    ("v", "map / charts (compact layout)"),
+    ("?", "this list"),
+    ("Esc", "close a dialog"),
+    ("q  Ctrl-C", "quit"),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn k(c: KeyCode) -> KeyEvent {
+        KeyEvent::new(c, KeyModifiers::NONE)
+    }
+
+    #[test]
+    fn normal_keys() {
+        let n = InputMode::Normal;
+        assert_eq!(key_to_action(n, k(KeyCode::Char('q'))), Some(Action::Quit));
+        assert_eq!(
+            key_to_action(n, k(KeyCode::Char('m'))),
+            Some(Action::ToggleTakeover)
+        );
+        assert_eq!(key_to_action(n, k(KeyCode::Left)), Some(Action::Rudder(-1)));
+        assert_eq!(
+            key_to_action(n, k(KeyCode::Char('l'))),
+            Some(Action::Rudder(1))
+        );
+        assert_eq!(
+            key_to_action(n, k(KeyCode::Char('j'))),
+            Some(Action::Sheet(1))
+        );
+        assert_eq!(key_to_action(n, k(KeyCode::Up)), Some(Action::Sheet(-1)));
+        assert_eq!(
+            key_to_action(n, k(KeyCode::Char('R'))),
+            Some(Action::AskResetSelector)
+        );
+        assert_eq!(key_to_action(n, k(KeyCode::Char('Z'))), None);
+        let ctrl_c = KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL);
+        assert_eq!(key_to_action(n, ctrl_c), Some(Action::Quit));
+    }
+
+    #[test]
+    fn modal_keys() {
+        assert_eq!(
+            key_to_action(InputMode::Goto, k(KeyCode::Char('3'))),
+            Some(Action::GotoTask(3))
+        );
+        assert_eq!(
+            key_to_action(InputMode::Goto, k(KeyCode::Char('x'))),
+            Some(Action::Close)
+        );
+        assert_eq!(
+            key_to_action(InputMode::Confirm, k(KeyCode::Char('y'))),
+            Some(Action::Confirm)
+        );
+        assert_eq!(
+            key_to_action(InputMode::Confirm, k(KeyCode::Char('n'))),
+            Some(Action::Close)
+        );
+        assert_eq!(
+            key_to_action(InputMode::ParamEdit, k(KeyCode::Char('4'))),
+            Some(Action::Input('4'))
+        );
+        assert_eq!(
+            key_to_action(InputMode::ParamEdit, k(KeyCode::Char('q'))),
+            None
+        );
+        assert_eq!(
+            key_to_action(InputMode::Params, k(KeyCode::Enter)),
+            Some(Action::ParamEdit)
+        );
+    }
+
+    #[test]
+    fn releases_are_ignored() {
+        let mut e = k(KeyCode::Char('q'));
+        e.kind = KeyEventKind::Release;
+        assert_eq!(key_to_action(InputMode::Normal, e), None);
+    }
+}

@@ -1,0 +1,29 @@
+//! Windward's operator console (`windward`): a terminal ground station for tack tuning and
+//! manual takeover, over MAVLink 2 (the `link` crate's dialect and framing).
+//!
+//! The design follows ratatui's demo2: an [`App`](state::App) state fed by decoded telemetry
+//! ([`App::apply`](state::App::apply)), keys turned into [`Action`](action::Action)s by a pure
+//! function, [`App::update`](state::App::update) returning the [`Outgoing`](outgoing::Outgoing)
+//! messages to send, one [`Widget`](ratatui::widgets::Widget) per pane ([`ui`]), every style in
+//! [`theme`]. [`session`] glues them to bytes and time; [`run`] to a terminal and a link;
+//! redraws are coalesced on a 34 ms tick (at most 30 a second).
+
+pub mod action;
+pub mod cli;
+pub mod connection;
+pub mod geo;
+pub mod mission;
+pub mod outgoing;
+pub mod params;
+pub mod ring;
+pub mod run;
+pub mod session;
+#[cfg(feature = "sim")]
+pub mod sim;
+pub mod state;
+pub mod theme;
+pub mod ui;
+
+pub use action::{Action, InputMode, key_to_action};
+pub use outgoing::Outgoing;
+pub use state::App;

@@ -1,0 +1,107 @@
+//! The terminal loop: the terminal is set up by `ratatui::try_init` (which also installs a
+//! panic hook that restores it) and restored on quit, on error (a guard's `Drop`) and on panic.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+
+use ratatui::crossterm::event::{self, Event, KeyEventKind};
+use tokio::sync::mpsc;
+use tokio::time::MissedTickBehavior;
+
+use crate::connection::LinkIo;
+use crate::session::{FRAME_PERIOD, Session};
+use crate::state::Level;
+use crate::ui::Console;
+
+/// Restores the terminal when dropped (on every way out of [`run`]).
+#[derive(Debug)]
+struct Restore;
+
+impl Drop for Restore {
+    fn drop(&mut self) {
+        ratatui::restore();
+    }
+}
+
+fn unix_now() -> Duration {
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .unwrap_or_default()
+}
+
+/// Runs the console on an open link until the operator quits.
+pub async fn run(mut session: Session, mut io: LinkIo) -> Result<(), String> {
+    let mut terminal = ratatui::try_init().map_err(|e| format!("terminal: {e}"))?;
+    let _restore = Restore;
+    let start = Instant::now();
+    session
+        .app
+        .log(Level::Info, format!("link {}", io.describe));
+
+    // Keys come from a thread blocked in crossterm's reader.
+    let (key_tx, mut keys) = mpsc::unbounded_channel::<Event>();
+    let stop = Arc::new(AtomicBool::new(false));
+    let stop_reader = Arc::clone(&stop);
+    let reader = std::thread::spawn(move || {
+        while !stop_reader.load(Ordering::Relaxed) {
+            match event::poll(Duration::from_millis(50)) {
+                Ok(true) => match event::read() {
+                    Ok(ev) => {
+                        if key_tx.send(ev).is_err() {
+                            break;
+                        }
+                    }
+                    Err(_) => break,
+                },
+                Ok(false) => {}
+                Err(_) => break,
+            }
+        }
+    });
+
+    let mut tick = tokio::time::interval(FRAME_PERIOD);
+    tick.set_missed_tick_behavior(MissedTickBehavior::Skip);
+    let result = loop {
+        tokio::select! {
+            Some((bytes, datagram)) = io.rx.recv() => {
+                session.on_bytes(start.elapsed(), &bytes, datagram);
+            }
+            ev = keys.recv() => match ev {
+                Some(Event::Key(k)) if k.kind != KeyEventKind::Release => {
+                    for f in session.on_key(start.elapsed(), k, unix_now()) {
+                        let _ = io.tx.try_send(f);
+                    }
+                }
+                Some(Event::Resize(_, _)) => session.app.dirty = true,
+                Some(_) => {}
+                None => break Err("keyboard input ended".to_owned()),
+            },
+            _ = tick.tick() => {
+                let (frames, redraw) = session.on_tick(start.elapsed(), unix_now());
+                for f in frames {
+                    let _ = io.tx.try_send(f);
+                }
+                if redraw {
+                    let app = &session.app;
+                    if let Err(e) = terminal.draw(|f| f.render_widget(Console(app), f.area())) {
+                        break Err(format!("terminal: {e}"));
+                    }
+                }
+            }
+        }
+        if session.app.quit {
+            break Ok(());
+        }
+    };
+    if session.app.console_steers() {
+        // Give the rudder and sheet back rather than leave an override to expire.
+        for f in session.frames(&[crate::outgoing::Outgoing::RcRelease], unix_now()) {
+            let _ = io.tx.send(f).await;
+        }
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    stop.store(true, Ordering::Relaxed);
+    let _ = reader.join();
+    result
+}

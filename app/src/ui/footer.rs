@@ -1,0 +1,78 @@
+//! The bottom line: the rudder and sheet the console sends when it steers, the `g` prompt, or
+//! the main keys.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Paragraph, Widget};
+
+use crate::outgoing::{PULSE_MAX_US, PULSE_MIN_US};
+use crate::state::{App, Overlay};
+use crate::theme;
+
+/// The footer line.
+#[derive(Debug, Clone, Copy)]
+pub struct Footer<'a>(pub &'a App);
+
+/// A gauge of a pulse between 1000 and 2000 us, `n` characters wide.
+pub fn gauge(us: u16, n: usize) -> String {
+    let n = n.max(3);
+    let f = f64::from(us.clamp(PULSE_MIN_US, PULSE_MAX_US) - PULSE_MIN_US)
+        / f64::from(PULSE_MAX_US - PULSE_MIN_US);
+    let at = (f * (n - 1) as f64).round() as usize;
+    (0..n)
+        .map(|i| {
+            if i == at {
+                '|'
+            } else if i == n / 2 {
+                '+'
+            } else {
+                '-'
+            }
+        })
+        .collect()
+}
+
+impl Widget for Footer<'_> {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let app = self.0;
+        let line = if app.overlay == Overlay::Goto {
+            Line::from(vec![
+                Span::styled(" jump to task: ", theme::KEY),
+                Span::raw("type a digit (Esc cancels)"),
+            ])
+        } else if app.console_steers() {
+            Line::from(vec![
+                Span::styled(" RUDDER ", theme::KEY),
+                Span::raw(format!(
+                    "port [{}] stbd {} us",
+                    gauge(app.rudder_us, 11),
+                    app.rudder_us
+                )),
+                Span::styled("  SHEET ", theme::KEY),
+                Span::raw(format!(
+                    "in [{}] out {} us",
+                    gauge(app.sheet_us, 9),
+                    app.sheet_us
+                )),
+            ])
+        } else {
+            let keys = [
+                ("m", "take over"),
+                ("t", "tack"),
+                ("g", "task"),
+                ("p", "params"),
+                ("R", "reset"),
+                ("?", "keys"),
+                ("q", "quit"),
+            ];
+            let mut spans = vec![Span::raw(" ")];
+            for (k, what) in keys {
+                spans.push(Span::styled(k, theme::KEY));
+                spans.push(Span::styled(format!(" {what}  "), theme::LABEL));
+            }
+            Line::from(spans)
+        };
+        Paragraph::new(line).render(area, buf);
+    }
+}

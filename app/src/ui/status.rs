@@ -1,0 +1,157 @@
+//! The status bar: the mode, big and coloured; link quality and heartbeat age; signing; battery;
+//! GPS fix; heading, speed, wind, task and helm.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Alignment, Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Paragraph, Widget};
+
+use mavlink::dialects::common::GpsFixType;
+
+use crate::state::{App, helm_name, task_name};
+use crate::theme;
+
+/// The status bar (3 rows).
+#[derive(Debug, Clone, Copy)]
+pub struct StatusBar<'a>(pub &'a App);
+
+fn lv<'a>(label: &'a str, value: String, style: ratatui::style::Style) -> [Span<'a>; 2] {
+    [
+        Span::styled(label, theme::LABEL),
+        Span::styled(value, style),
+    ]
+}
+
+fn fix_name(f: GpsFixType) -> (&'static str, ratatui::style::Style) {
+    match f {
+        GpsFixType::GPS_FIX_TYPE_NO_GPS => ("none", theme::BAD),
+        GpsFixType::GPS_FIX_TYPE_NO_FIX => ("no fix", theme::BAD),
+        GpsFixType::GPS_FIX_TYPE_2D_FIX => ("2D", theme::WARN),
+        _ => ("3D", theme::GOOD),
+    }
+}
+
+impl Widget for StatusBar<'_> {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let app = self.0;
+        let mode = app.mode_display();
+        let label = mode.label();
+        let badge_w = (label.len() as u16 + 4).clamp(14, 30);
+        let [badge, info] =
+            Layout::horizontal([Constraint::Length(badge_w), Constraint::Min(10)]).areas(area);
+        let style = theme::mode(&mode);
+        let lines = vec![Line::raw(""), Line::raw(label), Line::raw("")];
+        Paragraph::new(lines)
+            .style(style)
+            .alignment(Alignment::Center)
+            .render(badge, buf);
+
+        let mut l1: Vec<Span> = vec![Span::raw(" ")];
+        match app.heartbeat_age() {
+            None => l1.extend(lv("LINK ", "waiting".into(), theme::WARN)),
+            Some(age) => {
+                let up = app.link_up();
+                let q = app.link.quality().unwrap_or(0.0);
+                let qs = if q >= 0.95 {
+                    theme::GOOD
+                } else if q >= 0.8 {
+                    theme::WARN
+                } else {
+                    theme::BAD
+                };
+                l1.extend(lv(
+                    "LINK ",
+                    if up { "up".into() } else { "LOST".into() },
+                    if up { theme::GOOD } else { theme::BAD },
+                ));
+                l1.push(Span::raw(" "));
+                l1.extend(lv("", format!("{:.0}%", q * 100.0), qs));
+                let a = age.as_secs();
+                let age_s = if a == 0 {
+                    "<1s".to_owned()
+                } else {
+                    format!("{a}s")
+                };
+                l1.extend(lv(
+                    " hb ",
+                    age_s,
+                    if up { theme::VALUE } else { theme::BAD },
+                ));
+                l1.extend(lv(" ", format!("{}/s", app.link.rate), theme::VALUE));
+            }
+        }
+        let (sig, sig_style) = match (app.link.signed, app.signing) {
+            (true, true) => ("signed", theme::GOOD),
+            (true, false) => ("rx signed", theme::WARN),
+            (false, true) => ("tx signed", theme::WARN),
+            (false, false) => ("unsigned", theme::LABEL),
+        };
+        l1.push(Span::raw("  "));
+        l1.push(Span::styled(sig, sig_style));
+
+        let b = &app.boat;
+        let mut l2: Vec<Span> = vec![Span::raw(" ")];
+        let batt = match (b.voltage, b.battery_pct) {
+            (Some(v), Some(p)) => format!("{v:.1}V {p}%"),
+            (Some(v), None) => format!("{v:.1}V"),
+            (None, Some(p)) => format!("{p}%"),
+            (None, None) => "--".into(),
+        };
+        let batt_style = if b.battery_pct.is_some_and(|p| p < 20) {
+            theme::BAD
+        } else {
+            theme::VALUE
+        };
+        l2.extend(lv("BATT ", batt, batt_style));
+        l2.push(Span::raw("  "));
+        match b.gps {
+            Some((fix, sats, hdop)) => {
+                let (n, s) = fix_name(fix);
+                l2.extend(lv("GPS ", n.into(), s));
+                if let Some(sats) = sats {
+                    l2.extend(lv(" ", format!("{sats} sat"), theme::VALUE));
+                }
+                if let Some(h) = hdop {
+                    l2.extend(lv(" hdop ", format!("{h:.1}"), theme::VALUE));
+                }
+            }
+            None => l2.extend(lv("GPS ", "--".into(), theme::LABEL)),
+        }
+        if let Some((cur, total)) = b.mission {
+            let kind = b.sailing.map(|s| task_name(s.task_kind)).unwrap_or("");
+            l2.extend(lv("  TASK ", format!("{cur}/{total} {kind}"), theme::VALUE));
+        }
+
+        let mut l3: Vec<Span> = vec![Span::raw(" ")];
+        let deg = |v: Option<f64>| {
+            v.map_or("---".to_owned(), |d| {
+                format!("{:03.0}", sailing::wrap_360(d))
+            })
+        };
+        l3.extend(lv("HDG ", deg(b.heading), theme::VALUE));
+        l3.extend(lv(
+            " SOG ",
+            b.speed.map_or("--".into(), |s| format!("{s:.2}")),
+            theme::VALUE,
+        ));
+        if let Some((d, s)) = b.wind {
+            l3.extend(lv(
+                " TW ",
+                format!("{:03.0}@{s:.1}", sailing::wrap_360(f64::from(d))),
+                theme::VALUE,
+            ));
+        }
+        if let Some(s) = b.sailing {
+            l3.extend(lv(
+                " AWA ",
+                format!("{:+.0}", s.apparent_wind_angle),
+                theme::VALUE,
+            ));
+            l3.extend(lv(" helm ", helm_name(s.helm_state).into(), theme::VALUE));
+            if let Some(t) = s.tack {
+                l3.extend(lv(" ", t.name().to_owned(), theme::VALUE));
+            }
+        }
+        Paragraph::new(vec![Line::from(l1), Line::from(l2), Line::from(l3)]).render(info, buf);
+    }
+}

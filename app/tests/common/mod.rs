@@ -1,0 +1,208 @@
+//! Fixed telemetry for the tests: what the boat's encoder sends, through the real encoder.
+#![allow(dead_code, missing_docs)]
+
+use std::path::Path;
+use std::time::Duration;
+
+use link::dialect::{
+    Control, HelmState, Procedure, SailingState, TackEvent, TackEventKind, TaskKind, Wind,
+};
+use link::telemetry::{
+    Attitude, GpsFix, GpsRaw, Health, MissionProgress, Nav, Position, Power, Servos, Status,
+    SystemStatus,
+};
+use link::{Message, RcChannels, RoverMode, Telemetry, TelemetryEncoder, TelemetryRates};
+use sailing::Tack;
+
+use app::mission::MissionMap;
+use app::state::App;
+
+pub fn mission() -> MissionMap {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/missions/paper-trial.toml");
+    MissionMap::load(&p).expect("mission")
+}
+
+pub fn procedures(running: usize) -> Vec<Procedure> {
+    let names = [
+        "TackSheetOut",
+        "BasicTack",
+        "TackIncreaseAngleToWind",
+        "BasicJibe",
+    ];
+    let times: [&[f32]; 4] = [&[12.0, 14.5, 11.0, 13.2], &[18.0, 45.0, 16.5], &[22.0], &[]];
+    names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| Procedure {
+            index: i as u8,
+            count: 4,
+            name: (*n).into(),
+            weight: if times[i].is_empty() {
+                30.03
+            } else {
+                times[i].iter().sum::<f32>() / times[i].len() as f32
+            },
+            mean: if times[i].is_empty() {
+                f32::NAN
+            } else {
+                times[i].iter().sum::<f32>() / times[i].len() as f32
+            },
+            last_times: times[i].to_vec(),
+            attempts: times[i].len() as u16 + u16::from(i == 1),
+            successes: times[i].len() as u16,
+            failures: u16::from(i == 1),
+            initial_position: [1, 0, 2, 3][i],
+            running: i == running,
+        })
+        .collect()
+}
+
+pub fn telemetry(mode: RoverMode, t_ms: u32, north_m: f64) -> Telemetry {
+    let lat = 50.935 + north_m / 111_195.0;
+    Telemetry {
+        time_boot_ms: t_ms,
+        status: Status {
+            mode,
+            armed: true,
+            system_status: SystemStatus::Active,
+        },
+        position: Some(Position {
+            lat_deg: lat,
+            lon_deg: -1.396 + 0.00003,
+            heading_deg: 315.0,
+            v_north: 0.4,
+            v_east: -0.4,
+        }),
+        gps: Some(GpsRaw {
+            fix: GpsFix::Fix3d,
+            lat_deg: lat,
+            lon_deg: -1.396,
+            speed: 0.57,
+            course_deg: 312.0,
+            hdop: Some(0.9),
+            satellites: Some(11),
+        }),
+        attitude: Some(Attitude {
+            roll_deg: 8.0,
+            pitch_deg: 0.0,
+            heading_deg: 315.0,
+            yaw_rate_dps: 0.0,
+        }),
+        wind: Some(Wind {
+            direction: 2.0,
+            speed: 3.1,
+            speed_z: 0.0,
+        }),
+        power: Some(Power {
+            voltage: 7.6,
+            current: Some(0.4),
+            remaining_pct: Some(82),
+            load_pct: 12.0,
+        }),
+        health: Health {
+            gps: Some(true),
+            compass: Some(true),
+        },
+        servos: Some(Servos {
+            rudder_us: 1480,
+            sheet_us: 1150,
+        }),
+        nav: Some(Nav {
+            nav_bearing_deg: 312.0,
+            target_bearing_deg: 0.0,
+            wp_distance_m: 14.0,
+            xtrack_error_m: 0.5,
+        }),
+        mission: Some(MissionProgress {
+            current: 1,
+            total: 2,
+            active: true,
+        }),
+        sailing: Some(SailingState {
+            time_boot_ms: t_ms,
+            apparent_wind_angle: 47.0,
+            apparent_wind_speed: 3.4,
+            true_wind_direction: 2.0,
+            true_wind_speed: 3.1,
+            rudder: -2.0,
+            sheet: 0.15,
+            selector_timeout: 30.0,
+            selector_exploration: 0.3,
+            task_index: 1,
+            helm_state: HelmState::OnTack,
+            task_kind: TaskKind::ToWaypoint,
+            control: if mode == RoverMode::Manual {
+                Control::Gcs
+            } else {
+                Control::Autopilot
+            },
+            tack: Some(Tack::Starboard),
+        }),
+        procedures: procedures(0),
+    }
+}
+
+pub fn tack_events() -> Vec<Message> {
+    let ev = |t: u32, name: &str, kind, dur: f32, attempt| {
+        Message::TackEvent(TackEvent {
+            time_boot_ms: t,
+            duration: dur,
+            kind,
+            procedure_index: 0,
+            procedure_name: name.into(),
+            tack: Some(Tack::Port),
+            attempt,
+        })
+    };
+    vec![
+        ev(61_000, "BasicTack", TackEventKind::Started, 0.0, 1),
+        ev(91_000, "BasicTack", TackEventKind::Failed, 30.0, 1),
+        ev(91_000, "TackSheetOut", TackEventKind::Started, 0.0, 2),
+        ev(103_500, "TackSheetOut", TackEventKind::Succeeded, 12.5, 2),
+        ev(103_500, "TackSheetOut", TackEventKind::Completed, 42.5, 2),
+    ]
+}
+
+/// An App fed 60 s of telemetry at the encoder's rates plus tack events.
+pub fn fed_app(mode: RoverMode) -> App {
+    let mut app = App::new(Some(mission()));
+    let mut enc = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
+    let mut seq = 0u8;
+    let mut parser = link::FrameParser::new();
+    let mut feed = |app: &mut App, now: Duration, m: &Message| {
+        let bytes = frame(seq, m);
+        seq = seq.wrapping_add(1);
+        for f in parser.parse_all(&bytes) {
+            app.receive(now, &f.expect("valid frame"));
+        }
+    };
+    for i in 0..600u32 {
+        let now = Duration::from_millis(u64::from(i) * 100);
+        let t = telemetry(mode, 40_000 + i * 100, -10.0 + f64::from(i) * 0.02);
+        for m in enc.poll(now, &t) {
+            feed(&mut app, now, &m);
+        }
+        if i == 300 {
+            for m in tack_events() {
+                feed(&mut app, now, &m);
+            }
+        }
+    }
+    app.tick(Duration::from_secs(60));
+    app
+}
+
+/// The boat's frame of a message (system 1, component 1).
+pub fn frame(seq: u8, m: &Message) -> Vec<u8> {
+    link::frame::encode_v2(
+        link::Header {
+            seq,
+            sysid: 1,
+            compid: 1,
+        },
+        m.id(),
+        &m.encode(),
+        None,
+    )
+    .expect("known message")
+}

@@ -1,0 +1,194 @@
+//! Each pane, and the whole console at 80x24 and 160x45, rendered with TestBackend from fixed
+//! telemetry.
+
+mod common;
+
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::layout::Rect;
+use ratatui::widgets::Widget;
+
+use app::action::Action;
+use app::state::App;
+use app::ui::{self, Console};
+use link::RoverMode;
+
+fn render<W: Widget>(w: W, width: u16, height: u16) -> TestBackend {
+    let mut t = Terminal::new(TestBackend::new(width, height)).expect("terminal");
+    t.draw(|f| f.render_widget(w, Rect::new(0, 0, width, height)))
+        .expect("draw");
+    t.backend().clone()
+}
+
+fn app() -> App {
+    common::fed_app(RoverMode::Auto)
+}
+
+#[test]
+fn status_bar() {
+    insta::assert_snapshot!(render(ui::status::StatusBar(&app()), 100, 3));
+}
+
+#[test]
+fn status_bar_manual_requested() {
+    let mut a = app();
+    a.update(a.now, Action::ToggleTakeover);
+    insta::assert_snapshot!(render(ui::status::StatusBar(&a), 100, 3));
+}
+
+#[test]
+fn status_bar_no_link() {
+    insta::assert_snapshot!(render(ui::status::StatusBar(&App::default()), 80, 3));
+}
+
+#[test]
+fn procedure_list() {
+    let a = app();
+    insta::assert_snapshot!(render(
+        ui::procedures::ProcedureList {
+            app: &a,
+            compact: false
+        },
+        72,
+        8
+    ));
+}
+
+#[test]
+fn procedure_list_compact() {
+    let a = app();
+    insta::assert_snapshot!(render(
+        ui::procedures::ProcedureList {
+            app: &a,
+            compact: true
+        },
+        44,
+        7
+    ));
+}
+
+#[test]
+fn tack_history() {
+    let a = app();
+    insta::assert_snapshot!(render(
+        ui::history::TackHistory {
+            app: &a,
+            compact: false
+        },
+        64,
+        8
+    ));
+}
+
+#[test]
+fn map() {
+    insta::assert_snapshot!(render(ui::map::MapPane(&app()), 40, 16));
+}
+
+#[test]
+fn charts() {
+    insta::assert_snapshot!(render(ui::charts::Charts(&app()), 60, 18));
+}
+
+#[test]
+fn log() {
+    insta::assert_snapshot!(render(ui::log::LogPane(&app()), 70, 8));
+}
+
+#[test]
+fn footer_when_steering() {
+    let mut a = common::fed_app(RoverMode::Manual);
+    a.update(a.now, Action::ToggleTakeover);
+    a.update(a.now, Action::Rudder(1));
+    insta::assert_snapshot!(render(ui::footer::Footer(&a), 80, 1));
+}
+
+#[test]
+fn console_compact_80x24() {
+    insta::assert_snapshot!(render(Console(&app()), 80, 24));
+}
+
+#[test]
+fn console_compact_charts_80x24() {
+    let mut a = app();
+    a.update(a.now, Action::ToggleView);
+    insta::assert_snapshot!(render(Console(&a), 80, 24));
+}
+
+#[test]
+fn console_wide_160x45() {
+    insta::assert_snapshot!(render(Console(&app()), 160, 45));
+}
+
+#[test]
+fn help_dialog() {
+    let mut a = app();
+    a.update(a.now, Action::ToggleHelp);
+    insta::assert_snapshot!(render(Console(&a), 80, 24));
+}
+
+#[test]
+fn confirm_reset_dialog() {
+    let mut a = app();
+    a.update(a.now, Action::AskResetSelector);
+    insta::assert_snapshot!(render(Console(&a), 80, 24));
+}
+
+#[test]
+fn param_editor_with_refusal() {
+    let mut a = app();
+    feed_params(&mut a);
+    a.update(a.now, Action::OpenParams);
+    a.update(a.now, Action::ParamDown);
+    a.update(a.now, Action::ParamEdit);
+    for _ in 0..4 {
+        a.update(a.now, Action::Backspace);
+    }
+    for c in "2.5".chars() {
+        a.update(a.now, Action::Input(c));
+    }
+    a.update(a.now, Action::Submit);
+    insta::assert_snapshot!(render(Console(&a), 80, 24));
+}
+
+/// Three parameters; TACK_EXPLORE's set to 0.5 answered with the old value (refused).
+pub fn feed_params(a: &mut App) {
+    use mavlink::dialects::common::{MavMessage, MavParamType, PARAM_VALUE_DATA};
+    let pv = |name: &str, v: f32, i: u16, ty| {
+        link::Message::from(MavMessage::PARAM_VALUE(PARAM_VALUE_DATA {
+            param_value: v,
+            param_count: 3,
+            param_index: i,
+            param_id: name.into(),
+            param_type: ty,
+        }))
+    };
+    let now = a.now;
+    a.apply(
+        now,
+        &pv("TACK_TIMEOUT", 30.0, 0, MavParamType::MAV_PARAM_TYPE_REAL32),
+    );
+    a.apply(
+        now,
+        &pv("TACK_EXPLORE", 0.3, 1, MavParamType::MAV_PARAM_TYPE_REAL32),
+    );
+    a.apply(
+        now,
+        &pv("TACK_PROC1", 1.0, 2, MavParamType::MAV_PARAM_TYPE_INT32),
+    );
+    a.update(now, Action::OpenParams);
+    a.update(now, Action::ParamDown);
+    a.update(now, Action::ParamEdit);
+    for _ in 0..3 {
+        a.update(now, Action::Backspace);
+    }
+    for c in "0.5".chars() {
+        a.update(now, Action::Input(c));
+    }
+    a.update(now, Action::Submit);
+    a.apply(
+        now,
+        &pv("TACK_EXPLORE", 0.3, 1, MavParamType::MAV_PARAM_TYPE_REAL32),
+    );
+    a.update(now, Action::Close);
+}
