@@ -812,14 +812,16 @@ mod tests {
     #[test]
     fn an_untried_procedures_nan_mean_is_not_a_change() {
         let mut e = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
-        let mut t = Telemetry::default();
-        t.procedures = vec![
-            Procedure {
-                mean: f32::NAN,
-                ..Procedure::default()
-            };
-            4
-        ];
+        let t = Telemetry {
+            procedures: vec![
+                Procedure {
+                    mean: f32::NAN,
+                    ..Procedure::default()
+                };
+                4
+            ],
+            ..Telemetry::default()
+        };
         let count = |m: &[Message]| {
             m.iter()
                 .filter(|m| matches!(m, Message::Procedure(_)))
