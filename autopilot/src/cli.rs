@@ -54,8 +54,9 @@ pub enum Command {
         /// Print the summary as one JSON document (schema in README.md).
         #[arg(long)]
         json: bool,
-        /// Selection strategy: `paper`, or `fixed:NAME` to always try one procedure.
-        #[arg(long, default_value = "paper")]
+        /// Selection strategy: `config` (the one the boat configuration names), `paper`,
+        /// `adaptive`, or `fixed:NAME` to always try one procedure.
+        #[arg(long, default_value = "config")]
         strategy: String,
     },
     /// Sail the real boat: the headless runtime on the Raspberry Pi's hardware.

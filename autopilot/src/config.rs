@@ -5,8 +5,9 @@
 //! the defaults documented on each field. Every error names the file, the key and the rule.
 
 use crate::helm::pid::PidGains;
-use crate::helm::procedure::{self, ProcedureParams};
+use crate::helm::procedure::{self, InIronsParams, InIronsRecovery, ProcedureParams};
 use crate::helm::sail::SailTable;
+use crate::helm::selector::{self, AdaptiveParams};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -70,23 +71,41 @@ impl Default for SailConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TackConfig {
-    /// Seconds after which an attempt counts as failed (30, the paper's trial).
+    /// The selection strategy: `paper` (Algorithm 1, exact; the default while `adaptive` does
+    /// not beat it in `autopilot eval`) or `adaptive`.
+    pub strategy: String,
+    /// Seconds after which an attempt counts as failed (30, the paper's trial); the adaptive
+    /// strategy starts from it.
     pub timeout_s: f64,
-    /// Exploration coefficient in [0, 1] (0.3, the paper's trial).
+    /// Exploration coefficient in [0, 1] (0.3, the paper's trial); the paper's strategy only.
     pub exploration: f64,
     /// The procedure list in its initial order, by name.
     pub procedures: Vec<String>,
+    /// Whether the helm also carries InIronsRecovery, after the listed procedures when they do
+    /// not name it: the adaptive strategy's last resort (true). The paper's never uses it.
+    pub in_irons_recovery: bool,
     /// `[tack.increase_angle_to_wind]`: TackIncreaseAngleToWind's bear-away.
     pub increase_angle_to_wind: IncreaseAngleConfig,
+    /// `[tack.adaptive]`: the adaptive strategy's parameters.
+    pub adaptive: AdaptiveParams,
+    /// `[tack.in_irons]`: when the boat counts as in irons, and how InIronsRecovery sails out.
+    pub in_irons: InIronsParams,
 }
 
 impl Default for TackConfig {
     fn default() -> Self {
         Self {
+            strategy: selector::PAPER.to_string(),
             timeout_s: 30.0,
             exploration: 0.3,
-            procedures: procedure::NAMES.iter().map(|s| s.to_string()).collect(),
+            procedures: procedure::PAPER_NAMES
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
+            in_irons_recovery: false,
             increase_angle_to_wind: IncreaseAngleConfig::default(),
+            adaptive: AdaptiveParams::default(),
+            in_irons: InIronsParams::default(),
         }
     }
 }
@@ -227,6 +246,16 @@ impl BoatConfig {
             )?;
         }
         let t = &self.tack;
+        if !selector::STRATEGY_NAMES.contains(&t.strategy.as_str()) {
+            bad(
+                "tack.strategy",
+                format!(
+                    "unknown strategy {:?} (known: {})",
+                    t.strategy,
+                    selector::STRATEGY_NAMES.join(", ")
+                ),
+            )?;
+        }
         if !(t.timeout_s.is_finite() && t.timeout_s > 0.0) {
             bad(
                 "tack.timeout_s",
@@ -276,7 +305,26 @@ impl BoatConfig {
                 format!("must be a number of seconds >= 0, got {}", ia.duration_s),
             )?;
         }
+        validate_adaptive(&t.adaptive)?;
+        validate_in_irons(&t.in_irons)?;
         Ok(())
+    }
+
+    /// The helm's procedures: the configured list, then InIronsRecovery when
+    /// `tack.in_irons_recovery` is set and the list does not name it.
+    pub fn helm_procedures(&self) -> Vec<String> {
+        let mut v = self.tack.procedures.clone();
+        if self.tack.in_irons_recovery && !v.iter().any(|p| p == InIronsRecovery::NAME) {
+            v.push(InIronsRecovery::NAME.to_string());
+        }
+        v
+    }
+
+    /// The position of InIronsRecovery among [`BoatConfig::helm_procedures`], if there.
+    pub fn recovery_index(&self) -> Option<usize> {
+        self.helm_procedures()
+            .iter()
+            .position(|p| p == InIronsRecovery::NAME)
     }
 
     /// The sail table (validated by [`BoatConfig::validate`]; the default table if not).
@@ -290,8 +338,110 @@ impl BoatConfig {
             sheet_out_offset: self.sail.sheet_out_offset,
             bear_away_angle_deg: self.tack.increase_angle_to_wind.angle_deg,
             bear_away_duration_s: self.tack.increase_angle_to_wind.duration_s,
+            in_irons: self.tack.in_irons,
         }
     }
+}
+
+type Rule = Result<(), (String, String)>;
+
+fn check(ok: bool, key: &str, rule: &str, value: f64) -> Rule {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err((key.to_string(), format!("{rule}, got {value}")))
+    }
+}
+
+fn validate_adaptive(a: &AdaptiveParams) -> Rule {
+    let k = |name: &str| format!("tack.adaptive.{name}");
+    check(
+        a.discount > 0.0 && a.discount <= 1.0,
+        &k("discount"),
+        "must be within (0, 1]",
+        a.discount,
+    )?;
+    check(
+        a.distance_weight_s_per_m >= 0.0,
+        &k("distance_weight_s_per_m"),
+        "must be >= 0 seconds per metre",
+        a.distance_weight_s_per_m,
+    )?;
+    check(
+        a.prior_duration_s > 0.0,
+        &k("prior_duration_s"),
+        "must be a positive number of seconds",
+        a.prior_duration_s,
+    )?;
+    check(
+        a.timeout_min_s > 0.0,
+        &k("timeout_min_s"),
+        "must be a positive number of seconds",
+        a.timeout_min_s,
+    )?;
+    check(
+        a.timeout_max_s >= a.timeout_min_s,
+        &k("timeout_max_s"),
+        &format!(
+            "must be >= tack.adaptive.timeout_min_s ({})",
+            a.timeout_min_s
+        ),
+        a.timeout_max_s,
+    )?;
+    check(
+        a.timeout_factor >= 1.0,
+        &k("timeout_factor"),
+        "must be >= 1",
+        a.timeout_factor,
+    )?;
+    check(
+        a.timeout_raise >= 1.0,
+        &k("timeout_raise"),
+        "must be >= 1",
+        a.timeout_raise,
+    )
+}
+
+fn validate_in_irons(p: &InIronsParams) -> Rule {
+    let k = |name: &str| format!("tack.in_irons.{name}");
+    check(
+        p.speed_mps > 0.0,
+        &k("speed_mps"),
+        "must be a positive speed",
+        p.speed_mps,
+    )?;
+    check(
+        p.awa_deg > 0.0 && p.awa_deg < 180.0,
+        &k("awa_deg"),
+        "must be within (0, 180)",
+        p.awa_deg,
+    )?;
+    check(p.dwell_s >= 0.0, &k("dwell_s"), "must be >= 0", p.dwell_s)?;
+    check(
+        p.min_elapsed_s >= 0.0,
+        &k("min_elapsed_s"),
+        "must be >= 0",
+        p.min_elapsed_s,
+    )?;
+    check(p.luff_s >= 0.0, &k("luff_s"), "must be >= 0", p.luff_s)?;
+    check(
+        p.bear_away_deg > 0.0 && p.bear_away_deg < 180.0,
+        &k("bear_away_deg"),
+        "must be within (0, 180)",
+        p.bear_away_deg,
+    )?;
+    check(
+        (0.0..=1.0).contains(&p.luff_sheet_offset),
+        &k("luff_sheet_offset"),
+        "must be within [0, 1]",
+        p.luff_sheet_offset,
+    )?;
+    check(
+        (-1.0..=1.0).contains(&p.jibe_sheet_offset),
+        &k("jibe_sheet_offset"),
+        "must be within [-1, 1]",
+        p.jibe_sheet_offset,
+    )
 }
 
 #[cfg(test)]

@@ -6,9 +6,13 @@
 //! tack orders; per scenario and strategy they are means over seeds with 95 % confidence
 //! intervals, and differences against the paper's selector are paired by seed.
 //!
-//! The oracle is the fixed procedure with the lowest mean time per order on the scenario, chosen
-//! after the fact from the fixed runs: it knows the best procedure of the scenario (not of each
-//! moment, which matters where the weather changes during the run).
+//! Two oracles are chosen after the fact from the fixed runs. `oracle:static` is the fixed
+//! procedure with the lowest mean time per order on the scenario. `oracle` knows the best
+//! procedure for the weather at each tack: the run is cut into segments of
+//! [`ORACLE_SEGMENT_S`], and in each segment it takes, seed by seed, the orders of the fixed
+//! procedure with the lowest mean time per order there (over every seed). Where the weather
+//! changes during the run (dying-breeze) it follows the change; elsewhere it is the static one
+//! give or take the noise of its choice.
 
 use crate::config::BoatConfig;
 use crate::sim::{self, OrderOutcome, SimOptions, StrategyChoice};
@@ -22,6 +26,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The version of the JSON document.
 pub const SCHEMA: &str = "windward.eval/1";
+
+/// Length of the segments in which the oracle picks its procedure, s.
+pub const ORACLE_SEGMENT_S: f64 = 300.0;
 
 /// How to evaluate.
 #[derive(Debug, Clone, PartialEq)]
@@ -52,7 +59,7 @@ pub struct RunFigures {
 /// One strategy on one scenario.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StrategyResult {
-    /// `paper`, `fixed:NAME` or `oracle`.
+    /// `paper`, `adaptive`, `fixed:NAME`, `oracle` or `oracle:static`.
     pub strategy: String,
     /// Mean time per tack order, s.
     pub time_per_order: Estimate,
@@ -71,9 +78,12 @@ pub struct StrategyResult {
 pub struct ScenarioResult {
     /// Scenario name.
     pub scenario: String,
-    /// The fixed procedure the oracle uses here.
+    /// The fixed procedure `oracle:static` uses here.
     pub oracle: String,
-    /// One row per strategy, the oracle last.
+    /// The procedure `oracle` uses in each segment of [`ORACLE_SEGMENT_S`], in time order.
+    #[serde(default)]
+    pub oracle_segments: Vec<String>,
+    /// One row per strategy, then `oracle:static`, then `oracle` last.
     pub strategies: Vec<StrategyResult>,
 }
 
@@ -96,20 +106,30 @@ pub struct EvalResults {
 /// it had run, a lower bound) once it has run longer than the timeout, so that a strategy
 /// stuck on a hopeless manoeuvre is not flattered by leaving it unfinished.
 pub fn figures(report: &sim::SimReport, timeout: f64) -> RunFigures {
-    let counted: Vec<_> = report
+    figures_of(&counted_orders(report, timeout))
+}
+
+/// The orders of a report that count (see [`figures`]).
+pub fn counted_orders(report: &sim::SimReport, timeout: f64) -> Vec<sim::TackOrderRecord> {
+    report
         .orders
         .iter()
         .filter(|o| {
             o.outcome == OrderOutcome::Completed
                 || (o.outcome == OrderOutcome::Unfinished && o.duration >= timeout)
         })
-        .collect();
+        .cloned()
+        .collect()
+}
+
+/// The figures of a run from its counted orders.
+pub fn figures_of(counted: &[sim::TackOrderRecord]) -> RunFigures {
     let n = counted.len() as f64;
     let mean = |f: &dyn Fn(&sim::TackOrderRecord) -> f64| {
         if counted.is_empty() {
             f64::NAN
         } else {
-            counted.iter().map(|o| f(o)).sum::<f64>() / n
+            counted.iter().map(f).sum::<f64>() / n
         }
     };
     RunFigures {
@@ -147,16 +167,17 @@ pub fn run(
         .map(|f| sim::Setup::load(f, mission, boat.clone()))
         .collect::<Result<Vec<_>, _>>()?;
     let config = &setups[0].boat;
-    let mut strategies = vec![StrategyChoice::Paper];
-    strategies.extend((0..config.tack.procedures.len()).map(StrategyChoice::Fixed));
+    let mut strategies = vec![StrategyChoice::Paper, StrategyChoice::Adaptive];
+    let first_fixed = strategies.len();
+    strategies.extend((0..config.helm_procedures().len()).map(StrategyChoice::Fixed));
 
     let jobs: Vec<(usize, usize, u64)> = (0..setups.len())
         .flat_map(|s| {
             (0..strategies.len()).flat_map(move |k| (1..=opts.seeds).map(move |seed| (s, k, seed)))
         })
         .collect();
-    let results: Mutex<Vec<Option<Result<RunFigures, String>>>> =
-        Mutex::new(vec![None; jobs.len()]);
+    type Orders = Vec<sim::TackOrderRecord>;
+    let results: Mutex<Vec<Option<Result<Orders, String>>>> = Mutex::new(vec![None; jobs.len()]);
     let next = AtomicUsize::new(0);
     let done = AtomicUsize::new(0);
     let show = opts.progress && std::io::stderr().is_terminal();
@@ -175,7 +196,8 @@ pub fn run(
                         strategy: strategies[k].clone(),
                         ..SimOptions::default()
                     };
-                    let r = sim::run(setup, &o).map(|rep| figures(&rep, setup.boat.tack.timeout_s));
+                    let r = sim::run(setup, &o)
+                        .map(|rep| counted_orders(&rep, setup.boat.tack.timeout_s));
                     if let Ok(mut v) = results.lock() {
                         v[i] = Some(r);
                     }
@@ -197,19 +219,23 @@ pub fn run(
     let seeds = opts.seeds as usize;
     let mut out = Vec::new();
     for (s, setup) in setups.iter().enumerate() {
-        let mut cell = Vec::new();
+        let mut orders: Vec<Vec<&Orders>> = Vec::new();
         for k in 0..strategies.len() {
             let mut v = Vec::with_capacity(seeds);
             for seed in 0..seeds {
                 let i = (s * strategies.len() + k) * seeds + seed;
                 match &results[i] {
-                    Some(Ok(f)) => v.push(*f),
+                    Some(Ok(f)) => v.push(f),
                     Some(Err(e)) => return Err(e.clone()),
                     None => return Err("a run did not finish".to_string()),
                 }
             }
-            cell.push(v);
+            orders.push(v);
         }
+        let cell: Vec<Vec<RunFigures>> = orders
+            .iter()
+            .map(|runs| runs.iter().map(|o| figures_of(o)).collect())
+            .collect();
         let col = |runs: &[RunFigures], f: fn(&RunFigures) -> f64| -> Vec<f64> {
             runs.iter().map(f).collect()
         };
@@ -239,8 +265,8 @@ pub fn run(
                 row(st.name(&setup.boat), &cell[k], paper)
             })
             .collect();
-        // The oracle: the best fixed procedure here.
-        let best = (1..strategies.len())
+        // The static oracle: the best fixed procedure here.
+        let best = (first_fixed..strategies.len())
             .min_by(|&a, &b| {
                 let m = |k: usize| {
                     let e = rows[k].time_per_order.mean;
@@ -250,17 +276,63 @@ pub fn run(
             })
             .unwrap_or(0);
         let oracle_name = rows[best].strategy.clone();
+        let strip = |n: &str| n.strip_prefix("fixed:").unwrap_or(n).to_string();
+        // The segment oracle: the best fixed procedure of each segment, seed by seed.
+        let duration = opts.duration.unwrap_or(setup.scenario.duration);
+        let segments = ((duration / ORACLE_SEGMENT_S).ceil() as usize).max(1);
+        let segment = |o: &sim::TackOrderRecord| {
+            ((o.time / ORACLE_SEGMENT_S).floor().max(0.0) as usize).min(segments - 1)
+        };
+        let mut picks = Vec::with_capacity(segments);
+        for g in 0..segments {
+            let mean_in = |k: usize| {
+                let d: Vec<f64> = orders[k]
+                    .iter()
+                    .flat_map(|run| run.iter().filter(|o| segment(o) == g))
+                    .map(|o| o.duration)
+                    .collect();
+                if d.is_empty() {
+                    f64::INFINITY
+                } else {
+                    d.iter().sum::<f64>() / d.len() as f64
+                }
+            };
+            let pick = (first_fixed..strategies.len())
+                .min_by(|&a, &b| mean_in(a).total_cmp(&mean_in(b)))
+                .unwrap_or(best);
+            picks.push(if mean_in(pick).is_finite() {
+                pick
+            } else {
+                best
+            });
+        }
+        let segment_runs: Vec<RunFigures> = (0..seeds)
+            .map(|seed| {
+                let composed: Vec<sim::TackOrderRecord> = (0..segments)
+                    .flat_map(|g| {
+                        orders[picks[g]][seed]
+                            .iter()
+                            .filter(move |o| segment(o) == g)
+                            .cloned()
+                    })
+                    .collect();
+                figures_of(&composed)
+            })
+            .collect();
+        rows.push(row(
+            "oracle:static".to_string(),
+            &cell[best],
+            Some(cell[0].as_slice()),
+        ));
         rows.push(row(
             "oracle".to_string(),
-            &cell[best],
+            &segment_runs,
             Some(cell[0].as_slice()),
         ));
         out.push(ScenarioResult {
             scenario: setup.scenario.name.clone(),
-            oracle: oracle_name
-                .strip_prefix("fixed:")
-                .unwrap_or(&oracle_name)
-                .to_string(),
+            oracle: strip(&oracle_name),
+            oracle_segments: picks.iter().map(|&k| strip(&rows[k].strategy)).collect(),
             strategies: rows,
         });
     }
@@ -294,7 +366,14 @@ impl EvalResults {
             }
         };
         for sc in &self.scenarios {
-            let _ = writeln!(s, "\n{} (oracle: {})", sc.scenario, sc.oracle);
+            let _ = writeln!(
+                s,
+                "\n{} (oracle:static: {}; oracle by {} s segment: {})",
+                sc.scenario,
+                sc.oracle,
+                ORACLE_SEGMENT_S,
+                sc.oracle_segments.join(", ")
+            );
             let _ = writeln!(
                 s,
                 "  {:<32} {:>16} {:>14} {:>14} {:>10} {:>18}",

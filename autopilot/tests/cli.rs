@@ -100,7 +100,14 @@ fn eval_json_compares_every_strategy_with_intervals() {
         let names: Vec<&str> = rows.iter().filter_map(|r| r["strategy"].as_str()).collect();
         assert_eq!(names.first(), Some(&"paper"));
         assert_eq!(names.last(), Some(&"oracle"));
-        assert_eq!(rows.len(), 6, "{names:?}");
+        for want in [
+            "adaptive",
+            "fixed:BasicTack",
+            "fixed:BasicJibe",
+            "oracle:static",
+        ] {
+            assert!(names.contains(&want), "{want} missing: {names:?}");
+        }
         assert_eq!(rows[0]["time_per_order"]["n"], 3);
         assert!(rows[1]["time_vs_paper"]["mean"].is_number());
     }

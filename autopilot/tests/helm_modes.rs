@@ -14,6 +14,7 @@ const TO_STARBOARD: Order = Order::ChangeTack {
 
 fn helm(timeout: f64) -> Helm {
     let mut c = BoatConfig::default();
+    c.tack.strategy = "paper".into();
     c.tack.timeout_s = timeout;
     c.tack.exploration = 0.0;
     Helm::new(&c).expect("helm")

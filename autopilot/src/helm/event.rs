@@ -41,7 +41,8 @@ pub enum HelmEvent {
         /// Seconds from the attempt's start, the time recorded.
         duration: f64,
     },
-    /// The attempt timed out; 1.5 x timeout was recorded and the next procedure starts.
+    /// The attempt timed out (or the strategy gave it up, the boat in irons); the next
+    /// procedure starts. The paper's selector records 1.5 x timeout.
     AttemptFailed {
         /// Time of the step, s.
         time: f64,
@@ -51,7 +52,8 @@ pub enum HelmEvent {
         index: usize,
         /// Seconds the attempt ran.
         duration: f64,
-        /// The time recorded for it.
+        /// The time the strategy recorded for it (paper: 1.5 x timeout; adaptive: the time
+        /// it ran, as a censored observation).
         recorded: f64,
     },
     /// The attempt was cut off; nothing was recorded.

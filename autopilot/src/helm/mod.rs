@@ -17,7 +17,7 @@ pub use completion::CompletionWindow;
 pub use event::{AbandonReason, HelmEvent};
 pub use mode::Mode;
 pub use order::{HelmState, Order};
-pub use selector::{PaperSelector, SelectionStrategy, UnitRandom};
+pub use selector::{PaperSelector, SelectionStrategy, UnitRandom, Verdict};
 
 use crate::config::BoatConfig;
 use pid::HeadingPid;
@@ -66,6 +66,60 @@ pub struct HelmOutput {
 struct Attempt {
     procedure: usize,
     started: f64,
+    progress: Progress,
+}
+
+/// Time constant of the reference velocity made good, s.
+const VMG_TIME_CONSTANT_S: f64 = 10.0;
+
+/// The helm's own estimate of the distance made good an attempt loses, from what it sees:
+/// compass heading and speed, against the wind axis the apparent wind gave at the attempt's
+/// start. The reference is the velocity made good before the order (a 10 s average of
+/// `speed cos(awa)`); the loss is what the boat would have made at it minus what it made.
+/// A proxy (no leeway, apparent instead of true wind), but it tells a jibe from a tack.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Progress {
+    /// The upwind (or downwind, when running) axis, compass degrees.
+    axis: f64,
+    /// Reference velocity made good along the axis, m/s, >= 0.
+    reference: f64,
+    /// Made good along the axis since the start, m.
+    made: f64,
+    /// Time of the last step, s.
+    last: f64,
+    /// Time of the start, s.
+    started: f64,
+}
+
+impl Progress {
+    fn new(time: f64, heading: f64, awa: f64, vmg: f64) -> Self {
+        let upwind = wrap_360(heading + awa);
+        Self {
+            axis: if vmg >= 0.0 {
+                upwind
+            } else {
+                wrap_360(upwind + 180.0)
+            },
+            reference: vmg.abs(),
+            made: 0.0,
+            last: time,
+            started: time,
+        }
+    }
+
+    fn step(&mut self, time: f64, heading: f64, speed: f64) {
+        let dt = time - self.last;
+        if dt.is_finite() && dt > 0.0 && speed.is_finite() {
+            self.made += speed * (heading - self.axis).to_radians().cos() * dt.min(1.0);
+        }
+        if time.is_finite() {
+            self.last = time;
+        }
+    }
+
+    fn lost(&self) -> f64 {
+        self.reference * (self.last - self.started) - self.made
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -104,6 +158,7 @@ pub struct Helm {
     selector: Box<dyn SelectionStrategy>,
     phase: Phase,
     steer_source: SteerSource,
+    vmg: Option<(f64, f64)>,
 }
 
 /// A configuration that names a procedure no build knows (validation prevents it).
@@ -112,25 +167,21 @@ pub struct Helm {
 pub struct UnknownProcedure(pub String);
 
 impl Helm {
-    /// A helm from a validated configuration, with the paper's selector.
+    /// A helm from a validated configuration, with the strategy it names (`tack.strategy`).
     pub fn new(config: &BoatConfig) -> Result<Self, UnknownProcedure> {
-        let selector = PaperSelector::new(
-            config.tack.procedures.len(),
-            config.tack.timeout_s,
-            config.tack.exploration,
-        );
-        Self::with_selector(config, Box::new(selector))
+        Self::with_selector(config, selector::from_config(config))
     }
 
-    /// A helm from a validated configuration and a selection strategy.
+    /// A helm from a validated configuration and a selection strategy. The helm's procedures
+    /// are [`BoatConfig::helm_procedures`]: the configured list, then InIronsRecovery when
+    /// configured; the strategy's positions refer to them.
     pub fn with_selector(
         config: &BoatConfig,
         selector: Box<dyn SelectionStrategy>,
     ) -> Result<Self, UnknownProcedure> {
         let params = config.procedure_params();
         let procedures = config
-            .tack
-            .procedures
+            .helm_procedures()
             .iter()
             .map(|n| procedure::build(n, &params).ok_or_else(|| UnknownProcedure(n.clone())))
             .collect::<Result<Vec<_>, _>>()?;
@@ -146,6 +197,7 @@ impl Helm {
             selector,
             phase: Phase::Off,
             steer_source: SteerSource::None,
+            vmg: None,
         })
     }
 
@@ -208,6 +260,10 @@ impl Helm {
         if self.phase == Phase::Off {
             // Back in Auto: start clean.
             self.phase = Phase::Holding;
+            self.vmg = None;
+        }
+        if !matches!(self.phase, Phase::Manoeuvring(_)) {
+            self.update_vmg(input);
         }
 
         let demand = match input.order {
@@ -253,6 +309,7 @@ impl Helm {
                         attempt: Attempt {
                             procedure: first,
                             started: input.time,
+                            progress: self.progress(input),
                         },
                     };
                     self.phase = Phase::Manoeuvring(m);
@@ -263,8 +320,21 @@ impl Helm {
 
         if let Phase::Manoeuvring(mut m) = self.phase {
             let elapsed = input.time - m.attempt.started;
+            m.attempt
+                .progress
+                .step(input.time, input.heading, input.speed);
+            self.phase = Phase::Manoeuvring(m);
+            let verdict = self.selector.observe(&ManoeuvreState {
+                heading: input.heading,
+                apparent_wind_angle: input.apparent_wind_angle,
+                speed: input.speed,
+                elapsed,
+                to,
+            });
             let timeout = self.selector.timeout();
             if self.window.is_complete(input.apparent_wind_angle, to) && elapsed <= timeout {
+                self.selector
+                    .record_distance_lost(m.attempt.progress.lost());
                 self.selector.record_success(elapsed);
                 events.push(HelmEvent::AttemptSucceeded {
                     time: input.time,
@@ -279,7 +349,9 @@ impl Helm {
                     attempts: m.attempts,
                 });
                 self.phase = Phase::OnTack(to);
-            } else if elapsed >= timeout {
+            } else if elapsed >= timeout || verdict == Verdict::GiveUp {
+                self.selector
+                    .record_distance_lost(m.attempt.progress.lost());
                 let (next, recorded) = self.selector.record_failure();
                 events.push(HelmEvent::AttemptFailed {
                     time: input.time,
@@ -291,6 +363,12 @@ impl Helm {
                 m.attempt = Attempt {
                     procedure: next,
                     started: input.time,
+                    progress: Progress::new(
+                        input.time,
+                        input.heading,
+                        input.apparent_wind_angle,
+                        self.vmg.map(|(v, _)| v).unwrap_or(0.0),
+                    ),
                 };
                 self.phase = Phase::Manoeuvring(m);
                 self.start_attempt(input.time, next, events);
@@ -314,6 +392,31 @@ impl Helm {
                 sheet_offset: 0.0,
             }),
         }
+    }
+
+    /// Updates the reference velocity made good (outside manoeuvres).
+    fn update_vmg(&mut self, input: &HelmInput) {
+        let v = input.speed * input.apparent_wind_angle.to_radians().cos();
+        if !(v.is_finite() && input.time.is_finite()) {
+            return;
+        }
+        self.vmg = Some(match self.vmg {
+            Some((old, last)) => {
+                let dt = (input.time - last).clamp(0.0, VMG_TIME_CONSTANT_S);
+                let a = dt / VMG_TIME_CONSTANT_S;
+                (old + a * (v - old), input.time)
+            }
+            None => (v, input.time),
+        });
+    }
+
+    fn progress(&self, input: &HelmInput) -> Progress {
+        Progress::new(
+            input.time,
+            input.heading,
+            input.apparent_wind_angle,
+            self.vmg.map(|(v, _)| v).unwrap_or(0.0),
+        )
     }
 
     fn start_attempt(&mut self, time: f64, procedure: usize, events: &mut Vec<HelmEvent>) {

@@ -165,7 +165,8 @@ mod hardware {
         let boat = BoatConfig::load(&c.boat).map_err(|e| e.to_string())?;
         let mission = Mission::load(&c.mission).map_err(|e| e.to_string())?;
         let boat = apply_mission_overrides(&boat, &mission)?;
-        let mut vessel = Vessel::new(boat, c.modes, mission, StrategyChoice::Paper, 1)?;
+        let strategy = StrategyChoice::parse("config", &boat)?;
+        let mut vessel = Vessel::new(boat, c.modes, mission, strategy, 1)?;
         let mut hw = Hw(PiBoat::open(c.hardware.clone()).map_err(|e| e.to_string())?);
         let rt = super::runtime()?;
         rt.block_on(async move {

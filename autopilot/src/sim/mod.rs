@@ -8,8 +8,9 @@ pub use ledger::{LedgerSample, OrderOutcome, TackLedger, TackOrderRecord};
 pub use report::{ProcedureSummary, SimReport};
 
 use crate::config::BoatConfig;
-use crate::helm::procedure;
-use crate::helm::selector::{FixedSelector, PaperSelector, SelectionStrategy};
+use crate::helm::selector::{
+    AdaptiveSelector, FixedSelector, PAPER, PaperSelector, SelectionStrategy,
+};
 use crate::navigation::events::NavEvent;
 use crate::navigation::geo::LatLon;
 use crate::navigation::mission::Mission;
@@ -25,45 +26,61 @@ use std::time::{Duration, Instant};
 pub enum StrategyChoice {
     /// The paper's Algorithm 1.
     Paper,
-    /// Always the procedure at this position of the configured list.
+    /// Windward's adaptive selector (discounted Thompson sampling on censored times).
+    Adaptive,
+    /// Always the procedure at this position of the helm's procedures
+    /// ([`BoatConfig::helm_procedures`]).
     Fixed(usize),
 }
 
 impl StrategyChoice {
-    /// Parses `paper` or `fixed:NAME`, NAME one of the configured procedures.
+    /// Parses `paper`, `adaptive`, `config` (the one `tack.strategy` names) or `fixed:NAME`,
+    /// NAME one of the helm's procedures.
     pub fn parse(text: &str, config: &BoatConfig) -> Result<Self, String> {
-        if text == "paper" {
-            return Ok(Self::Paper);
+        match text {
+            PAPER => return Ok(Self::Paper),
+            AdaptiveSelector::NAME => return Ok(Self::Adaptive),
+            "config" => return Ok(Self::from_config(config)),
+            _ => {}
         }
+        let procedures = config.helm_procedures();
         if let Some(name) = text.strip_prefix("fixed:") {
-            return config
-                .tack
-                .procedures
+            return procedures
                 .iter()
                 .position(|p| p == name)
                 .map(Self::Fixed)
                 .ok_or_else(|| {
                     format!(
-                        "--strategy: {name:?} is not in tack.procedures ({})",
-                        config.tack.procedures.join(", ")
+                        "--strategy: {name:?} is not one of the helm's procedures ({})",
+                        procedures.join(", ")
                     )
                 });
         }
         Err(format!(
-            "--strategy: expected `paper` or `fixed:NAME` (NAME one of {}), got {text:?}",
-            procedure::NAMES.join(", ")
+            "--strategy: expected `paper`, `adaptive`, `config` or `fixed:NAME` (NAME one of \
+             {}), got {text:?}",
+            procedures.join(", ")
         ))
     }
 
-    /// The name in reports: `paper` or `fixed:NAME`.
+    /// The strategy the boat configuration names (`tack.strategy`).
+    pub fn from_config(config: &BoatConfig) -> Self {
+        if config.tack.strategy == PAPER {
+            Self::Paper
+        } else {
+            Self::Adaptive
+        }
+    }
+
+    /// The name in reports: `paper`, `adaptive` or `fixed:NAME`.
     pub fn name(&self, config: &BoatConfig) -> String {
         match self {
-            Self::Paper => "paper".to_string(),
+            Self::Paper => PAPER.to_string(),
+            Self::Adaptive => AdaptiveSelector::NAME.to_string(),
             Self::Fixed(i) => format!(
                 "fixed:{}",
                 config
-                    .tack
-                    .procedures
+                    .helm_procedures()
                     .get(*i)
                     .map(String::as_str)
                     .unwrap_or("?")
@@ -73,14 +90,25 @@ impl StrategyChoice {
 
     /// A fresh selector of this strategy.
     pub fn build(&self, config: &BoatConfig) -> Box<dyn SelectionStrategy> {
-        let n = config.tack.procedures.len();
+        let t = &config.tack;
         match self {
             Self::Paper => Box::new(PaperSelector::new(
-                n,
-                config.tack.timeout_s,
-                config.tack.exploration,
+                t.procedures.len(),
+                t.timeout_s,
+                t.exploration,
             )),
-            Self::Fixed(i) => Box::new(FixedSelector::new(*i, n, config.tack.timeout_s)),
+            Self::Adaptive => Box::new(AdaptiveSelector::new(
+                config.helm_procedures().len(),
+                config.recovery_index(),
+                t.timeout_s,
+                t.adaptive,
+                t.in_irons,
+            )),
+            Self::Fixed(i) => Box::new(FixedSelector::new(
+                *i,
+                config.helm_procedures().len(),
+                t.timeout_s,
+            )),
         }
     }
 }

@@ -7,11 +7,13 @@
 
 mod basic_jibe;
 mod basic_tack;
+mod in_irons;
 mod increase_angle;
 mod sheet_out;
 
 pub use basic_jibe::BasicJibe;
 pub use basic_tack::BasicTack;
+pub use in_irons::{InIronsDetector, InIronsParams, InIronsRecovery};
 pub use increase_angle::TackIncreaseAngleToWind;
 pub use sheet_out::TackSheetOut;
 
@@ -82,6 +84,9 @@ pub struct ProcedureParams {
     pub bear_away_angle_deg: f64,
     /// TackIncreaseAngleToWind: how long to hold it before tacking, seconds.
     pub bear_away_duration_s: f64,
+    /// InIronsRecovery: when the boat is in irons and how it sails out.
+    #[serde(default)]
+    pub in_irons: InIronsParams,
 }
 
 impl Default for ProcedureParams {
@@ -90,12 +95,22 @@ impl Default for ProcedureParams {
             sheet_out_offset: 0.2,
             bear_away_angle_deg: 80.0,
             bear_away_duration_s: 4.0,
+            in_irons: InIronsParams::default(),
         }
     }
 }
 
 /// The names of every procedure [`build`] knows.
 pub const NAMES: &[&str] = &[
+    BasicTack::NAME,
+    TackSheetOut::NAME,
+    TackIncreaseAngleToWind::NAME,
+    BasicJibe::NAME,
+    InIronsRecovery::NAME,
+];
+
+/// The paper's four procedures, the default list in their initial order.
+pub const PAPER_NAMES: &[&str] = &[
     BasicTack::NAME,
     TackSheetOut::NAME,
     TackIncreaseAngleToWind::NAME,
@@ -112,6 +127,7 @@ pub fn build(name: &str, params: &ProcedureParams) -> Option<Box<dyn TackProcedu
             params.bear_away_duration_s,
         )),
         BasicJibe::NAME => Box::new(BasicJibe::new(params.sheet_out_offset)),
+        InIronsRecovery::NAME => Box::new(InIronsRecovery::new(params.in_irons)),
         _ => return None,
     })
 }

@@ -4,15 +4,35 @@
 //! told the outcome of every attempt, and names the next procedure after a failure. The paper's
 //! Algorithm 1 is [`PaperSelector`]; other strategies implement the same [`SelectionStrategy`].
 
+mod adaptive;
 mod fixed;
 mod paper;
 mod random;
+pub mod survival;
 
+pub use adaptive::{AdaptiveParams, AdaptiveSelector, ArmEstimate};
 pub use fixed::FixedSelector;
 pub use paper::{HISTORY_LEN, PaperSelector};
 pub use random::{Scripted, UnitRandom};
 
+use super::procedure::ManoeuvreState;
+use crate::config::BoatConfig;
 use serde::{Deserialize, Serialize};
+
+/// The names of the strategies a boat configuration can choose (`tack.strategy`).
+pub const STRATEGY_NAMES: &[&str] = &[AdaptiveSelector::NAME, PAPER];
+
+/// The name of the paper's strategy in configuration files.
+pub const PAPER: &str = "paper";
+
+/// What a strategy makes of one step of the attempt under way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verdict {
+    /// Let the attempt run (until it completes or times out).
+    Continue,
+    /// The attempt has failed already (the boat is in irons): end it now as a failure.
+    GiveUp,
+}
 
 /// One procedure's line in the current ranking, for telemetry and the console.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -50,4 +70,35 @@ pub trait SelectionStrategy: std::fmt::Debug + Send {
     fn timeout(&self) -> f64;
     /// Forgets every recorded time and counter.
     fn reset_statistics(&mut self);
+    /// One step of the attempt under way, before the helm checks completion and timeout.
+    /// A strategy may end the attempt early; the paper's never does.
+    fn observe(&mut self, _state: &ManoeuvreState) -> Verdict {
+        Verdict::Continue
+    }
+    /// The distance made good the attempt now ending lost, m (the helm's estimate); called
+    /// just before [`SelectionStrategy::record_success`] or
+    /// [`SelectionStrategy::record_failure`]. The paper's selector counts only time.
+    fn record_distance_lost(&mut self, _metres: f64) {}
+}
+
+/// The strategy the configuration names (`tack.strategy`), over the helm's procedures
+/// ([`BoatConfig::helm_procedures`]); an unknown name (validation prevents it) gives the
+/// paper's.
+pub fn from_config(config: &BoatConfig) -> Box<dyn SelectionStrategy> {
+    let t = &config.tack;
+    if t.strategy == AdaptiveSelector::NAME {
+        Box::new(AdaptiveSelector::new(
+            config.helm_procedures().len(),
+            config.recovery_index(),
+            t.timeout_s,
+            t.adaptive,
+            t.in_irons,
+        ))
+    } else {
+        Box::new(PaperSelector::new(
+            t.procedures.len(),
+            t.timeout_s,
+            t.exploration,
+        ))
+    }
 }
