@@ -51,6 +51,13 @@ pub enum Command {
         /// With --realtime: log every frame sent and received to this .tlog.
         #[arg(long, value_name = "FILE")]
         tlog: Option<PathBuf>,
+        /// With --realtime: the selector's statistics file (loaded at start, saved atomically
+        /// after every recorded attempt).
+        #[arg(long, value_name = "FILE")]
+        statistics: Option<PathBuf>,
+        /// With --realtime: simulated seconds per wall second.
+        #[arg(long, default_value_t = 1.0)]
+        speed: f64,
         /// Print the summary as one JSON document (schema in README.md).
         #[arg(long)]
         json: bool,
@@ -117,6 +124,8 @@ pub fn main() -> Result<(), String> {
             links,
             signing_key,
             tlog,
+            statistics,
+            speed,
             json,
             strategy,
         } => {
@@ -131,6 +140,8 @@ pub fn main() -> Result<(), String> {
                     links,
                     signing_key,
                     tlog,
+                    statistics,
+                    speed,
                     strategy,
                 });
             }

@@ -4,6 +4,7 @@
 //! [`write_atomically`] writes a temporary file beside the target, fsyncs it, renames it over the
 //! target and fsyncs the directory: a reader sees either the old file or the new one, whole.
 
+use crate::helm::Helm;
 use serde::{Deserialize, Serialize};
 use std::fs::{self, File, OpenOptions};
 use std::io::Write;
@@ -23,7 +24,8 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "data".into());
-    let tmp = dir.join(format!(".{name}.tmp.{}", std::process::id()));
+    // One fixed temporary name: a crash mid-write leaves at most this one file behind.
+    let tmp = dir.join(format!(".{name}.tmp"));
     {
         let mut f = OpenOptions::new()
             .write(true)
@@ -39,19 +41,13 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     Ok(())
 }
 
-/// One procedure's recorded history.
+/// One procedure's learned state, by name.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ProcedureStatistics {
     /// Procedure name.
     pub name: String,
-    /// Its recorded times, oldest first, s.
-    pub times: Vec<f64>,
-    /// Attempts recorded.
-    pub attempts: u32,
-    /// Successes.
-    pub successes: u32,
-    /// Failures.
-    pub failures: u32,
+    /// What the strategy learned of it (its own format).
+    pub state: serde_json::Value,
 }
 
 /// The selector's statistics as saved on the boat.
@@ -59,8 +55,57 @@ pub struct ProcedureStatistics {
 pub struct SelectorStatistics {
     /// `windward.selector/1`.
     pub schema: String,
+    /// The strategy that learned them (`paper`, `adaptive`, `fixed:NAME`).
+    pub strategy: String,
     /// Per procedure, by name (so a change of the procedure list keeps what remains).
     pub procedures: Vec<ProcedureStatistics>,
+}
+
+impl SelectorStatistics {
+    /// What the helm's strategy has learned.
+    pub fn of(helm: &Helm, strategy: &str) -> Self {
+        let s = helm.selector();
+        Self {
+            schema: STATISTICS_SCHEMA.into(),
+            strategy: strategy.to_string(),
+            procedures: helm
+                .procedure_names()
+                .iter()
+                .enumerate()
+                .filter_map(|(i, name)| {
+                    s.procedure_state(i).map(|state| ProcedureStatistics {
+                        name: (*name).to_string(),
+                        state,
+                    })
+                })
+                .collect(),
+        }
+    }
+
+    /// Restores them into the helm's strategy, by procedure name. Procedures no longer in the
+    /// list are dropped; new ones start fresh. Returns a note per procedure not restored.
+    pub fn restore(&self, helm: &mut Helm, strategy: &str) -> Vec<String> {
+        let mut notes = Vec::new();
+        if self.strategy != strategy {
+            notes.push(format!(
+                "statistics of strategy {:?} not used by strategy {strategy:?}",
+                self.strategy
+            ));
+            return notes;
+        }
+        let names = helm.procedure_names();
+        for p in &self.procedures {
+            match names.iter().position(|n| *n == p.name) {
+                Some(i) => {
+                    if let Err(e) = helm.selector_mut().restore_procedure(i, &p.state) {
+                        notes.push(format!("{}: not restored: {e}", p.name));
+                    }
+                }
+                None => notes.push(format!("{}: no longer in the procedure list", p.name)),
+            }
+        }
+        notes
+    }
 }
 
 /// A statistics file that could not be used.
@@ -119,16 +164,6 @@ impl SelectorStatistics {
                 message: format!("schema {:?}", s.schema),
             });
         }
-        let bad = s
-            .procedures
-            .iter()
-            .any(|p| p.times.iter().any(|t| !t.is_finite() || *t < 0.0));
-        if bad {
-            return Err(PersistError::Format {
-                path: path.to_path_buf(),
-                message: "a recorded time is not a finite number >= 0".into(),
-            });
-        }
         Ok(Some(s))
     }
 }
@@ -140,14 +175,45 @@ mod tests {
     fn stats() -> SelectorStatistics {
         SelectorStatistics {
             schema: STATISTICS_SCHEMA.into(),
+            strategy: "paper".into(),
             procedures: vec![ProcedureStatistics {
                 name: "BasicTack".into(),
-                times: vec![7.0, 45.0],
-                attempts: 2,
-                successes: 1,
-                failures: 1,
+                state: serde_json::json!({"times": [7.0, 45.0], "attempts": 2, "successes": 1, "failures": 1}),
             }],
         }
+    }
+
+    #[test]
+    fn restores_by_name_into_a_changed_list() {
+        use crate::config::BoatConfig;
+        let mut config = BoatConfig::default();
+        config.tack.strategy = "paper".into();
+        let mut helm = Helm::new(&config).expect("helm");
+        assert!(stats().restore(&mut helm, "paper").is_empty());
+        let saved = SelectorStatistics::of(&helm, "paper");
+        assert_eq!(
+            saved.procedures[0].state["times"],
+            serde_json::json!([7.0, 45.0])
+        );
+        // A list without BasicTack, in another order: what remains is kept, by name.
+        config.tack.procedures = vec!["BasicJibe".into(), "BasicTack".into()];
+        let mut other = Helm::new(&config).expect("helm");
+        assert!(
+            saved
+                .restore(&mut other, "paper")
+                .iter()
+                .all(|n| !n.contains("BasicTack:"))
+        );
+        let r = other.selector().ranking();
+        let bt = r.iter().find(|e| e.procedure == 1).expect("BasicTack");
+        assert_eq!(bt.times, vec![7.0, 45.0]);
+        // Another strategy's statistics are not forced in.
+        assert!(!saved.restore(&mut other, "adaptive").is_empty());
+        // A malformed state is refused.
+        let mut bad = stats();
+        bad.procedures[0].state =
+            serde_json::json!({"times": [-1.0], "attempts": 1, "successes": 0, "failures": 1});
+        assert!(bad.restore(&mut helm, "paper")[0].contains("not restored"));
     }
 
     #[test]
@@ -163,7 +229,7 @@ mod tests {
         let left: Vec<_> = fs::read_dir(&dir)
             .expect("list")
             .filter_map(|e| e.ok())
-            .filter(|e| e.file_name().to_string_lossy().contains(".tmp."))
+            .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
             .collect();
         assert!(left.is_empty());
         fs::write(&p, b"{ not json").expect("write");

@@ -10,6 +10,7 @@ use crate::modes::VehicleMode;
 use crate::modes::{InControl, ManualDemand, ModeConfig, ModeDecision, ModeInputs, ModeLogic};
 use crate::navigation::mission::Mission;
 use crate::params::{Affects, ParamError, Params, RcMapping};
+use crate::persist::SelectorStatistics;
 use crate::pilot::{Autopilot, PilotOutput};
 use crate::sim::StrategyChoice;
 use drivers::boat::{Commands, Controller, Readings};
@@ -68,6 +69,9 @@ pub struct VesselStep {
     pub pilot: PilotOutput,
     /// The mode decision.
     pub modes: ModeDecision,
+    /// The selector recorded an attempt (or was reset) at this step: its statistics changed
+    /// and should be persisted.
+    pub statistics_changed: bool,
 }
 
 /// The vessel.
@@ -83,6 +87,7 @@ pub struct Vessel {
     last_gcs: Option<f64>,
     requested: Option<VehicleMode>,
     last_sheet: f64,
+    reset_pending: bool,
 }
 
 impl Vessel {
@@ -110,7 +115,24 @@ impl Vessel {
             last_gcs: None,
             requested: None,
             last_sheet: 0.5,
+            reset_pending: false,
         })
+    }
+
+    /// The name of the selection strategy (as statistics files record it).
+    pub fn strategy_name(&self) -> String {
+        self.strategy.name(&self.params.boat)
+    }
+
+    /// What the selector has learned, to persist.
+    pub fn statistics(&self) -> SelectorStatistics {
+        SelectorStatistics::of(self.pilot.helm(), &self.strategy_name())
+    }
+
+    /// Restores persisted statistics by procedure name; returns notes on what was not restored.
+    pub fn restore_statistics(&mut self, s: &SelectorStatistics) -> Vec<String> {
+        let name = self.strategy_name();
+        s.restore(self.pilot.helm_mut(), &name)
     }
 
     /// The parameters.
@@ -168,6 +190,7 @@ impl Vessel {
             },
             GroundCommand::ResetSelector => {
                 self.pilot.helm_mut().selector_mut().reset_statistics();
+                self.reset_pending = true;
                 CommandOutcome::Accepted
             }
             GroundCommand::RcOverride {
@@ -213,8 +236,10 @@ impl Vessel {
     }
 
     /// Rebuilds the autopilot core from the parameters. The navigation restarts where it was
-    /// (same task index); the selector starts with the new settings.
+    /// (same task index); the selector takes the new settings and keeps what it learned of
+    /// the procedures that remain in the list.
     fn rebuild_pilot(&mut self) -> Result<(), String> {
+        let learned = self.statistics();
         let config = &self.params.boat;
         let task = self.pilot.navigator().task_index();
         let mut pilot = Autopilot::new(
@@ -228,6 +253,7 @@ impl Vessel {
             .jump_to(task)
             .map_err(|e| e.to_string())?;
         self.pilot = pilot;
+        self.restore_statistics(&learned);
         Ok(())
     }
 
@@ -272,10 +298,19 @@ impl Vessel {
         if let Some(c) = commands {
             self.last_sheet = c.sheet;
         }
+        let recorded = pilot.helm_events.iter().any(|e| {
+            matches!(
+                e,
+                crate::helm::HelmEvent::AttemptSucceeded { .. }
+                    | crate::helm::HelmEvent::AttemptFailed { .. }
+            )
+        });
+        let statistics_changed = recorded || std::mem::take(&mut self.reset_pending);
         VesselStep {
             commands,
             pilot,
             modes: decision,
+            statistics_changed,
         }
     }
 }

@@ -24,6 +24,10 @@ pub struct RealtimeArgs {
     pub signing_key: Option<PathBuf>,
     /// Flight log.
     pub tlog: Option<PathBuf>,
+    /// Selector statistics file.
+    pub statistics: Option<PathBuf>,
+    /// Boat seconds per wall second.
+    pub speed: f64,
     /// Selection strategy.
     pub strategy: String,
 }
@@ -69,6 +73,15 @@ pub fn sim_realtime(a: RealtimeArgs) -> Result<(), String> {
     super::init_logging();
     let (mut vessel, mut boat) =
         sim_vessel(&a.scenario, &a.mission, &a.config, a.seed, &a.strategy)?;
+    if let Some(p) = &a.statistics {
+        super::load_statistics(&mut vessel, p)?;
+    }
+    if !(a.speed.is_finite() && a.speed > 0.0 && a.speed <= 1000.0) {
+        return Err(format!(
+            "--speed: must be within (0, 1000], got {}",
+            a.speed
+        ));
+    }
     let rt = runtime()?;
     rt.block_on(async move {
         let (stop_tx, stop_rx) = tokio::sync::oneshot::channel::<()>();
@@ -101,14 +114,20 @@ pub fn sim_realtime(a: RealtimeArgs) -> Result<(), String> {
             match a.duration {
                 Some(d) if d.is_finite() && d >= 0.0 => {
                     tokio::select! {
-                        _ = tokio::time::sleep(std::time::Duration::from_secs_f64(d)) => {}
+                        _ = tokio::time::sleep(std::time::Duration::from_secs_f64(d / a.speed)) => {}
                         _ = interrupted() => {}
                     }
                 }
                 _ => interrupted().await,
             }
         };
-        control_loop(&mut vessel, &mut boat, &mut handle, a.control_hz, stop).await;
+        let loop_opts = super::LoopOptions {
+            control_hz: a.control_hz,
+            speed: a.speed,
+            statistics: a.statistics.clone(),
+            report_saves: a.statistics.is_some(),
+        };
+        control_loop(&mut vessel, &mut boat, &mut handle, &loop_opts, stop).await;
         let _ = stop_tx.send(());
         let _ = task.await;
         let stats = handle.stats.borrow().clone();
@@ -167,6 +186,9 @@ mod hardware {
         let boat = apply_mission_overrides(&boat, &mission)?;
         let strategy = StrategyChoice::parse("config", &boat)?;
         let mut vessel = Vessel::new(boat, c.modes, mission, strategy, 1)?;
+        if let Some(p) = &c.statistics {
+            super::super::load_statistics(&mut vessel, p)?;
+        }
         let mut hw = Hw(PiBoat::open(c.hardware.clone()).map_err(|e| e.to_string())?);
         let rt = super::runtime()?;
         rt.block_on(async move {
@@ -186,11 +208,17 @@ mod hardware {
                 let _ = stop_rx.await;
             })
             .await?;
+            let loop_opts = super::super::LoopOptions {
+                control_hz: c.control_hz,
+                speed: 1.0,
+                statistics: c.statistics.clone(),
+                report_saves: false,
+            };
             control_loop(
                 &mut vessel,
                 &mut hw,
                 &mut handle,
-                c.control_hz,
+                &loop_opts,
                 super::interrupted(),
             )
             .await;

@@ -249,16 +249,79 @@ pub fn handle_uplink(vessel: &mut Vessel, u: Uplink) -> Vec<Downlink> {
     }
 }
 
-/// Runs the control loop until `shutdown` resolves: read, step, command, publish.
+/// How the control loop runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoopOptions {
+    /// Control steps per second of the boat's time.
+    pub control_hz: f64,
+    /// Boat seconds per wall second (1 on the boat; a simulator may run faster).
+    pub speed: f64,
+    /// Where the selector's statistics persist: loaded at start, written atomically after
+    /// every recorded attempt.
+    pub statistics: Option<PathBuf>,
+    /// Print a line on standard output after each save (`statistics saved: N attempts`).
+    pub report_saves: bool,
+}
+
+impl Default for LoopOptions {
+    fn default() -> Self {
+        Self {
+            control_hz: 10.0,
+            speed: 1.0,
+            statistics: None,
+            report_saves: false,
+        }
+    }
+}
+
+/// Loads persisted statistics into the vessel, if the file exists.
+pub fn load_statistics(vessel: &mut Vessel, path: &std::path::Path) -> Result<(), String> {
+    match crate::persist::SelectorStatistics::load(path).map_err(|e| e.to_string())? {
+        Some(s) => {
+            for note in vessel.restore_statistics(&s) {
+                tracing::warn!("{}: {note}", path.display());
+            }
+            tracing::info!("{}: selector statistics restored", path.display());
+        }
+        None => tracing::info!("{}: no statistics yet", path.display()),
+    }
+    Ok(())
+}
+
+fn save_statistics(vessel: &Vessel, path: &std::path::Path, report: bool) {
+    let s = vessel.statistics();
+    match s.save(path) {
+        Ok(()) => {
+            if report {
+                let n: u64 = vessel
+                    .helm()
+                    .selector()
+                    .ranking()
+                    .iter()
+                    .map(|r| u64::from(r.attempts))
+                    .sum();
+                println!("statistics saved: {n} attempts");
+            }
+        }
+        Err(e) => tracing::error!("cannot save the selector's statistics: {e}"),
+    }
+}
+
+/// Runs the control loop until `shutdown` resolves: read, step, command, publish, persist.
 pub async fn control_loop<B: Backend>(
     vessel: &mut Vessel,
     boat: &mut B,
     link: &mut LinkHandle,
-    control_hz: f64,
+    opts: &LoopOptions,
     shutdown: impl Future<Output = ()>,
 ) {
-    let dt = 1.0 / control_hz;
-    let mut interval = tokio::time::interval(Duration::from_secs_f64(dt));
+    let dt = 1.0 / opts.control_hz;
+    let speed = if opts.speed.is_finite() && opts.speed > 0.0 {
+        opts.speed
+    } else {
+        1.0
+    };
+    let mut interval = tokio::time::interval(Duration::from_secs_f64(dt / speed));
     interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     tokio::pin!(shutdown);
     loop {
@@ -278,6 +341,11 @@ pub async fn control_loop<B: Backend>(
             boat.command(c);
         }
         boat.tick(dt);
+        if step.statistics_changed
+            && let Some(path) = &opts.statistics
+        {
+            save_statistics(vessel, path, opts.report_saves);
+        }
         link.downlink
             .send(Downlink::Telemetry(Box::new(telemetry::telemetry(
                 vessel, &r, &step,
@@ -420,9 +488,15 @@ pub async fn start_sim(opts: SimHostOptions) -> Result<SimHost, String> {
     .await?;
     let (stop_tx, stop_rx) = oneshot::channel::<()>();
     let task = tokio::spawn(async move {
-        control_loop(&mut vessel, &mut boat, &mut handle, 10.0, async {
-            let _ = stop_rx.await;
-        })
+        control_loop(
+            &mut vessel,
+            &mut boat,
+            &mut handle,
+            &LoopOptions::default(),
+            async {
+                let _ = stop_rx.await;
+            },
+        )
         .await;
         let _ = stop_link_tx.send(());
         let _ = link_task.await;

@@ -112,7 +112,8 @@ impl ArmEstimate {
     }
 }
 
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 struct Arm {
     obs: VecDeque<Observation>,
     attempts: u32,
@@ -409,6 +410,34 @@ impl SelectionStrategy for AdaptiveSelector {
         if metres.is_finite() {
             self.distance = metres;
         }
+    }
+
+    fn procedure_state(&self, procedure: usize) -> Option<serde_json::Value> {
+        serde_json::to_value(self.arms.get(procedure)?).ok()
+    }
+
+    fn restore_procedure(
+        &mut self,
+        procedure: usize,
+        state: &serde_json::Value,
+    ) -> Result<(), String> {
+        let arm: Arm = serde_json::from_value(state.clone()).map_err(|e| e.to_string())?;
+        let bad = arm.obs.iter().any(|o| {
+            !(o.time.is_finite()
+                && o.time >= 0.0
+                && o.cost.is_finite()
+                && o.weight > 0.0
+                && o.weight <= 1.0)
+        });
+        if bad {
+            return Err("an observation is out of range".into());
+        }
+        let slot = self
+            .arms
+            .get_mut(procedure)
+            .ok_or_else(|| format!("no procedure {procedure}"))?;
+        *slot = arm;
+        Ok(())
     }
 }
 

@@ -97,6 +97,31 @@ impl SelectionStrategy for FixedSelector {
     fn reset_statistics(&mut self) {
         *self = Self::new(self.procedure, self.count, self.timeout);
     }
+
+    fn procedure_state(&self, procedure: usize) -> Option<serde_json::Value> {
+        serde_json::to_value(super::PlainState {
+            times: self.times.get(procedure)?.clone(),
+            attempts: self.successes[procedure] + self.failures[procedure],
+            successes: self.successes[procedure],
+            failures: self.failures[procedure],
+        })
+        .ok()
+    }
+
+    fn restore_procedure(
+        &mut self,
+        procedure: usize,
+        state: &serde_json::Value,
+    ) -> Result<(), String> {
+        let s = super::PlainState::parse(state)?;
+        if procedure >= self.count {
+            return Err(format!("no procedure {procedure}"));
+        }
+        self.times[procedure] = s.times;
+        self.successes[procedure] = s.successes;
+        self.failures[procedure] = s.failures;
+        Ok(())
+    }
 }
 
 #[cfg(test)]

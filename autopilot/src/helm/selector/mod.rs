@@ -79,6 +79,44 @@ pub trait SelectionStrategy: std::fmt::Debug + Send {
     /// just before [`SelectionStrategy::record_success`] or
     /// [`SelectionStrategy::record_failure`]. The paper's selector counts only time.
     fn record_distance_lost(&mut self, _metres: f64) {}
+    /// What the strategy learned of one procedure (by initial position), to persist it.
+    fn procedure_state(&self, procedure: usize) -> Option<serde_json::Value>;
+    /// Restores what [`SelectionStrategy::procedure_state`] gave, for one procedure; a state
+    /// of another strategy or a malformed one is refused and changes nothing.
+    fn restore_procedure(
+        &mut self,
+        procedure: usize,
+        state: &serde_json::Value,
+    ) -> Result<(), String>;
+}
+
+/// The plain statistics of one procedure: its recorded times and counters (the paper's and the
+/// fixed strategies persist this).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlainState {
+    /// Recorded times, oldest first, s.
+    pub times: Vec<f64>,
+    /// Attempts.
+    pub attempts: u32,
+    /// Successes.
+    pub successes: u32,
+    /// Failures.
+    pub failures: u32,
+}
+
+impl PlainState {
+    /// Parses and checks a persisted state.
+    pub fn parse(v: &serde_json::Value) -> Result<Self, String> {
+        let s: PlainState = serde_json::from_value(v.clone()).map_err(|e| e.to_string())?;
+        if s.times.len() > HISTORY_LEN {
+            return Err(format!("more than {HISTORY_LEN} times"));
+        }
+        if s.times.iter().any(|t| !t.is_finite() || *t < 0.0) {
+            return Err("a time is not a finite number >= 0".into());
+        }
+        Ok(s)
+    }
 }
 
 /// The strategy the configuration names (`tack.strategy`), over the helm's procedures

@@ -210,6 +210,36 @@ impl SelectionStrategy for PaperSelector {
         }
         self.cursor = None;
     }
+
+    fn procedure_state(&self, procedure: usize) -> Option<serde_json::Value> {
+        let e = self.entries.get(procedure)?;
+        serde_json::to_value(super::PlainState {
+            times: e.times.iter().copied().collect(),
+            attempts: e.attempts,
+            successes: e.successes,
+            failures: e.failures,
+        })
+        .ok()
+    }
+
+    fn restore_procedure(
+        &mut self,
+        procedure: usize,
+        state: &serde_json::Value,
+    ) -> Result<(), String> {
+        let s = super::PlainState::parse(state)?;
+        let e = self
+            .entries
+            .get_mut(procedure)
+            .ok_or_else(|| format!("no procedure {procedure}"))?;
+        *e = Entry {
+            times: s.times.into_iter().collect(),
+            attempts: s.attempts,
+            successes: s.successes,
+            failures: s.failures,
+        };
+        Ok(())
+    }
 }
 
 #[cfg(test)]

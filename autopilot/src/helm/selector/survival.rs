@@ -7,7 +7,8 @@
 //! data into the probability of success within a timeout, the weights carrying the aging.
 
 /// What one attempt showed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Outcome {
     /// Completed after the recorded time.
     Success,
@@ -18,7 +19,7 @@ pub enum Outcome {
 }
 
 /// One attempt of a procedure.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Observation {
     /// Seconds the attempt ran: its duration, or its censoring time.
     pub time: f64,
