@@ -1,8 +1,9 @@
-//! The command line: `windward connect ADDRESS` and `windward sim`.
+//! The command line: `windward connect ADDRESS`, `windward sim`, `windward replay FILE.tlog`
+//! and `windward export FILE.tlog --tacks FILE.csv --track FILE.gpx`.
 
 use std::path::{Path, PathBuf};
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 
 use link::LinkAddress;
 
@@ -19,6 +20,17 @@ pub struct Cli {
     pub command: CliCommand,
 }
 
+/// Where a live session logs what it receives.
+#[derive(Debug, Clone, Default, Args)]
+pub struct TlogArgs {
+    /// The flight log to write (default: ~/.local/share/windward/logs/YYYYMMDD-HHMMSS.tlog, UTC).
+    #[arg(long, value_name = "FILE", conflicts_with = "no_tlog")]
+    pub tlog: Option<PathBuf>,
+    /// Do not write a flight log.
+    #[arg(long)]
+    pub no_tlog: bool,
+}
+
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum CliCommand {
@@ -32,6 +44,9 @@ pub enum CliCommand {
         /// A signing key file (32 bytes, hex, or a passphrase): sign what the console sends.
         #[arg(long)]
         key: Option<PathBuf>,
+        /// The flight log.
+        #[command(flatten)]
+        tlog: TlogArgs,
     },
     /// Run the autopilot on the simulated boat in real time and open the console on it.
     Sim {
@@ -47,6 +62,29 @@ pub enum CliCommand {
         /// Boat configuration file.
         #[arg(long, default_value = "assets/boat.toml")]
         config: PathBuf,
+        /// The flight log.
+        #[command(flatten)]
+        tlog: TlogArgs,
+    },
+    /// Replay a flight log in the console (space pause, 1 2 3 speed, Left Right seek).
+    Replay {
+        /// The .tlog file.
+        file: PathBuf,
+        /// A mission file to draw on the map.
+        #[arg(long)]
+        mission: Option<PathBuf>,
+    },
+    /// Export a flight log: the tack attempts as CSV, the track as GPX 1.1.
+    #[command(group = clap::ArgGroup::new("outputs").required(true).multiple(true))]
+    Export {
+        /// The .tlog file.
+        file: PathBuf,
+        /// Write the tack attempts to this CSV file.
+        #[arg(long, value_name = "FILE.csv", group = "outputs")]
+        tacks: Option<PathBuf>,
+        /// Write the track to this GPX file.
+        #[arg(long, value_name = "FILE.gpx", group = "outputs")]
+        track: Option<PathBuf>,
     },
 }
 
@@ -82,5 +120,39 @@ mod tests {
         assert_eq!(seed, 7);
         assert_eq!(scenario, PathBuf::from("assets/scenarios/light-chop.toml"));
         assert!(Cli::try_parse_from(["windward", "connect", "tcp:1.2.3.4:5"]).is_err());
+    }
+
+    #[test]
+    fn parses_flight_data_commands() {
+        let c = Cli::try_parse_from(["windward", "sim", "--tlog", "a.tlog"]).expect("parses");
+        let CliCommand::Sim { tlog, .. } = c.command else {
+            panic!("sim")
+        };
+        assert_eq!(tlog.tlog, Some(PathBuf::from("a.tlog")));
+        let c = Cli::try_parse_from(["windward", "connect", "udpin:0.0.0.0:14550", "--no-tlog"])
+            .expect("parses");
+        assert!(matches!(
+            c.command,
+            CliCommand::Connect {
+                tlog: TlogArgs { no_tlog: true, .. },
+                ..
+            }
+        ));
+        assert!(
+            Cli::try_parse_from(["windward", "sim", "--tlog", "a", "--no-tlog"]).is_err(),
+            "--tlog and --no-tlog conflict"
+        );
+        let c = Cli::try_parse_from(["windward", "replay", "x.tlog"]).expect("parses");
+        assert!(matches!(c.command, CliCommand::Replay { .. }));
+        let c = Cli::try_parse_from(["windward", "export", "x.tlog", "--track", "t.gpx"])
+            .expect("parses");
+        let CliCommand::Export { tacks, track, .. } = c.command else {
+            panic!("export")
+        };
+        assert_eq!((tacks, track), (None, Some(PathBuf::from("t.gpx"))));
+        assert!(
+            Cli::try_parse_from(["windward", "export", "x.tlog"]).is_err(),
+            "export needs --tacks or --track"
+        );
     }
 }

@@ -7,14 +7,21 @@
 //! messages to send, one [`Widget`](ratatui::widgets::Widget) per pane ([`ui`]), every style in
 //! [`theme`]. [`session`] glues them to bytes and time; [`run`] to a terminal and a link;
 //! redraws are coalesced on a 34 ms tick (at most 30 a second).
+//!
+//! Flight data: sessions log what they receive ([`flightlog`], the .tlog convention);
+//! [`replay`] plays a log back through the same state and panes; [`export`] turns one into a
+//! CSV of tack attempts and a GPX track.
 
 pub mod action;
 pub mod cli;
 pub mod connection;
+pub mod export;
+pub mod flightlog;
 pub mod geo;
 pub mod mission;
 pub mod outgoing;
 pub mod params;
+pub mod replay;
 pub mod ring;
 pub mod run;
 pub mod session;
@@ -22,6 +29,7 @@ pub mod session;
 pub mod sim;
 pub mod state;
 pub mod theme;
+pub mod timefmt;
 pub mod ui;
 
 pub use action::{Action, InputMode, key_to_action};

@@ -5,7 +5,7 @@ use std::time::Duration;
 
 use clap::Parser;
 
-use app::cli::{Cli, CliCommand, asset};
+use app::cli::{Cli, CliCommand, TlogArgs, asset};
 use app::mission::MissionMap;
 use app::outgoing::Encoder;
 use app::session::Session;
@@ -23,15 +23,74 @@ fn signing(key: Option<&std::path::Path>) -> Result<Option<link::signing::Signin
         .map_err(|e| format!("signing: {e}"))
 }
 
+/// The session with its flight log, if any; the path for the message at exit.
+fn with_tlog(
+    mut session: Session,
+    args: TlogArgs,
+) -> Result<(Session, Option<std::path::PathBuf>), String> {
+    let unix = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap_or(Duration::ZERO);
+    let Some(path) = app::flightlog::choose(args.tlog, args.no_tlog, unix)? else {
+        return Ok((session, None));
+    };
+    let writer = app::flightlog::open(&path)?;
+    session
+        .app
+        .log(Level::Info, format!("flight log {}", path.display()));
+    session = session.with_tlog(writer);
+    Ok((session, Some(path)))
+}
+
+fn logged(result: Result<(), String>, path: Option<std::path::PathBuf>) -> Result<(), String> {
+    if let Some(p) = path {
+        eprintln!("windward: flight log {}", p.display());
+    }
+    result
+}
+
 async fn connect(
     address: link::LinkAddress,
     mission: Option<std::path::PathBuf>,
     key: Option<std::path::PathBuf>,
+    tlog: TlogArgs,
 ) -> Result<(), String> {
     let map = mission.map(|m| MissionMap::load(&m)).transpose()?;
     let encoder = Encoder::new(signing(key.as_deref())?);
     let io = app::connection::open(&address).await?;
-    app::run::run(Session::new(App::new(map), encoder), io).await
+    let (session, path) = with_tlog(Session::new(App::new(map), encoder), tlog)?;
+    logged(app::run::run(session, io).await, path)
+}
+
+async fn replay(
+    file: std::path::PathBuf,
+    mission: Option<std::path::PathBuf>,
+) -> Result<(), String> {
+    let map = mission.map(|m| MissionMap::load(&m)).transpose()?;
+    let replay = app::replay::Replay::open(&file, map)?;
+    app::run::run_replay(replay).await
+}
+
+fn export(
+    file: &std::path::Path,
+    tacks: Option<&std::path::Path>,
+    track: Option<&std::path::Path>,
+) -> Result<(), String> {
+    let s = app::export::export(file, tacks, track)?;
+    if s.skipped > 0 {
+        eprintln!(
+            "windward: {}: {} bytes skipped (truncated or corrupt)",
+            file.display(),
+            s.skipped
+        );
+    }
+    if let (Some(n), Some(p)) = (s.tacks, tacks) {
+        println!("{n} tack events -> {}", p.display());
+    }
+    if let (Some(n), Some(p)) = (s.points, track) {
+        println!("{n} track points -> {}", p.display());
+    }
+    Ok(())
 }
 
 #[cfg(feature = "sim")]
@@ -40,20 +99,22 @@ async fn sim(
     mission: std::path::PathBuf,
     seed: u64,
     config: std::path::PathBuf,
+    tlog: TlogArgs,
 ) -> Result<(), String> {
     let (scenario, mission, config) = (asset(&scenario), asset(&mission), asset(&config));
     let map = MissionMap::load(&mission)?;
+    let mut app = App::new(Some(map));
+    app.log(Level::Info, format!("simulated boat, seed {seed}"));
+    let (session, path) = with_tlog(Session::new(app, Encoder::new(None)), tlog)?;
     let host = app::sim::start(scenario, mission, config, seed).await?;
     let result = async {
         let address = app::sim::console_address(&host)?;
         let io = app::connection::open(&address).await?;
-        let mut app = App::new(Some(map));
-        app.log(Level::Info, format!("simulated boat, seed {seed}"));
-        app::run::run(Session::new(app, Encoder::new(None)), io).await
+        app::run::run(session, io).await
     }
     .await;
     host.shutdown().await;
-    result
+    logged(result, path)
 }
 
 #[cfg(not(feature = "sim"))]
@@ -62,14 +123,16 @@ async fn sim(
     mission: std::path::PathBuf,
     seed: u64,
     config: std::path::PathBuf,
+    tlog: TlogArgs,
 ) -> Result<(), String> {
     let _ = (
         asset(&scenario),
         asset(&mission),
         seed,
         asset(&config),
-        Level::Info,
+        tlog,
     );
+    let _ = (with_tlog, logged);
     Err(
         "this windward was built without the `sim` feature (cargo build -p app --features sim)"
             .into(),
@@ -94,13 +157,19 @@ fn main() -> ExitCode {
                 address,
                 mission,
                 key,
-            } => connect(address, mission, key).await,
+                tlog,
+            } => connect(address, mission, key, tlog).await,
             CliCommand::Sim {
                 scenario,
                 mission,
                 seed,
                 config,
-            } => sim(scenario, mission, seed, config).await,
+                tlog,
+            } => sim(scenario, mission, seed, config, tlog).await,
+            CliCommand::Replay { file, mission } => replay(file, mission).await,
+            CliCommand::Export { file, tacks, track } => {
+                export(&file, tacks.as_deref(), track.as_deref())
+            }
         }
     });
     match result {

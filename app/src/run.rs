@@ -1,4 +1,5 @@
-//! The terminal loop: the terminal is set up by `ratatui::try_init` (which also installs a
+//! The terminal loops, of a live session ([`run`]) and of a replay ([`run_replay`]): the
+//! terminal is set up by `ratatui::try_init` (which also installs a
 //! panic hook that restores it) and restored on quit, on error (a guard's `Drop`) and on panic.
 
 use std::sync::Arc;
@@ -10,6 +11,7 @@ use tokio::sync::mpsc;
 use tokio::time::MissedTickBehavior;
 
 use crate::connection::LinkIo;
+use crate::replay::{Replay, replay_key};
 use crate::session::{FRAME_PERIOD, Session};
 use crate::state::Level;
 use crate::ui::Console;
@@ -39,35 +41,16 @@ pub async fn run(mut session: Session, mut io: LinkIo) -> Result<(), String> {
         .app
         .log(Level::Info, format!("link {}", io.describe));
 
-    // Keys come from a thread blocked in crossterm's reader.
-    let (key_tx, mut keys) = mpsc::unbounded_channel::<Event>();
-    let stop = Arc::new(AtomicBool::new(false));
-    let stop_reader = Arc::clone(&stop);
-    let reader = std::thread::spawn(move || {
-        while !stop_reader.load(Ordering::Relaxed) {
-            match event::poll(Duration::from_millis(50)) {
-                Ok(true) => match event::read() {
-                    Ok(ev) => {
-                        if key_tx.send(ev).is_err() {
-                            break;
-                        }
-                    }
-                    Err(_) => break,
-                },
-                Ok(false) => {}
-                Err(_) => break,
-            }
-        }
-    });
+    let mut keys = Keys::spawn();
 
     let mut tick = tokio::time::interval(FRAME_PERIOD);
     tick.set_missed_tick_behavior(MissedTickBehavior::Skip);
     let result = loop {
         tokio::select! {
             Some((bytes, datagram)) = io.rx.recv() => {
-                session.on_bytes(start.elapsed(), &bytes, datagram);
+                session.on_bytes_at(start.elapsed(), unix_now(), &bytes, datagram);
             }
-            ev = keys.recv() => match ev {
+            ev = keys.rx.recv() => match ev {
                 Some(Event::Key(k)) if k.kind != KeyEventKind::Release => {
                     for f in session.on_key(start.elapsed(), k, unix_now()) {
                         let _ = io.tx.try_send(f);
@@ -101,7 +84,84 @@ pub async fn run(mut session: Session, mut io: LinkIo) -> Result<(), String> {
         }
         tokio::time::sleep(Duration::from_millis(50)).await;
     }
-    stop.store(true, Ordering::Relaxed);
-    let _ = reader.join();
+    session.sync_tlog();
+    keys.stop();
     result
+}
+
+/// Replays a flight log until the operator quits: nothing is sent anywhere.
+pub async fn run_replay(mut replay: Replay) -> Result<(), String> {
+    let mut terminal = ratatui::try_init().map_err(|e| format!("terminal: {e}"))?;
+    let _restore = Restore;
+    let mut keys = Keys::spawn();
+    let mut tick = tokio::time::interval(FRAME_PERIOD);
+    tick.set_missed_tick_behavior(MissedTickBehavior::Skip);
+    let mut last = Instant::now();
+    let result = loop {
+        tokio::select! {
+            ev = keys.rx.recv() => match ev {
+                Some(Event::Key(k)) if k.kind != KeyEventKind::Release => {
+                    if let Some(a) = replay_key(k) {
+                        replay.update(a);
+                    }
+                }
+                Some(Event::Resize(_, _)) => replay.app.dirty = true,
+                Some(_) => {}
+                None => break Err("keyboard input ended".to_owned()),
+            },
+            _ = tick.tick() => {
+                let now = Instant::now();
+                replay.advance(now - last);
+                last = now;
+                if replay.app.take_dirty() {
+                    let app = &replay.app;
+                    if let Err(e) = terminal.draw(|f| f.render_widget(Console(app), f.area())) {
+                        break Err(format!("terminal: {e}"));
+                    }
+                }
+            }
+        }
+        if replay.app.quit {
+            break Ok(());
+        }
+    };
+    keys.stop();
+    result
+}
+
+/// Terminal events from a thread blocked in crossterm's reader.
+struct Keys {
+    rx: mpsc::UnboundedReceiver<Event>,
+    stop: Arc<AtomicBool>,
+    reader: std::thread::JoinHandle<()>,
+}
+
+impl Keys {
+    fn spawn() -> Self {
+        let (key_tx, rx) = mpsc::unbounded_channel::<Event>();
+        let stop = Arc::new(AtomicBool::new(false));
+        let stop_reader = Arc::clone(&stop);
+        let reader = std::thread::spawn(move || {
+            while !stop_reader.load(Ordering::Relaxed) {
+                match event::poll(Duration::from_millis(50)) {
+                    Ok(true) => match event::read() {
+                        Ok(ev) => {
+                            if key_tx.send(ev).is_err() {
+                                break;
+                            }
+                        }
+                        Err(_) => break,
+                    },
+                    Ok(false) => {}
+                    Err(_) => break,
+                }
+            }
+        });
+        Self { rx, stop, reader }
+    }
+
+    fn stop(self) {
+        self.stop.store(true, Ordering::Relaxed);
+        let _ = self.reader.join();
+    }
 }

@@ -1,14 +1,16 @@
 //! One console session without a terminal or a socket: bytes, keys and ticks in; frames to send
 //! and "redraw now" out. The terminal loop ([`crate::run`]) and the redraw bench both drive it.
+//! With a flight log ([`Session::with_tlog`]) every whole frame received is appended to it.
 
-use std::time::Duration;
+use std::time::{Duration, SystemTime, UNIX_EPOCH};
 
 use link::FrameParser;
+use link::tlog::TlogWriter;
 use ratatui::crossterm::event::KeyEvent;
 
 use crate::action::key_to_action;
 use crate::outgoing::{Encoder, Outgoing};
-use crate::state::App;
+use crate::state::{App, Level};
 
 /// The redraw tick: the screen is redrawn on it when something changed, so at most 30 times a
 /// second whatever the telemetry rate.
@@ -21,6 +23,7 @@ pub struct Session {
     pub app: App,
     parser: FrameParser,
     encoder: Encoder,
+    tlog: Option<TlogWriter>,
 }
 
 impl Session {
@@ -31,11 +34,42 @@ impl Session {
             app,
             parser: FrameParser::new(),
             encoder,
+            tlog: None,
         }
     }
 
-    /// Bytes from the link; `datagram` when they are one whole datagram (UDP).
+    /// The session, logging every whole frame it receives to `tlog`.
+    pub fn with_tlog(mut self, tlog: TlogWriter) -> Self {
+        self.tlog = Some(tlog);
+        self
+    }
+
+    /// Whether the session still writes a flight log (a write error stops it).
+    pub fn recording(&self) -> bool {
+        self.tlog.is_some()
+    }
+
+    /// Flushes the flight log to the disk.
+    pub fn sync_tlog(&mut self) {
+        if let Some(w) = &mut self.tlog
+            && let Err(e) = w.sync()
+        {
+            self.app.log(Level::Error, format!("flight log: {e}"));
+        }
+    }
+
+    /// Bytes from the link; `datagram` when they are one whole datagram (UDP). Frames are
+    /// logged with the system clock's time; [`Session::on_bytes_at`] takes it.
     pub fn on_bytes(&mut self, now: Duration, bytes: &[u8], datagram: bool) {
+        let unix = SystemTime::now()
+            .duration_since(UNIX_EPOCH)
+            .unwrap_or_default();
+        self.on_bytes_at(now, unix, bytes, datagram);
+    }
+
+    /// Bytes from the link received at `now` (console time) and `unix` (since the Unix epoch,
+    /// the flight log's timestamp); `datagram` when they are one whole datagram (UDP).
+    pub fn on_bytes_at(&mut self, now: Duration, unix: Duration, bytes: &[u8], datagram: bool) {
         self.parser.push(bytes);
         loop {
             let item = if datagram {
@@ -45,10 +79,25 @@ impl Session {
             };
             match item {
                 None => break,
-                Some(Ok(frame)) => self.app.receive(now, &frame),
+                Some(Ok(frame)) => {
+                    self.record(unix, frame.bytes());
+                    self.app.receive(now, &frame);
+                }
                 Some(Err(link::FrameError::Garbage(_))) => {}
                 Some(Err(_)) => self.app.receive_error(),
             }
+        }
+    }
+
+    fn record(&mut self, unix: Duration, frame: &[u8]) {
+        if let Some(w) = &mut self.tlog
+            && let Err(e) = w.write(unix.as_micros() as u64, frame)
+        {
+            self.tlog = None;
+            self.app.log(
+                Level::Error,
+                format!("flight log: {e}; no longer recording"),
+            );
         }
     }
 

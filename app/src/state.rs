@@ -276,6 +276,23 @@ pub struct ParamEditor {
     pub error: Option<String>,
 }
 
+/// Where a replay is, for the status bar and the footer (None in a live session).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ReplayInfo {
+    /// The replay clock: the log's time, µs since the Unix epoch.
+    pub unix_us: u64,
+    /// Time since the start of the log.
+    pub elapsed: Duration,
+    /// The log's length.
+    pub total: Duration,
+    /// Paused.
+    pub paused: bool,
+    /// Speed factor (1, 10 or 60).
+    pub speed: u32,
+    /// At the end of the log.
+    pub at_end: bool,
+}
+
 /// The whole console state.
 #[derive(Debug, Clone)]
 pub struct App {
@@ -319,6 +336,8 @@ pub struct App {
     pub dirty: bool,
     /// The operator asked to quit.
     pub quit: bool,
+    /// Set in a replay (`windward replay`): the state comes from a log, nothing is sent.
+    pub replay: Option<ReplayInfo>,
     last_heartbeat_sent: Option<Duration>,
     last_rc_sent: Option<Duration>,
     last_chart: Option<Duration>,
@@ -412,6 +431,7 @@ impl App {
             signing: false,
             dirty: true,
             quit: false,
+            replay: None,
             last_heartbeat_sent: None,
             last_rc_sent: None,
             last_chart: None,

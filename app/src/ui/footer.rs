@@ -1,5 +1,5 @@
 //! The bottom line: the rudder and sheet the console sends when it steers, the `g` prompt, or
-//! the main keys.
+//! the main keys; in a replay, where it is in the log and the replay keys.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -7,8 +7,10 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget};
 
 use crate::outgoing::{PULSE_MAX_US, PULSE_MIN_US};
+use crate::replay::REPLAY_KEYS;
 use crate::state::{App, Overlay};
 use crate::theme;
+use crate::ui::history::clock;
 
 /// The footer line.
 #[derive(Debug, Clone, Copy)]
@@ -36,7 +38,21 @@ pub fn gauge(us: u16, n: usize) -> String {
 impl Widget for Footer<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let app = self.0;
-        let line = if app.overlay == Overlay::Goto {
+        let line = if let Some(r) = &app.replay {
+            let mut spans = vec![
+                Span::styled(" REPLAY ", theme::KEY),
+                Span::raw(format!(
+                    "{} / {}  ",
+                    clock(r.elapsed.as_secs_f64()),
+                    clock(r.total.as_secs_f64())
+                )),
+            ];
+            for (k, what) in REPLAY_KEYS {
+                spans.push(Span::styled(*k, theme::KEY));
+                spans.push(Span::styled(format!(" {what}  "), theme::LABEL));
+            }
+            Line::from(spans)
+        } else if app.overlay == Overlay::Goto {
             Line::from(vec![
                 Span::styled(" jump to task: ", theme::KEY),
                 Span::raw("type a digit (Esc cancels)"),

@@ -1,5 +1,6 @@
 //! The status bar: the mode, big and coloured; link quality and heartbeat age; signing; battery;
-//! GPS fix; heading, speed, wind, task and helm.
+//! GPS fix; heading, speed, wind, task and helm. In a replay the badge also says REPLAY, the
+//! speed and the log's time (UTC).
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Alignment, Constraint, Layout, Rect};
@@ -10,6 +11,7 @@ use mavlink::dialects::common::GpsFixType;
 
 use crate::state::{App, helm_name, task_name};
 use crate::theme;
+use crate::timefmt::Utc;
 
 /// The status bar (3 rows).
 #[derive(Debug, Clone, Copy)]
@@ -36,11 +38,29 @@ impl Widget for StatusBar<'_> {
         let app = self.0;
         let mode = app.mode_display();
         let label = mode.label();
-        let badge_w = (label.len() as u16 + 4).clamp(14, 30);
+        // In a replay: REPLAY, its speed and state above the mode; the log's time below.
+        let (top, bottom) = match &app.replay {
+            None => (String::new(), String::new()),
+            Some(r) => {
+                let state = if r.at_end {
+                    " END"
+                } else if r.paused {
+                    " PAUSED"
+                } else {
+                    ""
+                };
+                (
+                    format!("REPLAY x{}{state}", r.speed),
+                    Utc::from_unix_us(r.unix_us).short(),
+                )
+            }
+        };
+        let widest = label.len().max(top.len()).max(bottom.len());
+        let badge_w = (widest as u16 + 4).clamp(14, 30);
         let [badge, info] =
             Layout::horizontal([Constraint::Length(badge_w), Constraint::Min(10)]).areas(area);
         let style = theme::mode(&mode);
-        let lines = vec![Line::raw(""), Line::raw(label), Line::raw("")];
+        let lines = vec![Line::raw(top), Line::raw(label), Line::raw(bottom)];
         Paragraph::new(lines)
             .style(style)
             .alignment(Alignment::Center)

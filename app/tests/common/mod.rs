@@ -206,3 +206,56 @@ pub fn frame(seq: u8, m: &Message) -> Vec<u8> {
     )
     .expect("known message")
 }
+
+/// The first timestamp of the synthetic logs: 2025-12-06T05:46:40Z.
+pub const T0: u64 = 1_765_000_000_000_000;
+
+/// The bytes of a .tlog of `(µs after T0, message)` records (frames from system 1).
+pub fn tlog_bytes(records: &[(u64, Message)]) -> Vec<u8> {
+    let mut out = Vec::new();
+    for (i, (dt, m)) in records.iter().enumerate() {
+        out.extend_from_slice(&(T0 + dt).to_be_bytes());
+        out.extend_from_slice(&frame(i as u8, m));
+    }
+    out
+}
+
+/// Two minutes of a sail at 10 Hz through the boat's telemetry encoder, no fix for the first
+/// second (position 0,0), the tack events of [`tack_events`] at 60 s.
+pub fn sail_records() -> Vec<(u64, Message)> {
+    let mut enc = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
+    let mut out = Vec::new();
+    for i in 0..1200u32 {
+        let now = Duration::from_millis(u64::from(i) * 100);
+        let mut t = telemetry(RoverMode::Auto, 40_000 + i * 100, f64::from(i) * 0.05);
+        if i < 10
+            && let Some(p) = &mut t.position
+        {
+            p.lat_deg = 0.0;
+            p.lon_deg = 0.0;
+        }
+        let us = now.as_micros() as u64;
+        for m in enc.poll(now, &t) {
+            out.push((us, m));
+        }
+        if i == 600 {
+            for m in tack_events() {
+                out.push((us, m));
+            }
+        }
+    }
+    out
+}
+
+/// [`sail_records`] as .tlog bytes.
+pub fn sail_log() -> Vec<u8> {
+    tlog_bytes(&sail_records())
+}
+
+/// A fresh temporary directory for one test.
+pub fn tmp_dir(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("windward-app-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("tmp dir");
+    d
+}

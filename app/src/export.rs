@@ -1,0 +1,276 @@
+//! `windward export FILE.tlog --tacks FILE.csv --track FILE.gpx`: a flight log as a CSV of the
+//! tack attempts and a GPX 1.1 track. The formats are an interface: they are described in the
+//! app's README (`app/README.md`, "Flight data"); change them there first.
+
+use std::borrow::Cow;
+use std::fs::File;
+use std::io::{self, BufWriter, Write};
+use std::path::Path;
+
+use link::Message;
+use link::dialect::{TackEvent, TackEventKind};
+use link::tlog::{TlogReader, TlogRecord};
+use mavlink::dialects::common::MavMessage;
+
+use crate::timefmt::iso8601_us;
+
+/// The CSV header row (without its line end).
+pub const CSV_HEADER: &str = "time_utc,boat_time_s,kind,procedure,duration_s,tack,attempt,\
+true_wind_direction_deg,true_wind_speed_mps,lat_deg,lon_deg";
+
+/// The GPX 1.1 namespace.
+pub const GPX_NS: &str = "http://www.topografix.com/GPX/1/1";
+
+/// One WINDWARD_TACK_EVENT with its context.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TackRow {
+    /// When the log recorded it, µs since the Unix epoch.
+    pub unix_us: u64,
+    /// The event.
+    pub event: TackEvent,
+    /// True wind (from, deg; speed, m/s) of the latest WINDWARD_SAILING_STATE before it.
+    pub wind: Option<(f32, f32)>,
+    /// Position (lat, lon, deg) of the latest valid GLOBAL_POSITION_INT before it.
+    pub position: Option<(f64, f64)>,
+}
+
+/// One track point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackPoint {
+    /// When the log recorded it, µs since the Unix epoch.
+    pub unix_us: u64,
+    /// Latitude, deg.
+    pub lat: f64,
+    /// Longitude, deg.
+    pub lon: f64,
+}
+
+/// What an export takes from a log.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Flight {
+    /// Tack events, in log order.
+    pub tacks: Vec<TackRow>,
+    /// Valid positions, in log order.
+    pub track: Vec<TrackPoint>,
+}
+
+/// Whether a position is one: latitude in [-90, 90], longitude in [-180, 180], not 0,0 (what
+/// a receiver without a fix reports).
+pub fn valid_position(lat: f64, lon: f64) -> bool {
+    lat.is_finite()
+        && lon.is_finite()
+        && (-90.0..=90.0).contains(&lat)
+        && (-180.0..=180.0).contains(&lon)
+        && !(lat == 0.0 && lon == 0.0)
+}
+
+impl Flight {
+    /// Takes the tack events and positions from records (undecodable frames are ignored).
+    pub fn from_records(records: impl IntoIterator<Item = TlogRecord>) -> Self {
+        let mut f = Self::default();
+        let mut wind = None;
+        let mut position = None;
+        for r in records {
+            let Ok(m) = r.frame.message() else { continue };
+            match m {
+                Message::SailingState(s) => {
+                    wind = Some((s.true_wind_direction, s.true_wind_speed));
+                }
+                Message::TackEvent(event) => f.tacks.push(TackRow {
+                    unix_us: r.unix_us,
+                    event,
+                    wind,
+                    position,
+                }),
+                Message::Common(c) => {
+                    if let MavMessage::GLOBAL_POSITION_INT(p) = &*c {
+                        let (lat, lon) = (f64::from(p.lat) / 1e7, f64::from(p.lon) / 1e7);
+                        if valid_position(lat, lon) {
+                            position = Some((lat, lon));
+                            f.track.push(TrackPoint {
+                                unix_us: r.unix_us,
+                                lat,
+                                lon,
+                            });
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        f
+    }
+}
+
+/// A tack event kind as the CSV writes it.
+pub fn kind_csv(k: TackEventKind) -> &'static str {
+    match k {
+        TackEventKind::Started => "started",
+        TackEventKind::Succeeded => "succeeded",
+        TackEventKind::Failed => "failed",
+        TackEventKind::Abandoned => "abandoned",
+        TackEventKind::Completed => "completed",
+    }
+}
+
+/// A CSV field, quoted (RFC 4180) when it holds a comma, a quote or a line break.
+pub fn csv_field(s: &str) -> Cow<'_, str> {
+    if s.contains([',', '"', '\r', '\n']) {
+        Cow::Owned(format!("\"{}\"", s.replace('"', "\"\"")))
+    } else {
+        Cow::Borrowed(s)
+    }
+}
+
+fn num(v: Option<f64>, decimals: usize) -> String {
+    match v {
+        Some(v) if v.is_finite() => format!("{v:.decimals$}"),
+        _ => String::new(),
+    }
+}
+
+/// The CSV fields of a row, in [`CSV_HEADER`] order, unquoted.
+pub fn csv_fields(r: &TackRow) -> [String; 11] {
+    let e = &r.event;
+    [
+        iso8601_us(r.unix_us),
+        format!("{}.{:03}", e.time_boot_ms / 1000, e.time_boot_ms % 1000),
+        kind_csv(e.kind).to_owned(),
+        e.procedure_name.clone(),
+        num(Some(f64::from(e.duration)), 3),
+        e.tack.map_or(String::new(), |t| t.name().to_owned()),
+        e.attempt.to_string(),
+        num(r.wind.map(|w| f64::from(w.0)), 1),
+        num(r.wind.map(|w| f64::from(w.1)), 2),
+        num(r.position.map(|p| p.0), 7),
+        num(r.position.map(|p| p.1), 7),
+    ]
+}
+
+/// Writes the tack CSV: the header, then one row per event; CRLF line ends (RFC 4180).
+pub fn write_tacks_csv<W: Write>(mut w: W, rows: &[TackRow]) -> io::Result<()> {
+    write!(w, "{CSV_HEADER}\r\n")?;
+    for r in rows {
+        let fields = csv_fields(r);
+        let line: Vec<Cow<'_, str>> = fields.iter().map(|f| csv_field(f)).collect();
+        write!(w, "{}\r\n", line.join(","))?;
+    }
+    w.flush()
+}
+
+/// Text escaped for XML content and attribute values.
+pub fn xml_escape(s: &str) -> Cow<'_, str> {
+    if !s.contains(['&', '<', '>', '"', '\'']) {
+        return Cow::Borrowed(s);
+    }
+    let mut o = String::with_capacity(s.len() + 8);
+    for c in s.chars() {
+        match c {
+            '&' => o.push_str("&amp;"),
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '"' => o.push_str("&quot;"),
+            '\'' => o.push_str("&apos;"),
+            c => o.push(c),
+        }
+    }
+    Cow::Owned(o)
+}
+
+/// Writes the track as GPX 1.1: one `trk` named `name` with one `trkseg` of `trkpt`s.
+pub fn write_gpx<W: Write>(mut w: W, name: &str, points: &[TrackPoint]) -> io::Result<()> {
+    let name = xml_escape(name);
+    writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#)?;
+    writeln!(
+        w,
+        r#"<gpx version="1.1" creator="windward" xmlns="{GPX_NS}" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:schemaLocation="{GPX_NS} {GPX_NS}/gpx.xsd">"#
+    )?;
+    writeln!(w, "  <metadata>")?;
+    writeln!(w, "    <name>{name}</name>")?;
+    if let Some(p) = points.first() {
+        writeln!(w, "    <time>{}</time>", iso8601_us(p.unix_us))?;
+    }
+    writeln!(w, "  </metadata>")?;
+    writeln!(w, "  <trk>")?;
+    writeln!(w, "    <name>{name}</name>")?;
+    writeln!(w, "    <trkseg>")?;
+    for p in points {
+        writeln!(
+            w,
+            r#"      <trkpt lat="{:.7}" lon="{:.7}"><time>{}</time></trkpt>"#,
+            p.lat,
+            p.lon,
+            iso8601_us(p.unix_us)
+        )?;
+    }
+    writeln!(w, "    </trkseg>")?;
+    writeln!(w, "  </trk>")?;
+    writeln!(w, "</gpx>")?;
+    w.flush()
+}
+
+/// What an export wrote.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Summary {
+    /// Whole frames read.
+    pub frames: usize,
+    /// Bytes of the log skipped (truncated or corrupt).
+    pub skipped: usize,
+    /// CSV rows written (None: no CSV asked for).
+    pub tacks: Option<usize>,
+    /// GPX points written (None: no GPX asked for).
+    pub points: Option<usize>,
+}
+
+fn create(path: &Path) -> Result<BufWriter<File>, String> {
+    File::create(path)
+        .map(BufWriter::new)
+        .map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Exports `log` to the files asked for.
+pub fn export(log: &Path, tacks: Option<&Path>, track: Option<&Path>) -> Result<Summary, String> {
+    let mut reader = TlogReader::open(log).map_err(|e| format!("{}: {e}", log.display()))?;
+    let records: Vec<TlogRecord> = reader.by_ref().collect();
+    let mut summary = Summary {
+        frames: records.len(),
+        skipped: reader.skipped,
+        ..Summary::default()
+    };
+    let flight = Flight::from_records(records);
+    if let Some(p) = tacks {
+        write_tacks_csv(create(p)?, &flight.tacks).map_err(|e| format!("{}: {e}", p.display()))?;
+        summary.tacks = Some(flight.tacks.len());
+    }
+    if let Some(p) = track {
+        let name = log
+            .file_stem()
+            .map_or_else(|| "windward".into(), |s| s.to_string_lossy());
+        write_gpx(create(p)?, &name, &flight.track).map_err(|e| format!("{}: {e}", p.display()))?;
+        summary.points = Some(flight.track.len());
+    }
+    Ok(summary)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quoting_and_escaping() {
+        assert_eq!(csv_field("BasicTack"), "BasicTack");
+        assert_eq!(csv_field("a,b"), "\"a,b\"");
+        assert_eq!(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
+        assert_eq!(csv_field("two\nlines"), "\"two\nlines\"");
+        assert_eq!(xml_escape("a<b & 'c'"), "a&lt;b &amp; &apos;c&apos;");
+    }
+
+    #[test]
+    fn positions() {
+        assert!(valid_position(50.9, -1.4));
+        assert!(!valid_position(0.0, 0.0));
+        assert!(!valid_position(91.0, 0.0));
+        assert!(!valid_position(10.0, -180.5));
+        assert!(!valid_position(f64::NAN, 1.0));
+    }
+}

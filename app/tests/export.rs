@@ -1,0 +1,305 @@
+//! `windward export`: the tack CSV (header and rows exact) and the GPX track (parsed back) of a
+//! synthetic log built with the link's encoders, in the library and through the binary.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+use link::Message;
+use link::dialect::{TackEvent, TackEventKind};
+use link::tlog::TlogReader;
+use mavlink::dialects::common::{GLOBAL_POSITION_INT_DATA, MavMessage};
+use quick_xml::events::Event;
+use sailing::Tack;
+
+use app::export::{CSV_HEADER, Flight, GPX_NS, write_gpx, write_tacks_csv};
+
+fn position(lat: i32, lon: i32) -> Message {
+    MavMessage::GLOBAL_POSITION_INT(GLOBAL_POSITION_INT_DATA {
+        time_boot_ms: 0,
+        lat,
+        lon,
+        alt: 0,
+        relative_alt: 0,
+        vx: 0,
+        vy: 0,
+        vz: 0,
+        hdg: u16::MAX,
+    })
+    .into()
+}
+
+fn sailing(dir: f32, speed: f32) -> Message {
+    let mut s = common::telemetry(link::RoverMode::Auto, 0, 0.0)
+        .sailing
+        .expect("sailing state");
+    s.true_wind_direction = dir;
+    s.true_wind_speed = speed;
+    Message::SailingState(s)
+}
+
+fn tack(t_ms: u32, name: &str, kind: TackEventKind, duration: f32, attempt: u8) -> Message {
+    Message::TackEvent(TackEvent {
+        time_boot_ms: t_ms,
+        duration,
+        kind,
+        procedure_index: 1,
+        procedure_name: name.into(),
+        tack: if attempt == 9 { None } else { Some(Tack::Port) },
+        attempt,
+    })
+}
+
+/// A log: wind, a tack before any fix, positions (0,0 and out of range among them), a wind
+/// shift, a failed attempt of a procedure whose name needs quoting, a success.
+fn records() -> Vec<(u64, Message)> {
+    vec![
+        (0, sailing(2.0, 3.1)),
+        (100_000, position(0, 0)),
+        (
+            1_000_000,
+            tack(61_000, "BasicTack", TackEventKind::Started, 0.0, 1),
+        ),
+        (2_000_000, position(509_350_000, -13_960_000)),
+        (2_500_000, position(910_000_000, 0)),
+        (2_600_000, position(500_000_000, 1_810_000_000)),
+        (3_000_000, sailing(350.5, 4.25)),
+        (
+            31_000_000,
+            tack(91_000, "Tack, \"wide\"", TackEventKind::Failed, 30.0, 1),
+        ),
+        (32_000_000, position(509_351_234, -13_961_000)),
+        (
+            43_500_000,
+            tack(103_500, "BasicTack", TackEventKind::Succeeded, 12.5, 2),
+        ),
+        (
+            43_500_000,
+            tack(103_500, "BasicTack", TackEventKind::Completed, 42.5, 9),
+        ),
+    ]
+}
+
+const CSV: &str = "time_utc,boat_time_s,kind,procedure,duration_s,tack,attempt,\
+true_wind_direction_deg,true_wind_speed_mps,lat_deg,lon_deg\r\n\
+2025-12-06T05:46:41.000Z,61.000,started,BasicTack,0.000,port,1,2.0,3.10,,\r\n\
+2025-12-06T05:47:11.000Z,91.000,failed,\"Tack, \"\"wide\"\"\",30.000,port,1,350.5,4.25,50.9350000,-1.3960000\r\n\
+2025-12-06T05:47:23.500Z,103.500,succeeded,BasicTack,12.500,port,2,350.5,4.25,50.9351234,-1.3961000\r\n\
+2025-12-06T05:47:23.500Z,103.500,completed,BasicTack,42.500,,9,350.5,4.25,50.9351234,-1.3961000\r\n";
+
+fn flight(bytes: Vec<u8>) -> Flight {
+    Flight::from_records(TlogReader::from_bytes(bytes))
+}
+
+#[test]
+fn the_csv_has_one_exact_row_per_tack_event() {
+    let f = flight(common::tlog_bytes(&records()));
+    let mut out = Vec::new();
+    write_tacks_csv(&mut out, &f.tacks).expect("write");
+    let csv = String::from_utf8(out).expect("utf-8");
+    assert!(csv.starts_with(&format!("{CSV_HEADER}\r\n")));
+    assert_eq!(csv, CSV);
+}
+
+/// A trkpt as read back: lat, lon, time.
+type Point = (f64, f64, String);
+
+/// Parses a GPX document: well-formed XML, a GPX 1.1 root, one trk with one trkseg; returns
+/// its points.
+fn parse_gpx(xml: &str) -> Vec<Point> {
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut stack: Vec<String> = Vec::new();
+    let mut points: Vec<Point> = Vec::new();
+    let (mut trk, mut trkseg) = (0, 0);
+    let mut saw_root = false;
+    loop {
+        match reader.read_event().expect("well-formed XML") {
+            Event::Start(e) => {
+                let name = String::from_utf8(e.name().as_ref().to_vec()).expect("name");
+                let attr = |k: &str| {
+                    e.attributes()
+                        .map(|a| a.expect("attribute"))
+                        .find(|a| a.key.as_ref() == k.as_bytes())
+                        .map(|a| String::from_utf8(a.value.to_vec()).expect("value"))
+                };
+                match name.as_str() {
+                    "gpx" => {
+                        assert!(stack.is_empty());
+                        assert_eq!(attr("version").as_deref(), Some("1.1"));
+                        assert_eq!(attr("xmlns").as_deref(), Some(GPX_NS));
+                        saw_root = true;
+                    }
+                    "trk" => trk += 1,
+                    "trkseg" => trkseg += 1,
+                    "trkpt" => {
+                        assert_eq!(stack.last().map(String::as_str), Some("trkseg"));
+                        let lat: f64 = attr("lat").expect("lat").parse().expect("lat number");
+                        let lon: f64 = attr("lon").expect("lon").parse().expect("lon number");
+                        points.push((lat, lon, String::new()));
+                    }
+                    _ => {}
+                }
+                stack.push(name);
+            }
+            Event::End(_) => {
+                stack.pop();
+            }
+            Event::Text(t)
+                if stack.last().map(String::as_str) == Some("time")
+                    && stack.iter().rev().nth(1).map(String::as_str) == Some("trkpt") =>
+            {
+                let p = points.last_mut().expect("a trkpt");
+                p.2 = t.decode().expect("text").into_owned();
+            }
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    assert!(saw_root && stack.is_empty());
+    assert_eq!((trk, trkseg), (1, 1));
+    points
+}
+
+/// Seconds since the Unix epoch of `YYYY-MM-DDTHH:MM:SS(.fff)Z`, or None.
+fn parse_time(s: &str) -> Option<f64> {
+    let s = s.strip_suffix('Z')?;
+    let (date, time) = s.split_once('T')?;
+    let d: Vec<i64> = date
+        .split('-')
+        .map(|x| x.parse().ok())
+        .collect::<Option<_>>()?;
+    let t: Vec<f64> = time
+        .split(':')
+        .map(|x| x.parse().ok())
+        .collect::<Option<_>>()?;
+    let [y, m, day] = <[i64; 3]>::try_from(d).ok()?;
+    let [hh, mm, ss] = <[f64; 3]>::try_from(t).ok()?;
+    if !(1..=12).contains(&m) || !(1..=31).contains(&day) || hh >= 24.0 || mm >= 60.0 || ss >= 61.0
+    {
+        return None;
+    }
+    // days_from_civil.
+    let y = if m <= 2 { y - 1 } else { y };
+    let era = y.div_euclid(400);
+    let yoe = y - era * 400;
+    let mp = (m + 9) % 12;
+    let doy = (153 * mp + 2) / 5 + day - 1;
+    let doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    let days = era * 146_097 + doe - 719_468;
+    Some(days as f64 * 86_400.0 + hh * 3600.0 + mm * 60.0 + ss)
+}
+
+fn check_points(points: &[Point]) {
+    for (lat, lon, time) in points {
+        assert!((-90.0..=90.0).contains(lat), "lat {lat}");
+        assert!((-180.0..=180.0).contains(lon), "lon {lon}");
+        assert!(parse_time(time).is_some(), "time {time:?}");
+    }
+}
+
+#[test]
+fn the_gpx_holds_the_valid_positions_with_times() {
+    let f = flight(common::tlog_bytes(&records()));
+    let mut out = Vec::new();
+    write_gpx(&mut out, "sail <1> & co", &f.track).expect("write");
+    let xml = String::from_utf8(out).expect("utf-8");
+    let points = parse_gpx(&xml);
+    check_points(&points);
+    assert_eq!(
+        points,
+        [
+            (50.935, -1.396, "2025-12-06T05:46:42.000Z".to_owned()),
+            (50.9351234, -1.3961, "2025-12-06T05:47:12.000Z".to_owned()),
+        ]
+    );
+    let t0 = common::T0 as f64 / 1e6;
+    assert_eq!(parse_time(&points[0].2), Some(t0 + 2.0));
+
+    // The encoder's two minutes of sailing: every fix but the first second's 0,0.
+    let f = flight(common::sail_log());
+    let mut out = Vec::new();
+    write_gpx(&mut out, "sail", &f.track).expect("write");
+    let points = parse_gpx(&String::from_utf8(out).expect("utf-8"));
+    check_points(&points);
+    assert!(points.len() > 200, "{}", points.len());
+    assert!(points.iter().all(|p| p.0 > 50.0));
+    let times: Vec<f64> = points.iter().filter_map(|p| parse_time(&p.2)).collect();
+    assert!(times.windows(2).all(|w| w[0] < w[1]));
+    assert!(times[0] >= t0 + 1.0);
+
+    // No position at all: still a valid document.
+    let empty = parse_gpx(&{
+        let mut out = Vec::new();
+        write_gpx(&mut out, "none", &[]).expect("write");
+        String::from_utf8(out).expect("utf-8")
+    });
+    assert!(empty.is_empty());
+}
+
+fn windward() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_windward"))
+}
+
+fn read(p: &Path) -> String {
+    std::fs::read_to_string(p).expect("exported file")
+}
+
+#[test]
+fn windward_export_writes_both_files() {
+    let d = common::tmp_dir("export-cli");
+    let log = d.join("sail.tlog");
+    let mut bytes = common::tlog_bytes(&records());
+    std::fs::write(&log, &bytes).expect("log");
+    let (csv, gpx) = (d.join("tacks.csv"), d.join("track.gpx"));
+    let out = windward()
+        .arg("export")
+        .arg(&log)
+        .arg("--tacks")
+        .arg(&csv)
+        .arg("--track")
+        .arg(&gpx)
+        .output()
+        .expect("run windward");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("4 tack events"), "{stdout}");
+    assert!(stdout.contains("2 track points"), "{stdout}");
+    assert_eq!(read(&csv), CSV);
+    let points = parse_gpx(&read(&gpx));
+    check_points(&points);
+    assert_eq!(points.len(), 2);
+
+    // Only the track, from a log torn in its last frame: the skipped bytes are reported.
+    bytes.truncate(bytes.len() - 5);
+    std::fs::write(&log, &bytes).expect("log");
+    let gpx2 = d.join("only.gpx");
+    let out = windward()
+        .arg("export")
+        .arg(&log)
+        .arg("--track")
+        .arg(&gpx2)
+        .output()
+        .expect("run windward");
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("bytes skipped"));
+    assert_eq!(parse_gpx(&read(&gpx2)).len(), 2);
+
+    // Nothing asked for, or no log: an error.
+    let out = windward().arg("export").arg(&log).output().expect("run");
+    assert!(!out.status.success());
+    let out = windward()
+        .arg("export")
+        .arg(d.join("missing.tlog"))
+        .arg("--tacks")
+        .arg(d.join("x.csv"))
+        .output()
+        .expect("run");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("missing.tlog"));
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -1,0 +1,101 @@
+//! The console as a person uses it, in tmux: `windward sim` shows the procedure list and a tack
+//! event within a minute; the takeover key shows MANUAL at once and the autopilot reports it.
+//!
+//! CI installs tmux (`.ci/run`); there the test fails without it. Elsewhere, without tmux, it
+//! says so and checks nothing.
+
+use std::path::Path;
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+fn tmux(args: &[&str]) -> String {
+    let out = Command::new("tmux").args(args).output().expect("tmux");
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+fn screen(session: &str) -> String {
+    tmux(&["capture-pane", "-t", session, "-p"])
+}
+
+fn wait_for(session: &str, what: &dyn Fn(&str) -> bool, limit: Duration) -> Option<String> {
+    let start = Instant::now();
+    while start.elapsed() < limit {
+        let s = screen(session);
+        if what(&s) {
+            return Some(s);
+        }
+        std::thread::sleep(Duration::from_millis(250));
+    }
+    None
+}
+
+struct Session(String);
+
+impl Drop for Session {
+    fn drop(&mut self) {
+        tmux(&["kill-session", "-t", &self.0]);
+    }
+}
+
+#[test]
+fn windward_sim_in_tmux() {
+    if Command::new("tmux").arg("-V").output().is_err() {
+        assert!(std::env::var_os("CI").is_none(), "CI must have tmux");
+        eprintln!("tmux not installed: the console was not checked in a terminal");
+        return;
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let name = format!("windward-e2e-{}", std::process::id());
+    let cmd = format!(
+        "cd {} && {} sim --no-tlog --scenario assets/scenarios/medium-flat.toml 2>/dev/null",
+        root.display(),
+        env!("CARGO_BIN_EXE_windward")
+    );
+    tmux(&[
+        "new-session",
+        "-d",
+        "-s",
+        &name,
+        "-x",
+        "100",
+        "-y",
+        "30",
+        &cmd,
+    ]);
+    let _session = Session(name.clone());
+
+    let procs = wait_for(
+        &name,
+        &|s| s.contains("Procedures") && s.contains("Basic") && s.contains("AUTO"),
+        Duration::from_secs(20),
+    );
+    assert!(procs.is_some(), "no procedure list:\n{}", screen(&name));
+    let tack = wait_for(
+        &name,
+        &|s| s.contains("started") || s.contains("success"),
+        Duration::from_secs(60),
+    );
+    assert!(
+        tack.is_some(),
+        "no tack event within a minute:\n{}",
+        screen(&name)
+    );
+
+    tmux(&["send-keys", "-t", &name, "m"]);
+    // At once: the console shows the takeover it asked for.
+    let asked = wait_for(&name, &|s| s.contains("MANUAL"), Duration::from_secs(2));
+    assert!(asked.is_some(), "takeover not shown:\n{}", screen(&name));
+    // Then the autopilot's heartbeat confirms it (the log says who is in control).
+    let confirmed = wait_for(
+        &name,
+        &|s| s.contains("ground station in control") || s.contains("mode MANUAL"),
+        Duration::from_secs(10),
+    );
+    assert!(
+        confirmed.is_some(),
+        "autopilot never reported manual:\n{}",
+        screen(&name)
+    );
+
+    tmux(&["send-keys", "-t", &name, "q"]);
+}
