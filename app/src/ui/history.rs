@@ -48,9 +48,9 @@ impl Widget for TackHistory<'_> {
                 TackEventKind::Abandoned => theme::WARN,
                 TackEventKind::Started => theme::TEXT,
             };
-            let wind = r.wind.map_or("--".into(), |(d, s)| {
-                format!("{:03.0}@{s:.1}", sailing::wrap_360(f64::from(d)))
-            });
+            let wind = r
+                .wind
+                .map_or("--".into(), |(d, s)| crate::ui::wind_label(d, s));
             let name = if self.compact {
                 r.procedure.chars().take(12).collect()
             } else {

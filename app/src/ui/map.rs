@@ -169,7 +169,14 @@ impl Widget for MapPane<'_> {
                     ctx.print(
                         xb[0] + scale,
                         yb[0] + scale * 2.0,
-                        Span::styled(format!("wind {tws:.1} m/s"), theme::TITLE),
+                        Span::styled(
+                            if tws.is_finite() {
+                                format!("wind {tws:.1} m/s")
+                            } else {
+                                "wind".to_string()
+                            },
+                            theme::TITLE,
+                        ),
                     );
                 }
             });

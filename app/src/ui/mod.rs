@@ -23,6 +23,17 @@ use crate::theme;
 /// Width and height from which the wide layout is used.
 pub const WIDE: (u16, u16) = (120, 32);
 
+/// A true wind as `DDD@S.S` (direction from, speed m/s), `DDD@-` when the boat cannot measure
+/// its speed (a vane and no anemometer).
+pub fn wind_label(direction: f32, speed: f32) -> String {
+    let d = sailing::wrap_360(f64::from(direction));
+    if speed.is_finite() {
+        format!("{d:03.0}@{speed:.1}")
+    } else {
+        format!("{d:03.0}@-")
+    }
+}
+
 /// A bordered pane block with a title.
 pub fn pane(title: &str) -> Block<'_> {
     Block::default()
@@ -103,5 +114,16 @@ pub fn centred(area: Rect, w: u16, h: u16) -> Rect {
         y: area.y + (area.height - h) / 2,
         width: w,
         height: h,
+    }
+}
+
+#[cfg(test)]
+mod wind_label_tests {
+    use super::wind_label;
+
+    #[test]
+    fn unknown_speed_is_not_shown_as_calm() {
+        assert_eq!(wind_label(11.4, 2.04), "011@2.0");
+        assert_eq!(wind_label(-10.0, f32::NAN), "350@-");
     }
 }

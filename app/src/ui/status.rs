@@ -155,11 +155,7 @@ impl Widget for StatusBar<'_> {
             theme::VALUE,
         ));
         if let Some((d, s)) = b.wind {
-            l3.extend(lv(
-                " TW ",
-                format!("{:03.0}@{s:.1}", sailing::wrap_360(f64::from(d))),
-                theme::VALUE,
-            ));
+            l3.extend(lv(" TW ", crate::ui::wind_label(d, s), theme::VALUE));
         }
         if let Some(s) = b.sailing {
             l3.extend(lv(

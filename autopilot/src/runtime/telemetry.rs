@@ -137,7 +137,8 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
         }),
         wind: wind.map(|w| Wind {
             direction: w.direction as f32,
-            speed: w.speed.unwrap_or(0.0) as f32,
+            // Unknown without an anemometer: NaN, as MAVLink marks a field it cannot fill.
+            speed: w.speed.unwrap_or(f64::NAN) as f32,
             speed_z: 0.0,
         }),
         power: r.battery.as_ref().map(|b| Power {
