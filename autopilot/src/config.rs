@@ -7,7 +7,7 @@
 use crate::helm::pid::PidGains;
 use crate::helm::procedure::{self, InIronsParams, InIronsRecovery, ProcedureParams};
 use crate::helm::sail::SailTable;
-use crate::helm::selector::{self, AdaptiveParams};
+use crate::helm::selector::{self, AdaptiveParams, AgingParams};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -71,8 +71,8 @@ impl Default for SailConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TackConfig {
-    /// The selection strategy: `paper` (Algorithm 1, exact; the default while `adaptive` does
-    /// not beat it in `autopilot eval`) or `adaptive`.
+    /// The selection strategy: `aging` (the default: the paper's with aging, an adaptive
+    /// timeout and distance made good), `paper` (Algorithm 1, exact) or `adaptive`.
     pub strategy: String,
     /// Seconds after which an attempt counts as failed (30, the paper's trial); the adaptive
     /// strategy starts from it.
@@ -88,6 +88,8 @@ pub struct TackConfig {
     pub increase_angle_to_wind: IncreaseAngleConfig,
     /// `[tack.adaptive]`: the adaptive strategy's parameters.
     pub adaptive: AdaptiveParams,
+    /// `[tack.aging]`: the aging selector's parameters.
+    pub aging: AgingParams,
     /// `[tack.in_irons]`: when the boat counts as in irons, and how InIronsRecovery sails out.
     pub in_irons: InIronsParams,
 }
@@ -95,7 +97,7 @@ pub struct TackConfig {
 impl Default for TackConfig {
     fn default() -> Self {
         Self {
-            strategy: selector::PAPER.to_string(),
+            strategy: selector::AgingSelector::NAME.to_string(),
             timeout_s: 30.0,
             exploration: 0.3,
             procedures: procedure::PAPER_NAMES
@@ -105,6 +107,7 @@ impl Default for TackConfig {
             in_irons_recovery: false,
             increase_angle_to_wind: IncreaseAngleConfig::default(),
             adaptive: AdaptiveParams::default(),
+            aging: AgingParams::default(),
             in_irons: InIronsParams::default(),
         }
     }
@@ -306,6 +309,7 @@ impl BoatConfig {
             )?;
         }
         validate_adaptive(&t.adaptive)?;
+        validate_aging(&t.aging)?;
         validate_in_irons(&t.in_irons)?;
         Ok(())
     }
@@ -351,6 +355,28 @@ fn check(ok: bool, key: &str, rule: &str, value: f64) -> Rule {
     } else {
         Err((key.to_string(), format!("{rule}, got {value}")))
     }
+}
+
+fn validate_aging(a: &AgingParams) -> Rule {
+    let k = |name: &str| format!("tack.aging.{name}");
+    check(
+        a.recency > 0.0 && a.recency <= 1.0,
+        &k("recency"),
+        "must be within (0, 1]",
+        a.recency,
+    )?;
+    check(
+        a.timeout_factor >= 1.0,
+        &k("timeout_factor"),
+        "must be a finite number >= 1",
+        a.timeout_factor,
+    )?;
+    check(
+        a.distance_weight_s_per_m >= 0.0,
+        &k("distance_weight_s_per_m"),
+        "must be >= 0 seconds per metre",
+        a.distance_weight_s_per_m,
+    )
 }
 
 fn validate_adaptive(a: &AdaptiveParams) -> Rule {

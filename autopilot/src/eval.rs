@@ -167,7 +167,11 @@ pub fn run(
         .map(|f| sim::Setup::load(f, mission, boat.clone()))
         .collect::<Result<Vec<_>, _>>()?;
     let config = &setups[0].boat;
-    let mut strategies = vec![StrategyChoice::Paper, StrategyChoice::Adaptive];
+    let mut strategies = vec![
+        StrategyChoice::Paper,
+        StrategyChoice::Aging,
+        StrategyChoice::Adaptive,
+    ];
     let first_fixed = strategies.len();
     strategies.extend((0..config.helm_procedures().len()).map(StrategyChoice::Fixed));
 

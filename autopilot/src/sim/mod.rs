@@ -4,6 +4,7 @@
 pub mod ledger;
 pub mod report;
 
+use crate::helm::selector::AgingSelector;
 pub use ledger::{LedgerSample, OrderOutcome, TackLedger, TackOrderRecord};
 pub use report::{ProcedureSummary, SimReport};
 
@@ -28,6 +29,8 @@ pub enum StrategyChoice {
     Paper,
     /// Windward's adaptive selector (discounted Thompson sampling on censored times).
     Adaptive,
+    /// The paper's selector with aging, an adaptive timeout and distance made good.
+    Aging,
     /// Always the procedure at this position of the helm's procedures
     /// ([`BoatConfig::helm_procedures`]).
     Fixed(usize),
@@ -40,6 +43,7 @@ impl StrategyChoice {
         match text {
             PAPER => return Ok(Self::Paper),
             AdaptiveSelector::NAME => return Ok(Self::Adaptive),
+            AgingSelector::NAME => return Ok(Self::Aging),
             "config" => return Ok(Self::from_config(config)),
             _ => {}
         }
@@ -57,7 +61,7 @@ impl StrategyChoice {
                 });
         }
         Err(format!(
-            "--strategy: expected `paper`, `adaptive`, `config` or `fixed:NAME` (NAME one of \
+            "--strategy: expected `paper`, `aging`, `adaptive`, `config` or `fixed:NAME` (NAME one of \
              {}), got {text:?}",
             procedures.join(", ")
         ))
@@ -65,10 +69,10 @@ impl StrategyChoice {
 
     /// The strategy the boat configuration names (`tack.strategy`).
     pub fn from_config(config: &BoatConfig) -> Self {
-        if config.tack.strategy == PAPER {
-            Self::Paper
-        } else {
-            Self::Adaptive
+        match config.tack.strategy.as_str() {
+            PAPER => Self::Paper,
+            AgingSelector::NAME => Self::Aging,
+            _ => Self::Adaptive,
         }
     }
 
@@ -77,6 +81,7 @@ impl StrategyChoice {
         match self {
             Self::Paper => PAPER.to_string(),
             Self::Adaptive => AdaptiveSelector::NAME.to_string(),
+            Self::Aging => AgingSelector::NAME.to_string(),
             Self::Fixed(i) => format!(
                 "fixed:{}",
                 config
@@ -96,6 +101,12 @@ impl StrategyChoice {
                 t.procedures.len(),
                 t.timeout_s,
                 t.exploration,
+            )),
+            Self::Aging => Box::new(AgingSelector::new(
+                t.procedures.len(),
+                t.timeout_s,
+                t.exploration,
+                t.aging,
             )),
             Self::Adaptive => Box::new(AdaptiveSelector::new(
                 config.helm_procedures().len(),

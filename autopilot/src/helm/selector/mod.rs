@@ -5,12 +5,14 @@
 //! Algorithm 1 is [`PaperSelector`]; other strategies implement the same [`SelectionStrategy`].
 
 mod adaptive;
+mod aging;
 mod fixed;
 mod paper;
 mod random;
 pub mod survival;
 
 pub use adaptive::{AdaptiveParams, AdaptiveSelector, ArmEstimate};
+pub use aging::{AgingParams, AgingSelector};
 pub use fixed::FixedSelector;
 pub use paper::{HISTORY_LEN, PaperSelector};
 pub use random::{Scripted, UnitRandom};
@@ -20,7 +22,7 @@ use crate::config::BoatConfig;
 use serde::{Deserialize, Serialize};
 
 /// The names of the strategies a boat configuration can choose (`tack.strategy`).
-pub const STRATEGY_NAMES: &[&str] = &[AdaptiveSelector::NAME, PAPER];
+pub const STRATEGY_NAMES: &[&str] = &[AgingSelector::NAME, AdaptiveSelector::NAME, PAPER];
 
 /// The name of the paper's strategy in configuration files.
 pub const PAPER: &str = "paper";
@@ -124,7 +126,14 @@ impl PlainState {
 /// paper's.
 pub fn from_config(config: &BoatConfig) -> Box<dyn SelectionStrategy> {
     let t = &config.tack;
-    if t.strategy == AdaptiveSelector::NAME {
+    if t.strategy == AgingSelector::NAME {
+        Box::new(AgingSelector::new(
+            t.procedures.len(),
+            t.timeout_s,
+            t.exploration,
+            t.aging,
+        ))
+    } else if t.strategy == AdaptiveSelector::NAME {
         Box::new(AdaptiveSelector::new(
             config.helm_procedures().len(),
             config.recovery_index(),
