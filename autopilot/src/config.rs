@@ -376,6 +376,12 @@ fn validate_aging(a: &AgingParams) -> Rule {
         &k("distance_weight_s_per_m"),
         "must be >= 0 seconds per metre",
         a.distance_weight_s_per_m,
+    )?;
+    check(
+        a.cold_start > 0.0 && a.cold_start <= 1.0,
+        &k("cold_start"),
+        "must be within (0, 1]",
+        a.cold_start,
     )
 }
 

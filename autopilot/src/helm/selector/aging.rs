@@ -7,7 +7,9 @@
 //!   to let go of a procedure that used to work (dying-breeze).
 //! - **Adaptive timeout**: an attempt is given `timeout_factor` times the median of the last
 //!   successful tacks (any procedure), within [`AgingSelector::MIN_TIMEOUT_S`] and the
-//!   configured timeout; when a whole cycle of procedures fails in one order, the timeout is
+//!   configured timeout (before any success, `cold_start` times the configured timeout, so the
+//!   first exploration of a bad day is not paid 30 s a procedure); when a whole cycle of
+//!   procedures fails in one order, the timeout is
 //!   raised by half (up to twice the configured one) until a tack succeeds. Exploring a
 //!   procedure that cannot tack today then costs about two tacks, not a 30 s timeout.
 //! - **Distance made good**: a success costs its seconds plus `distance_weight_s_per_m` times
@@ -35,6 +37,9 @@ pub struct AgingParams {
     pub timeout_factor: f64,
     /// Seconds counted per metre of distance made good lost.
     pub distance_weight_s_per_m: f64,
+    /// Before any tack has succeeded, attempts get this fraction of the configured timeout
+    /// (raised like any timeout while whole cycles fail).
+    pub cold_start: f64,
 }
 
 impl Default for AgingParams {
@@ -43,6 +48,7 @@ impl Default for AgingParams {
             recency: 0.6,
             timeout_factor: 3.0,
             distance_weight_s_per_m: 0.5,
+            cold_start: 0.5,
         }
     }
 }
@@ -224,7 +230,10 @@ impl SelectionStrategy for AgingSelector {
             Some(m) => {
                 (self.params.timeout_factor * m).clamp(Self::MIN_TIMEOUT_S, self.base_timeout)
             }
-            None => self.base_timeout,
+            None => (self.params.cold_start * self.base_timeout).clamp(
+                Self::MIN_TIMEOUT_S.min(self.base_timeout),
+                self.base_timeout,
+            ),
         };
         (base * self.raise).min(2.0 * self.base_timeout)
     }
@@ -297,7 +306,8 @@ mod tests {
     fn the_timeout_adapts() {
         let mut s = sel();
         let mut rng = Scripted::new(vec![0.9]);
-        assert_eq!(s.timeout(), 30.0);
+        // Nothing known yet: half the configured timeout.
+        assert_eq!(s.timeout(), 15.0);
         for _ in 0..3 {
             s.begin_order(&mut rng);
             s.record_success(4.0);
