@@ -224,7 +224,10 @@ pub struct Sail {
     pilot: Autopilot,
     report: SimReport,
     ledger: TackLedger,
+    /// The boat's state now (after the last advance).
     last: LedgerSample,
+    /// The state the last step's readings came from (where a sail's open order ends).
+    stepped: LedgerSample,
     dt: f64,
 }
 
@@ -254,6 +257,7 @@ impl Sail {
             report,
             ledger: TackLedger::new(),
             last,
+            stepped: last,
             dt: 1.0 / opts.control_hz,
         })
     }
@@ -265,8 +269,9 @@ impl Sail {
         if let Some(c) = out.commands {
             self.sim.command(c);
         }
-        self.last = sample(&self.sim);
+        // `last` is the state these readings came from: commands move nothing before `advance`.
         self.ledger.step(self.last, &out.helm_events);
+        self.stepped = self.last;
         for e in &out.helm_events {
             self.report.record_helm_event(e);
         }
@@ -276,10 +281,10 @@ impl Sail {
             }
         }
         self.report.faults.extend(out.faults.iter().cloned());
-        let before = self.sim.truth();
         self.sim.advance(self.dt);
-        let after = self.sim.truth();
-        self.report.distance_sailed_m += (after.x - before.x).hypot(after.y - before.y);
+        let next = sample(&self.sim);
+        self.report.distance_sailed_m += (next.x - self.last.x).hypot(next.y - self.last.y);
+        self.last = next;
         out
     }
 
@@ -297,7 +302,7 @@ impl Sail {
     pub fn finish(self) -> SimReport {
         let mut report = self.report;
         report.finish(
-            self.ledger.finish(self.last),
+            self.ledger.finish(self.stepped),
             &self.sim.truth(),
             self.pilot.helm(),
         );
