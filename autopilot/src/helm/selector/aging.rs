@@ -20,11 +20,11 @@
 //!   adaptive timeout was, so a cut-short attempt never looks cheaper than a real one; and an
 //!   untried procedure keeps the paper's exploration (`explore_coef / number_untried`).
 
-use super::{RankedEntry, SelectionStrategy, UnitRandom};
+use super::paper::{algorithm1_order, ranking_of};
+use super::{History, RankedEntry, SelectionStrategy, UnitRandom};
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 
-const HISTORY: usize = 10;
 const RECENT_SUCCESSES: usize = 5;
 
 /// Parameters of the aging selector (`[tack.aging]`).
@@ -53,38 +53,10 @@ impl Default for AgingParams {
     }
 }
 
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Entry {
-    costs: VecDeque<f64>,
-    attempts: u32,
-    successes: u32,
-    failures: u32,
-}
-
-impl Entry {
-    fn push(&mut self, c: f64) {
-        if self.costs.len() == HISTORY {
-            self.costs.pop_front();
-        }
-        self.costs.push_back(c);
-    }
-
-    fn weighted_mean(&self, recency: f64) -> Option<f64> {
-        let (mut sum, mut w, mut k) = (0.0, 0.0, 1.0);
-        for c in self.costs.iter().rev() {
-            sum += k * c;
-            w += k;
-            k *= recency;
-        }
-        (w > 0.0).then(|| sum / w)
-    }
-}
-
 /// The aging selector; see the module documentation.
 #[derive(Debug, Clone)]
 pub struct AgingSelector {
-    entries: Vec<Entry>,
+    entries: Vec<History>,
     params: AgingParams,
     base_timeout: f64,
     explore_coef: f64,
@@ -108,7 +80,7 @@ impl AgingSelector {
     pub fn new(count: usize, timeout_s: f64, explore_coef: f64, params: AgingParams) -> Self {
         let count = count.max(1);
         Self {
-            entries: vec![Entry::default(); count],
+            entries: vec![History::default(); count],
             params,
             base_timeout: timeout_s,
             explore_coef,
@@ -139,29 +111,16 @@ impl AgingSelector {
 
 impl SelectionStrategy for AgingSelector {
     fn begin_order(&mut self, rng: &mut dyn UnitRandom) -> usize {
-        let untried = self.entries.iter().filter(|e| e.costs.is_empty()).count();
-        let threshold = if untried > 0 {
-            self.explore_coef / untried as f64
-        } else {
-            0.0
-        };
-        for (pos, e) in self.entries.iter().enumerate() {
-            self.explored[pos] = false;
-            self.weights[pos] = match e.weighted_mean(self.params.recency) {
-                Some(m) => m,
-                None => {
-                    if rng.unit() < threshold {
-                        self.explored[pos] = true;
-                        rng.unit() * 0.1
-                    } else {
-                        self.base_timeout + 0.01 * pos as f64
-                    }
-                }
-            };
-        }
-        let w = &self.weights;
-        self.order = (0..self.entries.len()).collect();
-        self.order.sort_by(|&a, &b| w[a].total_cmp(&w[b]));
+        let recency = self.params.recency;
+        self.order = algorithm1_order(
+            &self.entries,
+            |h| h.recency_mean(recency),
+            self.base_timeout,
+            self.explore_coef,
+            rng,
+            &mut self.weights,
+            &mut self.explored,
+        );
         self.cursor = Some(0);
         self.failed_in_order = 0;
         self.distance = 0.0;
@@ -171,10 +130,7 @@ impl SelectionStrategy for AgingSelector {
     fn record_success(&mut self, duration_s: f64) {
         if let Some(p) = self.current() {
             let cost = duration_s + self.params.distance_weight_s_per_m * self.distance.max(0.0);
-            let e = &mut self.entries[p];
-            e.push(cost);
-            e.attempts += 1;
-            e.successes += 1;
+            self.entries[p].record(cost, true);
             if self.recent.len() == RECENT_SUCCESSES {
                 self.recent.pop_front();
             }
@@ -188,10 +144,7 @@ impl SelectionStrategy for AgingSelector {
         let c = self.cursor.unwrap_or(0);
         let p = self.order[c];
         let penalty = 1.5 * self.base_timeout;
-        let e = &mut self.entries[p];
-        e.push(penalty);
-        e.attempts += 1;
-        e.failures += 1;
+        self.entries[p].record(penalty, false);
         self.failed_in_order += 1;
         if self.failed_in_order.is_multiple_of(self.order.len()) {
             // A whole cycle failed: the timeout is too short for today.
@@ -208,21 +161,7 @@ impl SelectionStrategy for AgingSelector {
     }
 
     fn ranking(&self) -> Vec<RankedEntry> {
-        self.order
-            .iter()
-            .map(|&p| {
-                let e = &self.entries[p];
-                RankedEntry {
-                    procedure: p,
-                    weight: self.weights[p],
-                    explored: self.explored[p],
-                    times: e.costs.iter().copied().collect(),
-                    attempts: e.attempts,
-                    successes: e.successes,
-                    failures: e.failures,
-                }
-            })
-            .collect()
+        ranking_of(&self.order, &self.entries, &self.weights, &self.explored)
     }
 
     fn timeout(&self) -> f64 {
@@ -239,9 +178,7 @@ impl SelectionStrategy for AgingSelector {
     }
 
     fn reset_statistics(&mut self) {
-        for e in &mut self.entries {
-            *e = Entry::default();
-        }
+        self.entries.fill(History::default());
         self.recent.clear();
         self.raise = 1.0;
         self.cursor = None;
@@ -254,7 +191,7 @@ impl SelectionStrategy for AgingSelector {
     }
 
     fn procedure_state(&self, procedure: usize) -> Option<serde_json::Value> {
-        serde_json::to_value(self.entries.get(procedure)?).ok()
+        self.entries.get(procedure)?.to_state()
     }
 
     fn restore_procedure(
@@ -262,15 +199,12 @@ impl SelectionStrategy for AgingSelector {
         procedure: usize,
         state: &serde_json::Value,
     ) -> Result<(), String> {
-        let e: Entry = serde_json::from_value(state.clone()).map_err(|e| e.to_string())?;
-        if e.costs.len() > HISTORY || e.costs.iter().any(|c| !c.is_finite() || *c < 0.0) {
-            return Err("costs out of range".into());
-        }
+        let h = History::from_state(state)?;
         let slot = self
             .entries
             .get_mut(procedure)
             .ok_or_else(|| format!("no procedure {procedure}"))?;
-        *slot = e;
+        *slot = h;
         Ok(())
     }
 }

@@ -1,6 +1,6 @@
 //! A strategy that always tries one procedure: the yardstick each procedure is measured by.
 
-use super::{RankedEntry, SelectionStrategy, UnitRandom};
+use super::{History, RankedEntry, SelectionStrategy, UnitRandom};
 
 /// Always tries the same procedure, and tries it again after a timeout.
 ///
@@ -8,35 +8,20 @@ use super::{RankedEntry, SelectionStrategy, UnitRandom};
 #[derive(Debug, Clone)]
 pub struct FixedSelector {
     procedure: usize,
-    count: usize,
     timeout: f64,
-    times: Vec<Vec<f64>>,
-    successes: Vec<u32>,
-    failures: Vec<u32>,
+    entries: Vec<History>,
     active: bool,
 }
 
 impl FixedSelector {
     /// Always `procedure` (an initial position below `count`), with this timeout.
     pub fn new(procedure: usize, count: usize, timeout_s: f64) -> Self {
-        let count = count.max(procedure + 1);
         Self {
             procedure,
-            count,
             timeout: timeout_s,
-            times: vec![Vec::new(); count],
-            successes: vec![0; count],
-            failures: vec![0; count],
+            entries: vec![History::default(); count.max(procedure + 1)],
             active: false,
         }
-    }
-
-    fn push(&mut self, t: f64) {
-        let v = &mut self.times[self.procedure];
-        if v.len() == super::paper::HISTORY_LEN {
-            v.remove(0);
-        }
-        v.push(t);
     }
 }
 
@@ -48,16 +33,14 @@ impl SelectionStrategy for FixedSelector {
 
     fn record_success(&mut self, duration_s: f64) {
         if self.active {
-            self.push(duration_s);
-            self.successes[self.procedure] += 1;
+            self.entries[self.procedure].record(duration_s, true);
         }
         self.active = false;
     }
 
     fn record_failure(&mut self) -> (usize, f64) {
         let t = 1.5 * self.timeout;
-        self.push(t);
-        self.failures[self.procedure] += 1;
+        self.entries[self.procedure].record(t, false);
         (self.procedure, t)
     }
 
@@ -66,26 +49,12 @@ impl SelectionStrategy for FixedSelector {
     }
 
     fn ranking(&self) -> Vec<RankedEntry> {
-        let mut order: Vec<usize> = vec![self.procedure];
-        order.extend((0..self.count).filter(|&p| p != self.procedure));
-        order
-            .into_iter()
+        let others = (0..self.entries.len()).filter(|&p| p != self.procedure);
+        std::iter::once(self.procedure)
+            .chain(others)
             .map(|p| {
-                let times = self.times[p].clone();
-                let weight = if times.is_empty() {
-                    0.0
-                } else {
-                    times.iter().sum::<f64>() / times.len() as f64
-                };
-                RankedEntry {
-                    procedure: p,
-                    weight,
-                    explored: false,
-                    attempts: self.successes[p] + self.failures[p],
-                    successes: self.successes[p],
-                    failures: self.failures[p],
-                    times,
-                }
+                let h = &self.entries[p];
+                h.ranked(p, h.mean().unwrap_or(0.0), false)
             })
             .collect()
     }
@@ -95,17 +64,12 @@ impl SelectionStrategy for FixedSelector {
     }
 
     fn reset_statistics(&mut self) {
-        *self = Self::new(self.procedure, self.count, self.timeout);
+        self.entries.fill(History::default());
+        self.active = false;
     }
 
     fn procedure_state(&self, procedure: usize) -> Option<serde_json::Value> {
-        serde_json::to_value(super::PlainState {
-            times: self.times.get(procedure)?.clone(),
-            attempts: self.successes[procedure] + self.failures[procedure],
-            successes: self.successes[procedure],
-            failures: self.failures[procedure],
-        })
-        .ok()
+        self.entries.get(procedure)?.to_state()
     }
 
     fn restore_procedure(
@@ -113,13 +77,12 @@ impl SelectionStrategy for FixedSelector {
         procedure: usize,
         state: &serde_json::Value,
     ) -> Result<(), String> {
-        let s = super::PlainState::parse(state)?;
-        if procedure >= self.count {
-            return Err(format!("no procedure {procedure}"));
-        }
-        self.times[procedure] = s.times;
-        self.successes[procedure] = s.successes;
-        self.failures[procedure] = s.failures;
+        let h = History::from_state(state)?;
+        let e = self
+            .entries
+            .get_mut(procedure)
+            .ok_or_else(|| format!("no procedure {procedure}"))?;
+        *e = h;
         Ok(())
     }
 }

@@ -7,6 +7,7 @@
 mod adaptive;
 mod aging;
 mod fixed;
+mod history;
 mod paper;
 mod random;
 pub mod survival;
@@ -14,6 +15,7 @@ pub mod survival;
 pub use adaptive::{AdaptiveParams, AdaptiveSelector, ArmEstimate};
 pub use aging::{AgingParams, AgingSelector};
 pub use fixed::FixedSelector;
+pub use history::History;
 pub use paper::{HISTORY_LEN, PaperSelector};
 pub use random::{Scripted, UnitRandom};
 
@@ -90,35 +92,6 @@ pub trait SelectionStrategy: std::fmt::Debug + Send {
         procedure: usize,
         state: &serde_json::Value,
     ) -> Result<(), String>;
-}
-
-/// The plain statistics of one procedure: its recorded times and counters (the paper's and the
-/// fixed strategies persist this).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PlainState {
-    /// Recorded times, oldest first, s.
-    pub times: Vec<f64>,
-    /// Attempts.
-    pub attempts: u32,
-    /// Successes.
-    pub successes: u32,
-    /// Failures.
-    pub failures: u32,
-}
-
-impl PlainState {
-    /// Parses and checks a persisted state.
-    pub fn parse(v: &serde_json::Value) -> Result<Self, String> {
-        let s: PlainState = serde_json::from_value(v.clone()).map_err(|e| e.to_string())?;
-        if s.times.len() > HISTORY_LEN {
-            return Err(format!("more than {HISTORY_LEN} times"));
-        }
-        if s.times.iter().any(|t| !t.is_finite() || *t < 0.0) {
-            return Err("a time is not a finite number >= 0".into());
-        }
-        Ok(s)
-    }
 }
 
 /// The strategy the configuration names (`tack.strategy`), over the helm's procedures

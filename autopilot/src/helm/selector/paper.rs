@@ -11,8 +11,7 @@
 //! A success records the time it took, a timeout records `1.5 * timeout` and moves on to the
 //! next entry, after the last the first again. An attempt cut off is not recorded.
 
-use super::{RankedEntry, SelectionStrategy, UnitRandom};
-use std::collections::VecDeque;
+use super::{History, RankedEntry, SelectionStrategy, UnitRandom};
 
 /// How many times each entry remembers.
 pub const HISTORY_LEN: usize = 10;
@@ -23,35 +22,64 @@ const EXPLORED_WEIGHT_SPAN: f64 = 0.1;
 /// Factor of the timeout recorded for a failed attempt.
 const FAILURE_FACTOR: f64 = 1.5;
 
-#[derive(Debug, Clone, Default)]
-struct Entry {
-    times: VecDeque<f64>,
-    attempts: u32,
-    successes: u32,
-    failures: u32,
+/// Algorithm 1's `getWeight` for every procedure, in position order: `known` gives the weight
+/// of a tried procedure (the paper: the mean of its times); an untried one is picked by
+/// exploration with probability `explore_coef / number_untried` (a uniform weight in
+/// `[0, 0.1)`), else weighs `timeout + 0.01 * position`. Fills `weights` and `explored` and
+/// returns the order, lowest weight first (a stable sort: ties keep the initial order).
+///
+/// The aging selector sorts with it too, with its own `known`.
+pub fn algorithm1_order(
+    histories: &[History],
+    known: impl Fn(&History) -> Option<f64>,
+    timeout: f64,
+    explore_coef: f64,
+    rng: &mut dyn UnitRandom,
+    weights: &mut [f64],
+    explored: &mut [bool],
+) -> Vec<usize> {
+    let untried = histories.iter().filter(|h| h.times.is_empty()).count();
+    let threshold = if untried > 0 {
+        explore_coef / untried as f64
+    } else {
+        0.0
+    };
+    for (pos, h) in histories.iter().enumerate() {
+        explored[pos] = false;
+        weights[pos] = match known(h) {
+            Some(w) => w,
+            None => {
+                if rng.unit() < threshold {
+                    explored[pos] = true;
+                    rng.unit() * EXPLORED_WEIGHT_SPAN
+                } else {
+                    timeout + 0.01 * pos as f64
+                }
+            }
+        };
+    }
+    let mut order: Vec<usize> = (0..histories.len()).collect();
+    order.sort_by(|&a, &b| weights[a].total_cmp(&weights[b]));
+    order
 }
 
-impl Entry {
-    fn push(&mut self, t: f64) {
-        if self.times.len() == HISTORY_LEN {
-            self.times.pop_front();
-        }
-        self.times.push_back(t);
-    }
-
-    fn mean(&self) -> Option<f64> {
-        if self.times.is_empty() {
-            None
-        } else {
-            Some(self.times.iter().sum::<f64>() / self.times.len() as f64)
-        }
-    }
+/// The ranking of the last sort, for telemetry.
+pub fn ranking_of(
+    order: &[usize],
+    histories: &[History],
+    weights: &[f64],
+    explored: &[bool],
+) -> Vec<RankedEntry> {
+    order
+        .iter()
+        .map(|&p| histories[p].ranked(p, weights[p], explored[p]))
+        .collect()
 }
 
 /// The paper's Algorithm 1 over a list of procedures known by their initial positions.
 #[derive(Debug, Clone)]
 pub struct PaperSelector {
-    entries: Vec<Entry>,
+    entries: Vec<History>,
     timeout: f64,
     explore_coef: f64,
     order: Vec<usize>,
@@ -67,7 +95,7 @@ impl PaperSelector {
     pub fn new(count: usize, timeout_s: f64, explore_coef: f64) -> Self {
         let count = count.max(1);
         Self {
-            entries: vec![Entry::default(); count],
+            entries: vec![History::default(); count],
             timeout: timeout_s,
             explore_coef,
             order: (0..count).collect(),
@@ -96,7 +124,7 @@ impl PaperSelector {
     pub fn times(&self, procedure: usize) -> Vec<f64> {
         self.entries
             .get(procedure)
-            .map(|e| e.times.iter().copied().collect())
+            .map(|e| e.times.clone())
             .unwrap_or_default()
     }
 
@@ -109,13 +137,7 @@ impl PaperSelector {
     /// statistics, or replaying what the reference implementation recorded.
     pub fn record_time(&mut self, procedure: usize, time_s: f64, success: bool) {
         if let Some(e) = self.entries.get_mut(procedure) {
-            e.push(time_s);
-            e.attempts += 1;
-            if success {
-                e.successes += 1;
-            } else {
-                e.failures += 1;
-            }
+            e.record(time_s, success);
         }
     }
 
@@ -123,40 +145,19 @@ impl PaperSelector {
     pub fn failure_time(&self) -> f64 {
         FAILURE_FACTOR * self.timeout
     }
-
-    fn sort(&mut self, rng: &mut dyn UnitRandom) {
-        let untried = self.entries.iter().filter(|e| e.times.is_empty()).count();
-        let threshold = if untried > 0 {
-            self.explore_coef / untried as f64
-        } else {
-            0.0
-        };
-        for (pos, entry) in self.entries.iter().enumerate() {
-            self.explored[pos] = false;
-            self.weights[pos] = match entry.mean() {
-                Some(mean) => mean,
-                None => {
-                    if rng.unit() < threshold {
-                        self.explored[pos] = true;
-                        rng.unit() * EXPLORED_WEIGHT_SPAN
-                    } else {
-                        self.timeout + 0.01 * pos as f64
-                    }
-                }
-            };
-        }
-        let weights = &self.weights;
-        self.order = (0..self.entries.len()).collect();
-        // A stable sort: equal weights keep the initial order.
-        self.order
-            .sort_by(|&a, &b| weights[a].total_cmp(&weights[b]));
-    }
 }
 
 impl SelectionStrategy for PaperSelector {
     fn begin_order(&mut self, rng: &mut dyn UnitRandom) -> usize {
-        self.cursor = None;
-        self.sort(rng);
+        self.order = algorithm1_order(
+            &self.entries,
+            History::mean,
+            self.timeout,
+            self.explore_coef,
+            rng,
+            &mut self.weights,
+            &mut self.explored,
+        );
         self.cursor = Some(0);
         self.order[0]
     }
@@ -183,21 +184,7 @@ impl SelectionStrategy for PaperSelector {
     }
 
     fn ranking(&self) -> Vec<RankedEntry> {
-        self.order
-            .iter()
-            .map(|&p| {
-                let e = &self.entries[p];
-                RankedEntry {
-                    procedure: p,
-                    weight: self.weights[p],
-                    explored: self.explored[p],
-                    times: e.times.iter().copied().collect(),
-                    attempts: e.attempts,
-                    successes: e.successes,
-                    failures: e.failures,
-                }
-            })
-            .collect()
+        ranking_of(&self.order, &self.entries, &self.weights, &self.explored)
     }
 
     fn timeout(&self) -> f64 {
@@ -205,21 +192,12 @@ impl SelectionStrategy for PaperSelector {
     }
 
     fn reset_statistics(&mut self) {
-        for e in &mut self.entries {
-            *e = Entry::default();
-        }
+        self.entries.fill(History::default());
         self.cursor = None;
     }
 
     fn procedure_state(&self, procedure: usize) -> Option<serde_json::Value> {
-        let e = self.entries.get(procedure)?;
-        serde_json::to_value(super::PlainState {
-            times: e.times.iter().copied().collect(),
-            attempts: e.attempts,
-            successes: e.successes,
-            failures: e.failures,
-        })
-        .ok()
+        self.entries.get(procedure)?.to_state()
     }
 
     fn restore_procedure(
@@ -227,17 +205,12 @@ impl SelectionStrategy for PaperSelector {
         procedure: usize,
         state: &serde_json::Value,
     ) -> Result<(), String> {
-        let s = super::PlainState::parse(state)?;
+        let h = History::from_state(state)?;
         let e = self
             .entries
             .get_mut(procedure)
             .ok_or_else(|| format!("no procedure {procedure}"))?;
-        *e = Entry {
-            times: s.times.into_iter().collect(),
-            attempts: s.attempts,
-            successes: s.successes,
-            failures: s.failures,
-        };
+        *e = h;
         Ok(())
     }
 }
