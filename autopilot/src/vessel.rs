@@ -268,14 +268,8 @@ impl Vessel {
         });
         let autopilot_steers =
             decision.in_control == InControl::Autopilot && decision.mode == VehicleMode::Auto;
-        let pilot = if autopilot_steers {
-            self.pilot.step(readings)
-        } else {
-            // Not the helm's turn: it must command and record nothing.
-            let mut r = readings.clone();
-            r.control = Controller::Human;
-            self.pilot.step(&r)
-        };
+        // Not the helm's turn (Manual, Hold, the transmitter): it commands and records nothing.
+        let pilot = self.pilot.step_in(readings, autopilot_steers);
         let commands = match (decision.in_control, decision.mode) {
             (InControl::RcTransmitter, _) => None,
             (InControl::GroundStation, _) => {

@@ -141,11 +141,19 @@ impl Autopilot {
 
     /// One control step.
     pub fn step(&mut self, r: &Readings) -> PilotOutput {
+        self.step_in(r, true)
+    }
+
+    /// One control step in which the helm may steer only if `helm_allowed` (and the RC
+    /// multiplexer gives the autopilot the servos). With `helm_allowed` false the navigation
+    /// and the sensor health go on, and the helm commands and records nothing: the ground
+    /// station's Manual and Hold.
+    pub fn step_in(&mut self, r: &Readings, helm_allowed: bool) -> PilotOutput {
         let mut faults = Vec::new();
         let usable = self.health.update(r, self.last_heading, &mut faults);
         let mode = match r.control {
-            Controller::Human => Mode::Manual,
-            Controller::Autopilot => Mode::Auto,
+            Controller::Autopilot if helm_allowed => Mode::Auto,
+            _ => Mode::Manual,
         };
         let gps = r.gps.as_ref().filter(|_| usable.gps);
         let position = gps.map(|f| self.frame.to_local(LatLon::new(f.lat, f.lon)));
