@@ -25,7 +25,7 @@ impl Rig {
             boat,
         )
         .expect("setup");
-        let sim = Simulator::new(&setup.scenario, setup.start(), setup.obstacles(), 1);
+        let sim = setup.simulator(1);
         let vessel = Vessel::new(
             setup.boat.clone(),
             ModeConfig::default(),

@@ -9,9 +9,9 @@
 
 use sailing::signed_difference;
 
-use super::events::{NavEvent, Obstacle, Target, TaskCtx, TaskStep};
+use super::events::{NavEvent, Obstacle, TaskCtx, TaskStep};
 use super::geo::Point;
-use super::to_waypoint::WaypointSteering;
+use super::to_waypoint::ToWaypoint;
 
 /// The heading must be within this many degrees of the normal mark's bearing for a sighting
 /// to count, degrees (the reference's 30).
@@ -38,20 +38,22 @@ pub struct ObstacleWaypoints {
     accept_radius: f64,
     detect_range: f64,
     switched: bool,
-    steering: WaypointSteering,
+    /// The leg to the mark chosen now.
+    leg: ToWaypoint,
 }
 
 impl ObstacleWaypoints {
     /// A task to reach `normal`, or `alternative` once an obstacle is seen within
     /// `detect_range` metres on the way to `normal`.
     pub fn new(normal: Mark, alternative: Mark, accept_radius: f64, detect_range: f64) -> Self {
+        let leg = ToWaypoint::new(normal.name.clone(), normal.point, accept_radius);
         Self {
             normal,
             alternative,
             accept_radius,
             detect_range,
             switched: false,
-            steering: WaypointSteering::new(),
+            leg,
         }
     }
 
@@ -79,50 +81,17 @@ impl ObstacleWaypoints {
             && self.blocking(ctx.obstacles)
         {
             self.switched = true;
-            self.steering = WaypointSteering::new();
+            self.leg = ToWaypoint::new(
+                self.alternative.name.clone(),
+                self.alternative.point,
+                self.accept_radius,
+            );
             events.push(NavEvent::ObstacleAvoided {
                 alternative: self.alternative.name.clone(),
             });
         }
-        let mark = if self.switched {
-            &self.alternative
-        } else {
-            &self.normal
-        };
-        let target = Some(Target {
-            name: mark.name.clone(),
-            point: mark.point,
-        });
-        let Some(pos) = ctx.position else {
-            return TaskStep {
-                target,
-                ..TaskStep::default()
-            };
-        };
-        if pos.distance_to(mark.point) <= self.accept_radius {
-            events.push(NavEvent::MarkReached {
-                name: mark.name.clone(),
-            });
-            return TaskStep {
-                target,
-                done: true,
-                ..TaskStep::default()
-            };
-        }
-        let Some(sail) = ctx.sail else {
-            return TaskStep {
-                target,
-                ..TaskStep::default()
-            };
-        };
-        let point = mark.point;
-        let s = self.steering.steer(pos, point, sail, ctx.config);
-        TaskStep {
-            steer: Some(s.steer),
-            target,
-            laylines: s.laylines,
-            done: false,
-        }
+        // The leg to the chosen mark is sailed exactly as a to_waypoint task.
+        self.leg.step(ctx, events)
     }
 }
 

@@ -453,7 +453,7 @@ pub fn sim_vessel(
     let boat = BoatConfig::load(config).map_err(|e| e.to_string())?;
     let strategy = StrategyChoice::parse(strategy, &boat)?;
     let setup = Setup::load(scenario, mission, boat)?;
-    let sim = Simulator::new(&setup.scenario, setup.start(), setup.obstacles(), seed);
+    let sim = setup.simulator(seed);
     let vessel = Vessel::new(
         setup.boat.clone(),
         ModeConfig::default(),

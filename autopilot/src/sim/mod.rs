@@ -199,6 +199,12 @@ impl Setup {
         }
     }
 
+    /// The simulated boat of this setup, for `seed`: the scenario's weather, the mission's
+    /// start and obstacles.
+    pub fn simulator(&self, seed: u64) -> Simulator {
+        Simulator::new(&self.scenario, self.start(), self.obstacles(), seed)
+    }
+
     /// The mission's obstacles, placed on the simulated water.
     pub fn obstacles(&self) -> Vec<SimObstacle> {
         let frame = self.mission.frame();
@@ -247,7 +253,7 @@ impl Sail {
             ));
         }
         let boat = &setup.boat;
-        let sim = Simulator::new(&setup.scenario, setup.start(), setup.obstacles(), opts.seed);
+        let sim = setup.simulator(opts.seed);
         let pilot = Autopilot::new(boat, &setup.mission, opts.strategy.build(boat), opts.seed)?;
         let report = SimReport::new(setup, opts, &boat.tack.procedures);
         let last = sample(&sim);
