@@ -106,13 +106,12 @@ pub struct EvalResults {
 /// it had run, a lower bound) once it has run longer than the timeout, so that a strategy
 /// stuck on a hopeless manoeuvre is not flattered by leaving it unfinished.
 pub fn figures(report: &sim::SimReport, timeout: f64) -> RunFigures {
-    figures_of(&counted_orders(report, timeout))
+    figures_of(&counted_orders(&report.orders, timeout))
 }
 
 /// The orders of a report that count (see [`figures`]).
-pub fn counted_orders(report: &sim::SimReport, timeout: f64) -> Vec<sim::TackOrderRecord> {
-    report
-        .orders
+pub fn counted_orders(orders: &[sim::TackOrderRecord], timeout: f64) -> Vec<sim::TackOrderRecord> {
+    orders
         .iter()
         .filter(|o| {
             o.outcome == OrderOutcome::Completed
@@ -201,7 +200,7 @@ pub fn run(
                         ..SimOptions::default()
                     };
                     let r = sim::run(setup, &o)
-                        .map(|rep| counted_orders(&rep, setup.boat.tack.timeout_s));
+                        .map(|rep| counted_orders(&rep.orders, setup.boat.tack.timeout_s));
                     if let Ok(mut v) = results.lock() {
                         v[i] = Some(r);
                     }
@@ -400,5 +399,42 @@ impl EvalResults {
             }
         }
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::TackOrderRecord;
+    use sailing::Tack;
+
+    fn order(duration: f64, failed: u32, outcome: OrderOutcome) -> TackOrderRecord {
+        TackOrderRecord {
+            time: 0.0,
+            to: Tack::Port,
+            procedures: vec!["BasicTack".into()],
+            failed_attempts: failed,
+            duration,
+            outcome,
+            distance_lost: duration / 10.0,
+            wind_speed: 2.0,
+        }
+    }
+
+    #[test]
+    fn orders_cut_off_do_not_count_and_hopeless_ones_do() {
+        let orders = [
+            order(4.0, 0, OrderOutcome::Completed),
+            order(40.0, 1, OrderOutcome::Completed),
+            order(3.0, 0, OrderOutcome::Abandoned),
+            // Still under way at the end: counted only past the timeout, as a lower bound.
+            order(5.0, 0, OrderOutcome::Unfinished),
+            order(90.0, 2, OrderOutcome::Unfinished),
+        ];
+        let f = figures_of(&counted_orders(&orders, 30.0));
+        assert_eq!(f.orders, 3.0);
+        assert_eq!(f.time_per_order, (4.0 + 40.0 + 90.0) / 3.0);
+        assert_eq!(f.failed_per_order, 1.0);
+        assert!(figures_of(&[]).time_per_order.is_nan());
     }
 }

@@ -238,3 +238,99 @@ impl SensorHealth {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use drivers::boat::{Controller, FixQuality, GpsFix, ImuReading, VaneReading};
+
+    fn readings(time: f64, imu_at: f64, vane_angle: f64) -> Readings {
+        Readings {
+            time,
+            gps: Some(GpsFix {
+                time,
+                lat: 50.9,
+                lon: -1.4,
+                speed_over_ground: 0.8,
+                course_over_ground: 47.0,
+                quality: FixQuality::Fix3d,
+                satellites: 9,
+            }),
+            imu: Some(ImuReading {
+                time: imu_at,
+                heading: 45.0,
+                rate_of_turn: 0.0,
+                roll: 0.0,
+            }),
+            vane: Some(VaneReading {
+                time,
+                apparent_wind_angle: vane_angle,
+                apparent_wind_speed: None,
+            }),
+            battery: None,
+            control: Controller::Autopilot,
+            obstacles: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn a_silent_imu_hands_the_heading_to_the_gps_course_and_is_reported_once() {
+        let mut h = SensorHealth::new(HealthLimits::default());
+        let mut ev = Vec::new();
+        let u = h.update(&readings(0.0, 0.0, -40.0), None, &mut ev);
+        assert_eq!(u.heading, Some((45.0, HeadingSource::Imu)));
+        assert!(ev.is_empty(), "{ev:?}");
+        let u = h.update(&readings(2.0, 0.0, -41.0), Some(45.0), &mut ev);
+        assert_eq!(u.heading, Some((47.0, HeadingSource::GpsCourse)));
+        h.update(&readings(2.1, 0.0, -40.5), Some(47.0), &mut ev);
+        assert!(matches!(
+            ev.as_slice(),
+            [FaultEvent::FaultRaised {
+                sensor: Sensor::Imu,
+                ..
+            }]
+        ));
+        ev.clear();
+        h.update(&readings(3.0, 3.0, -40.0), Some(47.0), &mut ev);
+        assert!(matches!(
+            ev.as_slice(),
+            [FaultEvent::FaultCleared {
+                sensor: Sensor::Imu,
+                ..
+            }]
+        ));
+        assert_eq!(h.fault(Sensor::Imu), None);
+    }
+
+    #[test]
+    fn a_vane_that_never_moves_while_the_boat_turns_is_stuck() {
+        let mut h = SensorHealth::new(HealthLimits::default());
+        let mut ev = Vec::new();
+        let mut r = readings(0.0, 0.0, -40.0);
+        let mut last = None;
+        for i in 0..80 {
+            r.time = f64::from(i) * 0.1;
+            r.vane = r.vane.map(|v| VaneReading { time: r.time, ..v });
+            r.gps = r.gps.map(|g| GpsFix { time: r.time, ..g });
+            r.imu = r.imu.map(|m| ImuReading {
+                time: r.time,
+                heading: 45.0 + f64::from(i),
+                ..m
+            });
+            last = Some(h.update(&r, None, &mut ev));
+        }
+        assert!(h.fault(Sensor::Vane).is_some_and(|w| w.contains("stuck")));
+        assert_eq!(last.and_then(|u| u.apparent_wind_angle), None);
+        // The same reading on a steady heading is a steady wind, not a fault.
+        let mut h = SensorHealth::new(HealthLimits::default());
+        let mut r = readings(0.0, 0.0, -40.0);
+        for i in 0..80 {
+            r.time = f64::from(i) * 0.1;
+            r.vane = r.vane.map(|v| VaneReading { time: r.time, ..v });
+            r.imu = r.imu.map(|m| ImuReading { time: r.time, ..m });
+            r.gps = r.gps.map(|g| GpsFix { time: r.time, ..g });
+            h.update(&r, None, &mut Vec::new());
+        }
+        assert_eq!(h.fault(Sensor::Vane), None);
+    }
+}

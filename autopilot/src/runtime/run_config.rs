@@ -146,7 +146,8 @@ mod tests {
     fn the_black_python_config_loads() {
         let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/black-python.toml");
         let c = RunConfig::load(&p).expect("assets/black-python.toml");
-        assert!(c.boat.ends_with("boat.toml") && c.boat.is_absolute() || c.boat.exists());
+        // Relative paths are resolved beside the file, so they exist from any folder.
+        assert!(c.boat.exists(), "{}", c.boat.display());
         assert!(c.mission.exists(), "{}", c.mission.display());
         assert_eq!(c.control_hz, 10.0);
     }
