@@ -169,9 +169,9 @@ def signed_session(port, key):
     conn, stop = connect(port)
     check("signed boat still heard", wait(conn, "HEARTBEAT", timeout=15) is not None)
     set_mode(conn, 4)  # unsigned: must be refused
-    time.sleep(1.5)
-    hb = wait(conn, "HEARTBEAT", timeout=3)
-    check("unsigned command refused", hb is not None and hb.custom_mode == 10, hb)
+    # Refused means no heartbeat in Hold for a while (buffered older ones would say Auto anyway).
+    hb = wait(conn, "HEARTBEAT", lambda m: m.custom_mode == 4, timeout=4)
+    check("unsigned command refused", hb is None, hb)
 
     conn.setup_signing(key, sign_outgoing=True, link_id=1)
     hold = conn.mav.command_long_encode(1, 1, mavutil.mavlink.MAV_CMD_DO_SET_MODE, 0,
@@ -185,9 +185,8 @@ def signed_session(port, key):
     hb = wait(conn, "HEARTBEAT", lambda m: m.custom_mode == 10, timeout=5)
     check("signed return to Auto", hb is not None)
     conn.write(hold_bytes)  # the same signed frame again: a replay
-    time.sleep(1.5)
-    hb = wait(conn, "HEARTBEAT", timeout=3)
-    check("replayed command refused", hb is not None and hb.custom_mode == 10, hb)
+    hb = wait(conn, "HEARTBEAT", lambda m: m.custom_mode == 4, timeout=4)
+    check("replayed command refused", hb is None, hb)
     stop.set()
     conn.close()
 

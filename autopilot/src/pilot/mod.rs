@@ -241,7 +241,9 @@ impl Autopilot {
             }),
             (Mode::Auto, Some(Degraded::NoHeading)) => Some(Commands {
                 rudder_deg: 0.0,
-                sheet: awa.map(|a| self_sheet(&self.helm, a)).unwrap_or(SAFE_SHEET),
+                sheet: awa
+                    .map(|a| self.helm.sail_table().sheet(a, 0.0))
+                    .unwrap_or(SAFE_SHEET),
             }),
             (Mode::Auto, Some(Degraded::NoWindAngle)) => {
                 let h = heading.map(|(h, _)| h).unwrap_or(0.0);
@@ -269,10 +271,6 @@ impl Autopilot {
             position,
         }
     }
-}
-
-fn self_sheet(helm: &Helm, awa: f64) -> f64 {
-    helm.sail_table().sheet(awa, 0.0)
 }
 
 /// The boat configuration with a mission's `[tack]` overrides applied, validated again.
