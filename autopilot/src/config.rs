@@ -448,6 +448,18 @@ fn validate_in_irons(p: &InIronsParams) -> Rule {
         "must be within (0, 180)",
         p.awa_deg,
     )?;
+    check(
+        p.speed_fraction > 0.0 && p.speed_fraction <= 1.0,
+        &k("speed_fraction"),
+        "must be within (0, 1]",
+        p.speed_fraction,
+    )?;
+    check(
+        p.fall_back_deg > 0.0 && p.fall_back_deg < 100.0,
+        &k("fall_back_deg"),
+        "must be within (0, 100) degrees",
+        p.fall_back_deg,
+    )?;
     check(p.dwell_s >= 0.0, &k("dwell_s"), "must be >= 0", p.dwell_s)?;
     check(
         p.min_elapsed_s >= 0.0,
@@ -533,6 +545,15 @@ mod tests {
         assert!(e.contains("helm.pid.kp: must be a finite number"), "{e}");
         let e = err("[helm.pid]\nkd = inf\n");
         assert!(e.contains("helm.pid.kd"), "{e}");
+        let e = err("[tack.in_irons]\nspeed_fraction = 0\n");
+        assert!(
+            e.contains("tack.in_irons.speed_fraction: must be within (0, 1]"),
+            "{e}"
+        );
+        let e = err("[tack.in_irons]\nfall_back_deg = 120\n");
+        assert!(e.contains("tack.in_irons.fall_back_deg"), "{e}");
+        let e = err("[tack.aging]\nin_irons = \"yes\"\n");
+        assert!(e.contains("in_irons") && e.contains("line 2"), "{e}");
     }
 
     #[test]

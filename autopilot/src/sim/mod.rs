@@ -10,7 +10,7 @@ pub use report::{ProcedureSummary, SimReport};
 
 use crate::config::BoatConfig;
 use crate::helm::selector::{
-    AdaptiveSelector, FixedSelector, PAPER, PaperSelector, SelectionStrategy,
+    AdaptiveSelector, FixedSelector, PAPER, PaperSelector, SelectionStrategy, aging_from_config,
 };
 use crate::navigation::events::NavEvent;
 use crate::navigation::geo::LatLon;
@@ -102,12 +102,7 @@ impl StrategyChoice {
                 t.timeout_s,
                 t.exploration,
             )),
-            Self::Aging => Box::new(AgingSelector::new(
-                t.procedures.len(),
-                t.timeout_s,
-                t.exploration,
-                t.aging,
-            )),
+            Self::Aging => Box::new(aging_from_config(config)),
             Self::Adaptive => Box::new(AdaptiveSelector::new(
                 config.helm_procedures().len(),
                 config.recovery_index(),

@@ -117,6 +117,27 @@ pub const PAPER_NAMES: &[&str] = &[
     BasicJibe::NAME,
 ];
 
+/// How a procedure takes the boat onto the new tack.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Crossing {
+    /// Through the wind, bow first (a tack): it can stall in irons.
+    HeadToWind,
+    /// Away from the wind, through downwind (a jibe): it cannot stall head to wind, so it is
+    /// what a sailor does after missing stays.
+    Downwind,
+    /// InIronsRecovery: a tack that handles a stall itself.
+    Recovery,
+}
+
+/// How the procedure of this name crosses (a name [`build`] does not know counts as a tack).
+pub fn crossing(name: &str) -> Crossing {
+    match name {
+        BasicJibe::NAME => Crossing::Downwind,
+        InIronsRecovery::NAME => Crossing::Recovery,
+        _ => Crossing::HeadToWind,
+    }
+}
+
 /// A procedure by name, or `None` when the name is unknown.
 pub fn build(name: &str, params: &ProcedureParams) -> Option<Box<dyn TackProcedure>> {
     Some(match name {
@@ -143,6 +164,19 @@ mod tests {
             assert_eq!(p.name(), *name);
         }
         assert!(build("Capsize", &ProcedureParams::default()).is_none());
+    }
+
+    #[test]
+    fn only_the_jibe_crosses_downwind() {
+        assert_eq!(crossing(BasicJibe::NAME), Crossing::Downwind);
+        assert_eq!(crossing(InIronsRecovery::NAME), Crossing::Recovery);
+        for name in [
+            BasicTack::NAME,
+            TackSheetOut::NAME,
+            TackIncreaseAngleToWind::NAME,
+        ] {
+            assert_eq!(crossing(name), Crossing::HeadToWind, "{name}");
+        }
     }
 
     #[test]

@@ -1,27 +1,36 @@
-//! The paper's selector with the three fixes its own future-work section asks for, kept as
-//! simple as the original:
+//! The paper's selector with the fixes its own future-work section asks for, kept as simple
+//! as the original:
 //!
 //! - **Aging**: a procedure's weight is the mean of its last 10 costs weighted by recency
 //!   (the newest counts 1, the one before `recency`, then `recency`², ...), so after a change
 //!   of weather one or two attempts move it, where the paper's plain mean needs many failures
-//!   to let go of a procedure that used to work (dying-breeze).
+//!   to let go of a procedure that used to work (dying-breeze); and a procedure not recorded
+//!   for `memory_orders` tack orders is forgotten, so one that failed long ago is untried
+//!   again and the paper's exploration tries it again.
 //! - **Adaptive timeout**: an attempt is given `timeout_factor` times the median of the last
 //!   successful tacks (any procedure), within [`AgingSelector::MIN_TIMEOUT_S`] and the
 //!   configured timeout (before any success, `cold_start` times the configured timeout, so the
 //!   first exploration of a bad day is not paid 30 s a procedure); when a whole cycle of
-//!   procedures fails in one order, the timeout is
-//!   raised by half (up to twice the configured one) until a tack succeeds. Exploring a
-//!   procedure that cannot tack today then costs about two tacks, not a 30 s timeout.
+//!   procedures fails in one order, the timeout is raised by half (up to twice the configured
+//!   one) until a tack succeeds.
+//! - **Failure seen, not waited for** (`in_irons`): a tack (a procedure that crosses head to
+//!   wind) is watched by an [`InIronsDetector`]; stalled in irons or fallen back onto the old
+//!   tack, the attempt ends there as a failure and the boat is handed to the procedure a
+//!   sailor uses after missing stays: InIronsRecovery when the helm carries it, else the best
+//!   ranked jibe not yet tried in this order. A timeout, or a failed jibe, moves on to the
+//!   next untried procedure of the order, as the paper's.
 //! - **Distance made good**: a success costs its seconds plus `distance_weight_s_per_m` times
 //!   the distance made good the helm estimates it lost; so a jibe as quick as a tack ranks
 //!   behind it.
 //! - **Censoring**: a timeout only says "longer than the timeout then in force": it is recorded
 //!   as `1.5 x` the *configured* timeout (the penalty the paper uses) whatever the shorter
-//!   adaptive timeout was, so a cut-short attempt never looks cheaper than a real one; and an
-//!   untried procedure keeps the paper's exploration (`explore_coef / number_untried`).
+//!   adaptive timeout was, so a cut-short attempt never looks cheaper than a real one (a seen
+//!   stall is recorded the same); an untried procedure keeps the paper's exploration
+//!   (`explore_coef / number_untried`).
 
 use super::paper::{algorithm1_order, ranking_of};
-use super::{History, RankedEntry, SelectionStrategy, UnitRandom};
+use super::{History, RankedEntry, SelectionStrategy, UnitRandom, Verdict};
+use crate::helm::procedure::{Crossing, InIronsDetector, InIronsParams, ManoeuvreState};
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 
@@ -33,6 +42,8 @@ const RECENT_SUCCESSES: usize = 5;
 pub struct AgingParams {
     /// Weight of each older record relative to the next newer one, (0, 1] (1: the paper's mean).
     pub recency: f64,
+    /// A procedure not recorded for this many tack orders is forgotten (0: never).
+    pub memory_orders: u32,
     /// An attempt's timeout as a multiple of the median recent successful tack.
     pub timeout_factor: f64,
     /// Seconds counted per metre of distance made good lost.
@@ -40,15 +51,20 @@ pub struct AgingParams {
     /// Before any tack has succeeded, attempts get this fraction of the configured timeout
     /// (raised like any timeout while whole cycles fail).
     pub cold_start: f64,
+    /// End a tack stalled in irons or fallen back at once (`[tack.in_irons]` says when) and
+    /// hand the boat to the recovery or a jibe.
+    pub in_irons: bool,
 }
 
 impl Default for AgingParams {
     fn default() -> Self {
         Self {
-            recency: 0.6,
+            recency: 0.8,
+            memory_orders: 40,
             timeout_factor: 3.0,
             distance_weight_s_per_m: 0.5,
             cold_start: 0.5,
+            in_irons: true,
         }
     }
 }
@@ -68,6 +84,13 @@ pub struct AgingSelector {
     cursor: Option<usize>,
     failed_in_order: usize,
     distance: f64,
+    crossings: Vec<Crossing>,
+    detector: Option<InIronsDetector>,
+    tried: Vec<bool>,
+    stalled: bool,
+    order_speed: Option<f64>,
+    orders: u64,
+    last_recorded: Vec<u64>,
 }
 
 impl AgingSelector {
@@ -76,7 +99,8 @@ impl AgingSelector {
     /// The shortest timeout an attempt is given, s.
     pub const MIN_TIMEOUT_S: f64 = 10.0;
 
-    /// A selector over `count` procedures.
+    /// A selector over `count` procedures, all taken for tacks and none watched for irons;
+    /// see [`AgingSelector::watching`].
     pub fn new(count: usize, timeout_s: f64, explore_coef: f64, params: AgingParams) -> Self {
         let count = count.max(1);
         Self {
@@ -92,7 +116,24 @@ impl AgingSelector {
             cursor: None,
             failed_in_order: 0,
             distance: 0.0,
+            crossings: vec![Crossing::HeadToWind; count],
+            detector: None,
+            tried: vec![false; count],
+            stalled: false,
+            order_speed: None,
+            orders: 0,
+            last_recorded: vec![0; count],
         }
+    }
+
+    /// The same, told how each procedure (by position) crosses, and watching tacks for irons
+    /// with these thresholds when `params.in_irons` is set.
+    pub fn watching(mut self, crossings: &[Crossing], in_irons: InIronsParams) -> Self {
+        for (slot, c) in self.crossings.iter_mut().zip(crossings) {
+            *slot = *c;
+        }
+        self.detector = self.params.in_irons.then(|| InIronsDetector::new(in_irons));
+        self
     }
 
     fn median_recent(&self) -> Option<f64> {
@@ -107,10 +148,60 @@ impl AgingSelector {
     fn current(&self) -> Option<usize> {
         self.cursor.map(|c| self.order[c])
     }
+
+    /// Forgets the procedures not recorded for `memory_orders` orders.
+    fn forget_old(&mut self) {
+        let memory = u64::from(self.params.memory_orders);
+        if memory == 0 {
+            return;
+        }
+        for (h, last) in self.entries.iter_mut().zip(&self.last_recorded) {
+            if !h.times.is_empty() && self.orders.saturating_sub(*last) > memory {
+                h.times.clear();
+            }
+        }
+    }
+
+    /// Starts the attempt at this cursor position.
+    fn start(&mut self, cursor: usize) {
+        self.cursor = Some(cursor);
+        self.tried[self.order[cursor]] = true;
+        self.stalled = false;
+        self.distance = 0.0;
+        if let Some(d) = &mut self.detector {
+            d.reset();
+        }
+    }
+
+    /// Where to go after a failure at cursor `c`: after a stall, the recovery or the best
+    /// jibe not tried in this order; otherwise, or without one, the next untried procedure in
+    /// the order; when every one was tried, the cycle starts again at the top.
+    fn next_after_failure(&mut self, c: usize) -> usize {
+        let untried = |want: Crossing| {
+            (0..self.order.len())
+                .find(|&k| self.crossings[self.order[k]] == want && !self.tried[self.order[k]])
+        };
+        if self.stalled
+            && let Some(k) = untried(Crossing::Recovery).or_else(|| untried(Crossing::Downwind))
+        {
+            return k;
+        }
+        let n = self.order.len();
+        if let Some(k) = (1..=n)
+            .map(|i| (c + i) % n)
+            .find(|&k| !self.tried[self.order[k]])
+        {
+            return k;
+        }
+        self.tried.fill(false);
+        (c + 1) % n
+    }
 }
 
 impl SelectionStrategy for AgingSelector {
     fn begin_order(&mut self, rng: &mut dyn UnitRandom) -> usize {
+        self.orders += 1;
+        self.forget_old();
         let recency = self.params.recency;
         self.order = algorithm1_order(
             &self.entries,
@@ -121,9 +212,10 @@ impl SelectionStrategy for AgingSelector {
             &mut self.weights,
             &mut self.explored,
         );
-        self.cursor = Some(0);
+        self.tried.fill(false);
         self.failed_in_order = 0;
-        self.distance = 0.0;
+        self.order_speed = None;
+        self.start(0);
         self.order[0]
     }
 
@@ -131,6 +223,7 @@ impl SelectionStrategy for AgingSelector {
         if let Some(p) = self.current() {
             let cost = duration_s + self.params.distance_weight_s_per_m * self.distance.max(0.0);
             self.entries[p].record(cost, true);
+            self.last_recorded[p] = self.orders;
             if self.recent.len() == RECENT_SUCCESSES {
                 self.recent.pop_front();
             }
@@ -145,14 +238,14 @@ impl SelectionStrategy for AgingSelector {
         let p = self.order[c];
         let penalty = 1.5 * self.base_timeout;
         self.entries[p].record(penalty, false);
+        self.last_recorded[p] = self.orders;
         self.failed_in_order += 1;
         if self.failed_in_order.is_multiple_of(self.order.len()) {
             // A whole cycle failed: the timeout is too short for today.
             self.raise = (self.raise * 1.5).min(2.0 * self.base_timeout / Self::MIN_TIMEOUT_S);
         }
-        let next = (c + 1) % self.order.len();
-        self.cursor = Some(next);
-        self.distance = 0.0;
+        let next = self.next_after_failure(c);
+        self.start(next);
         (self.order[next], penalty)
     }
 
@@ -184,6 +277,34 @@ impl SelectionStrategy for AgingSelector {
         self.cursor = None;
     }
 
+    fn observe(&mut self, state: &ManoeuvreState) -> Verdict {
+        let Some(p) = self.current() else {
+            return Verdict::Continue;
+        };
+        if self.order_speed.is_none() && state.speed.is_finite() {
+            // The first step of the order: the speed the boat had before the change of tack.
+            self.order_speed = Some(state.speed);
+        }
+        if self.crossings[p] != Crossing::HeadToWind {
+            // A jibe cannot stall head to wind; the recovery handles a stall itself.
+            return Verdict::Continue;
+        }
+        let Some(d) = &mut self.detector else {
+            return Verdict::Continue;
+        };
+        if let Some(v) = self.order_speed {
+            d.set_reference_speed(v);
+        }
+        let stalled = d.update(state);
+        let fell_back = d.fell_back(state);
+        if stalled || fell_back {
+            self.stalled = true;
+            Verdict::GiveUp
+        } else {
+            Verdict::Continue
+        }
+    }
+
     fn record_distance_lost(&mut self, metres: f64) {
         if metres.is_finite() {
             self.distance = metres;
@@ -205,6 +326,9 @@ impl SelectionStrategy for AgingSelector {
             .get_mut(procedure)
             .ok_or_else(|| format!("no procedure {procedure}"))?;
         *slot = h;
+        if let Some(last) = self.last_recorded.get_mut(procedure) {
+            *last = self.orders;
+        }
         Ok(())
     }
 }
@@ -213,6 +337,39 @@ impl SelectionStrategy for AgingSelector {
 mod tests {
     use super::*;
     use crate::helm::selector::Scripted;
+    use sailing::Tack;
+
+    const TACKS_AND_JIBE: [Crossing; 4] = [
+        Crossing::HeadToWind,
+        Crossing::HeadToWind,
+        Crossing::HeadToWind,
+        Crossing::Downwind,
+    ];
+
+    fn watched(crossings: &[Crossing]) -> AgingSelector {
+        AgingSelector::new(crossings.len(), 30.0, 0.0, AgingParams::default())
+            .watching(crossings, InIronsParams::default())
+    }
+
+    /// A step of an attempt towards port tack (the old side is positive).
+    fn at(elapsed: f64, awa: f64, speed: f64) -> ManoeuvreState {
+        ManoeuvreState {
+            heading: 0.0,
+            apparent_wind_angle: awa,
+            speed,
+            elapsed,
+            to: Tack::Port,
+        }
+    }
+
+    /// Feeds a stall head to wind (after sailing at 1 m/s) until the selector gives up;
+    /// returns when it did.
+    fn stall(s: &mut AgingSelector) -> Option<f64> {
+        (0..150).map(|i| 0.1 * f64::from(i)).find(|&t| {
+            let speed = if t < 1.0 { 1.0 } else { 0.1 };
+            s.observe(&at(t, 10.0, speed)) == Verdict::GiveUp
+        })
+    }
 
     fn sel() -> AgingSelector {
         AgingSelector::new(3, 30.0, 0.0, AgingParams::default())
@@ -280,5 +437,85 @@ mod tests {
         s.record_distance_lost(3.0);
         s.record_success(3.0);
         assert_eq!(s.ranking()[0].times, vec![4.5]);
+    }
+
+    #[test]
+    fn a_tack_stalled_in_irons_is_given_up_and_the_jibe_sails_next() {
+        let mut s = watched(&TACKS_AND_JIBE);
+        let mut rng = Scripted::new(vec![0.9]);
+        assert_eq!(s.begin_order(&mut rng), 0);
+        let gave_up = stall(&mut s).expect("the stall is seen");
+        assert!(gave_up < 8.0, "gave up at {gave_up} s, the timeout is 15 s");
+        // Not the next tack of the list: the jibe, which cannot stall head to wind.
+        let (next, recorded) = s.record_failure();
+        assert_eq!(next, 3);
+        assert_eq!(recorded, 45.0);
+        // The jibe is never given up for irons, however slow it starts.
+        assert_eq!(stall(&mut s), None);
+        // When it times out as well, the untried tacks come next, in order.
+        assert_eq!(s.record_failure().0, 1);
+        assert_eq!(s.record_failure().0, 2);
+    }
+
+    #[test]
+    fn a_timeout_without_a_stall_moves_on_in_order() {
+        let mut s = watched(&TACKS_AND_JIBE);
+        let mut rng = Scripted::new(vec![0.9]);
+        s.begin_order(&mut rng);
+        // Sailing on (not slow, wind abeam): nothing seen; the helm's timeout ends it.
+        for i in 0..150 {
+            assert_eq!(
+                s.observe(&at(0.1 * f64::from(i), 80.0, 0.8)),
+                Verdict::Continue
+            );
+        }
+        assert_eq!(s.record_failure().0, 1);
+    }
+
+    #[test]
+    fn a_stall_goes_to_the_recovery_when_the_helm_carries_it() {
+        let mut s = watched(&[Crossing::HeadToWind, Crossing::Downwind, Crossing::Recovery]);
+        let mut rng = Scripted::new(vec![0.9]);
+        s.begin_order(&mut rng);
+        stall(&mut s).expect("the stall is seen");
+        assert_eq!(s.record_failure().0, 2);
+    }
+
+    #[test]
+    fn without_in_irons_the_paper_waits_for_the_timeout() {
+        let params = AgingParams {
+            in_irons: false,
+            ..AgingParams::default()
+        };
+        let mut s = AgingSelector::new(4, 30.0, 0.0, params)
+            .watching(&TACKS_AND_JIBE, InIronsParams::default());
+        let mut rng = Scripted::new(vec![0.9]);
+        s.begin_order(&mut rng);
+        assert_eq!(stall(&mut s), None);
+        assert_eq!(s.record_failure().0, 1);
+    }
+
+    #[test]
+    fn a_procedure_that_failed_long_ago_is_tried_again() {
+        let params = AgingParams {
+            memory_orders: 5,
+            ..AgingParams::default()
+        };
+        // Exploration 1: an untried procedure always jumps to the top (rng 0.9 < 1 / 1).
+        let mut s = AgingSelector::new(2, 30.0, 1.0, params);
+        let mut rng = Scripted::new(vec![0.9]);
+        // Order 1: neither is drawn (0.9 >= 1 / 2); procedure 0 fails, 1 succeeds.
+        assert_eq!(s.begin_order(&mut rng), 0);
+        assert_eq!(s.record_failure().0, 1);
+        s.record_success(3.0);
+        // Orders 2 to 6: procedure 0's failure keeps it behind.
+        for order in 2..=6 {
+            assert_eq!(s.begin_order(&mut rng), 1, "order {order}");
+            s.record_success(3.0);
+        }
+        // Order 7: its failure is more than 5 orders old and forgotten: untried again, the
+        // paper's exploration brings it back.
+        assert_eq!(s.begin_order(&mut rng), 0);
+        assert!(s.ranking()[0].explored);
     }
 }

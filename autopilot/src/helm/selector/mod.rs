@@ -19,7 +19,7 @@ pub use history::History;
 pub use paper::{HISTORY_LEN, PaperSelector};
 pub use random::{Scripted, UnitRandom};
 
-use super::procedure::ManoeuvreState;
+use super::procedure::{ManoeuvreState, crossing};
 use crate::config::BoatConfig;
 use serde::{Deserialize, Serialize};
 
@@ -94,18 +94,23 @@ pub trait SelectionStrategy: std::fmt::Debug + Send {
     ) -> Result<(), String>;
 }
 
+/// The aging selector over the helm's procedures ([`BoatConfig::helm_procedures`]), told how
+/// each crosses, with the configuration's parameters.
+pub fn aging_from_config(config: &BoatConfig) -> AgingSelector {
+    let t = &config.tack;
+    let names = config.helm_procedures();
+    let crossings: Vec<_> = names.iter().map(|n| crossing(n)).collect();
+    AgingSelector::new(names.len(), t.timeout_s, t.exploration, t.aging)
+        .watching(&crossings, t.in_irons)
+}
+
 /// The strategy the configuration names (`tack.strategy`), over the helm's procedures
 /// ([`BoatConfig::helm_procedures`]); an unknown name (validation prevents it) gives the
 /// paper's.
 pub fn from_config(config: &BoatConfig) -> Box<dyn SelectionStrategy> {
     let t = &config.tack;
     if t.strategy == AgingSelector::NAME {
-        Box::new(AgingSelector::new(
-            t.procedures.len(),
-            t.timeout_s,
-            t.exploration,
-            t.aging,
-        ))
+        Box::new(aging_from_config(config))
     } else if t.strategy == AdaptiveSelector::NAME {
         Box::new(AdaptiveSelector::new(
             config.helm_procedures().len(),
