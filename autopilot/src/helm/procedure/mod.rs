@@ -138,6 +138,40 @@ pub fn crossing(name: &str) -> Crossing {
     }
 }
 
+/// Seconds the procedure of this name spends before it starts to turn (TackIncreaseAngleToWind
+/// bears away first), so it can never complete quicker than this plus a plain tack.
+pub fn lead_time_s(name: &str, params: &ProcedureParams) -> f64 {
+    match name {
+        TackIncreaseAngleToWind::NAME => params.bear_away_duration_s.max(0.0),
+        _ => 0.0,
+    }
+}
+
+/// What a selector may know of a procedure without running it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Traits {
+    /// How it crosses onto the new tack.
+    pub crossing: Crossing,
+    /// Seconds before it starts to turn ([`lead_time_s`]).
+    pub lead_time_s: f64,
+}
+
+impl Traits {
+    /// A plain tack: through the wind at once.
+    pub const TACK: Traits = Traits {
+        crossing: Crossing::HeadToWind,
+        lead_time_s: 0.0,
+    };
+}
+
+/// The traits of the procedure of this name with these parameters.
+pub fn traits(name: &str, params: &ProcedureParams) -> Traits {
+    Traits {
+        crossing: crossing(name),
+        lead_time_s: lead_time_s(name, params),
+    }
+}
+
 /// A procedure by name, or `None` when the name is unknown.
 pub fn build(name: &str, params: &ProcedureParams) -> Option<Box<dyn TackProcedure>> {
     Some(match name {
@@ -176,6 +210,15 @@ mod tests {
             TackIncreaseAngleToWind::NAME,
         ] {
             assert_eq!(crossing(name), Crossing::HeadToWind, "{name}");
+        }
+    }
+
+    #[test]
+    fn only_bearing_away_first_takes_a_lead_time() {
+        let params = ProcedureParams::default();
+        assert_eq!(lead_time_s(TackIncreaseAngleToWind::NAME, &params), 4.0);
+        for name in [BasicTack::NAME, TackSheetOut::NAME, BasicJibe::NAME] {
+            assert_eq!(lead_time_s(name, &params), 0.0, "{name}");
         }
     }
 

@@ -30,7 +30,7 @@
 
 use super::paper::{algorithm1_order, ranking_of};
 use super::{History, RankedEntry, SelectionStrategy, UnitRandom, Verdict};
-use crate::helm::procedure::{Crossing, InIronsDetector, InIronsParams, ManoeuvreState};
+use crate::helm::procedure::{Crossing, InIronsDetector, InIronsParams, ManoeuvreState, Traits};
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 
@@ -84,7 +84,7 @@ pub struct AgingSelector {
     cursor: Option<usize>,
     failed_in_order: usize,
     distance: f64,
-    crossings: Vec<Crossing>,
+    traits: Vec<Traits>,
     detector: Option<InIronsDetector>,
     tried: Vec<bool>,
     stalled: bool,
@@ -116,7 +116,7 @@ impl AgingSelector {
             cursor: None,
             failed_in_order: 0,
             distance: 0.0,
-            crossings: vec![Crossing::HeadToWind; count],
+            traits: vec![Traits::TACK; count],
             detector: None,
             tried: vec![false; count],
             stalled: false,
@@ -126,11 +126,11 @@ impl AgingSelector {
         }
     }
 
-    /// The same, told how each procedure (by position) crosses, and watching tacks for irons
+    /// The same, told each procedure's traits (by position), and watching tacks for irons
     /// with these thresholds when `params.in_irons` is set.
-    pub fn watching(mut self, crossings: &[Crossing], in_irons: InIronsParams) -> Self {
-        for (slot, c) in self.crossings.iter_mut().zip(crossings) {
-            *slot = *c;
+    pub fn watching(mut self, traits: &[Traits], in_irons: InIronsParams) -> Self {
+        for (slot, t) in self.traits.iter_mut().zip(traits) {
+            *slot = *t;
         }
         self.detector = self.params.in_irons.then(|| InIronsDetector::new(in_irons));
         self
@@ -162,6 +162,27 @@ impl AgingSelector {
         }
     }
 
+    /// Whether exploring each procedure could pay: not a procedure that spends a lead time
+    /// before it turns (TackIncreaseAngleToWind's bearing away) when that lead plus the
+    /// quickest recent tack is no quicker than the best procedure's weight: it would have to
+    /// turn through more than a tack does, quicker than any tack did.
+    fn worth_exploring(&self) -> Vec<bool> {
+        let quickest = self.recent.iter().copied().reduce(f64::min);
+        let recency = self.params.recency;
+        let best = self
+            .entries
+            .iter()
+            .filter_map(|h| h.recency_mean(recency))
+            .reduce(f64::min);
+        self.traits
+            .iter()
+            .map(|t| match (quickest, best) {
+                (Some(q), Some(b)) if t.lead_time_s > 0.0 => t.lead_time_s + q < b,
+                _ => true,
+            })
+            .collect()
+    }
+
     /// Starts the attempt at this cursor position.
     fn start(&mut self, cursor: usize) {
         self.cursor = Some(cursor);
@@ -178,8 +199,9 @@ impl AgingSelector {
     /// the order; when every one was tried, the cycle starts again at the top.
     fn next_after_failure(&mut self, c: usize) -> usize {
         let untried = |want: Crossing| {
-            (0..self.order.len())
-                .find(|&k| self.crossings[self.order[k]] == want && !self.tried[self.order[k]])
+            (0..self.order.len()).find(|&k| {
+                self.traits[self.order[k]].crossing == want && !self.tried[self.order[k]]
+            })
         };
         if self.stalled
             && let Some(k) = untried(Crossing::Recovery).or_else(|| untried(Crossing::Downwind))
@@ -203,9 +225,11 @@ impl SelectionStrategy for AgingSelector {
         self.orders += 1;
         self.forget_old();
         let recency = self.params.recency;
+        let worth = self.worth_exploring();
         self.order = algorithm1_order(
             &self.entries,
             |h| h.recency_mean(recency),
+            |p| worth[p],
             self.base_timeout,
             self.explore_coef,
             rng,
@@ -285,7 +309,7 @@ impl SelectionStrategy for AgingSelector {
             // The first step of the order: the speed the boat had before the change of tack.
             self.order_speed = Some(state.speed);
         }
-        if self.crossings[p] != Crossing::HeadToWind {
+        if self.traits[p].crossing != Crossing::HeadToWind {
             // A jibe cannot stall head to wind; the recovery handles a stall itself.
             return Verdict::Continue;
         }
@@ -339,16 +363,19 @@ mod tests {
     use crate::helm::selector::Scripted;
     use sailing::Tack;
 
-    const TACKS_AND_JIBE: [Crossing; 4] = [
-        Crossing::HeadToWind,
-        Crossing::HeadToWind,
-        Crossing::HeadToWind,
-        Crossing::Downwind,
-    ];
+    const JIBE: Traits = Traits {
+        crossing: Crossing::Downwind,
+        lead_time_s: 0.0,
+    };
+    const RECOVERY: Traits = Traits {
+        crossing: Crossing::Recovery,
+        lead_time_s: 0.0,
+    };
+    const TACKS_AND_JIBE: [Traits; 4] = [Traits::TACK, Traits::TACK, Traits::TACK, JIBE];
 
-    fn watched(crossings: &[Crossing]) -> AgingSelector {
-        AgingSelector::new(crossings.len(), 30.0, 0.0, AgingParams::default())
-            .watching(crossings, InIronsParams::default())
+    fn watched(traits: &[Traits]) -> AgingSelector {
+        AgingSelector::new(traits.len(), 30.0, 0.0, AgingParams::default())
+            .watching(traits, InIronsParams::default())
     }
 
     /// A step of an attempt towards port tack (the old side is positive).
@@ -474,7 +501,7 @@ mod tests {
 
     #[test]
     fn a_stall_goes_to_the_recovery_when_the_helm_carries_it() {
-        let mut s = watched(&[Crossing::HeadToWind, Crossing::Downwind, Crossing::Recovery]);
+        let mut s = watched(&[Traits::TACK, JIBE, RECOVERY]);
         let mut rng = Scripted::new(vec![0.9]);
         s.begin_order(&mut rng);
         stall(&mut s).expect("the stall is seen");
@@ -516,6 +543,36 @@ mod tests {
         // Order 7: its failure is more than 5 orders old and forgotten: untried again, the
         // paper's exploration brings it back.
         assert_eq!(s.begin_order(&mut rng), 0);
+        assert!(s.ranking()[0].explored);
+    }
+
+    #[test]
+    fn a_procedure_that_cannot_be_quicker_is_not_explored() {
+        // Exploration 1: an untried procedure worth it is always drawn (rng 0.9 < 1 / 1).
+        let slow = Traits {
+            crossing: Crossing::HeadToWind,
+            lead_time_s: 4.0,
+        };
+        let mut s = AgingSelector::new(2, 30.0, 1.0, AgingParams::default())
+            .watching(&[Traits::TACK, slow], InIronsParams::default());
+        let mut rng = Scripted::new(vec![0.9]);
+        // Procedure 0 tacks in 3 s: bearing away 4 s first, 1 cannot do better than 7 s.
+        assert_eq!(s.begin_order(&mut rng), 0);
+        s.record_success(3.0);
+        for _ in 0..5 {
+            assert_eq!(s.begin_order(&mut rng), 0);
+            assert!(!s.ranking().iter().any(|r| r.explored));
+            s.record_success(3.0);
+        }
+        // When procedure 0 turns slow (12 s, the quickest recent tack still 3 s), 1 could pay
+        // and is explored as soon as 0's weight exceeds 4 + 3 s: after three slow tacks
+        // (weights 5.3, 6.9, then 8.1 s).
+        let mut firsts = Vec::new();
+        for _ in 0..4 {
+            firsts.push(s.begin_order(&mut rng));
+            s.record_success(12.0);
+        }
+        assert_eq!(firsts, vec![0, 0, 0, 1]);
         assert!(s.ranking()[0].explored);
     }
 }

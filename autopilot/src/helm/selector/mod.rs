@@ -19,7 +19,7 @@ pub use history::History;
 pub use paper::{HISTORY_LEN, PaperSelector};
 pub use random::{Scripted, UnitRandom};
 
-use super::procedure::{ManoeuvreState, crossing};
+use super::procedure::{ManoeuvreState, traits};
 use crate::config::BoatConfig;
 use serde::{Deserialize, Serialize};
 
@@ -94,14 +94,15 @@ pub trait SelectionStrategy: std::fmt::Debug + Send {
     ) -> Result<(), String>;
 }
 
-/// The aging selector over the helm's procedures ([`BoatConfig::helm_procedures`]), told how
-/// each crosses, with the configuration's parameters.
+/// The aging selector over the helm's procedures ([`BoatConfig::helm_procedures`]), told their
+/// traits, with the configuration's parameters.
 pub fn aging_from_config(config: &BoatConfig) -> AgingSelector {
     let t = &config.tack;
     let names = config.helm_procedures();
-    let crossings: Vec<_> = names.iter().map(|n| crossing(n)).collect();
+    let params = config.procedure_params();
+    let traits: Vec<_> = names.iter().map(|n| traits(n, &params)).collect();
     AgingSelector::new(names.len(), t.timeout_s, t.exploration, t.aging)
-        .watching(&crossings, t.in_irons)
+        .watching(&traits, t.in_irons)
 }
 
 /// The strategy the configuration names (`tack.strategy`), over the helm's procedures

@@ -28,17 +28,25 @@ const FAILURE_FACTOR: f64 = 1.5;
 /// `[0, 0.1)`), else weighs `timeout + 0.01 * position`. Fills `weights` and `explored` and
 /// returns the order, lowest weight first (a stable sort: ties keep the initial order).
 ///
-/// The aging selector sorts with it too, with its own `known`.
+/// The aging selector sorts with it too, with its own `known`, and `explorable` false for an
+/// untried procedure not worth exploring (it keeps its untried weight and is not counted in
+/// `number_untried`); the paper's explores every one.
+#[allow(clippy::too_many_arguments)]
 pub fn algorithm1_order(
     histories: &[History],
     known: impl Fn(&History) -> Option<f64>,
+    explorable: impl Fn(usize) -> bool,
     timeout: f64,
     explore_coef: f64,
     rng: &mut dyn UnitRandom,
     weights: &mut [f64],
     explored: &mut [bool],
 ) -> Vec<usize> {
-    let untried = histories.iter().filter(|h| h.times.is_empty()).count();
+    let untried = histories
+        .iter()
+        .enumerate()
+        .filter(|(p, h)| h.times.is_empty() && explorable(*p))
+        .count();
     let threshold = if untried > 0 {
         explore_coef / untried as f64
     } else {
@@ -49,7 +57,7 @@ pub fn algorithm1_order(
         weights[pos] = match known(h) {
             Some(w) => w,
             None => {
-                if rng.unit() < threshold {
+                if explorable(pos) && rng.unit() < threshold {
                     explored[pos] = true;
                     rng.unit() * EXPLORED_WEIGHT_SPAN
                 } else {
@@ -152,6 +160,7 @@ impl SelectionStrategy for PaperSelector {
         self.order = algorithm1_order(
             &self.entries,
             History::mean,
+            |_| true,
             self.timeout,
             self.explore_coef,
             rng,
