@@ -295,15 +295,7 @@ impl TackProcedure for InIronsRecovery {
 mod tests {
     use super::*;
 
-    fn state(elapsed: f64, awa: f64, speed: f64) -> ManoeuvreState {
-        ManoeuvreState {
-            heading: 0.0,
-            apparent_wind_angle: awa,
-            speed,
-            elapsed,
-            to: Tack::Port,
-        }
-    }
+    use crate::helm::procedure::port_step as state;
 
     #[test]
     fn detector_needs_the_dwell_and_ignores_the_first_seconds() {

@@ -35,6 +35,19 @@ pub struct ManoeuvreState {
     pub to: Tack,
 }
 
+/// For tests: a step of an attempt towards port tack (the old side's wind angles positive),
+/// heading north.
+#[cfg(test)]
+pub(crate) fn port_step(elapsed: f64, awa: f64, speed: f64) -> ManoeuvreState {
+    ManoeuvreState {
+        heading: 0.0,
+        apparent_wind_angle: awa,
+        speed,
+        elapsed,
+        to: Tack::Port,
+    }
+}
+
 /// How a procedure wants the boat steered.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Steer {

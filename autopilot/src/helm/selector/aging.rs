@@ -360,8 +360,8 @@ impl SelectionStrategy for AgingSelector {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::helm::procedure::port_step as at;
     use crate::helm::selector::Scripted;
-    use sailing::Tack;
 
     const JIBE: Traits = Traits {
         crossing: Crossing::Downwind,
@@ -376,17 +376,6 @@ mod tests {
     fn watched(traits: &[Traits]) -> AgingSelector {
         AgingSelector::new(traits.len(), 30.0, 0.0, AgingParams::default())
             .watching(traits, InIronsParams::default())
-    }
-
-    /// A step of an attempt towards port tack (the old side is positive).
-    fn at(elapsed: f64, awa: f64, speed: f64) -> ManoeuvreState {
-        ManoeuvreState {
-            heading: 0.0,
-            apparent_wind_angle: awa,
-            speed,
-            elapsed,
-            to: Tack::Port,
-        }
     }
 
     /// Feeds a stall head to wind (after sailing at 1 m/s) until the selector gives up;
