@@ -7,16 +7,22 @@ use windward_tests::{asset, data, opts, setup, setup_paths};
 #[test]
 fn same_scenario_mission_and_seed_give_the_same_run_bit_for_bit() {
     let s = setup("light-chop", "paper-trial");
-    let a = sim::run(&s, &opts(7, 300.0)).expect("run");
-    let b = sim::run(&s, &opts(7, 300.0)).expect("run");
-    let ja = serde_json::to_string(&a).expect("json");
-    let jb = serde_json::to_string(&b).expect("json");
-    assert_eq!(ja, jb);
-    // Bit for bit, down to the final position.
-    assert_eq!(a.final_state.x.to_bits(), b.final_state.x.to_bits());
-    assert!(a.tack_orders.count > 0, "no tack in 300 s: {}", a.summary());
-    let c = sim::run(&s, &opts(8, 300.0)).expect("run");
-    assert_ne!(a.final_state.x.to_bits(), c.final_state.x.to_bits());
+    for strategy in [StrategyChoice::Paper, StrategyChoice::from_config(&s.boat)] {
+        let o = |seed| sim::SimOptions {
+            strategy: strategy.clone(),
+            ..opts(seed, 300.0)
+        };
+        let a = sim::run(&s, &o(7)).expect("run");
+        let b = sim::run(&s, &o(7)).expect("run");
+        let ja = serde_json::to_string(&a).expect("json");
+        let jb = serde_json::to_string(&b).expect("json");
+        assert_eq!(ja, jb, "{strategy:?}");
+        // Bit for bit, down to the final position.
+        assert_eq!(a.final_state.x.to_bits(), b.final_state.x.to_bits());
+        assert!(a.tack_orders.count > 0, "no tack in 300 s: {}", a.summary());
+        let c = sim::run(&s, &o(8)).expect("run");
+        assert_ne!(a.final_state.x.to_bits(), c.final_state.x.to_bits());
+    }
 }
 
 #[test]
@@ -29,18 +35,23 @@ fn the_papers_mission_is_sailed_in_medium_flat() {
     assert_eq!(r.tack_orders.unfinished, 0);
 }
 
-/// Station keeping on the real physics: the boat shuttles inside the 5 m circle, but a tack
-/// from a reach sometimes ends in irons and the boat drifts out while the helm falls back to
-/// the next procedure; the GPS wanders by about 1.5 m too. Measured over 5 seeds (seed: share
-/// of the time inside 5 m, farthest): 0.76 / 10.5 m, 0.81 / 10.4 m, 0.83 / 9.3 m,
-/// 0.82 / 10.3 m, 0.60 / 14.2 m.
+/// Station keeping on the real physics, with the boat configuration's selector: the boat
+/// shuttles inside the 5 m circle, but a tack from a reach sometimes ends in irons and the boat
+/// drifts out until the helm falls back to a jibe; the GPS wanders by about 1.5 m too.
+/// Measured over 5 seeds (seed: share of the time inside 5 m, farthest): 0.69 / 8.8 m,
+/// 0.74 / 7.2 m, 0.82 / 7.6 m, 0.80 / 8.4 m, 0.77 / 8.0 m (the paper's selector: the same
+/// share on average, 0.77, but up to 14.2 m away, waiting out its timeouts).
 #[test]
 fn station_keeping_stays_inside_its_radius() {
     let s = setup("medium-flat", "station-keeping");
     let station = s.mission.waypoint_local("S").expect("S");
     let mut shares = Vec::new();
     for seed in 1..=5 {
-        let mut sail = Sail::new(&s, &opts(seed, 900.0)).expect("sail");
+        let o = sim::SimOptions {
+            strategy: StrategyChoice::from_config(&s.boat),
+            ..opts(seed, 900.0)
+        };
+        let mut sail = Sail::new(&s, &o).expect("sail");
         let mut arrived = None;
         let (mut inside, mut counted) = (0usize, 0usize);
         let mut max_out: f64 = 0.0;
@@ -68,7 +79,7 @@ fn station_keeping_stays_inside_its_radius() {
             }
         }
         assert!(arrived.is_some(), "seed {seed}: never reached the station");
-        assert!(max_out < 15.0, "seed {seed}: strayed {max_out:.1} m");
+        assert!(max_out < 11.0, "seed {seed}: strayed {max_out:.1} m");
         shares.push(inside as f64 / counted as f64);
     }
     let mean = shares.iter().sum::<f64>() / shares.len() as f64;
