@@ -39,8 +39,8 @@ fn the_papers_mission_is_sailed_in_medium_flat() {
 /// shuttles inside the 5 m circle, but a tack from a reach sometimes ends in irons and the boat
 /// drifts out until the helm falls back to a jibe; the GPS wanders by about 1.5 m too.
 /// Measured over 5 seeds (seed: share of the time inside 5 m, farthest): 0.69 / 8.8 m,
-/// 0.74 / 7.2 m, 0.82 / 7.6 m, 0.80 / 8.4 m, 0.77 / 8.0 m (the paper's selector: the same
-/// share on average, 0.77, but up to 14.2 m away, waiting out its timeouts).
+/// 0.74 / 7.2 m, 0.82 / 7.6 m, 0.79 / 8.4 m, 0.75 / 8.2 m (the paper's selector: about the
+/// same share on average, 0.77, but up to 14.2 m away, waiting out its timeouts).
 #[test]
 fn station_keeping_stays_inside_its_radius() {
     let s = setup("medium-flat", "station-keeping");

@@ -26,9 +26,9 @@ pub struct InIronsParams {
     pub speed_fraction: f64,
     /// The apparent wind within this angle of the bow, degrees (50).
     pub awa_deg: f64,
-    /// Both must hold this long, seconds (2.5).
+    /// Both must hold this long, seconds (2).
     pub dwell_s: f64,
-    /// Not before this many seconds into an attempt (the boat slows in every tack), s (4).
+    /// Not before this many seconds into an attempt (the boat slows in every tack), s (3).
     pub min_elapsed_s: f64,
     /// Fallen back: after the bow came within 15 degrees of the wind, the apparent wind
     /// again this far on the old side, degrees (30).
@@ -49,8 +49,8 @@ impl Default for InIronsParams {
             speed_mps: 0.15,
             speed_fraction: 0.25,
             awa_deg: 50.0,
-            dwell_s: 2.5,
-            min_elapsed_s: 4.0,
+            dwell_s: 2.0,
+            min_elapsed_s: 3.0,
             fall_back_deg: 30.0,
             luff_s: 6.0,
             bear_away_deg: 75.0,
@@ -297,9 +297,18 @@ mod tests {
 
     use crate::helm::procedure::port_step as state;
 
+    /// The thresholds the timing tests are written for: 2.5 s of stall after 4 s.
+    fn timed() -> InIronsParams {
+        InIronsParams {
+            dwell_s: 2.5,
+            min_elapsed_s: 4.0,
+            ..InIronsParams::default()
+        }
+    }
+
     #[test]
     fn detector_needs_the_dwell_and_ignores_the_first_seconds() {
-        let mut d = InIronsDetector::new(InIronsParams::default());
+        let mut d = InIronsDetector::new(timed());
         assert!(!d.update(&state(0.5, 10.0, 0.05)));
         assert!(!d.update(&state(3.0, 30.0, 0.1)));
         assert!(!d.update(&state(5.0, 30.0, 0.1)));
@@ -319,7 +328,7 @@ mod tests {
 
     #[test]
     fn a_moment_of_speed_does_not_restart_the_stall_count() {
-        let mut d = InIronsDetector::new(InIronsParams::default());
+        let mut d = InIronsDetector::new(timed());
         let mut fired = None;
         for t in steps(0.0, 9.0) {
             // Stalled 10 degrees off the bow, but for one step at 5 s a wave pushes it to 0.3.
