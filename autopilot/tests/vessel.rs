@@ -183,3 +183,36 @@ fn parameters_apply_or_are_refused() {
     let s = rig.step();
     assert_eq!(s.pilot.nav.task_index, 1);
 }
+
+#[test]
+fn a_changed_timeout_parameter_is_passed_to_the_link() {
+    use autopilot::runtime::handle_uplink;
+    use link::{Downlink, Uplink};
+    use std::time::Duration;
+    let mut rig = Rig::new();
+    let set = |name: &str, value: f32| Uplink::ParamChanged {
+        index: 0,
+        name: name.to_string(),
+        value,
+    };
+    let out = handle_uplink(&mut rig.vessel, set("FS_GCS_TIMEOUT", 8.0));
+    assert_eq!(
+        out,
+        vec![Downlink::Timeouts {
+            rc_override: Duration::from_secs(1),
+            gcs: Duration::from_secs(8),
+        }]
+    );
+    // Another parameter: nothing for the link's timeouts.
+    let out = handle_uplink(&mut rig.vessel, set("FS_GCS_ACTION", 0.0));
+    assert!(
+        !out.iter().any(|d| matches!(d, Downlink::Timeouts { .. })),
+        "{out:?}"
+    );
+    // A refused value changes nothing either: the old value goes back.
+    let out = handle_uplink(&mut rig.vessel, set("FS_GCS_TIMEOUT", -3.0));
+    assert!(
+        !out.iter().any(|d| matches!(d, Downlink::Timeouts { .. })),
+        "{out:?}"
+    );
+}

@@ -58,6 +58,14 @@ pub enum Downlink {
         /// New value.
         value: f32,
     },
+    /// The owner's timeouts changed (its parameters): RC override expiry and ground-station
+    /// loss follow them from now on.
+    Timeouts {
+        /// How long an RC override lasts without a refresh.
+        rc_override: Duration,
+        /// How long without a heartbeat before a ground station counts as lost.
+        gcs: Duration,
+    },
     /// Any other message, sent as is.
     Message(Message),
 }
@@ -449,6 +457,10 @@ impl LinkCore {
                 Ok(i) => self.send_param(now, i),
                 Err(e) => self.status(now, Severity::Error, &e.to_string()),
             },
+            Downlink::Timeouts { rc_override, gcs } => {
+                self.rc.set_timeout(rc_override);
+                self.gcs.set_timeout(gcs);
+            }
             Downlink::Message(m) => self.send(now, &m),
         }
     }

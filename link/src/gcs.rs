@@ -55,6 +55,12 @@ impl GcsTracker {
         }
     }
 
+    /// Changes the loss timeout (the owner's parameter changed); peers keep their last
+    /// heartbeat.
+    pub fn set_timeout(&mut self, timeout: Duration) {
+        self.timeout = timeout;
+    }
+
     /// A heartbeat from `sysid` at `now`; `Connected` if it is new or was lost.
     pub fn heartbeat(&mut self, sysid: u8, now: Duration) -> Option<GcsEvent> {
         let peer = self.peers.insert(
@@ -128,5 +134,14 @@ mod tests {
         assert_eq!(t.poll(s(2.0)), vec![GcsEvent::Lost { sysid: 255 }]);
         assert!(t.any_connected());
         assert_eq!(t.poll(s(3.5)), vec![GcsEvent::Lost { sysid: 254 }]);
+    }
+
+    #[test]
+    fn a_longer_timeout_set_later_delays_the_loss() {
+        let mut t = GcsTracker::new(s(2.0));
+        t.heartbeat(255, s(0.0));
+        t.set_timeout(s(5.0));
+        assert!(t.poll(s(4.9)).is_empty());
+        assert_eq!(t.poll(s(5.0)), vec![GcsEvent::Lost { sysid: 255 }]);
     }
 }

@@ -89,6 +89,11 @@ impl RcOverrideState {
         }
     }
 
+    /// Changes how long an override lasts (the owner's parameter changed).
+    pub fn set_timeout(&mut self, timeout: Duration) {
+        self.timeout = timeout;
+    }
+
     /// The channels.
     pub fn channels(&self) -> RcChannels {
         self.channels
@@ -233,5 +238,15 @@ mod tests {
         assert!(s.expire(Duration::from_millis(1600)));
         assert!(!s.current(Duration::from_millis(1600)).is_active());
         assert!(!s.expire(Duration::from_millis(5000)), "reported once");
+    }
+
+    #[test]
+    fn a_timeout_set_later_applies_to_the_override_in_force() {
+        let mut s = RcOverrideState::new(RcChannels::default(), S);
+        s.apply(&raw(&[(1, 1700)]), Duration::ZERO);
+        s.set_timeout(3 * S);
+        assert_eq!(s.current(2 * S).rudder_us, Some(1700));
+        assert!(!s.expire(2 * S));
+        assert!(s.expire(3 * S));
     }
 }

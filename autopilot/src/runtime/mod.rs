@@ -185,6 +185,16 @@ fn ack(req: &CommandRequest, outcome: &CommandOutcome) -> Vec<Downlink> {
     out
 }
 
+/// The vessel's RC override and ground-station timeouts, for the link.
+fn link_timeouts(vessel: &Vessel) -> Downlink {
+    let m = &vessel.params().modes;
+    let secs = |s: f64| Duration::try_from_secs_f64(s.max(0.0)).unwrap_or(Duration::MAX);
+    Downlink::Timeouts {
+        rc_override: secs(m.rc_override_timeout_s),
+        gcs: secs(m.gcs_timeout_s),
+    }
+}
+
 /// Applies one uplink item to the vessel; returns what to send back.
 pub fn handle_uplink(vessel: &mut Vessel, u: Uplink) -> Vec<Downlink> {
     match u {
@@ -225,11 +235,21 @@ pub fn handle_uplink(vessel: &mut Vessel, u: Uplink) -> Vec<Downlink> {
         }
         Uplink::ParamChanged { name, value, .. } => {
             let before = vessel.params().get(&name);
+            let timeouts = link_timeouts(vessel);
             match vessel.command(GroundCommand::SetParam {
                 name: name.clone(),
                 value: f64::from(value),
             }) {
-                CommandOutcome::Accepted => Vec::new(),
+                CommandOutcome::Accepted => {
+                    // The link's RC override expiry and ground-station loss follow the
+                    // parameters too.
+                    let now = link_timeouts(vessel);
+                    if now != timeouts {
+                        vec![now]
+                    } else {
+                        Vec::new()
+                    }
+                }
                 CommandOutcome::Refused(why) => {
                     // The link stored it already: put the old value back, and say why.
                     let mut out = vec![Downlink::StatusText {
