@@ -110,6 +110,7 @@ pub fn kind_csv(k: TackEventKind) -> &'static str {
         TackEventKind::Failed => "failed",
         TackEventKind::Abandoned => "abandoned",
         TackEventKind::Completed => "completed",
+        TackEventKind::InIrons => "in_irons",
     }
 }
 

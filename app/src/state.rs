@@ -376,6 +376,7 @@ pub fn kind_name(k: TackEventKind) -> &'static str {
         TackEventKind::Failed => "failed",
         TackEventKind::Abandoned => "abandoned",
         TackEventKind::Completed => "completed",
+        TackEventKind::InIrons => "in irons",
     }
 }
 
@@ -573,7 +574,8 @@ impl App {
                         .map(|s| (s.true_wind_direction, s.true_wind_speed))),
                 };
                 if e.kind != TackEventKind::Started {
-                    let level = if e.kind == TackEventKind::Failed {
+                    let level = if matches!(e.kind, TackEventKind::Failed | TackEventKind::InIrons)
+                    {
                         Level::Warning
                     } else {
                         Level::Info

@@ -52,7 +52,8 @@ fn tack(t_ms: u32, name: &str, kind: TackEventKind, duration: f32, attempt: u8) 
 }
 
 /// A log: wind, a tack before any fix, positions (0,0 and out of range among them), a wind
-/// shift, a failed attempt of a procedure whose name needs quoting, a success.
+/// shift, a failed attempt of a procedure whose name needs quoting, a success, an attempt
+/// given up in irons.
 fn records() -> Vec<(u64, Message)> {
     vec![
         (0, sailing(2.0, 3.1)),
@@ -78,6 +79,10 @@ fn records() -> Vec<(u64, Message)> {
             43_500_000,
             tack(103_500, "BasicTack", TackEventKind::Completed, 42.5, 9),
         ),
+        (
+            44_000_000,
+            tack(104_000, "BasicTack", TackEventKind::InIrons, 5.2, 1),
+        ),
     ]
 }
 
@@ -86,7 +91,8 @@ true_wind_direction_deg,true_wind_speed_mps,lat_deg,lon_deg\r\n\
 2025-12-06T05:46:41.000Z,61.000,started,BasicTack,0.000,port,1,2.0,3.10,,\r\n\
 2025-12-06T05:47:11.000Z,91.000,failed,\"Tack, \"\"wide\"\"\",30.000,port,1,350.5,4.25,50.9350000,-1.3960000\r\n\
 2025-12-06T05:47:23.500Z,103.500,succeeded,BasicTack,12.500,port,2,350.5,4.25,50.9351234,-1.3961000\r\n\
-2025-12-06T05:47:23.500Z,103.500,completed,BasicTack,42.500,,9,350.5,4.25,50.9351234,-1.3961000\r\n";
+2025-12-06T05:47:23.500Z,103.500,completed,BasicTack,42.500,,9,350.5,4.25,50.9351234,-1.3961000\r\n\
+2025-12-06T05:47:24.000Z,104.000,in_irons,BasicTack,5.200,port,1,350.5,4.25,50.9351234,-1.3961000\r\n";
 
 fn flight(bytes: Vec<u8>) -> Flight {
     Flight::from_records(TlogReader::from_bytes(bytes))
@@ -267,7 +273,7 @@ fn windward_export_writes_both_files() {
         String::from_utf8_lossy(&out.stderr)
     );
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(stdout.contains("4 tack events"), "{stdout}");
+    assert!(stdout.contains("5 tack events"), "{stdout}");
     assert!(stdout.contains("2 track points"), "{stdout}");
     assert_eq!(read(&csv), CSV);
     let points = parse_gpx(&read(&gpx));

@@ -22,6 +22,9 @@
       <entry value="4" name="WINDWARD_TACK_EVENT_COMPLETED">
         <description>The whole manoeuvre is over, the boat is on the new tack.</description>
       </entry>
+      <entry value="5" name="WINDWARD_TACK_EVENT_IN_IRONS">
+        <description>The attempt was given up before its timeout: stalled in irons or fallen back onto the old tack; the next procedure follows.</description>
+      </entry>
     </enum>
     <enum name="WINDWARD_TACK">
       <description>A tack: which side the wind comes over.</description>

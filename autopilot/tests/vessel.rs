@@ -17,20 +17,30 @@ struct Rig {
 
 impl Rig {
     fn new() -> Self {
+        Self::sailing("medium-flat", false)
+    }
+
+    /// The paper's mission in a scenario, with the paper's selector or the configured one.
+    fn sailing(scenario: &str, configured: bool) -> Self {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets");
         let boat = BoatConfig::load(root.join("boat.toml")).expect("boat");
         let setup = Setup::load(
-            &root.join("scenarios/medium-flat.toml"),
+            &root.join(format!("scenarios/{scenario}.toml")),
             &root.join("missions/paper-trial.toml"),
             boat,
         )
         .expect("setup");
         let sim = setup.simulator(1);
+        let strategy = if configured {
+            StrategyChoice::from_config(&setup.boat)
+        } else {
+            StrategyChoice::Paper
+        };
         let vessel = Vessel::new(
             setup.boat.clone(),
             ModeConfig::default(),
             setup.mission.clone(),
-            StrategyChoice::Paper,
+            strategy,
             1,
         )
         .expect("vessel");
@@ -215,4 +225,31 @@ fn a_changed_timeout_parameter_is_passed_to_the_link() {
         !out.iter().any(|d| matches!(d, Downlink::Timeouts { .. })),
         "{out:?}"
     );
+}
+
+#[test]
+fn a_tack_given_up_in_irons_goes_down_as_in_irons_not_as_a_timeout() {
+    use autopilot::runtime::telemetry;
+    use link::Downlink;
+    use link::dialect::TackEventKind;
+    // Light air and chop: the first BasicTack of the default selector stalls head to wind.
+    let mut rig = Rig::sailing("light-chop", true);
+    let mut kinds = Vec::new();
+    for _ in 0..1200 {
+        let time = rig.sim.readings().time;
+        let step = rig.step();
+        for d in telemetry::events(time, &step) {
+            if let Downlink::TackEvent(e) = d {
+                kinds.push((e.kind, e.duration));
+            }
+        }
+    }
+    let in_irons: Vec<f32> = kinds
+        .iter()
+        .filter(|(k, _)| *k == TackEventKind::InIrons)
+        .map(|(_, d)| *d)
+        .collect();
+    assert!(!in_irons.is_empty(), "{kinds:?}");
+    // Given up well before the cold-start timeout of 15 s.
+    assert!(in_irons.iter().all(|d| *d < 15.0), "{kinds:?}");
 }

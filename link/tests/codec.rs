@@ -101,6 +101,19 @@ fn windward_messages_golden() {
     let ours = encode_v2(h, e.msgid, &Message::TackEvent(ev).encode(), None).expect("known");
     assert_eq!(ours, frames::TACK_EVENT_V2);
 
+    // The kind added for a tack given up in irons (5), as pymavlink encodes it.
+    let e = parse_one(frames::TACK_EVENT_IN_IRONS_V2);
+    let Ok(Message::TackEvent(ev)) = e.message() else {
+        panic!("tack event")
+    };
+    assert_eq!(ev.kind, TackEventKind::InIrons);
+    assert_eq!(
+        (ev.procedure_name.as_str(), ev.duration),
+        ("BasicTack", 5.2)
+    );
+    let ours = encode_v2(h, e.msgid, &Message::TackEvent(ev).encode(), None).expect("known");
+    assert_eq!(ours, frames::TACK_EVENT_IN_IRONS_V2);
+
     let p = parse_one(frames::PROCEDURE_V2);
     let Ok(Message::Procedure(pr)) = p.message() else {
         panic!("procedure")

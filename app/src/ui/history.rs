@@ -44,7 +44,7 @@ impl Widget for TackHistory<'_> {
         let rows = self.app.history.iter().rev().take(n).map(|r| {
             let style = match r.kind {
                 TackEventKind::Succeeded | TackEventKind::Completed => theme::GOOD,
-                TackEventKind::Failed => theme::BAD,
+                TackEventKind::Failed | TackEventKind::InIrons => theme::BAD,
                 TackEventKind::Abandoned => theme::WARN,
                 TackEventKind::Started => theme::TEXT,
             };

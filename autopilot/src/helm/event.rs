@@ -55,6 +55,9 @@ pub enum HelmEvent {
         /// The time the strategy recorded for it (paper: 1.5 x timeout; adaptive: the time
         /// it ran, as a censored observation).
         recorded: f64,
+        /// The strategy gave it up before the timeout: stalled in irons or fallen back onto
+        /// the old tack.
+        in_irons: bool,
     },
     /// The attempt was cut off; nothing was recorded.
     AttemptAbandoned {

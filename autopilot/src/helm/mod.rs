@@ -359,6 +359,7 @@ impl Helm {
                     index: m.attempt.procedure,
                     duration: elapsed,
                     recorded,
+                    in_irons: verdict == Verdict::GiveUp,
                 });
                 m.attempt = Attempt {
                     procedure: next,

@@ -242,8 +242,16 @@ pub fn events(time: f64, step: &VesselStep) -> Vec<Downlink> {
                 procedure,
                 index,
                 duration,
+                in_irons,
                 ..
-            } => tack_event(TackEventKind::Failed, *index, procedure, *duration, None, 0),
+            } => {
+                let kind = if *in_irons {
+                    TackEventKind::InIrons
+                } else {
+                    TackEventKind::Failed
+                };
+                tack_event(kind, *index, procedure, *duration, None, 0)
+            }
             HelmEvent::AttemptAbandoned {
                 procedure,
                 index,

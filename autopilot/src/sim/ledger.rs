@@ -222,6 +222,7 @@ mod tests {
                     index: 0,
                     duration: 2.0,
                     recorded: 3.0,
+                    in_irons: false,
                 },
                 started(2),
             ],

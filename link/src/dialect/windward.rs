@@ -149,6 +149,9 @@ pub enum TackEventKind {
     Abandoned,
     /// The whole manoeuvre is over.
     Completed,
+    /// The attempt was given up before its timeout: stalled in irons or fallen back onto the
+    /// old tack.
+    InIrons,
 }
 
 impl TackEventKind {
@@ -159,6 +162,7 @@ impl TackEventKind {
             Self::Failed => 2,
             Self::Abandoned => 3,
             Self::Completed => 4,
+            Self::InIrons => 5,
         }
     }
     fn from_code(v: u8) -> Result<Self, DecodeError> {
@@ -168,6 +172,7 @@ impl TackEventKind {
             2 => Self::Failed,
             3 => Self::Abandoned,
             4 => Self::Completed,
+            5 => Self::InIrons,
             _ => {
                 return Err(DecodeError::InvalidEnum {
                     name: "WINDWARD_TACK_EVENT_KIND",

@@ -74,3 +74,9 @@ show(
     "SIGNED_SET_MODE_V2",
     s.command_long_encode(1, 1, 176, 0, 1, 0, 0, 0, 0, 0, 0).pack(s),
 )
+show(
+    "TACK_EVENT_IN_IRONS_V2",
+    mav(1, 1).windward_tack_event_encode(
+        41500, 5.2, w.WINDWARD_TACK_EVENT_IN_IRONS, 0, b"BasicTack", 2, 1
+    ).pack(m),
+)
