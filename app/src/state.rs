@@ -580,14 +580,15 @@ impl App {
                     } else {
                         Level::Info
                     };
+                    let what = if e.procedure_name.is_empty() {
+                        // The whole manoeuvre (COMPLETED names no procedure).
+                        "manoeuvre".to_string()
+                    } else {
+                        e.procedure_name.clone()
+                    };
                     self.log(
                         level,
-                        format!(
-                            "tack: {} {} in {:.1} s",
-                            e.procedure_name,
-                            kind_name(e.kind),
-                            e.duration
-                        ),
+                        format!("tack: {what} {} in {:.1} s", kind_name(e.kind), e.duration),
                     );
                 }
                 self.history.push(rec);

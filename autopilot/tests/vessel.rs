@@ -253,3 +253,20 @@ fn a_tack_given_up_in_irons_goes_down_as_in_irons_not_as_a_timeout() {
     // Given up well before the cold-start timeout of 15 s.
     assert!(in_irons.iter().all(|d| *d < 15.0), "{kinds:?}");
 }
+
+#[test]
+fn the_hosted_simulator_sails_the_configured_selector() {
+    use autopilot::runtime::{SimHostOptions, host_vessel};
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets");
+    let opts = SimHostOptions {
+        scenario: root.join("scenarios/light-chop.toml"),
+        mission: root.join("missions/paper-trial.toml"),
+        config: root.join("boat.toml"),
+        seed: 1,
+        links: Vec::new(),
+    };
+    let (vessel, _) = host_vessel(&opts).expect("vessel");
+    // The default `aging`: before any success, half the mission's 30 s timeout (the paper's
+    // would be 30 s).
+    assert_eq!(vessel.helm().selector().timeout(), 15.0);
+}

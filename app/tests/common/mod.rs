@@ -159,7 +159,8 @@ pub fn tack_events() -> Vec<Message> {
         ev(91_000, "BasicTack", TackEventKind::Failed, 30.0, 1),
         ev(91_000, "TackSheetOut", TackEventKind::Started, 0.0, 2),
         ev(103_500, "TackSheetOut", TackEventKind::Succeeded, 12.5, 2),
-        ev(103_500, "TackSheetOut", TackEventKind::Completed, 42.5, 2),
+        // The boat names no procedure for the whole manoeuvre.
+        ev(103_500, "", TackEventKind::Completed, 42.5, 2),
     ]
 }
 

@@ -484,15 +484,21 @@ pub fn sim_vessel(
     Ok((vessel, SimBackend(sim)))
 }
 
-/// Starts a simulated boat in real time with its link (within a tokio runtime).
-pub async fn start_sim(opts: SimHostOptions) -> Result<SimHost, String> {
-    let (mut vessel, mut boat) = sim_vessel(
+/// The vessel and simulated boat [`start_sim`] sails: the selection strategy is the one the
+/// boat configuration names, as on the boat.
+pub fn host_vessel(opts: &SimHostOptions) -> Result<(Vessel, SimBackend), String> {
+    sim_vessel(
         &opts.scenario,
         &opts.mission,
         &opts.config,
         opts.seed,
-        "paper",
-    )?;
+        "config",
+    )
+}
+
+/// Starts a simulated boat in real time with its link (within a tokio runtime).
+pub async fn start_sim(opts: SimHostOptions) -> Result<SimHost, String> {
+    let (mut vessel, mut boat) = host_vessel(&opts)?;
     let (stop_link_tx, stop_link_rx) = oneshot::channel::<()>();
     let link_opts = LinkOptions {
         addresses: opts.links.clone(),
