@@ -455,9 +455,9 @@ fn validate_in_irons(p: &InIronsParams) -> Rule {
         p.speed_fraction,
     )?;
     check(
-        p.fall_back_deg > 0.0 && p.fall_back_deg < 100.0,
+        (15.0..100.0).contains(&p.fall_back_deg),
         &k("fall_back_deg"),
-        "must be within (0, 100) degrees",
+        "must be within [15, 100) degrees (the bow within 15 degrees of the wind is head to wind)",
         p.fall_back_deg,
     )?;
     check(p.dwell_s >= 0.0, &k("dwell_s"), "must be >= 0", p.dwell_s)?;
@@ -552,6 +552,11 @@ mod tests {
         );
         let e = err("[tack.in_irons]\nfall_back_deg = 120\n");
         assert!(e.contains("tack.in_irons.fall_back_deg"), "{e}");
+        let e = err("[tack.in_irons]\nfall_back_deg = 10\n");
+        assert!(
+            e.contains("tack.in_irons.fall_back_deg: must be within [15, 100)"),
+            "{e}"
+        );
         let e = err("[tack.aging]\nin_irons = \"yes\"\n");
         assert!(e.contains("in_irons") && e.contains("line 2"), "{e}");
     }

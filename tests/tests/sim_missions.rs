@@ -35,23 +35,38 @@ fn the_papers_mission_is_sailed_in_medium_flat() {
     assert_eq!(r.tack_orders.unfinished, 0);
 }
 
-/// Station keeping on the real physics, with the boat configuration's selector: the boat
-/// shuttles inside the 5 m circle, but a tack from a reach sometimes ends in irons and the boat
-/// drifts out until the helm falls back to a jibe; the GPS wanders by about 1.5 m too.
-/// Measured over 5 seeds (seed: share of the time inside 5 m, farthest): 0.69 / 8.8 m,
-/// 0.74 / 7.2 m, 0.82 / 7.6 m, 0.79 / 8.4 m, 0.75 / 8.2 m (the paper's selector: about the
-/// same share on average, 0.77, but up to 14.2 m away, waiting out its timeouts).
+/// Station keeping on the real physics: the boat shuttles inside the 5 m circle, but a tack
+/// from a reach sometimes ends in irons and the boat drifts out until the helm falls back; the
+/// GPS wanders by about 1.5 m too. Measured over 5 seeds (seed: share of the time inside 5 m,
+/// farthest) with the boat configuration's selector, which gives a stalled tack up and jibes:
+/// 0.69 / 8.8 m, 0.76 / 8.4 m, 0.82 / 7.6 m, 0.79 / 8.4 m, 0.75 / 8.2 m; with the paper's,
+/// which waits out its timeouts: 0.76 / 10.5 m, 0.81 / 10.4 m, 0.83 / 9.3 m, 0.82 / 10.3 m,
+/// 0.60 / 14.2 m.
 #[test]
 fn station_keeping_stays_inside_its_radius() {
     let s = setup("medium-flat", "station-keeping");
+    let configured = StrategyChoice::from_config(&s.boat);
+    for (strategy, farthest) in [(configured, 11.0), (StrategyChoice::Paper, 15.0)] {
+        let shares = station_keeping_shares(&s, &strategy, farthest);
+        let mean = shares.iter().sum::<f64>() / shares.len() as f64;
+        assert!(
+            mean > 0.7,
+            "{strategy:?}: inside the 5 m radius {mean:.2} of the time: {shares:?}"
+        );
+    }
+}
+
+/// Per seed (1 to 5), the share of the time inside 5 m of the station from 20 s to 290 s
+/// after reaching it, checking the boat never strays `farthest` m or more.
+fn station_keeping_shares(s: &sim::Setup, strategy: &StrategyChoice, farthest: f64) -> Vec<f64> {
     let station = s.mission.waypoint_local("S").expect("S");
     let mut shares = Vec::new();
     for seed in 1..=5 {
         let o = sim::SimOptions {
-            strategy: StrategyChoice::from_config(&s.boat),
+            strategy: strategy.clone(),
             ..opts(seed, 900.0)
         };
-        let mut sail = Sail::new(&s, &o).expect("sail");
+        let mut sail = Sail::new(s, &o).expect("sail");
         let mut arrived = None;
         let (mut inside, mut counted) = (0usize, 0usize);
         let mut max_out: f64 = 0.0;
@@ -78,15 +93,17 @@ fn station_keeping_stays_inside_its_radius() {
                 max_out = max_out.max(d);
             }
         }
-        assert!(arrived.is_some(), "seed {seed}: never reached the station");
-        assert!(max_out < 11.0, "seed {seed}: strayed {max_out:.1} m");
+        assert!(
+            arrived.is_some(),
+            "{strategy:?} seed {seed}: never reached the station"
+        );
+        assert!(
+            max_out < farthest,
+            "{strategy:?} seed {seed}: strayed {max_out:.1} m"
+        );
         shares.push(inside as f64 / counted as f64);
     }
-    let mean = shares.iter().sum::<f64>() / shares.len() as f64;
-    assert!(
-        mean > 0.7,
-        "inside the 5 m radius {mean:.2} of the time: {shares:?}"
-    );
+    shares
 }
 
 #[test]

@@ -359,7 +359,7 @@ impl Helm {
                     index: m.attempt.procedure,
                     duration: elapsed,
                     recorded,
-                    in_irons: verdict == Verdict::GiveUp,
+                    in_irons: verdict == Verdict::GiveUp && elapsed < timeout,
                 });
                 m.attempt = Attempt {
                     procedure: next,

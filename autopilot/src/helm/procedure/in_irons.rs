@@ -114,7 +114,8 @@ impl InIronsDetector {
     }
 
     /// The boat's speed when the change of tack was ordered: the stall speed becomes
-    /// `speed_fraction` of it. A speed that is not a finite positive number is ignored.
+    /// `speed_fraction` of it. A speed that is not a finite positive number clears it (the
+    /// absolute `speed_mps` applies again).
     pub fn set_reference_speed(&mut self, speed: f64) {
         self.reference_speed = (speed.is_finite() && speed > 0.0).then_some(speed);
     }
@@ -136,6 +137,9 @@ impl InIronsDetector {
 
     /// Feeds one step of the attempt; true once the boat has been stalled for the dwell time.
     pub fn update(&mut self, state: &ManoeuvreState) -> bool {
+        if !state.elapsed.is_finite() {
+            return false;
+        }
         if self.last.is_some_and(|t| state.elapsed < t) {
             // A new attempt (elapsed went back): start over.
             self.reset();
@@ -387,11 +391,27 @@ mod tests {
     }
 
     #[test]
-    fn a_jibe_through_downwind_never_counts_as_fallen_back() {
+    fn bearing_away_through_downwind_is_not_falling_back() {
         let mut d = InIronsDetector::new(InIronsParams::default());
-        for awa in [45.0, 90.0, 150.0, 179.0, -179.0, -150.0, -100.0, -60.0] {
-            assert!(!d.fell_back(&state(1.0, awa, 1.0)), "{awa}");
+        // Head to wind first (port tack sought: the old side is positive)...
+        assert!(!d.fell_back(&state(1.0, 5.0, 0.1)));
+        // ... then beyond 100 degrees on the old side and round through downwind: bearing
+        // away (a jibe out of irons), not falling back.
+        for awa in [120.0, 150.0, 179.0, -179.0, -150.0, -100.0, -60.0] {
+            assert!(!d.fell_back(&state(2.0, awa, 1.0)), "{awa}");
         }
+        // The limit is what tells them apart: 60 degrees on the old side is falling back.
+        assert!(d.fell_back(&state(3.0, 60.0, 1.0)));
+    }
+
+    #[test]
+    fn a_step_without_a_time_is_skipped() {
+        let mut d = InIronsDetector::new(timed());
+        assert!(!d.update(&state(f64::NAN, 10.0, 0.1)));
+        for t in steps(0.0, 7.0) {
+            d.update(&state(t, 10.0, 0.1));
+        }
+        assert!(d.update(&state(7.1, 10.0, 0.1)), "the stall is still seen");
     }
 
     #[test]

@@ -78,6 +78,7 @@ pub struct AgingSelector {
     explore_coef: f64,
     raise: f64,
     recent: VecDeque<f64>,
+    recent_tacks: VecDeque<f64>,
     order: Vec<usize>,
     weights: Vec<f64>,
     explored: Vec<bool>,
@@ -110,6 +111,7 @@ impl AgingSelector {
             explore_coef,
             raise: 1.0,
             recent: VecDeque::new(),
+            recent_tacks: VecDeque::new(),
             order: (0..count).collect(),
             weights: vec![0.0; count],
             explored: vec![false; count],
@@ -164,10 +166,11 @@ impl AgingSelector {
 
     /// Whether exploring each procedure could pay: not a procedure that spends a lead time
     /// before it turns (TackIncreaseAngleToWind's bearing away) when that lead plus the
-    /// quickest recent tack is no quicker than the best procedure's weight: it would have to
-    /// turn through more than a tack does, quicker than any tack did.
+    /// quickest recent tack (a procedure through the wind at once, its seconds) is no quicker
+    /// than the best procedure's weight (its cost): it would have to turn through more than a
+    /// tack does, quicker than any tack did.
     fn worth_exploring(&self) -> Vec<bool> {
-        let quickest = self.recent.iter().copied().reduce(f64::min);
+        let quickest = self.recent_tacks.iter().copied().reduce(f64::min);
         let recency = self.params.recency;
         let best = self
             .entries
@@ -216,8 +219,16 @@ impl AgingSelector {
             return k;
         }
         self.tried.fill(false);
-        (c + 1) % n
+        0
     }
+}
+
+/// Keeps the last [`RECENT_SUCCESSES`] durations.
+fn push_recent(recent: &mut VecDeque<f64>, duration_s: f64) {
+    if recent.len() == RECENT_SUCCESSES {
+        recent.pop_front();
+    }
+    recent.push_back(duration_s);
 }
 
 impl SelectionStrategy for AgingSelector {
@@ -239,6 +250,10 @@ impl SelectionStrategy for AgingSelector {
         self.tried.fill(false);
         self.failed_in_order = 0;
         self.order_speed = None;
+        if let Some(d) = &mut self.detector {
+            // Not the last order's speed.
+            d.set_reference_speed(f64::NAN);
+        }
         self.start(0);
         self.order[0]
     }
@@ -248,10 +263,11 @@ impl SelectionStrategy for AgingSelector {
             let cost = duration_s + self.params.distance_weight_s_per_m * self.distance.max(0.0);
             self.entries[p].record(cost, true);
             self.last_recorded[p] = self.orders;
-            if self.recent.len() == RECENT_SUCCESSES {
-                self.recent.pop_front();
+            push_recent(&mut self.recent, duration_s);
+            let t = self.traits[p];
+            if t.crossing == Crossing::HeadToWind && t.lead_time_s <= 0.0 {
+                push_recent(&mut self.recent_tacks, duration_s);
             }
-            self.recent.push_back(duration_s);
             self.raise = 1.0;
         }
         self.cursor = None;
@@ -297,6 +313,7 @@ impl SelectionStrategy for AgingSelector {
     fn reset_statistics(&mut self) {
         self.entries.fill(History::default());
         self.recent.clear();
+        self.recent_tacks.clear();
         self.raise = 1.0;
         self.cursor = None;
     }
@@ -309,18 +326,26 @@ impl SelectionStrategy for AgingSelector {
             // The first step of the order: the speed the boat had before the change of tack.
             self.order_speed = Some(state.speed);
         }
-        if self.traits[p].crossing != Crossing::HeadToWind {
+        let t = self.traits[p];
+        if t.crossing != Crossing::HeadToWind {
             // A jibe cannot stall head to wind; the recovery handles a stall itself.
+            return Verdict::Continue;
+        }
+        if state.elapsed < t.lead_time_s {
+            // Bearing away before the tack (TackIncreaseAngleToWind): not a tack yet.
             return Verdict::Continue;
         }
         let Some(d) = &mut self.detector else {
             return Verdict::Continue;
         };
-        if let Some(v) = self.order_speed {
-            d.set_reference_speed(v);
-        }
-        let stalled = d.update(state);
-        let fell_back = d.fell_back(state);
+        d.set_reference_speed(self.order_speed.unwrap_or(f64::NAN));
+        // Watched as a tack from the end of its lead time.
+        let tack = ManoeuvreState {
+            elapsed: state.elapsed - t.lead_time_s,
+            ..*state
+        };
+        let stalled = d.update(&tack);
+        let fell_back = d.fell_back(&tack);
         if stalled || fell_back {
             self.stalled = true;
             Verdict::GiveUp
@@ -563,5 +588,54 @@ mod tests {
         }
         assert_eq!(firsts, vec![0, 0, 0, 1]);
         assert!(s.ranking()[0].explored);
+    }
+
+    #[test]
+    fn bearing_away_first_is_not_taken_for_falling_back() {
+        let bear_away_first = Traits {
+            crossing: Crossing::HeadToWind,
+            lead_time_s: 4.0,
+        };
+        let mut s = watched(&[bear_away_first, JIBE]);
+        let mut rng = Scripted::new(vec![0.9]);
+        assert_eq!(s.begin_order(&mut rng), 0);
+        // Handed a boat head to wind, it bears away to 80 degrees on the old side for its
+        // 4 s: that is the procedure, not a fall-back.
+        for i in 0..40 {
+            let t = 0.1 * f64::from(i);
+            let awa = (5.0 + 20.0 * t).min(80.0);
+            assert_eq!(s.observe(&at(t, awa, 0.6)), Verdict::Continue, "at {t} s");
+        }
+        // Its tack then comes head to wind and falls back: that is seen.
+        let mut verdicts = Vec::new();
+        for (i, awa) in [40.0, 10.0, 5.0, 20.0, 35.0].into_iter().enumerate() {
+            verdicts.push(s.observe(&at(4.0 + f64::from(i as u8), awa, 0.6)));
+        }
+        assert_eq!(verdicts.last(), Some(&Verdict::GiveUp), "{verdicts:?}");
+    }
+
+    #[test]
+    fn the_stall_speed_is_not_carried_over_from_the_last_order() {
+        let mut s = watched(&TACKS_AND_JIBE);
+        let mut rng = Scripted::new(vec![0.9]);
+        s.begin_order(&mut rng);
+        // An order given at 4 m/s: 1 m/s would be a stall.
+        assert_eq!(s.observe(&at(0.0, 40.0, 4.0)), Verdict::Continue);
+        s.record_success(3.0);
+        // The next order is given at 0.4 m/s, with no reading at its first step: 0.2 m/s
+        // through the wind is this light-air tack's pace, not a stall.
+        s.begin_order(&mut rng);
+        for i in 0..150 {
+            let speed = match i {
+                0 => f64::NAN,
+                1 => 0.4,
+                _ => 0.2,
+            };
+            assert_eq!(
+                s.observe(&at(0.1 * f64::from(i), 10.0, speed)),
+                Verdict::Continue,
+                "step {i}"
+            );
+        }
     }
 }
