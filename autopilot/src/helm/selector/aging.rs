@@ -28,6 +28,7 @@
 //!   stall is recorded the same); an untried procedure keeps the paper's exploration
 //!   (`explore_coef / number_untried`).
 
+use super::history::{restore_into, state_of};
 use super::paper::{algorithm1_order, ranking_of};
 use super::{History, RankedEntry, SelectionStrategy, UnitRandom, Verdict};
 use crate::helm::procedure::{Crossing, InIronsDetector, InIronsParams, ManoeuvreState, Traits};
@@ -361,7 +362,7 @@ impl SelectionStrategy for AgingSelector {
     }
 
     fn procedure_state(&self, procedure: usize) -> Option<serde_json::Value> {
-        self.entries.get(procedure)?.to_state()
+        state_of(&self.entries, procedure)
     }
 
     fn restore_procedure(
@@ -369,12 +370,7 @@ impl SelectionStrategy for AgingSelector {
         procedure: usize,
         state: &serde_json::Value,
     ) -> Result<(), String> {
-        let h = History::from_state(state)?;
-        let slot = self
-            .entries
-            .get_mut(procedure)
-            .ok_or_else(|| format!("no procedure {procedure}"))?;
-        *slot = h;
+        restore_into(&mut self.entries, procedure, state)?;
         if let Some(last) = self.last_recorded.get_mut(procedure) {
             *last = self.orders;
         }

@@ -1,5 +1,6 @@
 //! A strategy that always tries one procedure: the yardstick each procedure is measured by.
 
+use super::history::{restore_into, state_of};
 use super::{History, RankedEntry, SelectionStrategy, UnitRandom};
 
 /// Always tries the same procedure, and tries it again after a timeout.
@@ -69,7 +70,7 @@ impl SelectionStrategy for FixedSelector {
     }
 
     fn procedure_state(&self, procedure: usize) -> Option<serde_json::Value> {
-        self.entries.get(procedure)?.to_state()
+        state_of(&self.entries, procedure)
     }
 
     fn restore_procedure(
@@ -77,13 +78,7 @@ impl SelectionStrategy for FixedSelector {
         procedure: usize,
         state: &serde_json::Value,
     ) -> Result<(), String> {
-        let h = History::from_state(state)?;
-        let e = self
-            .entries
-            .get_mut(procedure)
-            .ok_or_else(|| format!("no procedure {procedure}"))?;
-        *e = h;
-        Ok(())
+        restore_into(&mut self.entries, procedure, state)
     }
 }
 

@@ -18,6 +18,27 @@ pub struct History {
     pub failures: u32,
 }
 
+/// The persisted form of procedure `procedure`'s record, for the strategies that keep one
+/// [`History`] per procedure.
+pub fn state_of(entries: &[History], procedure: usize) -> Option<serde_json::Value> {
+    entries.get(procedure)?.to_state()
+}
+
+/// Restores procedure `procedure`'s record from its persisted form; a malformed state or an
+/// unknown procedure is refused and changes nothing.
+pub fn restore_into(
+    entries: &mut [History],
+    procedure: usize,
+    state: &serde_json::Value,
+) -> Result<(), String> {
+    let h = History::from_state(state)?;
+    let slot = entries
+        .get_mut(procedure)
+        .ok_or_else(|| format!("no procedure {procedure}"))?;
+    *slot = h;
+    Ok(())
+}
+
 impl History {
     /// Records one attempt: its value, and whether it succeeded.
     pub fn record(&mut self, value: f64, success: bool) {

@@ -11,6 +11,7 @@
 //! A success records the time it took, a timeout records `1.5 * timeout` and moves on to the
 //! next entry, after the last the first again. An attempt cut off is not recorded.
 
+use super::history::{restore_into, state_of};
 use super::{History, RankedEntry, SelectionStrategy, UnitRandom};
 
 /// How many times each entry remembers.
@@ -206,7 +207,7 @@ impl SelectionStrategy for PaperSelector {
     }
 
     fn procedure_state(&self, procedure: usize) -> Option<serde_json::Value> {
-        self.entries.get(procedure)?.to_state()
+        state_of(&self.entries, procedure)
     }
 
     fn restore_procedure(
@@ -214,13 +215,7 @@ impl SelectionStrategy for PaperSelector {
         procedure: usize,
         state: &serde_json::Value,
     ) -> Result<(), String> {
-        let h = History::from_state(state)?;
-        let e = self
-            .entries
-            .get_mut(procedure)
-            .ok_or_else(|| format!("no procedure {procedure}"))?;
-        *e = h;
-        Ok(())
+        restore_into(&mut self.entries, procedure, state)
     }
 }
 
