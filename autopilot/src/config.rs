@@ -520,43 +520,54 @@ mod tests {
             e.starts_with("boat.toml: tack.exploration: must be within [0, 1]"),
             "{e}"
         );
-        let e = err("[tack]\ntimeout_s = 0\n");
-        assert!(e.contains("tack.timeout_s: must be a positive"), "{e}");
-        let e = err("[tack]\nprocedures = []\n");
-        assert!(e.contains("tack.procedures: must name at least one"), "{e}");
-        let e = err("[tack]\nprocedures = [\"BasicTack\", \"Roll\"]\n");
-        assert!(
-            e.contains("tack.procedures[1]: unknown procedure \"Roll\""),
-            "{e}"
-        );
-        let e = err("[tack]\nprocedures = [\"BasicTack\", \"BasicTack\"]\n");
-        assert!(e.contains("tack.procedures[1]: duplicate"), "{e}");
-        let e = err("[sail]\ntable = [[0, 0], [90, 0.5], [80, 0.6]]\n");
-        assert!(
-            e.contains("sail.table: point 2: angle 80 must be greater"),
-            "{e}"
-        );
-        let e = err("[sail]\ntable = [[0, 0], [90, 1.2]]\n");
-        assert!(
-            e.contains("sail.table: point 1: sheet 1.2 must be within [0, 1]"),
-            "{e}"
-        );
-        let e = err("[helm.pid]\nkp = nan\n");
-        assert!(e.contains("helm.pid.kp: must be a finite number"), "{e}");
-        let e = err("[helm.pid]\nkd = inf\n");
-        assert!(e.contains("helm.pid.kd"), "{e}");
-        let e = err("[tack.in_irons]\nspeed_fraction = 0\n");
-        assert!(
-            e.contains("tack.in_irons.speed_fraction: must be within (0, 1]"),
-            "{e}"
-        );
-        let e = err("[tack.in_irons]\nfall_back_deg = 120\n");
-        assert!(e.contains("tack.in_irons.fall_back_deg"), "{e}");
-        let e = err("[tack.in_irons]\nfall_back_deg = 10\n");
-        assert!(
-            e.contains("tack.in_irons.fall_back_deg: must be within [15, 100)"),
-            "{e}"
-        );
+        // Each bad file, and what its error must say.
+        let cases = [
+            (
+                "[tack]\ntimeout_s = 0\n",
+                "tack.timeout_s: must be a positive",
+            ),
+            (
+                "[tack]\nprocedures = []\n",
+                "tack.procedures: must name at least one",
+            ),
+            (
+                "[tack]\nprocedures = [\"BasicTack\", \"Roll\"]\n",
+                "tack.procedures[1]: unknown procedure \"Roll\"",
+            ),
+            (
+                "[tack]\nprocedures = [\"BasicTack\", \"BasicTack\"]\n",
+                "tack.procedures[1]: duplicate",
+            ),
+            (
+                "[sail]\ntable = [[0, 0], [90, 0.5], [80, 0.6]]\n",
+                "sail.table: point 2: angle 80 must be greater",
+            ),
+            (
+                "[sail]\ntable = [[0, 0], [90, 1.2]]\n",
+                "sail.table: point 1: sheet 1.2 must be within [0, 1]",
+            ),
+            (
+                "[helm.pid]\nkp = nan\n",
+                "helm.pid.kp: must be a finite number",
+            ),
+            ("[helm.pid]\nkd = inf\n", "helm.pid.kd"),
+            (
+                "[tack.in_irons]\nspeed_fraction = 0\n",
+                "tack.in_irons.speed_fraction: must be within (0, 1]",
+            ),
+            (
+                "[tack.in_irons]\nfall_back_deg = 120\n",
+                "tack.in_irons.fall_back_deg",
+            ),
+            (
+                "[tack.in_irons]\nfall_back_deg = 10\n",
+                "tack.in_irons.fall_back_deg: must be within [15, 100)",
+            ),
+        ];
+        for (text, says) in cases {
+            let e = err(text);
+            assert!(e.contains(says), "{text:?}: {e}");
+        }
         let e = err("[tack.aging]\nin_irons = \"yes\"\n");
         assert!(e.contains("in_irons") && e.contains("line 2"), "{e}");
     }

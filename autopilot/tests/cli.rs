@@ -12,9 +12,20 @@ fn autopilot(args: &[&str]) -> std::process::Output {
         .expect("run autopilot")
 }
 
+/// Runs `autopilot` and checks it succeeded (its standard error says why not).
+fn autopilot_ok(args: &[&str]) -> std::process::Output {
+    let out = autopilot(args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
 #[test]
 fn sim_json_follows_its_schema() {
-    let out = autopilot(&[
+    let out = autopilot_ok(&[
         "sim",
         "--scenario",
         "assets/scenarios/medium-flat.toml",
@@ -26,11 +37,6 @@ fn sim_json_follows_its_schema() {
         "3",
         "--json",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON document");
     assert_eq!(v["schema"], "windward.sim/1");
     assert_eq!(v["scenario"], "medium-flat");
@@ -52,7 +58,7 @@ fn sim_json_follows_its_schema() {
 
 #[test]
 fn sim_summary_names_the_procedures() {
-    let out = autopilot(&[
+    let out = autopilot_ok(&[
         "sim",
         "--scenario",
         "assets/scenarios/light-chop.toml",
@@ -61,7 +67,6 @@ fn sim_summary_names_the_procedures() {
         "--duration",
         "200",
     ]);
-    assert!(out.status.success());
     let text = String::from_utf8_lossy(&out.stdout);
     for name in [
         "BasicTack",
@@ -76,7 +81,7 @@ fn sim_summary_names_the_procedures() {
 
 #[test]
 fn eval_json_compares_every_strategy_with_intervals() {
-    let out = autopilot(&[
+    let out = autopilot_ok(&[
         "eval",
         "--seeds",
         "3",
@@ -86,11 +91,6 @@ fn eval_json_compares_every_strategy_with_intervals() {
         "2",
         "--json",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     assert_eq!(v["schema"], "windward.eval/1");
     let scenarios = v["scenarios"].as_array().expect("scenarios");
@@ -101,6 +101,7 @@ fn eval_json_compares_every_strategy_with_intervals() {
         assert_eq!(names.first(), Some(&"paper"));
         assert_eq!(names.last(), Some(&"oracle"));
         for want in [
+            "aging",
             "adaptive",
             "fixed:BasicTack",
             "fixed:BasicJibe",

@@ -45,3 +45,30 @@ fn another_seed_another_run() {
     let b = run("light-chop", 2);
     assert_ne!(a.last().map(|x| x.0.x), b.last().map(|x| x.0.x));
 }
+
+/// FNV-1a, 64 bits: a fingerprint of a run's exact text.
+fn fingerprint(text: &str) -> u64 {
+    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// What the simulator produces is pinned, not only repeatable: a refactor of the physics or the
+/// sensors that changes one bit of a run fails here. A deliberate change of the model updates
+/// these fingerprints (print them with `--nocapture`) and the figures measured with it.
+/// x86-64 only: another target's libm may round a last bit differently.
+#[cfg(target_arch = "x86_64")]
+#[test]
+fn runs_match_their_recorded_fingerprints() {
+    let recorded = [
+        ("light-chop", 0xe36f_e128_0b53_093a),
+        ("shifty", 0x18f6_550b_292a_25a9),
+        ("dying-breeze", 0x7fa5_289b_a765_ff00),
+    ];
+    let mut now = Vec::new();
+    for (name, _) in recorded {
+        now.push((name, fingerprint(&bits(&run(name, 42)))));
+    }
+    println!("{now:#x?}");
+    assert_eq!(now, recorded);
+}

@@ -221,3 +221,35 @@ fn scripted_sensor_faults_are_reported_and_the_boat_stays_safe() {
     assert!(max_dist < 80.0, "wandered {max_dist:.0} m from the course");
     assert!(marks_after > 0, "no mark reached after the faults cleared");
 }
+
+/// FNV-1a, 64 bits: a fingerprint of a report's exact text.
+fn fingerprint(text: &str) -> u64 {
+    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// The whole loop's results are pinned, not only repeatable: a refactor of the autopilot that
+/// changes one decision fails here. A deliberate change updates the fingerprints (printed with
+/// `--nocapture`) and the figures measured with it. x86-64 only (another libm may round a last
+/// bit differently).
+#[cfg(target_arch = "x86_64")]
+#[test]
+fn reports_match_their_recorded_fingerprints() {
+    let s = setup("light-chop", "paper-trial");
+    let recorded = [
+        ("paper", 0xf5cb_0c01_95a1_9ebc),
+        ("config", 0x4f3b_d2b4_f03b_e21b),
+    ];
+    let mut now = Vec::new();
+    for (name, _) in recorded {
+        let o = sim::SimOptions {
+            strategy: StrategyChoice::parse(name, &s.boat).expect("strategy"),
+            ..opts(7, 600.0)
+        };
+        let r = sim::run(&s, &o).expect("run");
+        now.push((name, fingerprint(&serde_json::to_string(&r).expect("json"))));
+    }
+    println!("{now:#x?}");
+    assert_eq!(now, recorded);
+}

@@ -324,13 +324,7 @@ impl Helm {
                 .progress
                 .step(input.time, input.heading, input.speed);
             self.phase = Phase::Manoeuvring(m);
-            let verdict = self.selector.observe(&ManoeuvreState {
-                heading: input.heading,
-                apparent_wind_angle: input.apparent_wind_angle,
-                speed: input.speed,
-                elapsed,
-                to,
-            });
+            let verdict = self.selector.observe(&manoeuvre_state(input, elapsed, to));
             let timeout = self.selector.timeout();
             if self.window.is_complete(input.apparent_wind_angle, to) && elapsed <= timeout {
                 self.selector
@@ -364,12 +358,7 @@ impl Helm {
                 m.attempt = Attempt {
                     procedure: next,
                     started: input.time,
-                    progress: Progress::new(
-                        input.time,
-                        input.heading,
-                        input.apparent_wind_angle,
-                        self.vmg.map(|(v, _)| v).unwrap_or(0.0),
-                    ),
+                    progress: self.progress(input),
                 };
                 self.phase = Phase::Manoeuvring(m);
                 self.start_attempt(input.time, next, events);
@@ -378,13 +367,7 @@ impl Helm {
 
         match self.phase {
             Phase::Manoeuvring(m) => {
-                let state = ManoeuvreState {
-                    heading: input.heading,
-                    apparent_wind_angle: input.apparent_wind_angle,
-                    speed: input.speed,
-                    elapsed: input.time - m.attempt.started,
-                    to,
-                };
+                let state = manoeuvre_state(input, input.time - m.attempt.started, to);
                 SteerDemand::from(self.procedures[m.attempt.procedure].step(&state))
             }
             // On the new tack, close hauled until the navigation gives a heading.
@@ -495,6 +478,17 @@ enum SteerTarget {
     Heading(f64),
     WindAngle(f64),
     Rudder(f64),
+}
+
+/// What the procedure and the strategy see of this step of an attempt `elapsed` s old.
+fn manoeuvre_state(input: &HelmInput, elapsed: f64, to: Tack) -> ManoeuvreState {
+    ManoeuvreState {
+        heading: input.heading,
+        apparent_wind_angle: input.apparent_wind_angle,
+        speed: input.speed,
+        elapsed,
+        to,
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
