@@ -81,7 +81,10 @@ fn stuck_vane_keeps_talking_with_a_frozen_angle() {
     assert_eq!(a.apparent_wind_angle, b.apparent_wind_angle);
     assert!(b.time > a.time + 4.0);
     let truth = sim.truth().apparent_wind.angle;
-    assert!((truth - b.apparent_wind_angle).abs() > 20.0, "{truth}");
+    assert!(
+        sailing::signed_difference(truth, b.apparent_wind_angle).abs() > 20.0,
+        "{truth}"
+    );
     run_to(&mut sim, 31.0);
     let c = sim.readings().vane.expect("vane");
     assert!(

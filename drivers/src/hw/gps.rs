@@ -182,11 +182,6 @@ pub struct FixAssembler {
     utc: Option<UtcTime>,
 }
 
-fn wrap360(deg: f64) -> f64 {
-    let d = deg.rem_euclid(360.0);
-    if d >= 360.0 { 0.0 } else { d }
-}
-
 impl FixAssembler {
     /// Speed and course older than this, s, are not attached to a fix.
     pub const MOTION_MAX_AGE: f64 = 1.0;
@@ -265,7 +260,8 @@ impl FixAssembler {
                         .map(|k| k * KNOT)
                         .or(v.speed_kmh.map(|k| k / 3.6));
                     if let Some(sog) = speed {
-                        self.motion = Some((now, sog, wrap360(v.course_true.unwrap_or(0.0))));
+                        self.motion =
+                            Some((now, sog, sailing::wrap_360(v.course_true.unwrap_or(0.0))));
                     }
                 }
                 None
@@ -278,7 +274,11 @@ impl FixAssembler {
                     self.date = r.date;
                 }
                 if let (true, Some(k)) = (r.valid && r.mode != Some('N'), r.speed_knots) {
-                    self.motion = Some((now, k * KNOT, wrap360(r.course_true.unwrap_or(0.0))));
+                    self.motion = Some((
+                        now,
+                        k * KNOT,
+                        sailing::wrap_360(r.course_true.unwrap_or(0.0)),
+                    ));
                 }
                 let gga_fresh = self.last_gga.is_some_and(|t| now - t <= Self::GGA_MAX_AGE);
                 if gga_fresh {

@@ -73,7 +73,9 @@ impl Default for VaneCalibration {
     }
 }
 
-/// Wraps an angle to `(-180, 180]`.
+/// Wraps an angle to `(-180, 180]`. Not `sailing::wrap_180`: this one rounds a wind from
+/// right astern to 180 where that one may give -179.99999999999997, and the vane's calibration
+/// is written (and tested) against it.
 pub fn wrap180(deg: f64) -> f64 {
     let d = (deg + 180.0).rem_euclid(360.0) - 180.0;
     if d <= -180.0 { d + 360.0 } else { d }

@@ -281,8 +281,7 @@ impl CoordinateFrame {
             Self::Ned => yaw_deg,
             Self::Nwu => -yaw_deg,
         };
-        let h = h.rem_euclid(360.0);
-        if h >= 360.0 { 0.0 } else { h }
+        sailing::wrap_360(h)
     }
 
     /// The clockwise-positive rate of turn, deg/s, of a gyroscope z value in rad/s.

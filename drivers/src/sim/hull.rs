@@ -209,8 +209,6 @@ pub struct FlowReport {
     pub apparent_wind_speed: f64,
     /// Sail angle of attack, deg (0 when luffing).
     pub sail_angle_of_attack: f64,
-    /// Sail force along the bow, N.
-    pub sail_drive: f64,
     /// Inflow speed at the rudder, m/s.
     pub rudder_inflow: f64,
     /// Rudder angle of attack, deg.
@@ -286,17 +284,17 @@ impl HullParams {
         let cos_heel = s.heel.cos();
 
         // Waves at the keel, at the bow and at the stern (where the rudder is too).
-        let (fe, fnn) = (sin_h, cos_h);
         let hl = self.hull_half_length;
         let [orb_keel] = waves.orbital_velocities(
-            s.x + fe * self.keel_x,
-            s.y + fnn * self.keel_x,
+            s.x + sin_h * self.keel_x,
+            s.y + cos_h * self.keel_x,
             &[self.keel_depth],
         );
-        let [orb_bow] = waves.orbital_velocities(s.x + fe * hl, s.y + fnn * hl, &[self.hull_depth]);
+        let [orb_bow] =
+            waves.orbital_velocities(s.x + sin_h * hl, s.y + cos_h * hl, &[self.hull_depth]);
         let [orb_stern, orb_rudder] = waves.orbital_velocities(
-            s.x - fe * hl,
-            s.y - fnn * hl,
+            s.x - sin_h * hl,
+            s.y - cos_h * hl,
             &[self.hull_depth, self.rudder_depth],
         );
         let body = |o: OrbitalVelocity| to_body(o.east, o.north, sin_h, cos_h);
@@ -402,16 +400,14 @@ impl HullParams {
         let heel_eq = (sy * self.sail_height / (self.mass * G * self.righting_arm)).atan();
         s.heel += (heel_eq - s.heel) * (dt / self.heel_time_constant).min(1.0);
 
-        let (sin_h2, cos_h2) = (sin_h, cos_h);
-        s.x += (s.u * sin_h2 + s.v * cos_h2) * dt;
-        s.y += (s.u * cos_h2 - s.v * sin_h2) * dt;
+        s.x += (s.u * sin_h + s.v * cos_h) * dt;
+        s.y += (s.u * cos_h - s.v * sin_h) * dt;
         s.heading = (s.heading + s.r * dt).rem_euclid(std::f64::consts::TAU);
 
         FlowReport {
             apparent_wind_angle: awa.to_degrees(),
             apparent_wind_speed: aws,
             sail_angle_of_attack: aoa,
-            sail_drive: sx,
             rudder_inflow: rudder[2],
             rudder_angle_of_attack: rudder[3].to_degrees(),
         }

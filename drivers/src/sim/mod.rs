@@ -283,7 +283,8 @@ impl Simulator {
         self.wind = self.weather.update(t);
         self.waves.advance(t, dt);
         let air = self.wind.air_velocity();
-        self.flow = self.params.step(
+        let before = self.state;
+        let flow = self.params.step(
             &mut self.state,
             controls,
             self.sail_area,
@@ -291,13 +292,19 @@ impl Simulator {
             &self.waves,
             dt,
         );
-        if !self.state_is_finite() {
-            // Never expected (the strong-wind test guards it); stop the boat rather than feed
-            // NaN to the autopilot.
-            self.state.u = 0.0;
-            self.state.v = 0.0;
-            self.state.r = 0.0;
-            self.state.heel = 0.0;
+        if self.state_is_finite() {
+            self.flow = flow;
+        } else {
+            // Never expected (the strong-wind test guards it); a step that went non-finite
+            // made the position and heading NaN too: keep where the boat was, stopped, and the
+            // last flow, rather than feed NaN to the autopilot.
+            self.state = HullState {
+                u: 0.0,
+                v: 0.0,
+                r: 0.0,
+                heel: 0.0,
+                ..before
+            };
         }
         let servo_motion = (
             (self.rudder.position - rudder_before).abs() / dt,

@@ -403,7 +403,11 @@ pub struct Fault {
 impl Fault {
     /// Whether the fault is active at `t`.
     pub fn active(&self, t: f64) -> bool {
-        t >= self.start && self.end.is_none_or(|e| t < e)
+        Interval {
+            start: self.start,
+            end: self.end,
+        }
+        .contains(t)
     }
 }
 

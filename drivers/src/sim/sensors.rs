@@ -44,7 +44,7 @@ impl Schedule {
     /// Whether a sample is due at `t` (at most one per call; catches up without bursts).
     fn due(&mut self, t: f64) -> bool {
         // A small tolerance so that a 0.2 s period lands on the 0.2 s physics step.
-        if t + 1e-9 >= self.next as f64 * self.period {
+        if self.is_due(t) {
             self.next = ((t + 1e-9) / self.period).floor() as u64 + 1;
             true
         } else {

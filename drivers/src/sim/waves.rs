@@ -40,8 +40,6 @@ pub struct Waves {
     components: Vec<Component>,
     height: Schedule,
     period: Schedule,
-    /// Mean direction the waves come from, compass degrees.
-    from: f64,
     amplitude: f64,
     omega: f64,
     /// Unit vector of the mean travel (east, north).
@@ -106,7 +104,6 @@ impl Waves {
             components,
             height,
             period,
-            from,
             amplitude: 0.0,
             omega: 0.0,
             travel: (towards.sin(), towards.cos()),
@@ -171,16 +168,6 @@ impl Waves {
     /// The significant height now, m.
     pub fn height(&self) -> f64 {
         self.amplitude * 4.0 * (self.components.len() as f64 / 2.0).sqrt()
-    }
-
-    /// The peak period now, s.
-    pub fn period(&self) -> f64 {
-        std::f64::consts::TAU / self.omega
-    }
-
-    /// Mean direction the waves come from, compass degrees.
-    pub fn from_direction(&self) -> f64 {
-        self.from
     }
 
     /// Horizontal orbital velocity at `(x, y)` (m east, north) and `depth` m below the surface.
