@@ -152,7 +152,6 @@ pub fn main() -> Result<(), String> {
                 seed,
                 duration: duration.unwrap_or(setup.scenario.duration),
                 control_hz,
-                realtime,
                 strategy,
                 progress: !json,
             };

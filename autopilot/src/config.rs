@@ -222,6 +222,19 @@ impl BoatConfig {
                 ),
             )?;
         }
+        // The navigation sails close hauled at this angle too: its rule, said here with the
+        // key, rather than later by the navigator with none.
+        let nav = crate::navigation::steering::NavConfig {
+            beating_angle: h.beating_angle_deg,
+            ..Default::default()
+        };
+        if let Some((_, why)) = nav
+            .problems()
+            .into_iter()
+            .find(|(f, _)| *f == "beating_angle")
+        {
+            bad("helm.beating_angle_deg", format!("navigation: {why}"))?;
+        }
         if h.completion_max_deg > 180.0 {
             bad(
                 "helm.completion_max_deg",
@@ -562,6 +575,10 @@ mod tests {
             (
                 "[tack.in_irons]\nfall_back_deg = 10\n",
                 "tack.in_irons.fall_back_deg: must be within [15, 100)",
+            ),
+            (
+                "[helm]\nbeating_angle_deg = 15\n",
+                "helm.beating_angle_deg: navigation: 15 is not within (20, 90) degrees",
             ),
         ];
         for (text, says) in cases {

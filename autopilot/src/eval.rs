@@ -102,14 +102,9 @@ pub struct EvalResults {
     pub scenarios: Vec<ScenarioResult>,
 }
 
-/// The figures of one sail's report. An order still under way at the end counts (with the time
-/// it had run, a lower bound) once it has run longer than the timeout, so that a strategy
+/// The orders of a report that count. An order still under way at the end counts (with the
+/// time it had run, a lower bound) once it has run longer than the timeout, so that a strategy
 /// stuck on a hopeless manoeuvre is not flattered by leaving it unfinished.
-pub fn figures(report: &sim::SimReport, timeout: f64) -> RunFigures {
-    figures_of(&counted_orders(&report.orders, timeout))
-}
-
-/// The orders of a report that count (see [`figures`]).
 pub fn counted_orders(orders: &[sim::TackOrderRecord], timeout: f64) -> Vec<sim::TackOrderRecord> {
     orders
         .iter()

@@ -44,25 +44,11 @@ pub enum Affects {
     Modes,
 }
 
-/// How a ground station's RC override maps onto the servos (the channels are the link's
-/// settings, fixed at start: `[link]` of the run configuration).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct RcMapping {
-    /// RC channel (1-18) carrying the rudder: 1000 us full port, 1500 centre, 2000 full starboard.
-    pub rudder_channel: u8,
-    /// RC channel (1-18) carrying the sheet: 1000 us fully in, 2000 us fully out.
-    pub sheet_channel: u8,
-}
-
-impl Default for RcMapping {
-    fn default() -> Self {
-        Self {
-            rudder_channel: 1,
-            sheet_channel: 3,
-        }
-    }
-}
+/// How a ground station's RC override pulses map onto the servos: rudder 1000 us full port,
+/// 1500 centre, 2000 full starboard; sheet 1000 us fully in, 2000 us fully out. (Which channels
+/// carry them is the link's setting, `[link]` of the run configuration.)
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RcMapping;
 
 impl RcMapping {
     /// Rudder degrees for a pulse, within `±limit`.
@@ -239,8 +225,6 @@ pub struct Params {
     pub boat: BoatConfig,
     /// The mode settings.
     pub modes: ModeConfig,
-    /// The RC override mapping.
-    pub rc: RcMapping,
 }
 
 /// A refused value.
@@ -268,11 +252,6 @@ impl Params {
     /// The description of a parameter.
     pub fn spec(name: &str) -> Option<&'static ParamSpec> {
         SPECS.iter().find(|s| s.name == name)
-    }
-
-    /// The index of a parameter.
-    pub fn index_of(name: &str) -> Option<usize> {
-        SPECS.iter().position(|s| s.name == name)
     }
 
     /// The value of a parameter.
@@ -436,7 +415,6 @@ mod tests {
         Params {
             boat: BoatConfig::default(),
             modes: ModeConfig::default(),
-            rc: RcMapping::default(),
         }
     }
 

@@ -82,7 +82,6 @@ pub struct Vessel {
     params: Params,
     mission: Mission,
     strategy: StrategyChoice,
-    seed: u64,
     now: f64,
     last_gcs: Option<f64>,
     requested: Option<VehicleMode>,
@@ -106,11 +105,9 @@ impl Vessel {
             params: Params {
                 boat: config,
                 modes,
-                rc: RcMapping::default(),
             },
             mission,
             strategy,
-            seed,
             now: 0.0,
             last_gcs: None,
             requested: None,
@@ -235,24 +232,14 @@ impl Vessel {
         Ok(())
     }
 
-    /// Rebuilds the autopilot core from the parameters. The navigation restarts where it was
-    /// (same task index); the selector takes the new settings and keeps what it learned of
-    /// the procedures that remain in the list.
+    /// Gives the autopilot core the changed parameters: a new helm whose selector takes the
+    /// new settings and keeps what it learned of the procedures that remain in the list; the
+    /// navigation goes on with the task under way.
     fn rebuild_pilot(&mut self) -> Result<(), String> {
         let learned = self.statistics();
         let config = &self.params.boat;
-        let task = self.pilot.navigator().task_index();
-        let mut pilot = Autopilot::new(
-            config,
-            &self.mission,
-            self.strategy.build(config),
-            self.seed,
-        )?;
-        pilot
-            .navigator_mut()
-            .jump_to(task)
-            .map_err(|e| e.to_string())?;
-        self.pilot = pilot;
+        self.pilot
+            .reconfigure(config, &self.mission, self.strategy.build(config))?;
         self.restore_statistics(&learned);
         Ok(())
     }

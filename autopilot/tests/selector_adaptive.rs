@@ -182,9 +182,7 @@ fn in_irons_is_detected_and_recovered_from_on_the_simulated_boat() {
             let out = sail.step();
             for e in &out.helm_events {
                 match e {
-                    HelmEvent::AttemptFailed { duration, .. } if *duration < 10.0 => {
-                        early += 1;
-                    }
+                    HelmEvent::AttemptFailed { in_irons: true, .. } => early += 1,
                     HelmEvent::AttemptStarted { procedure, .. } => {
                         recovering = *procedure == "InIronsRecovery";
                     }

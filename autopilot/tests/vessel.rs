@@ -270,3 +270,33 @@ fn the_hosted_simulator_sails_the_configured_selector() {
     // would be 30 s).
     assert_eq!(vessel.helm().selector().timeout(), 15.0);
 }
+
+#[test]
+fn a_helm_parameter_set_while_sailing_does_not_restart_the_navigation() {
+    let mut rig = Rig::new();
+    rig.run(60.0);
+    let task = rig.vessel.pilot().navigator().task_index();
+    assert_eq!(
+        rig.vessel.command(GroundCommand::SetParam {
+            name: "HELM_KP".into(),
+            value: 0.6
+        }),
+        CommandOutcome::Accepted
+    );
+    let step = rig.step();
+    // The task under way goes on (no task started again, no jump), and the planning wind is
+    // still known: nothing waits for a warm-up.
+    assert!(
+        !step
+            .pilot
+            .nav
+            .events
+            .iter()
+            .any(|e| matches!(e, NavEvent::TaskStarted { .. } | NavEvent::Jumped { .. })),
+        "{:?}",
+        step.pilot.nav.events
+    );
+    assert_eq!(rig.vessel.pilot().navigator().task_index(), task);
+    assert!(step.pilot.wind.is_some(), "the planning wind was forgotten");
+    assert_eq!(rig.vessel.params().get("HELM_KP"), Some(0.6));
+}

@@ -153,20 +153,26 @@ pub struct Navigator {
     queued: Vec<NavEvent>,
 }
 
+/// The boat's navigation settings with the mission's `[navigation]` overrides, checked.
+fn settings(mission: &Mission, config: NavConfig) -> Result<NavConfig, NavError> {
+    let config = mission.navigation().apply(config);
+    let problems = config.problems();
+    if !problems.is_empty() {
+        return Err(NavError::InvalidConfig(
+            problems
+                .into_iter()
+                .map(|(f, w)| format!("{f}: {w}"))
+                .collect(),
+        ));
+    }
+    Ok(config)
+}
+
 impl Navigator {
     /// A navigator for `mission` with the boat's navigation settings `config` (the mission's
     /// `[navigation]` overrides are applied on top). It starts at task 0 at the first step.
     pub fn new(mission: &Mission, config: NavConfig) -> Result<Self, NavError> {
-        let config = mission.navigation().apply(config);
-        let problems = config.problems();
-        if !problems.is_empty() {
-            return Err(NavError::InvalidConfig(
-                problems
-                    .into_iter()
-                    .map(|(f, w)| format!("{f}: {w}"))
-                    .collect(),
-            ));
-        }
+        let config = settings(mission, config)?;
         let frame = mission.frame();
         let marks = mission
             .waypoints()
@@ -220,6 +226,14 @@ impl Navigator {
         next.queued = std::mem::take(&mut self.queued);
         next.queued.push(NavEvent::Jumped { index: 0 });
         *self = next;
+        Ok(())
+    }
+
+    /// Takes new navigation settings (the mission's `[navigation]` overrides applied on top, as
+    /// at the start) and keeps everything else: the task under way, its timer, the tack being
+    /// ordered. Invalid settings are refused and change nothing.
+    pub fn reconfigure(&mut self, mission: &Mission, config: NavConfig) -> Result<(), NavError> {
+        self.config = settings(mission, config)?;
         Ok(())
     }
 

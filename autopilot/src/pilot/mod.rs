@@ -65,6 +65,14 @@ pub struct PilotOutput {
     pub position: Option<Point>,
 }
 
+/// The navigation settings of a boat configuration.
+fn nav_config(config: &BoatConfig) -> NavConfig {
+    NavConfig {
+        beating_angle: config.helm.beating_angle_deg,
+        ..NavConfig::default()
+    }
+}
+
 /// The autopilot core.
 #[derive(Debug)]
 pub struct Autopilot {
@@ -91,11 +99,7 @@ impl Autopilot {
         seed: u64,
     ) -> Result<Self, String> {
         let helm = Helm::with_selector(config, strategy).map_err(|e| e.to_string())?;
-        let nav_config = NavConfig {
-            beating_angle: config.helm.beating_angle_deg,
-            ..NavConfig::default()
-        };
-        let navigator = Navigator::new(mission, nav_config).map_err(|e| e.to_string())?;
+        let navigator = Navigator::new(mission, nav_config(config)).map_err(|e| e.to_string())?;
         Ok(Self {
             helm,
             frame: mission.frame(),
@@ -112,6 +116,26 @@ impl Autopilot {
                 config.helm.rudder_limit_deg,
             ),
         })
+    }
+
+    /// Takes a changed boat configuration (a parameter set from the ground station): a new helm
+    /// with `strategy` (the caller restores what the selector had learned) and the navigation's
+    /// new settings, while the task under way, the planning wind, the sensor health and the
+    /// random stream go on. Refused without a change when the configuration does not build.
+    pub fn reconfigure(
+        &mut self,
+        config: &BoatConfig,
+        mission: &Mission,
+        strategy: Box<dyn SelectionStrategy>,
+    ) -> Result<(), String> {
+        let helm = Helm::with_selector(config, strategy).map_err(|e| e.to_string())?;
+        self.navigator
+            .reconfigure(mission, nav_config(config))
+            .map_err(|e| e.to_string())?;
+        self.helm = helm;
+        self.safe_pid =
+            crate::helm::pid::HeadingPid::new(config.helm.pid, config.helm.rudder_limit_deg);
+        Ok(())
     }
 
     /// The helm, for its selector's statistics.

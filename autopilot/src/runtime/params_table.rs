@@ -39,14 +39,12 @@ mod tests {
     use super::*;
     use crate::config::BoatConfig;
     use crate::modes::ModeConfig;
-    use crate::params::RcMapping;
 
     #[test]
     fn every_parameter_is_in_the_table() {
         let p = Params {
             boat: BoatConfig::default(),
             modes: ModeConfig::default(),
-            rc: RcMapping::default(),
         };
         let t = param_table(&p).expect("table");
         assert_eq!(t.len(), Params::specs().len());

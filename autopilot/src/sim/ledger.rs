@@ -128,11 +128,6 @@ impl TackLedger {
         self.records
     }
 
-    /// The records so far.
-    pub fn records(&self) -> &[TackOrderRecord] {
-        &self.records
-    }
-
     fn open_order(&mut self, s: LedgerSample, to: Tack) {
         let upwind = {
             let r = s.wind_direction.to_radians();

@@ -1,5 +1,5 @@
 //! The batch simulator: the autopilot core sailing a mission on the simulated boat, faster than
-//! real time (or at wall-clock speed with `--realtime`), and the report of the sail.
+//! real time (`--realtime` is the runtime's, not this), and the report of the sail.
 
 pub mod ledger;
 pub mod report;
@@ -20,7 +20,6 @@ use drivers::boat::Boat;
 use drivers::sim::{Scenario, SimObstacle, SimStart, Simulator, TruthState};
 use std::io::{IsTerminal, Write};
 use std::path::Path;
-use std::time::{Duration, Instant};
 
 /// Which selection strategy the helm uses.
 #[derive(Debug, Clone, PartialEq)]
@@ -128,8 +127,6 @@ pub struct SimOptions {
     pub duration: f64,
     /// Control steps per second.
     pub control_hz: f64,
-    /// At wall-clock speed.
-    pub realtime: bool,
     /// The selection strategy.
     pub strategy: StrategyChoice,
     /// Show a progress bar on standard error when it is a terminal.
@@ -142,7 +139,6 @@ impl Default for SimOptions {
             seed: 1,
             duration: 600.0,
             control_hz: 10.0,
-            realtime: false,
             strategy: StrategyChoice::Paper,
             progress: false,
         }
@@ -250,7 +246,8 @@ impl Sail {
         let boat = &setup.boat;
         let sim = setup.simulator(opts.seed);
         let pilot = Autopilot::new(boat, &setup.mission, opts.strategy.build(boat), opts.seed)?;
-        let report = SimReport::new(setup, opts, &boat.tack.procedures);
+        // The helm's procedures: InIronsRecovery too when it carries it.
+        let report = SimReport::new(setup, opts, &boat.helm_procedures());
         let last = sample(&sim);
         Ok(Self {
             sim,
@@ -314,20 +311,11 @@ impl Sail {
 /// Sails the setup once and reports.
 pub fn run(setup: &Setup, opts: &SimOptions) -> Result<SimReport, String> {
     let mut sail = Sail::new(setup, opts)?;
-    let dt = 1.0 / opts.control_hz;
     let steps = (opts.duration * opts.control_hz).round() as u64;
-    let wall_start = Instant::now();
     let mut progress = Progress::new(opts.progress && steps > 0, steps);
     for k in 0..steps {
         sail.step();
         progress.tick(k + 1);
-        if opts.realtime {
-            let due = wall_start + Duration::from_secs_f64((k + 1) as f64 * dt);
-            let now = Instant::now();
-            if due > now {
-                std::thread::sleep(due - now);
-            }
-        }
     }
     progress.finish();
     Ok(sail.finish())
