@@ -1,7 +1,6 @@
 //! `windward`: the operator console.
 
 use std::process::ExitCode;
-use std::time::Duration;
 
 use clap::Parser;
 
@@ -14,9 +13,7 @@ use app::state::{App, Level};
 fn signing(key: Option<&std::path::Path>) -> Result<Option<link::signing::Signing>, String> {
     let Some(path) = key else { return Ok(None) };
     let key = link::SigningKey::load(path).map_err(|e| e.to_string())?;
-    let unix = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .unwrap_or(Duration::ZERO);
+    let unix = link::unix_now();
     let store = Box::new(link::signing::MemoryTimestampStore::new());
     link::signing::Signing::new(link::SigningConfig::new(key), store, unix)
         .map(Some)
@@ -28,9 +25,7 @@ fn with_tlog(
     mut session: Session,
     args: TlogArgs,
 ) -> Result<(Session, Option<std::path::PathBuf>), String> {
-    let unix = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .unwrap_or(Duration::ZERO);
+    let unix = link::unix_now();
     let Some(path) = app::flightlog::choose(args.tlog, args.no_tlog, unix)? else {
         return Ok((session, None));
     };

@@ -2,9 +2,10 @@
 //! terminal is set up by `ratatui::try_init` (which also installs a
 //! panic hook that restores it) and restored on quit, on error (a guard's `Drop`) and on panic.
 
+use link::unix_now;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+use std::time::{Duration, Instant};
 
 use ratatui::crossterm::event::{self, Event, KeyEventKind};
 use tokio::sync::mpsc;
@@ -24,12 +25,6 @@ impl Drop for Restore {
     fn drop(&mut self) {
         ratatui::restore();
     }
-}
-
-fn unix_now() -> Duration {
-    SystemTime::now()
-        .duration_since(UNIX_EPOCH)
-        .unwrap_or_default()
 }
 
 /// Runs the console on an open link until the operator quits.

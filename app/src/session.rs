@@ -2,7 +2,7 @@
 //! and "redraw now" out. The terminal loop ([`crate::run`]) and the redraw bench both drive it.
 //! With a flight log ([`Session::with_tlog`]) every whole frame received is appended to it.
 
-use std::time::{Duration, SystemTime, UNIX_EPOCH};
+use std::time::Duration;
 
 use link::FrameParser;
 use link::tlog::TlogWriter;
@@ -61,10 +61,7 @@ impl Session {
     /// Bytes from the link; `datagram` when they are one whole datagram (UDP). Frames are
     /// logged with the system clock's time; [`Session::on_bytes_at`] takes it.
     pub fn on_bytes(&mut self, now: Duration, bytes: &[u8], datagram: bool) {
-        let unix = SystemTime::now()
-            .duration_since(UNIX_EPOCH)
-            .unwrap_or_default();
-        self.on_bytes_at(now, unix, bytes, datagram);
+        self.on_bytes_at(now, link::unix_now(), bytes, datagram);
     }
 
     /// Bytes from the link received at `now` (console time) and `unix` (since the Unix epoch,

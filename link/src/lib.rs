@@ -40,7 +40,7 @@ pub use gcs::{GcsEvent, GcsTracker};
 pub use params::{ParamDef, ParamError, ParamTable, ParamType};
 pub use parser::{FrameError, FrameParser};
 pub use rc::{RcChannels, RcOverride, RcOverrideState};
-pub use server::{DownlinkSender, LinkHandle, LinkServer, StartError};
+pub use server::{DownlinkSender, LinkHandle, LinkServer, StartError, unix_now};
 pub use signing::{Signing, SigningConfig, SigningKey};
 pub use stats::LinkStats;
 pub use telemetry::{RoverMode, Severity, Telemetry, TelemetryEncoder, TelemetryRates};

@@ -88,7 +88,9 @@ pub struct LinkHandle {
 #[derive(Debug, Clone, Copy)]
 pub struct LinkServer;
 
-fn unix_now() -> Duration {
+/// The wall clock as time since the Unix epoch (zero if the clock is before it): what the
+/// signing timestamps and the flight logs count in.
+pub fn unix_now() -> Duration {
     SystemTime::now()
         .duration_since(UNIX_EPOCH)
         .unwrap_or_default()

@@ -331,7 +331,7 @@ pub struct TelemetryEncoder {
     periods: [Option<Duration>; STREAMS],
     next_due: [Duration; STREAMS],
     servo_channels: RcChannels,
-    last_procedures: Vec<Procedure>,
+    last_procedures: Vec<Vec<u8>>,
 }
 
 fn period(hz: f32) -> Option<Duration> {
@@ -442,15 +442,16 @@ impl TelemetryEncoder {
         {
             out.push(Message::SailingState(s));
         }
-        // Compared as encoded: a NaN mean (never tried) must not count as a change.
+        // Compared as encoded: a NaN mean (never tried) must not count as a change. The list
+        // last sent is kept encoded, so each poll encodes only the current one.
         let changed = t.procedures.len() != self.last_procedures.len()
             || t.procedures
                 .iter()
                 .zip(&self.last_procedures)
-                .any(|(a, b)| a.encode() != b.encode());
+                .any(|(a, b)| a.encode() != *b);
         if (due[12] || changed) && !t.procedures.is_empty() {
             out.extend(t.procedures.iter().cloned().map(Message::Procedure));
-            self.last_procedures.clone_from(&t.procedures);
+            self.last_procedures = t.procedures.iter().map(Procedure::encode).collect();
         }
         out
     }

@@ -5,7 +5,7 @@
 //! [`TlogReader`] reads a log back up to its last whole frame: a log cut in the middle of a
 //! frame, or with corrupt bytes inside, yields every whole frame it still holds.
 
-use crate::frame::Frame;
+use crate::frame::{Frame, MAX_FRAME_LEN};
 use crate::parser::FrameParser;
 use std::fs::{File, OpenOptions};
 use std::io::{self, Read, Write};
@@ -145,10 +145,12 @@ impl TlogReader {
         if magic != 0xFD && magic != 0xFE {
             return None;
         }
+        // One frame at most is needed: handing the parser the whole rest of the log made
+        // reading quadratic in its length.
         let mut p = FrameParser::new();
-        p.push(rest);
+        p.push(&rest[..rest.len().min(MAX_FRAME_LEN)]);
         match p.next_at_end()? {
-            Ok(f) if f.bytes().len() <= rest.len() && rest.starts_with(f.bytes()) => {
+            Ok(f) if rest.starts_with(f.bytes()) => {
                 let n = f.bytes().len();
                 Some((f, n))
             }

@@ -13,7 +13,7 @@ use link::signing::{
     EPOCH_2015_UNIX_S, MemoryTimestampStore, Refusal, Signing, SigningConfig, SigningKey,
 };
 use link::{FrameError, FrameParser};
-use mavlink::dialects::common::{MavMessage, MavType};
+use mavlink::dialects::common::{MavAutopilot, MavMessage, MavState, MavType};
 use sailing::Tack;
 
 fn parse_one(bytes: &[u8]) -> link::Frame {
@@ -40,7 +40,8 @@ fn heartbeat_v2_golden() {
     };
     assert_eq!(hb.custom_mode, 10);
     assert_eq!(hb.mavtype, MavType::MAV_TYPE_SURFACE_BOAT);
-    // And our encoder produces the same bytes.
+    // Our encoder's heartbeat, field by field (the golden frame, from pymavlink, is a HOLD-like
+    // base mode, so its bytes are not ours; what it pins is the framing below).
     let ours = link::telemetry::heartbeat(&link::telemetry::Status {
         mode: link::RoverMode::Auto,
         armed: true,
@@ -53,6 +54,15 @@ fn heartbeat_v2_golden() {
         panic!("hb")
     };
     assert_eq!(ours_hb.custom_mode, hb.custom_mode);
+    assert_eq!(ours_hb.mavtype, MavType::MAV_TYPE_SURFACE_BOAT);
+    assert_eq!(ours_hb.autopilot, MavAutopilot::MAV_AUTOPILOT_ARDUPILOTMEGA);
+    assert_eq!(
+        ours_hb.base_mode.bits(),
+        link::RoverMode::Auto.base_mode(true)
+    );
+    assert_eq!(ours_hb.system_status, MavState::MAV_STATE_ACTIVE);
+    assert_eq!(ours_hb.mavlink_version, 3);
+    // And the framing of the golden message gives the golden bytes.
     let h = Header {
         seq: 0,
         sysid: 1,

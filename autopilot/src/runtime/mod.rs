@@ -99,12 +99,6 @@ pub struct OpenLink {
     pub udp_addr: Option<SocketAddr>,
 }
 
-fn unix_now() -> Duration {
-    std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .unwrap_or_default()
-}
-
 /// Opens the link for `vessel` on the addresses of `opts`. Must run within a tokio runtime.
 pub async fn open_link(
     vessel: &Vessel,
@@ -137,7 +131,7 @@ pub async fn open_link(
             };
             let store = Box::new(link::signing::FileTimestampStore::new(ts.clone()));
             Some(
-                Signing::new(config, store, unix_now())
+                Signing::new(config, store, link::unix_now())
                     .map_err(|e| format!("{}: signing timestamp: {e}", ts.display()))?,
             )
         }
