@@ -6,7 +6,7 @@ use std::time::Duration;
 
 use link::signing::{
     EPOCH_2015_UNIX_S, FileTimestampStore, KeyError, MemoryTimestampStore, PERSIST_INTERVAL,
-    Signing, SigningConfig, SigningKey, TimestampStore, UNITS_PER_SECOND, timestamp_from_unix,
+    Signing, SigningConfig, SigningKey, TimestampStore, timestamp_from_unix,
 };
 
 fn temp_dir(name: &str) -> PathBuf {
@@ -107,14 +107,13 @@ fn timestamp_never_goes_back_across_restarts() {
     assert!(s.maybe_persist(PERSIST_INTERVAL).expect("a minute later"));
     s.persist().expect("shutdown");
     assert_eq!(store.get(), Some(last));
-    // Restart with the wall clock set back a day (no RTC): resumes past the stored value.
+    // Restart with the wall clock set back a day (no RTC): resumes past the stored value, and
+    // adds nothing to it.
     let earlier = unix - Duration::from_secs(86_400);
     let mut s2 =
         Signing::new(SigningConfig::new(key), Box::new(store.clone()), earlier).expect("new");
+    assert_eq!(s2.timestamp(), last);
     let (_, ts, _) = s2.sign(earlier, b"frame");
-    assert!(
-        ts >= last + PERSIST_INTERVAL.as_secs() * UNITS_PER_SECOND,
-        "{ts} vs {last}"
-    );
+    assert_eq!(ts, last + 1);
     assert!(ts > timestamp_from_unix(earlier));
 }
