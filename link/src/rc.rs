@@ -4,6 +4,11 @@
 //! the radio"; on channels 9-18, 0 and 65535 mean "ignore" and 65534 "release". Any other value is
 //! a pulse width in microseconds. An overridden channel expires `timeout` after the last message
 //! that set it (MAVProxy resends overrides at 5 Hz).
+//!
+//! A pulse outside [`PULSE_MIN_US`]..=[`PULSE_MAX_US`] (800..=2200 us, what any RC servo or
+//! receiver produces) is a glitch or a bug, never a command: it is refused, counted
+//! ([`RcOverrideState::refused_pulses`]) and changes nothing on its channel (the last good pulse
+//! stays in force until it expires), so it can never become full deflection by clamping.
 
 use std::time::Duration;
 
@@ -41,6 +46,11 @@ impl RcOverride {
     }
 }
 
+/// The narrowest plausible override pulse, us.
+pub const PULSE_MIN_US: u16 = 800;
+/// The widest plausible override pulse, us.
+pub const PULSE_MAX_US: u16 = 2200;
+
 /// What one field of an RC_CHANNELS_OVERRIDE asks for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ChannelField {
@@ -48,8 +58,18 @@ pub enum ChannelField {
     Ignore,
     /// Give the channel back to the radio.
     Release,
-    /// Override with this pulse, us.
+    /// Override with this pulse, us (within [`PULSE_MIN_US`]..=[`PULSE_MAX_US`]).
     Pulse(u16),
+    /// A value that is neither a marker nor a plausible pulse: refused.
+    Implausible(u16),
+}
+
+fn pulse(us: u16) -> ChannelField {
+    if (PULSE_MIN_US..=PULSE_MAX_US).contains(&us) {
+        ChannelField::Pulse(us)
+    } else {
+        ChannelField::Implausible(us)
+    }
 }
 
 /// Interprets the raw value of channel `channel` (1-based).
@@ -58,13 +78,13 @@ pub fn channel_field(channel: u8, raw: u16) -> ChannelField {
         match raw {
             u16::MAX => ChannelField::Ignore,
             0 => ChannelField::Release,
-            us => ChannelField::Pulse(us),
+            us => pulse(us),
         }
     } else {
         match raw {
             0 | u16::MAX => ChannelField::Ignore,
             65534 => ChannelField::Release,
-            us => ChannelField::Pulse(us),
+            us => pulse(us),
         }
     }
 }
@@ -76,6 +96,7 @@ pub struct RcOverrideState {
     timeout: Duration,
     rudder: Option<(u16, Duration)>,
     sheet: Option<(u16, Duration)>,
+    refused: u64,
 }
 
 impl RcOverrideState {
@@ -86,7 +107,13 @@ impl RcOverrideState {
             timeout,
             rudder: None,
             sheet: None,
+            refused: 0,
         }
+    }
+
+    /// Implausible pulses refused so far, on the rudder and sheet channels.
+    pub fn refused_pulses(&self) -> u64 {
+        self.refused
     }
 
     /// Changes how long an override lasts (the owner's parameter changed).
@@ -101,8 +128,10 @@ impl RcOverrideState {
 
     /// Applies one RC_CHANNELS_OVERRIDE's 18 raw channel values received at `now`, and returns
     /// the override then in force.
+    /// An implausible pulse leaves its channel as it was and is counted.
     pub fn apply(&mut self, raw: &[u16; 18], now: Duration) -> RcOverride {
-        let set = |slot: &mut Option<(u16, Duration)>, ch: u8| {
+        let mut refused = 0;
+        let mut set = |slot: &mut Option<(u16, Duration)>, ch: u8| {
             let Some(&value) = raw.get(usize::from(ch).wrapping_sub(1)) else {
                 return;
             };
@@ -110,10 +139,12 @@ impl RcOverrideState {
                 ChannelField::Ignore => {}
                 ChannelField::Release => *slot = None,
                 ChannelField::Pulse(us) => *slot = Some((us, now)),
+                ChannelField::Implausible(_) => refused += 1,
             }
         };
         set(&mut self.rudder, self.channels.rudder);
         set(&mut self.sheet, self.channels.sheet);
+        self.refused += refused;
         self.current(now)
     }
 
@@ -170,6 +201,61 @@ mod tests {
         assert_eq!(channel_field(18, 65535), ChannelField::Ignore);
         assert_eq!(channel_field(10, 65534), ChannelField::Release);
         assert_eq!(channel_field(9, 1700), ChannelField::Pulse(1700));
+    }
+
+    #[test]
+    fn implausible_pulses_are_refused_on_every_channel() {
+        for ch in 1..=18u8 {
+            for us in [1, 500, 799, 2201, 3000, 60000, 65533] {
+                assert_eq!(
+                    channel_field(ch, us),
+                    ChannelField::Implausible(us),
+                    "ch{ch} {us}"
+                );
+            }
+            for us in [PULSE_MIN_US, 1000, 1500, 2000, PULSE_MAX_US] {
+                assert_eq!(
+                    channel_field(ch, us),
+                    ChannelField::Pulse(us),
+                    "ch{ch} {us}"
+                );
+            }
+        }
+        // 65534 releases channels 9-18 only; on 1-8 it is no pulse at all.
+        assert_eq!(channel_field(1, 65534), ChannelField::Implausible(65534));
+        assert_eq!(channel_field(9, 65534), ChannelField::Release);
+    }
+
+    #[test]
+    fn a_glitch_is_never_full_deflection() {
+        for glitch in [1u16, 500, 3000, 65534] {
+            // Nothing in force: the glitch sets nothing.
+            let mut s = RcOverrideState::new(RcChannels::default(), S);
+            let o = s.apply(&raw(&[(1, glitch), (3, glitch)]), Duration::ZERO);
+            assert_eq!(o, RcOverride::default(), "{glitch} us");
+            assert_eq!(s.refused_pulses(), 2);
+            // A good pulse in force: it stays, and expires on its own time.
+            let o = s.apply(&raw(&[(1, 1600), (3, 1400)]), Duration::ZERO);
+            assert_eq!(o.rudder_us, Some(1600));
+            let o = s.apply(&raw(&[(1, glitch)]), Duration::from_millis(500));
+            assert_eq!(o.rudder_us, Some(1600), "{glitch} us");
+            assert_eq!(o.sheet_us, Some(1400));
+            assert_eq!(s.refused_pulses(), 3);
+            assert_eq!(
+                s.current(S).rudder_us,
+                None,
+                "the glitch did not refresh it"
+            );
+        }
+        // On high channels too.
+        let ch = RcChannels {
+            rudder: 9,
+            sheet: 10,
+        };
+        let mut s = RcOverrideState::new(ch, S);
+        let o = s.apply(&raw(&[(9, 3000), (10, 500)]), Duration::ZERO);
+        assert!(!o.is_active());
+        assert_eq!(s.refused_pulses(), 2);
     }
 
     #[test]

@@ -100,24 +100,28 @@ impl Uplink {
     }
 }
 
+/// A whole number within `0..=max` carried in a float parameter, or None: NaN, infinite,
+/// negative, too large or with a fraction (0.4 is not mode 0, 2.5 not task 3).
+fn whole(p: f32, max: u32) -> Option<u32> {
+    // Every f32 at or above 2^24 is a whole number; below, the fraction is exact.
+    (p.is_finite() && p >= 0.0 && p.fract() == 0.0 && f64::from(p) <= f64::from(max))
+        .then_some(p as u32)
+}
+
 /// The command a COMMAND_LONG / COMMAND_INT asks for, from its number and first two params;
-/// Err with the MAV_RESULT to answer at once.
+/// Err with the MAV_RESULT to answer at once: DENIED for a parameter that is not a whole
+/// number in range (a mode or a task index is never rounded), UNSUPPORTED for an unknown
+/// command.
 pub fn command_from(command: u16, param1: f32, param2: f32) -> Result<Command, CommandResult> {
     let index = |p: f32| {
-        if p.is_finite() && p >= 0.0 && p <= f32::from(u16::MAX) {
-            Ok(p.round() as u16)
-        } else {
-            Err(CommandResult::Denied)
-        }
+        whole(p, u32::from(u16::MAX))
+            .and_then(|n| u16::try_from(n).ok())
+            .ok_or(CommandResult::Denied)
     };
     match command {
         MAV_CMD_DO_SET_MODE => {
-            if !param2.is_finite() || param2 < 0.0 || param2 > u32::MAX as f32 {
-                return Err(CommandResult::Denied);
-            }
-            Ok(Command::SetMode(RoverMode::from_custom_mode(
-                param2.round() as u32,
-            )))
+            let mode = whole(param2, u32::MAX).ok_or(CommandResult::Denied)?;
+            Ok(Command::SetMode(RoverMode::from_custom_mode(mode)))
         }
         MAV_CMD_WINDWARD_TACK_NOW => Ok(Command::TackNow),
         MAV_CMD_WINDWARD_RESET_SELECTOR => Ok(Command::ResetSelector),
@@ -152,5 +156,57 @@ mod tests {
         assert_eq!(command_from(224, 3.0, 0.0), Ok(Command::JumpToTask(3)));
         assert_eq!(command_from(224, f32::NAN, 0.0), Err(CommandResult::Denied));
         assert_eq!(command_from(400, 1.0, 0.0), Err(CommandResult::Unsupported));
+    }
+
+    #[test]
+    fn a_mode_that_is_not_a_whole_number_is_denied_not_rounded() {
+        for bad in [
+            0.4,
+            3.6,
+            4.5,
+            9.999,
+            -0.0001,
+            -1.0,
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            4_294_967_296.0,
+            1e30,
+        ] {
+            assert_eq!(
+                command_from(176, 1.0, bad),
+                Err(CommandResult::Denied),
+                "mode {bad}"
+            );
+        }
+        assert_eq!(
+            command_from(176, 1.0, 0.0),
+            Ok(Command::SetMode(RoverMode::Manual))
+        );
+        assert_eq!(
+            command_from(176, 1.0, -0.0),
+            Ok(Command::SetMode(RoverMode::Manual))
+        );
+        assert_eq!(
+            command_from(176, 1.0, 4_294_967_040.0),
+            Ok(Command::SetMode(RoverMode::from_custom_mode(4_294_967_040)))
+        );
+    }
+
+    #[test]
+    fn a_task_index_that_is_not_a_whole_number_is_denied_not_rounded() {
+        for cmd in [300, 224] {
+            for bad in [0.4, 2.5, -1.0, 65_536.0, f32::NAN] {
+                assert_eq!(
+                    command_from(cmd, bad, 0.0),
+                    Err(CommandResult::Denied),
+                    "{cmd} {bad}"
+                );
+            }
+        }
+        assert_eq!(
+            command_from(224, 65_535.0, 0.0),
+            Ok(Command::JumpToTask(65_535))
+        );
     }
 }

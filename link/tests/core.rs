@@ -352,3 +352,46 @@ fn with_a_key_unsigned_commands_are_refused_and_counted() {
     let out = c.take_outgoing();
     assert!(!out.is_empty() && out.iter().all(|f| f[2] & 1 == 1));
 }
+
+#[test]
+fn a_fractional_or_impossible_mode_is_denied_with_an_ack_and_never_reaches_the_owner() {
+    for bad in [0.4, 3.6, 10.5, f32::NAN, -4.0, 1e12] {
+        let mut c = core();
+        feed(&mut c, at(0), command(176, bad));
+        assert!(c.take_uplink().is_empty(), "mode {bad} went up");
+        assert_eq!(
+            sent(&mut c),
+            vec![Message::CommandAck(CommandAck::new(
+                176,
+                CommandResult::Denied,
+                255,
+                190
+            ))],
+            "mode {bad}"
+        );
+    }
+}
+
+#[test]
+fn implausible_rc_pulses_change_nothing() {
+    for glitch in [1u16, 500, 3000, 65534] {
+        let mut c = core();
+        feed(&mut c, at(0), rc(glitch, glitch));
+        assert_eq!(
+            c.take_uplink(),
+            vec![Uplink::RcOverride(RcOverride::default())],
+            "{glitch} us"
+        );
+        feed(&mut c, at(100), rc(1600, 1400));
+        feed(&mut c, at(200), rc(glitch, u16::MAX));
+        let up = c.take_uplink();
+        assert_eq!(
+            up.last(),
+            Some(&Uplink::RcOverride(RcOverride {
+                rudder_us: Some(1600),
+                sheet_us: Some(1400)
+            })),
+            "{glitch} us"
+        );
+    }
+}

@@ -104,7 +104,13 @@ fn timestamp_never_goes_back_across_restarts() {
     }
     assert!(s.maybe_persist(Duration::ZERO).expect("persist"));
     assert!(!s.maybe_persist(Duration::from_secs(30)).expect("not yet"));
-    assert!(s.maybe_persist(PERSIST_INTERVAL).expect("a minute later"));
+    assert!(
+        !s.maybe_persist(PERSIST_INTERVAL).expect("unchanged"),
+        "nothing new to write"
+    );
+    let (_, ts, _) = s.sign(unix, b"frame");
+    last = ts;
+    assert!(s.maybe_persist(2 * PERSIST_INTERVAL).expect("changed"));
     s.persist().expect("shutdown");
     assert_eq!(store.get(), Some(last));
     // Restart with the wall clock set back a day (no RTC): resumes past the stored value, and
