@@ -99,6 +99,7 @@ pub fn sim_realtime(a: RealtimeArgs) -> Result<(), String> {
             mut handle,
             task,
             udp_addr,
+            clock,
         } = open_link(&vessel, &opts, async {
             let _ = stop_rx.await;
         })
@@ -126,6 +127,7 @@ pub fn sim_realtime(a: RealtimeArgs) -> Result<(), String> {
             speed: a.speed,
             statistics: a.statistics.clone(),
             report_saves: a.statistics.is_some(),
+            clock: Some(clock),
         };
         control_loop(&mut vessel, &mut boat, &mut handle, &loop_opts, stop).await;
         let _ = stop_tx.send(());
@@ -178,7 +180,21 @@ mod hardware {
         fn command(&mut self, c: Commands) {
             self.0.command(c);
         }
+        fn gps_time(&mut self) -> Option<std::time::Duration> {
+            // Only a fresh fix with a position dates the clock: a receiver without one may
+            // send the time of its own, unset, real-time clock.
+            let now = self.0.now();
+            let fix = self.0.gps_receiver().latest_fix()?;
+            if !fix.quality.has_position() || now - fix.time > GPS_TIME_MAX_AGE_S {
+                return None;
+            }
+            let (date, time) = self.0.gps_receiver().utc();
+            super::super::boat_time::unix_from_utc(date?, time?)
+        }
     }
+
+    /// A fix older than this, s, no longer dates the signing clock.
+    const GPS_TIME_MAX_AGE_S: f64 = 2.0;
 
     pub fn run(c: RunConfig) -> Result<(), String> {
         let boat = BoatConfig::load(&c.boat).map_err(|e| e.to_string())?;
@@ -203,7 +219,10 @@ mod hardware {
                 tlog: c.link.tlog.clone(),
             };
             let OpenLink {
-                mut handle, task, ..
+                mut handle,
+                task,
+                clock,
+                ..
             } = open_link(&vessel, &opts, async {
                 let _ = stop_rx.await;
             })
@@ -213,6 +232,7 @@ mod hardware {
                 speed: 1.0,
                 statistics: c.statistics.clone(),
                 report_saves: false,
+                clock: Some(clock),
             };
             control_loop(
                 &mut vessel,

@@ -4,6 +4,7 @@
 //! The control loop never waits on the link: uplink items are drained with `try_recv`, and
 //! telemetry and events go out with `try_send` (dropped and counted when the link is behind).
 
+pub mod boat_time;
 pub mod cli;
 pub mod params_table;
 pub mod run_config;
@@ -15,6 +16,7 @@ use crate::sim::{Setup, StrategyChoice};
 use crate::vessel::{CommandOutcome, GroundCommand, Vessel};
 use drivers::boat::{Boat, Commands, Readings};
 use drivers::sim::Simulator;
+use link::signing::BoatClock;
 use link::{
     CommandRequest, CommandResult, Downlink, LinkAddress, LinkConfig, LinkHandle, LinkServer,
     RcChannels, Severity, Signing, SigningConfig, SigningKey, Transport, Uplink,
@@ -34,6 +36,12 @@ pub trait Backend: Send {
     fn command(&mut self, c: Commands);
     /// Called once per control period after the commands: a simulator advances its physics.
     fn tick(&mut self, _dt: f64) {}
+    /// The UTC time of the latest GPS fix, since the Unix epoch, while the receiver has a
+    /// fresh one (the signing clock follows it); None by default and for a simulator, whose
+    /// time is the system clock's.
+    fn gps_time(&mut self) -> Option<Duration> {
+        None
+    }
 }
 
 /// The simulated boat as a backend: its physics advance one control period per tick.
@@ -97,6 +105,8 @@ pub struct OpenLink {
     pub task: JoinHandle<()>,
     /// The address the first `udpin` transport bound (useful with port 0).
     pub udp_addr: Option<SocketAddr>,
+    /// The boat's clock the link signs by: hand it GPS time ([`LoopOptions::clock`]).
+    pub clock: BoatClock,
 }
 
 /// Opens the link for `vessel` on the addresses of `opts`. Must run within a tokio runtime.
@@ -117,6 +127,8 @@ pub async fn open_link(
         }
         transports.push(t);
     }
+    let clock = BoatClock::new();
+    let mut notes = Vec::new();
     let signing = match &opts.signing_key {
         None => None,
         Some(path) => {
@@ -127,13 +139,21 @@ pub async fn open_link(
                 .unwrap_or_else(|| path.with_extension("timestamp"));
             let config = SigningConfig {
                 allow_unsigned_read_only: opts.allow_unsigned_read_only,
+                clock: clock.clone(),
                 ..SigningConfig::new(key)
             };
             let store = Box::new(link::signing::FileTimestampStore::new(ts.clone()));
-            Some(
-                Signing::new(config, store, link::unix_now())
-                    .map_err(|e| format!("{}: signing timestamp: {e}", ts.display()))?,
-            )
+            let signing = Signing::new(config, store, link::unix_now())
+                .map_err(|e| format!("{}: signing timestamp: {e}", ts.display()))?;
+            if let Some(p) = signing.start_pull_back() {
+                // The way back from a timestamp stored from the future: said, not silent.
+                tracing::warn!("{}: {p}", ts.display());
+                notes.push(Downlink::StatusText {
+                    severity: Severity::Warning,
+                    text: p.to_string(),
+                });
+            }
+            Some(signing)
         }
     };
     let params = vessel.params();
@@ -154,10 +174,14 @@ pub async fn open_link(
         ..LinkConfig::default()
     };
     let (handle, task) = LinkServer::start(config, signing, transports, shutdown);
+    for n in notes {
+        handle.downlink.send(n);
+    }
     Ok(OpenLink {
         handle,
         task,
         udp_addr,
+        clock,
     })
 }
 
@@ -275,6 +299,8 @@ pub struct LoopOptions {
     pub statistics: Option<PathBuf>,
     /// Print a line on standard output after each save (`statistics saved: N attempts`).
     pub report_saves: bool,
+    /// The link's boat clock, fed the backend's GPS time at each tick (None: not fed).
+    pub clock: Option<BoatClock>,
 }
 
 impl Default for LoopOptions {
@@ -284,6 +310,7 @@ impl Default for LoopOptions {
             speed: 1.0,
             statistics: None,
             report_saves: false,
+            clock: None,
         }
     }
 }
@@ -338,6 +365,7 @@ pub async fn control_loop<B: Backend>(
     let mut interval = tokio::time::interval(Duration::from_secs_f64(dt / speed));
     interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     tokio::pin!(shutdown);
+    let mut gps_clock = opts.clock.clone().map(boat_time::GpsClockFeed::new);
     loop {
         tokio::select! {
             _ = &mut shutdown => break,
@@ -350,6 +378,15 @@ pub async fn control_loop<B: Backend>(
             }
         }
         let r = boat.readings();
+        if let (Some(feed), Some(gps)) = (&mut gps_clock, boat.gps_time())
+            && let Some(line) = feed.feed(gps, link::unix_now())
+        {
+            tracing::info!("{line}");
+            link.downlink.send(Downlink::StatusText {
+                severity: Severity::Info,
+                text: line,
+            });
+        }
         let step = vessel.step(&r);
         if let Some(c) = step.commands {
             boat.command(c);
@@ -502,6 +539,7 @@ pub async fn start_sim(opts: SimHostOptions) -> Result<SimHost, String> {
         mut handle,
         task: link_task,
         udp_addr,
+        ..
     } = open_link(&vessel, &link_opts, async {
         let _ = stop_link_rx.await;
     })

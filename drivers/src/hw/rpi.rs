@@ -399,6 +399,11 @@ impl PiBoat {
         &self.config
     }
 
+    /// The GPS receiver's state: its latest fix and UTC time (the signing clock follows it).
+    pub fn gps_receiver(&self) -> &GpsReceiver {
+        &self.gps_rx
+    }
+
     /// Who is in control now.
     pub fn controller(&self) -> Controller {
         // The interrupt callback maps edges onto the same clock (`start`).

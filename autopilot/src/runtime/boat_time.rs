@@ -1,0 +1,171 @@
+//! The boat's own clock for the link's signing: GPS time while the receiver has a fix, else the
+//! system clock (see `link::signing` for what a clock that is not trusted means).
+//!
+//! At each control tick the backend may give the UTC time of its latest fix
+//! ([`super::Backend::gps_time`]); [`GpsClockFeed`] hands it to the link's [`BoatClock`] as the
+//! time reference. The date and the time of day can come from different NMEA sentences, so a
+//! time within [`MIDNIGHT_SEAM_S`] of midnight is not used (the date may still be yesterday's).
+
+use std::time::Duration;
+
+use drivers::hw::nmea::{Date, UtcTime};
+use link::signing::BoatClock;
+
+/// Seconds either side of midnight UTC in which a GPS time is not used.
+pub const MIDNIGHT_SEAM_S: f64 = 2.0;
+
+/// Days from 1970-01-01 to the proleptic Gregorian date (H. Hinnant's days_from_civil).
+fn days_from_civil(year: i64, month: i64, day: i64) -> i64 {
+    let y = if month <= 2 { year - 1 } else { year };
+    let era = y.div_euclid(400);
+    let yoe = y - era * 400;
+    let mp = (month + 9) % 12;
+    let doy = (153 * mp + 2) / 5 + day - 1;
+    let doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    era * 146_097 + doe - 719_468
+}
+
+fn days_in_month(year: u16, month: u8) -> u8 {
+    match month {
+        1 | 3 | 5 | 7 | 8 | 10 | 12 => 31,
+        4 | 6 | 9 | 11 => 30,
+        _ if (year.is_multiple_of(4) && !year.is_multiple_of(100)) || year.is_multiple_of(400) => {
+            29
+        }
+        _ => 28,
+    }
+}
+
+/// The time since the Unix epoch of a UTC date and time of day; None when either is not a real
+/// date or time, before 1970, or within [`MIDNIGHT_SEAM_S`] of midnight.
+pub fn unix_from_utc(date: Date, time: UtcTime) -> Option<Duration> {
+    let valid_date = (1..=12).contains(&date.month)
+        && date.day >= 1
+        && date.day <= days_in_month(date.year, date.month)
+        && date.year >= 1970;
+    let valid_time = time.hour < 24 && time.minute < 60 && (0.0..61.0).contains(&time.second);
+    if !valid_date || !valid_time {
+        return None;
+    }
+    let of_day = time.seconds_of_day();
+    if !(MIDNIGHT_SEAM_S..=86_400.0 - MIDNIGHT_SEAM_S).contains(&of_day) {
+        return None;
+    }
+    let days = days_from_civil(
+        i64::from(date.year),
+        i64::from(date.month),
+        i64::from(date.day),
+    );
+    let secs = days as f64 * 86_400.0 + of_day;
+    Duration::try_from_secs_f64(secs).ok()
+}
+
+/// Hands GPS time to the link's boat clock, and says once when the clock first follows GPS.
+#[derive(Debug, Clone)]
+pub struct GpsClockFeed {
+    clock: BoatClock,
+    announced: bool,
+}
+
+impl GpsClockFeed {
+    /// A feed into `clock`.
+    pub fn new(clock: BoatClock) -> Self {
+        Self {
+            clock,
+            announced: false,
+        }
+    }
+
+    /// GPS said `gps_unix` when the system clock said `system_unix`. Returns a line to log and
+    /// tell the ground the first time.
+    pub fn feed(&mut self, gps_unix: Duration, system_unix: Duration) -> Option<String> {
+        self.clock.set_reference(gps_unix, system_unix);
+        if self.announced {
+            return None;
+        }
+        self.announced = true;
+        let offset = gps_unix.as_secs_f64() - system_unix.as_secs_f64();
+        Some(format!(
+            "signing clock follows GPS time (system clock {offset:+.1} s off)"
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn date(year: u16, month: u8, day: u8) -> Date {
+        Date { year, month, day }
+    }
+
+    fn time(hour: u8, minute: u8, second: f64) -> UtcTime {
+        UtcTime {
+            hour,
+            minute,
+            second,
+        }
+    }
+
+    #[test]
+    fn known_dates() {
+        let cases = [
+            (date(1970, 1, 1), time(0, 0, 10.0), 10.0),
+            (
+                date(2015, 1, 1),
+                time(12, 0, 0.0),
+                1_420_070_400.0 + 43_200.0,
+            ),
+            (date(2000, 2, 29), time(1, 2, 3.5), 951_786_123.5),
+            (date(2026, 5, 1), time(10, 0, 0.0), 1_777_629_600.0),
+            (date(2100, 3, 1), time(6, 0, 0.0), 4_107_564_000.0),
+        ];
+        for (d, t, want) in cases {
+            let got = unix_from_utc(d, t).map(|u| u.as_secs_f64());
+            assert_eq!(got, Some(want), "{d:?} {t:?}");
+        }
+    }
+
+    #[test]
+    fn impossible_dates_and_the_midnight_seam_give_nothing() {
+        let noon = time(12, 0, 0.0);
+        for d in [
+            date(2026, 0, 1),
+            date(2026, 13, 1),
+            date(2026, 2, 29),
+            date(2100, 2, 29),
+            date(2026, 4, 31),
+            date(2026, 1, 0),
+            date(1969, 12, 31),
+        ] {
+            assert_eq!(unix_from_utc(d, noon), None, "{d:?}");
+        }
+        assert!(unix_from_utc(date(2024, 2, 29), noon).is_some());
+        let d = date(2026, 5, 1);
+        for t in [
+            time(24, 0, 0.0),
+            time(12, 60, 0.0),
+            time(12, 0, 61.0),
+            time(12, 0, -1.0),
+            time(12, 0, f64::NAN),
+            time(0, 0, 1.0),
+            time(23, 59, 59.0),
+        ] {
+            assert_eq!(unix_from_utc(d, t), None, "{t:?}");
+        }
+    }
+
+    #[test]
+    fn the_feed_sets_the_reference_and_says_so_once() {
+        let clock = BoatClock::new();
+        let mut feed = GpsClockFeed::new(clock.clone());
+        let gps = Duration::from_secs(1_777_629_600);
+        let line = feed.feed(gps, Duration::from_secs(30)).expect("first");
+        assert!(line.contains("GPS"), "{line}");
+        assert!(clock.has_reference());
+        let r = clock.read(Duration::from_secs(31));
+        assert!(r.trusted);
+        assert_eq!(r.unix, gps + Duration::from_secs(1));
+        assert_eq!(feed.feed(gps, Duration::from_secs(30)), None);
+    }
+}
