@@ -342,3 +342,39 @@ fn the_timestamp_is_written_only_when_it_changed() {
     assert!(b.maybe_persist(Duration::from_secs(130)).expect("changed"));
     assert_eq!(store.get(), Some(b.timestamp()));
 }
+
+/// A store whose disk is gone.
+struct Broken;
+
+impl TimestampStore for Broken {
+    fn load(&mut self) -> std::io::Result<Option<u64>> {
+        Ok(None)
+    }
+    fn store(&mut self, _: u64) -> std::io::Result<()> {
+        Err(std::io::Error::other("read-only file system"))
+    }
+}
+
+#[test]
+fn a_failing_store_is_tried_once_an_interval_not_at_every_frame() {
+    let pi = 30 * S; // no trusted clock: every station frame moves our timestamp a lot
+    let mut b = boat(Box::new(Broken), BoatClock::new(), pi);
+    let mut gcs = station(REAL);
+    let mut attempts = 0;
+    for i in 0..100u64 {
+        let unix = REAL + Duration::from_secs(i * 70);
+        let f = signed_command(&mut gcs, 255, unix);
+        assert_eq!(b.check(&f, pi), Ok(Verdict::Signed));
+        // Polled every 10 ms: 1 s of polls per frame.
+        for p in 0..100u64 {
+            let mono = Duration::from_millis(i * 1000 + p * 10);
+            if b.maybe_persist(mono).is_err() {
+                attempts += 1;
+            }
+        }
+    }
+    assert_eq!(
+        attempts, 2,
+        "100 s of polls: the first write and one a minute later"
+    );
+}

@@ -211,6 +211,7 @@ pub struct Signing {
     persisted: Option<u64>,
     last_persist: Option<Duration>,
     persist_soon: bool,
+    persist_failing: bool,
     start_pull_back: Option<PullBack>,
     refusals: RefusalCounts,
 }
@@ -245,6 +246,7 @@ impl Signing {
             persisted: stored,
             last_persist: None,
             persist_soon: false,
+            persist_failing: false,
             start_pull_back: None,
             refusals: RefusalCounts::default(),
         };
@@ -376,9 +378,10 @@ impl Signing {
 
     /// Persists the timestamp when it changed and [`PERSIST_INTERVAL`] has passed since the
     /// last time (`now` on any monotonic clock), or at once after a big step forward or a
-    /// pull-back. Returns whether it wrote.
+    /// pull-back (unless the last write failed: then once per interval). Returns whether it
+    /// wrote.
     pub fn maybe_persist(&mut self, now: Duration) -> io::Result<bool> {
-        let due = self.persist_soon
+        let due = (self.persist_soon && !self.persist_failing)
             || self
                 .last_persist
                 .is_none_or(|t| now.saturating_sub(t) >= PERSIST_INTERVAL);
@@ -388,8 +391,9 @@ impl Signing {
         // A failed write is tried again at the next interval, not at every poll.
         self.last_persist = Some(now);
         self.persist_soon = false;
-        self.persist()?;
-        Ok(true)
+        let written = self.persist();
+        self.persist_failing = written.is_err();
+        written.map(|()| true)
     }
 
     /// Persists the timestamp now (at shutdown): the value used or seen last, which never goes
