@@ -8,12 +8,16 @@
 //! - [`servo`]: rudder and sail winch pulses, always clamped, and the servo self-test;
 //! - [`rc`]: the RC multiplexer's selector as an edge-fed state machine;
 //! - [`handshake`]: acknowledged configuration sequences that never block;
+//! - [`device`]: the GPS and the IMU supervised on any byte link (configured, timed out,
+//!   reopened), shared by the Pi backend and the hardware-in-the-loop simulator;
+//! - `serial` (feature `serial`): serial ports as byte links;
 //! - [`config`]: pins, buses and addresses ([`HwConfig`]);
 //! - `rpi` (feature `rpi`): `rpi::PiBoat`, the [`crate::Boat`] on a Raspberry Pi.
 //!
 //! Drivers are generic over embedded-hal 1.0 traits and tested against embedded-hal-mock.
 
 pub mod config;
+pub mod device;
 pub mod gps;
 pub mod handshake;
 pub mod ina219;
@@ -22,6 +26,8 @@ pub mod nmea;
 pub mod rc;
 #[cfg(feature = "rpi")]
 pub mod rpi;
+#[cfg(feature = "serial")]
+pub mod serial;
 pub mod servo;
 pub mod ubx;
 pub mod vane;

@@ -12,7 +12,6 @@
 //! On a machine that is not a Raspberry Pi every open fails (rppal's `UnknownModel`, or a
 //! missing device): [`PiBoat::open`] returns the error.
 
-use std::io::{ErrorKind, Write};
 use std::sync::{Arc, Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
@@ -20,19 +19,19 @@ use embedded_hal::delay::DelayNs;
 use rppal::gpio::{Gpio, InputPin, OutputPin, Trigger};
 use rppal::i2c::I2c;
 use rppal::pwm::{Channel, Polarity, Pwm};
-use serialport::SerialPort;
 use thiserror::Error;
 
 use super::config::{ConfigError, GpsTransport, HwConfig};
-use super::gps::{GpsReceiver, GpsStats, UbloxDdc};
-use super::handshake::{Handshake, HandshakeState, Step};
+pub use super::device::DeviceStatus;
+use super::device::{ByteLink, DeviceError, GpsDevice, ImuDevice, Supervised};
+use super::gps::{GpsStats, UbloxDdc};
 use super::ina219::{Ina219, Ina219Error};
 use super::lsm303d::{Lsm303d, Lsm303dError, MagDataRate, MagScale};
 use super::rc::{Edge, RcMux};
+use super::serial::SerialLink;
 use super::servo::{PulseOutput, Rudder, SailWinch, Servo, ServoError};
 use super::vane::{CircularMean, VaneCalibration};
-use super::xbus::{self, XbusMessage, XbusStream};
-use crate::boat::{BatteryReading, Boat, Commands, Controller, ImuReading, Readings, VaneReading};
+use crate::boat::{BatteryReading, Boat, Commands, Controller, Readings, VaneReading};
 
 /// The servo frame period, us.
 pub const SERVO_PERIOD_US: u64 = 20_000;
@@ -67,12 +66,9 @@ pub enum PiError {
     /// A servo output.
     #[error("servo: {0}")]
     Servo(#[from] ServoError<PulseError>),
-    /// A device sent nothing usable for too long.
-    #[error("{0} silent for {1:.1} s")]
-    Silent(&'static str, f64),
-    /// A device did not acknowledge its configuration.
-    #[error("{0} configuration failed at step {1}")]
-    Handshake(&'static str, usize),
+    /// A supervised device (GPS, IMU) failed.
+    #[error(transparent)]
+    Device(#[from] DeviceError),
 }
 
 /// An error of a [`PiPulse`].
@@ -166,17 +162,6 @@ impl VaneSensor {
     }
 }
 
-/// The health of one device.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct DeviceStatus {
-    /// Whether it is open now.
-    pub open: bool,
-    /// Times it was opened successfully.
-    pub opens: u32,
-    /// The latest failure, if any.
-    pub last_error: Option<String>,
-}
-
 /// The health of every device.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PiStatus {
@@ -196,66 +181,26 @@ pub struct PiStatus {
     pub rc_glitches: u64,
 }
 
-/// A device that is reopened after failures.
-#[derive(Debug)]
-struct Supervised<T> {
-    dev: Option<T>,
-    retry_at: f64,
-    status: DeviceStatus,
-}
-
-impl<T> Supervised<T> {
-    fn new() -> Self {
-        Self {
-            dev: None,
-            retry_at: 0.0,
-            status: DeviceStatus::default(),
-        }
-    }
-
-    /// Opens the device if it is closed and its retry time has come.
-    fn ensure(&mut self, now: f64, interval: f64, open: impl FnOnce() -> Result<T, PiError>) {
-        if self.dev.is_some() || now < self.retry_at {
-            return;
-        }
-        match open() {
-            Ok(d) => {
-                self.dev = Some(d);
-                self.status.open = true;
-                self.status.opens += 1;
-            }
-            Err(e) => {
-                self.status.last_error = Some(e.to_string());
-                self.retry_at = now + interval;
-            }
-        }
-    }
-
-    /// Closes the device after a failure.
-    fn fail(&mut self, now: f64, interval: f64, e: &PiError) {
-        self.dev = None;
-        self.status.open = false;
-        self.status.last_error = Some(e.to_string());
-        self.retry_at = now + interval;
-    }
-}
-
+/// The GPS's transport on the Pi.
 enum GpsLink {
     I2c(UbloxDdc<I2c>),
-    Serial(Box<dyn SerialPort>),
+    Serial(SerialLink),
 }
 
-struct GpsDev {
-    link: GpsLink,
-    opened_at: f64,
-}
-
-struct ImuDev {
-    port: Box<dyn SerialPort>,
-    stream: XbusStream,
-    handshake: Handshake<u8>,
-    opened_at: f64,
-    last_sample: Option<f64>,
+impl ByteLink for GpsLink {
+    type Error = PiError;
+    fn send(&mut self, bytes: &[u8]) -> Result<(), PiError> {
+        match self {
+            Self::I2c(d) => Ok(d.write(bytes)?),
+            Self::Serial(p) => Ok(p.send(bytes)?),
+        }
+    }
+    fn receive(&mut self, buf: &mut [u8]) -> Result<usize, PiError> {
+        match self {
+            Self::I2c(d) => Ok(d.read(buf)?),
+            Self::Serial(p) => Ok(p.receive(buf)?),
+        }
+    }
 }
 
 struct VaneDev {
@@ -265,25 +210,6 @@ struct VaneDev {
 struct BatteryDev {
     ina: Ina219<I2c>,
     next_at: f64,
-}
-
-/// Reads what a serial port has waiting, without blocking.
-fn read_available(port: &mut dyn SerialPort, buf: &mut [u8]) -> Result<usize, PiError> {
-    let n = (port.bytes_to_read()? as usize).min(buf.len());
-    if n == 0 {
-        return Ok(0);
-    }
-    match port.read(&mut buf[..n]) {
-        Ok(n) => Ok(n),
-        Err(e) if matches!(e.kind(), ErrorKind::TimedOut | ErrorKind::WouldBlock) => Ok(0),
-        Err(e) => Err(e.into()),
-    }
-}
-
-fn open_serial(path: &str, baud: u32) -> Result<Box<dyn SerialPort>, PiError> {
-    Ok(serialport::new(path, baud)
-        .timeout(Duration::from_millis(5))
-        .open()?)
 }
 
 /// The RC selector: an interrupt on the channel pin feeding an [`RcMux`].
@@ -299,13 +225,11 @@ pub struct PiBoat {
     rudder: Rudder<PiPulse>,
     sail: SailWinch<PiPulse>,
     rc: RcInput,
-    gps_rx: GpsReceiver,
-    gps: Supervised<GpsDev>,
-    imu: Supervised<ImuDev>,
+    gps: GpsDevice<GpsLink>,
+    imu: ImuDevice<SerialLink>,
     vane: Supervised<VaneDev>,
     battery: Supervised<BatteryDev>,
     vane_mean: CircularMean,
-    imu_reading: Option<ImuReading>,
     vane_reading: Option<VaneReading>,
     battery_reading: Option<BatteryReading>,
     servo_error: Option<String>,
@@ -347,13 +271,11 @@ impl PiBoat {
                 map: sail_map,
             },
             rc,
-            gps_rx: GpsReceiver::new(config.gps.receiver_settings()),
-            gps: Supervised::new(),
-            imu: Supervised::new(),
+            gps: GpsDevice::from_config(&config.gps, config.reopen_interval_s),
+            imu: ImuDevice::from_config(&config.imu, config.reopen_interval_s),
             vane: Supervised::new(),
             battery: Supervised::new(),
             vane_mean: CircularMean::new(config.vane.window_s),
-            imu_reading: None,
             vane_reading: None,
             battery_reading: None,
             servo_error: None,
@@ -413,11 +335,11 @@ impl PiBoat {
     /// The health of every device.
     pub fn status(&self) -> PiStatus {
         PiStatus {
-            gps: self.gps.status.clone(),
-            gps_stats: self.gps_rx.stats(),
-            imu: self.imu.status.clone(),
-            vane: self.vane.status.clone(),
-            battery: self.battery.status.clone(),
+            gps: self.gps.status().clone(),
+            gps_stats: self.gps.stats(),
+            imu: self.imu.status().clone(),
+            vane: self.vane.status().clone(),
+            battery: self.battery.status().clone(),
             servo_error: self.servo_error.clone(),
             rc_glitches: self
                 .rc
@@ -457,140 +379,36 @@ impl PiBoat {
     }
 
     fn poll_gps(&mut self, now: f64) {
-        let iv = self.config.reopen_interval_s;
         let cfg = &self.config;
-        let rx = &mut self.gps_rx;
-        self.gps.ensure(now, iv, || {
-            let link = match cfg.gps.transport {
+        self.gps.poll(now, || -> Result<GpsLink, PiError> {
+            Ok(match cfg.gps.transport {
                 GpsTransport::I2c => {
                     GpsLink::I2c(UbloxDdc::new(I2c::with_bus(cfg.i2c.bus)?, cfg.gps.address))
                 }
                 GpsTransport::Serial => {
-                    GpsLink::Serial(open_serial(&cfg.gps.serial_port, cfg.gps.serial_baud)?)
+                    GpsLink::Serial(SerialLink::open(&cfg.gps.serial_port, cfg.gps.serial_baud)?)
                 }
-            };
-            rx.reset_stream();
-            // The frames are built from constants: encoding cannot fail, but stay typed.
-            if rx.start_configuration().is_err() {
-                return Err(PiError::Handshake("GPS", 0));
-            }
-            Ok(GpsDev {
-                link,
-                opened_at: now,
             })
         });
-        let Some(dev) = self.gps.dev.as_mut() else {
-            return;
-        };
-        let result = (|| -> Result<(), PiError> {
-            while let Some(bytes) = rx.poll_transmit(now) {
-                match &mut dev.link {
-                    GpsLink::I2c(d) => d.write(&bytes)?,
-                    GpsLink::Serial(p) => p.write_all(&bytes)?,
-                }
-            }
-            let mut buf = [0u8; 256];
-            for _ in 0..8 {
-                let n = match &mut dev.link {
-                    GpsLink::I2c(d) => d.read(&mut buf)?,
-                    GpsLink::Serial(p) => read_available(p.as_mut(), &mut buf)?,
-                };
-                if n == 0 {
-                    break;
-                }
-                rx.push_bytes(&buf[..n], now);
-            }
-            let last = rx
-                .last_sentence_time()
-                .unwrap_or(dev.opened_at)
-                .max(dev.opened_at);
-            if now - last > cfg.gps.silence_timeout_s {
-                return Err(PiError::Silent("GPS", now - last));
-            }
-            Ok(())
-        })();
-        if let Err(e) = result {
-            self.gps.fail(now, iv, &e);
-        } else if let Some(HandshakeState::Failed { step, .. }) = rx.configuration() {
-            // Not fatal while sentences flow (the receiver keeps its previous settings); the
-            // silence timeout reopens, and so reconfigures, a receiver that says nothing.
-            self.gps.status.last_error = Some(PiError::Handshake("GPS", step).to_string());
-        }
     }
 
     fn poll_imu(&mut self, now: f64) {
-        let iv = self.config.reopen_interval_s;
         let cfg = &self.config;
-        self.imu.ensure(now, iv, || {
-            let port = open_serial(&cfg.imu.port, cfg.imu.baud)?;
-            Ok(ImuDev {
-                port,
-                stream: XbusStream::new(),
-                handshake: imu_handshake(cfg.imu.output_hz)?,
-                opened_at: now,
-                last_sample: None,
-            })
-        });
-        let Some(dev) = self.imu.dev.as_mut() else {
-            return;
-        };
-        let reading = &mut self.imu_reading;
-        let result = (|| -> Result<(), PiError> {
-            if let Some(bytes) = dev.handshake.poll(now) {
-                dev.port.write_all(bytes)?;
-            }
-            let mut buf = [0u8; 512];
-            for _ in 0..8 {
-                let n = read_available(dev.port.as_mut(), &mut buf)?;
-                if n == 0 {
-                    break;
-                }
-                for frame in dev.stream.push(&buf[..n]).into_iter().flatten() {
-                    match XbusMessage::from_frame(&frame) {
-                        Ok(XbusMessage::Ack(mid)) => dev.handshake.on_ack(&mid),
-                        Ok(XbusMessage::MtData2(d)) => {
-                            if let Some(r) = d.to_reading(now) {
-                                *reading = Some(r);
-                                dev.last_sample = Some(now);
-                            }
-                        }
-                        Ok(XbusMessage::WakeUp) => {
-                            // The MTi restarted: configure it again.
-                            dev.handshake = imu_handshake(cfg.imu.output_hz)?;
-                        }
-                        Ok(XbusMessage::Error(_) | XbusMessage::Other(_)) | Err(_) => {}
-                    }
-                }
-            }
-            // Configuring takes a moment: the silence clock starts at the open.
-            let last = dev.last_sample.unwrap_or(dev.opened_at);
-            if now - last > cfg.imu.silence_timeout_s {
-                return Err(PiError::Silent("IMU", now - last));
-            }
-            Ok(())
-        })();
-        match result {
-            Err(e) => self.imu.fail(now, iv, &e),
-            Ok(()) => {
-                // As for the GPS: reported, and fatal only through the silence timeout.
-                if let HandshakeState::Failed { step, .. } = dev.handshake.state() {
-                    self.imu.status.last_error = Some(PiError::Handshake("IMU", step).to_string());
-                }
-            }
-        }
+        self.imu
+            .poll(now, || SerialLink::open(&cfg.imu.port, cfg.imu.baud));
     }
 
     fn poll_vane(&mut self, now: f64) {
         let iv = self.config.reopen_interval_s;
         let cfg = &self.config;
         let mean = &mut self.vane_mean;
-        self.vane.ensure(now, iv, || {
+        self.vane.ensure(now, iv, || -> Result<VaneDev, PiError> {
             mean.clear();
             Ok(VaneDev {
                 sensor: VaneSensor::open(cfg)?,
             })
         });
-        let Some(dev) = self.vane.dev.as_mut() else {
+        let Some(dev) = self.vane.get_mut() else {
             return;
         };
         match dev.sensor.sample() {
@@ -611,16 +429,17 @@ impl PiBoat {
     fn poll_battery(&mut self, now: f64) {
         let iv = self.config.reopen_interval_s;
         let cfg = &self.config;
-        self.battery.ensure(now, iv, || {
-            let mut ina = Ina219::new(
-                I2c::with_bus(cfg.i2c.bus)?,
-                cfg.battery.address,
-                cfg.battery.settings(),
-            );
-            ina.init()?;
-            Ok(BatteryDev { ina, next_at: now })
-        });
-        let Some(dev) = self.battery.dev.as_mut() else {
+        self.battery
+            .ensure(now, iv, || -> Result<BatteryDev, PiError> {
+                let mut ina = Ina219::new(
+                    I2c::with_bus(cfg.i2c.bus)?,
+                    cfg.battery.address,
+                    cfg.battery.settings(),
+                );
+                ina.init()?;
+                Ok(BatteryDev { ina, next_at: now })
+            });
+        let Some(dev) = self.battery.get_mut() else {
             return;
         };
         if now < dev.next_at {
@@ -632,25 +451,13 @@ impl PiBoat {
             // A chip that lost its calibration is reopened (and so recalibrated) at once.
             Err(e) => {
                 let retry = matches!(e, Ina219Error::NotCalibrated);
-                self.battery.fail(now, iv, &e.into());
+                self.battery.fail(now, iv, &PiError::from(e));
                 if retry {
-                    self.battery.retry_at = now;
+                    self.battery.retry_now(now);
                 }
             }
         }
     }
-}
-
-fn imu_handshake(hz: u16) -> Result<Handshake<u8>, PiError> {
-    let steps = xbus::configuration_sequence(hz)
-        .into_iter()
-        .map(|(f, ack)| {
-            f.encode()
-                .map(|bytes| Step { bytes, ack })
-                .map_err(|_| PiError::Handshake("IMU", 0))
-        })
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok(Handshake::new(steps, 1.0, 3))
 }
 
 impl Boat for PiBoat {
@@ -658,8 +465,8 @@ impl Boat for PiBoat {
         self.poll();
         Readings {
             time: self.now(),
-            gps: self.gps_rx.latest_fix(),
-            imu: self.imu_reading,
+            gps: self.gps.latest_fix(),
+            imu: self.imu.latest(),
             vane: self.vane_reading,
             battery: self.battery_reading,
             control: self.controller(),
