@@ -7,8 +7,12 @@
 //! remainder over. A run is deterministic: the same scenario, start, obstacles and seed give a
 //! bit-identical run (one ChaCha8 stream per subsystem, derived from the seed; no clock, no
 //! threads, no hash maps).
+//!
+//! [`devices`] emulates the GPS and IMU in their own protocols, for hardware-in-the-loop runs
+//! on the real serial drivers.
 
 pub mod battery;
+pub mod devices;
 pub mod faults;
 pub mod foil;
 pub mod hull;
