@@ -66,11 +66,26 @@ pub enum Command {
         #[arg(long, default_value = "config")]
         strategy: String,
     },
-    /// Sail the real boat: the headless runtime on the Raspberry Pi's hardware.
+    /// Sail the real boat: the headless runtime on the Raspberry Pi's hardware, or with
+    /// --simulate on the simulated boat, its GPS and IMU emulated on pseudo-terminals at the
+    /// configuration's serial ports and read through the real serial drivers.
     Run {
-        /// The run configuration (TOML), e.g. assets/black-python.toml.
+        /// The run configuration (TOML), e.g. assets/black-python.toml (assets/hil.toml with
+        /// --simulate).
         #[arg(long)]
         config: PathBuf,
+        /// Sail the simulated boat in this scenario (TOML) instead of the hardware.
+        #[arg(long, value_name = "SCENARIO")]
+        simulate: Option<PathBuf>,
+        /// With --simulate: the seed of the simulator and the selector.
+        #[arg(long, default_value_t = 1, requires = "simulate")]
+        seed: u64,
+        /// With --simulate: simulated seconds per wall second.
+        #[arg(long, default_value_t = 1.0, requires = "simulate")]
+        speed: f64,
+        /// With --simulate: simulated seconds to run (default: until interrupted).
+        #[arg(long, requires = "simulate")]
+        duration: Option<f64>,
     },
     /// Calibrate a sensor and write the result to the run configuration.
     Calibrate {
@@ -164,7 +179,21 @@ pub fn main() -> Result<(), String> {
             }
             Ok(())
         }
-        Command::Run { config } => crate::runtime::cli::run_boat(&config),
+        Command::Run {
+            config,
+            simulate,
+            seed,
+            speed,
+            duration,
+        } => crate::runtime::cli::run_boat(
+            &config,
+            simulate.map(|scenario| crate::runtime::cli::SimulateArgs {
+                scenario,
+                seed,
+                speed,
+                duration,
+            }),
+        ),
         Command::Calibrate {
             what,
             config,

@@ -1,4 +1,5 @@
-//! The runtime's commands: `autopilot sim --realtime`, `autopilot run`, `autopilot calibrate`.
+//! The runtime's commands: `autopilot sim --realtime`, `autopilot run` (on the hardware, or
+//! with `--simulate` on the simulated boat through the serial drivers), `autopilot calibrate`.
 
 use super::{LinkOptions, OpenLink, control_loop, open_link, sim_vessel};
 use std::path::{Path, PathBuf};
@@ -136,12 +137,147 @@ pub fn sim_realtime(a: RealtimeArgs) -> Result<(), String> {
     })
 }
 
-/// `autopilot run --config FILE`: the boat on its hardware.
-pub fn run_boat(config: &Path) -> Result<(), String> {
+/// `autopilot run --simulate`: the simulated boat instead of the hardware.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimulateArgs {
+    /// Scenario file (weather, sea, sensors, faults).
+    pub scenario: PathBuf,
+    /// Seed.
+    pub seed: u64,
+    /// Boat seconds per wall second.
+    pub speed: f64,
+    /// Seconds of boat time to run; none: until interrupted.
+    pub duration: Option<f64>,
+}
+
+/// `autopilot run --config FILE [--simulate SCENARIO ...]`: the boat on its hardware, or on
+/// the simulated boat with its GPS and IMU read through the serial drivers.
+pub fn run_boat(config: &Path, simulate: Option<SimulateArgs>) -> Result<(), String> {
     super::init_logging();
     let c = super::run_config::RunConfig::load(config)?;
     tracing::info!(config = %config.display(), "autopilot run");
-    hardware::run(c)
+    match simulate {
+        None => hardware::run(c),
+        Some(a) => run_simulated(config, c, a),
+    }
+}
+
+/// The vessel of a run configuration (statistics loaded).
+fn run_vessel(
+    c: &super::run_config::RunConfig,
+    boat: crate::config::BoatConfig,
+    mission: crate::navigation::mission::Mission,
+    seed: u64,
+) -> Result<crate::vessel::Vessel, String> {
+    let strategy = crate::sim::StrategyChoice::parse("config", &boat)?;
+    let mut vessel = crate::vessel::Vessel::new(boat, c.modes, mission, strategy, seed)?;
+    if let Some(p) = &c.statistics {
+        super::load_statistics(&mut vessel, p)?;
+    }
+    Ok(vessel)
+}
+
+/// Serves the run configuration's link and runs the control loop until `stop`.
+async fn serve<B: super::Backend>(
+    vessel: &mut crate::vessel::Vessel,
+    backend: &mut B,
+    c: &super::run_config::RunConfig,
+    speed: f64,
+    stop: impl std::future::Future<Output = ()>,
+) -> Result<(), String> {
+    let (stop_tx, stop_rx) = tokio::sync::oneshot::channel::<()>();
+    let opts = LinkOptions {
+        addresses: c.link.addresses.clone(),
+        system_id: c.link.system_id,
+        rc_channels: (c.link.rudder_channel, c.link.sheet_channel),
+        signing_key: c.link.signing_key.clone(),
+        signing_timestamp: None,
+        allow_unsigned_read_only: c.link.allow_unsigned_read_only,
+        tlog: c.link.tlog.clone(),
+    };
+    let OpenLink {
+        mut handle,
+        task,
+        udp_addr,
+    } = open_link(vessel, &opts, async {
+        let _ = stop_rx.await;
+    })
+    .await?;
+    eprintln!(
+        "autopilot: link on {}{}",
+        opts.addresses.join(", "),
+        udp_addr
+            .map(|a| format!(" (bound {a})"))
+            .unwrap_or_default()
+    );
+    let loop_opts = super::LoopOptions {
+        control_hz: c.control_hz,
+        speed,
+        statistics: c.statistics.clone(),
+        report_saves: false,
+    };
+    control_loop(vessel, backend, &mut handle, &loop_opts, stop).await;
+    let _ = stop_tx.send(());
+    let _ = task.await;
+    Ok(())
+}
+
+/// `autopilot run --simulate`: the run configuration on the simulated boat, the GPS and IMU
+/// emulated at `hardware.gps.serial_port` and `hardware.imu.port`.
+fn run_simulated(
+    path: &Path,
+    c: super::run_config::RunConfig,
+    a: SimulateArgs,
+) -> Result<(), String> {
+    if !(a.speed.is_finite() && a.speed > 0.0 && a.speed <= 1000.0) {
+        return Err(format!(
+            "--speed: must be within (0, 1000], got {}",
+            a.speed
+        ));
+    }
+    if let Some(d) = a.duration
+        && !(d.is_finite() && (0.0..=1e7).contains(&d))
+    {
+        return Err(format!("--duration: must be within [0, 1e7] s, got {d}"));
+    }
+    let boat = crate::config::BoatConfig::load(&c.boat).map_err(|e| e.to_string())?;
+    let setup = crate::sim::Setup::load(&a.scenario, &c.mission, boat)?;
+    let mut vessel = run_vessel(&c, setup.boat.clone(), setup.mission.clone(), a.seed)?;
+    let utc_start = link::unix_now().as_secs_f64();
+    let boat = drivers::sim::devices::hil::HilBoat::open(
+        setup.simulator(a.seed),
+        c.hardware.clone(),
+        utc_start,
+    )
+    .map_err(|e| format!("{}: {e}", path.display()))?;
+    let (gps, imu) = boat.ports();
+    eprintln!(
+        "autopilot: simulated boat ({}), GPS on {} and IMU on {} (pseudo-terminals)",
+        a.scenario.display(),
+        gps.display(),
+        imu.display()
+    );
+    let mut backend = super::hil::HilBackend::new(boat);
+    let rt = runtime()?;
+    rt.block_on(async {
+        let stop = async {
+            match a.duration {
+                Some(d) => {
+                    tokio::select! {
+                        _ = tokio::time::sleep(std::time::Duration::from_secs_f64(d / a.speed)) => {}
+                        _ = interrupted() => {}
+                    }
+                }
+                None => interrupted().await,
+            }
+        };
+        serve(&mut vessel, &mut backend, &c, a.speed, stop).await
+    })?;
+    eprintln!(
+        "autopilot: stopped; hardware in the loop: {}",
+        backend.boat().status()
+    );
+    Ok(())
 }
 
 /// `autopilot calibrate wind-vane --config FILE`.
@@ -157,13 +293,11 @@ pub fn calibrate(what: &str, config: &Path, seconds: f64) -> Result<(), String> 
 
 #[cfg(feature = "rpi")]
 mod hardware {
+    use super::super::Backend;
     use super::super::run_config::RunConfig;
-    use super::super::{Backend, LinkOptions, OpenLink, control_loop, open_link};
     use crate::config::BoatConfig;
     use crate::navigation::mission::Mission;
     use crate::pilot::apply_mission_overrides;
-    use crate::sim::StrategyChoice;
-    use crate::vessel::Vessel;
     use drivers::boat::{Boat, Commands, Readings};
     use drivers::hw::rpi::{PiBoat, VaneSensor};
     use drivers::hw::vane::VaneCalibrator;
@@ -184,48 +318,16 @@ mod hardware {
         let boat = BoatConfig::load(&c.boat).map_err(|e| e.to_string())?;
         let mission = Mission::load(&c.mission).map_err(|e| e.to_string())?;
         let boat = apply_mission_overrides(&boat, &mission)?;
-        let strategy = StrategyChoice::parse("config", &boat)?;
-        let mut vessel = Vessel::new(boat, c.modes, mission, strategy, 1)?;
-        if let Some(p) = &c.statistics {
-            super::super::load_statistics(&mut vessel, p)?;
-        }
+        let mut vessel = super::run_vessel(&c, boat, mission, 1)?;
         let mut hw = Hw(PiBoat::open(c.hardware.clone()).map_err(|e| e.to_string())?);
         let rt = super::runtime()?;
-        rt.block_on(async move {
-            let (stop_tx, stop_rx) = tokio::sync::oneshot::channel::<()>();
-            let opts = LinkOptions {
-                addresses: c.link.addresses.clone(),
-                system_id: c.link.system_id,
-                rc_channels: (c.link.rudder_channel, c.link.sheet_channel),
-                signing_key: c.link.signing_key.clone(),
-                signing_timestamp: None,
-                allow_unsigned_read_only: c.link.allow_unsigned_read_only,
-                tlog: c.link.tlog.clone(),
-            };
-            let OpenLink {
-                mut handle, task, ..
-            } = open_link(&vessel, &opts, async {
-                let _ = stop_rx.await;
-            })
-            .await?;
-            let loop_opts = super::super::LoopOptions {
-                control_hz: c.control_hz,
-                speed: 1.0,
-                statistics: c.statistics.clone(),
-                report_saves: false,
-            };
-            control_loop(
-                &mut vessel,
-                &mut hw,
-                &mut handle,
-                &loop_opts,
-                super::interrupted(),
-            )
-            .await;
-            let _ = stop_tx.send(());
-            let _ = task.await;
-            Ok(())
-        })
+        rt.block_on(super::serve(
+            &mut vessel,
+            &mut hw,
+            &c,
+            1.0,
+            super::interrupted(),
+        ))
     }
 
     pub fn calibrate_vane(c: RunConfig, path: &Path, seconds: f64) -> Result<(), String> {

@@ -5,6 +5,7 @@
 //! telemetry and events go out with `try_send` (dropped and counted when the link is behind).
 
 pub mod cli;
+pub mod hil;
 pub mod params_table;
 pub mod run_config;
 pub mod telemetry;
