@@ -2,13 +2,15 @@
 //! master side, the driver opens the slave side as the serial port it is, by a stable path
 //! (a symbolic link, as `socat`'s `link=` makes one).
 //!
-//! The master never blocks: what does not fit in the line discipline's 4 KiB input buffer
-//! (about: the kernel fills it a moment after a write) is dropped and counted, as a UART drops what nobody reads. The emulator keeps a slave
+//! The master never blocks (it is non-blocking): what does not fit in the line discipline's
+//! 4 KiB input buffer (about: the kernel moves bytes there a moment after a write, so a
+//! burst may pass into its 64 KiB staging buffers first) is dropped and counted, as a UART drops what nobody reads. The emulator keeps a slave
 //! descriptor of its own open (never read), so that the pty lives on while the driver closes
 //! and reopens it; dropping a [`Pty`] closes both ends and removes its link, which the driver
 //! sees as a device unplugged.
 
 use std::io::{ErrorKind, Read, Write};
+use std::os::fd::AsRawFd;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
@@ -24,6 +26,9 @@ pub enum PtyError {
     /// The system refused a pty.
     #[error("cannot open a pseudo-terminal: {0}")]
     Open(#[from] serialport::Error),
+    /// The pty's master side could not be made non-blocking.
+    #[error("cannot make a pseudo-terminal non-blocking: {0}")]
+    NonBlocking(#[from] nix::Error),
     /// The link path is taken by something that is not a symbolic link.
     #[error("{0}: exists and is not a symbolic link; refusing to replace it")]
     Occupied(PathBuf),
@@ -57,6 +62,10 @@ impl Pty {
     pub fn open(link: Option<&Path>) -> Result<Self, PtyError> {
         let (mut master, keeper) = TTYPort::pair()?;
         master.set_timeout(Duration::ZERO)?;
+        nix::fcntl::fcntl(
+            master.as_raw_fd(),
+            nix::fcntl::FcntlArg::F_SETFL(nix::fcntl::OFlag::O_NONBLOCK),
+        )?;
         let slave = PathBuf::from(keeper.name().unwrap_or_default());
         if let Some(l) = link {
             make_link(&slave, l)?;
@@ -192,13 +201,13 @@ mod tests {
     #[test]
     fn unread_bytes_are_dropped_not_blocking() {
         let mut pty = Pty::open(None).expect("pty");
-        for _ in 0..100 {
-            pty.write(&[b'x'; 100]);
+        // 256 kB that nobody reads: returns (the master is non-blocking) and keeps at most
+        // the kernel's buffers' worth (4 KiB plus the staging buffers' 64 KiB).
+        for _ in 0..256 {
+            pty.write(&[b'x'; 1000]);
         }
-        // The kernel moves bytes into the input buffer a moment after they are written, so
-        // the bound is approximate: about 4 KiB get through, never the 10 kB.
-        let passed = 10_000 - pty.dropped();
-        assert!((1..=2 * INPUT_BUFFER as u64).contains(&passed), "{passed}");
+        let passed = 256_000 - pty.dropped();
+        assert!((1..=70_000).contains(&passed), "{passed}");
     }
 
     #[test]
