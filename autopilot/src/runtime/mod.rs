@@ -6,6 +6,7 @@
 
 pub mod boat_time;
 pub mod cli;
+pub mod hil;
 pub mod params_table;
 pub mod run_config;
 pub mod telemetry;
