@@ -44,8 +44,9 @@ pub struct GpsFix {
     pub lon: f64,
     /// Speed over ground, m/s.
     pub speed_over_ground: f64,
-    /// Course over ground, compass degrees `[0, 360)`.
-    pub course_over_ground: f64,
+    /// Course over ground, compass degrees `[0, 360)`; `None` when the receiver does not know
+    /// it (standing still, an empty course field): never to be taken as north.
+    pub course_over_ground: Option<f64>,
     /// Fix quality.
     pub quality: FixQuality,
     /// Satellites used.

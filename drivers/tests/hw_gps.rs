@@ -130,13 +130,13 @@ fn recorded_good_stream_gives_every_fix() {
     let st = rx.stats();
     assert_eq!(st.sentences, 100);
     assert_eq!(st.checksum_errors + st.malformed + st.garbage_bytes, 0);
-    // One per GGA, and one from the very first RMC (no GGA seen yet).
-    assert_eq!(fixes.len(), 26);
+    // One per epoch (RMC, VTG, GGA, ZDA of one UTC time).
+    assert_eq!(fixes.len(), 25);
     let last = fixes.last().unwrap();
     assert_eq!(last.quality, FixQuality::Fix3d);
     assert_eq!(last.satellites, 9);
     assert!(close(last.speed_over_ground, 0.75, 0.001));
-    assert!(close(last.course_over_ground, 45.0, 1e-9));
+    assert_eq!(last.course_over_ground, Some(45.0));
     // 24 epochs of 0.2 s at 0.75 m/s north-east: 3.6 m.
     let first = fixes[0];
     let d = JumpDetector::distance((first.lat, first.lon), (last.lat, last.lon));
@@ -160,9 +160,19 @@ fn recorded_corrupt_stream_counts_and_drops_bad_sentences() {
     assert_eq!(st.checksum_errors, 40, "{st:?}");
     assert_eq!(st.malformed, 10, "{st:?}");
     assert!(st.garbage_bytes > 0);
-    // 10 of the 25 GGA survive, and the first RMC (before any GGA) makes a fix too.
-    assert_eq!(accepted, 11);
-    assert_eq!(rx.latest_fix().unwrap().quality, FixQuality::Fix3d);
+    // One fix per epoch of which a GGA or an RMC survived.
+    let mut times: Vec<String> = CORRUPT
+        .split(|&b| b == b'\n')
+        .filter_map(|l| match nmea::parse_sentence(l) {
+            Ok(Sentence::Gga(g)) => g.time,
+            Ok(Sentence::Rmc(r)) => r.time,
+            _ => None,
+        })
+        .map(|t| format!("{:.2}", t.seconds_of_day()))
+        .collect();
+    times.dedup();
+    assert!(times.len() > 10, "{times:?}");
+    assert_eq!(accepted, times.len());
 }
 
 #[test]
@@ -179,16 +189,19 @@ fn stream_resynchronises_on_garbage_and_splits_ubx_from_nmea() {
     bytes.extend_from_slice(b"$GPZDA,0827"); // cut short by the next sentence
     bytes.extend_from_slice(zda.as_bytes());
     let packets = st.push_all(&bytes);
-    assert_eq!(packets.len(), 5, "{packets:?}");
-    assert_eq!(packets[0], GpsPacket::Nmea(Err(NmeaError::NotAscii)));
-    let GpsPacket::Ubx(Ok(f)) = &packets[1] else {
-        panic!("{:?}", packets[1])
+    // `$GPG` broken by a control byte before its address ended is garbage, not a sentence.
+    assert_eq!(packets.len(), 4, "{packets:?}");
+    let GpsPacket::Ubx(Ok(f)) = &packets[0] else {
+        panic!("{:?}", packets[0])
     };
     assert_eq!(f.ack(), Some(Ack::Ack((0x06, 0x08))));
-    assert!(matches!(packets[2], GpsPacket::Nmea(Ok(Sentence::Zda(_)))));
-    assert_eq!(packets[3], GpsPacket::Nmea(Err(NmeaError::NoChecksum)));
-    assert!(matches!(packets[4], GpsPacket::Nmea(Ok(Sentence::Zda(_)))));
-    assert_eq!(st.garbage_bytes(), 6);
+    assert!(matches!(packets[1], GpsPacket::Nmea(Ok(Sentence::Zda(_)))));
+    assert_eq!(packets[2], GpsPacket::Nmea(Err(NmeaError::NoChecksum)));
+    assert!(matches!(packets[3], GpsPacket::Nmea(Ok(Sentence::Zda(_)))));
+    assert_eq!(st.garbage_bytes(), 6 + "$GPG".len() as u64);
+    // A sentence cut by a control byte after its address is a malformed sentence.
+    let p = GpsStream::new().push_all(b"$GPGGA,12\x01");
+    assert_eq!(p, vec![GpsPacket::Nmea(Err(NmeaError::NotAscii))]);
     // An endless line without a line feed is cut at the length limit.
     let mut st = GpsStream::new();
     let mut long = b"$GPGGA,".to_vec();
@@ -237,13 +250,15 @@ fn ubx_known_frames() {
 
 #[test]
 fn black_python_configuration_enables_four_sentences_and_5hz() {
-    let cfg = ubx::black_python_config(200);
-    let enabled: Vec<u8> = cfg
-        .iter()
-        .filter(|f| f.id == ubx::ID_CFG_MSG && f.payload[2] == 1)
-        .map(|f| f.payload[1])
-        .collect();
-    assert_eq!(enabled, vec![0x00, 0x05, 0x04, 0x08]); // GGA, VTG, RMC, ZDA
+    let cfg = ubx::black_python_config(200, ubx::UbxPort::Ddc { address: 0x42 });
+    let enabled = |class: u8| -> Vec<u8> {
+        cfg.iter()
+            .filter(|f| f.id == ubx::ID_CFG_MSG && f.payload[0] == class && f.payload[2] == 1)
+            .map(|f| f.payload[1])
+            .collect()
+    };
+    assert_eq!(enabled(ubx::CLASS_NMEA), vec![0x00, 0x05, 0x04, 0x08]); // GGA, VTG, RMC, ZDA
+    assert_eq!(enabled(ubx::CLASS_NAV), vec![ubx::ID_NAV_PVT]);
     let disabled = cfg
         .iter()
         .filter(|f| f.id == ubx::ID_CFG_MSG && f.payload[2] == 0)
@@ -266,7 +281,7 @@ fn configuration_handshake_waits_for_each_ack_retries_and_fails() {
     let mut rx = GpsReceiver::new(GpsReceiverSettings::default());
     assert_eq!(rx.configuration(), None);
     rx.start_configuration().unwrap();
-    let n = ubx::black_python_config(200).len();
+    let n = ubx::black_python_config(200, GpsReceiverSettings::default().port).len();
     let mut t = 0.0;
     let mut sent = 0;
     while let Some(frame) = rx.poll_transmit(t) {
@@ -328,7 +343,7 @@ fn fix(t: f64, x: f64, y: f64, speed: f64) -> GpsFix {
         lat,
         lon,
         speed_over_ground: speed,
-        course_over_ground: 0.0,
+        course_over_ground: None,
         quality: FixQuality::Fix3d,
         satellites: 9,
     }
@@ -382,7 +397,7 @@ fn receiver_drops_jumped_fixes() {
     let gga = |t: &str, lat: &str| {
         nmea::with_checksum(&format!(
             "$GNGGA,{t},{lat},N,00123.68800,W,1,09,0.95,12.3,M,47.1,M,,"
-        ))
+        )) + &nmea::with_checksum("$GNVTG,,T,,M,0.0,N,0.0,K,A")
     };
     assert_eq!(
         rx.push_bytes(gga("101530.00", "5053.52600").as_bytes(), 0.0),
@@ -403,64 +418,54 @@ fn receiver_drops_jumped_fixes() {
     assert_eq!(f.time, 0.2);
 }
 
+fn sentence(b: &str) -> Sentence {
+    nmea::parse_sentence(nmea::with_checksum(b).as_bytes()).unwrap()
+}
+
 #[test]
 fn fix_quality_and_motion_mapping() {
     let mut a = FixAssembler::new();
-    let s = |b: &str| nmea::parse_sentence(nmea::with_checksum(b).as_bytes()).unwrap();
-    // A GGA before any speed: speed 0.
-    let f = a
-        .push(
-            &s("$GPGGA,101530.00,5053.5,N,00123.6,W,1,03,2.0,1,M,,M,,"),
-            0.0,
-        )
-        .unwrap();
+    let s = sentence;
+    // A GGA alone makes no fix until its epoch closes (the receiver's set is not known yet).
+    assert!(
+        a.push(&s("$GPGGA,101530.00,5053.5,N,00123.6,W,1,03,2.0,1,M,,M,,"), 0.0)
+            .is_empty()
+    );
+    // The next epoch's VTG-less GGA closes it: 2D (3 satellites), no speed, no course.
+    let f = a.push(
+        &s("$GPGGA,101531.00,5053.5,N,00123.6,W,2,08,1.0,1,M,,M,,"),
+        1.0,
+    );
+    let f = f[0].fix;
     assert_eq!((f.quality, f.speed_over_ground), (FixQuality::Fix2d, 0.0));
-    assert!(a.push(&s("$GPVTG,350.0,T,,M,2.0,N,3.7,K,D"), 0.1).is_none());
-    let f = a
-        .push(
-            &s("$GPGGA,101530.00,5053.5,N,00123.6,W,2,08,1.0,1,M,,M,,"),
-            0.2,
-        )
-        .unwrap();
-    assert_eq!(f.quality, FixQuality::Differential);
-    assert!(close(f.speed_over_ground, 2.0 * 1852.0 / 3600.0, 1e-9));
-    assert_eq!(f.course_over_ground, 350.0);
+    assert_eq!(f.course_over_ground, None);
+    // Its VTG completes the second epoch: differential, with this epoch's motion.
+    let f = a.push(&s("$GPVTG,350.0,T,,M,2.0,N,3.7,K,D"), 1.1)[0];
+    assert_eq!(f.fix.quality, FixQuality::Differential);
+    assert!(close(f.fix.speed_over_ground, 2.0 * 1852.0 / 3600.0, 1e-9));
+    assert_eq!(f.fix.course_over_ground, Some(350.0));
+    assert_eq!(f.fix.time, 1.0);
+    assert_eq!(f.accuracy_m, Some(5.0));
+    let f = f.fix;
     // Lost fix: quality 0 keeps the last position, no speed.
+    let lost = a.push(&s("$GPGGA,101532.00,,,,,0,00,99.9,,M,,M,,"), 2.0);
     let lost = a
-        .push(&s("$GPGGA,101530.00,,,,,0,00,99.9,,M,,M,,"), 2.0)
-        .unwrap();
+        .push(&s("$GPVTG,,T,,M,,N,,K,N"), 2.1)
+        .into_iter()
+        .chain(lost)
+        .next()
+        .unwrap()
+        .fix;
     assert_eq!(lost.quality, FixQuality::NoFix);
     assert_eq!((lost.lat, lost.lon), (f.lat, f.lon));
     assert_eq!(lost.speed_over_ground, 0.0);
     // Dead reckoning (6) is not a measured position.
-    let dr = a
-        .push(
-            &s("$GPGGA,101530.00,5053.5,N,00123.6,W,6,00,99.9,1,M,,M,,"),
-            2.2,
-        )
-        .unwrap();
-    assert_eq!(dr.quality, FixQuality::NoFix);
-    // RMC alone (GGA switched off or lost) produces fixes once GGA is stale.
-    assert!(
-        a.push(
-            &s("$GPRMC,101530.00,A,5053.6,N,00123.6,W,1.0,90.0,140624,,,A"),
-            2.5
-        )
-        .is_none()
+    a.push(
+        &s("$GPGGA,101533.00,5053.5,N,00123.6,W,6,00,99.9,1,M,,M,,"),
+        3.0,
     );
-    let r = a
-        .push(
-            &s("$GPRMC,101530.00,A,5053.6,N,00123.6,W,1.0,90.0,140624,,,A"),
-            4.0,
-        )
-        .unwrap();
-    assert_eq!(r.quality, FixQuality::Fix3d);
-    assert!(close(r.lat, 50.0 + 53.6 / 60.0, 1e-9));
-    assert!(close(r.speed_over_ground, 1852.0 / 3600.0, 1e-9));
-    let v = a
-        .push(&s("$GPRMC,101530.00,V,,,,,,,140624,,,N"), 4.2)
-        .unwrap();
-    assert_eq!(v.quality, FixQuality::NoFix);
+    let dr = a.push(&s("$GPVTG,,T,,M,,N,,K,E"), 3.1)[0].fix;
+    assert_eq!(dr.quality, FixQuality::NoFix);
 }
 
 #[test]

@@ -179,9 +179,10 @@ impl SensorHealth {
             None
         }
         .or_else(|| match (&r.gps, gps_problem.is_none()) {
-            (Some(f), true) if f.speed_over_ground > 0.3 && f.course_over_ground.is_finite() => {
-                Some((f.course_over_ground, HeadingSource::GpsCourse))
-            }
+            (Some(f), true) if f.speed_over_ground > 0.3 => f
+                .course_over_ground
+                .filter(|c| c.is_finite())
+                .map(|c| (c, HeadingSource::GpsCourse)),
             _ => None,
         })
         .or_else(|| last_heading.map(|h| (h, HeadingSource::Stale)));
@@ -252,7 +253,7 @@ mod tests {
                 lat: 50.9,
                 lon: -1.4,
                 speed_over_ground: 0.8,
-                course_over_ground: 47.0,
+                course_over_ground: Some(47.0),
                 quality: FixQuality::Fix3d,
                 satellites: 9,
             }),
@@ -300,6 +301,24 @@ mod tests {
             }]
         ));
         assert_eq!(h.fault(Sensor::Imu), None);
+    }
+
+    #[test]
+    fn an_unknown_course_is_never_steered_by() {
+        let mut h = SensorHealth::new(HealthLimits::default());
+        let mut ev = Vec::new();
+        // The IMU is silent and the boat moves, but the receiver knows no course.
+        let mut r = readings(2.0, 0.0, -40.0);
+        r.gps = r.gps.map(|g| GpsFix {
+            course_over_ground: None,
+            ..g
+        });
+        let u = h.update(&r, Some(123.0), &mut ev);
+        assert_eq!(u.heading, Some((123.0, HeadingSource::Stale)));
+        assert!(u.gps);
+        // Nothing held either: no heading at all rather than north.
+        let u = h.update(&r, None, &mut ev);
+        assert_eq!(u.heading, None);
     }
 
     #[test]

@@ -181,8 +181,10 @@ impl Autopilot {
         };
         let gps = r.gps.as_ref().filter(|_| usable.gps);
         let position = gps.map(|f| self.frame.to_local(LatLon::new(f.lat, f.lon)));
-        let velocity =
-            gps.map(|f| Velocity::from_course(f.course_over_ground, f.speed_over_ground));
+        let velocity = gps.and_then(|f| {
+            f.course_over_ground
+                .map(|c| Velocity::from_course(c, f.speed_over_ground))
+        });
         let speed = gps.map(|f| f.speed_over_ground).unwrap_or(0.0);
 
         let heading = usable.heading;

@@ -111,11 +111,18 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
             },
         },
         position: gps.filter(|f| f.quality.has_position()).map(|f| {
-            let v = sailing::Velocity::from_course(f.course_over_ground, f.speed_over_ground);
+            // An unknown course gives no velocity direction: reported as standing still.
+            let v = f
+                .course_over_ground
+                .map(|c| sailing::Velocity::from_course(c, f.speed_over_ground))
+                .unwrap_or(sailing::Velocity {
+                    east: 0.0,
+                    north: 0.0,
+                });
             Position {
                 lat_deg: f.lat,
                 lon_deg: f.lon,
-                heading_deg: heading.unwrap_or(f.course_over_ground) as f32,
+                heading_deg: heading.or(f.course_over_ground).unwrap_or(0.0) as f32,
                 v_north: v.north as f32,
                 v_east: v.east as f32,
             }
@@ -125,7 +132,7 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
             lat_deg: f.lat,
             lon_deg: f.lon,
             speed: f.speed_over_ground as f32,
-            course_deg: wrap_360(f.course_over_ground) as f32,
+            course_deg: wrap_360(f.course_over_ground.unwrap_or(0.0)) as f32,
             hdop: None,
             satellites: Some(f.satellites),
         }),

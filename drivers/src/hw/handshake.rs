@@ -5,6 +5,12 @@
 //! The owner calls [`Handshake::poll`] with the time, sends whatever bytes it returns, and
 //! feeds [`Handshake::on_ack`] / [`Handshake::on_nak`] with the keys of the acknowledgements
 //! the device sends back.
+//!
+//! An acknowledgement names only a message kind (UBX: class and id), and consecutive steps
+//! often share it (every CFG-MSG is acknowledged as `(0x06, 0x01)`). A step sent more than
+//! once (its first acknowledgement was late) may be acknowledged more than once: those late
+//! copies are counted and absorbed, so they never complete the next step, until the next step
+//! is itself resent.
 
 /// How a handshake stands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -39,6 +45,8 @@ pub struct Handshake<K> {
     sent_at: Option<f64>,
     attempts: u32,
     naks: u32,
+    /// Acknowledgements still expected for the previous step (it was sent more than once).
+    stale: u32,
     timeout: f64,
     max_attempts: u32,
     state: HandshakeState,
@@ -58,6 +66,7 @@ impl<K: PartialEq> Handshake<K> {
             sent_at: None,
             attempts: 0,
             naks: 0,
+            stale: 0,
             timeout,
             max_attempts: max_attempts.max(1),
             state,
@@ -94,17 +103,36 @@ impl<K: PartialEq> Handshake<K> {
             };
             return None;
         }
+        if self.attempts > 0 {
+            // Resending: whatever the previous step still owed is not waited for any more.
+            self.stale = 0;
+        }
         self.attempts += 1;
         self.sent_at = Some(now);
         Some(&self.steps[self.index].bytes)
     }
 
-    /// An acknowledgement arrived; it completes the current step when its key matches.
+    /// Whether `key` is a late copy for the previous step (absorbed when it is).
+    fn absorb_stale(&mut self, key: &K) -> bool {
+        let previous = self.index.checked_sub(1).map(|i| &self.steps[i].ack);
+        if self.stale > 0 && previous == Some(key) {
+            self.stale -= 1;
+            return true;
+        }
+        false
+    }
+
+    /// An acknowledgement arrived; it completes the current step when its key matches and it
+    /// is not a late copy for the previous step.
     pub fn on_ack(&mut self, key: &K) {
         if self.state != HandshakeState::Running || self.sent_at.is_none() {
             return;
         }
+        if self.absorb_stale(key) {
+            return;
+        }
         if self.steps[self.index].ack == *key {
+            self.stale = self.attempts.saturating_sub(1);
             self.index += 1;
             self.sent_at = None;
             self.attempts = 0;
@@ -118,6 +146,9 @@ impl<K: PartialEq> Handshake<K> {
     /// A refusal arrived; the current step is retried at once (when attempts remain).
     pub fn on_nak(&mut self, key: &K) {
         if self.state != HandshakeState::Running || self.sent_at.is_none() {
+            return;
+        }
+        if self.absorb_stale(key) {
             return;
         }
         if self.steps[self.index].ack == *key {
@@ -160,6 +191,27 @@ mod tests {
         h.on_ack(&20);
         assert_eq!(h.state(), HandshakeState::Done);
         assert_eq!(h.poll(5.0), None);
+    }
+
+    #[test]
+    fn a_late_ack_of_a_resent_step_does_not_complete_the_next_one() {
+        // Two steps acknowledged alike, as two CFG-MSG are.
+        let step = |b: u8| Step {
+            bytes: vec![b],
+            ack: 7u8,
+        };
+        let mut h = Handshake::new(vec![step(1), step(2), step(3)], 1.0, 3);
+        assert_eq!(h.poll(0.0), Some(&[1u8][..]));
+        assert_eq!(h.poll(1.0), Some(&[1u8][..])); // no ACK in time: resent
+        h.on_ack(&7); // the first copy's ACK, late
+        assert_eq!(h.poll(1.1), Some(&[2u8][..]));
+        h.on_ack(&7); // the second copy's ACK: still step 1's
+        assert_eq!(h.current_step(), 1);
+        h.on_ack(&7); // step 2's own
+        assert_eq!(h.current_step(), 2);
+        assert_eq!(h.poll(1.3), Some(&[3u8][..]));
+        h.on_ack(&7);
+        assert_eq!(h.state(), HandshakeState::Done);
     }
 
     #[test]

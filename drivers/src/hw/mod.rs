@@ -1,7 +1,9 @@
 //! The real boat's hardware: one driver per chip, protocol parsers kept apart from bus access.
 //!
-//! - [`nmea`], [`ubx`], [`gps`]: the u-blox M8 GPS (NMEA in, UBX configuration out, position
-//!   jumps caught), over I2C DDC ([`gps::UbloxDdc`]) or a serial port;
+//! - [`nmea`], [`ubx`], [`nav_pvt`], [`gps_stream`], [`epoch`], [`jump`], [`solution`],
+//!   [`gps`]: the u-blox M8 GPS (UBX NAV-PVT as the primary source, NMEA epochs joined by UTC
+//!   time as the fallback, UBX configuration out, position jumps caught), over I2C DDC
+//!   ([`gps::UbloxDdc`]) or a serial port;
 //! - [`xbus`]: the Xsens MTi-3 IMU's Xbus protocol and MTData2 samples;
 //! - [`lsm303d`], [`vane`]: the wind vane's magnetometer, its calibration and smoothing;
 //! - [`ina219`]: the battery monitor;
@@ -14,15 +16,20 @@
 //! Drivers are generic over embedded-hal 1.0 traits and tested against embedded-hal-mock.
 
 pub mod config;
+pub mod epoch;
 pub mod gps;
+pub mod gps_stream;
 pub mod handshake;
 pub mod ina219;
+pub mod jump;
 pub mod lsm303d;
+pub mod nav_pvt;
 pub mod nmea;
 pub mod rc;
 #[cfg(feature = "rpi")]
 pub mod rpi;
 pub mod servo;
+pub mod solution;
 pub mod ubx;
 pub mod vane;
 pub mod xbus;

@@ -2,7 +2,10 @@
 //!
 //! [`parse_sentence`] takes one complete sentence (`$...*hh`, with or without the trailing
 //! CR LF) and returns a [`Sentence`] or an [`NmeaError`]. Sentences of other kinds that pass
-//! their checksum come back as [`Sentence::Other`]. Splitting a byte stream into sentences is
+//! their checksum come back as [`Sentence::Other`], proprietary and non-standard ones as
+//! [`Sentence::Unsupported`]. Values that pass the checksum but cannot be (a negative or
+//! absurd speed, a course outside 0..360, a latitude beyond 90) are refused as
+//! [`NmeaError::BadField`]. Splitting a byte stream into sentences is
 //! the job of [`super::gps::GpsStream`].
 
 use thiserror::Error;
@@ -145,12 +148,27 @@ pub enum Sentence {
     Rmc(Rmc),
     /// Time and date.
     Zda(Zda),
-    /// Any other sentence with a correct checksum (e.g. GSV, TXT).
+    /// Any other standard sentence with a correct checksum (e.g. GSV, TXT).
     Other {
         /// The sentence kind, e.g. `"GSV"`.
         kind: String,
     },
+    /// A sentence with a correct checksum whose address is not a standard talker and kind:
+    /// proprietary sentences (`$P` and a maker, e.g. `PUBX`, `PMTK001`, `PUNI`) and the
+    /// non-standard addresses some receivers use (e.g. Unicore's `SNRSTAT`). Well formed, but
+    /// nothing Windward reads: counted apart from malformed ones.
+    Unsupported {
+        /// The address field, e.g. `"PUBX"`.
+        address: String,
+    },
 }
+
+/// The fastest speed over ground believed, knots (about 514 m/s, above the receivers' own
+/// export limit of 500 m/s): a faster or negative speed is a corrupt sentence.
+pub const MAX_SPEED_KNOTS: f64 = 1000.0;
+
+/// The longest address field accepted for an unsupported sentence.
+pub const MAX_ADDRESS_LEN: usize = 10;
 
 /// Knots to m/s.
 pub const KNOT: f64 = 1852.0 / 3600.0;
@@ -212,8 +230,22 @@ pub fn parse_sentence(raw: &[u8]) -> Result<Sentence, NmeaError> {
     let body = verify(raw)?;
     let mut fields = body.split(',');
     let address = fields.next().ok_or(NmeaError::BadAddress)?;
-    if address.len() != 5 || !address.bytes().all(|b| b.is_ascii_uppercase()) {
-        return Err(NmeaError::BadAddress);
+    let standard = address.len() == 5
+        && !address.starts_with('P')
+        && address.bytes().all(|b| b.is_ascii_uppercase());
+    if !standard {
+        let plausible = (2..=MAX_ADDRESS_LEN).contains(&address.len())
+            && address.as_bytes()[0].is_ascii_uppercase()
+            && address
+                .bytes()
+                .all(|b| b.is_ascii_uppercase() || b.is_ascii_digit());
+        return if plausible {
+            Ok(Sentence::Unsupported {
+                address: address.to_owned(),
+            })
+        } else {
+            Err(NmeaError::BadAddress)
+        };
     }
     let kind = &address[2..];
     let f: Vec<&str> = fields.collect();
@@ -259,6 +291,20 @@ impl<'a> Fields<'a> {
         match s.parse::<f64>() {
             Ok(v) if v.is_finite() => Ok(Some(v)),
             _ => Err(self.err(i)),
+        }
+    }
+    /// A speed in knots or km/h: `[0, limit]`.
+    fn opt_speed(&self, i: usize, limit: f64) -> Result<Option<f64>, NmeaError> {
+        match self.opt_f64(i)? {
+            Some(v) if !(0.0..=limit).contains(&v) => Err(self.err(i)),
+            v => Ok(v),
+        }
+    }
+    /// A course, degrees: `[0, 360]`.
+    fn opt_course(&self, i: usize) -> Result<Option<f64>, NmeaError> {
+        match self.opt_f64(i)? {
+            Some(v) if !(0.0..=360.0).contains(&v) => Err(self.err(i)),
+            v => Ok(v),
         }
     }
     fn opt_u8(&self, i: usize) -> Result<Option<u8>, NmeaError> {
@@ -316,7 +362,7 @@ impl<'a> Fields<'a> {
         }
         let deg: f64 = s[..deg_digits].parse().map_err(|_| self.err(i))?;
         let min: f64 = s[deg_digits..].parse().map_err(|_| self.err(i))?;
-        if !(0.0..60.0).contains(&min) || !deg.is_finite() {
+        if !(0.0..60.0).contains(&min) || !(0.0..=180.0).contains(&deg) {
             return Err(self.err(i));
         }
         let v = deg + min / 60.0;
@@ -370,7 +416,10 @@ fn parse_gga(f: &[&str]) -> Result<Gga, NmeaError> {
         position: x.position(1)?,
         quality,
         satellites: x.opt_u8(6)?,
-        hdop: x.opt_f64(7)?,
+        hdop: match x.opt_f64(7)? {
+            Some(h) if h < 0.0 => return Err(x.err(7)),
+            h => h,
+        },
         altitude: x.opt_f64(8)?,
     })
 }
@@ -379,9 +428,9 @@ fn parse_vtg(f: &[&str]) -> Result<Vtg, NmeaError> {
     let x = Fields { kind: "VTG", f };
     x.need(8)?;
     Ok(Vtg {
-        course_true: x.opt_f64(0)?,
-        speed_knots: x.opt_f64(4)?,
-        speed_kmh: x.opt_f64(6)?,
+        course_true: x.opt_course(0)?,
+        speed_knots: x.opt_speed(4, MAX_SPEED_KNOTS)?,
+        speed_kmh: x.opt_speed(6, MAX_SPEED_KNOTS * 1.852)?,
         mode: x.opt_char(8)?,
     })
 }
@@ -398,8 +447,8 @@ fn parse_rmc(f: &[&str]) -> Result<Rmc, NmeaError> {
         time: x.time(0)?,
         valid,
         position: x.position(2)?,
-        speed_knots: x.opt_f64(6)?,
-        course_true: x.opt_f64(7)?,
+        speed_knots: x.opt_speed(6, MAX_SPEED_KNOTS)?,
+        course_true: x.opt_course(7)?,
         date: x.date_ddmmyy(8)?,
         mode: x.opt_char(11)?,
     })

@@ -1,5 +1,6 @@
 //! The u-blox UBX binary protocol: frames, the configuration messages Windward sends
-//! (CFG-MSG, CFG-RATE) and the acknowledgements (ACK-ACK, ACK-NAK).
+//! (CFG-PRT, CFG-MSG, CFG-RATE) and the acknowledgements (ACK-ACK, ACK-NAK). The navigation
+//! solution NAV-PVT is decoded in [`super::nav_pvt`].
 //!
 //! A frame is `0xB5 0x62 class id len_lo len_hi payload ck_a ck_b`, the checksum being the
 //! 8-bit Fletcher sum over class, id, length and payload.
@@ -8,9 +9,10 @@ use thiserror::Error;
 
 /// The two sync characters.
 pub const SYNC: [u8; 2] = [0xB5, 0x62];
-/// The largest payload accepted when decoding, bytes (the messages Windward reads are tiny;
-/// this bounds the damage of a corrupted length).
-pub const MAX_PAYLOAD: usize = 1024;
+/// The largest payload accepted when decoding, bytes. Real frames reach about 2 kB (a ZED-F9
+/// NAV-SIG with 120 signals is 1,928 bytes, RXM-RAWX about 3 kB); a longer announced length is
+/// a corrupted header or a false sync, and bounds what a stream buffers.
+pub const MAX_PAYLOAD: usize = 8192;
 
 /// Class CFG.
 pub const CLASS_CFG: u8 = 0x06;
@@ -18,6 +20,12 @@ pub const CLASS_CFG: u8 = 0x06;
 pub const CLASS_ACK: u8 = 0x05;
 /// Class of the standard NMEA messages (as addressed by CFG-MSG).
 pub const CLASS_NMEA: u8 = 0xF0;
+/// Class NAV.
+pub const CLASS_NAV: u8 = 0x01;
+/// NAV-PVT, the navigation solution.
+pub const ID_NAV_PVT: u8 = 0x07;
+/// CFG-PRT.
+pub const ID_CFG_PRT: u8 = 0x00;
 /// CFG-MSG.
 pub const ID_CFG_MSG: u8 = 0x01;
 /// CFG-RATE.
@@ -188,6 +196,44 @@ pub fn cfg_rate(meas_rate_ms: u16, nav_rate: u16, time_ref: u16) -> UbxFrame {
     UbxFrame::new(CLASS_CFG, ID_CFG_RATE, p)
 }
 
+/// The receiver port a CFG-PRT configures (the one Windward talks to).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum UbxPort {
+    /// The DDC (I2C) port, at this 7-bit address.
+    Ddc {
+        /// The receiver's address, normally 0x42.
+        address: u8,
+    },
+    /// UART1, 8 data bits, no parity, 1 stop bit, at this baud rate (kept as it is).
+    Uart {
+        /// Baud rate.
+        baud: u32,
+    },
+}
+
+/// Protocol mask bit of UBX in CFG-PRT.
+pub const PROTO_UBX: u16 = 0x0001;
+/// Protocol mask bit of NMEA in CFG-PRT.
+pub const PROTO_NMEA: u16 = 0x0002;
+
+/// CFG-PRT: UBX and NMEA both in and out on `port`, which keeps its address or baud rate.
+pub fn cfg_prt(port: UbxPort) -> UbxFrame {
+    let (id, mode, baud): (u8, u32, u32) = match port {
+        UbxPort::Ddc { address } => (0, u32::from(address) << 1, 0),
+        // charLen 8 bits (0b11 << 6), no parity (0b100 << 9), 1 stop bit.
+        UbxPort::Uart { baud } => (1, 0x0000_08C0, baud),
+    };
+    let protocols = PROTO_UBX | PROTO_NMEA;
+    let mut p = Vec::with_capacity(20);
+    p.extend_from_slice(&[id, 0, 0, 0]);
+    p.extend_from_slice(&mode.to_le_bytes());
+    p.extend_from_slice(&baud.to_le_bytes());
+    p.extend_from_slice(&protocols.to_le_bytes());
+    p.extend_from_slice(&protocols.to_le_bytes());
+    p.extend_from_slice(&[0, 0, 0, 0]);
+    UbxFrame::new(CLASS_CFG, ID_CFG_PRT, p)
+}
+
 /// The NMEA messages Windward wants, one per navigation solution.
 pub const ENABLED_NMEA: [u8; 4] = [nmea_id::GGA, nmea_id::VTG, nmea_id::RMC, nmea_id::ZDA];
 /// The NMEA messages Windward switches off (the receiver's defaults and other common ones).
@@ -203,14 +249,14 @@ pub const DISABLED_NMEA: [u8; 9] = [
     nmea_id::VLW,
 ];
 
-/// The whole configuration of the Black Python's receiver, in order: the message set
-/// (enable GGA, VTG, RMC, ZDA; disable the others) then the rate.
-pub fn black_python_config(meas_rate_ms: u16) -> Vec<UbxFrame> {
-    let mut v: Vec<UbxFrame> = DISABLED_NMEA
-        .iter()
-        .map(|&id| cfg_msg(CLASS_NMEA, id, 0))
-        .collect();
+/// The whole configuration of the Black Python's receiver, in order: the port (UBX and NMEA
+/// out, CFG-PRT), the message set (disable the unused NMEA sentences; enable GGA, VTG, RMC,
+/// ZDA as the fallback and NAV-PVT as the primary source) then the rate.
+pub fn black_python_config(meas_rate_ms: u16, port: UbxPort) -> Vec<UbxFrame> {
+    let mut v = vec![cfg_prt(port)];
+    v.extend(DISABLED_NMEA.iter().map(|&id| cfg_msg(CLASS_NMEA, id, 0)));
     v.extend(ENABLED_NMEA.iter().map(|&id| cfg_msg(CLASS_NMEA, id, 1)));
+    v.push(cfg_msg(CLASS_NAV, ID_NAV_PVT, 1));
     v.push(cfg_rate(meas_rate_ms, 1, 0));
     v
 }

@@ -184,7 +184,7 @@ impl Sensors {
                 lat,
                 lon,
                 speed_over_ground: 0.0,
-                course_over_ground: 0.0,
+                course_over_ground: None,
                 quality: FixQuality::NoFix,
                 satellites: 2,
             });
@@ -214,7 +214,7 @@ impl Sensors {
             lat,
             lon,
             speed_over_ground: v.speed(),
-            course_over_ground: v.course(),
+            course_over_ground: Some(v.course()),
             quality: FixQuality::Fix3d,
             satellites: c.satellites,
         });

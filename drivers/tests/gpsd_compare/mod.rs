@@ -145,14 +145,14 @@ pub fn our_epochs(bytes: &[u8]) -> BTreeMap<i64, EpochFix> {
 
 /// The latest accepted fix with its epoch's time, when it has a position.
 fn latest(rx: &GpsReceiver) -> Option<EpochFix> {
-    let f = rx.latest_fix()?;
-    let t = rx.utc().1?;
+    let s = rx.latest_solution()?;
+    let (f, t) = (s.fix, s.utc?);
     f.quality.has_position().then(|| EpochFix {
         tod_ms: (t.seconds_of_day() * 1000.0).round() as i64,
         lat: f.lat,
         lon: f.lon,
         speed: Some(f.speed_over_ground),
-        course: Some(f.course_over_ground),
+        course: f.course_over_ground,
     })
 }
 
