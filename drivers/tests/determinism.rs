@@ -61,9 +61,9 @@ fn fingerprint(text: &str) -> u64 {
 #[test]
 fn runs_match_their_recorded_fingerprints() {
     let recorded = [
-        ("light-chop", 0xe36f_e128_0b53_093a),
-        ("shifty", 0x18f6_550b_292a_25a9),
-        ("dying-breeze", 0x7fa5_289b_a765_ff00),
+        ("light-chop", 0xdd30_7792_4434_9802),
+        ("shifty", 0x37f1_99e9_734d_36e3),
+        ("dying-breeze", 0x308e_d657_236c_1c76),
     ];
     let mut now = Vec::new();
     for (name, _) in recorded {

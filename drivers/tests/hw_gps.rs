@@ -419,7 +419,7 @@ fn receiver_drops_jumped_fixes() {
 }
 
 fn sentence(b: &str) -> Sentence {
-    nmea::parse_sentence(nmea::with_checksum(b).as_bytes()).unwrap()
+    nmea::parse_sentence(nmea::with_checksum(b).as_bytes()).expect("a valid test sentence")
 }
 
 #[test]
@@ -428,8 +428,11 @@ fn fix_quality_and_motion_mapping() {
     let s = sentence;
     // A GGA alone makes no fix until its epoch closes (the receiver's set is not known yet).
     assert!(
-        a.push(&s("$GPGGA,101530.00,5053.5,N,00123.6,W,1,03,2.0,1,M,,M,,"), 0.0)
-            .is_empty()
+        a.push(
+            &s("$GPGGA,101530.00,5053.5,N,00123.6,W,1,03,2.0,1,M,,M,,"),
+            0.0
+        )
+        .is_empty()
     );
     // The next epoch's VTG-less GGA closes it: 2D (3 satellites), no speed, no course.
     let f = a.push(

@@ -64,6 +64,7 @@ use super::gps::GpsReceiverSettings;
 use super::ina219::Ina219Settings;
 use super::rc::RcSettings;
 use super::servo::{PulseLimits, RudderMap, SheetMap};
+use super::ubx::UbxPort;
 use super::vane::VaneCalibration;
 
 /// A configuration value that is not acceptable, naming its key.
@@ -162,6 +163,14 @@ impl GpsConfig {
             jump_threshold: self.jump_threshold_m,
             reanchor_after: self.reanchor_after,
             meas_rate_ms: self.rate_ms,
+            port: match self.transport {
+                GpsTransport::I2c => UbxPort::Ddc {
+                    address: self.address,
+                },
+                GpsTransport::Serial => UbxPort::Uart {
+                    baud: self.serial_baud,
+                },
+            },
             ..GpsReceiverSettings::default()
         }
     }

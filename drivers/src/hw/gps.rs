@@ -189,7 +189,7 @@ impl GpsReceiver {
         for &b in bytes {
             self.stream.push(b, &mut packets);
             for p in packets.drain(..) {
-                accepted += usize::from(self.packet(p, now));
+                accepted += self.packet(p, now);
             }
         }
         self.packets = packets;

@@ -212,6 +212,9 @@ mod tests {
         bytes.resize(6 + 40 + 2, 0);
         let p = GpsStream::new().push_all(&bytes);
         assert_eq!(p[0], GpsPacket::Ubx(Err(UbxError::BadChecksum)));
-        assert!(matches!(p[1], GpsPacket::Nmea(Ok(Sentence::Zda(_)))), "{p:?}");
+        assert!(
+            matches!(p[1], GpsPacket::Nmea(Ok(Sentence::Zda(_)))),
+            "{p:?}"
+        );
     }
 }

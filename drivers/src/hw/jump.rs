@@ -131,10 +131,11 @@ impl JumpDetector {
             return JumpVerdict::Reanchored { distance };
         }
         let run = match self.candidate {
-            Some((c, n)) if {
-                let (d, a) = self.allowed(&c, &p);
-                d <= a
-            } =>
+            Some((c, n))
+                if {
+                    let (d, a) = self.allowed(&c, &p);
+                    d <= a
+                } =>
             {
                 n + 1
             }

@@ -158,7 +158,8 @@ impl NavPvt {
         } else {
             last_position.unwrap_or((0.0, 0.0))
         };
-        let course = (has && self.head_acc_deg <= MAX_HEAD_ACC_DEG).then_some(self.heading_of_motion);
+        let course =
+            (has && self.head_acc_deg <= MAX_HEAD_ACC_DEG).then_some(self.heading_of_motion);
         Solution {
             fix: GpsFix {
                 time: now,

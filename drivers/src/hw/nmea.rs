@@ -357,7 +357,8 @@ impl<'a> Fields<'a> {
         if s.is_empty() && h.is_empty() {
             return Ok(None);
         }
-        if s.len() < deg_digits + 2 || !s.is_char_boundary(deg_digits) {
+        let digits = s.bytes().all(|b| b.is_ascii_digit() || b == b'.');
+        if s.len() < deg_digits + 2 || !digits {
             return Err(self.err(i));
         }
         let deg: f64 = s[..deg_digits].parse().map_err(|_| self.err(i))?;
