@@ -434,8 +434,10 @@ mod tests {
         }
     }
 
-    fn gga() -> String {
-        nmea::with_checksum("$GPGGA,120000.00,5057.45000,N,00121.88200,W,1,08,1.0,10.0,M,47.0,M,,")
+    fn gga(utc: &str) -> String {
+        nmea::with_checksum(&format!(
+            "$GPGGA,{utc},5057.45000,N,00121.88200,W,1,08,1.0,10.0,M,47.0,M,,"
+        ))
     }
 
     #[test]
@@ -448,7 +450,9 @@ mod tests {
             !m.sent.borrow().is_empty(),
             "the first CFG message goes out"
         );
-        m.inbox.borrow_mut().extend(gga().bytes());
+        // An NMEA epoch is complete when the next one begins.
+        m.inbox.borrow_mut().extend(gga("120000.00").bytes());
+        m.inbox.borrow_mut().extend(gga("120000.20").bytes());
         gps.poll(0.1, || Ok::<_, &str>(m.clone()));
         assert!(gps.latest_fix().is_some());
         // Silent past the timeout: closed, then reopened after the interval.

@@ -322,8 +322,8 @@ impl PiBoat {
     }
 
     /// The GPS receiver's state: its latest fix and UTC time (the signing clock follows it).
-    pub fn gps_receiver(&self) -> &GpsReceiver {
-        &self.gps_rx
+    pub fn gps_receiver(&self) -> &super::gps::GpsReceiver {
+        self.gps.receiver()
     }
 
     /// Who is in control now.

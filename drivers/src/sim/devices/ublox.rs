@@ -448,10 +448,10 @@ fn rmc(fix: &GpsFix, utc: f64) -> String {
         return format!("$GNRMC,{t},V,,,,,,,{date},,,N");
     }
     format!(
-        "$GNRMC,{t},A,{},{:.3},{:.2},{date},,,{}",
+        "$GNRMC,{t},A,{},{:.3},{},{date},,,{}",
         position_fields(fix),
         fix.speed_over_ground / KNOT,
-        fix.course_over_ground,
+        course_field(fix),
         mode(fix)
     )
 }
@@ -461,12 +461,19 @@ fn vtg(fix: &GpsFix, _utc: f64) -> String {
         return "$GNVTG,,,,,,,,,N".to_string();
     }
     format!(
-        "$GNVTG,{:.2},T,,M,{:.3},N,{:.3},K,{}",
-        fix.course_over_ground,
+        "$GNVTG,{},T,,M,{:.3},N,{:.3},K,{}",
+        course_field(fix),
         fix.speed_over_ground / KNOT,
         fix.speed_over_ground * 3.6,
         mode(fix)
     )
+}
+
+/// The course field of RMC and VTG: empty when the course is unknown, as receivers send it.
+fn course_field(fix: &GpsFix) -> String {
+    fix.course_over_ground
+        .map(|c| format!("{c:.2}"))
+        .unwrap_or_default()
 }
 
 fn zda(_fix: &GpsFix, utc: f64) -> String {
@@ -523,7 +530,12 @@ pub fn nav_pvt(fix: &GpsFix, utc: f64) -> Vec<u8> {
     let (sog, cog) = if has {
         (fix.speed_over_ground, fix.course_over_ground)
     } else {
-        (0.0, 0.0)
+        (0.0, None)
+    };
+    // An unknown course: heading 0 with the worst heading accuracy, as the receiver reports it.
+    let (cog, head_acc) = match cog {
+        Some(c) if has => (c, 500_000u32),
+        _ => (0.0, 18_000_000),
     };
     let (s, co) = cog.to_radians().sin_cos();
     p[48..52].copy_from_slice(&mm(sog * co));
@@ -531,7 +543,7 @@ pub fn nav_pvt(fix: &GpsFix, utc: f64) -> Vec<u8> {
     p[60..64].copy_from_slice(&mm(sog));
     p[64..68].copy_from_slice(&((cog * 1e5).round() as i32).to_le_bytes());
     p[68..72].copy_from_slice(&s_acc.to_le_bytes());
-    p[72..76].copy_from_slice(&(if has { 500_000u32 } else { 18_000_000 }).to_le_bytes());
+    p[72..76].copy_from_slice(&head_acc.to_le_bytes());
     p[76..78].copy_from_slice(&(if has { 150u16 } else { 9_999 }).to_le_bytes());
     // flags3 bit 0: invalid latitude, longitude and heights.
     p[78] = u8::from(!has);
@@ -550,7 +562,7 @@ mod tests {
             lat: 50.957_5,
             lon: -1.364_7,
             speed_over_ground: 1.2,
-            course_over_ground: 45.0,
+            course_over_ground: Some(45.0),
             quality: FixQuality::Fix3d,
             satellites: 9,
         }
@@ -610,7 +622,7 @@ mod tests {
     #[test]
     fn the_windward_configuration_is_acknowledged_and_obeyed() {
         let mut m = UbloxM8::new(START);
-        let frames = ubx::black_python_config(200);
+        let frames = ubx::black_python_config(200, ubx::UbxPort::Uart { baud: 115_200 });
         for f in &frames {
             m.receive(&f.encode().expect("encode"));
         }
@@ -635,7 +647,7 @@ mod tests {
                 Sentence::Vtg(_) => "VTG",
                 Sentence::Rmc(_) => "RMC",
                 Sentence::Zda(_) => "ZDA",
-                Sentence::Other { .. } => "other",
+                Sentence::Other { .. } | Sentence::Unsupported { .. } => "other",
             })
             .collect();
         assert_eq!(
