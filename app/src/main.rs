@@ -134,15 +134,28 @@ async fn sim(
     )
 }
 
+/// Prints an error of the console on standard error, escaped ([`sailing::escape_control`]):
+/// a message may quote a file's bytes or a path, and neither may drive the terminal.
+fn print_error(message: &str) {
+    eprintln!("windward: {}", sailing::escape_control(message));
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => e.exit(),
+        Err(e) => {
+            eprint!("{}", sailing::escape_control(&e.render().to_string()));
+            return ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2));
+        }
+    };
     let rt = match tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
     {
         Ok(rt) => rt,
         Err(e) => {
-            eprintln!("windward: tokio runtime: {e}");
+            print_error(&format!("tokio runtime: {e}"));
             return ExitCode::FAILURE;
         }
     };
@@ -170,7 +183,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("windward: {e}");
+            print_error(&e);
             ExitCode::FAILURE
         }
     }

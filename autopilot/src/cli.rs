@@ -109,9 +109,8 @@ pub enum Command {
     },
 }
 
-/// Parses the command line and runs it.
-pub fn main() -> Result<(), String> {
-    let cli = Cli::parse();
+/// Runs a parsed command line.
+pub fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Sim {
             scenario,

@@ -8,6 +8,7 @@ use crate::helm::pid::PidGains;
 use crate::helm::procedure::{self, InIronsParams, InIronsRecovery, ProcedureParams};
 use crate::helm::sail::SailTable;
 use crate::helm::selector::{self, AdaptiveParams, AgingParams};
+use sailing::Bounds;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -53,9 +54,28 @@ impl Default for HelmConfig {
 #[serde(deny_unknown_fields, default)]
 pub struct SailConfig {
     /// `[angle, sheet]` points: apparent wind angle folded to 0..180 deg -> sheet in [0, 1].
+    /// A row of another length is refused with its index (serde alone would drop a third
+    /// number).
+    #[serde(deserialize_with = "sail_rows")]
     pub table: Vec<[f64; 2]>,
     /// Added to the table's sheet by TackSheetOut and BasicJibe (0.2).
     pub sheet_out_offset: f64,
+}
+
+/// Reads `sail.table` row by row, refusing a row that is not exactly `[angle, sheet]`.
+fn sail_rows<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<[f64; 2]>, D::Error> {
+    let rows = Vec::<Vec<f64>>::deserialize(d)?;
+    rows.into_iter()
+        .enumerate()
+        .map(|(i, row)| {
+            <[f64; 2]>::try_from(row.as_slice()).map_err(|_| {
+                serde::de::Error::custom(format!(
+                    "sail.table[{i}]: a row must be [angle, sheet], two numbers, got {}",
+                    row.len()
+                ))
+            })
+        })
+        .collect()
 }
 
 impl Default for SailConfig {
@@ -192,74 +212,39 @@ impl BoatConfig {
     }
 
     /// Checks every rule; on failure returns the key and the rule broken.
+    ///
+    /// Every number has a range that makes sense on the boat ([`numeric_rules`]); the rules
+    /// between keys and on the lists follow.
     pub fn validate(&self) -> Result<(), (String, String)> {
         fn bad(key: &str, rule: String) -> Result<(), (String, String)> {
             Err((key.to_string(), rule))
         }
-        let finite = |key: &str, v: f64| {
-            if v.is_finite() {
-                Ok(())
-            } else {
-                bad(key, format!("must be a finite number, got {v}"))
-            }
-        };
-        let h = &self.helm;
-        finite("helm.rudder_limit_deg", h.rudder_limit_deg)?;
-        if !(h.rudder_limit_deg > 0.0 && h.rudder_limit_deg <= 90.0) {
-            bad(
-                "helm.rudder_limit_deg",
-                format!("must be within (0, 90], got {}", h.rudder_limit_deg),
-            )?;
+        for (key, value, bounds) in numeric_rules(self) {
+            bounds
+                .check(value)
+                .map_err(|rule| (key.to_string(), rule))?;
         }
-        finite("helm.beating_angle_deg", h.beating_angle_deg)?;
-        finite("helm.completion_max_deg", h.completion_max_deg)?;
-        if !(h.beating_angle_deg > 0.0 && h.beating_angle_deg < h.completion_max_deg) {
+        let h = &self.helm;
+        if h.beating_angle_deg >= h.completion_max_deg {
             bad(
                 "helm.beating_angle_deg",
                 format!(
-                    "must be > 0 and below helm.completion_max_deg ({}), got {}",
+                    "must be below helm.completion_max_deg ({}), got {}",
                     h.completion_max_deg, h.beating_angle_deg
                 ),
             )?;
         }
-        // The navigation sails close hauled at this angle too: its rule, said here with the
-        // key, rather than later by the navigator with none.
-        let nav = crate::navigation::steering::NavConfig {
-            beating_angle: h.beating_angle_deg,
-            ..Default::default()
-        };
-        if let Some((_, why)) = nav
-            .problems()
-            .into_iter()
-            .find(|(f, _)| *f == "beating_angle")
-        {
-            bad("helm.beating_angle_deg", format!("navigation: {why}"))?;
-        }
-        if h.completion_max_deg > 180.0 {
+        if self.sail.table.len() > MAX_SAIL_POINTS {
             bad(
-                "helm.completion_max_deg",
-                format!("must be at most 180, got {}", h.completion_max_deg),
-            )?;
-        }
-        finite("helm.pid.kp", h.pid.kp)?;
-        finite("helm.pid.ki", h.pid.ki)?;
-        finite("helm.pid.kd", h.pid.kd)?;
-        finite("helm.pid.integral_limit_deg", h.pid.integral_limit_deg)?;
-        if h.pid.integral_limit_deg < 0.0 {
-            bad(
-                "helm.pid.integral_limit_deg",
-                format!("must be >= 0, got {}", h.pid.integral_limit_deg),
+                "sail.table",
+                format!(
+                    "must have at most {MAX_SAIL_POINTS} points, got {}",
+                    self.sail.table.len()
+                ),
             )?;
         }
         if let Err(e) = SailTable::new(self.sail.table.clone()) {
             bad("sail.table", e.to_string())?;
-        }
-        finite("sail.sheet_out_offset", self.sail.sheet_out_offset)?;
-        if !(-1.0..=1.0).contains(&self.sail.sheet_out_offset) {
-            bad(
-                "sail.sheet_out_offset",
-                format!("must be within [-1, 1], got {}", self.sail.sheet_out_offset),
-            )?;
         }
         let t = &self.tack;
         if !selector::STRATEGY_NAMES.contains(&t.strategy.as_str()) {
@@ -270,18 +255,6 @@ impl BoatConfig {
                     t.strategy,
                     selector::STRATEGY_NAMES.join(", ")
                 ),
-            )?;
-        }
-        if !(t.timeout_s.is_finite() && t.timeout_s > 0.0) {
-            bad(
-                "tack.timeout_s",
-                format!("must be a positive number of seconds, got {}", t.timeout_s),
-            )?;
-        }
-        if !(t.exploration.is_finite() && (0.0..=1.0).contains(&t.exploration)) {
-            bad(
-                "tack.exploration",
-                format!("must be within [0, 1], got {}", t.exploration),
             )?;
         }
         if t.procedures.is_empty() {
@@ -308,22 +281,26 @@ impl BoatConfig {
                 bad(&key, format!("duplicate procedure {name:?}"))?;
             }
         }
-        let ia = &t.increase_angle_to_wind;
-        if !(ia.angle_deg.is_finite() && ia.angle_deg > 0.0 && ia.angle_deg < 180.0) {
+        if t.aging.memory_orders > MAX_MEMORY_ORDERS {
             bad(
-                "tack.increase_angle_to_wind.angle_deg",
-                format!("must be within (0, 180), got {}", ia.angle_deg),
+                "tack.aging.memory_orders",
+                format!(
+                    "must be a whole number of tack orders within [0, {MAX_MEMORY_ORDERS}] \
+                     (0: never forget), got {}",
+                    t.aging.memory_orders
+                ),
             )?;
         }
-        if !(ia.duration_s.is_finite() && ia.duration_s >= 0.0) {
+        let a = &t.adaptive;
+        if a.timeout_max_s < a.timeout_min_s {
             bad(
-                "tack.increase_angle_to_wind.duration_s",
-                format!("must be a number of seconds >= 0, got {}", ia.duration_s),
+                "tack.adaptive.timeout_max_s",
+                format!(
+                    "must be >= tack.adaptive.timeout_min_s ({}), got {}",
+                    a.timeout_min_s, a.timeout_max_s
+                ),
             )?;
         }
-        validate_adaptive(&t.adaptive)?;
-        validate_aging(&t.aging)?;
-        validate_in_irons(&t.in_irons)?;
         Ok(())
     }
 
@@ -360,145 +337,137 @@ impl BoatConfig {
     }
 }
 
-type Rule = Result<(), (String, String)>;
+/// Most points a sail table may have.
+pub const MAX_SAIL_POINTS: usize = 64;
+/// Most tack orders `tack.aging.memory_orders` may count (0 is "never forget").
+pub const MAX_MEMORY_ORDERS: u32 = 10_000;
 
-fn check(ok: bool, key: &str, rule: &str, value: f64) -> Rule {
-    if ok && value.is_finite() {
-        Ok(())
-    } else {
-        Err((key.to_string(), format!("{rule}, got {value}")))
-    }
-}
-
-fn validate_aging(a: &AgingParams) -> Rule {
-    let k = |name: &str| format!("tack.aging.{name}");
-    check(
-        a.recency > 0.0 && a.recency <= 1.0,
-        &k("recency"),
-        "must be within (0, 1]",
-        a.recency,
-    )?;
-    check(
-        a.timeout_factor >= 1.0,
-        &k("timeout_factor"),
-        "must be a finite number >= 1",
-        a.timeout_factor,
-    )?;
-    check(
-        a.distance_weight_s_per_m >= 0.0,
-        &k("distance_weight_s_per_m"),
-        "must be >= 0 seconds per metre",
-        a.distance_weight_s_per_m,
-    )?;
-    check(
-        a.cold_start > 0.0 && a.cold_start <= 1.0,
-        &k("cold_start"),
-        "must be within (0, 1]",
-        a.cold_start,
-    )
-}
-
-fn validate_adaptive(a: &AdaptiveParams) -> Rule {
-    let k = |name: &str| format!("tack.adaptive.{name}");
-    check(
-        a.discount > 0.0 && a.discount <= 1.0,
-        &k("discount"),
-        "must be within (0, 1]",
-        a.discount,
-    )?;
-    check(
-        a.distance_weight_s_per_m >= 0.0,
-        &k("distance_weight_s_per_m"),
-        "must be >= 0 seconds per metre",
-        a.distance_weight_s_per_m,
-    )?;
-    check(
-        a.prior_duration_s > 0.0,
-        &k("prior_duration_s"),
-        "must be a positive number of seconds",
-        a.prior_duration_s,
-    )?;
-    check(
-        a.timeout_min_s > 0.0,
-        &k("timeout_min_s"),
-        "must be a positive number of seconds",
-        a.timeout_min_s,
-    )?;
-    check(
-        a.timeout_max_s >= a.timeout_min_s,
-        &k("timeout_max_s"),
-        &format!(
-            "must be >= tack.adaptive.timeout_min_s ({})",
-            a.timeout_min_s
+/// Every numeric key of the boat configuration with its value and its range, in file order.
+///
+/// The ranges are those that make sense on a 1 m yacht: what the parameter protocol lets a
+/// ground station set where it has the parameter (`HELM_*`, `TACK_TIMEOUT`, `TIA_*`), and
+/// elsewhere the span from "does nothing" to "never happens" (a 600 s attempt timeout, a luff
+/// of a minute, 100 seconds per metre of distance lost).
+pub fn numeric_rules(c: &BoatConfig) -> Vec<(&'static str, f64, Bounds)> {
+    let (h, t) = (&c.helm, &c.tack);
+    let (ia, ag, ad, ir) = (
+        &t.increase_angle_to_wind,
+        &t.aging,
+        &t.adaptive,
+        &t.in_irons,
+    );
+    let fraction = Bounds::above(0.0, 1.0);
+    let timeout = Bounds::closed(1.0, 600.0);
+    let factor = Bounds::closed(1.0, 20.0);
+    let weight = Bounds::closed(0.0, 100.0);
+    let short = Bounds::closed(0.0, 60.0);
+    let angle = Bounds::open(0.0, 180.0);
+    vec![
+        (
+            "helm.rudder_limit_deg",
+            h.rudder_limit_deg,
+            Bounds::closed(1.0, 90.0),
         ),
-        a.timeout_max_s,
-    )?;
-    check(
-        a.timeout_factor >= 1.0,
-        &k("timeout_factor"),
-        "must be >= 1",
-        a.timeout_factor,
-    )?;
-    check(
-        a.timeout_raise >= 1.0,
-        &k("timeout_raise"),
-        "must be >= 1",
-        a.timeout_raise,
-    )
-}
-
-fn validate_in_irons(p: &InIronsParams) -> Rule {
-    let k = |name: &str| format!("tack.in_irons.{name}");
-    check(
-        p.speed_mps > 0.0,
-        &k("speed_mps"),
-        "must be a positive speed",
-        p.speed_mps,
-    )?;
-    check(
-        p.awa_deg > 0.0 && p.awa_deg < 180.0,
-        &k("awa_deg"),
-        "must be within (0, 180)",
-        p.awa_deg,
-    )?;
-    check(
-        p.speed_fraction > 0.0 && p.speed_fraction <= 1.0,
-        &k("speed_fraction"),
-        "must be within (0, 1]",
-        p.speed_fraction,
-    )?;
-    check(
-        (15.0..100.0).contains(&p.fall_back_deg),
-        &k("fall_back_deg"),
-        "must be within [15, 100) degrees (the bow within 15 degrees of the wind is head to wind)",
-        p.fall_back_deg,
-    )?;
-    check(p.dwell_s >= 0.0, &k("dwell_s"), "must be >= 0", p.dwell_s)?;
-    check(
-        p.min_elapsed_s >= 0.0,
-        &k("min_elapsed_s"),
-        "must be >= 0",
-        p.min_elapsed_s,
-    )?;
-    check(p.luff_s >= 0.0, &k("luff_s"), "must be >= 0", p.luff_s)?;
-    check(
-        p.bear_away_deg > 0.0 && p.bear_away_deg < 180.0,
-        &k("bear_away_deg"),
-        "must be within (0, 180)",
-        p.bear_away_deg,
-    )?;
-    check(
-        (0.0..=1.0).contains(&p.luff_sheet_offset),
-        &k("luff_sheet_offset"),
-        "must be within [0, 1]",
-        p.luff_sheet_offset,
-    )?;
-    check(
-        (-1.0..=1.0).contains(&p.jibe_sheet_offset),
-        &k("jibe_sheet_offset"),
-        "must be within [-1, 1]",
-        p.jibe_sheet_offset,
-    )
+        // The navigation sails close hauled at this angle too: its range.
+        (
+            "helm.beating_angle_deg",
+            h.beating_angle_deg,
+            Bounds::open(20.0, 90.0),
+        ),
+        (
+            "helm.completion_max_deg",
+            h.completion_max_deg,
+            Bounds::closed(60.0, 180.0),
+        ),
+        ("helm.pid.kp", h.pid.kp, Bounds::closed(0.0, 10.0)),
+        ("helm.pid.ki", h.pid.ki, Bounds::closed(0.0, 10.0)),
+        ("helm.pid.kd", h.pid.kd, Bounds::closed(0.0, 10.0)),
+        (
+            "helm.pid.integral_limit_deg",
+            h.pid.integral_limit_deg,
+            Bounds::closed(0.0, 90.0),
+        ),
+        (
+            "sail.sheet_out_offset",
+            c.sail.sheet_out_offset,
+            Bounds::closed(-1.0, 1.0),
+        ),
+        ("tack.timeout_s", t.timeout_s, timeout),
+        ("tack.exploration", t.exploration, Bounds::closed(0.0, 1.0)),
+        (
+            "tack.increase_angle_to_wind.angle_deg",
+            ia.angle_deg,
+            Bounds::closed(1.0, 179.0),
+        ),
+        (
+            "tack.increase_angle_to_wind.duration_s",
+            ia.duration_s,
+            short,
+        ),
+        ("tack.aging.recency", ag.recency, fraction),
+        ("tack.aging.timeout_factor", ag.timeout_factor, factor),
+        (
+            "tack.aging.distance_weight_s_per_m",
+            ag.distance_weight_s_per_m,
+            weight,
+        ),
+        ("tack.aging.cold_start", ag.cold_start, fraction),
+        ("tack.adaptive.discount", ad.discount, fraction),
+        (
+            "tack.adaptive.attempt_discount",
+            ad.attempt_discount,
+            fraction,
+        ),
+        (
+            "tack.adaptive.distance_weight_s_per_m",
+            ad.distance_weight_s_per_m,
+            weight,
+        ),
+        (
+            "tack.adaptive.prior_duration_s",
+            ad.prior_duration_s,
+            Bounds::above(0.0, 600.0),
+        ),
+        ("tack.adaptive.timeout_min_s", ad.timeout_min_s, timeout),
+        ("tack.adaptive.timeout_max_s", ad.timeout_max_s, timeout),
+        ("tack.adaptive.timeout_factor", ad.timeout_factor, factor),
+        (
+            "tack.adaptive.timeout_raise",
+            ad.timeout_raise,
+            Bounds::closed(1.0, 10.0),
+        ),
+        (
+            "tack.in_irons.speed_mps",
+            ir.speed_mps,
+            Bounds::above(0.0, 5.0),
+        ),
+        ("tack.in_irons.speed_fraction", ir.speed_fraction, fraction),
+        ("tack.in_irons.awa_deg", ir.awa_deg, angle),
+        ("tack.in_irons.dwell_s", ir.dwell_s, short),
+        (
+            "tack.in_irons.min_elapsed_s",
+            ir.min_elapsed_s,
+            Bounds::closed(0.0, 600.0),
+        ),
+        // The bow within 15 degrees of the wind is head to wind.
+        (
+            "tack.in_irons.fall_back_deg",
+            ir.fall_back_deg,
+            Bounds::below(15.0, 100.0),
+        ),
+        ("tack.in_irons.luff_s", ir.luff_s, short),
+        ("tack.in_irons.bear_away_deg", ir.bear_away_deg, angle),
+        (
+            "tack.in_irons.luff_sheet_offset",
+            ir.luff_sheet_offset,
+            Bounds::closed(0.0, 1.0),
+        ),
+        (
+            "tack.in_irons.jibe_sheet_offset",
+            ir.jibe_sheet_offset,
+            Bounds::closed(-1.0, 1.0),
+        ),
+    ]
 }
 
 #[cfg(test)]
@@ -537,7 +506,7 @@ mod tests {
         let cases = [
             (
                 "[tack]\ntimeout_s = 0\n",
-                "tack.timeout_s: must be a positive",
+                "tack.timeout_s: must be within [1, 600], got 0",
             ),
             (
                 "[tack]\nprocedures = []\n",
@@ -561,7 +530,7 @@ mod tests {
             ),
             (
                 "[helm.pid]\nkp = nan\n",
-                "helm.pid.kp: must be a finite number",
+                "helm.pid.kp: must be within [0, 10], got NaN",
             ),
             ("[helm.pid]\nkd = inf\n", "helm.pid.kd"),
             (
@@ -578,7 +547,7 @@ mod tests {
             ),
             (
                 "[helm]\nbeating_angle_deg = 15\n",
-                "helm.beating_angle_deg: navigation: 15 is not within (20, 90) degrees",
+                "helm.beating_angle_deg: must be within (20, 90), got 15",
             ),
         ];
         for (text, says) in cases {
@@ -587,6 +556,159 @@ mod tests {
         }
         let e = err("[tack.aging]\nin_irons = \"yes\"\n");
         assert!(e.contains("in_irons") && e.contains("line 2"), "{e}");
+    }
+
+    /// `[table]\nfield = value` for a dotted key such as `tack.in_irons.dwell_s`.
+    fn set(key: &str, value: &str) -> String {
+        let (table, field) = key.rsplit_once('.').expect("a dotted key");
+        format!("[{table}]\n{field} = {value}\n")
+    }
+
+    #[test]
+    fn the_named_absurd_values_are_refused() {
+        let cases = [
+            (
+                "tack.timeout_s",
+                "1e-300",
+                "must be within [1, 600], got 1e-300",
+            ),
+            ("helm.pid.kp", "1e308", "must be within [0, 10], got 1e308"),
+            ("helm.pid.kd", "-0.1", "must be within [0, 10], got -0.1"),
+            ("helm.rudder_limit_deg", "1e-300", "must be within [1, 90]"),
+            (
+                "tack.adaptive.attempt_discount",
+                "0",
+                "must be within (0, 1], got 0",
+            ),
+            (
+                "tack.adaptive.attempt_discount",
+                "1e300",
+                "must be within (0, 1]",
+            ),
+            (
+                "tack.aging.timeout_factor",
+                "1e300",
+                "must be within [1, 20]",
+            ),
+            ("tack.in_irons.dwell_s", "1e300", "must be within [0, 60]"),
+            (
+                "tack.increase_angle_to_wind.duration_s",
+                "86400",
+                "must be within [0, 60], got 86400",
+            ),
+            (
+                "tack.aging.memory_orders",
+                "4294967295",
+                "must be a whole number of tack orders within [0, 10000]",
+            ),
+        ];
+        for (key, value, says) in cases {
+            let e = err(&set(key, value));
+            assert!(
+                e.contains(&format!("boat.toml: {key}: {says}")),
+                "{key} = {value}: {e}"
+            );
+        }
+    }
+
+    #[test]
+    fn every_numeric_key_refuses_every_value_outside_its_range() {
+        let family = [
+            "0",
+            "-1",
+            "1",
+            "0.5",
+            "nan",
+            "inf",
+            "-inf",
+            "1e300",
+            "-1e300",
+            "1e-300",
+            "1e308",
+            "-1e-300",
+            "1000000",
+            "600.5",
+            "90.000001",
+        ];
+        let rules = numeric_rules(&BoatConfig::default());
+        assert!(rules.len() >= 34, "every numeric key has a rule");
+        for (key, default, bounds) in rules {
+            assert!(
+                bounds.contains(default),
+                "{key}: default {default} outside {bounds}"
+            );
+            let edges = [bounds.lo(), bounds.hi()].map(|v| v.to_string());
+            for value in family
+                .iter()
+                .copied()
+                .chain(edges.iter().map(String::as_str))
+            {
+                let x: f64 = value.parse().expect("a number");
+                let text = set(key, value);
+                let rule = format!("boat.toml: {key}: must be within {bounds}");
+                match BoatConfig::from_toml_str(&text, "boat.toml") {
+                    Ok(_) => assert!(bounds.contains(x), "{key} = {value} accepted"),
+                    Err(e) => {
+                        let e = e.to_string();
+                        if bounds.contains(x) {
+                            // Only a rule between keys may refuse a value inside the range.
+                            assert!(!e.contains(&rule), "{key} = {value}: {e}");
+                        } else {
+                            assert!(e.contains(&rule), "{key} = {value}: {e}");
+                        }
+                    }
+                }
+            }
+            // An integer too large for any integer type: refused by the range or by the reader.
+            let e = err(&set(key, "18446744073709551615"));
+            assert!(e.contains(&format!("{key}: must be within")), "{key}: {e}");
+        }
+    }
+
+    #[test]
+    fn the_beating_angle_range_is_the_navigations() {
+        use crate::navigation::steering::NavConfig;
+        for angle in [0.0, 15.0, 20.0, 20.01, 45.0, 50.0, 89.9, 90.0, 100.0] {
+            let nav_ok = NavConfig {
+                beating_angle: angle,
+                ..Default::default()
+            }
+            .problems()
+            .iter()
+            .all(|(f, _)| *f != "beating_angle");
+            let text = format!("[helm]\nbeating_angle_deg = {angle:?}\ncompletion_max_deg = 180\n");
+            let ok = BoatConfig::from_toml_str(&text, "boat.toml").is_ok();
+            assert_eq!(ok, nav_ok, "beating angle {angle}");
+        }
+    }
+
+    #[test]
+    fn sail_table_rows_must_be_pairs() {
+        for (rows, index, got) in [
+            ("[[0, 0], [90, 0.5, 7], [180, 1]]", 1, 3),
+            ("[[0, 0, 0], [180, 1]]", 0, 3),
+            ("[[0, 0], [180]]", 1, 1),
+            ("[[0, 0], []]", 1, 0),
+            ("[[0, 0], [90, 0.5], [180, 1, 1, 1]]", 2, 4),
+        ] {
+            let e = err(&format!("[sail]\ntable = {rows}\n"));
+            assert!(
+                e.contains(&format!(
+                    "sail.table[{index}]: a row must be [angle, sheet], two numbers, got {got}"
+                )) && e.contains("line 2"),
+                "{rows}: {e}"
+            );
+        }
+        let table: Vec<String> = (0..=MAX_SAIL_POINTS)
+            .map(|i| format!("[{}, 0.5]", i as f64 * 180.0 / MAX_SAIL_POINTS as f64))
+            .collect();
+        let e = err(&format!("[sail]\ntable = [{}]\n", table.join(", ")));
+        assert!(
+            e.contains("sail.table: must have at most 64 points, got 65"),
+            "{e}"
+        );
+        let ok = format!("[sail]\ntable = [{}]\n", table[1..].join(", "));
+        assert!(BoatConfig::from_toml_str(&ok, "boat.toml").is_ok());
     }
 
     #[test]

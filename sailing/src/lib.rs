@@ -10,9 +10,13 @@
 //! - a *rudder angle* is signed the way the boat turns: positive turns the bow to starboard.
 
 pub mod angle;
+pub mod bounds;
 pub mod tack;
+pub mod text;
 pub mod wind;
 
 pub use angle::{AngleLowPass, CircularMean, signed_difference, wrap_180, wrap_360};
+pub use bounds::Bounds;
 pub use tack::Tack;
+pub use text::escape_control;
 pub use wind::{ApparentWind, TrueWind, Velocity};
