@@ -2,6 +2,7 @@
 
 use crate::config::BoatConfig;
 use crate::eval::{self, EvalOptions};
+use crate::limits;
 use crate::sim::{self, SimOptions, StrategyChoice};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -32,11 +33,11 @@ pub enum Command {
         /// Seed of every random process (weather, sensors, exploration).
         #[arg(long, default_value_t = 1)]
         seed: u64,
-        /// Simulated seconds to sail (default: the scenario's `duration`).
-        #[arg(long)]
+        /// Simulated seconds to sail, within [1, 604800] (default: the scenario's `duration`).
+        #[arg(long, value_parser = limits::duration_s)]
         duration: Option<f64>,
-        /// Control steps per second.
-        #[arg(long, default_value_t = 10.0)]
+        /// Control steps per second, within [1, 100].
+        #[arg(long, default_value = "10", value_parser = limits::control_hz)]
         control_hz: f64,
         /// Run at wall-clock speed and serve the link, instead of as fast as possible.
         #[arg(long)]
@@ -55,8 +56,8 @@ pub enum Command {
         /// after every recorded attempt).
         #[arg(long, value_name = "FILE")]
         statistics: Option<PathBuf>,
-        /// With --realtime: simulated seconds per wall second.
-        #[arg(long, default_value_t = 1.0)]
+        /// With --realtime: simulated seconds per wall second, within [0.01, 1000].
+        #[arg(long, default_value = "1", value_parser = limits::speed)]
         speed: f64,
         /// Print the summary as one JSON document (schema in README.md).
         #[arg(long)]
@@ -79,8 +80,8 @@ pub enum Command {
         /// The run configuration (TOML) to update.
         #[arg(long)]
         config: PathBuf,
-        /// Seconds to sample while the vane is turned through full circles.
-        #[arg(long, default_value_t = 30.0)]
+        /// Seconds to sample while the vane is turned through full circles, within [5, 600].
+        #[arg(long, default_value = "30", value_parser = limits::calibration_s)]
         seconds: f64,
     },
     /// Monte Carlo comparison of selection strategies over scenarios and seeds.
@@ -88,8 +89,8 @@ pub enum Command {
         /// Folder of scenario files.
         #[arg(long, default_value = "assets/scenarios")]
         scenarios: PathBuf,
-        /// Seeds per scenario and strategy.
-        #[arg(long, default_value_t = 100)]
+        /// Seeds per scenario and strategy, within [1, 10000].
+        #[arg(long, default_value = "100", value_parser = limits::seeds)]
         seeds: u64,
         /// Mission sailed in every run.
         #[arg(long, default_value = "assets/missions/paper-trial.toml")]
@@ -97,11 +98,11 @@ pub enum Command {
         /// Boat configuration (TOML).
         #[arg(long, default_value = "assets/boat.toml")]
         config: PathBuf,
-        /// Simulated seconds per run (default: each scenario's `duration`).
-        #[arg(long)]
+        /// Simulated seconds per run, within [1, 604800] (default: each scenario's `duration`).
+        #[arg(long, value_parser = limits::duration_s)]
         duration: Option<f64>,
-        /// Worker threads (default: every core).
-        #[arg(long)]
+        /// Worker threads, within [1, 256] (default: every core).
+        #[arg(long, value_parser = limits::threads)]
         threads: Option<usize>,
         /// Print the results as one JSON document (schema in README.md).
         #[arg(long)]
@@ -184,8 +185,8 @@ pub fn run(cli: Cli) -> Result<(), String> {
                 duration,
                 threads: threads.unwrap_or_else(|| {
                     std::thread::available_parallelism()
-                        .map(|n| n.get())
-                        .unwrap_or(1)
+                        .map_or(1, |n| n.get())
+                        .min(limits::THREADS.1 as usize)
                 }),
                 progress: !json,
             };

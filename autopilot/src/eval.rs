@@ -22,7 +22,7 @@ use std::fmt::Write;
 use std::io::IsTerminal;
 use std::path::Path;
 use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 /// The version of the JSON document.
 pub const SCHEMA: &str = "windward.eval/1";
@@ -134,6 +134,37 @@ pub fn figures_of(counted: &[sim::TackOrderRecord]) -> RunFigures {
     }
 }
 
+/// Runs `work` on `threads` scoped threads made by `builder`, and waits for them all.
+///
+/// A thread that cannot be started (the system's thread limit, memory) is an error naming
+/// `--threads`, not a panic: `cancel` is then set, which `work` must watch to stop early, and
+/// the error is returned once the threads already started have stopped.
+pub fn run_workers<F>(
+    threads: usize,
+    builder: impl Fn() -> std::thread::Builder,
+    cancel: &AtomicBool,
+    work: &F,
+) -> Result<(), String>
+where
+    F: Fn() + Sync,
+{
+    std::thread::scope(|scope| {
+        for i in 0..threads.max(1) {
+            if let Err(e) = builder()
+                .name(format!("eval-{i}"))
+                .spawn_scoped(scope, work)
+            {
+                cancel.store(true, Ordering::Relaxed);
+                return Err(format!(
+                    "--threads: cannot start worker thread {} of {threads}: {e}",
+                    i + 1
+                ));
+            }
+        }
+        Ok(())
+    })
+}
+
 /// Runs the evaluation.
 pub fn run(
     scenarios_dir: &Path,
@@ -141,8 +172,24 @@ pub fn run(
     boat: &BoatConfig,
     opts: &EvalOptions,
 ) -> Result<EvalResults, String> {
-    if opts.seeds == 0 {
-        return Err("--seeds: must be at least 1".to_string());
+    let (lo, hi) = crate::limits::SEEDS;
+    if !(lo..=hi).contains(&opts.seeds) {
+        return Err(format!(
+            "--seeds: must be a whole number within [{lo}, {hi}], got {}",
+            opts.seeds
+        ));
+    }
+    let (lo, hi) = crate::limits::THREADS;
+    if !(lo..=hi).contains(&(opts.threads as u64)) {
+        return Err(format!(
+            "--threads: must be a whole number within [{lo}, {hi}], got {}",
+            opts.threads
+        ));
+    }
+    if let Some(d) = opts.duration {
+        crate::limits::DURATION_S
+            .check(d)
+            .map_err(|rule| format!("--duration: {rule}"))?;
     }
     let mut files: Vec<_> = std::fs::read_dir(scenarios_dir)
         .map_err(|e| format!("{}: cannot list: {e}", scenarios_dir.display()))?
@@ -179,37 +226,37 @@ pub fn run(
     let next = AtomicUsize::new(0);
     let done = AtomicUsize::new(0);
     let show = opts.progress && std::io::stderr().is_terminal();
-    std::thread::scope(|scope| {
-        for _ in 0..opts.threads.max(1) {
-            scope.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(&(s, k, seed)) = jobs.get(i) else {
-                        break;
-                    };
-                    let setup = &setups[s];
-                    let o = SimOptions {
-                        seed,
-                        duration: opts.duration.unwrap_or(setup.scenario.duration),
-                        strategy: strategies[k].clone(),
-                        ..SimOptions::default()
-                    };
-                    let r = sim::run(setup, &o)
-                        .map(|rep| counted_orders(&rep.orders, setup.boat.tack.timeout_s));
-                    if let Ok(mut v) = results.lock() {
-                        v[i] = Some(r);
-                    }
-                    let d = done.fetch_add(1, Ordering::Relaxed) + 1;
-                    if show && (d.is_multiple_of(10) || d == jobs.len()) {
-                        eprint!("\reval: {d}/{} runs", jobs.len());
-                    }
-                }
-            });
+    let cancel = AtomicBool::new(false);
+    let work = || {
+        while !cancel.load(Ordering::Relaxed) {
+            let i = next.fetch_add(1, Ordering::Relaxed);
+            let Some(&(s, k, seed)) = jobs.get(i) else {
+                break;
+            };
+            let setup = &setups[s];
+            let o = SimOptions {
+                seed,
+                duration: opts.duration.unwrap_or(setup.scenario.duration),
+                strategy: strategies[k].clone(),
+                ..SimOptions::default()
+            };
+            let r = sim::run(setup, &o)
+                .map(|rep| counted_orders(&rep.orders, setup.boat.tack.timeout_s));
+            if let Ok(mut v) = results.lock() {
+                v[i] = Some(r);
+            }
+            let d = done.fetch_add(1, Ordering::Relaxed) + 1;
+            if show && (d.is_multiple_of(10) || d == jobs.len()) {
+                eprint!("\reval: {d}/{} runs", jobs.len());
+            }
         }
-    });
+    };
+    let workers = opts.threads.min(jobs.len());
+    let started = run_workers(workers, std::thread::Builder::new, &cancel, &work);
     if show {
         eprintln!();
     }
+    started?;
     let results = results
         .into_inner()
         .map_err(|_| "a worker thread panicked".to_string())?;
@@ -414,6 +461,119 @@ mod tests {
             distance_lost: duration / 10.0,
             wind_speed: 2.0,
         }
+    }
+
+    #[test]
+    fn a_thread_that_cannot_start_is_an_error_not_a_panic() {
+        // The third thread asks for a stack larger than any address space.
+        let made = AtomicUsize::new(0);
+        let builder = || {
+            let b = std::thread::Builder::new();
+            if made.fetch_add(1, Ordering::Relaxed) == 2 {
+                b.stack_size(1 << 50)
+            } else {
+                b
+            }
+        };
+        let cancel = AtomicBool::new(false);
+        let ran = AtomicUsize::new(0);
+        let work = || {
+            ran.fetch_add(1, Ordering::Relaxed);
+            while !cancel.load(Ordering::Relaxed) {
+                std::thread::yield_now();
+            }
+        };
+        let e = run_workers(4, builder, &cancel, &work).expect_err("no third thread");
+        assert!(
+            e.starts_with("--threads: cannot start worker thread 3 of 4: "),
+            "{e}"
+        );
+        assert!(cancel.load(Ordering::Relaxed));
+        assert_eq!(ran.load(Ordering::Relaxed), 2, "the two started stopped");
+        let cancel = AtomicBool::new(false);
+        let count = AtomicUsize::new(0);
+        let work = || {
+            count.fetch_add(1, Ordering::Relaxed);
+        };
+        run_workers(3, std::thread::Builder::new, &cancel, &work).expect("three threads");
+        assert_eq!(count.load(Ordering::Relaxed), 3);
+    }
+
+    #[test]
+    fn numeric_options_are_bounded_before_anything_runs() {
+        let boat = BoatConfig::default();
+        let nowhere = Path::new("/nonexistent/scenarios");
+        let mission = Path::new("/nonexistent/mission.toml");
+        let ok = EvalOptions {
+            seeds: 2,
+            duration: None,
+            threads: 2,
+            progress: false,
+        };
+        let cases = [
+            (
+                EvalOptions {
+                    threads: 0,
+                    ..ok.clone()
+                },
+                "--threads: must be a whole number within [1, 256], got 0",
+            ),
+            (
+                EvalOptions {
+                    threads: 100_000,
+                    ..ok.clone()
+                },
+                "--threads: must be a whole number within [1, 256], got 100000",
+            ),
+            (
+                EvalOptions {
+                    threads: usize::MAX,
+                    ..ok.clone()
+                },
+                "--threads: must be",
+            ),
+            (
+                EvalOptions {
+                    seeds: 0,
+                    ..ok.clone()
+                },
+                "--seeds: must be a whole number within [1, 10000], got 0",
+            ),
+            (
+                EvalOptions {
+                    seeds: u64::MAX,
+                    ..ok.clone()
+                },
+                "--seeds: must be",
+            ),
+            (
+                EvalOptions {
+                    duration: Some(1e12),
+                    ..ok.clone()
+                },
+                "--duration: must be within [1, 604800], got 1e12",
+            ),
+            (
+                EvalOptions {
+                    duration: Some(f64::NAN),
+                    ..ok.clone()
+                },
+                "--duration: must be within",
+            ),
+            (
+                EvalOptions {
+                    duration: Some(-1.0),
+                    ..ok.clone()
+                },
+                "--duration: must be within",
+            ),
+        ];
+        for (opts, says) in cases {
+            let e = run(nowhere, mission, &boat, &opts).expect_err("refused");
+            assert!(e.starts_with(says), "{opts:?}: {e}");
+        }
+        let e = run(nowhere, mission, &boat, &ok).expect_err("no folder");
+        assert!(e.contains("/nonexistent/scenarios"), "{e}");
     }
 
     #[test]

@@ -10,6 +10,7 @@ pub mod cli;
 pub mod config;
 pub mod eval;
 pub mod helm;
+pub mod limits;
 pub mod modes;
 pub mod navigation;
 pub mod params;

@@ -143,3 +143,96 @@ fn bad_input_is_refused_with_its_place() {
         "{err}"
     );
 }
+
+#[test]
+fn numeric_flags_out_of_range_are_refused_with_the_flag() {
+    // Each with a file that does not exist after it: refused by the flag first, or the test
+    // sees the missing file's error instead.
+    let sim = |flag: &str, value: &str| {
+        autopilot(&[
+            "sim",
+            "--scenario",
+            "assets/scenarios/medium-flat.toml",
+            "--mission",
+            "/nonexistent/mission.toml",
+            flag,
+            value,
+        ])
+    };
+    let eval = |flag: &str, value: &str| {
+        autopilot(&["eval", "--scenarios", "/nonexistent/scenarios", flag, value])
+    };
+    let cases = [
+        (sim("--duration", "1e12"), "--duration"),
+        (sim("--duration", "0"), "--duration"),
+        (sim("--duration", "nan"), "--duration"),
+        (sim("--control-hz", "1e-300"), "--control-hz"),
+        (sim("--control-hz", "1e300"), "--control-hz"),
+        (sim("--speed", "1e-300"), "--speed"),
+        (eval("--threads", "18446744073709551615"), "--threads"),
+        (eval("--threads", "100000"), "--threads"),
+        (eval("--threads", "0"), "--threads"),
+        (eval("--seeds", "18446744073709551615"), "--seeds"),
+        (eval("--duration", "1e12"), "--duration"),
+        (
+            autopilot(&[
+                "calibrate",
+                "wind-vane",
+                "--config",
+                "/nonexistent/run.toml",
+                "--seconds",
+                "1e300",
+            ]),
+            "--seconds",
+        ),
+    ];
+    for (out, flag) in cases {
+        assert!(!out.status.success(), "{flag} accepted");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains(&format!("{flag}: must be")) && !err.contains("nonexistent"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn error_messages_cannot_drive_the_terminal() {
+    let dir = std::env::temp_dir().join(format!("windward-cli-esc-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let bad = dir.join("boat.toml");
+    // A file whose bytes the TOML reader quotes back: a title change and a screen clear.
+    std::fs::write(&bad, "[helm]\nkp = \u{1b}]0;pwned\u{7}\u{1b}[2J\u{1b}[H\n").expect("write");
+    let config = bad.display().to_string();
+    let outs = [
+        autopilot(&[
+            "sim",
+            "--scenario",
+            "assets/scenarios/medium-flat.toml",
+            "--mission",
+            "assets/missions/paper-trial.toml",
+            "--config",
+            &config,
+        ]),
+        // A flag's value echoed by the command-line parser.
+        autopilot(&[
+            "sim",
+            "--scenario",
+            "x",
+            "--mission",
+            "y",
+            "--seed",
+            "\u{1b}[2J7",
+        ]),
+    ];
+    for out in outs {
+        assert!(!out.status.success());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            !out.stderr.iter().any(|&b| b == 0x1b || b == 0x07),
+            "raw escape in {err:?}"
+        );
+        assert!(err.contains("\\x1b[2J"), "shown escaped: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

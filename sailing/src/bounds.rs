@@ -92,10 +92,10 @@ impl Bounds {
 }
 
 /// A number as an error message shows it: plainly (`1.5`, `600`, `NaN`), or in exponent
-/// notation when it is very large or very small (`1e300`, `1e-300`), where the plain form
+/// notation when it is very large or very small (`1e12`, `1e-300`), where the plain form
 /// would be hundreds of digits long.
 pub fn show(v: f64) -> String {
-    if v != 0.0 && v.is_finite() && !(1e-6..1e16).contains(&v.abs()) {
+    if v != 0.0 && v.is_finite() && !(1e-6..1e9).contains(&v.abs()) {
         format!("{v:e}")
     } else {
         format!("{v}")

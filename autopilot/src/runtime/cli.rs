@@ -62,25 +62,32 @@ async fn interrupted() {
     }
 }
 
+/// The numeric flags of `autopilot sim --realtime` against their ranges ([`crate::limits`]).
+fn check_flags(a: &RealtimeArgs) -> Result<(), String> {
+    use crate::limits::{CONTROL_HZ, DURATION_S, SPEED};
+    let mut checks = vec![
+        ("--control-hz", a.control_hz, CONTROL_HZ),
+        ("--speed", a.speed, SPEED),
+    ];
+    if let Some(d) = a.duration {
+        checks.push(("--duration", d, DURATION_S));
+    }
+    for (flag, value, bounds) in checks {
+        bounds
+            .check(value)
+            .map_err(|rule| format!("{flag}: {rule}"))?;
+    }
+    Ok(())
+}
+
 /// `autopilot sim --realtime`.
 pub fn sim_realtime(a: RealtimeArgs) -> Result<(), String> {
-    if !(a.control_hz.is_finite() && a.control_hz > 0.0 && a.control_hz <= 100.0) {
-        return Err(format!(
-            "--control-hz: must be within (0, 100], got {}",
-            a.control_hz
-        ));
-    }
+    check_flags(&a)?;
     super::init_logging();
     let (mut vessel, mut boat) =
         sim_vessel(&a.scenario, &a.mission, &a.config, a.seed, &a.strategy)?;
     if let Some(p) = &a.statistics {
         super::load_statistics(&mut vessel, p)?;
-    }
-    if !(a.speed.is_finite() && a.speed > 0.0 && a.speed <= 1000.0) {
-        return Err(format!(
-            "--speed: must be within (0, 1000], got {}",
-            a.speed
-        ));
     }
     let rt = runtime()?;
     rt.block_on(async move {
@@ -151,6 +158,9 @@ pub fn calibrate(what: &str, config: &Path, seconds: f64) -> Result<(), String> 
             "calibrate: unknown sensor {what:?} (known: wind-vane)"
         ));
     }
+    crate::limits::CALIBRATION_S
+        .check(seconds)
+        .map_err(|rule| format!("--seconds: {rule}"))?;
     let c = super::run_config::RunConfig::load(config)?;
     hardware::calibrate_vane(c, config, seconds)
 }
@@ -291,4 +301,58 @@ fn write_calibration(
         .map_err(|e| format!("{}: {e}", path.display()))?;
     eprintln!("wrote [hardware.vane.calibration] to {}", path.display());
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args() -> RealtimeArgs {
+        RealtimeArgs {
+            scenario: "s.toml".into(),
+            mission: "m.toml".into(),
+            config: "b.toml".into(),
+            seed: 1,
+            duration: None,
+            control_hz: 10.0,
+            links: Vec::new(),
+            signing_key: None,
+            tlog: None,
+            statistics: None,
+            speed: 1.0,
+            strategy: "config".into(),
+        }
+    }
+
+    #[test]
+    fn realtime_flags_are_checked_before_anything_starts() {
+        assert_eq!(check_flags(&args()), Ok(()));
+        let bad = [f64::NAN, f64::INFINITY, -1.0, 0.0, 1e-300, 1e300, 1e12];
+        for v in bad {
+            let e = check_flags(&RealtimeArgs {
+                control_hz: v,
+                ..args()
+            });
+            assert!(e.is_err_and(|e| e.starts_with("--control-hz: must be within [1, 100]")));
+            let e = check_flags(&RealtimeArgs { speed: v, ..args() });
+            assert!(e.is_err_and(|e| e.starts_with("--speed: must be within [0.01, 1000]")));
+            let e = check_flags(&RealtimeArgs {
+                duration: Some(v),
+                ..args()
+            });
+            assert!(
+                e.as_ref()
+                    .is_err_and(|e| e.starts_with("--duration: must be within [1, 604800]")),
+                "{v}: {e:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn calibration_time_is_bounded() {
+        for s in [0.0, 1e300, f64::NAN, -5.0] {
+            let e = calibrate("wind-vane", Path::new("/nonexistent.toml"), s).expect_err("refused");
+            assert!(e.starts_with("--seconds: must be within [5, 600]"), "{e}");
+        }
+    }
 }

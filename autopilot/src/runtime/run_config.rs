@@ -6,6 +6,7 @@
 
 use crate::modes::ModeConfig;
 use drivers::hw::config::HwConfig;
+use sailing::Bounds;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -72,6 +73,26 @@ fn default_hz() -> f64 {
     10.0
 }
 
+/// The numeric keys of the run configuration outside `[hardware]` (which
+/// `drivers::hw::config` checks), with their values and ranges: the control rate as
+/// `--control-hz` ([`crate::limits::CONTROL_HZ`]), the failsafe times as the parameters
+/// `FS_GCS_TIMEOUT` and `RC_TIMEOUT` that set them live.
+pub fn numeric_rules(c: &RunConfig) -> [(&'static str, f64, Bounds); 3] {
+    [
+        ("control_hz", c.control_hz, crate::limits::CONTROL_HZ),
+        (
+            "modes.gcs_timeout_s",
+            c.modes.gcs_timeout_s,
+            Bounds::closed(1.0, 120.0),
+        ),
+        (
+            "modes.rc_override_timeout_s",
+            c.modes.rc_override_timeout_s,
+            Bounds::closed(0.1, 10.0),
+        ),
+    ]
+}
+
 impl RunConfig {
     /// Reads and checks a run configuration; relative paths are made relative to its folder.
     pub fn load(path: &Path) -> Result<Self, String> {
@@ -97,10 +118,15 @@ impl RunConfig {
             fix(t);
         }
         let bad = |key: &str, rule: String| Err(format!("{}: {key}: {rule}", path.display()));
-        if !(c.control_hz.is_finite() && c.control_hz > 0.0 && c.control_hz <= 100.0) {
+        for (key, value, bounds) in numeric_rules(&c) {
+            if let Err(rule) = bounds.check(value) {
+                return bad(key, rule);
+            }
+        }
+        if c.link.system_id == 0 {
             return bad(
-                "control_hz",
-                format!("must be within (0, 100], got {}", c.control_hz),
+                "link.system_id",
+                "must be a MAVLink system id within [1, 255] (0 is broadcast), got 0".into(),
             );
         }
         for (key, ch) in [
@@ -124,12 +150,6 @@ impl RunConfig {
             if let Err(e) = a.parse::<link::LinkAddress>() {
                 return bad(&format!("link.addresses[{i}]"), e.to_string());
             }
-        }
-        if !(c.modes.gcs_timeout_s.is_finite() && c.modes.gcs_timeout_s > 0.0) {
-            return bad("modes.gcs_timeout_s", "must be > 0".into());
-        }
-        if !(c.modes.rc_override_timeout_s.is_finite() && c.modes.rc_override_timeout_s > 0.0) {
-            return bad("modes.rc_override_timeout_s", "must be > 0".into());
         }
         c.hardware
             .validate()
@@ -172,5 +192,80 @@ mod tests {
         let e = RunConfig::load(&p).expect_err("bad address");
         assert!(e.contains("link.addresses[0]"), "{e}");
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// Loads `boat`/`mission` plus `extra` from a file of its own; the error, if any.
+    fn load_with(name: &str, extra: &str) -> Result<RunConfig, String> {
+        let dir =
+            std::env::temp_dir().join(format!("windward-runcfg-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("dir");
+        let p = dir.join("run.toml");
+        std::fs::write(
+            &p,
+            format!("boat = \"b.toml\"\nmission = \"m.toml\"\n{extra}"),
+        )
+        .expect("write");
+        let r = RunConfig::load(&p);
+        let _ = std::fs::remove_dir_all(&dir);
+        r
+    }
+
+    #[test]
+    fn every_numeric_key_refuses_values_outside_its_range() {
+        let family = [
+            "0",
+            "-1",
+            "0.05",
+            "1",
+            "5",
+            "nan",
+            "inf",
+            "-inf",
+            "1e300",
+            "1e-300",
+            "1e308",
+            "-1e-300",
+            "1000",
+            "18446744073709551615",
+        ];
+        for (key, default, bounds) in numeric_rules(&load_with("defaults", "").expect("defaults")) {
+            assert!(bounds.contains(default), "{key}: {default}");
+            let (table, field) = key.rsplit_once('.').map_or(("", key), |(t, f)| (t, f));
+            for value in family {
+                let extra = if table.is_empty() {
+                    format!("{field} = {value}\n")
+                } else {
+                    format!("[{table}]\n{field} = {value}\n")
+                };
+                let inside = value.parse::<f64>().is_ok_and(|v| bounds.contains(v));
+                match load_with("family", &extra) {
+                    Ok(_) => assert!(inside, "{key} = {value} accepted"),
+                    Err(e) => {
+                        assert!(!inside, "{key} = {value}: {e}");
+                        assert!(
+                            e.contains(&format!("{key}: must be within {bounds}")),
+                            "{e}"
+                        );
+                    }
+                }
+            }
+        }
+        let e = load_with("hz", "control_hz = 1e-300\n").expect_err("1e-300 Hz");
+        assert!(
+            e.ends_with("control_hz: must be within [1, 100], got 1e-300"),
+            "{e}"
+        );
+        let e = load_with("gcs", "[modes]\ngcs_timeout_s = 1e-300\n").expect_err("1e-300 s");
+        assert!(
+            e.ends_with("modes.gcs_timeout_s: must be within [1, 120], got 1e-300"),
+            "{e}"
+        );
+        let e = load_with("sysid", "[link]\nsystem_id = 0\n").expect_err("broadcast id");
+        assert!(
+            e.contains("link.system_id: must be a MAVLink system id"),
+            "{e}"
+        );
+        let e = load_with("sysid", "[link]\nsystem_id = 256\n").expect_err("too big");
+        assert!(e.contains("system_id"), "{e}");
     }
 }

@@ -1,6 +1,7 @@
 //! Scenarios: the weather, sea, boat rig, sensor quality and scripted faults of a simulated day,
 //! read from TOML files (format documented in `assets/scenarios/README.md`).
 
+use sailing::Bounds;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -62,6 +63,10 @@ pub struct Scenario {
     #[serde(default)]
     pub human_control: Vec<Interval>,
 }
+
+/// The length of a simulated day, s: from 1 s to a week. A scenario's `duration` and a run's
+/// `--duration` are within it.
+pub const DURATION_S: Bounds = Bounds::closed(1.0, 604_800.0);
 
 fn default_duration() -> f64 {
     1800.0
