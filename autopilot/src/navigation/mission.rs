@@ -11,6 +11,9 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+use sailing::Bounds;
+use sailing::bounds::show;
+
 use super::geo::{LatLon, LocalFrame, Point};
 use super::return_to_safety_zone::{centroid, self_intersection, signed_distance};
 use super::steering::NavConfig;
@@ -18,6 +21,19 @@ use super::steering::NavConfig;
 /// Every point of a mission must lie within this distance of the mission's centre, metres:
 /// the local frame is flat, and a point further away is almost surely a typing error.
 pub const MAX_EXTENT_M: f64 = 20_000.0;
+/// No point of a mission may lie further from the equator than this, degrees: the local frame
+/// is flat, and towards the poles its east-west scale changes across the mission (20 km from
+/// the centre, bearings are off by 0.5 degree and distances by 0.3 % at 80 degrees, by 6
+/// degrees and 4 % at 89, where a mission can also cross the pole). The antimeridian does no
+/// harm: longitudes are taken relative to the centre.
+pub const MAX_LATITUDE_DEG: f64 = 80.0;
+/// Most entries of each list of a mission (waypoints, tasks, zone corners, obstacles).
+pub const MAX_ITEMS: usize = 1000;
+/// Distances given in a mission (acceptance radius, station radius, detection range, margin,
+/// obstacle radius), metres: above 0 (the margin may be 0), at most 1 km.
+pub const DISTANCE_M: Bounds = Bounds::above(0.0, 1000.0);
+/// Times given in a mission (linger, timer), seconds: above 0, at most a week.
+pub const TIME_S: Bounds = Bounds::above(0.0, 604_800.0);
 /// The safety zone's centroid must be at least `2 x margin` plus this inside the zone, metres,
 /// so that a return towards it always ends.
 pub const CENTROID_CLEARANCE_M: f64 = 2.0;
@@ -445,7 +461,18 @@ fn check_latlon(p: &LatLon, place: &str, problems: &mut Vec<Problem>) -> bool {
         problem(
             problems,
             format!("{place}.lat"),
-            format!("latitude {} is not within [-90, 90]", p.lat),
+            format!("latitude {} is not within [-90, 90]", show(p.lat)),
+        );
+        ok = false;
+    } else if p.lat.abs() > MAX_LATITUDE_DEG {
+        problem(
+            problems,
+            format!("{place}.lat"),
+            format!(
+                "latitude {} is beyond {MAX_LATITUDE_DEG} degrees: the mission's flat local \
+                 frame would sail wrongly this near a pole",
+                p.lat
+            ),
         );
         ok = false;
     }
@@ -453,7 +480,7 @@ fn check_latlon(p: &LatLon, place: &str, problems: &mut Vec<Problem>) -> bool {
         problem(
             problems,
             format!("{place}.lon"),
-            format!("longitude {} is not within [-180, 180]", p.lon),
+            format!("longitude {} is not within [-180, 180]", show(p.lon)),
         );
         ok = false;
     }
@@ -476,12 +503,28 @@ fn check_extent(frame: &LocalFrame, p: &LatLon, place: &str, problems: &mut Vec<
     }
 }
 
-fn check_positive(value: f64, place: String, what: &str, problems: &mut Vec<Problem>) {
-    if !(value.is_finite() && value > 0.0) {
+fn check_within(
+    value: f64,
+    bounds: Bounds,
+    place: String,
+    what: &str,
+    problems: &mut Vec<Problem>,
+) {
+    if !bounds.contains(value) {
         problem(
             problems,
             place,
-            format!("{what} must be a number > 0, not {value}"),
+            format!("{what} must be within {bounds}, not {}", show(value)),
+        );
+    }
+}
+
+fn check_count(len: usize, place: &str, problems: &mut Vec<Problem>) {
+    if len > MAX_ITEMS {
+        problem(
+            problems,
+            place,
+            format!("at most {MAX_ITEMS} entries, not {len}"),
         );
     }
 }
@@ -507,12 +550,19 @@ fn validate(f: &MissionFile, problems: &mut Vec<Problem>) -> Option<LocalFrame> 
     {
         problem(problems, "name", "is empty");
     }
-    check_positive(
+    check_within(
         f.accept_radius,
+        DISTANCE_M,
         "accept_radius".into(),
-        "the acceptance radius",
+        "the acceptance radius (m)",
         problems,
     );
+    check_count(f.waypoints.len(), "waypoints", problems);
+    check_count(f.tasks.len(), "tasks", problems);
+    check_count(f.obstacles.len(), "obstacles", problems);
+    if let Some(zone) = &f.safety_zone {
+        check_count(zone.points.len(), "safety_zone.points", problems);
+    }
 
     let mut valid_points = Vec::new();
     if f.waypoints.is_empty() {
@@ -548,7 +598,13 @@ fn validate(f: &MissionFile, problems: &mut Vec<Problem>) -> Option<LocalFrame> 
         {
             check_extent(frame, &p, &place, problems);
         }
-        check_positive(o.radius, format!("{place}.radius"), "the radius", problems);
+        check_within(
+            o.radius,
+            DISTANCE_M,
+            format!("{place}.radius"),
+            "the radius (m)",
+            problems,
+        );
     }
     if let Some(s) = &f.start {
         let p = LatLon::new(s.lat, s.lon);
@@ -571,6 +627,27 @@ fn validate(f: &MissionFile, problems: &mut Vec<Problem>) -> Option<LocalFrame> 
     if let Some(n) = &f.navigation {
         for (field, why) in n.apply(NavConfig::default()).problems() {
             problem(problems, format!("navigation.{field}"), why);
+        }
+        // Upper bounds the navigation itself does not set.
+        for (field, value, bounds, what) in [
+            (
+                "tack_voting_radius",
+                n.tack_voting_radius,
+                Bounds::closed(0.0, DISTANCE_M.hi()),
+                "the voting radius (m)",
+            ),
+            (
+                "min_tack_interval_s",
+                n.min_tack_interval_s,
+                Bounds::closed(0.0, 600.0),
+                "the interval (s)",
+            ),
+        ] {
+            if let Some(v) = value
+                && v.is_finite()
+            {
+                check_within(v, bounds, format!("navigation.{field}"), what, problems);
+            }
         }
     }
     frame
@@ -621,7 +698,13 @@ fn validate_tasks(f: &MissionFile, problems: &mut Vec<Problem>) {
             } => {
                 wp(waypoint, at("waypoint"), problems);
                 if let Some(r) = accept_radius {
-                    check_positive(*r, at("accept_radius"), "the acceptance radius", problems);
+                    check_within(
+                        *r,
+                        DISTANCE_M,
+                        at("accept_radius"),
+                        "the acceptance radius (m)",
+                        problems,
+                    );
                 }
             }
             TaskSpec::KeepStation {
@@ -632,8 +715,20 @@ fn validate_tasks(f: &MissionFile, problems: &mut Vec<Problem>) {
                 ..
             } => {
                 wp(waypoint, at("waypoint"), problems);
-                check_positive(*linger, at("linger"), "the linger time", problems);
-                check_positive(*radius, at("radius"), "the radius", problems);
+                check_within(
+                    *linger,
+                    TIME_S,
+                    at("linger"),
+                    "the linger time (s)",
+                    problems,
+                );
+                check_within(
+                    *radius,
+                    DISTANCE_M,
+                    at("radius"),
+                    "the radius (m)",
+                    problems,
+                );
                 if !(wind_angle.is_finite() && (30.0..=150.0).contains(wind_angle)) {
                     problem(
                         problems,
@@ -659,17 +754,24 @@ fn validate_tasks(f: &MissionFile, problems: &mut Vec<Problem>) {
                     );
                 }
                 if let Some(r) = accept_radius {
-                    check_positive(*r, at("accept_radius"), "the acceptance radius", problems);
+                    check_within(
+                        *r,
+                        DISTANCE_M,
+                        at("accept_radius"),
+                        "the acceptance radius (m)",
+                        problems,
+                    );
                 }
-                check_positive(
+                check_within(
                     *detect_range,
+                    DISTANCE_M,
                     at("detect_range"),
-                    "the detection range",
+                    "the detection range (m)",
                     problems,
                 );
             }
             TaskSpec::StartTimer { seconds, .. } => {
-                check_positive(*seconds, at("seconds"), "the delay", problems);
+                check_within(*seconds, TIME_S, at("seconds"), "the delay (s)", problems);
             }
         }
     }
@@ -695,13 +797,14 @@ fn validate_tasks(f: &MissionFile, problems: &mut Vec<Problem>) {
 }
 
 fn validate_zone(zone: &SafetyZoneSpec, frame: Option<&LocalFrame>, problems: &mut Vec<Problem>) {
-    if !(zone.margin.is_finite() && zone.margin >= 0.0) {
-        problem(
-            problems,
-            "safety_zone.margin",
-            format!("the margin must be a number >= 0, not {}", zone.margin),
-        );
-    }
+    let margin = Bounds::closed(0.0, DISTANCE_M.hi());
+    check_within(
+        zone.margin,
+        margin,
+        "safety_zone.margin".into(),
+        "the margin (m)",
+        problems,
+    );
     if zone.points.len() < 3 {
         problem(
             problems,
@@ -738,7 +841,7 @@ fn validate_zone(zone: &SafetyZoneSpec, frame: Option<&LocalFrame>, problems: &m
         problem(problems, "safety_zone.points", "the zone has no area");
         return;
     };
-    if zone.margin.is_finite() && zone.margin >= 0.0 {
+    if margin.contains(zone.margin) {
         let need = 2.0 * zone.margin + CENTROID_CLEARANCE_M;
         let have = signed_distance(&local, c);
         if have < need {
@@ -757,7 +860,14 @@ fn validate_zone(zone: &SafetyZoneSpec, frame: Option<&LocalFrame>, problems: &m
 
 fn validate_tack(t: &TackOverride, problems: &mut Vec<Problem>) {
     if let Some(v) = t.timeout_s {
-        check_positive(v, "tack.timeout_s".into(), "the timeout", problems);
+        // The boat configuration's range of `tack.timeout_s`, which this overrides.
+        check_within(
+            v,
+            Bounds::closed(1.0, 600.0),
+            "tack.timeout_s".into(),
+            "the timeout (s)",
+            problems,
+        );
     }
     if let Some(v) = t.exploration
         && !(v.is_finite() && (0.0..=1.0).contains(&v))
@@ -936,7 +1046,7 @@ A = { lat = 50.0, lon = -1.0 }
             "{p:?}"
         );
         let p = invalid(&GOOD.replace("margin = 5", "margin = -1"));
-        assert!(has(&p, "safety_zone.margin", ">= 0"), "{p:?}");
+        assert!(has(&p, "safety_zone.margin", "within [0, 1000]"), "{p:?}");
     }
 
     #[test]
@@ -954,9 +1064,264 @@ A = { lat = 50.0, lon = -1.0 }
     #[test]
     fn negative_radius() {
         let p = invalid(&GOOD.replace("linger = 60", "linger = 60\nradius = -5"));
-        assert!(has(&p, "tasks[1].radius", "must be a number > 0"), "{p:?}");
+        assert!(
+            has(&p, "tasks[1].radius", "must be within (0, 1000]"),
+            "{p:?}"
+        );
         let p = invalid(&GOOD.replace("accept_radius = 2.0", "accept_radius = -2.0"));
-        assert!(has(&p, "accept_radius", "> 0"), "{p:?}");
+        assert!(
+            has(&p, "accept_radius", "must be within (0, 1000]"),
+            "{p:?}"
+        );
+    }
+
+    /// The mission's `GOOD` with the text `from` replaced by `to` (which must be there).
+    fn edit(from: &str, to: &str) -> String {
+        assert!(GOOD.contains(from), "{from}");
+        GOOD.replacen(from, to, 1)
+    }
+
+    #[test]
+    fn every_numeric_key_refuses_every_value_outside_its_range() {
+        type Make = fn(&str) -> String;
+        let keys: [(&str, Make, Bounds); 16] = [
+            (
+                "accept_radius",
+                |v| edit("accept_radius = 2.0", &format!("accept_radius = {v}")),
+                DISTANCE_M,
+            ),
+            (
+                "tasks[0].accept_radius",
+                |v| {
+                    edit(
+                        "label = \"first\"",
+                        &format!("label = \"first\"\naccept_radius = {v}"),
+                    )
+                },
+                DISTANCE_M,
+            ),
+            (
+                "tasks[1].linger",
+                |v| edit("linger = 60", &format!("linger = {v}")),
+                TIME_S,
+            ),
+            (
+                "tasks[1].radius",
+                |v| edit("linger = 60", &format!("linger = 60\nradius = {v}")),
+                DISTANCE_M,
+            ),
+            (
+                "tasks[1].wind_angle",
+                |v| edit("linger = 60", &format!("linger = 60\nwind_angle = {v}")),
+                Bounds::closed(30.0, 150.0),
+            ),
+            (
+                "tasks[2].seconds",
+                |v| edit("seconds = 30", &format!("seconds = {v}")),
+                TIME_S,
+            ),
+            (
+                "safety_zone.margin",
+                |v| edit("margin = 5", &format!("margin = {v}")),
+                Bounds::closed(0.0, 1000.0),
+            ),
+            (
+                "tack.timeout_s",
+                |v| edit("timeout_s = 30", &format!("timeout_s = {v}")),
+                Bounds::closed(1.0, 600.0),
+            ),
+            (
+                "tack.exploration",
+                |v| edit("exploration = 0.3", &format!("exploration = {v}")),
+                Bounds::closed(0.0, 1.0),
+            ),
+            (
+                "obstacles[0].radius",
+                |v| format!("{GOOD}\n[[obstacles]]\nlat = 50.0005\nlon = -1.0\nradius = {v}\n"),
+                DISTANCE_M,
+            ),
+            (
+                "start.heading",
+                |v| format!("{GOOD}\n[start]\nlat = 50.0\nlon = -1.0\nheading = {v}\n"),
+                Bounds::below(0.0, 360.0),
+            ),
+            (
+                "navigation.beating_angle",
+                |v| format!("{GOOD}\n[navigation]\nbeating_angle = {v}\n"),
+                Bounds::open(20.0, 90.0),
+            ),
+            (
+                "navigation.tack_voting_radius",
+                |v| format!("{GOOD}\n[navigation]\ntack_voting_radius = {v}\n"),
+                Bounds::closed(0.0, 1000.0),
+            ),
+            (
+                "navigation.tack_vote_fraction",
+                |v| format!("{GOOD}\n[navigation]\ntack_vote_fraction = {v}\n"),
+                Bounds::above(0.5, 1.0),
+            ),
+            (
+                "navigation.min_tack_interval_s",
+                |v| format!("{GOOD}\n[navigation]\nmin_tack_interval_s = {v}\n"),
+                Bounds::closed(0.0, 600.0),
+            ),
+            (
+                "navigation.tack_hysteresis",
+                |v| format!("{GOOD}\n[navigation]\ntack_hysteresis = {v}\n"),
+                Bounds::below(0.0, 50.0),
+            ),
+        ];
+        let family = [
+            "0",
+            "-1",
+            "1",
+            "0.75",
+            "2",
+            "25",
+            "100",
+            "359.9",
+            "360",
+            "601",
+            "1001",
+            "86400",
+            "nan",
+            "inf",
+            "-inf",
+            "1e300",
+            "-1e300",
+            "1e-300",
+            "-1e-300",
+            "1e308",
+            "18446744073709551615",
+            "1e12",
+        ];
+        for (place, make, bounds) in keys {
+            for value in family {
+                let x: f64 = value.parse().expect("number");
+                match Mission::from_toml_str(&make(value), "bad.toml") {
+                    Ok(_) => assert!(bounds.contains(x), "{place} = {value} accepted"),
+                    Err(e @ MissionError::Invalid { .. }) => {
+                        let here = e.problems().iter().any(|p| p.place == place);
+                        assert_eq!(here, !bounds.contains(x), "{place} = {value}: {e}");
+                    }
+                    Err(e) => assert!(!bounds.contains(x), "{place} = {value}: {e}"),
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_named_absurd_values_are_refused() {
+        let p = invalid(&edit("accept_radius = 2.0", "accept_radius = 1e300"));
+        assert!(
+            has(&p, "accept_radius", "must be within (0, 1000], not 1e300"),
+            "{p:?}"
+        );
+        let p = invalid(&edit("timeout_s = 30", "timeout_s = 1e-300"));
+        assert!(
+            has(&p, "tack.timeout_s", "must be within [1, 600], not 1e-300"),
+            "{p:?}"
+        );
+        let p = invalid(&format!("{GOOD}\n[navigation]\ntack_vote_samples = 0\n"));
+        assert!(
+            has(&p, "navigation.tack_vote_samples", "1..=10000"),
+            "{p:?}"
+        );
+        let many: String = (0..=MAX_ITEMS)
+            .map(|i| format!("\n[[tasks]]\nkind = \"to_waypoint\"\nwaypoint = \"A\"\n# {i}\n"))
+            .collect();
+        let p = invalid(&format!("{GOOD}{many}"));
+        assert!(has(&p, "tasks", "at most 1000 entries"), "{p:?}");
+    }
+
+    /// A mission of two marks 100 m apart (south to north) at `lat`, `lon`.
+    fn pair_at(lat: f64, lon: f64) -> String {
+        let north = (lat + 100.0 / 111_195.0).min(90.0);
+        format!(
+            "accept_radius = 2.0\n[waypoints]\nA = {{ lat = {lat:?}, lon = {lon:?} }}\n\
+             B = {{ lat = {north:?}, lon = {lon:?} }}\n[[tasks]]\nkind = \"to_waypoint\"\n\
+             waypoint = \"B\"\n"
+        )
+    }
+
+    #[test]
+    fn missions_near_the_poles_are_refused() {
+        for lat in [-90.0, -89.99, -85.0, -80.01, 80.0001, 85.0, 89.0, 89.999] {
+            let p = invalid(&pair_at(lat, 10.0));
+            assert!(has(&p, "waypoints.A.lat", "near a pole"), "{lat}: {p:?}");
+        }
+        for lat in [-80.0, -60.0, -1.0, 0.0, 45.0, 79.99] {
+            for lon in [-180.0, -1.0, 0.0, 179.9999, 180.0] {
+                Mission::from_toml_str(&pair_at(lat, lon), "ok.toml")
+                    .unwrap_or_else(|e| panic!("{lat}, {lon}: {e}"));
+            }
+        }
+        // Every kind of point is held to the bound, not only the marks.
+        let text = format!("{GOOD}\n[start]\nlat = 81.0\nlon = -1.0\nheading = 0\n");
+        assert!(has(&invalid(&text), "start.lat", "near a pole"));
+        let text = format!("{GOOD}\n[[obstacles]]\nlat = -85.0\nlon = -1.0\nradius = 1\n");
+        assert!(has(&invalid(&text), "obstacles[0].lat", "near a pole"));
+    }
+
+    /// The point `d` metres from `p` along the great circle of initial bearing `bearing`.
+    fn destination(p: LatLon, bearing: f64, d: f64) -> LatLon {
+        let (lat, lon, b) = (p.lat.to_radians(), p.lon.to_radians(), bearing.to_radians());
+        let a = d / super::super::geo::EARTH_RADIUS_M;
+        let lat2 = (lat.sin() * a.cos() + lat.cos() * a.sin() * b.cos()).asin();
+        let lon2 = lon + (b.sin() * a.sin() * lat.cos()).atan2(a.cos() - lat.sin() * lat2.sin());
+        LatLon::new(lat2.to_degrees(), sailing::wrap_180(lon2.to_degrees()))
+    }
+
+    /// The flat frame centred at `lat`, `lon` against the sphere, to points `MAX_EXTENT_M`
+    /// away in eight directions: the largest relative error of the distance and the largest
+    /// error of the bearing, degrees.
+    fn frame_errors(lat: f64, lon: f64) -> (f64, f64) {
+        let o = LatLon::new(lat, lon);
+        let frame = LocalFrame::new(o);
+        (0..8).fold((0.0, 0.0), |(dist, bearing), k| {
+            let b = 45.0 * f64::from(k);
+            let p = frame.to_local(destination(o, b, MAX_EXTENT_M));
+            let d = (p.distance_to(Point::default()) - MAX_EXTENT_M).abs() / MAX_EXTENT_M;
+            let e = sailing::signed_difference(Point::default().bearing_to(p), b).abs();
+            (f64::max(dist, d), f64::max(bearing, e))
+        })
+    }
+
+    #[test]
+    fn the_latitude_bound_keeps_the_flat_frame_true() {
+        // Within the bound, over a whole mission's extent, the frame is good to 1 % and 1
+        // degree, across the antimeridian too; towards the pole it is not.
+        for lat in [-80.0, -45.0, 0.0, 30.0, 60.0, 80.0] {
+            for lon in [-180.0, -179.95, 0.0, 179.95] {
+                let (d, b) = frame_errors(lat, lon);
+                assert!(
+                    d < 0.01 && b < 1.0,
+                    "{lat}, {lon}: {:.2} %, {b:.2} deg",
+                    d * 100.0
+                );
+            }
+        }
+        let (d, b) = frame_errors(89.0, 0.0);
+        assert!(d > 0.03 && b > 5.0, "{:.2} %, {b:.2} deg", d * 100.0);
+    }
+
+    #[test]
+    fn a_mission_across_the_antimeridian_sails_the_short_way() {
+        let text = "accept_radius = 2.0\n[waypoints]\nW = { lat = -16.5, lon = 179.9995 }\n\
+                    E = { lat = -16.5, lon = -179.9995 }\n[[tasks]]\nkind = \"to_waypoint\"\n\
+                    waypoint = \"E\"\n";
+        let m = Mission::from_toml_str(text, "fiji.toml").expect("across the antimeridian");
+        let (w, e) = (
+            m.waypoint_local("W").expect("W"),
+            m.waypoint_local("E").expect("E"),
+        );
+        let want = 0.001 * 111_195.0 * 16.5f64.to_radians().cos();
+        assert!(
+            (w.distance_to(e) - want).abs() < 0.5,
+            "{}",
+            w.distance_to(e)
+        );
+        assert!((w.bearing_to(e) - 90.0).abs() < 0.1, "E is east of W");
     }
 
     #[test]
@@ -994,7 +1359,7 @@ A = { lat = 50.0, lon = -1.0 }
             .replace("seconds = 30", "seconds = -30");
         let p = invalid(&text);
         assert!(has(&p, "tasks[0].waypoint", "unknown"), "{p:?}");
-        assert!(has(&p, "tasks[2].seconds", "> 0"), "{p:?}");
+        assert!(has(&p, "tasks[2].seconds", "within (0, 604800]"), "{p:?}");
     }
 
     #[test]

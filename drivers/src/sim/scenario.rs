@@ -2,6 +2,7 @@
 //! read from TOML files (format documented in `assets/scenarios/README.md`).
 
 use sailing::Bounds;
+use sailing::bounds::show;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -435,14 +436,30 @@ impl Interval {
 }
 
 impl Scenario {
-    /// Reads and validates a scenario file.
+    /// Reads and validates a scenario file. Its `name` must be the file's stem: runs,
+    /// reports and the evaluation know a scenario by its name, and two files of one name
+    /// (or a name that is not the file's) would be mixed up.
     pub fn load(path: impl AsRef<Path>) -> Result<Self, ScenarioError> {
         let path = path.as_ref();
+        let origin = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
-            path: path.display().to_string(),
+            path: origin.clone(),
             source,
         })?;
-        Self::from_toml_str(&text, &path.display().to_string())
+        let scenario = Self::from_toml_str(&text, &origin)?;
+        let stem = path.file_stem().map(|s| s.to_string_lossy());
+        if stem.as_deref() != Some(scenario.name.as_str()) {
+            return Err(ScenarioError::Invalid {
+                origin,
+                key: "name".into(),
+                message: format!(
+                    "must be the file's stem {:?}, got {:?}",
+                    stem.unwrap_or_default(),
+                    scenario.name
+                ),
+            });
+        }
+        Ok(scenario)
     }
 
     /// Parses and validates a scenario; `origin` names the text in errors (usually its path).
@@ -464,7 +481,11 @@ impl Scenario {
     /// Checks every value's range; the error names the key and what was expected.
     pub fn validate(&self) -> Result<(), (String, String)> {
         let mut v = Validator::default();
-        v.range("duration", self.duration, 0.0, f64::INFINITY, false);
+        if self.name.trim().is_empty() {
+            v.fail("name", "must not be empty".into());
+        }
+        let days = DURATION_S.hi();
+        v.range("duration", self.duration, DURATION_S.lo(), days, true);
         let b = &self.boat;
         v.range("boat.sail_area", b.sail_area, 0.0, 2.0, false);
         v.range("boat.rudder_rate", b.rudder_rate, 0.0, 5000.0, false);
@@ -500,7 +521,7 @@ impl Scenario {
 
         let w = &self.weather.wind;
         v.range("weather.wind.speed", w.speed, 0.0, 30.0, true);
-        v.finite("weather.wind.direction", w.direction);
+        v.range("weather.wind.direction", w.direction, -360.0, 360.0, true);
         v.range(
             "weather.wind.gust_strength",
             w.gust_strength,
@@ -537,13 +558,13 @@ impl Scenario {
             true,
         );
         v.range("weather.wind.shift_period", w.shift_period, 0.0, 1e6, false);
-        v.finite("weather.wind.drift", w.drift);
+        v.range("weather.wind.drift", w.drift, -360.0, 360.0, true);
 
         let s = &self.weather.waves;
         v.range("weather.waves.height", s.height, 0.0, 1.0, true);
         v.range("weather.waves.period", s.period, 0.3, 20.0, true);
         if let Some(d) = s.direction {
-            v.finite("weather.waves.direction", d);
+            v.range("weather.waves.direction", d, -360.0, 360.0, true);
         }
         v.range(
             "weather.waves.components",
@@ -557,7 +578,7 @@ impl Scenario {
         let mut last = f64::NEG_INFINITY;
         for (i, k) in self.weather.keyframes.iter().enumerate() {
             let key = |f: &str| format!("weather.keyframes[{i}].{f}");
-            v.range(&key("time"), k.time, 0.0, f64::INFINITY, true);
+            v.range(&key("time"), k.time, 0.0, days, true);
             if k.time.is_finite() && k.time <= last {
                 v.fail(
                     &key("time"),
@@ -574,7 +595,7 @@ impl Scenario {
                 }
             };
             opt(&mut v, "wind_speed", k.wind_speed, 0.0, 30.0);
-            opt(&mut v, "wind_direction", k.wind_direction, -1e6, 1e6);
+            opt(&mut v, "wind_direction", k.wind_direction, -360.0, 360.0);
             opt(&mut v, "gust_strength", k.gust_strength, 0.0, 15.0);
             opt(&mut v, "shift_amplitude", k.shift_amplitude, 0.0, 90.0);
             opt(&mut v, "wave_height", k.wave_height, 0.0, 1.0);
@@ -617,6 +638,13 @@ impl Scenario {
             g.dropout_probability,
             0.0,
             1.0,
+            true,
+        );
+        v.range(
+            "sensors.gps.satellites",
+            f64::from(g.satellites),
+            4.0,
+            64.0,
             true,
         );
         let m = &self.sensors.imu;
@@ -701,12 +729,6 @@ impl Validator {
         }
     }
 
-    fn finite(&mut self, key: &str, x: f64) {
-        if !x.is_finite() {
-            self.fail(key, format!("must be a finite number, got {x}"));
-        }
-    }
-
     /// `lo < x <= hi`, or `lo <= x <= hi` when `inclusive`.
     fn range(&mut self, key: &str, x: f64, lo: f64, hi: f64, inclusive: bool) {
         let ok = x.is_finite() && x <= hi && if inclusive { x >= lo } else { x > lo };
@@ -719,19 +741,23 @@ impl Validator {
             };
             self.fail(
                 key,
-                format!("must be a finite number {op} {lo}{upper}, got {x}"),
+                format!("must be a finite number {op} {lo}{upper}, got {}", show(x)),
             );
         }
     }
 
     fn interval(&mut self, key: &str, start: f64, end: Option<f64>) {
-        self.range(&format!("{key}.start"), start, 0.0, f64::INFINITY, true);
+        let last = DURATION_S.hi();
+        self.range(&format!("{key}.start"), start, 0.0, last, true);
         if let Some(e) = end
-            && !(e.is_finite() && e > start)
+            && !(e.is_finite() && e > start && e <= last)
         {
             self.fail(
                 &format!("{key}.end"),
-                format!("must be a finite number > start ({start}), got {e}"),
+                format!(
+                    "must be a finite number > start ({start}) and <= {last}, got {}",
+                    show(e)
+                ),
             );
         }
     }
@@ -797,6 +823,209 @@ direction = 0.0
         let text = format!("{MINIMAL}[[faults]]\nkind = \"imu_gone\"\nstart = 10\n");
         let e = Scenario::from_toml_str(&text, "x.toml").expect_err("invalid");
         assert!(e.to_string().contains("imu_gone"), "{e}");
+    }
+
+    /// MINIMAL with `key = value` set, wherever the key lives.
+    fn with(key: &str, value: &str) -> String {
+        let (table, field) = key.rsplit_once('.').unwrap_or(("", key));
+        let wind = |extra: &str| {
+            format!("name = \"t\"\n{extra}[weather.wind]\nspeed = 3.0\ndirection = 0.0\n")
+        };
+        match table {
+            "" => wind(&format!("{field} = {value}\n")),
+            "weather.wind" => format!(
+                "name = \"t\"\n[weather.wind]\n{}\n",
+                ["speed", "direction"]
+                    .iter()
+                    .filter(|f| **f != field)
+                    .map(|f| format!("{f} = 3.0\n"))
+                    .chain([format!("{field} = {value}")])
+                    .collect::<String>()
+            ),
+            "weather.keyframes[0]" if field == "time" => {
+                format!("{}[[weather.keyframes]]\ntime = {value}\n", wind(""))
+            }
+            "weather.keyframes[0]" => {
+                format!(
+                    "{}[[weather.keyframes]]\ntime = 10\n{field} = {value}\n",
+                    wind("")
+                )
+            }
+            "faults[0]" if field == "start" => {
+                format!(
+                    "{}[[faults]]\nkind = \"gps_jumps\"\nstart = {value}\n",
+                    wind("")
+                )
+            }
+            "faults[0]" => format!(
+                "{}[[faults]]\nkind = \"gps_jumps\"\nstart = 1\n{field} = {value}\n",
+                wind("")
+            ),
+            "human_control[0]" if field == "start" => {
+                format!("{}[[human_control]]\nstart = {value}\n", wind(""))
+            }
+            "human_control[0]" => {
+                format!(
+                    "{}[[human_control]]\nstart = 1\n{field} = {value}\n",
+                    wind("")
+                )
+            }
+            _ => format!("{}[{table}]\n{field} = {value}\n", wind("")),
+        }
+    }
+
+    #[test]
+    fn every_numeric_key_refuses_every_value_outside_its_range() {
+        // (key, lowest, highest, lowest allowed, whole numbers only)
+        let keys: &[(&str, f64, f64, bool, bool)] = &[
+            ("duration", 1.0, 604_800.0, true, false),
+            ("boat.sail_area", 0.0, 2.0, false, false),
+            ("boat.rudder_rate", 0.0, 5000.0, false, false),
+            ("boat.sheet_travel_time", 0.0, 60.0, false, false),
+            ("boat.battery_capacity", 0.0, 100.0, false, false),
+            // Below the full voltage (8.4 by default), which names itself when refused.
+            ("boat.battery_empty_voltage", 0.0, 8.39, false, false),
+            ("boat.battery_full_voltage", 7.0, 100.0, false, false),
+            ("boat.idle_current", 0.0, 20.0, true, false),
+            ("weather.wind.speed", 0.0, 30.0, true, false),
+            ("weather.wind.direction", -360.0, 360.0, true, false),
+            ("weather.wind.gust_strength", 0.0, 15.0, true, false),
+            ("weather.wind.gust_time_constant", 0.0, 3600.0, false, false),
+            ("weather.wind.direction_noise", 0.0, 90.0, true, false),
+            (
+                "weather.wind.direction_time_constant",
+                0.0,
+                3600.0,
+                false,
+                false,
+            ),
+            ("weather.wind.shift_amplitude", 0.0, 90.0, true, false),
+            ("weather.wind.shift_period", 0.0, 1e6, false, false),
+            ("weather.wind.drift", -360.0, 360.0, true, false),
+            ("weather.waves.height", 0.0, 1.0, true, false),
+            ("weather.waves.period", 0.3, 20.0, true, false),
+            ("weather.waves.direction", -360.0, 360.0, true, false),
+            ("weather.waves.components", 1.0, 8.0, true, true),
+            ("weather.waves.spread", 0.0, 90.0, true, false),
+            ("weather.keyframes[0].time", 0.0, 604_800.0, true, false),
+            ("weather.keyframes[0].wind_speed", 0.0, 30.0, true, false),
+            (
+                "weather.keyframes[0].wind_direction",
+                -360.0,
+                360.0,
+                true,
+                false,
+            ),
+            ("weather.keyframes[0].gust_strength", 0.0, 15.0, true, false),
+            (
+                "weather.keyframes[0].shift_amplitude",
+                0.0,
+                90.0,
+                true,
+                false,
+            ),
+            ("weather.keyframes[0].wave_height", 0.0, 1.0, true, false),
+            ("weather.keyframes[0].wave_period", 0.3, 20.0, true, false),
+            ("sensors.gps.rate", 0.0, 40.0, false, false),
+            ("sensors.gps.position_noise", 0.0, 1000.0, true, false),
+            ("sensors.gps.position_time_constant", 0.0, 1e5, false, false),
+            ("sensors.gps.jump_probability", 0.0, 1.0, true, false),
+            ("sensors.gps.jump_max", 0.0, 10_000.0, true, false),
+            ("sensors.gps.velocity_noise", 0.0, 100.0, true, false),
+            ("sensors.gps.dropout_probability", 0.0, 1.0, true, false),
+            ("sensors.gps.satellites", 4.0, 64.0, true, true),
+            ("sensors.imu.rate", 0.0, 40.0, false, false),
+            ("sensors.imu.heading_noise", 0.0, 180.0, true, false),
+            ("sensors.imu.rate_noise", 0.0, 1000.0, true, false),
+            ("sensors.imu.roll_noise", 0.0, 90.0, true, false),
+            ("sensors.vane.rate", 0.0, 40.0, false, false),
+            ("sensors.vane.angle_noise", 0.0, 180.0, true, false),
+            ("sensors.vane.speed_noise", 0.0, 100.0, true, false),
+            ("sensors.camera.rate", 0.0, 40.0, false, false),
+            ("sensors.camera.half_field_of_view", 0.0, 180.0, true, false),
+            ("sensors.camera.range", 0.0, 10_000.0, true, false),
+            ("sensors.camera.bearing_noise", 0.0, 180.0, true, false),
+            ("sensors.camera.range_noise", 0.0, 1000.0, true, false),
+            ("sensors.battery.rate", 0.0, 40.0, false, false),
+            ("sensors.battery.voltage_noise", 0.0, 100.0, true, false),
+            ("sensors.battery.current_noise", 0.0, 100.0, true, false),
+            ("faults[0].start", 0.0, 604_800.0, true, false),
+            ("faults[0].magnitude", 0.0, 10_000.0, true, false),
+            ("human_control[0].start", 0.0, 604_800.0, true, false),
+        ];
+        let family = [
+            "0",
+            "-1",
+            "1",
+            "0.5",
+            "3",
+            "8",
+            "9",
+            "64",
+            "65",
+            "255",
+            "359",
+            "361",
+            "-361",
+            "nan",
+            "inf",
+            "-inf",
+            "1e300",
+            "-1e300",
+            "1e-300",
+            "-1e-300",
+            "1e308",
+            "1e12",
+            "18446744073709551615",
+        ];
+        for &(key, lo, hi, lo_in, whole) in keys {
+            for value in family {
+                let x: f64 = value.parse().expect("number");
+                let inside = x.is_finite()
+                    && x <= hi
+                    && if lo_in { x >= lo } else { x > lo }
+                    && (!whole || x.fract() == 0.0);
+                match Scenario::from_toml_str(&with(key, value), "t.toml") {
+                    Ok(_) => assert!(inside, "{key} = {value} accepted"),
+                    Err(ScenarioError::Invalid {
+                        key: k, message, ..
+                    }) => {
+                        assert!(!inside, "{key} = {value}: {k}: {message}");
+                        // An empty voltage above the full one is refused as the full one's.
+                        let pair =
+                            key == "boat.battery_empty_voltage" && k == "boat.battery_full_voltage";
+                        assert!(k == key || pair, "{key} = {value}: {k}: {message}");
+                    }
+                    Err(e) => assert!(!inside && whole, "{key} = {value}: {e}"),
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_name_is_the_file_stem() {
+        let dir = std::env::temp_dir().join(format!("windward-scenario-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("dir");
+        let p = dir.join("light-chop.toml");
+        std::fs::write(
+            &p,
+            MINIMAL.replace("name = \"t\"", "name = \"medium-flat\""),
+        )
+        .expect("write");
+        let e = Scenario::load(&p).expect_err("name differs from the stem");
+        assert!(
+            e.to_string().ends_with(
+                "light-chop.toml: name: must be the file's stem \"light-chop\", got \"medium-flat\""
+            ),
+            "{e}"
+        );
+        std::fs::write(&p, MINIMAL.replace("name = \"t\"", "name = \"light-chop\""))
+            .expect("write");
+        assert_eq!(Scenario::load(&p).expect("same name").name, "light-chop");
+        let e = Scenario::from_toml_str(&MINIMAL.replace("name = \"t\"", "name = \" \""), "x")
+            .expect_err("empty name");
+        assert!(e.to_string().contains("name: must not be empty"), "{e}");
+        let _ = std::fs::remove_dir_all(&dir);
     }
 
     #[test]
