@@ -10,7 +10,7 @@ use crate::modes::VehicleMode;
 use crate::modes::{InControl, ManualDemand, ModeConfig, ModeDecision, ModeInputs, ModeLogic};
 use crate::navigation::mission::Mission;
 use crate::params::{Affects, ParamError, Params, RcMapping};
-use crate::persist::SelectorStatistics;
+use crate::persist::{LoadedStatistics, Notice, NoticeLevel, SelectorStatistics, StatisticsFile};
 use crate::pilot::{Autopilot, PilotOutput};
 use crate::sim::StrategyChoice;
 use drivers::boat::{Commands, Controller, Readings};
@@ -87,6 +87,11 @@ pub struct Vessel {
     requested: Option<VehicleMode>,
     last_sheet: f64,
     reset_pending: bool,
+    /// The statistics file as loaded: other strategies' statistics and refused entries,
+    /// written back with what this strategy learns.
+    statistics_file: StatisticsFile,
+    statistics_writable: bool,
+    notices: Vec<Notice>,
 }
 
 impl Vessel {
@@ -113,6 +118,9 @@ impl Vessel {
             requested: None,
             last_sheet: 0.5,
             reset_pending: false,
+            statistics_file: StatisticsFile::default(),
+            statistics_writable: true,
+            notices: Vec::new(),
         })
     }
 
@@ -121,15 +129,55 @@ impl Vessel {
         self.strategy.name(&self.params.boat)
     }
 
-    /// What the selector has learned, to persist.
-    pub fn statistics(&self) -> SelectorStatistics {
+    /// The statistics file to persist: what was loaded (every other strategy, the entries
+    /// refused at load, procedures no longer in the list) with what this strategy has learned.
+    pub fn statistics(&self) -> StatisticsFile {
+        let mut f = self.statistics_file.clone();
+        f.merge(&self.learned());
+        f
+    }
+
+    /// What this strategy has learned, alone.
+    pub fn learned(&self) -> SelectorStatistics {
         SelectorStatistics::of(self.pilot.helm(), &self.strategy_name())
     }
 
-    /// Restores persisted statistics by procedure name; returns notes on what was not restored.
-    pub fn restore_statistics(&mut self, s: &SelectorStatistics) -> Vec<String> {
+    /// Takes a loaded statistics file: restores this strategy's statistics by procedure name
+    /// and keeps the rest to write back. Entries the strategy refuses are kept aside in the
+    /// file; the load's notes and one per refused entry become standing notices. Returns the
+    /// notes of the refused entries.
+    pub fn restore_statistics(&mut self, loaded: LoadedStatistics) -> Vec<String> {
+        let LoadedStatistics {
+            mut document,
+            writable,
+            notes,
+        } = loaded;
         let name = self.strategy_name();
-        s.restore(self.pilot.helm_mut(), &name)
+        let refused = document.restore(self.pilot.helm_mut(), &name);
+        self.notices.extend(notes);
+        self.notices.extend(refused.iter().map(|text| Notice {
+            level: NoticeLevel::Warning,
+            text: text.clone(),
+        }));
+        self.statistics_file = document;
+        self.statistics_writable = writable;
+        refused
+    }
+
+    /// Whether the statistics file may be written (false when it exists but could be neither
+    /// read nor set aside).
+    pub fn statistics_writable(&self) -> bool {
+        self.statistics_writable
+    }
+
+    /// Adds a standing notice for the ground station (a file the boat keeps went wrong).
+    pub fn add_notice(&mut self, notice: Notice) {
+        self.notices.push(notice);
+    }
+
+    /// The standing notices: told to every ground station that connects.
+    pub fn notices(&self) -> &[Notice] {
+        &self.notices
     }
 
     /// The parameters.
@@ -236,11 +284,12 @@ impl Vessel {
     /// new settings and keeps what it learned of the procedures that remain in the list; the
     /// navigation goes on with the task under way.
     fn rebuild_pilot(&mut self) -> Result<(), String> {
-        let learned = self.statistics();
+        let learned = self.learned();
         let config = &self.params.boat;
         self.pilot
             .reconfigure(config, &self.mission, self.strategy.build(config))?;
-        self.restore_statistics(&learned);
+        // The same strategy's own states: none is refused.
+        let _ = learned.restore(self.pilot.helm_mut());
         Ok(())
     }
 

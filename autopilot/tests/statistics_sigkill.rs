@@ -1,7 +1,7 @@
 //! The selector's statistics survive a SIGKILL at any moment: every attempt recorded before the
 //! kill is in the file, the file is always whole, and a restart continues from it.
 
-use autopilot::persist::SelectorStatistics;
+use autopilot::persist::StatisticsFile;
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -34,13 +34,12 @@ fn spawn(stats: &Path) -> Child {
 }
 
 fn attempts_in(path: &Path) -> u64 {
-    let s = SelectorStatistics::load(path)
+    StatisticsFile::load(path)
         .expect("the file is always whole")
-        .expect("the file exists");
-    s.procedures
-        .iter()
-        .map(|p| p.state["attempts"].as_u64().expect("attempts"))
-        .sum()
+        .expect("the file exists")
+        .strategy("aging")
+        .expect("the default strategy's statistics")
+        .attempts()
 }
 
 /// Runs until `saves` saves were reported (or `after` elapsed), kills with SIGKILL, and returns

@@ -99,7 +99,7 @@ pub fn sim_realtime(a: RealtimeArgs) -> Result<(), String> {
             mut handle,
             task,
             udp_addr,
-        } = open_link(&vessel, &opts, async {
+        } = open_link(&mut vessel, &opts, async {
             let _ = stop_rx.await;
         })
         .await?;
@@ -204,7 +204,7 @@ mod hardware {
             };
             let OpenLink {
                 mut handle, task, ..
-            } = open_link(&vessel, &opts, async {
+            } = open_link(&mut vessel, &opts, async {
                 let _ = stop_rx.await;
             })
             .await?;

@@ -7,10 +7,12 @@
 pub mod cli;
 pub mod params_table;
 pub mod run_config;
+pub mod statistics;
 pub mod telemetry;
 
 use crate::config::BoatConfig;
 use crate::modes::{ModeConfig, VehicleMode};
+use crate::persist::{Notice, NoticeLevel};
 use crate::sim::{Setup, StrategyChoice};
 use crate::vessel::{CommandOutcome, GroundCommand, Vessel};
 use drivers::boat::{Boat, Commands, Readings};
@@ -19,6 +21,7 @@ use link::{
     CommandRequest, CommandResult, Downlink, LinkAddress, LinkConfig, LinkHandle, LinkServer,
     RcChannels, Severity, Signing, SigningConfig, SigningKey, Transport, Uplink,
 };
+use statistics::{AtomicFile, SaveReport, SaveStatistics, Snapshot, StatisticsWriter};
 use std::future::Future;
 use std::net::SocketAddr;
 use std::path::PathBuf;
@@ -100,8 +103,10 @@ pub struct OpenLink {
 }
 
 /// Opens the link for `vessel` on the addresses of `opts`. Must run within a tokio runtime.
+/// A flight log that cannot be opened does not stop the boat: it becomes one of the vessel's
+/// standing notices (told to every ground station as a STATUSTEXT ERROR).
 pub async fn open_link(
-    vessel: &Vessel,
+    vessel: &mut Vessel,
     opts: &LinkOptions,
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> Result<OpenLink, String> {
@@ -146,11 +151,7 @@ pub async fn open_link(
         rc_timeout: Duration::from_secs_f64(params.modes.rc_override_timeout_s),
         gcs_timeout: Duration::from_secs_f64(params.modes.gcs_timeout_s),
         params: params_table::param_table(params)?,
-        tlog: opts.tlog.clone().map(|path| link::tlog::TlogConfig {
-            path,
-            max_bytes: TLOG_MAX_BYTES,
-            keep: TLOG_KEEP,
-        }),
+        tlog: opts.tlog.as_ref().and_then(|path| flight_log(vessel, path)),
         ..LinkConfig::default()
     };
     let (handle, task) = LinkServer::start(config, signing, transports, shutdown);
@@ -159,6 +160,40 @@ pub async fn open_link(
         task,
         udp_addr,
     })
+}
+
+/// The flight log's configuration, when the file can be opened for appending; otherwise a
+/// standing notice on the vessel, and no flight log.
+fn flight_log(vessel: &mut Vessel, path: &std::path::Path) -> Option<link::tlog::TlogConfig> {
+    let config = link::tlog::TlogConfig {
+        path: path.to_path_buf(),
+        max_bytes: TLOG_MAX_BYTES,
+        keep: TLOG_KEEP,
+    };
+    // Opening appends nothing: the link opens it again the same way.
+    match link::tlog::TlogWriter::open(config.clone()) {
+        Ok(_) => Some(config),
+        Err(e) => {
+            let text = format!("no flight log: cannot open {}: {e}", path.display());
+            tracing::error!("{text}");
+            vessel.add_notice(Notice {
+                level: NoticeLevel::Error,
+                text,
+            });
+            None
+        }
+    }
+}
+
+/// A notice as a STATUSTEXT.
+fn notice_text(n: &Notice) -> Downlink {
+    Downlink::StatusText {
+        severity: match n.level {
+            NoticeLevel::Warning => Severity::Warning,
+            NoticeLevel::Error => Severity::Error,
+        },
+        text: n.text.clone(),
+    }
 }
 
 fn ack(req: &CommandRequest, outcome: &CommandOutcome) -> Vec<Downlink> {
@@ -288,45 +323,91 @@ impl Default for LoopOptions {
     }
 }
 
-/// Loads persisted statistics into the vessel, if the file exists.
+/// Loads the statistics file into the vessel, if it exists. Never stops the boat: a file that
+/// does not parse is set aside (renamed beside itself) and learning starts afresh; one that
+/// cannot be read is left alone and not written; entries the strategy refuses are kept in the
+/// file. Each of these is logged and becomes a standing notice for the ground station.
 pub fn load_statistics(vessel: &mut Vessel, path: &std::path::Path) -> Result<(), String> {
-    match crate::persist::SelectorStatistics::load(path).map_err(|e| e.to_string())? {
-        Some(s) => {
-            for note in vessel.restore_statistics(&s) {
-                tracing::warn!("{}: {note}", path.display());
-            }
-            tracing::info!("{}: selector statistics restored", path.display());
+    let now = link::unix_now().as_secs();
+    let loaded = crate::persist::load_or_set_aside(path, now);
+    let found = loaded.document != crate::persist::StatisticsFile::default();
+    for n in &loaded.notes {
+        match n.level {
+            NoticeLevel::Warning => tracing::warn!("{}", n.text),
+            NoticeLevel::Error => tracing::error!("{}", n.text),
         }
-        None => tracing::info!("{}: no statistics yet", path.display()),
+    }
+    for note in vessel.restore_statistics(loaded) {
+        tracing::warn!("{}: {note}", path.display());
+    }
+    if found {
+        tracing::info!("{}: selector statistics restored", path.display());
+    } else {
+        tracing::info!("{}: no statistics yet", path.display());
     }
     Ok(())
 }
 
-fn save_statistics(vessel: &Vessel, path: &std::path::Path, report: bool) {
-    let s = vessel.statistics();
-    match s.save(path) {
-        Ok(()) => {
-            if report {
-                let n: u64 = vessel
-                    .helm()
-                    .selector()
-                    .ranking()
-                    .iter()
-                    .map(|r| u64::from(r.attempts))
-                    .sum();
-                println!("statistics saved: {n} attempts");
-            }
-        }
-        Err(e) => tracing::error!("cannot save the selector's statistics: {e}"),
-    }
+/// The attempts the vessel's selector has recorded.
+fn attempts(vessel: &Vessel) -> u64 {
+    vessel
+        .helm()
+        .selector()
+        .ranking()
+        .iter()
+        .map(|r| u64::from(r.attempts))
+        .sum()
 }
 
 /// Runs the control loop until `shutdown` resolves: read, step, command, publish, persist.
+/// The statistics (with `opts.statistics`) are saved by a [`StatisticsWriter`] thread, never
+/// on the tick; the last snapshot is written before this returns.
 pub async fn control_loop<B: Backend>(
     vessel: &mut Vessel,
     boat: &mut B,
     link: &mut LinkHandle,
     opts: &LoopOptions,
+    shutdown: impl Future<Output = ()>,
+) {
+    let mut writer = match &opts.statistics {
+        Some(path) if vessel.statistics_writable() => {
+            match StatisticsWriter::spawn(path.clone(), Box::new(AtomicFile), opts.report_saves) {
+                Ok(w) => Some(w),
+                Err(e) => {
+                    let text = format!(
+                        "{}: cannot start the statistics writer ({e}): statistics will not be saved",
+                        path.display()
+                    );
+                    tracing::error!("{text}");
+                    vessel.add_notice(Notice {
+                        level: NoticeLevel::Error,
+                        text,
+                    });
+                    None
+                }
+            }
+        }
+        _ => None,
+    };
+    control_loop_with(vessel, boat, link, opts, writer.as_mut(), shutdown).await;
+    if let Some(w) = writer {
+        for r in w.finish() {
+            if let SaveReport::Failed(e) = r {
+                tracing::error!("statistics not saved at shutdown: {e}");
+            }
+        }
+    }
+}
+
+/// [`control_loop`] persisting through `saver` (none: statistics are not saved). What
+/// `saver` reports is sent to the ground station; the vessel's standing notices are sent at
+/// the start and to every ground station that connects.
+pub async fn control_loop_with<B: Backend, S: SaveStatistics>(
+    vessel: &mut Vessel,
+    boat: &mut B,
+    link: &mut LinkHandle,
+    opts: &LoopOptions,
+    mut saver: Option<&mut S>,
     shutdown: impl Future<Output = ()>,
 ) {
     let dt = 1.0 / opts.control_hz;
@@ -338,6 +419,11 @@ pub async fn control_loop<B: Backend>(
     let mut interval = tokio::time::interval(Duration::from_secs_f64(dt / speed));
     interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     tokio::pin!(shutdown);
+    // A save failing now, told again to a ground station that connects.
+    let mut save_failing: Option<Downlink> = None;
+    for n in vessel.notices() {
+        link.downlink.send(notice_text(n));
+    }
     loop {
         tokio::select! {
             _ = &mut shutdown => break,
@@ -345,6 +431,14 @@ pub async fn control_loop<B: Backend>(
         }
         // Everything that came in since the last tick, without waiting.
         while let Ok(u) = link.uplink.try_recv() {
+            if matches!(u, Uplink::GcsConnected { .. }) {
+                for n in vessel.notices() {
+                    link.downlink.send(notice_text(n));
+                }
+                if let Some(d) = &save_failing {
+                    link.downlink.send(d.clone());
+                }
+            }
             for d in handle_uplink(vessel, u) {
                 link.downlink.send(d);
             }
@@ -355,10 +449,34 @@ pub async fn control_loop<B: Backend>(
             boat.command(c);
         }
         boat.tick(dt);
-        if step.statistics_changed
-            && let Some(path) = &opts.statistics
-        {
-            save_statistics(vessel, path, opts.report_saves);
+        if let Some(s) = saver.as_deref_mut() {
+            if step.statistics_changed {
+                s.submit(Snapshot {
+                    document: vessel.statistics(),
+                    attempts: attempts(vessel),
+                });
+            }
+            while let Some(report) = s.try_report() {
+                let d = match report {
+                    SaveReport::Failed(e) => {
+                        let d = Downlink::StatusText {
+                            severity: Severity::Error,
+                            text: format!("statistics not saved: {e}"),
+                        };
+                        save_failing = Some(d.clone());
+                        d
+                    }
+                    SaveReport::Recovered => {
+                        save_failing = None;
+                        Downlink::StatusText {
+                            severity: Severity::Info,
+                            text: "statistics saved again".into(),
+                        }
+                    }
+                };
+                log_event(r.time, &d);
+                link.downlink.send(d);
+            }
         }
         link.downlink
             .send(Downlink::Telemetry(Box::new(telemetry::telemetry(
@@ -502,7 +620,7 @@ pub async fn start_sim(opts: SimHostOptions) -> Result<SimHost, String> {
         mut handle,
         task: link_task,
         udp_addr,
-    } = open_link(&vessel, &link_opts, async {
+    } = open_link(&mut vessel, &link_opts, async {
         let _ = stop_link_rx.await;
     })
     .await?;
