@@ -1,15 +1,21 @@
 //! `windward export FILE.tlog --tacks FILE.csv --track FILE.gpx`: a flight log as a CSV of the
 //! tack attempts and a GPX 1.1 track. The formats are an interface: they are described in the
 //! app's README (`app/README.md`, "Flight data"); change them there first.
+//!
+//! The log is streamed ([`stream::TlogStream`]), never read whole: only a regular file is
+//! taken (not `/dev/zero`, a pipe or a folder), and no output may be the log itself or the
+//! other output. A log with no frame at all is an error, not an empty export.
+
+pub mod stream;
 
 use std::borrow::Cow;
 use std::fs::File;
-use std::io::{self, BufWriter, Write};
-use std::path::Path;
+use std::io::{self, BufReader, BufWriter, Write};
+use std::path::{Path, PathBuf};
 
 use link::Message;
 use link::dialect::{TackEvent, TackEventKind};
-use link::tlog::{TlogReader, TlogRecord};
+use link::tlog::TlogRecord;
 use mavlink::dialects::common::MavMessage;
 
 use crate::timefmt::iso8601_us;
@@ -217,10 +223,37 @@ pub struct Summary {
     pub frames: usize,
     /// Bytes of the log skipped (truncated or corrupt).
     pub skipped: usize,
+    /// Records stamped before 2000: the logging computer's clock was not set.
+    pub unset_clock: usize,
     /// CSV rows written (None: no CSV asked for).
     pub tacks: Option<usize>,
     /// GPX points written (None: no GPX asked for).
     pub points: Option<usize>,
+}
+
+impl Summary {
+    /// What the operator should know about the log read (none when it was whole and dated).
+    pub fn warnings(&self, log: &Path) -> Vec<String> {
+        let mut w = Vec::new();
+        if self.skipped > 0 {
+            w.push(format!(
+                "{}: {} bytes skipped (truncated or corrupt)",
+                log.display(),
+                self.skipped
+            ));
+        }
+        if self.unset_clock > 0 {
+            w.push(format!(
+                "{}: {} of {} frames stamped before 2000: the logging computer's clock was not \
+                 set, so their time_utc and GPX times are that clock (1970 plus the time since \
+                 it started), not UTC; boat_time_s is the boat's own time",
+                log.display(),
+                self.unset_clock,
+                self.frames
+            ));
+        }
+        w
+    }
 }
 
 fn create(path: &Path) -> Result<BufWriter<File>, String> {
@@ -229,16 +262,95 @@ fn create(path: &Path) -> Result<BufWriter<File>, String> {
         .map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// Exports `log` to the files asked for.
+/// Where a path leads: the file itself when it exists (device and inode on Unix, so a link
+/// to it is the same), else its folder's canonical path and its name.
+#[derive(Debug, PartialEq, Eq)]
+enum Place {
+    #[cfg(unix)]
+    Inode(u64, u64),
+    Path(PathBuf),
+}
+
+fn place(p: &Path) -> Place {
+    #[cfg(unix)]
+    if let Ok(m) = std::fs::metadata(p) {
+        use std::os::unix::fs::MetadataExt;
+        return Place::Inode(m.dev(), m.ino());
+    }
+    if let Ok(c) = p.canonicalize() {
+        return Place::Path(c);
+    }
+    let parent = p
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let dir = parent
+        .canonicalize()
+        .unwrap_or_else(|_| parent.to_path_buf());
+    Place::Path(dir.join(p.file_name().unwrap_or_default()))
+}
+
+/// Refuses outputs that are the log or each other.
+fn check_outputs(log: &Path, tacks: Option<&Path>, track: Option<&Path>) -> Result<(), String> {
+    let input = place(log);
+    for (flag, out) in [("--tacks", tacks), ("--track", track)] {
+        if let Some(o) = out
+            && place(o) == input
+        {
+            return Err(format!(
+                "{flag} {}: is the flight log being exported; refusing to overwrite it",
+                o.display()
+            ));
+        }
+    }
+    if let (Some(a), Some(b)) = (tacks, track)
+        && place(a) == place(b)
+    {
+        return Err(format!(
+            "--tacks {} and --track {}: the same file; give each its own",
+            a.display(),
+            b.display()
+        ));
+    }
+    Ok(())
+}
+
+/// Opens the log for streaming: a regular file only.
+fn open_log(log: &Path) -> Result<File, String> {
+    let m = std::fs::metadata(log).map_err(|e| format!("{}: {e}", log.display()))?;
+    if !m.is_file() {
+        return Err(format!(
+            "{}: not a regular file (a flight log is a .tlog file)",
+            log.display()
+        ));
+    }
+    File::open(log).map_err(|e| format!("{}: {e}", log.display()))
+}
+
+/// Exports `log` to the files asked for. The log is streamed; nothing is written when it
+/// holds no frame at all, or when an output is the log or the other output.
 pub fn export(log: &Path, tacks: Option<&Path>, track: Option<&Path>) -> Result<Summary, String> {
-    let mut reader = TlogReader::open(log).map_err(|e| format!("{}: {e}", log.display()))?;
-    let records: Vec<TlogRecord> = reader.by_ref().collect();
+    check_outputs(log, tacks, track)?;
+    let file = open_log(log)?;
+    let mut stream = stream::TlogStream::new(BufReader::new(file));
+    let mut frames = 0usize;
+    let flight = Flight::from_records(stream.by_ref().inspect(|_| frames += 1));
+    if let Some(e) = stream.take_error() {
+        return Err(format!("{}: {e}", log.display()));
+    }
     let mut summary = Summary {
-        frames: records.len(),
-        skipped: reader.skipped,
+        frames,
+        skipped: usize::try_from(stream.skipped).unwrap_or(usize::MAX),
+        unset_clock: usize::try_from(stream.unset_clock).unwrap_or(usize::MAX),
         ..Summary::default()
     };
-    let flight = Flight::from_records(records);
+    if frames == 0 {
+        return Err(format!(
+            "{}: no MAVLink frame in it ({} bytes skipped): nothing exported",
+            log.display(),
+            summary.skipped
+        ));
+    }
     if let Some(p) = tacks {
         write_tacks_csv(create(p)?, &flight.tacks).map_err(|e| format!("{}: {e}", p.display()))?;
         summary.tacks = Some(flight.tacks.len());

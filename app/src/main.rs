@@ -72,12 +72,8 @@ fn export(
     track: Option<&std::path::Path>,
 ) -> Result<(), String> {
     let s = app::export::export(file, tacks, track)?;
-    if s.skipped > 0 {
-        eprintln!(
-            "windward: {}: {} bytes skipped (truncated or corrupt)",
-            file.display(),
-            s.skipped
-        );
+    for w in s.warnings(file) {
+        eprintln!("windward: {w}");
     }
     if let (Some(n), Some(p)) = (s.tacks, tacks) {
         println!("{n} tack events -> {}", p.display());

@@ -309,3 +309,156 @@ fn windward_export_writes_both_files() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("missing.tlog"));
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// Runs `windward export ARGS`, killed after 20 s: (exited in time, success, stdout, stderr).
+fn export_with(args: &[&std::ffi::OsStr]) -> (bool, bool, String, String) {
+    use std::io::Read;
+    let mut child = windward()
+        .arg("export")
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("run windward");
+    let end = std::time::Instant::now() + std::time::Duration::from_secs(20);
+    let status = loop {
+        if let Some(s) = child.try_wait().expect("wait") {
+            break Some(s);
+        }
+        if std::time::Instant::now() > end {
+            let _ = child.kill();
+            let _ = child.wait();
+            break None;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    let (mut out, mut err) = (String::new(), String::new());
+    if let Some(mut o) = child.stdout.take() {
+        let _ = o.read_to_string(&mut out);
+    }
+    if let Some(mut e) = child.stderr.take() {
+        let _ = e.read_to_string(&mut err);
+    }
+    (
+        status.is_some(),
+        status.is_some_and(|s| s.success()),
+        out,
+        err,
+    )
+}
+
+fn os<P: AsRef<std::ffi::OsStr> + ?Sized>(p: &P) -> &std::ffi::OsStr {
+    p.as_ref()
+}
+
+#[test]
+fn export_never_overwrites_its_log_nor_writes_one_file_twice() {
+    let d = common::tmp_dir("export-clobber");
+    let log = d.join("sail.tlog");
+    let bytes = common::tlog_bytes(&records());
+    std::fs::write(&log, &bytes).expect("log");
+    let spelled_otherwise = d.join(".").join("sail.tlog");
+    let linked = d.join("link.csv");
+    std::os::unix::fs::symlink(&log, &linked).expect("symlink");
+    let hard = d.join("hard.gpx");
+    std::fs::hard_link(&log, &hard).expect("hard link");
+    for (flag, out) in [
+        ("--tacks", &log),
+        ("--track", &log),
+        ("--tacks", &spelled_otherwise),
+        ("--tacks", &linked),
+        ("--track", &hard),
+    ] {
+        let (done, ok, _, err) = export_with(&[os(&log), os(flag), os(out)]);
+        assert!(done && !ok, "{flag} {}: refused", out.display());
+        assert!(err.contains(flag) && err.contains("refusing"), "{err}");
+        assert_eq!(
+            std::fs::read(&log).expect("log"),
+            bytes,
+            "the log is intact"
+        );
+    }
+    // The same output twice, spelled the same or not.
+    let x = d.join("x.out");
+    for other in [x.clone(), d.join(".").join("x.out")] {
+        let (done, ok, _, err) =
+            export_with(&[os(&log), os("--tacks"), os(&x), os("--track"), os(&other)]);
+        assert!(done && !ok);
+        assert!(err.contains("the same file"), "{err}");
+        assert!(!x.exists(), "nothing written");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn export_refuses_what_is_not_a_regular_file_at_once() {
+    let d = common::tmp_dir("export-nonregular");
+    let csv = d.join("t.csv");
+    for input in [Path::new("/dev/zero"), Path::new("/dev/urandom"), &d] {
+        let (done, ok, _, err) = export_with(&[os(input), os("--tacks"), os(&csv)]);
+        assert!(
+            done,
+            "{}: export must not read it for ever",
+            input.display()
+        );
+        assert!(!ok && err.contains("not a regular file"), "{err}");
+        assert!(!csv.exists());
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn a_log_with_no_frame_is_an_error_not_an_empty_export() {
+    let d = common::tmp_dir("export-empty");
+    let csv = d.join("t.csv");
+    for (name, content) in [
+        ("empty.tlog", Vec::new()),
+        ("zeros.tlog", vec![0u8; 100_000]),
+        ("text.tlog", b"not a flight log\n".repeat(100)),
+    ] {
+        let log = d.join(name);
+        std::fs::write(&log, &content).expect("log");
+        let (done, ok, _, err) = export_with(&[os(&log), os("--tacks"), os(&csv)]);
+        assert!(done && !ok, "{name}");
+        assert!(
+            err.contains("no MAVLink frame") && err.contains(name),
+            "{err}"
+        );
+        assert!(!csv.exists());
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn a_log_from_a_clock_never_set_still_exports_and_says_so() {
+    let d = common::tmp_dir("export-1970");
+    // The same log, stamped from 12 s after the epoch (a Pi without a clock), or from just
+    // before 2000.
+    for t0 in [12_000_000u64, 946_684_000_000_000] {
+        let mut bytes = Vec::new();
+        for (i, (dt, m)) in records().iter().enumerate() {
+            bytes.extend_from_slice(&(t0 + dt).to_be_bytes());
+            bytes.extend_from_slice(&common::frame(i as u8, m));
+        }
+        let log = d.join("pi.tlog");
+        std::fs::write(&log, &bytes).expect("log");
+        let (csv, gpx) = (d.join("t.csv"), d.join("t.gpx"));
+        let (done, ok, out, err) =
+            export_with(&[os(&log), os("--tacks"), os(&csv), os("--track"), os(&gpx)]);
+        assert!(done && ok, "{err}");
+        assert!(
+            out.contains("5 tack events") && out.contains("2 track points"),
+            "{out}"
+        );
+        assert!(err.contains("clock was not set"), "{err}");
+        let rows = read(&csv);
+        assert_eq!(rows.lines().count(), 6, "{rows}");
+        // The boat's own times are whole.
+        assert!(
+            rows.contains(",103.500,succeeded,BasicTack,12.500,"),
+            "{rows}"
+        );
+        assert_eq!(parse_gpx(&read(&gpx)).len(), 2);
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
