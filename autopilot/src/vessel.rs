@@ -235,6 +235,10 @@ impl Vessel {
             },
             GroundCommand::ResetSelector => {
                 self.pilot.helm_mut().selector_mut().reset_statistics();
+                // Forgotten in the file too, procedures no longer in the list included; other
+                // strategies and the entries kept as unreadable stay.
+                let name = self.strategy_name();
+                self.statistics_file.strategies.remove(&name);
                 self.reset_pending = true;
                 CommandOutcome::Accepted
             }

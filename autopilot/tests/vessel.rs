@@ -300,3 +300,45 @@ fn a_helm_parameter_set_while_sailing_does_not_restart_the_navigation() {
     assert!(step.pilot.wind.is_some(), "the planning wind was forgotten");
     assert_eq!(rig.vessel.params().get("HELM_KP"), Some(0.6));
 }
+
+#[test]
+fn statistics_of_other_strategies_survive_learning_and_a_reset() {
+    use autopilot::persist::{LoadedStatistics, ProcedureStatistics, StatisticsFile};
+    let entry = |name: &str| ProcedureStatistics {
+        name: name.into(),
+        state: serde_json::json!({"times": [6.0], "attempts": 1, "successes": 1, "failures": 0}),
+    };
+    let mut document = StatisticsFile::default();
+    document
+        .strategies
+        .insert("paper".into(), vec![entry("BasicTack"), entry("Retired")]);
+    document
+        .strategies
+        .insert("aging".into(), vec![entry("BasicJibe")]);
+    let mut rig = Rig::new();
+    assert!(
+        rig.vessel
+            .restore_statistics(LoadedStatistics {
+                document,
+                writable: true,
+                notes: Vec::new(),
+            })
+            .is_empty()
+    );
+    assert_eq!(attempts(&rig.vessel), 1, "paper's BasicTack restored");
+    rig.run(300.0);
+    let learned = rig.vessel.statistics();
+    assert_eq!(learned.strategies["aging"], vec![entry("BasicJibe")]);
+    let paper: Vec<&str> = learned.strategies["paper"]
+        .iter()
+        .map(|p| p.name.as_str())
+        .collect();
+    assert!(paper.contains(&"Retired") && paper.contains(&"BasicTack"));
+    assert!(learned.strategy("paper").expect("paper").attempts() > 1);
+    rig.vessel.command(GroundCommand::ResetSelector);
+    let reset = rig.vessel.statistics();
+    assert_eq!(reset.strategies["aging"], vec![entry("BasicJibe")]);
+    let paper = reset.strategy("paper").expect("paper");
+    assert_eq!(paper.attempts(), 0);
+    assert!(paper.procedures.iter().all(|p| p.name != "Retired"));
+}
