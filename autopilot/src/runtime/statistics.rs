@@ -234,16 +234,19 @@ mod tests {
     use std::sync::atomic::{AtomicBool, Ordering};
     use std::time::{Duration, Instant};
 
-    /// Records what it was given; slow, and failing while `fail` is set.
+    /// Records what it was given; holds each write until `gate` lets it through (or 10 s
+    /// pass), and fails while `fail` is set.
     struct Probe {
         written: Arc<Mutex<Vec<u64>>>,
-        delay: Duration,
+        gate: Option<mpsc::Receiver<()>>,
         fail: Arc<AtomicBool>,
     }
 
     impl StatisticsSink for Probe {
         fn write(&mut self, _path: &Path, bytes: &[u8]) -> io::Result<()> {
-            thread::sleep(self.delay);
+            if let Some(g) = &self.gate {
+                let _ = g.recv_timeout(Duration::from_secs(10));
+            }
             if self.fail.load(Ordering::SeqCst) {
                 return Err(io::Error::other("card removed"));
             }
@@ -268,45 +271,43 @@ mod tests {
         Snapshot { document, attempts }
     }
 
-    fn probe(delay_ms: u64) -> (Probe, Arc<Mutex<Vec<u64>>>, Arc<AtomicBool>) {
+    fn probe(gate: Option<mpsc::Receiver<()>>) -> (Probe, Arc<Mutex<Vec<u64>>>, Arc<AtomicBool>) {
         let written = Arc::new(Mutex::new(Vec::new()));
         let fail = Arc::new(AtomicBool::new(false));
         let p = Probe {
             written: written.clone(),
-            delay: Duration::from_millis(delay_ms),
+            gate,
             fail: fail.clone(),
         };
         (p, written, fail)
     }
 
     #[test]
-    fn a_slow_sink_never_blocks_and_the_latest_state_is_written() {
-        let (p, written, _) = probe(100);
+    fn a_stuck_sink_never_blocks_and_the_latest_state_is_written() {
+        let (open, gate) = mpsc::channel();
+        let (p, written, _) = probe(Some(gate));
         let mut w =
             StatisticsWriter::spawn(PathBuf::from("unused.json"), Box::new(p), false).expect("w");
-        let start = Instant::now();
+        // Fifty submissions while the card holds the first write: none waits for it (else the
+        // card's 10 s give-up would let them through one by one).
         for n in 1..=50 {
             w.submit(snapshot(n));
         }
-        // Fifty submissions against a 100 ms sink: none of them waited for it.
-        assert!(
-            start.elapsed() < Duration::from_millis(50),
-            "{:?}",
-            start.elapsed()
-        );
-        let coalesced_while_busy = w.coalesced();
+        let coalesced_while_stuck = w.coalesced();
+        for _ in 0..50 {
+            let _ = open.send(());
+        }
         assert!(w.finish().is_empty());
         let written = written.lock().expect("lock").clone();
-        // Bounded work: far fewer writes than submissions, in order, ending with the last.
-        assert!(written.len() <= 3, "{written:?}");
-        assert!(coalesced_while_busy >= 45, "{coalesced_while_busy}");
-        assert!(written.windows(2).all(|w| w[0] < w[1]), "{written:?}");
+        // Bounded work: the one write under way, then only the latest.
+        assert!(written.len() <= 2, "{written:?}");
+        assert!(coalesced_while_stuck >= 48, "{coalesced_while_stuck}");
         assert_eq!(written.last(), Some(&50));
     }
 
     #[test]
     fn failures_are_reported_once_and_recovery_too() {
-        let (p, written, fail) = probe(0);
+        let (p, written, fail) = probe(None);
         fail.store(true, Ordering::SeqCst);
         let mut w =
             StatisticsWriter::spawn(PathBuf::from("stats.json"), Box::new(p), false).expect("w");
@@ -339,7 +340,7 @@ mod tests {
 
     #[test]
     fn dropping_the_writer_writes_what_waits() {
-        let (p, written, _) = probe(50);
+        let (p, written, _) = probe(None);
         let mut w =
             StatisticsWriter::spawn(PathBuf::from("unused.json"), Box::new(p), false).expect("w");
         w.submit(snapshot(1));
