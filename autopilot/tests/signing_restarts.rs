@@ -59,9 +59,9 @@ fn runtime() -> tokio::runtime::Runtime {
 /// Starts the boat's link, lets it poll a few times, and stops it cleanly.
 fn quick_restart(key: &Path) {
     runtime().block_on(async {
-        let (v, _) = sim();
+        let (mut v, _) = sim();
         let (tx, rx) = tokio::sync::oneshot::channel::<()>();
-        let open = open_link(&v, &options(key), async {
+        let open = open_link(&mut v, &options(key), async {
             let _ = rx.await;
         })
         .await
@@ -83,7 +83,7 @@ fn station_asks_for_hold(key: &Path) -> Option<CommandResult> {
             task,
             udp_addr,
             clock,
-        } = open_link(&v, &options(key), async {
+        } = open_link(&mut v, &options(key), async {
             let _ = rx.await;
         })
         .await

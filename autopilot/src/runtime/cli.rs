@@ -108,7 +108,7 @@ pub fn sim_realtime(a: RealtimeArgs) -> Result<(), String> {
             task,
             udp_addr,
             clock,
-        } = open_link(&vessel, &opts, async {
+        } = open_link(&mut vessel, &opts, async {
             let _ = stop_rx.await;
         })
         .await?;
