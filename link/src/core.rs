@@ -1,5 +1,17 @@
 //! The sans-IO link: frames and time in, uplink items and frames out. No socket, no clock, no
 //! task: the server feeds it, and the tests drive it with explicit times.
+//!
+//! Every frame comes in with its [`Route`] and goes out with a [`Dest`]: telemetry and events
+//! to every fixed far end and every peer ([`PeerTable`] says who earns that place), answers to
+//! the route that asked only. Requests that cause answers (PARAM_REQUEST_LIST and _READ,
+//! PARAM_SET, COMMAND_LONG / _INT, SET_MODE, MISSION_SET_CURRENT) are admitted against an
+//! answer budget counted in frames ([`LinkConfig::answer_budget`]): one per fixed route and per
+//! the station in control, and for every other UDP peer its own plus one shared by all of them,
+//! so a flood of requests from any number of senders costs a bounded trickle of frames, none
+//! of them to the station in control. A request over the budget, or from a sender that is not a
+//! peer, is dropped and counted (`LinkStats::requests_limited`). The owner's COMMAND_ACK and
+//! [`Downlink::StatusReply`] go where the command came from (remembered for the last
+//! [`PENDING_ACKS`] commands).
 
 use std::collections::VecDeque;
 use std::time::Duration;
@@ -9,11 +21,13 @@ use mavlink::dialects::common::{
     MavMessage, MavParamType, PARAM_VALUE_DATA, RC_CHANNELS_OVERRIDE_DATA,
 };
 
+use crate::budget::{Budget, BudgetRate};
 use crate::dialect::{CommandAck, CommandResult, DecodeError, Message, TackEvent};
 use crate::frame::{Frame, Header, encode_v2};
 use crate::gcs::{DEFAULT_GCS_TIMEOUT, GcsEvent, GcsTracker};
 use crate::params::{ParamError, ParamTable};
 use crate::parser::{FrameError, FrameParser};
+use crate::peers::{Dest, MAX_PEERS, PeerTable, Route};
 use crate::rc::{RcChannels, RcOverrideState};
 use crate::signing::{Signing, Verdict};
 use crate::stats::{LinkStats, RateMeter};
@@ -44,7 +58,17 @@ pub enum Downlink {
     },
     /// A tack event, sent at once.
     TackEvent(TackEvent),
-    /// The answer to a command.
+    /// A text answering a command (why it was refused): sent, like the command's
+    /// acknowledgement, only where the command came from.
+    StatusReply {
+        /// The command answered (as in its [`CommandAck`](Downlink::CommandAck)).
+        target: AckTarget,
+        /// Severity.
+        severity: Severity,
+        /// Text (chunked when longer than 50 bytes).
+        text: String,
+    },
+    /// The answer to a command, sent where the command came from.
     CommandAck {
         /// Whom to answer.
         target: AckTarget,
@@ -98,6 +122,9 @@ pub struct LinkConfig {
     pub params: ParamTable,
     /// PARAM_VALUE messages sent per poll while streaming the list (default 20).
     pub param_burst: usize,
+    /// Answer frames a route may cause (default 100 at once, 50 a second); the burst is raised
+    /// to the number of parameters when they are more, so a whole list can always be asked.
+    pub answer_budget: BudgetRate,
     /// Log every frame sent and received to a .tlog.
     pub tlog: Option<crate::tlog::TlogConfig>,
 }
@@ -113,13 +140,19 @@ impl Default for LinkConfig {
             gcs_timeout: DEFAULT_GCS_TIMEOUT,
             params: ParamTable::new(),
             param_burst: 20,
+            answer_budget: BudgetRate::default(),
             tlog: None,
         }
     }
 }
 
-/// Frames to send; every frame goes to every peer of every transport.
+/// A frame to send (its bytes); [`LinkCore::take_routed`] says where each goes.
 pub type Outgoing = Vec<u8>;
+
+/// Commands whose origin is remembered for the owner's acknowledgement.
+pub const PENDING_ACKS: usize = 64;
+/// Answer budgets and parameter streams kept (one per route that asked recently).
+const MAX_ROUTES: usize = MAX_PEERS + 8;
 
 /// The sans-IO link.
 #[derive(Debug)]
@@ -132,13 +165,19 @@ pub struct LinkCore {
     encoder: TelemetryEncoder,
     telemetry: Telemetry,
     params: ParamTable,
-    param_stream: VecDeque<usize>,
+    param_streams: VecDeque<(Route, VecDeque<usize>)>,
+    peers: PeerTable,
+    answer_budget: BudgetRate,
+    budgets: Vec<(Route, Budget)>,
+    strangers: Budget,
+    pending_acks: VecDeque<(AckTarget, Route)>,
+    recent_acks: VecDeque<(AckTarget, Route)>,
     rc: RcOverrideState,
     gcs: GcsTracker,
     stats: LinkStats,
     rates: RateMeter,
     status_id: u16,
-    out: Vec<Outgoing>,
+    out: Vec<(Dest, Outgoing)>,
     uplink: Vec<Uplink>,
     received: Option<Vec<Vec<u8>>>,
 }
@@ -150,6 +189,10 @@ fn for_us(target_system: u8, us: u8) -> bool {
 impl LinkCore {
     /// A link with `config`, signing when `signing` is given.
     pub fn new(config: LinkConfig, signing: Option<Signing>) -> Self {
+        let answer_budget = BudgetRate {
+            burst: config.answer_budget.burst.max(config.params.len() as f64),
+            ..config.answer_budget
+        };
         Self {
             system_id: config.system_id,
             component_id: config.component_id,
@@ -159,7 +202,13 @@ impl LinkCore {
             encoder: TelemetryEncoder::new(config.rates, config.rc_channels),
             telemetry: Telemetry::default(),
             params: config.params,
-            param_stream: VecDeque::new(),
+            param_streams: VecDeque::new(),
+            peers: PeerTable::default(),
+            answer_budget,
+            budgets: Vec::new(),
+            strangers: Budget::new(answer_budget),
+            pending_acks: VecDeque::new(),
+            recent_acks: VecDeque::new(),
             rc: RcOverrideState::new(config.rc_channels, config.rc_timeout),
             gcs: GcsTracker::new(config.gcs_timeout),
             stats: LinkStats::default(),
@@ -179,9 +228,23 @@ impl LinkCore {
             .unwrap_or_default()
     }
 
-    /// Frames waiting to be sent (drained).
+    /// Frames waiting to be sent, whatever their destination (drained): for an owner with one
+    /// far end.
     pub fn take_outgoing(&mut self) -> Vec<Outgoing> {
         std::mem::take(&mut self.out)
+            .into_iter()
+            .map(|(_, bytes)| bytes)
+            .collect()
+    }
+
+    /// Frames waiting to be sent, each with where it goes (drained).
+    pub fn take_routed(&mut self) -> Vec<(Dest, Outgoing)> {
+        std::mem::take(&mut self.out)
+    }
+
+    /// The peers of the listening sockets and the station in control.
+    pub fn peers(&self) -> &PeerTable {
+        &self.peers
     }
 
     /// Uplink items for the owner (drained).
@@ -204,11 +267,24 @@ impl LinkCore {
         &self.params
     }
 
-    /// Feeds received bytes through `parser` (one per transport or peer); `at_end` when the
-    /// input is complete (a datagram).
+    /// Feeds bytes from the one far end of a link with a single transport (`Route::Fixed(0)`);
+    /// see [`receive_from`](Self::receive_from).
     pub fn receive_bytes(
         &mut self,
         now: Now,
+        parser: &mut FrameParser,
+        bytes: &[u8],
+        at_end: bool,
+    ) {
+        self.receive_from(now, Route::Fixed(0), parser, bytes, at_end);
+    }
+
+    /// Feeds bytes received from `route` through `parser` (one per transport or peer);
+    /// `at_end` when the input is complete (a datagram).
+    pub fn receive_from(
+        &mut self,
+        now: Now,
+        route: Route,
         parser: &mut FrameParser,
         bytes: &[u8],
         at_end: bool,
@@ -223,7 +299,7 @@ impl LinkCore {
             };
             match item {
                 None => break,
-                Some(Ok(frame)) => self.receive(now, &frame),
+                Some(Ok(frame)) => self.receive(now, route, &frame),
                 Some(Err(e)) => self.count_error(&e),
             }
         }
@@ -241,8 +317,9 @@ impl LinkCore {
         }
     }
 
-    /// Handles one frame.
-    pub fn receive(&mut self, now: Now, frame: &Frame) {
+    /// Handles one frame from `route`. A valid one (decoded, and signed when signing is on)
+    /// makes its sender a peer.
+    pub fn receive(&mut self, now: Now, route: Route, frame: &Frame) {
         let h = frame.header;
         if h.sysid == self.system_id && h.compid == self.component_id {
             return; // our own frames echoed back
@@ -251,11 +328,6 @@ impl LinkCore {
         if let Some(log) = &mut self.received {
             log.push(frame.bytes().to_vec());
         }
-        self.stats
-            .streams
-            .entry((h.sysid, h.compid))
-            .or_default()
-            .record(h.seq);
         let signed = match &mut self.signing {
             None => true,
             Some(s) => match s.check(frame, now.unix) {
@@ -277,20 +349,90 @@ impl LinkCore {
                 return;
             }
         };
-        self.dispatch(now, h, signed, msg);
+        self.stats.record_stream((h.sysid, h.compid), h.seq);
+        if signed {
+            self.peers.earn(route, now.mono);
+        }
+        self.dispatch(now, route, h, signed, msg);
     }
 
-    fn dispatch(&mut self, now: Now, h: Header, signed: bool, msg: Message) {
+    /// Whether a request from `route` costing `cost` answer frames is admitted: the route is
+    /// a peer and its budget (and, for a UDP peer not in control, the shared one) holds them.
+    fn admit(&mut self, now: Now, route: Route, cost: usize) -> bool {
+        let ok = self.peers.is_peer(route) && self.take_budget(now.mono, route, cost as f64);
+        if !ok {
+            self.stats.requests_limited += 1;
+        }
+        ok
+    }
+
+    fn take_budget(&mut self, now: Duration, route: Route, cost: f64) -> bool {
+        let i = match self.budgets.iter().position(|(r, _)| *r == route) {
+            Some(i) => i,
+            None => {
+                if self.budgets.len() >= MAX_ROUTES {
+                    let peers = &self.peers;
+                    self.budgets.retain(|(r, _)| peers.is_peer(*r));
+                }
+                if self.budgets.len() >= MAX_ROUTES {
+                    return false;
+                }
+                self.budgets.push((route, Budget::new(self.answer_budget)));
+                self.budgets.len() - 1
+            }
+        };
+        let shared = matches!(route, Route::Udp { .. }) && self.peers.control() != Some(route);
+        let own = &mut self.budgets[i].1;
+        if !own.take(now, cost) {
+            return false;
+        }
+        if shared && !self.strangers.take(now, cost) {
+            own.give_back(cost);
+            return false;
+        }
+        true
+    }
+
+    /// The answer frames a message costs when it is a request to us (None otherwise).
+    fn request_cost(&self, msg: &Message) -> Option<usize> {
+        let us = |target: u8| for_us(target, self.system_id);
+        #[allow(deprecated)]
+        let cost = match msg {
+            Message::CommandLong(c) => us(c.target_system).then_some(1),
+            Message::CommandInt(c) => us(c.target_system).then_some(1),
+            Message::Common(m) => match m.as_ref() {
+                MavMessage::SET_MODE(m) => us(m.target_system).then_some(1),
+                MavMessage::MISSION_SET_CURRENT(m) => us(m.target_system).then_some(1),
+                MavMessage::PARAM_REQUEST_LIST(m) => {
+                    us(m.target_system).then_some(self.params.len().max(1))
+                }
+                MavMessage::PARAM_REQUEST_READ(m) => us(m.target_system).then_some(1),
+                MavMessage::PARAM_SET(m) => us(m.target_system).then_some(1),
+                _ => None,
+            },
+            _ => None,
+        };
+        cost
+    }
+
+    fn dispatch(&mut self, now: Now, route: Route, h: Header, signed: bool, msg: Message) {
+        if let Some(cost) = self.request_cost(&msg)
+            && !self.admit(now, route, cost)
+        {
+            return;
+        }
         let us = self.system_id;
         let ack = |command| AckTarget {
             command,
             sysid: h.sysid,
             compid: h.compid,
         };
+        let to = Dest::To(route);
         match msg {
             Message::CommandLong(c) if for_us(c.target_system, us) => {
                 self.command(
                     now,
+                    route,
                     ack(c.command),
                     command_from(c.command, c.params[0], c.params[1]),
                 );
@@ -298,12 +440,14 @@ impl LinkCore {
             Message::CommandInt(c) if for_us(c.target_system, us) => {
                 self.command(
                     now,
+                    route,
                     ack(c.command),
                     command_from(c.command, c.params[0], c.params[1]),
                 );
             }
             Message::Common(m) => match *m {
                 MavMessage::HEARTBEAT(hb) if hb.mavtype == MavType::MAV_TYPE_GCS && signed => {
+                    self.peers.heartbeat(route);
                     self.uplink.push(Uplink::GcsHeartbeat { sysid: h.sysid });
                     if let Some(GcsEvent::Connected { sysid }) =
                         self.gcs.heartbeat(h.sysid, now.mono)
@@ -319,10 +463,7 @@ impl LinkCore {
                 #[allow(deprecated)]
                 MavMessage::SET_MODE(m) if for_us(m.target_system, us) => {
                     let mode = crate::telemetry::RoverMode::from_custom_mode(m.custom_mode);
-                    self.uplink.push(Uplink::Command(CommandRequest {
-                        command: Command::SetMode(mode),
-                        ack: Some(ack(11)),
-                    }));
+                    self.command(now, route, ack(11), Ok(Command::SetMode(mode)));
                 }
                 #[allow(deprecated)]
                 MavMessage::MISSION_SET_CURRENT(m) if for_us(m.target_system, us) => {
@@ -332,7 +473,12 @@ impl LinkCore {
                     }));
                 }
                 MavMessage::PARAM_REQUEST_LIST(m) if for_us(m.target_system, us) => {
-                    self.param_stream = (0..self.params.len()).collect();
+                    self.param_streams.retain(|(r, _)| *r != route);
+                    if self.param_streams.len() >= MAX_ROUTES {
+                        self.param_streams.pop_front();
+                    }
+                    self.param_streams
+                        .push_back((route, (0..self.params.len()).collect()));
                     self.stream_params(now);
                 }
                 MavMessage::PARAM_REQUEST_READ(m) if for_us(m.target_system, us) => {
@@ -343,12 +489,12 @@ impl LinkCore {
                             .index_of(m.param_id.to_str().unwrap_or_default())
                     };
                     if let Some(i) = index {
-                        self.send_param(now, i);
+                        self.send_param(now, to, i);
                     }
                 }
                 MavMessage::PARAM_SET(m) if for_us(m.target_system, us) => {
                     let name = m.param_id.to_str().unwrap_or_default().to_owned();
-                    self.param_set(now, &name, m.param_value);
+                    self.param_set(now, to, &name, m.param_value);
                 }
                 _ => {}
             },
@@ -356,25 +502,63 @@ impl LinkCore {
         }
     }
 
-    fn command(&mut self, now: Now, target: AckTarget, c: Result<Command, CommandResult>) {
+    fn command(
+        &mut self,
+        now: Now,
+        route: Route,
+        target: AckTarget,
+        c: Result<Command, CommandResult>,
+    ) {
         match c {
-            Ok(command) => self.uplink.push(Uplink::Command(CommandRequest {
-                command,
-                ack: Some(target),
-            })),
-            Err(result) => self.send_ack(now, target, result),
+            Ok(command) => {
+                if self.pending_acks.len() >= PENDING_ACKS {
+                    self.pending_acks.pop_front();
+                }
+                self.pending_acks.push_back((target, route));
+                self.uplink.push(Uplink::Command(CommandRequest {
+                    command,
+                    ack: Some(target),
+                }));
+            }
+            Err(result) => self.send_ack(now, Dest::To(route), target, result),
         }
     }
 
-    fn send_ack(&mut self, now: Now, target: AckTarget, result: CommandResult) {
+    fn send_ack(&mut self, now: Now, dest: Dest, target: AckTarget, result: CommandResult) {
         let m = CommandAck::new(target.command, result, target.sysid, target.compid);
-        self.send(now, &Message::CommandAck(m));
+        self.send_to(now, dest, &Message::CommandAck(m));
     }
 
-    fn param_set(&mut self, now: Now, name: &str, value: f32) {
+    /// Where the owner's answer to the command `target` goes: where the command came from.
+    /// `done`: the acknowledgement itself (the command is then no longer pending).
+    fn reply_route(&mut self, target: AckTarget, done: bool) -> Option<Route> {
+        if let Some(i) = self.pending_acks.iter().position(|(t, _)| *t == target) {
+            let route = self.pending_acks[i].1;
+            if done {
+                self.pending_acks.remove(i);
+                if self.recent_acks.len() >= PENDING_ACKS {
+                    self.recent_acks.pop_front();
+                }
+                self.recent_acks.push_back((target, route));
+            }
+            return Some(route);
+        }
+        let route = self
+            .recent_acks
+            .iter()
+            .rev()
+            .find(|(t, _)| *t == target)
+            .map(|(_, r)| *r);
+        if route.is_none() {
+            self.stats.answers_unrouted += 1;
+        }
+        route
+    }
+
+    fn param_set(&mut self, now: Now, to: Dest, name: &str, value: f32) {
         match self.params.set(name, value) {
             Ok(index) => {
-                self.send_param(now, index);
+                self.send_param(now, to, index);
                 self.uplink.push(Uplink::ParamChanged {
                     index: index as u16,
                     name: name.to_owned(),
@@ -382,18 +566,18 @@ impl LinkCore {
                 });
             }
             Err(ParamError::Unknown(_)) => {
-                self.status(now, Severity::Warning, &format!("no parameter {name}"));
+                self.status(now, to, Severity::Warning, &format!("no parameter {name}"));
             }
             Err(e) => {
                 if let Some(i) = self.params.index_of(name) {
-                    self.send_param(now, i);
+                    self.send_param(now, to, i);
                 }
-                self.status(now, Severity::Warning, &e.to_string());
+                self.status(now, to, Severity::Warning, &e.to_string());
             }
         }
     }
 
-    fn send_param(&mut self, now: Now, index: usize) {
+    fn send_param(&mut self, now: Now, to: Dest, index: usize) {
         let Some(p) = self.params.get(index) else {
             return;
         };
@@ -404,27 +588,39 @@ impl LinkCore {
             param_id: p.name().into(),
             param_type: param_type(p.ty()),
         });
-        self.send(now, &m.into());
+        self.send_to(now, to, &m.into());
     }
 
+    /// Sends up to `param_burst` more values of each list being streamed.
     fn stream_params(&mut self, now: Now) {
-        for _ in 0..self.param_burst {
-            let Some(i) = self.param_stream.pop_front() else {
-                break;
-            };
-            self.send_param(now, i);
+        let mut streams = std::mem::take(&mut self.param_streams);
+        for (route, stream) in &mut streams {
+            for _ in 0..self.param_burst {
+                let Some(i) = stream.pop_front() else {
+                    break;
+                };
+                self.send_param(now, Dest::To(*route), i);
+            }
         }
+        streams.retain(|(_, s)| !s.is_empty());
+        self.param_streams = streams;
     }
 
-    fn status(&mut self, now: Now, severity: Severity, text: &str) {
+    fn status(&mut self, now: Now, to: Dest, severity: Severity, text: &str) {
         self.status_id = self.status_id.wrapping_add(1);
         for m in status_text(severity, text, self.status_id) {
-            self.send(now, &m);
+            self.send_to(now, to, &m);
         }
     }
 
-    /// Frames and sends a message (signed when a key is configured).
+    /// Frames and sends a message to every far end and peer (signed when a key is
+    /// configured).
     pub fn send(&mut self, now: Now, msg: &Message) {
+        self.send_to(now, Dest::All, msg);
+    }
+
+    /// Frames and sends a message to `dest` (signed when a key is configured).
+    pub fn send_to(&mut self, now: Now, dest: Dest, msg: &Message) {
         let header = Header {
             seq: self.seq,
             sysid: self.system_id,
@@ -442,7 +638,7 @@ impl LinkCore {
             self.seq = self.seq.wrapping_add(1);
             self.stats.tx_frames += 1;
             self.stats.tx_bytes += bytes.len() as u64;
-            self.out.push(bytes);
+            self.out.push((dest, bytes));
         }
     }
 
@@ -450,12 +646,25 @@ impl LinkCore {
     pub fn downlink(&mut self, now: Now, d: Downlink) {
         match d {
             Downlink::Telemetry(t) => self.telemetry = *t,
-            Downlink::StatusText { severity, text } => self.status(now, severity, &text),
+            Downlink::StatusText { severity, text } => self.status(now, Dest::All, severity, &text),
+            Downlink::StatusReply {
+                target,
+                severity,
+                text,
+            } => {
+                if let Some(route) = self.reply_route(target, false) {
+                    self.status(now, Dest::To(route), severity, &text);
+                }
+            }
             Downlink::TackEvent(e) => self.send(now, &Message::TackEvent(e)),
-            Downlink::CommandAck { target, result } => self.send_ack(now, target, result),
+            Downlink::CommandAck { target, result } => {
+                if let Some(route) = self.reply_route(target, true) {
+                    self.send_ack(now, Dest::To(route), target, result);
+                }
+            }
             Downlink::ParamUpdate { name, value } => match self.params.set(&name, value) {
-                Ok(i) => self.send_param(now, i),
-                Err(e) => self.status(now, Severity::Error, &e.to_string()),
+                Ok(i) => self.send_param(now, Dest::All, i),
+                Err(e) => self.status(now, Dest::All, Severity::Error, &e.to_string()),
             },
             Downlink::Timeouts { rc_override, gcs } => {
                 self.rc.set_timeout(rc_override);
@@ -465,9 +674,12 @@ impl LinkCore {
         }
     }
 
-    /// Periodic work: telemetry due, the parameter stream, ground-station loss, RC override
-    /// expiry, rates, timestamp persistence. Call it often (every 10 ms or so).
+    /// Periodic work: telemetry due, the parameter streams, silent peers, ground-station loss,
+    /// RC override expiry, rates, timestamp persistence. Call it often (every 10 ms or so).
     pub fn poll(&mut self, now: Now) {
+        self.peers.expire(now.mono);
+        self.stats.peers = self.peers.len();
+        self.stats.peers_evicted = self.peers.evicted();
         for m in self.encoder.poll(now.mono, &self.telemetry) {
             self.send(now, &m);
         }
@@ -489,7 +701,7 @@ impl LinkCore {
             self.stats.refused = s.refusals();
             if let Err(e) = s.maybe_persist(now.mono) {
                 let text = format!("signing timestamp not saved: {e}");
-                self.status(now, Severity::Error, &text);
+                self.status(now, Dest::All, Severity::Error, &text);
             }
         }
         self.rates.update(now.mono, &mut self.stats);

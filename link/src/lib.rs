@@ -11,11 +11,14 @@
 //! - [`uplink`]: commands decoded from the ground (RC override, modes, tack, mission, params);
 //! - [`params`]: the parameter table and protocol;
 //! - [`gcs`] and [`rc`]: ground-station heartbeat tracking and RC override expiry (sans-IO);
-//! - [`stats`]: link statistics;
+//! - [`peers`] and [`budget`]: who earns telemetry (a valid, signed when signing is on, frame)
+//!   and how many answers a sender may cause;
+//! - [`stats`]: link statistics, every table bounded;
 //! - [`core`]: the sans-IO link (bytes and time in, uplink and bytes out);
 //! - [`server`] and [`transport`]: the tokio tasks serving a link on sockets and serial ports.
 
 pub mod address;
+pub mod budget;
 pub mod core;
 pub mod crc;
 pub mod dialect;
@@ -23,6 +26,7 @@ pub mod frame;
 pub mod gcs;
 pub mod params;
 pub mod parser;
+pub mod peers;
 pub mod rc;
 pub mod server;
 pub mod signing;
@@ -39,6 +43,7 @@ pub use frame::{Frame, Header};
 pub use gcs::{GcsEvent, GcsTracker};
 pub use params::{ParamDef, ParamError, ParamTable, ParamType};
 pub use parser::{FrameError, FrameParser};
+pub use peers::{Dest, PeerTable, Route};
 pub use rc::{RcChannels, RcOverride, RcOverrideState};
 pub use server::{DownlinkSender, LinkHandle, LinkServer, StartError, unix_now};
 pub use signing::{Signing, SigningConfig, SigningKey};

@@ -24,6 +24,7 @@ use tokio::time::{Instant, MissedTickBehavior};
 use crate::address::LinkAddress;
 use crate::core::{Downlink, LinkConfig, LinkCore, Now};
 use crate::parser::FrameParser;
+use crate::peers::{Dest, Route};
 use crate::signing::Signing;
 use crate::stats::LinkStats;
 use crate::telemetry::Telemetry;
@@ -232,12 +233,23 @@ impl LinkTask {
         let Some(parser) = self.parsers.get_mut(inb.transport) else {
             return;
         };
-        if let (Some(peer), Some(w)) = (inb.peer, self.writers.get_mut(inb.transport)) {
-            w.saw_peer(peer);
-        }
+        let listening = self
+            .writers
+            .get(inb.transport)
+            .is_some_and(Writer::is_listening);
+        // A sender on a listening socket is a peer once the core has seen a valid frame from
+        // it; the other transports have one fixed far end.
+        let route = match inb.peer {
+            Some(addr) if listening => Route::Udp {
+                transport: inb.transport,
+                addr,
+            },
+            _ => Route::Fixed(inb.transport),
+        };
         // A datagram is complete; a serial read is part of a stream.
         let at_end = inb.peer.is_some();
-        self.core.receive_bytes(now, parser, &inb.bytes, at_end);
+        self.core
+            .receive_from(now, route, parser, &inb.bytes, at_end);
         let received = self.core.take_received();
         self.log(&received);
     }
@@ -259,15 +271,23 @@ impl LinkTask {
     }
 
     fn flush(&mut self) {
-        let outgoing = self.core.take_outgoing();
-        self.log(&outgoing);
-        for bytes in outgoing {
-            let mut dropped = 0;
-            for w in &self.writers {
-                dropped += w.send(&bytes);
-            }
-            self.core.stats_mut().tx_dropped += dropped;
+        let outgoing = self.core.take_routed();
+        if self.tlog.is_some() {
+            let frames: Vec<Vec<u8>> = outgoing.iter().map(|(_, b)| b.clone()).collect();
+            self.log(&frames);
         }
+        let mut dropped = 0;
+        for (dest, bytes) in &outgoing {
+            dropped += match *dest {
+                Dest::All => self.broadcast(bytes),
+                Dest::To(Route::Fixed(i)) => self.writers.get(i).map_or(0, |w| w.send(bytes)),
+                Dest::To(Route::Udp { transport, addr }) => self
+                    .writers
+                    .get(transport)
+                    .map_or(0, |w| w.send_to(bytes, addr)),
+            };
+        }
+        self.core.stats_mut().tx_dropped += dropped;
         let mut lost = 0u64;
         while let Some(u) = self.pending.pop_front() {
             if let Err(e) = self.up_tx.try_send(u) {
@@ -293,5 +313,21 @@ impl LinkTask {
             }
         }
         self.core.stats_mut().uplink_dropped += lost;
+    }
+
+    /// Sends a frame to every fixed far end and every peer; returns the copies dropped.
+    fn broadcast(&self, bytes: &[u8]) -> u64 {
+        let mut dropped = 0;
+        for w in self.writers.iter().filter(|w| !w.is_listening()) {
+            dropped += w.send(bytes);
+        }
+        for p in self.core.peers().peers() {
+            if let Route::Udp { transport, addr } = p
+                && let Some(w) = self.writers.get(transport)
+            {
+                dropped += w.send_to(bytes, addr);
+            }
+        }
+        dropped
     }
 }

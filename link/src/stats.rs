@@ -6,6 +6,10 @@ use std::time::Duration;
 
 use crate::signing::RefusalCounts;
 
+/// Most (sysid, compid) senders whose loss is tracked; a new one beyond replaces the sender
+/// heard least recently, so a flood of identities costs a bounded table.
+pub const MAX_STREAMS: usize = 32;
+
 /// Received and lost frames of one (sysid, compid) sender, from its sequence numbers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct StreamStats {
@@ -14,6 +18,8 @@ pub struct StreamStats {
     /// Frames missing between those received (sequence gaps).
     pub lost: u64,
     last_seq: Option<u8>,
+    /// The link's frame count when this sender was last heard (recency for eviction).
+    heard: u64,
 }
 
 impl StreamStats {
@@ -60,8 +66,20 @@ pub struct LinkStats {
     pub decode_errors: u64,
     /// Frames refused by the signing policy, by reason.
     pub refused: RefusalCounts,
-    /// Per (sysid, compid) sender: received and lost frames.
+    /// Per (sysid, compid) sender: received and lost frames (at most [`MAX_STREAMS`] senders,
+    /// those heard most recently).
     pub streams: BTreeMap<(u8, u8), StreamStats>,
+    /// Senders dropped from `streams` to make room for a new one.
+    pub streams_evicted: u64,
+    /// UDP peers (of listening sockets) earned by a valid frame, now.
+    pub peers: usize,
+    /// UDP peers evicted to make room for a newcomer.
+    pub peers_evicted: u64,
+    /// Requests (parameter reads, lists and sets, commands) not answered: over the sender's
+    /// answer budget, or from a sender that is not a peer.
+    pub requests_limited: u64,
+    /// Answers dropped because the request they answer is no longer known (see `core`).
+    pub answers_unrouted: u64,
     /// Telemetry or events the owner could not queue (downlink channel full).
     pub downlink_dropped: u64,
     /// Uplink items dropped because the owner did not drain its channel.
@@ -81,6 +99,26 @@ pub struct LinkStats {
 }
 
 impl LinkStats {
+    /// Records a frame with sequence number `seq` from `sender`, keeping at most
+    /// [`MAX_STREAMS`] senders (the one heard least recently makes room).
+    pub fn record_stream(&mut self, sender: (u8, u8), seq: u8) {
+        let heard = self.rx_frames;
+        if !self.streams.contains_key(&sender) && self.streams.len() >= MAX_STREAMS {
+            let oldest = self
+                .streams
+                .iter()
+                .min_by_key(|(_, s)| s.heard)
+                .map(|(&k, _)| k);
+            if let Some(k) = oldest {
+                self.streams.remove(&k);
+                self.streams_evicted += 1;
+            }
+        }
+        let s = self.streams.entry(sender).or_default();
+        s.record(seq);
+        s.heard = heard;
+    }
+
     /// Frames lost over all senders.
     pub fn lost_frames(&self) -> u64 {
         self.streams.values().map(|s| s.lost).sum()
@@ -144,6 +182,32 @@ mod tests {
         assert_eq!(s.received, 7);
         assert_eq!(s.lost, 1 + 2);
         assert!((s.loss_ratio() - 0.3).abs() < 1e-9);
+    }
+
+    #[test]
+    fn streams_are_bounded_and_keep_the_recent_senders() {
+        let mut s = LinkStats {
+            rx_frames: 1,
+            ..LinkStats::default()
+        };
+        s.record_stream((255, 190), 255);
+        for id in 0..65_536u32 {
+            if id == 0xffbe {
+                continue; // (255, 190), the real station, below
+            }
+            s.rx_frames += 1;
+            s.record_stream(((id >> 8) as u8, id as u8), 0);
+            if id % 16 == 0 {
+                // The real station keeps talking.
+                s.rx_frames += 1;
+                s.record_stream((255, 190), (id / 16) as u8);
+            }
+        }
+        assert_eq!(s.streams.len(), MAX_STREAMS);
+        assert!(s.streams.contains_key(&(255, 190)));
+        assert!(s.streams.contains_key(&(255, 255)), "the last one heard");
+        assert_eq!(s.streams[&(255, 190)].lost, 0);
+        assert_eq!(s.streams_evicted, 65_536 - MAX_STREAMS as u64);
     }
 
     #[test]

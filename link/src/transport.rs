@@ -2,6 +2,8 @@
 //!
 //! Every transport delivers what it reads as [`Inbound`] on one channel to the link task, and
 //! takes frames to send without ever blocking it (`try_send`; a full queue drops and counts).
+//! A listening socket sends only to the peers the link names (see [`crate::peers`]); a
+//! `udpout:` socket hears only its far end (datagrams from any other address are dropped).
 
 use std::io::{Read, Write};
 use std::net::SocketAddr;
@@ -48,7 +50,7 @@ pub enum OpenError {
 
 /// An opened transport, before the server starts its tasks.
 pub enum Transport {
-    /// Listening UDP socket: replies go to every peer that sent us something.
+    /// Listening UDP socket: replies go to the peers that earned their place by a valid frame.
     UdpIn(UdpSocket),
     /// UDP socket sending to a fixed address.
     UdpOut(UdpSocket, SocketAddr),
@@ -110,10 +112,7 @@ impl Transport {
 /// The sending half of a running transport.
 #[derive(Debug)]
 pub(crate) enum Writer {
-    UdpIn {
-        sock: Arc<UdpSocket>,
-        peers: Vec<SocketAddr>,
-    },
+    UdpIn(Arc<UdpSocket>),
     UdpOut {
         sock: Arc<UdpSocket>,
         to: SocketAddr,
@@ -121,31 +120,28 @@ pub(crate) enum Writer {
     Serial(std_mpsc::SyncSender<Vec<u8>>),
 }
 
-/// Most UDP peers replied to on one listening socket.
-const MAX_PEERS: usize = 16;
-
 impl Writer {
-    /// Sends a frame to every peer; returns the number of copies dropped.
+    /// Whether this is a listening socket (its far ends are peers, not fixed).
+    pub(crate) fn is_listening(&self) -> bool {
+        matches!(self, Self::UdpIn(_))
+    }
+
+    /// Sends a frame to the fixed far end; returns 1 when it was dropped. A listening socket
+    /// has none and sends nothing (see [`send_to`](Self::send_to)).
     pub(crate) fn send(&self, bytes: &[u8]) -> u64 {
         match self {
-            Self::UdpIn { sock, peers } => peers
-                .iter()
-                .filter(|p| sock.try_send_to(bytes, **p).is_err())
-                .count() as u64,
+            Self::UdpIn(_) => 0,
             Self::UdpOut { sock, to } => u64::from(sock.try_send_to(bytes, *to).is_err()),
             Self::Serial(tx) => u64::from(tx.try_send(bytes.to_vec()).is_err()),
         }
     }
 
-    /// Remembers a peer of a listening socket.
-    pub(crate) fn saw_peer(&mut self, peer: SocketAddr) {
-        if let Self::UdpIn { peers, .. } = self
-            && !peers.contains(&peer)
-        {
-            if peers.len() >= MAX_PEERS {
-                peers.remove(0);
-            }
-            peers.push(peer);
+    /// Sends a frame to one peer of a listening socket (to the far end otherwise); returns 1
+    /// when it was dropped.
+    pub(crate) fn send_to(&self, bytes: &[u8], peer: SocketAddr) -> u64 {
+        match self {
+            Self::UdpIn(sock) => u64::from(sock.try_send_to(bytes, peer).is_err()),
+            _ => self.send(bytes),
         }
     }
 }
@@ -156,15 +152,12 @@ pub(crate) fn spawn(index: usize, t: Transport, inbound: mpsc::Sender<Inbound>) 
     match t {
         Transport::UdpIn(sock) => {
             let sock = Arc::new(sock);
-            tokio::spawn(udp_reader(index, sock.clone(), inbound));
-            Writer::UdpIn {
-                sock,
-                peers: Vec::new(),
-            }
+            tokio::spawn(udp_reader(index, sock.clone(), None, inbound));
+            Writer::UdpIn(sock)
         }
         Transport::UdpOut(sock, to) => {
             let sock = Arc::new(sock);
-            tokio::spawn(udp_reader(index, sock.clone(), inbound));
+            tokio::spawn(udp_reader(index, sock.clone(), Some(to), inbound));
             Writer::UdpOut { sock, to }
         }
         Transport::Serial(port) => {
@@ -211,10 +204,18 @@ pub(crate) fn spawn(index: usize, t: Transport, inbound: mpsc::Sender<Inbound>) 
     }
 }
 
-async fn udp_reader(index: usize, sock: Arc<UdpSocket>, inbound: mpsc::Sender<Inbound>) {
+/// Reads datagrams; with `only`, those from any other address are dropped (a `udpout:`
+/// socket talks to its far end alone).
+async fn udp_reader(
+    index: usize,
+    sock: Arc<UdpSocket>,
+    only: Option<SocketAddr>,
+    inbound: mpsc::Sender<Inbound>,
+) {
     let mut buf = vec![0u8; 2048];
     loop {
         match sock.recv_from(&mut buf).await {
+            Ok((_, peer)) if only.is_some_and(|o| o != peer) => {}
             Ok((n, peer)) => {
                 let item = Inbound {
                     transport: index,

@@ -166,9 +166,18 @@ fn ack(req: &CommandRequest, outcome: &CommandOutcome) -> Vec<Downlink> {
     let result = match outcome {
         CommandOutcome::Accepted => CommandResult::Accepted,
         CommandOutcome::Refused(why) => {
-            out.push(Downlink::StatusText {
-                severity: Severity::Warning,
-                text: format!("refused: {why}"),
+            let text = format!("refused: {why}");
+            // The reason goes where the command came from, like its acknowledgement.
+            out.push(match req.ack {
+                Some(target) => Downlink::StatusReply {
+                    target,
+                    severity: Severity::Warning,
+                    text,
+                },
+                None => Downlink::StatusText {
+                    severity: Severity::Warning,
+                    text,
+                },
             });
             CommandResult::Denied
         }

@@ -1,0 +1,286 @@
+//! Where the sans-IO core sends what: telemetry to every peer, answers to who asked; who earns a
+//! peer's place (a valid frame, signed when signing is on); the answer budgets.
+
+use std::net::SocketAddr;
+use std::time::Duration;
+
+use link::core::{Downlink, LinkConfig, LinkCore, Now};
+use link::dialect::command::{CommandLong, MAV_CMD_WINDWARD_TACK_NOW};
+use link::dialect::{CommandResult, Message};
+use link::frame::{Header, encode_v2};
+use link::signing::{EPOCH_2015_UNIX_S, MemoryTimestampStore, Signing, SigningConfig, SigningKey};
+use link::{Dest, FrameParser, ParamDef, ParamTable, ParamType, Route, Severity, Uplink};
+use mavlink::dialects::common::{
+    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
+    PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA,
+};
+
+const GCS: Header = Header {
+    seq: 0,
+    sysid: 255,
+    compid: 190,
+};
+
+fn at(ms: u64) -> Now {
+    Now {
+        mono: Duration::from_millis(ms),
+        unix: Duration::from_secs(EPOCH_2015_UNIX_S + 100_000) + Duration::from_millis(ms),
+    }
+}
+
+fn udp(port: u16) -> Route {
+    Route::Udp {
+        transport: 0,
+        addr: SocketAddr::from(([127, 0, 0, 1], port)),
+    }
+}
+
+fn core(signing: Option<Signing>) -> LinkCore {
+    let mut t = ParamTable::new();
+    for i in 0..5 {
+        t.add(ParamDef::new(
+            format!("P{i}"),
+            1.0,
+            ParamType::F32,
+            0.0,
+            10.0,
+        ))
+        .expect("valid");
+    }
+    LinkCore::new(
+        LinkConfig {
+            params: t,
+            ..LinkConfig::default()
+        },
+        signing,
+    )
+}
+
+fn heartbeat() -> Message {
+    MavMessage::HEARTBEAT(HEARTBEAT_DATA {
+        custom_mode: 0,
+        mavtype: MavType::MAV_TYPE_GCS,
+        autopilot: MavAutopilot::MAV_AUTOPILOT_INVALID,
+        base_mode: MavModeFlag::empty(),
+        system_status: MavState::MAV_STATE_ACTIVE,
+        mavlink_version: 3,
+    })
+    .into()
+}
+
+fn list() -> Message {
+    MavMessage::PARAM_REQUEST_LIST(PARAM_REQUEST_LIST_DATA {
+        target_system: 1,
+        target_component: 1,
+    })
+    .into()
+}
+
+fn read(index: i16) -> Message {
+    MavMessage::PARAM_REQUEST_READ(PARAM_REQUEST_READ_DATA {
+        param_index: index,
+        target_system: 1,
+        target_component: 1,
+        param_id: "".into(),
+    })
+    .into()
+}
+
+fn tack_now() -> Message {
+    Message::CommandLong(CommandLong {
+        target_system: 1,
+        target_component: 1,
+        command: MAV_CMD_WINDWARD_TACK_NOW,
+        ..CommandLong::default()
+    })
+}
+
+fn feed(c: &mut LinkCore, now: Now, from: Route, bytes: &[u8]) {
+    c.receive_from(now, from, &mut FrameParser::new(), bytes, true);
+}
+
+fn unsigned(m: &Message) -> Vec<u8> {
+    encode_v2(GCS, m.id(), &m.encode(), None).expect("known")
+}
+
+/// The messages sent, each with where it went.
+fn routed(c: &mut LinkCore) -> Vec<(Dest, &'static str)> {
+    c.take_routed()
+        .into_iter()
+        .flat_map(|(d, b)| {
+            FrameParser::new()
+                .parse_all(&b)
+                .into_iter()
+                .filter_map(move |f| Some((d, f.ok()?.message().ok()?.name())))
+        })
+        .collect()
+}
+
+#[test]
+fn garbage_and_bad_frames_earn_nothing_a_valid_frame_earns_a_place() {
+    let mut c = core(None);
+    feed(&mut c, at(0), udp(1), &[0x55]);
+    feed(
+        &mut c,
+        at(0),
+        udp(2),
+        &[0xfd, 9, 0, 0, 0, 1, 1, 0, 0, 0, 1, 2, 3],
+    );
+    let mut bad_crc = unsigned(&heartbeat());
+    let last = bad_crc.len() - 1;
+    bad_crc[last] ^= 0xff;
+    feed(&mut c, at(0), udp(3), &bad_crc);
+    assert!(c.peers().is_empty());
+    feed(&mut c, at(0), udp(4), &unsigned(&heartbeat()));
+    assert!(c.peers().is_peer(udp(4)));
+    assert_eq!(c.peers().control(), Some(udp(4)));
+}
+
+#[test]
+fn with_signing_only_a_signed_frame_earns_a_place() {
+    let key = SigningKey::from_passphrase("routing");
+    let s = |link_id| {
+        Signing::new(
+            SigningConfig {
+                link_id,
+                ..SigningConfig::new(key.clone())
+            },
+            Box::new(MemoryTimestampStore::new()),
+            at(0).unix,
+        )
+        .expect("new")
+    };
+    let mut c = core(Some(s(0)));
+    // Unsigned read-only messages are accepted, but make no peer and get no answer.
+    feed(&mut c, at(0), udp(1), &unsigned(&heartbeat()));
+    feed(&mut c, at(0), udp(1), &unsigned(&list()));
+    c.poll(at(10));
+    assert!(c.peers().is_empty());
+    assert!(routed(&mut c).iter().all(|(d, _)| *d != Dest::To(udp(1))));
+    assert_eq!(c.stats().requests_limited, 1);
+    // A wrong key neither.
+    let mut wrong = Signing::new(
+        SigningConfig::new(SigningKey::from_passphrase("other")),
+        Box::new(MemoryTimestampStore::new()),
+        at(0).unix,
+    )
+    .expect("new");
+    let m = heartbeat();
+    let mut sign = |part: &[u8]| wrong.sign(at(0).unix, part);
+    let forged = encode_v2(GCS, m.id(), &m.encode(), Some(&mut sign)).expect("known");
+    feed(&mut c, at(0), udp(2), &forged);
+    assert!(c.peers().is_empty());
+    // Signed with the key: a peer, in control.
+    let mut gcs = s(3);
+    let mut sign = |part: &[u8]| gcs.sign(at(0).unix, part);
+    let good = encode_v2(GCS, m.id(), &m.encode(), Some(&mut sign)).expect("known");
+    feed(&mut c, at(0), udp(3), &good);
+    assert!(c.peers().is_peer(udp(3)));
+    assert_eq!(c.peers().control(), Some(udp(3)));
+}
+
+#[test]
+fn answers_go_to_who_asked_telemetry_to_all() {
+    let mut c = core(None);
+    feed(&mut c, at(0), udp(1), &unsigned(&heartbeat()));
+    feed(&mut c, at(0), udp(2), &unsigned(&heartbeat()));
+    routed(&mut c);
+    feed(&mut c, at(10), udp(2), &unsigned(&list()));
+    feed(&mut c, at(10), udp(2), &unsigned(&read(3)));
+    // An unknown command is answered UNSUPPORTED by the link itself, to the asker.
+    let unknown = Message::CommandLong(CommandLong {
+        target_system: 1,
+        command: 31_000,
+        ..CommandLong::default()
+    });
+    feed(&mut c, at(10), udp(2), &unsigned(&unknown));
+    let out = routed(&mut c);
+    assert_eq!(
+        out.iter().filter(|(_, n)| *n == "PARAM_VALUE").count(),
+        6,
+        "{out:?}"
+    );
+    assert!(out.iter().any(|(_, n)| *n == "COMMAND_ACK"), "{out:?}");
+    assert!(out.iter().all(|(d, _)| *d == Dest::To(udp(2))), "{out:?}");
+    // The owner's acknowledgement and reason go where the command came from.
+    feed(&mut c, at(20), udp(1), &unsigned(&tack_now()));
+    let up = c.take_uplink();
+    let Some(Uplink::Command(req)) = up.last() else {
+        panic!("{up:?}")
+    };
+    c.downlink(
+        at(30),
+        Downlink::StatusReply {
+            target: req.ack.expect("acked"),
+            severity: Severity::Warning,
+            text: "refused: not now".into(),
+        },
+    );
+    c.downlink(at(30), req.ack(CommandResult::Denied).expect("acked"));
+    let out = routed(&mut c);
+    assert_eq!(
+        out,
+        vec![
+            (Dest::To(udp(1)), "STATUSTEXT"),
+            (Dest::To(udp(1)), "COMMAND_ACK")
+        ]
+    );
+    // Telemetry goes to all.
+    c.downlink(at(40), Downlink::Telemetry(Box::default()));
+    c.poll(at(40));
+    let out = routed(&mut c);
+    assert!(!out.is_empty() && out.iter().all(|(d, _)| *d == Dest::All));
+    // An acknowledgement of nothing the link passed up goes nowhere.
+    c.downlink(at(50), req.ack(CommandResult::Accepted).expect("acked"));
+    c.downlink(
+        at(50),
+        Downlink::CommandAck {
+            target: link::AckTarget {
+                command: 1,
+                sysid: 9,
+                compid: 9,
+            },
+            result: CommandResult::Accepted,
+        },
+    );
+    let out = routed(&mut c);
+    assert_eq!(
+        out,
+        vec![(Dest::To(udp(1)), "COMMAND_ACK")],
+        "a repeat of the last"
+    );
+    assert_eq!(c.stats().answers_unrouted, 1);
+}
+
+#[test]
+fn strangers_share_one_budget_the_station_in_control_keeps_its_own() {
+    let mut c = core(None);
+    feed(&mut c, at(0), udp(1), &unsigned(&heartbeat()));
+    assert_eq!(c.peers().control(), Some(udp(1)));
+    // Ten strangers, each asking for the list 100 times within 10 ms: they share one budget
+    // of 100 frames (20 lists of 5).
+    for port in 10..20 {
+        for _ in 0..100 {
+            feed(&mut c, at(10), udp(port), &unsigned(&list()));
+        }
+    }
+    for ms in (20..=200).step_by(10) {
+        c.poll(at(ms));
+    }
+    let out = routed(&mut c);
+    let to_strangers = out
+        .iter()
+        .filter(|(d, n)| *n == "PARAM_VALUE" && *d != Dest::To(udp(1)))
+        .count();
+    assert!(to_strangers <= 100 + 50 / 5, "{to_strangers}");
+    assert!(out.iter().all(|(d, _)| *d != Dest::To(udp(1))));
+    // The station in control still gets its list at once.
+    feed(&mut c, at(210), udp(1), &unsigned(&list()));
+    let out = routed(&mut c);
+    assert_eq!(
+        out.iter()
+            .filter(|(d, n)| *n == "PARAM_VALUE" && *d == Dest::To(udp(1)))
+            .count(),
+        5
+    );
+}
