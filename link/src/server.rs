@@ -6,7 +6,9 @@
 //!                                    └──Downlink (bounded; owner try_sends, drops counted)── owner
 //! ```
 //! The owner never awaits: it sends with [`DownlinkSender::send`] (non-blocking) and drains
-//! [`LinkHandle::uplink`] with `try_recv`. A flood of inbound packets fills the uplink channel,
+//! [`LinkHandle::uplink`] with `try_recv`. Each frame goes where the core says
+//! ([`crate::peers::Dest`]): telemetry to every fixed far end (serial, `udpout:`) and every
+//! peer the core has accepted on a listening socket, an answer to the one route that asked. A flood of inbound packets fills the uplink channel,
 //! whose lossy items (RC overrides, heartbeats) are then dropped and counted, while commands and
 //! parameter changes wait in a queue inside the link task.
 
@@ -251,11 +253,12 @@ impl LinkTask {
         self.core
             .receive_from(now, route, parser, &inb.bytes, at_end);
         let received = self.core.take_received();
-        self.log(&received);
+        self.log(received.iter().map(Vec::as_slice));
     }
 
-    fn log(&mut self, frames: &[Vec<u8>]) {
-        if frames.is_empty() {
+    fn log<'a>(&mut self, frames: impl Iterator<Item = &'a [u8]>) {
+        let mut frames = frames.peekable();
+        if frames.peek().is_none() {
             return;
         }
         let us = unix_now().as_micros() as u64;
@@ -272,10 +275,7 @@ impl LinkTask {
 
     fn flush(&mut self) {
         let outgoing = self.core.take_routed();
-        if self.tlog.is_some() {
-            let frames: Vec<Vec<u8>> = outgoing.iter().map(|(_, b)| b.clone()).collect();
-            self.log(&frames);
-        }
+        self.log(outgoing.iter().map(|(_, b)| b.as_slice()));
         let mut dropped = 0;
         for (dest, bytes) in &outgoing {
             dropped += match *dest {

@@ -7,7 +7,8 @@ from assets/mavlink/windward.xml by pymavlink's own mavgen:
   2. the parameter protocol: list, set and read back, a refused value answered with the old one;
   3. manual takeover, then an RC override that moves SERVO_OUTPUT_RAW;
   4. back to Auto, a tack command, and the tack events it produces;
-  5. with signing on: an unsigned and a replayed command are refused, a signed one obeyed;
+  5. with signing on: a station that does not sign hears nothing; an unsigned and a replayed
+     command are refused, a signed one obeyed;
   6. pymavlink reads the .tlog the boat wrote of everything it sent and received.
 
 Usage: e2e.py AUTOPILOT_BINARY REPO_ROOT.  Prints one line per check, then 'N passed, 0 failed'.
@@ -167,13 +168,19 @@ def unsigned_session(port):
 
 def signed_session(port, key):
     conn, stop = connect(port)
-    check("signed boat still heard", wait(conn, "HEARTBEAT", timeout=15) is not None)
+    # A station that does not sign is no peer of a signing boat: it hears nothing.
+    hb = wait(conn, "HEARTBEAT", timeout=4)
+    check("unsigned station not a peer", hb is None, hb)
+    conn.setup_signing(key, sign_outgoing=True, link_id=1)
+    check("signed boat heard once the station signs",
+          wait(conn, "HEARTBEAT", timeout=15) is not None)
+    conn.mav.signing.sign_outgoing = False
     set_mode(conn, 4)  # unsigned: must be refused
     # Refused means no heartbeat in Hold for a while (buffered older ones would say Auto anyway).
     hb = wait(conn, "HEARTBEAT", lambda m: m.custom_mode == 4, timeout=4)
     check("unsigned command refused", hb is None, hb)
+    conn.mav.signing.sign_outgoing = True
 
-    conn.setup_signing(key, sign_outgoing=True, link_id=1)
     hold = conn.mav.command_long_encode(1, 1, mavutil.mavlink.MAV_CMD_DO_SET_MODE, 0,
                                         mavutil.mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, 4,
                                         0, 0, 0, 0, 0)
