@@ -228,6 +228,33 @@ fn a_changed_timeout_parameter_is_passed_to_the_link() {
 }
 
 #[test]
+fn a_refused_command_is_answered_to_its_sender_with_the_reason() {
+    use autopilot::runtime::handle_uplink;
+    use link::{AckTarget, CommandRequest, CommandResult, Downlink, RoverMode, Uplink};
+    let mut rig = Rig::new();
+    let target = AckTarget {
+        command: 176,
+        sysid: 255,
+        compid: 190,
+    };
+    let out = handle_uplink(
+        &mut rig.vessel,
+        Uplink::Command(CommandRequest {
+            command: link::Command::SetMode(RoverMode::Loiter),
+            ack: Some(target),
+        }),
+    );
+    // Both go where the command came from: the reason as a reply, not a broadcast.
+    assert!(
+        matches!(out.as_slice(), [
+            Downlink::CommandAck { target: t, result: CommandResult::Denied },
+            Downlink::StatusReply { target: r, text, .. },
+        ] if *t == target && *r == target && text.starts_with("refused: ")),
+        "{out:?}"
+    );
+}
+
+#[test]
 fn a_tack_given_up_in_irons_goes_down_as_in_irons_not_as_a_timeout() {
     use autopilot::runtime::telemetry;
     use link::Downlink;

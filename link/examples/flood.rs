@@ -232,8 +232,17 @@ impl Boat {
 /// Frames received by a station over a window, by kind.
 #[derive(Debug, Default, Clone, Copy)]
 struct Received {
+    /// Every frame.
     frames: u64,
+    /// PARAM_VALUE, COMMAND_ACK and STATUSTEXT: answers (to the station or to others).
     answers: u64,
+}
+
+impl Received {
+    /// The telemetry frames: all but the answers.
+    fn telemetry(&self) -> u64 {
+        self.frames - self.answers
+    }
 }
 
 /// The real station: a GCS heartbeat every second (signed with `signer`), and what it
@@ -260,18 +269,19 @@ async fn station_window(
         }
         let until = end.min(next_beat);
         if let Ok(Ok(n)) = tokio::time::timeout_at(until, sock.recv(&mut buf)).await {
-            for f in FrameParser::new()
-                .parse_all(&buf[..n])
-                .into_iter()
-                .flatten()
-            {
-                got.frames += 1;
-                if let Ok(m) = f.message()
-                    && matches!(m.name(), "PARAM_VALUE" | "COMMAND_ACK" | "STATUSTEXT")
-                {
-                    got.answers += 1;
-                }
-            }
+            count(&mut got, &buf[..n]);
+        }
+    }
+}
+
+/// Counts the frames of a datagram.
+fn count(got: &mut Received, datagram: &[u8]) {
+    for f in FrameParser::new().parse_all(datagram).into_iter().flatten() {
+        got.frames += 1;
+        if let Ok(m) = f.message()
+            && matches!(m.name(), "PARAM_VALUE" | "COMMAND_ACK" | "STATUSTEXT")
+        {
+            got.answers += 1;
         }
     }
 }
@@ -385,10 +395,10 @@ async fn flood(window: Duration, signed: bool) {
          from {FLOOD_PORTS} ports ({:.0} %); answers to the station under the flood: {} \
          (boat: {} frames received, {} refused)",
         if signed { "signed  " } else { "unsigned" },
-        before.frames as f64 / s,
-        during.frames as f64 / s,
+        before.telemetry() as f64 / s,
+        during.telemetry() as f64 / s,
         sent as f64 / s,
-        100.0 * during.frames as f64 / (before.frames.max(1)) as f64,
+        100.0 * during.telemetry() as f64 / (before.telemetry().max(1)) as f64,
         during.answers,
         stats.rx_frames,
         stats.refused.total(),
@@ -439,32 +449,36 @@ async fn request_flood(window: Duration) {
         requests
     });
     let drain = attacker.clone();
+    let stop_drain = stop.clone();
     let drain = tokio::spawn(async move {
         let mut buf = [0u8; 2048];
-        let mut n = 0u64;
-        while let Ok(Ok(_)) =
-            tokio::time::timeout(Duration::from_millis(500), drain.recv(&mut buf)).await
-        {
-            n += 1;
+        let mut got = Received::default();
+        while !stop_drain.load(Ordering::Relaxed) {
+            if let Ok(Ok(n)) =
+                tokio::time::timeout(Duration::from_millis(100), drain.recv(&mut buf)).await
+            {
+                count(&mut got, &buf[..n]);
+            }
         }
-        n
+        got
     });
     let t1 = tx(&boat);
     let during = station_window(&station, &mut none, window).await;
     stop.store(true, Ordering::Relaxed);
     let requests = flood.await.unwrap_or(0);
     let flood_frames = tx(&boat) - t1;
-    let to_attacker = drain.await.unwrap_or(0);
+    let to_attacker = drain.await.unwrap_or_default();
     let extra = flood_frames.saturating_sub(telemetry_frames);
     println!(
         "request flood: {requests} PARAM_REQUEST_LIST in {:.0} s ({PARAMS} parameters): the boat \
          sent {extra} frames more than its telemetry, {:.3} per request; the real station \
-         received {} frames ({} before), {} of them answers; the asker received {to_attacker}",
+         received {} frames ({} before), {} of them answers; the asker received {} answers",
         window.as_secs_f64(),
         extra as f64 / requests.max(1) as f64,
         during.frames,
         quiet.frames,
         during.answers,
+        to_attacker.answers,
     );
     boat.stop().await;
 }

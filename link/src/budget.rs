@@ -61,9 +61,7 @@ impl Budget {
             false
         }
     }
-}
 
-impl Budget {
     /// Returns `cost` frames taken by a request refused elsewhere (never above the burst).
     pub fn give_back(&mut self, cost: f64) {
         self.tokens = (self.tokens + cost).min(self.rate.burst);

@@ -16,6 +16,24 @@
 //! - [`stats`]: link statistics, every table bounded;
 //! - [`core`]: the sans-IO link (bytes and time in, uplink and bytes out);
 //! - [`server`] and [`transport`]: the tokio tasks serving a link on sockets and serial ports.
+//!
+//! # Who is answered
+//! No stranger can blind the ground station nor make the boat flood it:
+//! - a sender on a listening (`udpin:`) socket becomes a peer only by a valid frame (good
+//!   checksum, known message, and correctly signed when signing is on); garbage, refused or
+//!   unsigned frames never add nor refresh a peer. At most [`peers::MAX_PEERS`] peers, a silent
+//!   one dropped after [`peers::PEER_TIMEOUT`]; the station in control (the first peer whose
+//!   ground-station heartbeat was accepted, while it is heard) is never evicted, and a newcomer
+//!   to a full table evicts the peer that came last;
+//! - telemetry and events go to every fixed far end (serial, `udpout:`) and every peer; answers
+//!   (PARAM_VALUE, COMMAND_ACK, a STATUSTEXT saying why) only to the route that asked;
+//! - requests are admitted against a budget of answer frames per route
+//!   ([`LinkConfig::answer_budget`], 100 at once and 50 a second by default; a parameter list
+//!   costs one frame per parameter), the peers not in control sharing one more budget between
+//!   them; over it, or from a sender that is not a peer, a request is dropped and counted;
+//! - every table a sender fills is bounded: peers, the (system, component) streams of the
+//!   statistics ([`stats::MAX_STREAMS`]), the commands awaiting their acknowledgement
+//!   ([`crate::core::PENDING_ACKS`]), the answer budgets and parameter streams.
 
 pub mod address;
 pub mod budget;

@@ -117,10 +117,11 @@ impl PeerTable {
         });
     }
 
-    /// An accepted ground-station heartbeat from `route`: it takes control when no station
-    /// holds it. Call [`earn`](Self::earn) for the frame first.
+    /// An accepted ground-station heartbeat from `route`: a UDP peer takes control when no
+    /// station holds it (a fixed route needs no protection: it is never evicted). Call
+    /// [`earn`](Self::earn) for the frame first.
     pub fn heartbeat(&mut self, route: Route) {
-        if self.control.is_none() && self.is_peer(route) {
+        if self.control.is_none() && matches!(route, Route::Udp { .. }) && self.is_peer(route) {
             self.control = Some(route);
         }
     }
@@ -194,6 +195,11 @@ mod tests {
         t.earn(Route::Fixed(2), ms(0));
         assert!(t.is_peer(Route::Fixed(2)));
         assert!(t.is_empty());
+        t.heartbeat(Route::Fixed(2));
+        assert_eq!(t.control(), None, "a fixed route is never evicted: no need");
+        t.earn(udp(1), ms(0));
+        t.heartbeat(udp(1));
+        assert_eq!(t.control(), Some(udp(1)));
     }
 
     #[test]
