@@ -379,3 +379,44 @@ fn heartbeat_identities_leave_bounded_tables() {
     );
     assert!(s.gcs.len() <= 256, "one per system id at most");
 }
+
+#[tokio::test]
+async fn a_udpout_link_hears_only_its_far_end() {
+    let gcs = UdpSocket::bind("127.0.0.1:0").await.expect("bind");
+    let sock = UdpSocket::bind("127.0.0.1:0").await.expect("bind");
+    let boat_addr = sock.local_addr().expect("addr");
+    let (stop, stop_rx) = oneshot::channel::<()>();
+    let (mut link, task) = LinkServer::start(
+        LinkConfig::default(),
+        None,
+        vec![Transport::UdpOut(sock, gcs.local_addr().expect("addr"))],
+        async {
+            let _ = stop_rx.await;
+        },
+    );
+    let command = |command| {
+        Message::CommandLong(link::dialect::command::CommandLong {
+            target_system: 1,
+            target_component: 1,
+            command,
+            ..Default::default()
+        })
+    };
+    let stranger = UdpSocket::bind("127.0.0.1:0").await.expect("bind");
+    // A stranger's command (reset the selector) is not heard; the far end's (tack) is.
+    let reset = frame(STATION, &command(44101), None);
+    stranger.send_to(&reset, boat_addr).await.expect("send");
+    sleep(Duration::from_millis(200)).await;
+    let tack = frame(STATION, &command(44100), None);
+    gcs.send_to(&tack, boat_addr).await.expect("send");
+    let up = tokio::time::timeout(Duration::from_secs(5), link.uplink.recv())
+        .await
+        .expect("in time")
+        .expect("open");
+    assert!(
+        matches!(&up, link::Uplink::Command(r) if r.command == link::Command::TackNow),
+        "{up:?}"
+    );
+    let _ = stop.send(());
+    task.await.expect("no panic");
+}
