@@ -81,7 +81,8 @@ fn silent_devices_are_reported_reopened_and_sail_on() {
     let (dir, config) = setup("reopen");
     let base = std::fs::read_to_string(assets().join("scenarios/medium-flat.toml"))
         .expect("read the scenario");
-    let scenario = dir.0.join("faulty.toml");
+    // A scenario's name is its file's stem: the faulty copy keeps the name.
+    let scenario = dir.0.join("medium-flat.toml");
     std::fs::write(
         &scenario,
         format!(
