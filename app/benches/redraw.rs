@@ -42,7 +42,7 @@ fn telemetry(t: f64) -> Telemetry {
         position: Some(Position {
             lat_deg: 50.935 + t * 2e-6,
             lon_deg: -1.396 + (t / 20.0).sin() * 5e-5,
-            heading_deg: heading,
+            heading_deg: Some(heading),
             v_north: 0.4,
             v_east: -0.3,
         }),

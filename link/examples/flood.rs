@@ -107,7 +107,7 @@ fn telemetry() -> Telemetry {
         position: Some(Position {
             lat_deg: 50.9,
             lon_deg: -1.4,
-            heading_deg: 45.0,
+            heading_deg: Some(45.0),
             v_north: 0.5,
             v_east: 0.5,
         }),

@@ -132,8 +132,8 @@ pub struct Position {
     pub lat_deg: f64,
     /// Longitude, deg.
     pub lon_deg: f64,
-    /// Heading, deg compass.
-    pub heading_deg: f32,
+    /// Heading, deg compass; None when unknown (sent as UINT16_MAX, MAVLink's "unknown").
+    pub heading_deg: Option<f32>,
     /// Velocity north, m/s.
     pub v_north: f32,
     /// Velocity east, m/s.
@@ -165,8 +165,8 @@ pub struct GpsRaw {
     pub lon_deg: f64,
     /// Speed over ground, m/s.
     pub speed: f32,
-    /// Course over ground, deg.
-    pub course_deg: f32,
+    /// Course over ground, deg; None when unknown (sent as UINT16_MAX, MAVLink's "unknown").
+    pub course_deg: Option<f32>,
     /// Horizontal dilution of precision, None when unknown.
     pub hdop: Option<f32>,
     /// Satellites used, None when unknown.
@@ -519,7 +519,7 @@ fn global_position(time_boot_ms: u32, p: &Position) -> Message {
         vx: (p.v_north * 100.0).round() as i16,
         vy: (p.v_east * 100.0).round() as i16,
         vz: 0,
-        hdg: cdeg_heading(p.heading_deg),
+        hdg: p.heading_deg.map_or(u16::MAX, cdeg_heading),
     })
     .into()
 }
@@ -534,7 +534,7 @@ fn gps_raw(time_boot_ms: u32, g: &GpsRaw) -> Message {
             .map_or(u16::MAX, |h| (h * 100.0).round().clamp(0.0, 65534.0) as u16),
         epv: u16::MAX,
         vel: (g.speed * 100.0).round().clamp(0.0, 65534.0) as u16,
-        cog: cdeg_heading(g.course_deg),
+        cog: g.course_deg.map_or(u16::MAX, cdeg_heading),
         fix_type: match g.fix {
             GpsFix::NoGps => GpsFixType::GPS_FIX_TYPE_NO_GPS,
             GpsFix::NoFix => GpsFixType::GPS_FIX_TYPE_NO_FIX,
@@ -567,7 +567,7 @@ fn vfr_hud(t: &Telemetry) -> Message {
     let heading = t
         .attitude
         .map(|a| a.heading_deg)
-        .or(t.position.map(|p| p.heading_deg));
+        .or(t.position.and_then(|p| p.heading_deg));
     let throttle = t.sailing.map_or(0.0, |s| s.sheet * 100.0);
     MavMessage::VFR_HUD(VFR_HUD_DATA {
         airspeed: t.sailing.map_or(0.0, |s| s.apparent_wind_speed),
@@ -758,7 +758,7 @@ mod tests {
             position: Some(Position {
                 lat_deg: 50.9,
                 lon_deg: -1.4,
-                heading_deg: 45.0,
+                heading_deg: Some(45.0),
                 v_north: 0.5,
                 v_east: 0.5,
             }),
@@ -793,6 +793,50 @@ mod tests {
         assert_eq!(RoverMode::from_custom_mode(10), RoverMode::Auto);
         assert_eq!(RoverMode::Manual.base_mode(false), 1 | 64);
         assert_eq!(RoverMode::Auto.base_mode(true), 1 | 4 | 8 | 16 | 128);
+    }
+
+    #[test]
+    fn an_unknown_course_or_heading_is_sent_as_unknown_never_north() {
+        let mut e = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
+        let mut t = full();
+        t.attitude = None;
+        if let Some(p) = t.position.as_mut() {
+            p.heading_deg = None;
+        }
+        t.gps = Some(GpsRaw {
+            fix: GpsFix::Fix3d,
+            course_deg: None,
+            ..GpsRaw::default()
+        });
+        let sent = e.poll(Duration::ZERO, &t);
+        let (mut cog, mut hdg) = (None, None);
+        for m in &sent {
+            if let Message::Common(c) = m {
+                match c.as_ref() {
+                    MavMessage::GPS_RAW_INT(g) => cog = Some(g.cog),
+                    MavMessage::GLOBAL_POSITION_INT(p) => hdg = Some(p.hdg),
+                    _ => {}
+                }
+            }
+        }
+        assert_eq!(cog, Some(u16::MAX), "GPS_RAW_INT.cog");
+        assert_eq!(hdg, Some(u16::MAX), "GLOBAL_POSITION_INT.hdg");
+        t.gps = Some(GpsRaw {
+            course_deg: Some(359.996),
+            ..GpsRaw::default()
+        });
+        let mut e = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
+        let wrapped = e
+            .poll(Duration::ZERO, &t)
+            .into_iter()
+            .find_map(|m| match m {
+                Message::Common(c) => match *c {
+                    MavMessage::GPS_RAW_INT(g) => Some(g.cog),
+                    _ => None,
+                },
+                _ => None,
+            });
+        assert_eq!(wrapped, Some(0), "a known course near north wraps to 0");
     }
 
     #[test]

@@ -69,7 +69,7 @@ pub fn telemetry(mode: RoverMode, t_ms: u32, north_m: f64) -> Telemetry {
         position: Some(Position {
             lat_deg: lat,
             lon_deg: -1.396 + 0.00003,
-            heading_deg: 315.0,
+            heading_deg: Some(315.0),
             v_north: 0.4,
             v_east: -0.4,
         }),
@@ -78,7 +78,7 @@ pub fn telemetry(mode: RoverMode, t_ms: u32, north_m: f64) -> Telemetry {
             lat_deg: lat,
             lon_deg: -1.396,
             speed: 0.57,
-            course_deg: 312.0,
+            course_deg: Some(312.0),
             hdop: Some(0.9),
             satellites: Some(11),
         }),

@@ -8,11 +8,26 @@
 
 use std::time::Duration;
 
+use drivers::hw::gps::GpsReceiver;
 use drivers::hw::nmea::{Date, UtcTime};
 use link::signing::BoatClock;
 
 /// Seconds either side of midnight UTC in which a GPS time is not used.
 pub const MIDNIGHT_SEAM_S: f64 = 2.0;
+/// A fix older than this, s, no longer dates the clock.
+pub const GPS_TIME_MAX_AGE_S: f64 = 2.0;
+
+/// The UTC time of `receiver`'s latest solution, as the time since the Unix epoch, when it is
+/// fresh (at most [`GPS_TIME_MAX_AGE_S`] old at `now`, the backend's clock in s) and has a
+/// position: a receiver without a fix may send the time of its own, unset, real-time clock.
+/// The date and the time of day are the same epoch's.
+pub fn gps_time(receiver: &GpsReceiver, now: f64) -> Option<Duration> {
+    let s = receiver.latest_solution()?;
+    if !s.fix.quality.has_position() || now - s.fix.time > GPS_TIME_MAX_AGE_S {
+        return None;
+    }
+    unix_from_utc(s.date?, s.utc?)
+}
 
 /// Days from 1970-01-01 to the proleptic Gregorian date (H. Hinnant's days_from_civil).
 fn days_from_civil(year: i64, month: i64, day: i64) -> i64 {
@@ -167,5 +182,46 @@ mod tests {
         assert!(r.trusted);
         assert_eq!(r.unix, gps + Duration::from_secs(1));
         assert_eq!(feed.feed(gps, Duration::from_secs(30)), None);
+    }
+
+    /// A receiver fed NMEA epochs at `times` (host s), each at 10:00:0N UTC on 2026-05-01,
+    /// with a fix or without.
+    fn receiver_with(epochs: &[(f64, bool)]) -> GpsReceiver {
+        use drivers::hw::nmea::with_checksum;
+        let mut rx = GpsReceiver::new(Default::default());
+        for (i, &(t, fix)) in epochs.iter().enumerate() {
+            let utc = format!("1000{:02}.00", i);
+            let (status, quality) = if fix { ("A", "1") } else { ("V", "0") };
+            let rmc = with_checksum(&format!(
+                "$GPRMC,{utc},{status},5057.45000,N,00121.88200,W,0.5,45.0,010526,,,A"
+            ));
+            let gga = with_checksum(&format!(
+                "$GPGGA,{utc},5057.45000,N,00121.88200,W,{quality},08,1.0,10.0,M,47.0,M,,"
+            ));
+            rx.push_bytes(format!("{rmc}\r\n{gga}\r\n").as_bytes(), t);
+        }
+        rx
+    }
+
+    #[test]
+    fn a_fresh_fix_dates_the_clock_with_its_own_epochs_date_and_time() {
+        // The second epoch completes the first: 10:00:00 on 2026-05-01.
+        let rx = receiver_with(&[(100.0, true), (101.0, true)]);
+        let got = gps_time(&rx, 101.5).expect("a fresh fix");
+        let epoch = rx.latest_solution().expect("solution");
+        let want = unix_from_utc(epoch.date.expect("date"), epoch.utc.expect("time"));
+        assert_eq!(Some(got), want);
+        assert!(got.as_secs() >= 1_777_629_600 && got.as_secs() < 1_777_629_600 + 3);
+    }
+
+    #[test]
+    fn a_stale_fix_or_no_fix_dates_nothing() {
+        let rx = receiver_with(&[(100.0, true), (101.0, true)]);
+        let at = rx.latest_solution().expect("solution").fix.time;
+        assert!(gps_time(&rx, at + GPS_TIME_MAX_AGE_S).is_some());
+        assert_eq!(gps_time(&rx, at + GPS_TIME_MAX_AGE_S + 0.1), None);
+        let none = receiver_with(&[(100.0, false), (101.0, false)]);
+        assert_eq!(gps_time(&none, 101.5), None);
+        assert_eq!(gps_time(&GpsReceiver::new(Default::default()), 0.0), None);
     }
 }

@@ -327,20 +327,9 @@ mod hardware {
             self.0.command(c);
         }
         fn gps_time(&mut self) -> Option<std::time::Duration> {
-            // Only a fresh fix with a position dates the clock: a receiver without one may
-            // send the time of its own, unset, real-time clock.
-            let now = self.0.now();
-            let fix = self.0.gps_receiver().latest_fix()?;
-            if !fix.quality.has_position() || now - fix.time > GPS_TIME_MAX_AGE_S {
-                return None;
-            }
-            let (date, time) = self.0.gps_receiver().utc();
-            super::super::boat_time::unix_from_utc(date?, time?)
+            super::super::boat_time::gps_time(self.0.gps_receiver(), self.0.now())
         }
     }
-
-    /// A fix older than this, s, no longer dates the signing clock.
-    const GPS_TIME_MAX_AGE_S: f64 = 2.0;
 
     pub fn run(c: RunConfig) -> Result<(), String> {
         let boat = BoatConfig::load(&c.boat).map_err(|e| e.to_string())?;

@@ -62,4 +62,7 @@ impl Backend for HilBackend {
     fn tick(&mut self, dt: f64) {
         self.boat.advance(dt);
     }
+    fn gps_time(&mut self) -> Option<std::time::Duration> {
+        super::boat_time::gps_time(self.boat.gps_receiver(), self.boat.simulator().time())
+    }
 }

@@ -122,7 +122,7 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
             Position {
                 lat_deg: f.lat,
                 lon_deg: f.lon,
-                heading_deg: heading.or(f.course_over_ground).unwrap_or(0.0) as f32,
+                heading_deg: heading.or(f.course_over_ground).map(|h| h as f32),
                 v_north: v.north as f32,
                 v_east: v.east as f32,
             }
@@ -132,7 +132,7 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
             lat_deg: f.lat,
             lon_deg: f.lon,
             speed: f.speed_over_ground as f32,
-            course_deg: wrap_360(f.course_over_ground.unwrap_or(0.0)) as f32,
+            course_deg: f.course_over_ground.map(|c| wrap_360(c) as f32),
             hdop: None,
             satellites: Some(f.satellites),
         }),

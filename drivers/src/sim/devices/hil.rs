@@ -177,6 +177,11 @@ impl HilBoat {
         &self.sim
     }
 
+    /// The GPS driver's receiver (its latest solution, counters and configuration).
+    pub fn gps_receiver(&self) -> &crate::hw::gps::GpsReceiver {
+        self.gps.receiver()
+    }
+
     /// The paths the drivers open: the GPS's and the IMU's.
     pub fn ports(&self) -> (PathBuf, PathBuf) {
         (
