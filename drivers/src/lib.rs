@@ -13,7 +13,6 @@
 //! over starboard, rudder positive turning the bow to starboard; local x east, y north, metres.
 
 pub mod boat;
-pub mod geo;
 pub mod hw;
 pub mod sim;
 
@@ -21,5 +20,4 @@ pub use boat::{
     BatteryReading, Boat, Commands, Controller, FixQuality, GpsFix, ImuReading, ObstacleSighting,
     Readings, VaneReading,
 };
-pub use geo::LocalFrame;
 pub use sim::{Scenario, ScenarioError, SimObstacle, SimStart, Simulator, TruthState};

@@ -104,10 +104,10 @@ fn gps_no_fix_and_jumps() {
     let g = sim.readings().gps.expect("fix");
     assert_eq!(g.quality, FixQuality::NoFix);
     assert!(sim.time() - g.time < 0.25);
-    let frame = drivers::LocalFrame::new(
+    let frame = sailing::geo::LocalFrame::new(sailing::geo::LatLon::new(
         drivers::SimStart::default().origin_lat,
         drivers::SimStart::default().origin_lon,
-    );
+    ));
     let mut max_err: f64 = 0.0;
     let mut quiet_max: f64 = 0.0;
     for end in [12.0, 30.0] {
@@ -116,7 +116,8 @@ fn gps_no_fix_and_jumps() {
             let next = sim.time() + 0.2;
             run_to(&mut sim, next);
             let g = sim.readings().gps.expect("fix");
-            let (x, y) = frame.to_local(g.lat, g.lon);
+            let sailing::geo::Point { x, y } =
+                frame.to_local(sailing::geo::LatLon::new(g.lat, g.lon));
             let t = sim.truth();
             let err = (x - t.x).hypot(y - t.y);
             if from >= 12.0 && sim.time() > 20.5 {

@@ -11,7 +11,8 @@ use drivers::hw::handshake::HandshakeState;
 use drivers::sim::SimStart;
 use drivers::sim::devices::hil::{HilBoat, HilDevice};
 use drivers::sim::scenario::{Fault, FaultKind};
-use drivers::{Boat, Commands, FixQuality, LocalFrame, Readings, Scenario, Simulator};
+use drivers::{Boat, Commands, FixQuality, Readings, Scenario, Simulator};
+use sailing::geo::{LatLon, LocalFrame, Point};
 
 /// 2024-06-01 12:00:00 UTC.
 const UTC_START: f64 = 1_717_243_200.0;
@@ -94,7 +95,8 @@ fn the_drivers_read_the_simulated_sensors_through_the_ptys() {
         r.time
     );
     let start = SimStart::default();
-    let (x, y) = LocalFrame::new(start.origin_lat, start.origin_lon).to_local(fix.lat, fix.lon);
+    let Point { x, y } = LocalFrame::new(LatLon::new(start.origin_lat, start.origin_lon))
+        .to_local(LatLon::new(fix.lat, fix.lon));
     // Within the GPS's noise and the 0.1 s the bytes take, of where the boat is.
     let off = (x - truth.x).hypot(y - truth.y);
     assert!(off < 8.0, "fix {off:.1} m from the boat");

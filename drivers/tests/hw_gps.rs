@@ -3,6 +3,7 @@
 //! the I2C DDC transport against embedded-hal-mock.
 
 use drivers::FixQuality;
+use drivers::GpsFix;
 use drivers::hw::gps::{
     FixAssembler, GpsPacket, GpsReceiver, GpsReceiverSettings, GpsStream, JumpDetector,
     JumpVerdict, UbloxDdc,
@@ -10,8 +11,8 @@ use drivers::hw::gps::{
 use drivers::hw::handshake::HandshakeState;
 use drivers::hw::nmea::{self, NmeaError, Sentence};
 use drivers::hw::ubx::{self, Ack, UbxError, UbxFrame};
-use drivers::{GpsFix, LocalFrame};
 use embedded_hal_mock::eh1::i2c::{Mock as I2cMock, Transaction as I2cT};
+use sailing::geo::{LatLon, LocalFrame, Point};
 
 const GOOD: &[u8] = include_bytes!("data/nmea_good.nmea");
 const CORRUPT: &[u8] = include_bytes!("data/nmea_corrupt.bin");
@@ -337,7 +338,7 @@ fn configuration_handshake_waits_for_each_ack_retries_and_fails() {
 }
 
 fn fix(t: f64, x: f64, y: f64, speed: f64) -> GpsFix {
-    let (lat, lon) = LocalFrame::new(50.9, -1.4).to_lat_lon(x, y);
+    let LatLon { lat, lon } = LocalFrame::new(LatLon::new(50.9, -1.4)).to_latlon(Point::new(x, y));
     GpsFix {
         time: t,
         lat,

@@ -3,17 +3,18 @@
 //! with gpsd in `gpsd_logs.rs`).
 
 use drivers::FixQuality;
-use drivers::LocalFrame;
 use drivers::hw::gps::{GpsPacket, GpsReceiver, GpsReceiverSettings, GpsStream, JumpDetector};
 use drivers::hw::handshake::HandshakeState;
 use drivers::hw::nmea::{self, NmeaError, Sentence};
 use drivers::hw::ubx::{self, UbxError, UbxFrame, UbxPort};
+use sailing::geo::{LatLon, LocalFrame, Point};
 
 const ORIGIN: (f64, f64) = (50.9, -1.4);
 
 /// `ddmm.mmmmm,H,dddmm.mmmmm,H` of a point `x` m east and `y` m north of [`ORIGIN`].
 fn nmea_position(x: f64, y: f64) -> String {
-    let (lat, lon) = LocalFrame::new(ORIGIN.0, ORIGIN.1).to_lat_lon(x, y);
+    let LatLon { lat, lon } =
+        LocalFrame::new(LatLon::new(ORIGIN.0, ORIGIN.1)).to_latlon(Point::new(x, y));
     let part = |v: f64, width: usize, pos: char, neg: char| {
         let a = v.abs();
         let deg = a.trunc();

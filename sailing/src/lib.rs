@@ -11,12 +11,15 @@
 
 pub mod angle;
 pub mod bounds;
+pub mod geo;
+pub mod polygon;
 pub mod tack;
 pub mod text;
 pub mod wind;
 
 pub use angle::{AngleLowPass, CircularMean, signed_difference, wrap_180, wrap_360};
 pub use bounds::Bounds;
+pub use geo::{LatLon, LocalFrame, Point};
 pub use tack::Tack;
 pub use text::escape_control;
 pub use wind::{ApparentWind, TrueWind, Velocity};

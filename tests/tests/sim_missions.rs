@@ -237,9 +237,12 @@ fn fingerprint(text: &str) -> u64 {
 #[test]
 fn reports_match_their_recorded_fingerprints() {
     let s = setup("light-chop", "paper-trial");
+    // Re-recorded when the navigation took the simulator's Earth radius (6,371,000 m, was
+    // 6,371,008.8 m; `sailing::geo`): the same orders, procedures, outcomes and times; distances
+    // moved by the radii's ratio (1.4e-6: 0.2 mm of 400 m sailed, under 6 um per tack).
     let recorded = [
-        ("paper", 0xf5cb_0c01_95a1_9ebc),
-        ("config", 0x4f3b_d2b4_f03b_e21b),
+        ("paper", 0xcee7_534d_599c_1767),
+        ("config", 0xcc36_7d33_9090_e7d8),
     ];
     let mut now = Vec::new();
     for (name, _) in recorded {

@@ -19,7 +19,7 @@ pub const HEADING_TOLERANCE: f64 = 30.0;
 /// Only sightings within this angle of the bow count, degrees.
 pub const AHEAD_HALF_ANGLE: f64 = 90.0;
 /// Default detection range, metres.
-pub const DEFAULT_DETECT_RANGE: f64 = 20.0;
+pub const DEFAULT_DETECT_RANGE: f64 = contract::mission::DEFAULT_DETECT_RANGE_M;
 
 /// A named mark, local coordinates.
 #[derive(Debug, Clone, PartialEq)]

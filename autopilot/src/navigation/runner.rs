@@ -35,7 +35,7 @@ use crate::helm::order::{HelmState, Order};
 use super::events::{Laylines, NavEvent, Obstacle, Target, TaskCtx, TaskKind, TaskStep};
 use super::geo::{LocalFrame, Point};
 use super::keep_station::KeepStation;
-use super::mission::{Mission, TaskSpec};
+use super::mission::{Mission, TaskKindOf, TaskSpec};
 use super::obstacle_waypoints::{Mark, ObstacleWaypoints};
 use super::return_to_safety_zone::{ReturnToSafetyZone, SafetyZone};
 use super::start_timer::Timer;

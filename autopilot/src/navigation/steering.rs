@@ -1,107 +1,8 @@
-//! What a task asks for, the settings of the navigation, and the geometry of sailing relative
-//! to the wind shared by every task.
+//! What a task asks for, the settings of the navigation (declared with the mission file in
+//! `contract::mission`), and the geometry of sailing relative to the wind shared by every task.
 
+pub use contract::mission::NavConfig;
 use sailing::{Tack, signed_difference, wrap_360};
-use serde::{Deserialize, Serialize};
-
-/// Settings of the navigation layer (part of the boat's configuration; a mission may override
-/// some of them in its `[navigation]` table).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct NavConfig {
-    /// Close-hauled angle between the heading and the wind, degrees (50 in the paper's trials,
-    /// 45 later). Beats are sailed at wind +- this angle.
-    pub beating_angle: f64,
-    /// Within this distance of the mark, tack decisions go through the rolling vote, metres.
-    pub tack_voting_radius: f64,
-    /// Number of samples in the tack vote (one per step).
-    pub tack_vote_samples: usize,
-    /// Fraction of the vote's samples that must ask for the other tack before it is chosen.
-    pub tack_vote_fraction: f64,
-    /// No new change of tack is decided sooner than this after the previous decision, seconds.
-    pub min_tack_interval_s: f64,
-    /// A boat found this many degrees over on the other side of the wind without any order
-    /// (a gust, a wave, the human on the sticks) is taken to be on that tack, degrees.
-    pub tack_hysteresis: f64,
-}
-
-impl Default for NavConfig {
-    fn default() -> Self {
-        Self {
-            beating_angle: 50.0,
-            tack_voting_radius: 20.0,
-            tack_vote_samples: 50,
-            tack_vote_fraction: 0.7,
-            min_tack_interval_s: 5.0,
-            tack_hysteresis: 15.0,
-        }
-    }
-}
-
-impl NavConfig {
-    /// The problems of this configuration as (field, why) pairs; empty when valid.
-    pub fn problems(&self) -> Vec<(&'static str, String)> {
-        let mut out = Vec::new();
-        if !(self.beating_angle.is_finite()
-            && self.beating_angle > 20.0
-            && self.beating_angle < 90.0)
-        {
-            out.push((
-                "beating_angle",
-                format!("{} is not within (20, 90) degrees", self.beating_angle),
-            ));
-        }
-        if !(self.tack_voting_radius.is_finite() && self.tack_voting_radius >= 0.0) {
-            out.push((
-                "tack_voting_radius",
-                format!("{} is not a distance >= 0", self.tack_voting_radius),
-            ));
-        }
-        if self.tack_vote_samples == 0 || self.tack_vote_samples > 10_000 {
-            out.push((
-                "tack_vote_samples",
-                format!("{} is not within 1..=10000", self.tack_vote_samples),
-            ));
-        }
-        if !(self.tack_vote_fraction.is_finite()
-            && self.tack_vote_fraction > 0.5
-            && self.tack_vote_fraction <= 1.0)
-        {
-            out.push((
-                "tack_vote_fraction",
-                format!(
-                    "{} is not within (0.5, 1] (a majority is needed to tack)",
-                    self.tack_vote_fraction
-                ),
-            ));
-        }
-        if !(self.min_tack_interval_s.is_finite() && self.min_tack_interval_s >= 0.0) {
-            out.push((
-                "min_tack_interval_s",
-                format!("{} is not a duration >= 0", self.min_tack_interval_s),
-            ));
-        }
-        if !(self.tack_hysteresis.is_finite()
-            && self.tack_hysteresis >= 0.0
-            && self.tack_hysteresis < self.beating_angle.min(90.0))
-        {
-            out.push((
-                "tack_hysteresis",
-                format!(
-                    "{} is not within [0, beating_angle) degrees",
-                    self.tack_hysteresis
-                ),
-            ));
-        }
-        out
-    }
-
-    /// Number of votes for the other tack needed to change tack.
-    pub fn votes_needed(&self) -> usize {
-        let n = self.tack_vote_samples.max(1);
-        ((self.tack_vote_fraction * n as f64).ceil() as usize).clamp(1, n)
-    }
-}
 
 /// What a task wants the boat to do at this step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -229,20 +130,5 @@ mod tests {
             !turn_crosses_wind(0.0, 50.0, 0.0),
             "starting head to wind is no crossing"
         );
-    }
-
-    #[test]
-    fn default_config_is_valid_and_votes() {
-        let c = NavConfig::default();
-        assert!(c.problems().is_empty());
-        assert_eq!(c.votes_needed(), 35);
-        let bad = NavConfig {
-            beating_angle: 95.0,
-            tack_vote_fraction: 0.5,
-            ..NavConfig::default()
-        };
-        let p = bad.problems();
-        assert!(p.iter().any(|(f, _)| *f == "beating_angle"), "{p:?}");
-        assert!(p.iter().any(|(f, _)| *f == "tack_vote_fraction"), "{p:?}");
     }
 }

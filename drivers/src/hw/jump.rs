@@ -15,7 +15,7 @@
 
 use super::solution::{Solution, SolutionSource};
 use crate::boat::GpsFix;
-use crate::geo::LocalFrame;
+use sailing::geo::{LatLon, LocalFrame};
 
 /// What the jump detector made of a fix.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,9 +77,8 @@ impl JumpDetector {
 
     /// Distance between two positions, m.
     pub fn distance(a: (f64, f64), b: (f64, f64)) -> f64 {
-        let frame = LocalFrame::new(a.0, a.1);
-        let (x, y) = frame.to_local(b.0, b.1);
-        x.hypot(y)
+        let p = LocalFrame::new(LatLon::new(a.0, a.1)).to_local(LatLon::new(b.0, b.1));
+        p.x.hypot(p.y)
     }
 
     /// The distance two fixes may lie apart and still agree, and how far apart they are.

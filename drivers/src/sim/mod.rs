@@ -28,11 +28,11 @@ pub use scenario::{Scenario, ScenarioError};
 pub use sensors::SimObstacle;
 
 use crate::boat::{Boat, Commands, Controller, RUDDER_LIMIT_DEG, Readings};
-use crate::geo::LocalFrame;
 use battery::Battery;
 use faults::{FaultSchedule, HumanSchedule};
 use hull::{BLACK_PYTHON, Controls, FlowReport, HullParams, HullState};
 use human::HumanHelm;
+use sailing::geo::{LatLon, LocalFrame};
 use sailing::{ApparentWind, TrueWind, Velocity, wrap_360};
 use sensors::Sensors;
 use servo::Servo;
@@ -180,7 +180,7 @@ impl Simulator {
             waves,
             sensors: Sensors::new(
                 &scenario.sensors,
-                LocalFrame::new(start.origin_lat, start.origin_lon),
+                LocalFrame::new(LatLon::new(start.origin_lat, start.origin_lon)),
                 seed,
             ),
             battery: Battery::new(b),

@@ -7,8 +7,8 @@ use super::faults::FaultSchedule;
 use super::noise::{OrnsteinUhlenbeck, Stream, gaussian, stream_rng, uniform};
 use super::scenario::{FaultKind, SensorConfig};
 use crate::boat::{BatteryReading, FixQuality, GpsFix, ImuReading, ObstacleSighting, VaneReading};
-use crate::geo::LocalFrame;
 use rand_chacha::ChaCha8Rng;
+use sailing::geo::{LocalFrame, Point};
 use sailing::{wrap_180, wrap_360};
 
 /// An obstacle in the simulated world: a circle on the water.
@@ -202,7 +202,9 @@ impl Sensors {
             jx = d * a.sin();
             jy = d * a.cos();
         }
-        let (lat, lon) = self.frame.to_lat_lon(truth.x + ex + jx, truth.y + ey + jy);
+        let sailing::geo::LatLon { lat, lon } = self
+            .frame
+            .to_latlon(Point::new(truth.x + ex + jx, truth.y + ey + jy));
         let ve = truth.velocity_over_ground.east + c.velocity_noise * gaussian(r);
         let vn = truth.velocity_over_ground.north + c.velocity_noise * gaussian(r);
         let v = sailing::Velocity {

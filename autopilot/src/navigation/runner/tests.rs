@@ -9,7 +9,7 @@ use sailing::signed_difference;
 
 const DT: f64 = 0.1;
 const SPEED: f64 = 0.75;
-const M_PER_DEG: f64 = 111_195.08;
+const M_PER_DEG: f64 = crate::navigation::geo::EARTH_RADIUS_M * std::f64::consts::PI / 180.0;
 
 /// Latitude/longitude of a point given in metres from (50 N, 1 W).
 fn ll(x: f64, y: f64) -> (f64, f64) {
