@@ -17,7 +17,6 @@ pub mod cli;
 pub mod connection;
 pub mod export;
 pub mod flightlog;
-pub mod geo;
 pub mod mission;
 pub mod outgoing;
 pub mod params;

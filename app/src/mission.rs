@@ -1,14 +1,15 @@
-//! The geometry of a mission file, for the map: marks and their acceptance circles, the safety
-//! zone, obstacles, and the task list (for the jump keys).
+//! What the map draws of a mission: marks and their acceptance circles, the safety zone,
+//! obstacles, and the task list (for the jump keys).
 //!
-//! The console reads only what it draws and ignores the rest, so that it needs nothing of the
-//! autopilot; the local frame is the navigation's: centred on the mean of the waypoints.
+//! The console reads a mission file exactly as the boat does, through `contract::mission`: it
+//! accepts the files the boat accepts, refuses the others with the boat's own words, and draws
+//! them in the boat's local frame (centred on the centre of the waypoints). This module only
+//! turns the validated mission into what the map needs.
 
 use std::path::Path;
 
-use toml::{Table, Value};
-
-use crate::geo::LocalFrame;
+use contract::mission::{Mission, TaskSpec};
+use sailing::geo::{LocalFrame, Point};
 
 /// A mark in local metres.
 #[derive(Debug, Clone, PartialEq)]
@@ -19,7 +20,7 @@ pub struct Mark {
     pub x: f64,
     /// North, m.
     pub y: f64,
-    /// Acceptance radius, m.
+    /// Acceptance radius, m (the first task sailing to it decides; the mission's otherwise).
     pub radius: f64,
 }
 
@@ -59,9 +60,9 @@ pub struct TaskInfo {
 pub struct MissionMap {
     /// The mission's name.
     pub name: String,
-    /// The local frame (centred on the mean of the waypoints).
+    /// The mission's local frame (the boat's: centred on the centre of the waypoints).
     pub frame: LocalFrame,
-    /// Marks.
+    /// Marks, by name.
     pub marks: Vec<Mark>,
     /// Safety zone.
     pub zone: Option<Zone>,
@@ -71,139 +72,109 @@ pub struct MissionMap {
     pub tasks: Vec<TaskInfo>,
 }
 
-fn num(v: Option<&Value>) -> Option<f64> {
-    match v? {
-        Value::Float(f) => Some(*f),
-        Value::Integer(i) => Some(*i as f64),
-        _ => None,
+/// The marks a task sails to and the acceptance radius it gives them.
+fn task_marks(task: &TaskSpec, accept: f64) -> Vec<(&str, f64)> {
+    match task {
+        TaskSpec::ToWaypoint {
+            waypoint,
+            accept_radius,
+            ..
+        } => vec![(waypoint.as_str(), accept_radius.unwrap_or(accept))],
+        TaskSpec::KeepStation {
+            waypoint, radius, ..
+        } => vec![(waypoint.as_str(), *radius)],
+        TaskSpec::ObstacleWaypoints {
+            normal,
+            alternative,
+            accept_radius,
+            ..
+        } => {
+            let r = accept_radius.unwrap_or(accept);
+            vec![(normal.as_str(), r), (alternative.as_str(), r)]
+        }
+        TaskSpec::StartTimer { .. } => Vec::new(),
     }
 }
 
-fn lat_lon(v: &Value) -> Option<(f64, f64)> {
-    let t = v.as_table()?;
-    Some((num(t.get("lat"))?, num(t.get("lon"))?))
+/// The mark a task is shown sailing to (the normal one of an obstacle task).
+fn task_mark(task: &TaskSpec) -> Option<&str> {
+    match task {
+        TaskSpec::ToWaypoint { waypoint, .. } | TaskSpec::KeepStation { waypoint, .. } => {
+            Some(waypoint)
+        }
+        TaskSpec::ObstacleWaypoints { normal, .. } => Some(normal),
+        TaskSpec::StartTimer { .. } => None,
+    }
 }
 
 impl MissionMap {
-    /// Reads a mission file.
+    /// Reads a mission file; a bad one is refused with the autopilot's error (file, place in
+    /// the file and reason).
     pub fn load(path: &Path) -> Result<Self, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let stem = path
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        Self::parse(&text, &stem).map_err(|e| format!("{}: {e}", path.display()))
+        Mission::load(path)
+            .map(|m| Self::of(&m))
+            .map_err(|e| e.to_string())
     }
 
-    /// Parses a mission's text; `default_name` when it has no `name`.
-    pub fn parse(text: &str, default_name: &str) -> Result<Self, String> {
-        let doc: Table = text
-            .parse()
-            .map_err(|e: toml::de::Error| e.message().to_owned())?;
-        let accept = num(doc.get("accept_radius")).unwrap_or(1.5);
-        let name = doc
-            .get("name")
-            .and_then(Value::as_str)
-            .unwrap_or(default_name)
-            .to_owned();
-        let mut wps: Vec<(String, f64, f64)> = Vec::new();
-        if let Some(t) = doc.get("waypoints").and_then(Value::as_table) {
-            for (k, v) in t {
-                let (lat, lon) =
-                    lat_lon(v).ok_or_else(|| format!("waypoints.{k}: expected {{ lat, lon }}"))?;
-                wps.push((k.clone(), lat, lon));
-            }
-        }
-        if wps.is_empty() {
-            return Err("no [waypoints]".into());
-        }
-        let n = wps.len() as f64;
-        let lat0 = wps.iter().map(|w| w.1).sum::<f64>() / n;
-        let lon0 = wps.iter().map(|w| w.2).sum::<f64>() / n;
-        let frame = LocalFrame::new(lat0, lon0);
-        let mut tasks = Vec::new();
-        let mut radius_of: Vec<(String, f64)> = Vec::new();
-        for t in doc
-            .get("tasks")
-            .and_then(Value::as_array)
-            .into_iter()
-            .flatten()
-        {
-            let Some(t) = t.as_table() else { continue };
-            let kind = t
-                .get("kind")
-                .and_then(Value::as_str)
-                .unwrap_or("?")
-                .to_owned();
-            let mark = ["waypoint", "normal"]
-                .iter()
-                .find_map(|k| t.get(*k).and_then(Value::as_str))
-                .map(str::to_owned);
-            let r = num(t.get("accept_radius"))
-                .or(num(t.get("radius")))
-                .unwrap_or(accept);
-            if let Some(m) = &mark {
-                radius_of.push((m.clone(), r));
-            }
-            if let Some(alt) = t.get("alternative").and_then(Value::as_str) {
-                radius_of.push((alt.to_owned(), r));
-            }
-            let label = t.get("label").and_then(Value::as_str).map(str::to_owned);
-            tasks.push(TaskInfo { kind, label, mark });
-        }
-        let marks = wps
+    /// What the map draws of a validated mission.
+    pub fn of(mission: &Mission) -> Self {
+        let frame = mission.frame();
+        let local = |p: Point| (p.x, p.y);
+        let accept = mission.accept_radius();
+        let radii: Vec<(&str, f64)> = mission
+            .tasks()
             .iter()
-            .map(|(name, lat, lon)| {
-                let (x, y) = frame.to_local(*lat, *lon);
-                let radius = radius_of
-                    .iter()
-                    .find(|(m, _)| m == name)
-                    .map_or(accept, |r| r.1);
+            .flat_map(|t| task_marks(t, accept))
+            .collect();
+        let marks = mission
+            .waypoints()
+            .iter()
+            .map(|(name, p)| {
+                let at = frame.to_local(*p);
                 Mark {
                     name: name.clone(),
-                    x,
-                    y,
-                    radius,
+                    x: at.x,
+                    y: at.y,
+                    radius: radii
+                        .iter()
+                        .find(|(m, _)| m == name)
+                        .map_or(accept, |r| r.1),
                 }
             })
             .collect();
-        let zone = doc
-            .get("safety_zone")
-            .and_then(Value::as_table)
-            .map(|z| Zone {
-                points: z
-                    .get("points")
-                    .and_then(Value::as_array)
-                    .into_iter()
-                    .flatten()
-                    .filter_map(lat_lon)
-                    .map(|(la, lo)| frame.to_local(la, lo))
-                    .collect(),
-                margin: num(z.get("margin")).unwrap_or(5.0),
-            });
-        let obstacles = doc
-            .get("obstacles")
-            .and_then(Value::as_array)
-            .into_iter()
-            .flatten()
-            .filter_map(|o| {
-                let (la, lo) = lat_lon(o)?;
-                let (x, y) = frame.to_local(la, lo);
-                Some(Obstacle {
-                    x,
-                    y,
-                    radius: num(o.as_table()?.get("radius")).unwrap_or(1.0),
-                })
+        let zone = mission.safety_zone().map(|z| Zone {
+            points: z.points.iter().map(|p| local(frame.to_local(*p))).collect(),
+            margin: z.margin,
+        });
+        let obstacles = mission
+            .obstacles()
+            .iter()
+            .map(|o| {
+                let at = frame.to_local(sailing::geo::LatLon::new(o.lat, o.lon));
+                Obstacle {
+                    x: at.x,
+                    y: at.y,
+                    radius: o.radius,
+                }
             })
             .collect();
-        Ok(Self {
-            name,
+        let tasks = mission
+            .tasks()
+            .iter()
+            .map(|t| TaskInfo {
+                kind: t.kind_name().to_owned(),
+                label: t.label().map(str::to_owned),
+                mark: task_mark(t).map(str::to_owned),
+            })
+            .collect();
+        Self {
+            name: mission.name().to_owned(),
             frame,
             marks,
             zone,
             obstacles,
             tasks,
-        })
+        }
     }
 }
 
@@ -211,11 +182,13 @@ impl MissionMap {
 mod tests {
     use super::*;
 
+    fn missions() -> std::path::PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/missions")
+    }
+
     #[test]
     fn reads_the_paper_trial() {
-        let path =
-            Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/missions/paper-trial.toml");
-        let m = MissionMap::load(&path).expect("loads");
+        let m = MissionMap::load(&missions().join("paper-trial.toml")).expect("loads");
         assert_eq!(m.name, "paper-trial");
         assert_eq!(m.marks.len(), 2);
         assert_eq!(m.tasks.len(), 2);
@@ -226,18 +199,80 @@ mod tests {
     }
 
     #[test]
-    fn reads_zones_and_obstacles() {
-        for f in [
-            "safety-zone.toml",
-            "obstacle.toml",
-            "triangle.toml",
-            "timer.toml",
-            "station-keeping.toml",
-        ] {
-            let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("../assets/missions")
-                .join(f);
-            MissionMap::load(&path).expect(f);
+    fn every_mission_in_the_assets_gives_the_boats_marks() {
+        // The console and the boat read one file the same way: the same marks at the same
+        // places, the same zone and obstacles.
+        for entry in std::fs::read_dir(missions()).expect("assets/missions") {
+            let path = entry.expect("entry").path();
+            if path.extension().is_none_or(|e| e != "toml") {
+                continue;
+            }
+            let boat = Mission::load(&path).unwrap_or_else(|e| panic!("{e}"));
+            let map = MissionMap::load(&path).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(map.frame, boat.frame(), "{}", path.display());
+            assert_eq!(map.marks.len(), boat.waypoints().len());
+            for mark in &map.marks {
+                let p = boat.waypoint_local(&mark.name).expect("the boat's mark");
+                assert_eq!((mark.x, mark.y), (p.x, p.y), "{}", mark.name);
+            }
+            assert_eq!(map.tasks.len(), boat.tasks().len());
+            assert_eq!(map.obstacles.len(), boat.obstacles().len());
+            assert_eq!(
+                map.zone.as_ref().map(|z| z.points.len()),
+                boat.safety_zone().map(|z| z.points.len())
+            );
         }
+    }
+
+    #[test]
+    fn the_radii_are_the_tasks() {
+        let m = MissionMap::load(&missions().join("station-keeping.toml")).expect("loads");
+        let boat = Mission::load(missions().join("station-keeping.toml")).expect("loads");
+        let station = boat
+            .tasks()
+            .iter()
+            .find_map(|t| match t {
+                TaskSpec::KeepStation {
+                    waypoint, radius, ..
+                } => Some((waypoint.clone(), *radius)),
+                _ => None,
+            })
+            .expect("a keep_station task");
+        let mark = m.marks.iter().find(|k| k.name == station.0).expect("mark");
+        assert_eq!(mark.radius, station.1);
+    }
+
+    #[test]
+    fn a_bad_mission_is_refused_with_the_boats_words() {
+        let dir = std::env::temp_dir().join(format!("windward-mission-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        for (name, text) in [
+            (
+                "unknown-mark.toml",
+                "accept_radius = 2\n[waypoints]\nA = { lat = 50.0, lon = -1.0 }\n\
+                 [[tasks]]\nkind = \"to_waypoint\"\nwaypoint = \"C\"\n",
+            ),
+            (
+                "polar.toml",
+                "accept_radius = 2\n[waypoints]\nA = { lat = 85.0, lon = -1.0 }\n\
+                 [[tasks]]\nkind = \"to_waypoint\"\nwaypoint = \"A\"\n",
+            ),
+            (
+                "typo.toml",
+                "accept_radius = 2\n[waypoints]\nA = { lat = 50.0, lon = -1.0 }\n\
+                 [[tasks]]\nkind = \"to_waypoint\"\nwaypoint = \"A\"\nradius = 3\n",
+            ),
+        ] {
+            let path = dir.join(name);
+            std::fs::write(&path, text).expect("write");
+            let boat = Mission::load(&path).expect_err("the boat refuses it");
+            let console = MissionMap::load(&path).expect_err("the console refuses it");
+            assert_eq!(console, boat.to_string());
+            assert!(
+                console.starts_with(&path.display().to_string()),
+                "{console}"
+            );
+        }
+        std::fs::remove_dir_all(&dir).expect("clean up");
     }
 }

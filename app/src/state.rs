@@ -15,11 +15,11 @@ use mavlink::dialects::common::{GpsFixType, MavMessage, MavSeverity, MavType};
 use sailing::Tack;
 
 use crate::action::{Action, InputMode};
-use crate::geo::LocalFrame;
 use crate::mission::MissionMap;
 use crate::outgoing::{Outgoing, PULSE_MAX_US, PULSE_MIN_US, RUDDER_CENTRE_US};
 use crate::params::{PARAM_SET_TIMEOUT, ParamEntry, ParamStatus};
 use crate::ring::Ring;
+use sailing::geo::{LatLon, LocalFrame};
 
 /// Points of the track kept.
 pub const TRACK_CAP: usize = 2000;
@@ -658,8 +658,10 @@ impl App {
             MavMessage::GLOBAL_POSITION_INT(p) => {
                 let lat = f64::from(p.lat) / 1e7;
                 let lon = f64::from(p.lon) / 1e7;
-                let frame = *self.frame.get_or_insert_with(|| LocalFrame::new(lat, lon));
-                let pos = frame.to_local(lat, lon);
+                let here = LatLon::new(lat, lon);
+                let frame = *self.frame.get_or_insert_with(|| LocalFrame::new(here));
+                let at = frame.to_local(here);
+                let pos = (at.x, at.y);
                 self.boat.position = Some(pos);
                 if p.hdg != u16::MAX {
                     self.boat.heading.get_or_insert(f64::from(p.hdg) / 100.0);

@@ -30,7 +30,8 @@ fn terminal_escapes_in_errors_are_shown_not_obeyed() {
     let ok_tlog = dir.join("empty.tlog");
     std::fs::write(&ok_tlog, b"").expect("write");
     let ok_tlog = ok_tlog.display().to_string();
-    // (the run, whether its error quotes the escapes)
+    // (the run, whether its error quotes the escapes); a mission's error is the boat's own
+    // (`contract::mission`), which quotes the bad line.
     let runs = [
         (windward(&["replay", &tlog]), true),
         (
@@ -38,10 +39,7 @@ fn terminal_escapes_in_errors_are_shown_not_obeyed() {
             true,
         ),
         (windward(&["sim", "--seed", "\u{1b}[2J1"]), true),
-        (
-            windward(&["replay", &ok_tlog, "--mission", &mission]),
-            false,
-        ),
+        (windward(&["replay", &ok_tlog, "--mission", &mission]), true),
         (
             windward(&[
                 "connect",
@@ -50,7 +48,7 @@ fn terminal_escapes_in_errors_are_shown_not_obeyed() {
                 &mission,
                 "--no-tlog",
             ]),
-            false,
+            true,
         ),
     ];
     for (out, quotes) in runs {

@@ -4,13 +4,13 @@
 //!   [`Boat`] trait every backend implements;
 //! - [`sim`]: the simulated Black Python (IOM class), its weather, sea, sensors and scripted
 //!   faults, read from scenario files;
-//! - [`geo`]: local metric coordinates and latitude / longitude;
 //! - [`hw`]: the real boat's drivers (GPS, IMU, wind vane, battery, servos, RC multiplexer)
 //!   and, with the `rpi` feature, the Raspberry Pi backend.
 //!
 //! Conventions are those of the `sailing` crate: degrees, compass headings (0 north,
 //! clockwise), wind directions where the wind comes from, apparent wind angles signed positive
-//! over starboard, rudder positive turning the bow to starboard; local x east, y north, metres.
+//! over starboard, rudder positive turning the bow to starboard; local x east, y north, metres,
+//! in `sailing::geo`'s frame (the one the navigation uses, with the same Earth radius).
 
 pub mod boat;
 pub mod hw;

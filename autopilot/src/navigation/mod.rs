@@ -3,14 +3,16 @@
 //! Sans-IO like the rest of the core: the [`Navigator`] is stepped with a [`NavInput`] (time,
 //! position in the mission's local frame, heading, velocity, planning wind, obstacle sightings,
 //! the helm's state) and answers a [`NavOutput`] (the [`Order`](crate::helm::order::Order) for
-//! the helm, the task, the target, the laylines, events). Only [`Mission::load`] touches a file.
+//! the helm, the task, the target, the laylines, events). Only [`Mission::load`] touches a file
+//! (the mission file's schema and rules are `contract::mission`'s, shared with the console).
 //!
-//! - [`geo`]: latitude/longitude to local metres and back, bearings and distances;
+//! - [`geo`]: latitude/longitude to local metres and back, bearings and distances (`sailing::geo`,
+//!   the frame every crate shares);
 //! - [`wind_estimate`]: the planning wind from the vane, the heading and the GPS velocity;
 //! - [`steering`]: the settings, and the geometry of sailing relative to the wind;
 //! - one module per task: [`to_waypoint`], [`keep_station`], [`obstacle_waypoints`],
 //!   [`return_to_safety_zone`] (the runner's override), [`start_timer`];
-//! - [`mission`]: the TOML mission file and its validation;
+//! - [`mission`]: the mission file (`contract::mission`) as the navigation takes it;
 //! - [`runner`]: the task runner and its rules for orders.
 
 pub mod events;
