@@ -106,13 +106,11 @@ pub fn self_intersection(poly: &[Point]) -> Option<(usize, usize)> {
 mod tests {
     use super::*;
 
+    /// A 100 m square, anticlockwise from the origin.
     fn square() -> Vec<Point> {
-        vec![
-            Point::new(0.0, 0.0),
-            Point::new(100.0, 0.0),
-            Point::new(100.0, 100.0),
-            Point::new(0.0, 100.0),
-        ]
+        [(0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)]
+            .map(|(x, y)| Point::new(x, y))
+            .to_vec()
     }
 
     #[test]
