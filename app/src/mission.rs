@@ -240,6 +240,13 @@ mod tests {
             .expect("a keep_station task");
         let mark = m.marks.iter().find(|k| k.name == station.0).expect("mark");
         assert_eq!(mark.radius, station.1);
+        // A station without a `radius` is drawn with the boat's default (5 m), not with the
+        // mission's acceptance radius (the console's own parser drew 3 m here).
+        let text = "accept_radius = 3\n[waypoints]\nS = { lat = 50.0, lon = -1.0 }\n\
+                    [[tasks]]\nkind = \"keep_station\"\nwaypoint = \"S\"\n";
+        let boat = Mission::from_toml_str(text, "station.toml").expect("valid");
+        let map = MissionMap::of(&boat);
+        assert_eq!(map.marks[0].radius, 5.0);
     }
 
     #[test]
