@@ -16,6 +16,9 @@
 //! device's cable out and put it back (it restarts with its power-up defaults).
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::{Duration, Instant};
 
 use thiserror::Error;
 
@@ -24,7 +27,7 @@ use super::ublox::UbloxM8;
 use super::xsens::XsensMti3;
 use crate::boat::{Boat, Commands, Readings};
 use crate::hw::config::{ConfigError, GpsTransport, HwConfig};
-use crate::hw::device::{DeviceStatus, GpsDevice, ImuDevice};
+use crate::hw::device::{ByteLink, DeviceStatus, GpsDevice, ImuDevice};
 use crate::hw::gps::GpsStats;
 use crate::hw::handshake::HandshakeState;
 use crate::hw::serial::SerialLink;
@@ -44,6 +47,71 @@ pub enum HilError {
         /// What failed.
         source: PtyError,
     },
+}
+
+/// The longest wall time [`HilBoat::readings`] waits for the bytes the devices sent to reach
+/// their drivers (the kernel carries pty bytes asynchronously; on a loaded machine a tick's
+/// bytes may still be on their way when the driver polls).
+pub const DELIVERY_WAIT: Duration = Duration::from_millis(100);
+
+/// A serial link that counts the bytes its driver read.
+struct CountedLink {
+    inner: SerialLink,
+    received: Arc<AtomicU64>,
+}
+
+impl ByteLink for CountedLink {
+    type Error = std::io::Error;
+
+    fn send(&mut self, bytes: &[u8]) -> Result<(), std::io::Error> {
+        self.inner.send(bytes)
+    }
+
+    fn receive(&mut self, buf: &mut [u8]) -> Result<usize, std::io::Error> {
+        let n = self.inner.receive(buf)?;
+        self.received.fetch_add(n as u64, Ordering::Relaxed);
+        Ok(n)
+    }
+}
+
+/// What one driver has read of what its device sent since the driver last opened its port.
+#[derive(Debug, Default)]
+struct Delivery {
+    received: Arc<AtomicU64>,
+    opens: u32,
+    sent_base: u64,
+    received_base: u64,
+    /// The device's pty was replaced since the driver opened: what it sends now cannot reach
+    /// the driver's old port, so nothing is waited for until the driver reopens.
+    replaced: bool,
+}
+
+impl Delivery {
+    fn open(&self, link: SerialLink) -> CountedLink {
+        CountedLink {
+            inner: link,
+            received: Arc::clone(&self.received),
+        }
+    }
+
+    /// Takes the counts afresh when the driver has (re)opened its port.
+    fn rebase(&mut self, opens: u32, accepted: u64) {
+        if opens != self.opens {
+            self.opens = opens;
+            self.sent_base = accepted;
+            self.received_base = self.received.load(Ordering::Relaxed);
+            self.replaced = false;
+        }
+    }
+
+    /// Whether the driver has read everything sent since it opened (or cannot).
+    fn caught_up(&self, open: bool, accepted: Option<u64>) -> bool {
+        let Some(accepted) = accepted else {
+            return true;
+        };
+        let read = self.received.load(Ordering::Relaxed) - self.received_base;
+        !open || self.replaced || read >= accepted.saturating_sub(self.sent_base)
+    }
 }
 
 /// One of the emulated devices.
@@ -111,8 +179,10 @@ pub struct HilBoat {
     mti: XsensMti3,
     gps_pty: Option<Pty>,
     imu_pty: Option<Pty>,
-    gps: GpsDevice<SerialLink>,
-    imu: ImuDevice<SerialLink>,
+    gps: GpsDevice<CountedLink>,
+    imu: ImuDevice<CountedLink>,
+    gps_delivery: Delivery,
+    imu_delivery: Delivery,
     last_gps: f64,
     last_imu: f64,
     pending: f64,
@@ -169,6 +239,8 @@ impl HilBoat {
             last_imu: f64::NEG_INFINITY,
             pending: 0.0,
             dropped: 0,
+            gps_delivery: Delivery::default(),
+            imu_delivery: Delivery::default(),
         })
     }
 
@@ -227,10 +299,12 @@ impl HilBoat {
         match device {
             HilDevice::Gps => {
                 self.gps_pty = Some(open_pty("gps.serial_port", &self.hardware.gps.serial_port)?);
+                self.gps_delivery.replaced = true;
                 self.receiver = UbloxM8::new(self.utc_start);
             }
             HilDevice::Imu => {
                 self.imu_pty = Some(open_pty("imu.port", &self.hardware.imu.port)?);
+                self.imu_delivery.replaced = true;
                 self.mti.power_up(t);
             }
         }
@@ -296,14 +370,32 @@ impl HilBoat {
 
 impl Boat for HilBoat {
     /// Polls the GPS and IMU drivers at the simulated time; the rest as the simulator says.
+    /// The drivers are polled again (at the same simulated time) until they have read what
+    /// their devices sent, for at most [`DELIVERY_WAIT`] of wall time.
     fn readings(&mut self) -> Readings {
         let now = self.sim.time();
-        let hw = &self.hardware;
-        self.gps.poll(now, || {
-            SerialLink::open(&hw.gps.serial_port, hw.gps.serial_baud)
-        });
-        self.imu
-            .poll(now, || SerialLink::open(&hw.imu.port, hw.imu.baud));
+        let deadline = Instant::now() + DELIVERY_WAIT;
+        loop {
+            let hw = &self.hardware;
+            let (gd, id) = (&self.gps_delivery, &self.imu_delivery);
+            self.gps.poll(now, || {
+                SerialLink::open(&hw.gps.serial_port, hw.gps.serial_baud).map(|l| gd.open(l))
+            });
+            self.imu.poll(now, || {
+                SerialLink::open(&hw.imu.port, hw.imu.baud).map(|l| id.open(l))
+            });
+            let gps_sent = self.gps_pty.as_ref().map(Pty::accepted);
+            let imu_sent = self.imu_pty.as_ref().map(Pty::accepted);
+            let (gps, imu) = (self.gps.status(), self.imu.status());
+            self.gps_delivery.rebase(gps.opens, gps_sent.unwrap_or(0));
+            self.imu_delivery.rebase(imu.opens, imu_sent.unwrap_or(0));
+            let done = self.gps_delivery.caught_up(gps.open, gps_sent)
+                && self.imu_delivery.caught_up(imu.open, imu_sent);
+            if done || Instant::now() >= deadline {
+                break;
+            }
+            std::thread::sleep(Duration::from_micros(200));
+        }
         let mut r = self.sim.readings();
         r.gps = self.gps.latest_fix();
         r.imu = self.imu.latest();

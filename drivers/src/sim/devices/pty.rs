@@ -44,6 +44,7 @@ pub struct Pty {
     slave: PathBuf,
     link: Option<PathBuf>,
     dropped: u64,
+    accepted: u64,
 }
 
 impl std::fmt::Debug for Pty {
@@ -76,6 +77,7 @@ impl Pty {
             slave,
             link: link.map(Path::to_path_buf),
             dropped: 0,
+            accepted: 0,
         })
     }
 
@@ -94,6 +96,11 @@ impl Pty {
         self.dropped
     }
 
+    /// Bytes accepted for the driver since the pty was made (written, not dropped).
+    pub fn accepted(&self) -> u64 {
+        self.accepted
+    }
+
     /// Sends bytes to the driver; what does not fit is dropped (see [`Pty::dropped`]).
     pub fn write(&mut self, bytes: &[u8]) {
         if bytes.is_empty() {
@@ -107,6 +114,7 @@ impl Pty {
             Err(e) if matches!(e.kind(), ErrorKind::TimedOut | ErrorKind::WouldBlock) => 0,
             Err(_) => 0,
         };
+        self.accepted += written as u64;
         self.dropped += (bytes.len() - written) as u64;
     }
 
