@@ -27,7 +27,7 @@ fn input(i: u64, order: Order) -> HelmInput {
 /// Holding a heading: PID and sail table.
 #[divan::bench]
 fn hold_heading(b: divan::Bencher) {
-    let mut helm = Helm::new(&BoatConfig::default()).expect("helm");
+    let mut helm = Helm::new(&BoatConfig::default().helm_params()).expect("helm");
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let mut i = 0u64;
     b.bench_local(|| {
@@ -46,7 +46,7 @@ fn hold_heading(b: divan::Bencher) {
 fn change_tack(b: divan::Bencher) {
     let mut config = BoatConfig::default();
     config.tack.timeout_s = 15.0;
-    let mut helm = Helm::new(&config).expect("helm");
+    let mut helm = Helm::new(&config.helm_params()).expect("helm");
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let mut i = 0u64;
     let order = Order::ChangeTack {

@@ -3,7 +3,7 @@
 use crate::config::BoatConfig;
 use crate::eval::{self, EvalOptions};
 use crate::limits;
-use crate::sim::{self, SimOptions, StrategyChoice};
+use crate::sim::{self, SimOptions};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -162,7 +162,7 @@ pub fn run(cli: Cli) -> Result<(), String> {
                 });
             }
             let boat = BoatConfig::load(&config).map_err(|e| e.to_string())?;
-            let strategy = StrategyChoice::parse(&strategy, &boat)?;
+            let strategy = boat.strategy_flag(&strategy)?;
             let setup = sim::Setup::load(&scenario, &mission, boat)?;
             let opts = SimOptions {
                 seed,

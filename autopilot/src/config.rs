@@ -3,11 +3,20 @@
 //!
 //! Unknown keys are refused (a typo must not silently fall back to a default); missing keys take
 //! the defaults documented on each field. Every error names the file, the key and the rule.
+//!
+//! This is the edge: the core (helm, navigation, pilot) never sees this module. A validated
+//! configuration is turned into the plain parameters the core takes
+//! ([`BoatConfig::helm_params`], [`BoatConfig::nav_config`], [`BoatConfig::pilot_params`]).
 
+use crate::helm::completion::CompletionWindow;
+use crate::helm::params::{HelmParams, SelectorParams};
 use crate::helm::pid::PidGains;
-use crate::helm::procedure::{self, InIronsParams, InIronsRecovery, ProcedureParams};
+use crate::helm::procedure::{self, InIronsParams, ProcedureId, ProcedureParams};
 use crate::helm::sail::SailTable;
-use crate::helm::selector::{self, AdaptiveParams, AgingParams};
+use crate::helm::selector::{AdaptiveParams, AgingParams, Strategy};
+use crate::navigation::mission::Mission;
+use crate::navigation::steering::NavConfig;
+use crate::pilot::PilotParams;
 use sailing::Bounds;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -62,6 +71,13 @@ pub struct SailConfig {
     pub sheet_out_offset: f64,
 }
 
+/// Reads `tack.strategy`, naming the key in the error.
+fn strategy_name<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Strategy, D::Error> {
+    let text = String::deserialize(d)?;
+    text.parse()
+        .map_err(|e| serde::de::Error::custom(format!("tack.strategy: {e}")))
+}
+
 /// Reads `sail.table` row by row, refusing a row that is not exactly `[angle, sheet]`.
 fn sail_rows<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<[f64; 2]>, D::Error> {
     let rows = Vec::<Vec<f64>>::deserialize(d)?;
@@ -92,8 +108,10 @@ impl Default for SailConfig {
 #[serde(deny_unknown_fields, default)]
 pub struct TackConfig {
     /// The selection strategy: `aging` (the default: the paper's with aging, an adaptive
-    /// timeout and distance made good), `paper` (Algorithm 1, exact) or `adaptive`.
-    pub strategy: String,
+    /// timeout and distance made good), `paper` (Algorithm 1, exact), `adaptive`, or
+    /// `fixed:NAME` (always NAME, one of the helm's procedures). Read once, here.
+    #[serde(deserialize_with = "strategy_name")]
+    pub strategy: Strategy,
     /// Seconds after which an attempt counts as failed (30, the paper's trial); the adaptive
     /// strategy starts from it.
     pub timeout_s: f64,
@@ -117,7 +135,7 @@ pub struct TackConfig {
 impl Default for TackConfig {
     fn default() -> Self {
         Self {
-            strategy: selector::AgingSelector::NAME.to_string(),
+            strategy: Strategy::Aging,
             timeout_s: 30.0,
             exploration: 0.3,
             procedures: procedure::PAPER_NAMES
@@ -247,16 +265,6 @@ impl BoatConfig {
             bad("sail.table", e.to_string())?;
         }
         let t = &self.tack;
-        if !selector::STRATEGY_NAMES.contains(&t.strategy.as_str()) {
-            bad(
-                "tack.strategy",
-                format!(
-                    "unknown strategy {:?} (known: {})",
-                    t.strategy,
-                    selector::STRATEGY_NAMES.join(", ")
-                ),
-            )?;
-        }
         if t.procedures.is_empty() {
             bad(
                 "tack.procedures",
@@ -301,39 +309,103 @@ impl BoatConfig {
                 ),
             )?;
         }
+        if let Err(e) = self.check_strategy(t.strategy) {
+            bad("tack.strategy", e)?;
+        }
         Ok(())
     }
 
-    /// The helm's procedures: the configured list, then InIronsRecovery when
-    /// `tack.in_irons_recovery` is set and the list does not name it.
-    pub fn helm_procedures(&self) -> Vec<String> {
-        let mut v = self.tack.procedures.clone();
-        if self.tack.in_irons_recovery && !v.iter().any(|p| p == InIronsRecovery::NAME) {
-            v.push(InIronsRecovery::NAME.to_string());
+    /// Whether `strategy` can steer this boat: a fixed one must name one of the helm's
+    /// procedures.
+    fn check_strategy(&self, strategy: Strategy) -> Result<(), String> {
+        let params = self.helm_params();
+        strategy.build(&params).map(drop).map_err(|e| e.to_string())
+    }
+
+    /// The strategy a `--strategy` flag names: `config` (the one `tack.strategy` names),
+    /// `aging`, `paper`, `adaptive` or `fixed:NAME`, NAME one of this boat's helm procedures.
+    /// The error names the flag and what was expected.
+    pub fn strategy_flag(&self, text: &str) -> Result<Strategy, String> {
+        let strategy = match text {
+            "config" => self.tack.strategy,
+            _ => text
+                .parse::<Strategy>()
+                .map_err(|e| format!("--strategy: {e}, or `config`"))?,
+        };
+        self.check_strategy(strategy)
+            .map_err(|e| format!("--strategy: {e}"))?;
+        Ok(strategy)
+    }
+
+    /// The helm's parameters (of a validated configuration: a procedure name no build knows is
+    /// left out).
+    pub fn helm_params(&self) -> HelmParams {
+        let (h, t) = (&self.helm, &self.tack);
+        HelmParams {
+            rudder_limit_deg: h.rudder_limit_deg,
+            pid: h.pid,
+            window: CompletionWindow {
+                beating_angle_deg: h.beating_angle_deg,
+                max_angle_deg: h.completion_max_deg,
+            },
+            sail: SailTable::new(self.sail.table.clone()).unwrap_or_default(),
+            procedure: ProcedureParams {
+                sheet_out_offset: self.sail.sheet_out_offset,
+                bear_away_angle_deg: t.increase_angle_to_wind.angle_deg,
+                bear_away_duration_s: t.increase_angle_to_wind.duration_s,
+                in_irons: t.in_irons,
+            },
+            procedures: t
+                .procedures
+                .iter()
+                .filter_map(|n| ProcedureId::from_name(n))
+                .collect(),
+            in_irons_recovery: t.in_irons_recovery,
+            selector: SelectorParams {
+                strategy: t.strategy,
+                timeout_s: t.timeout_s,
+                exploration: t.exploration,
+                aging: t.aging,
+                adaptive: t.adaptive,
+                in_irons: t.in_irons,
+            },
         }
-        v
     }
 
-    /// The position of InIronsRecovery among [`BoatConfig::helm_procedures`], if there.
-    pub fn recovery_index(&self) -> Option<usize> {
-        self.helm_procedures()
-            .iter()
-            .position(|p| p == InIronsRecovery::NAME)
-    }
-
-    /// The sail table (validated by [`BoatConfig::validate`]; the default table if not).
-    pub fn sail_table(&self) -> SailTable {
-        SailTable::new(self.sail.table.clone()).unwrap_or_default()
-    }
-
-    /// The parameters the procedures read.
-    pub fn procedure_params(&self) -> ProcedureParams {
-        ProcedureParams {
-            sheet_out_offset: self.sail.sheet_out_offset,
-            bear_away_angle_deg: self.tack.increase_angle_to_wind.angle_deg,
-            bear_away_duration_s: self.tack.increase_angle_to_wind.duration_s,
-            in_irons: self.tack.in_irons,
+    /// The navigation's settings: it sails close hauled at the helm's beating angle.
+    pub fn nav_config(&self) -> NavConfig {
+        NavConfig {
+            beating_angle: self.helm.beating_angle_deg,
+            ..NavConfig::default()
         }
+    }
+
+    /// Everything the autopilot core takes, with the strategy `tack.strategy` names.
+    pub fn pilot_params(&self) -> PilotParams {
+        PilotParams {
+            helm: self.helm_params(),
+            nav: self.nav_config(),
+        }
+    }
+
+    /// This configuration with a mission's `[tack]` overrides applied, validated again.
+    pub fn with_mission_overrides(&self, mission: &Mission) -> Result<BoatConfig, String> {
+        let mut c = self.clone();
+        if let Some(t) = mission.tack() {
+            if let Some(v) = t.timeout_s {
+                c.tack.timeout_s = v;
+            }
+            if let Some(v) = t.exploration {
+                c.tack.exploration = v;
+            }
+            if let Some(v) = &t.procedures {
+                c.tack.procedures = v.clone();
+            }
+        }
+        c.validate().map_err(|(key, rule)| {
+            format!("{} [tack] overrides: {key}: {rule}", mission.source())
+        })?;
+        Ok(c)
     }
 }
 
@@ -680,6 +752,57 @@ mod tests {
             let ok = BoatConfig::from_toml_str(&text, "boat.toml").is_ok();
             assert_eq!(ok, nav_ok, "beating angle {angle}");
         }
+    }
+
+    #[test]
+    fn the_strategy_is_read_once_and_refused_with_its_key() {
+        use crate::helm::Strategy;
+        use crate::helm::procedure::ProcedureId;
+        let c = BoatConfig::from_toml_str("[tack]\nstrategy = \"paper\"\n", "boat.toml")
+            .expect("paper");
+        assert_eq!(c.tack.strategy, Strategy::Paper);
+        assert_eq!(c.helm_params().selector.strategy, Strategy::Paper);
+        let e = err("[tack]\nstrategy = \"papr\"\n");
+        assert!(
+            e.contains("tack.strategy: expected `aging`, `paper`, `adaptive` or `fixed:NAME`")
+                && e.contains("got \"papr\"")
+                && e.contains("line 2"),
+            "{e}"
+        );
+        let fixed = "[tack]\nstrategy = \"fixed:BasicJibe\"\n";
+        let c = BoatConfig::from_toml_str(fixed, "boat.toml").expect("fixed");
+        let jibe = ProcedureId::from_name("BasicJibe").expect("known");
+        assert_eq!(c.tack.strategy, Strategy::Fixed(jibe));
+        let e = err(&format!("{fixed}procedures = [\"BasicTack\"]\n"));
+        assert!(
+            e.contains("boat.toml: tack.strategy: fixed:BasicJibe: BasicJibe is not one of"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn the_strategy_flag_names_itself_and_what_it_expects() {
+        use crate::helm::Strategy;
+        let c = BoatConfig::default();
+        assert_eq!(c.strategy_flag("config"), Ok(Strategy::Aging));
+        assert_eq!(c.strategy_flag("adaptive"), Ok(Strategy::Adaptive));
+        let e = c.strategy_flag("fixed:Capsize").expect_err("unknown");
+        assert!(
+            e.starts_with("--strategy: expected `aging`") && e.contains("Capsize"),
+            "{e}"
+        );
+        let mut short = c.clone();
+        short.tack.procedures = vec!["BasicTack".into()];
+        let e = short
+            .strategy_flag("fixed:BasicJibe")
+            .expect_err("not carried");
+        assert!(
+            e.starts_with(
+                "--strategy: fixed:BasicJibe: BasicJibe is not one of the helm's \
+                           procedures (BasicTack)"
+            ),
+            "{e}"
+        );
     }
 
     #[test]

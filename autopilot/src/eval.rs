@@ -15,7 +15,8 @@
 //! give or take the noise of its choice.
 
 use crate::config::BoatConfig;
-use crate::sim::{self, OrderOutcome, SimOptions, StrategyChoice};
+use crate::helm::Strategy;
+use crate::sim::{self, OrderOutcome, SimOptions};
 use crate::stats::{Estimate, paired_difference};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;
@@ -208,13 +209,15 @@ pub fn run(
         .map(|f| sim::Setup::load(f, mission, boat.clone()))
         .collect::<Result<Vec<_>, _>>()?;
     let config = &setups[0].boat;
-    let mut strategies = vec![
-        StrategyChoice::Paper,
-        StrategyChoice::Aging,
-        StrategyChoice::Adaptive,
-    ];
+    let mut strategies = vec![Strategy::Paper, Strategy::Aging, Strategy::Adaptive];
     let first_fixed = strategies.len();
-    strategies.extend((0..config.helm_procedures().len()).map(StrategyChoice::Fixed));
+    strategies.extend(
+        config
+            .helm_params()
+            .helm_procedures()
+            .into_iter()
+            .map(Strategy::Fixed),
+    );
 
     let jobs: Vec<(usize, usize, u64)> = (0..setups.len())
         .flat_map(|s| {
@@ -237,7 +240,7 @@ pub fn run(
             let o = SimOptions {
                 seed,
                 duration: opts.duration.unwrap_or(setup.scenario.duration),
-                strategy: strategies[k].clone(),
+                strategy: strategies[k],
                 ..SimOptions::default()
             };
             let r = sim::run(setup, &o)
@@ -307,7 +310,7 @@ pub fn run(
                 } else {
                     Some(cell[0].as_slice())
                 };
-                row(st.name(&setup.boat), &cell[k], paper)
+                row(st.name(), &cell[k], paper)
             })
             .collect();
         // The static oracle: the best fixed procedure here.

@@ -457,9 +457,9 @@ mod tests {
 
     fn paper_helm(procedures: &[&str]) -> Helm {
         let mut config = BoatConfig::default();
-        config.tack.strategy = "paper".into();
+        config.tack.strategy = crate::helm::Strategy::Paper;
         config.tack.procedures = procedures.iter().map(|s| s.to_string()).collect();
-        Helm::new(&config).expect("helm")
+        Helm::new(&config.helm_params()).expect("helm")
     }
 
     fn document() -> StatisticsFile {

@@ -6,13 +6,13 @@
 
 use crate::config::BoatConfig;
 use crate::helm::Helm;
+use crate::helm::Strategy;
 use crate::modes::VehicleMode;
 use crate::modes::{InControl, ManualDemand, ModeConfig, ModeDecision, ModeInputs, ModeLogic};
 use crate::navigation::mission::Mission;
 use crate::params::{Affects, ParamError, Params, RcMapping};
 use crate::persist::{LoadedStatistics, Notice, NoticeLevel, SelectorStatistics, StatisticsFile};
 use crate::pilot::{Autopilot, PilotOutput};
-use crate::sim::StrategyChoice;
 use drivers::boat::{Commands, Controller, Readings};
 
 /// The sheet in Hold: fully eased, the boat luffs.
@@ -81,7 +81,7 @@ pub struct Vessel {
     modes: ModeLogic,
     params: Params,
     mission: Mission,
-    strategy: StrategyChoice,
+    strategy: Strategy,
     now: f64,
     last_gcs: Option<f64>,
     requested: Option<VehicleMode>,
@@ -100,10 +100,14 @@ impl Vessel {
         config: BoatConfig,
         modes: ModeConfig,
         mission: Mission,
-        strategy: StrategyChoice,
+        strategy: Strategy,
         seed: u64,
     ) -> Result<Self, String> {
-        let pilot = Autopilot::new(&config, &mission, strategy.build(&config), seed)?;
+        let pilot = Autopilot::new(
+            &config.pilot_params().with_strategy(strategy),
+            &mission,
+            seed,
+        )?;
         Ok(Self {
             pilot,
             modes: ModeLogic::new(modes),
@@ -126,7 +130,7 @@ impl Vessel {
 
     /// The name of the selection strategy (as statistics files record it).
     pub fn strategy_name(&self) -> String {
-        self.strategy.name(&self.params.boat)
+        self.strategy.name()
     }
 
     /// The statistics file to persist: what was loaded (every other strategy, the entries
@@ -289,9 +293,8 @@ impl Vessel {
     /// navigation goes on with the task under way.
     fn rebuild_pilot(&mut self) -> Result<(), String> {
         let learned = self.learned();
-        let config = &self.params.boat;
-        self.pilot
-            .reconfigure(config, &self.mission, self.strategy.build(config))?;
+        let params = self.params.boat.pilot_params().with_strategy(self.strategy);
+        self.pilot.reconfigure(&params, &self.mission)?;
         // The same strategy's own states: none is refused.
         let _ = learned.restore(self.pilot.helm_mut());
         Ok(())

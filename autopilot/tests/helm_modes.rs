@@ -14,10 +14,10 @@ const TO_STARBOARD: Order = Order::ChangeTack {
 
 fn helm(timeout: f64) -> Helm {
     let mut c = BoatConfig::default();
-    c.tack.strategy = "paper".into();
+    c.tack.strategy = autopilot::helm::Strategy::Paper;
     c.tack.timeout_s = timeout;
     c.tack.exploration = 0.0;
-    Helm::new(&c).expect("helm")
+    Helm::new(&c.helm_params()).expect("helm")
 }
 
 fn no_rng() -> Scripted {

@@ -12,7 +12,7 @@ fn helm_with(procedures: &[&str]) -> Helm {
     let mut config = BoatConfig::default();
     config.tack.procedures = procedures.iter().map(|s| s.to_string()).collect();
     config.tack.exploration = 0.0;
-    Helm::new(&config).expect("helm")
+    Helm::new(&config.helm_params()).expect("helm")
 }
 
 /// Sails a change to starboard tack from close hauled on port tack (wind from the north,

@@ -3,22 +3,19 @@
 
 use autopilot::config::BoatConfig;
 use autopilot::helm::HelmEvent;
-use autopilot::helm::procedure::InIronsParams;
+use autopilot::helm::Strategy;
 use autopilot::helm::selector::survival::{Observation, Outcome, success_counts, survival};
-use autopilot::helm::selector::{AdaptiveParams, AdaptiveSelector, SelectionStrategy};
-use autopilot::sim::{Sail, Setup, SimOptions, StrategyChoice};
+use autopilot::helm::selector::{AdaptiveParams, AdaptiveSelector, Failure, SelectionStrategy};
+use autopilot::sim::{Sail, Setup, SimOptions};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::path::Path;
 
+/// An attempt that ran out of time at its first step (the timeout in force is recorded).
+const TIMED_OUT: Failure = Failure::TimedOut { elapsed_s: 0.0 };
+
 fn selector(count: usize, timeout: f64) -> AdaptiveSelector {
-    AdaptiveSelector::new(
-        count,
-        None,
-        timeout,
-        AdaptiveParams::default(),
-        InIronsParams::default(),
-    )
+    AdaptiveSelector::new(count, None, timeout, AdaptiveParams::default())
 }
 
 fn obs(time: f64, outcome: Outcome) -> Observation {
@@ -64,7 +61,6 @@ fn aging_forgets_an_old_failure_and_tries_it_again() {
             discount: 1.0,
             ..AdaptiveParams::default()
         },
-        InIronsParams::default(),
     );
     for _ in 0..5 {
         never.record(1, 6.0, Outcome::Stalled, 6.0);
@@ -81,12 +77,12 @@ fn the_timeout_rises_when_a_cycle_fails_and_comes_back_when_tacks_are_quick() {
     let mut rng = ChaCha8Rng::seed_from_u64(2);
     s.begin_order(&mut rng);
     assert_eq!(s.timeout(), 20.0);
-    s.record_failure();
+    s.record_failure(TIMED_OUT);
     assert_eq!(s.timeout(), 20.0, "one failure is not a cycle");
-    s.record_failure();
+    s.record_failure(TIMED_OUT);
     assert_eq!(s.timeout(), 30.0, "both failed: raised by 1.5");
     for _ in 0..4 {
-        s.record_failure();
+        s.record_failure(TIMED_OUT);
     }
     assert_eq!(s.timeout(), 60.0, "never above timeout_max_s");
     // Quick tacks (3 s) bring it back towards max(10, 2.5 x 3) = 10, by halves.
@@ -159,7 +155,7 @@ fn in_irons_is_detected_and_recovered_from_on_the_simulated_boat() {
         &root.join("assets/missions/paper-trial.toml"),
         BoatConfig {
             tack: autopilot::config::TackConfig {
-                strategy: "adaptive".into(),
+                strategy: Strategy::Adaptive,
                 in_irons_recovery: true,
                 ..BoatConfig::default().tack
             },
@@ -173,7 +169,7 @@ fn in_irons_is_detected_and_recovered_from_on_the_simulated_boat() {
         let opts = SimOptions {
             seed,
             duration: 600.0,
-            strategy: StrategyChoice::Adaptive,
+            strategy: Strategy::Adaptive,
             ..SimOptions::default()
         };
         let mut sail = Sail::new(&setup, &opts).expect("sail");

@@ -1,6 +1,6 @@
 //! Properties of the paper's selector, over random histories.
 
-use autopilot::helm::selector::{PaperSelector, SelectionStrategy, UnitRandom};
+use autopilot::helm::selector::{Failure, PaperSelector, SelectionStrategy, UnitRandom};
 use proptest::prelude::*;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -39,7 +39,7 @@ fn run(s: &mut PaperSelector, ops: &[Op], rng: &mut dyn UnitRandom) {
                 active = false;
             }
             Op::Failure if active => {
-                s.record_failure();
+                s.record_failure(Failure::TimedOut { elapsed_s: TIMEOUT });
             }
             Op::Abandon if active => {
                 s.abandon();

@@ -2,9 +2,10 @@
 
 use autopilot::config::BoatConfig;
 use autopilot::helm::HelmState;
+use autopilot::helm::Strategy;
 use autopilot::modes::{InControl, ModeConfig, ModeEvent, VehicleMode};
 use autopilot::navigation::events::NavEvent;
-use autopilot::sim::{Setup, StrategyChoice};
+use autopilot::sim::Setup;
 use autopilot::vessel::{CommandOutcome, GroundCommand, Vessel, VesselStep};
 use drivers::boat::Boat;
 use drivers::sim::Simulator;
@@ -32,9 +33,9 @@ impl Rig {
         .expect("setup");
         let sim = setup.simulator(1);
         let strategy = if configured {
-            StrategyChoice::from_config(&setup.boat)
+            setup.boat.tack.strategy
         } else {
-            StrategyChoice::Paper
+            Strategy::Paper
         };
         let vessel = Vessel::new(
             setup.boat.clone(),

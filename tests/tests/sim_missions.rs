@@ -1,15 +1,17 @@
 //! Missions sailed by the whole autopilot on the simulated boat.
 
+use autopilot::helm::Strategy;
+use autopilot::helm::procedure::ProcedureId;
 use autopilot::navigation::events::NavEvent;
-use autopilot::sim::{self, Sail, StrategyChoice};
+use autopilot::sim::{self, Sail};
 use windward_tests::{asset, data, opts, setup, setup_paths};
 
 #[test]
 fn same_scenario_mission_and_seed_give_the_same_run_bit_for_bit() {
     let s = setup("light-chop", "paper-trial");
-    for strategy in [StrategyChoice::Paper, StrategyChoice::from_config(&s.boat)] {
+    for strategy in [Strategy::Paper, s.boat.tack.strategy] {
         let o = |seed| sim::SimOptions {
-            strategy: strategy.clone(),
+            strategy,
             ..opts(seed, 300.0)
         };
         let a = sim::run(&s, &o(7)).expect("run");
@@ -45,8 +47,8 @@ fn the_papers_mission_is_sailed_in_medium_flat() {
 #[test]
 fn station_keeping_stays_inside_its_radius() {
     let s = setup("medium-flat", "station-keeping");
-    let configured = StrategyChoice::from_config(&s.boat);
-    for (strategy, farthest) in [(configured, 11.0), (StrategyChoice::Paper, 15.0)] {
+    let configured = s.boat.tack.strategy;
+    for (strategy, farthest) in [(configured, 11.0), (Strategy::Paper, 15.0)] {
         let shares = station_keeping_shares(&s, &strategy, farthest);
         let mean = shares.iter().sum::<f64>() / shares.len() as f64;
         assert!(
@@ -58,12 +60,12 @@ fn station_keeping_stays_inside_its_radius() {
 
 /// Per seed (1 to 5), the share of the time inside 5 m of the station from 20 s to 290 s
 /// after reaching it, checking the boat never strays `farthest` m or more.
-fn station_keeping_shares(s: &sim::Setup, strategy: &StrategyChoice, farthest: f64) -> Vec<f64> {
+fn station_keeping_shares(s: &sim::Setup, strategy: &Strategy, farthest: f64) -> Vec<f64> {
     let station = s.mission.waypoint_local("S").expect("S");
     let mut shares = Vec::new();
     for seed in 1..=5 {
         let o = sim::SimOptions {
-            strategy: strategy.clone(),
+            strategy: *strategy,
             ..opts(seed, 900.0)
         };
         let mut sail = Sail::new(s, &o).expect("sail");
@@ -157,7 +159,7 @@ fn basic_tack_succeeds_clearly_less_often_in_light_chop() {
         let (mut ok, mut all) = (0u32, 0u32);
         for seed in 1..=8 {
             let o = autopilot::sim::SimOptions {
-                strategy: StrategyChoice::Fixed(0),
+                strategy: Strategy::Fixed(ProcedureId::from_name("BasicTack").expect("known")),
                 ..opts(seed, 300.0)
             };
             let r = sim::run(&s, &o).expect("run");
@@ -244,7 +246,7 @@ fn reports_match_their_recorded_fingerprints() {
     let mut now = Vec::new();
     for (name, _) in recorded {
         let o = sim::SimOptions {
-            strategy: StrategyChoice::parse(name, &s.boat).expect("strategy"),
+            strategy: s.boat.strategy_flag(name).expect("strategy"),
             ..opts(7, 600.0)
         };
         let r = sim::run(&s, &o).expect("run");

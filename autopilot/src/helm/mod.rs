@@ -8,18 +8,23 @@ pub mod completion;
 pub mod event;
 pub mod mode;
 pub mod order;
+pub mod params;
 pub mod pid;
 pub mod procedure;
 pub mod sail;
 pub mod selector;
+pub mod stall;
 
 pub use completion::CompletionWindow;
 pub use event::{AbandonReason, HelmEvent};
 pub use mode::Mode;
 pub use order::{HelmState, Order};
-pub use selector::{PaperSelector, SelectionStrategy, UnitRandom, Verdict};
+pub use params::{HelmParams, SelectorParams};
+pub use selector::{
+    Failure, PaperSelector, SelectionStrategy, Strategy, StrategyError, UnitRandom,
+};
+pub use stall::{StallRule, StallWatcher};
 
-use crate::config::BoatConfig;
 use pid::HeadingPid;
 use procedure::{Demand, ManoeuvreState, Steer, TackProcedure};
 use sail::SailTable;
@@ -156,45 +161,53 @@ pub struct Helm {
     rudder_limit: f64,
     procedures: Vec<Box<dyn TackProcedure>>,
     selector: Box<dyn SelectionStrategy>,
+    stall: Option<StallWatcher>,
     phase: Phase,
     steer_source: SteerSource,
     vmg: Option<(f64, f64)>,
 }
 
-/// A configuration that names a procedure no build knows (validation prevents it).
+/// Parameters a helm cannot be built from.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("tack.procedures: unknown procedure {0:?}")]
-pub struct UnknownProcedure(pub String);
+pub enum HelmError {
+    /// The strategy cannot be built over these procedures.
+    #[error("strategy {0}")]
+    Strategy(#[from] StrategyError),
+    /// A procedure no build knows.
+    #[error("unknown procedure {0:?}")]
+    UnknownProcedure(&'static str),
+}
 
 impl Helm {
-    /// A helm from a validated configuration, with the strategy it names (`tack.strategy`).
-    pub fn new(config: &BoatConfig) -> Result<Self, UnknownProcedure> {
-        Self::with_selector(config, selector::from_config(config))
+    /// A helm from its parameters, with the strategy they name, built by the one factory
+    /// ([`Strategy::build`]).
+    pub fn new(params: &HelmParams) -> Result<Self, HelmError> {
+        Self::with_selector(params, params.selector.strategy.build(params)?)
     }
 
-    /// A helm from a validated configuration and a selection strategy. The helm's procedures
-    /// are [`BoatConfig::helm_procedures`]: the configured list, then InIronsRecovery when
-    /// configured; the strategy's positions refer to them.
+    /// A helm from its parameters and a selection strategy. The helm's procedures are
+    /// [`HelmParams::helm_procedures`]; the strategy's positions refer to them. The stall
+    /// watcher is the one the parameters' strategy asks for ([`StallWatcher::of`]).
     pub fn with_selector(
-        config: &BoatConfig,
+        params: &HelmParams,
         selector: Box<dyn SelectionStrategy>,
-    ) -> Result<Self, UnknownProcedure> {
-        let params = config.procedure_params();
-        let procedures = config
+    ) -> Result<Self, HelmError> {
+        let procedures = params
             .helm_procedures()
-            .iter()
-            .map(|n| procedure::build(n, &params).ok_or_else(|| UnknownProcedure(n.clone())))
+            .into_iter()
+            .map(|id| {
+                procedure::build(id.name(), &params.procedure)
+                    .ok_or(HelmError::UnknownProcedure(id.name()))
+            })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Self {
-            pid: HeadingPid::new(config.helm.pid, config.helm.rudder_limit_deg),
-            sail: config.sail_table(),
-            window: CompletionWindow {
-                beating_angle_deg: config.helm.beating_angle_deg,
-                max_angle_deg: config.helm.completion_max_deg,
-            },
-            rudder_limit: config.helm.rudder_limit_deg,
+            pid: HeadingPid::new(params.pid, params.rudder_limit_deg),
+            sail: params.sail.clone(),
+            window: params.window,
+            rudder_limit: params.rudder_limit_deg,
             procedures,
             selector,
+            stall: StallWatcher::of(params),
             phase: Phase::Off,
             steer_source: SteerSource::None,
             vmg: None,
@@ -302,6 +315,9 @@ impl Helm {
                     self.phase = Phase::OnTack(to);
                 } else {
                     let first = self.selector.begin_order(rng);
+                    if let Some(w) = &mut self.stall {
+                        w.begin_order();
+                    }
                     let m = Manoeuvre {
                         to,
                         order_started: input.time,
@@ -324,7 +340,11 @@ impl Helm {
                 .progress
                 .step(input.time, input.heading, input.speed);
             self.phase = Phase::Manoeuvring(m);
-            let verdict = self.selector.observe(&manoeuvre_state(input, elapsed, to));
+            let state = manoeuvre_state(input, elapsed, to);
+            let stalled = match &mut self.stall {
+                Some(w) => w.stalled(m.attempt.procedure, &state),
+                None => false,
+            };
             let timeout = self.selector.timeout();
             if self.window.is_complete(input.apparent_wind_angle, to) && elapsed <= timeout {
                 self.selector
@@ -343,17 +363,22 @@ impl Helm {
                     attempts: m.attempts,
                 });
                 self.phase = Phase::OnTack(to);
-            } else if elapsed >= timeout || verdict == Verdict::GiveUp {
+            } else if elapsed >= timeout || stalled {
                 self.selector
                     .record_distance_lost(m.attempt.progress.lost());
-                let (next, recorded) = self.selector.record_failure();
+                let failure = if stalled {
+                    Failure::Stalled { elapsed_s: elapsed }
+                } else {
+                    Failure::TimedOut { elapsed_s: elapsed }
+                };
+                let (next, recorded) = self.selector.record_failure(failure);
                 events.push(HelmEvent::AttemptFailed {
                     time: input.time,
                     procedure: self.procedures[m.attempt.procedure].name(),
                     index: m.attempt.procedure,
                     duration: elapsed,
                     recorded,
-                    in_irons: verdict == Verdict::GiveUp && elapsed < timeout,
+                    in_irons: stalled && elapsed < timeout,
                 });
                 m.attempt = Attempt {
                     procedure: next,
@@ -410,6 +435,9 @@ impl Helm {
         m.attempts += 1;
         self.phase = Phase::Manoeuvring(m);
         self.procedures[procedure].begin(m.to);
+        if let Some(w) = &mut self.stall {
+            w.begin_attempt();
+        }
         self.set_source(SteerSource::None);
         events.push(HelmEvent::AttemptStarted {
             time,

@@ -6,8 +6,7 @@
 
 pub mod health;
 
-use crate::config::BoatConfig;
-use crate::helm::{Helm, HelmEvent, HelmInput, HelmState, Mode, SelectionStrategy};
+use crate::helm::{Helm, HelmEvent, HelmInput, HelmParams, HelmState, Mode};
 use crate::navigation::events::Obstacle;
 use crate::navigation::geo::{LatLon, LocalFrame, Point};
 use crate::navigation::mission::Mission;
@@ -65,11 +64,21 @@ pub struct PilotOutput {
     pub position: Option<Point>,
 }
 
-/// The navigation settings of a boat configuration.
-fn nav_config(config: &BoatConfig) -> NavConfig {
-    NavConfig {
-        beating_angle: config.helm.beating_angle_deg,
-        ..NavConfig::default()
+/// Everything the autopilot core is built from: plain values, whoever read them (the boat
+/// configuration is read at the edge, `crate::config`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PilotParams {
+    /// The helm's, with the selection strategy.
+    pub helm: HelmParams,
+    /// The navigation's.
+    pub nav: NavConfig,
+}
+
+impl PilotParams {
+    /// The same with another selection strategy (a `--strategy` flag).
+    pub fn with_strategy(mut self, strategy: crate::helm::Strategy) -> Self {
+        self.helm.selector.strategy = strategy;
+        self
     }
 }
 
@@ -89,17 +98,12 @@ pub struct Autopilot {
 }
 
 impl Autopilot {
-    /// An autopilot sailing `mission` with the boat `config` (the mission's `[tack]` overrides
-    /// already applied, see [`apply_mission_overrides`]), the selection `strategy`, and the
-    /// generator seeded from `seed`.
-    pub fn new(
-        config: &BoatConfig,
-        mission: &Mission,
-        strategy: Box<dyn SelectionStrategy>,
-        seed: u64,
-    ) -> Result<Self, String> {
-        let helm = Helm::with_selector(config, strategy).map_err(|e| e.to_string())?;
-        let navigator = Navigator::new(mission, nav_config(config)).map_err(|e| e.to_string())?;
+    /// An autopilot sailing `mission` with these parameters (the mission's `[tack]` overrides
+    /// already applied), the selection strategy they name, and the generator seeded from
+    /// `seed`.
+    pub fn new(params: &PilotParams, mission: &Mission, seed: u64) -> Result<Self, String> {
+        let helm = Helm::new(&params.helm).map_err(|e| e.to_string())?;
+        let navigator = Navigator::new(mission, params.nav).map_err(|e| e.to_string())?;
         Ok(Self {
             helm,
             frame: mission.frame(),
@@ -112,29 +116,24 @@ impl Autopilot {
             last_heading: None,
             last_hold: 0.0,
             safe_pid: crate::helm::pid::HeadingPid::new(
-                config.helm.pid,
-                config.helm.rudder_limit_deg,
+                params.helm.pid,
+                params.helm.rudder_limit_deg,
             ),
         })
     }
 
-    /// Takes a changed boat configuration (a parameter set from the ground station): a new helm
-    /// with `strategy` (the caller restores what the selector had learned) and the navigation's
-    /// new settings, while the task under way, the planning wind, the sensor health and the
-    /// random stream go on. Refused without a change when the configuration does not build.
-    pub fn reconfigure(
-        &mut self,
-        config: &BoatConfig,
-        mission: &Mission,
-        strategy: Box<dyn SelectionStrategy>,
-    ) -> Result<(), String> {
-        let helm = Helm::with_selector(config, strategy).map_err(|e| e.to_string())?;
+    /// Takes changed parameters (a parameter set from the ground station): a new helm with a
+    /// fresh selector of the strategy they name (the caller restores what it had learned) and
+    /// the navigation's new settings, while the task under way, the planning wind, the sensor
+    /// health and the random stream go on. Refused without a change when they do not build.
+    pub fn reconfigure(&mut self, params: &PilotParams, mission: &Mission) -> Result<(), String> {
+        let helm = Helm::new(&params.helm).map_err(|e| e.to_string())?;
         self.navigator
-            .reconfigure(mission, nav_config(config))
+            .reconfigure(mission, params.nav)
             .map_err(|e| e.to_string())?;
         self.helm = helm;
         self.safe_pid =
-            crate::helm::pid::HeadingPid::new(config.helm.pid, config.helm.rudder_limit_deg);
+            crate::helm::pid::HeadingPid::new(params.helm.pid, params.helm.rudder_limit_deg);
         Ok(())
     }
 
@@ -297,26 +296,4 @@ impl Autopilot {
             position,
         }
     }
-}
-
-/// The boat configuration with a mission's `[tack]` overrides applied, validated again.
-pub fn apply_mission_overrides(
-    config: &BoatConfig,
-    mission: &Mission,
-) -> Result<BoatConfig, String> {
-    let mut c = config.clone();
-    if let Some(t) = mission.tack() {
-        if let Some(v) = t.timeout_s {
-            c.tack.timeout_s = v;
-        }
-        if let Some(v) = t.exploration {
-            c.tack.exploration = v;
-        }
-        if let Some(v) = &t.procedures {
-            c.tack.procedures = v.clone();
-        }
-    }
-    c.validate()
-        .map_err(|(key, rule)| format!("{} [tack] overrides: {key}: {rule}", mission.source()))?;
-    Ok(c)
 }

@@ -178,7 +178,7 @@ fn run_vessel(
     mission: crate::navigation::mission::Mission,
     seed: u64,
 ) -> Result<crate::vessel::Vessel, String> {
-    let strategy = crate::sim::StrategyChoice::parse("config", &boat)?;
+    let strategy = boat.tack.strategy;
     let mut vessel = crate::vessel::Vessel::new(boat, c.modes, mission, strategy, seed)?;
     if let Some(p) = &c.statistics {
         super::load_statistics(&mut vessel, p)?;
@@ -311,7 +311,6 @@ mod hardware {
     use super::super::run_config::RunConfig;
     use crate::config::BoatConfig;
     use crate::navigation::mission::Mission;
-    use crate::pilot::apply_mission_overrides;
     use drivers::boat::{Boat, Commands, Readings};
     use drivers::hw::rpi::{PiBoat, VaneSensor};
     use drivers::hw::vane::VaneCalibrator;
@@ -345,7 +344,7 @@ mod hardware {
     pub fn run(c: RunConfig) -> Result<(), String> {
         let boat = BoatConfig::load(&c.boat).map_err(|e| e.to_string())?;
         let mission = Mission::load(&c.mission).map_err(|e| e.to_string())?;
-        let boat = apply_mission_overrides(&boat, &mission)?;
+        let boat = boat.with_mission_overrides(&mission)?;
         let mut vessel = super::run_vessel(&c, boat, mission, 1)?;
         let mut hw = Hw(PiBoat::open(c.hardware.clone()).map_err(|e| e.to_string())?);
         let rt = super::runtime()?;

@@ -15,7 +15,7 @@ pub mod telemetry;
 use crate::config::BoatConfig;
 use crate::modes::{ModeConfig, VehicleMode};
 use crate::persist::{Notice, NoticeLevel};
-use crate::sim::{Setup, StrategyChoice};
+use crate::sim::Setup;
 use crate::vessel::{CommandOutcome, GroundCommand, Vessel};
 use drivers::boat::{Boat, Commands, Readings};
 use drivers::sim::Simulator;
@@ -630,7 +630,7 @@ pub fn sim_vessel(
     strategy: &str,
 ) -> Result<(Vessel, SimBackend), String> {
     let boat = BoatConfig::load(config).map_err(|e| e.to_string())?;
-    let strategy = StrategyChoice::parse(strategy, &boat)?;
+    let strategy = boat.strategy_flag(strategy)?;
     let setup = Setup::load(scenario, mission, boat)?;
     let sim = setup.simulator(seed);
     let vessel = Vessel::new(

@@ -4,119 +4,19 @@
 pub mod ledger;
 pub mod report;
 
-use crate::helm::selector::AgingSelector;
 pub use ledger::{LedgerSample, OrderOutcome, TackLedger, TackOrderRecord};
 pub use report::{ProcedureSummary, SimReport};
 
 use crate::config::BoatConfig;
-use crate::helm::selector::{
-    AdaptiveSelector, FixedSelector, PAPER, PaperSelector, SelectionStrategy, aging_from_config,
-};
+use crate::helm::Strategy;
 use crate::navigation::events::NavEvent;
 use crate::navigation::geo::LatLon;
 use crate::navigation::mission::Mission;
-use crate::pilot::{Autopilot, PilotOutput, apply_mission_overrides};
+use crate::pilot::{Autopilot, PilotOutput};
 use drivers::boat::Boat;
 use drivers::sim::{Scenario, SimObstacle, SimStart, Simulator, TruthState};
 use std::io::{IsTerminal, Write};
 use std::path::Path;
-
-/// Which selection strategy the helm uses.
-#[derive(Debug, Clone, PartialEq)]
-pub enum StrategyChoice {
-    /// The paper's Algorithm 1.
-    Paper,
-    /// Windward's adaptive selector (discounted Thompson sampling on censored times).
-    Adaptive,
-    /// The paper's selector with aging, an adaptive timeout and distance made good.
-    Aging,
-    /// Always the procedure at this position of the helm's procedures
-    /// ([`BoatConfig::helm_procedures`]).
-    Fixed(usize),
-}
-
-impl StrategyChoice {
-    /// Parses `paper`, `adaptive`, `config` (the one `tack.strategy` names) or `fixed:NAME`,
-    /// NAME one of the helm's procedures.
-    pub fn parse(text: &str, config: &BoatConfig) -> Result<Self, String> {
-        match text {
-            PAPER => return Ok(Self::Paper),
-            AdaptiveSelector::NAME => return Ok(Self::Adaptive),
-            AgingSelector::NAME => return Ok(Self::Aging),
-            "config" => return Ok(Self::from_config(config)),
-            _ => {}
-        }
-        let procedures = config.helm_procedures();
-        if let Some(name) = text.strip_prefix("fixed:") {
-            return procedures
-                .iter()
-                .position(|p| p == name)
-                .map(Self::Fixed)
-                .ok_or_else(|| {
-                    format!(
-                        "--strategy: {name:?} is not one of the helm's procedures ({})",
-                        procedures.join(", ")
-                    )
-                });
-        }
-        Err(format!(
-            "--strategy: expected `paper`, `aging`, `adaptive`, `config` or `fixed:NAME` (NAME one of \
-             {}), got {text:?}",
-            procedures.join(", ")
-        ))
-    }
-
-    /// The strategy the boat configuration names (`tack.strategy`).
-    pub fn from_config(config: &BoatConfig) -> Self {
-        match config.tack.strategy.as_str() {
-            PAPER => Self::Paper,
-            AgingSelector::NAME => Self::Aging,
-            _ => Self::Adaptive,
-        }
-    }
-
-    /// The name in reports: `paper`, `adaptive` or `fixed:NAME`.
-    pub fn name(&self, config: &BoatConfig) -> String {
-        match self {
-            Self::Paper => PAPER.to_string(),
-            Self::Adaptive => AdaptiveSelector::NAME.to_string(),
-            Self::Aging => AgingSelector::NAME.to_string(),
-            Self::Fixed(i) => format!(
-                "fixed:{}",
-                config
-                    .helm_procedures()
-                    .get(*i)
-                    .map(String::as_str)
-                    .unwrap_or("?")
-            ),
-        }
-    }
-
-    /// A fresh selector of this strategy.
-    pub fn build(&self, config: &BoatConfig) -> Box<dyn SelectionStrategy> {
-        let t = &config.tack;
-        match self {
-            Self::Paper => Box::new(PaperSelector::new(
-                t.procedures.len(),
-                t.timeout_s,
-                t.exploration,
-            )),
-            Self::Aging => Box::new(aging_from_config(config)),
-            Self::Adaptive => Box::new(AdaptiveSelector::new(
-                config.helm_procedures().len(),
-                config.recovery_index(),
-                t.timeout_s,
-                t.adaptive,
-                t.in_irons,
-            )),
-            Self::Fixed(i) => Box::new(FixedSelector::new(
-                *i,
-                config.helm_procedures().len(),
-                t.timeout_s,
-            )),
-        }
-    }
-}
 
 /// How to run a sail.
 #[derive(Debug, Clone, PartialEq)]
@@ -127,8 +27,8 @@ pub struct SimOptions {
     pub duration: f64,
     /// Control steps per second.
     pub control_hz: f64,
-    /// The selection strategy.
-    pub strategy: StrategyChoice,
+    /// The selection strategy (`--strategy`, read at the edge).
+    pub strategy: Strategy,
     /// Show a progress bar on standard error when it is a terminal.
     pub progress: bool,
 }
@@ -139,7 +39,7 @@ impl Default for SimOptions {
             seed: 1,
             duration: 600.0,
             control_hz: 10.0,
-            strategy: StrategyChoice::Paper,
+            strategy: Strategy::Paper,
             progress: false,
         }
     }
@@ -161,7 +61,7 @@ impl Setup {
     pub fn load(scenario: &Path, mission: &Path, boat: BoatConfig) -> Result<Self, String> {
         let scenario = Scenario::load(scenario).map_err(|e| e.to_string())?;
         let mission = Mission::load(mission).map_err(|e| e.to_string())?;
-        let boat = apply_mission_overrides(&boat, &mission)?;
+        let boat = boat.with_mission_overrides(&mission)?;
         Ok(Self {
             scenario,
             mission,
@@ -245,9 +145,16 @@ impl Sail {
         }
         let boat = &setup.boat;
         let sim = setup.simulator(opts.seed);
-        let pilot = Autopilot::new(boat, &setup.mission, opts.strategy.build(boat), opts.seed)?;
+        let params = boat.pilot_params().with_strategy(opts.strategy);
+        let pilot = Autopilot::new(&params, &setup.mission, opts.seed)?;
         // The helm's procedures: InIronsRecovery too when it carries it.
-        let report = SimReport::new(setup, opts, &boat.helm_procedures());
+        let names: Vec<String> = params
+            .helm
+            .helm_procedures()
+            .iter()
+            .map(|p| p.name().to_string())
+            .collect();
+        let report = SimReport::new(setup, opts, &names);
         let last = sample(&sim);
         Ok(Self {
             sim,

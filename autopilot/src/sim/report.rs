@@ -89,7 +89,7 @@ pub struct SimReport {
     pub duration_s: f64,
     /// Control steps per second.
     pub control_hz: f64,
-    /// Selection strategy: `paper` or `fixed:NAME`.
+    /// Selection strategy: `aging`, `paper`, `adaptive` or `fixed:NAME`.
     pub strategy: String,
     /// Tack orders in figures.
     pub tack_orders: OrdersSummary,
@@ -117,7 +117,7 @@ impl SimReport {
             seed: opts.seed,
             duration_s: opts.duration,
             control_hz: opts.control_hz,
-            strategy: opts.strategy.name(&setup.boat),
+            strategy: opts.strategy.name(),
             tack_orders: OrdersSummary::default(),
             procedures: procedures
                 .iter()

@@ -122,6 +122,34 @@ pub const NAMES: &[&str] = &[
     InIronsRecovery::NAME,
 ];
 
+/// A procedure [`build`] knows, by its place in [`NAMES`]: a name checked once, where it is
+/// read (the configuration, a `--strategy fixed:NAME` flag), and never parsed again.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct ProcedureId(usize);
+
+impl ProcedureId {
+    /// The procedure of this name, or `None` when [`build`] does not know it.
+    pub fn from_name(name: &str) -> Option<Self> {
+        NAMES.iter().position(|n| *n == name).map(Self)
+    }
+
+    /// Its name, as written in the configuration.
+    pub fn name(self) -> &'static str {
+        NAMES.get(self.0).copied().unwrap_or("?")
+    }
+
+    /// Every procedure [`build`] knows, in [`NAMES`] order.
+    pub fn all() -> impl Iterator<Item = Self> {
+        (0..NAMES.len()).map(Self)
+    }
+}
+
+impl std::fmt::Display for ProcedureId {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// The paper's four procedures, the default list in their initial order.
 pub const PAPER_NAMES: &[&str] = &[
     BasicTack::NAME,
@@ -211,6 +239,17 @@ mod tests {
             assert_eq!(p.name(), *name);
         }
         assert!(build("Capsize", &ProcedureParams::default()).is_none());
+    }
+
+    #[test]
+    fn a_procedure_id_is_its_name() {
+        for name in NAMES {
+            let id = ProcedureId::from_name(name).expect("known");
+            assert_eq!(id.name(), *name);
+            assert_eq!(id.to_string(), *name);
+        }
+        assert_eq!(ProcedureId::all().count(), NAMES.len());
+        assert_eq!(ProcedureId::from_name("Capsize"), None);
     }
 
     #[test]

@@ -23,13 +23,13 @@
 //!   raised by `timeout_raise` (up to `timeout_max_s`); after each success it moves towards
 //!   `timeout_factor` times the longest of the last successes (at least `timeout_min_s`):
 //!   up at once, down by half the gap.
-//! - **In irons**: while an attempt runs, an [`InIronsDetector`] watches it; a stall ends the
-//!   attempt early as a failure and hands over to the recovery procedure, which is also the
+//! - **In irons**: while an attempt runs, the helm's stall watcher (`helm::stall`) watches it;
+//!   a stall ends the attempt early as a [`Failure::Stalled`] and this selector hands over to
+//!   the recovery procedure, which is also the
 //!   last resort after a cycle of failures, and is ranked like any other once it has a record.
 
 use super::survival::{Observation, Outcome, success_counts};
-use super::{RankedEntry, SelectionStrategy, UnitRandom, Verdict};
-use crate::helm::procedure::{InIronsDetector, InIronsParams, ManoeuvreState};
+use super::{Failure, RankedEntry, SelectionStrategy, UnitRandom};
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 
@@ -129,14 +129,11 @@ pub struct AdaptiveSelector {
     params: AdaptiveParams,
     initial_timeout: f64,
     timeout: f64,
-    detector: InIronsDetector,
     order: Vec<usize>,
     weights: Vec<f64>,
     explored: Vec<bool>,
     tried: Vec<bool>,
     current: Option<usize>,
-    elapsed: f64,
-    stalled: bool,
     distance: f64,
     recent: VecDeque<f64>,
 }
@@ -152,7 +149,6 @@ impl AdaptiveSelector {
         recovery: Option<usize>,
         timeout_s: f64,
         params: AdaptiveParams,
-        in_irons: InIronsParams,
     ) -> Self {
         let count = count.max(1);
         let recovery = recovery.filter(|&r| r < count);
@@ -163,14 +159,11 @@ impl AdaptiveSelector {
             params,
             initial_timeout: timeout,
             timeout,
-            detector: InIronsDetector::new(in_irons),
             order: (0..count).collect(),
             weights: vec![0.0; count],
             explored: vec![false; count],
             tried: vec![false; count],
             current: None,
-            elapsed: 0.0,
-            stalled: false,
             distance: 0.0,
             recent: VecDeque::new(),
         }
@@ -262,8 +255,8 @@ impl AdaptiveSelector {
         Some(p) != self.recovery || self.arms[p].obs.iter().any(|o| o.weight > 0.05)
     }
 
-    fn next_after_failure(&mut self) -> usize {
-        if self.stalled
+    fn next_after_failure(&mut self, stalled: bool) -> usize {
+        if stalled
             && let Some(r) = self.recovery
             && !self.tried[r]
         {
@@ -287,10 +280,7 @@ impl AdaptiveSelector {
     fn start(&mut self, p: usize) {
         self.current = Some(p);
         self.tried[p] = true;
-        self.elapsed = 0.0;
-        self.stalled = false;
         self.distance = 0.0;
-        self.detector.reset();
     }
 
     fn adapt_timeout_after(&mut self, duration: f64) {
@@ -340,17 +330,16 @@ impl SelectionStrategy for AdaptiveSelector {
         }
     }
 
-    fn record_failure(&mut self) -> (usize, f64) {
+    fn record_failure(&mut self, failure: Failure) -> (usize, f64) {
         let failed = self.current.unwrap_or(self.order[0]);
-        let (time, outcome) = if self.stalled {
-            (self.elapsed, Outcome::Stalled)
-        } else {
-            (self.elapsed.max(self.timeout), Outcome::Censored)
+        let (time, outcome) = match failure {
+            Failure::Stalled { elapsed_s } => (elapsed_s, Outcome::Stalled),
+            Failure::TimedOut { elapsed_s } => (elapsed_s.max(self.timeout), Outcome::Censored),
         };
         let cost = time + self.params.distance_weight_s_per_m * self.distance.max(0.0);
         self.record(failed, time, outcome, cost);
         self.tried[failed] = true;
-        let next = self.next_after_failure();
+        let next = self.next_after_failure(matches!(failure, Failure::Stalled { .. }));
         self.start(next);
         (next, time)
     }
@@ -390,20 +379,6 @@ impl SelectionStrategy for AdaptiveSelector {
         self.recent.clear();
         self.timeout = self.initial_timeout;
         self.current = None;
-    }
-
-    fn observe(&mut self, state: &ManoeuvreState) -> Verdict {
-        self.elapsed = state.elapsed;
-        if self.current.is_none() || self.current == self.recovery {
-            // The recovery handles irons itself.
-            return Verdict::Continue;
-        }
-        if self.detector.update(state) {
-            self.stalled = true;
-            Verdict::GiveUp
-        } else {
-            Verdict::Continue
-        }
     }
 
     fn record_distance_lost(&mut self, metres: f64) {

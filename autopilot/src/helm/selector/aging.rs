@@ -14,9 +14,9 @@
 //!   procedures fails in one order, the timeout is raised by half (up to twice the configured
 //!   one) until a tack succeeds.
 //! - **Failure seen, not waited for** (`in_irons`): a tack (a procedure that crosses head to
-//!   wind) is watched by an [`InIronsDetector`]; stalled in irons or fallen back onto the old
-//!   tack, the attempt ends there as a failure and the boat is handed to the procedure a
-//!   sailor uses after missing stays: InIronsRecovery when the helm carries it, else the best
+//!   wind) is watched by the helm's stall watcher (`helm::stall`); stalled in irons or fallen
+//!   back onto the old tack, the attempt ends there as a [`Failure::Stalled`] and this
+//!   selector hands the boat to the procedure a sailor uses after missing stays: InIronsRecovery when the helm carries it, else the best
 //!   ranked jibe not yet tried in this order. A timeout, or a failed jibe, moves on to the
 //!   next untried procedure of the order, as the paper's.
 //! - **Distance made good**: a success costs its seconds plus `distance_weight_s_per_m` times
@@ -30,8 +30,8 @@
 
 use super::history::{restore_into, state_of};
 use super::paper::{algorithm1_order, ranking_of};
-use super::{History, RankedEntry, SelectionStrategy, UnitRandom, Verdict};
-use crate::helm::procedure::{Crossing, InIronsDetector, InIronsParams, ManoeuvreState, Traits};
+use super::{Failure, History, RankedEntry, SelectionStrategy, UnitRandom};
+use crate::helm::procedure::{Crossing, Traits};
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 
@@ -87,10 +87,7 @@ pub struct AgingSelector {
     failed_in_order: usize,
     distance: f64,
     traits: Vec<Traits>,
-    detector: Option<InIronsDetector>,
     tried: Vec<bool>,
-    stalled: bool,
-    order_speed: Option<f64>,
     orders: u64,
     last_recorded: Vec<u64>,
 }
@@ -101,8 +98,8 @@ impl AgingSelector {
     /// The shortest timeout an attempt is given, s.
     pub const MIN_TIMEOUT_S: f64 = 10.0;
 
-    /// A selector over `count` procedures, all taken for tacks and none watched for irons;
-    /// see [`AgingSelector::watching`].
+    /// A selector over `count` procedures, all taken for tacks; see
+    /// [`AgingSelector::with_traits`].
     pub fn new(count: usize, timeout_s: f64, explore_coef: f64, params: AgingParams) -> Self {
         let count = count.max(1);
         Self {
@@ -120,22 +117,18 @@ impl AgingSelector {
             failed_in_order: 0,
             distance: 0.0,
             traits: vec![Traits::TACK; count],
-            detector: None,
             tried: vec![false; count],
-            stalled: false,
-            order_speed: None,
             orders: 0,
             last_recorded: vec![0; count],
         }
     }
 
-    /// The same, told each procedure's traits (by position), and watching tacks for irons
-    /// with these thresholds when `params.in_irons` is set.
-    pub fn watching(mut self, traits: &[Traits], in_irons: InIronsParams) -> Self {
+    /// The same, told each procedure's traits (by position): which are jibes to go to after
+    /// a stall, and which bear away first.
+    pub fn with_traits(mut self, traits: &[Traits]) -> Self {
         for (slot, t) in self.traits.iter_mut().zip(traits) {
             *slot = *t;
         }
-        self.detector = self.params.in_irons.then(|| InIronsDetector::new(in_irons));
         self
     }
 
@@ -191,23 +184,19 @@ impl AgingSelector {
     fn start(&mut self, cursor: usize) {
         self.cursor = Some(cursor);
         self.tried[self.order[cursor]] = true;
-        self.stalled = false;
         self.distance = 0.0;
-        if let Some(d) = &mut self.detector {
-            d.reset();
-        }
     }
 
     /// Where to go after a failure at cursor `c`: after a stall, the recovery or the best
     /// jibe not tried in this order; otherwise, or without one, the next untried procedure in
     /// the order; when every one was tried, the cycle starts again at the top.
-    fn next_after_failure(&mut self, c: usize) -> usize {
+    fn next_after_failure(&mut self, c: usize, stalled: bool) -> usize {
         let untried = |want: Crossing| {
             (0..self.order.len()).find(|&k| {
                 self.traits[self.order[k]].crossing == want && !self.tried[self.order[k]]
             })
         };
-        if self.stalled
+        if stalled
             && let Some(k) = untried(Crossing::Recovery).or_else(|| untried(Crossing::Downwind))
         {
             return k;
@@ -250,11 +239,6 @@ impl SelectionStrategy for AgingSelector {
         );
         self.tried.fill(false);
         self.failed_in_order = 0;
-        self.order_speed = None;
-        if let Some(d) = &mut self.detector {
-            // Not the last order's speed.
-            d.set_reference_speed(f64::NAN);
-        }
         self.start(0);
         self.order[0]
     }
@@ -274,7 +258,7 @@ impl SelectionStrategy for AgingSelector {
         self.cursor = None;
     }
 
-    fn record_failure(&mut self) -> (usize, f64) {
+    fn record_failure(&mut self, failure: Failure) -> (usize, f64) {
         let c = self.cursor.unwrap_or(0);
         let p = self.order[c];
         let penalty = 1.5 * self.base_timeout;
@@ -285,7 +269,7 @@ impl SelectionStrategy for AgingSelector {
             // A whole cycle failed: the timeout is too short for today.
             self.raise = (self.raise * 1.5).min(2.0 * self.base_timeout / Self::MIN_TIMEOUT_S);
         }
-        let next = self.next_after_failure(c);
+        let next = self.next_after_failure(c, matches!(failure, Failure::Stalled { .. }));
         self.start(next);
         (self.order[next], penalty)
     }
@@ -319,42 +303,6 @@ impl SelectionStrategy for AgingSelector {
         self.cursor = None;
     }
 
-    fn observe(&mut self, state: &ManoeuvreState) -> Verdict {
-        let Some(p) = self.current() else {
-            return Verdict::Continue;
-        };
-        if self.order_speed.is_none() && state.speed.is_finite() {
-            // The first step of the order: the speed the boat had before the change of tack.
-            self.order_speed = Some(state.speed);
-        }
-        let t = self.traits[p];
-        if t.crossing != Crossing::HeadToWind {
-            // A jibe cannot stall head to wind; the recovery handles a stall itself.
-            return Verdict::Continue;
-        }
-        if state.elapsed < t.lead_time_s {
-            // Bearing away before the tack (TackIncreaseAngleToWind): not a tack yet.
-            return Verdict::Continue;
-        }
-        let Some(d) = &mut self.detector else {
-            return Verdict::Continue;
-        };
-        d.set_reference_speed(self.order_speed.unwrap_or(f64::NAN));
-        // Watched as a tack from the end of its lead time.
-        let tack = ManoeuvreState {
-            elapsed: state.elapsed - t.lead_time_s,
-            ..*state
-        };
-        let stalled = d.update(&tack);
-        let fell_back = d.fell_back(&tack);
-        if stalled || fell_back {
-            self.stalled = true;
-            Verdict::GiveUp
-        } else {
-            Verdict::Continue
-        }
-    }
-
     fn record_distance_lost(&mut self, metres: f64) {
         if metres.is_finite() {
             self.distance = metres;
@@ -381,8 +329,9 @@ impl SelectionStrategy for AgingSelector {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::helm::procedure::port_step as at;
-    use crate::helm::selector::Scripted;
+    use crate::helm::selector::{Scripted, TIMED_OUT};
+
+    const STALLED: Failure = Failure::Stalled { elapsed_s: 5.0 };
 
     const JIBE: Traits = Traits {
         crossing: Crossing::Downwind,
@@ -395,17 +344,7 @@ mod tests {
     const TACKS_AND_JIBE: [Traits; 4] = [Traits::TACK, Traits::TACK, Traits::TACK, JIBE];
 
     fn watched(traits: &[Traits]) -> AgingSelector {
-        AgingSelector::new(traits.len(), 30.0, 0.0, AgingParams::default())
-            .watching(traits, InIronsParams::default())
-    }
-
-    /// Feeds a stall head to wind (after sailing at 1 m/s) until the selector gives up;
-    /// returns when it did.
-    fn stall(s: &mut AgingSelector) -> Option<f64> {
-        (0..150).map(|i| 0.1 * f64::from(i)).find(|&t| {
-            let speed = if t < 1.0 { 1.0 } else { 0.1 };
-            s.observe(&at(t, 10.0, speed)) == Verdict::GiveUp
-        })
+        AgingSelector::new(traits.len(), 30.0, 0.0, AgingParams::default()).with_traits(traits)
     }
 
     fn sel() -> AgingSelector {
@@ -424,7 +363,7 @@ mod tests {
         // The weather changes: one failure is enough to let an untried procedure go first,
         // where the paper's mean ((7 x 3 + 45) / 8 = 8.3 s) would keep BasicTack on top.
         assert_eq!(s.begin_order(&mut rng), 0);
-        s.record_failure();
+        s.record_failure(TIMED_OUT);
         s.record_success(6.0);
         let first = s.begin_order(&mut rng);
         assert_eq!(first, 1, "weights {:?}", s.weights);
@@ -445,7 +384,7 @@ mod tests {
         // A whole cycle fails: raised by half.
         s.begin_order(&mut rng);
         for _ in 0..3 {
-            s.record_failure();
+            s.record_failure(TIMED_OUT);
         }
         assert_eq!(s.timeout(), 18.0);
         s.record_success(5.0);
@@ -463,7 +402,7 @@ mod tests {
         assert!(s.timeout() < 30.0);
         s.begin_order(&mut rng);
         // Cut at 12 s, but recorded as the configured timeout's penalty.
-        assert_eq!(s.record_failure().1, 45.0);
+        assert_eq!(s.record_failure(TIMED_OUT).1, 45.0);
     }
 
     #[test]
@@ -477,36 +416,26 @@ mod tests {
     }
 
     #[test]
-    fn a_tack_stalled_in_irons_is_given_up_and_the_jibe_sails_next() {
+    fn after_a_stall_the_jibe_sails_next() {
         let mut s = watched(&TACKS_AND_JIBE);
         let mut rng = Scripted::new(vec![0.9]);
         assert_eq!(s.begin_order(&mut rng), 0);
-        let gave_up = stall(&mut s).expect("the stall is seen");
-        assert!(gave_up < 8.0, "gave up at {gave_up} s, the timeout is 15 s");
-        // Not the next tack of the list: the jibe, which cannot stall head to wind.
-        let (next, recorded) = s.record_failure();
+        // Not the next tack of the list: the jibe, which cannot stall head to wind; a seen
+        // stall costs the configured timeout's penalty.
+        let (next, recorded) = s.record_failure(STALLED);
         assert_eq!(next, 3);
         assert_eq!(recorded, 45.0);
-        // The jibe is never given up for irons, however slow it starts.
-        assert_eq!(stall(&mut s), None);
         // When it times out as well, the untried tacks come next, in order.
-        assert_eq!(s.record_failure().0, 1);
-        assert_eq!(s.record_failure().0, 2);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 2);
     }
 
     #[test]
-    fn a_timeout_without_a_stall_moves_on_in_order() {
+    fn a_timeout_moves_on_in_order() {
         let mut s = watched(&TACKS_AND_JIBE);
         let mut rng = Scripted::new(vec![0.9]);
         s.begin_order(&mut rng);
-        // Sailing on (not slow, wind abeam): nothing seen; the helm's timeout ends it.
-        for i in 0..150 {
-            assert_eq!(
-                s.observe(&at(0.1 * f64::from(i), 80.0, 0.8)),
-                Verdict::Continue
-            );
-        }
-        assert_eq!(s.record_failure().0, 1);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
     }
 
     #[test]
@@ -514,22 +443,7 @@ mod tests {
         let mut s = watched(&[Traits::TACK, JIBE, RECOVERY]);
         let mut rng = Scripted::new(vec![0.9]);
         s.begin_order(&mut rng);
-        stall(&mut s).expect("the stall is seen");
-        assert_eq!(s.record_failure().0, 2);
-    }
-
-    #[test]
-    fn without_in_irons_the_paper_waits_for_the_timeout() {
-        let params = AgingParams {
-            in_irons: false,
-            ..AgingParams::default()
-        };
-        let mut s = AgingSelector::new(4, 30.0, 0.0, params)
-            .watching(&TACKS_AND_JIBE, InIronsParams::default());
-        let mut rng = Scripted::new(vec![0.9]);
-        s.begin_order(&mut rng);
-        assert_eq!(stall(&mut s), None);
-        assert_eq!(s.record_failure().0, 1);
+        assert_eq!(s.record_failure(STALLED).0, 2);
     }
 
     #[test]
@@ -543,7 +457,7 @@ mod tests {
         let mut rng = Scripted::new(vec![0.9]);
         // Order 1: neither is drawn (0.9 >= 1 / 2); procedure 0 fails, 1 succeeds.
         assert_eq!(s.begin_order(&mut rng), 0);
-        assert_eq!(s.record_failure().0, 1);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
         s.record_success(3.0);
         // Orders 2 to 6: procedure 0's failure keeps it behind.
         for order in 2..=6 {
@@ -564,7 +478,7 @@ mod tests {
             lead_time_s: 4.0,
         };
         let mut s = AgingSelector::new(2, 30.0, 1.0, AgingParams::default())
-            .watching(&[Traits::TACK, slow], InIronsParams::default());
+            .with_traits(&[Traits::TACK, slow]);
         let mut rng = Scripted::new(vec![0.9]);
         // Procedure 0 tacks in 3 s: bearing away 4 s first, 1 cannot do better than 7 s.
         assert_eq!(s.begin_order(&mut rng), 0);
@@ -584,54 +498,5 @@ mod tests {
         }
         assert_eq!(firsts, vec![0, 0, 0, 1]);
         assert!(s.ranking()[0].explored);
-    }
-
-    #[test]
-    fn bearing_away_first_is_not_taken_for_falling_back() {
-        let bear_away_first = Traits {
-            crossing: Crossing::HeadToWind,
-            lead_time_s: 4.0,
-        };
-        let mut s = watched(&[bear_away_first, JIBE]);
-        let mut rng = Scripted::new(vec![0.9]);
-        assert_eq!(s.begin_order(&mut rng), 0);
-        // Handed a boat head to wind, it bears away to 80 degrees on the old side for its
-        // 4 s: that is the procedure, not a fall-back.
-        for i in 0..40 {
-            let t = 0.1 * f64::from(i);
-            let awa = (5.0 + 20.0 * t).min(80.0);
-            assert_eq!(s.observe(&at(t, awa, 0.6)), Verdict::Continue, "at {t} s");
-        }
-        // Its tack then comes head to wind and falls back: that is seen.
-        let mut verdicts = Vec::new();
-        for (i, awa) in [40.0, 10.0, 5.0, 20.0, 35.0].into_iter().enumerate() {
-            verdicts.push(s.observe(&at(4.0 + f64::from(i as u8), awa, 0.6)));
-        }
-        assert_eq!(verdicts.last(), Some(&Verdict::GiveUp), "{verdicts:?}");
-    }
-
-    #[test]
-    fn the_stall_speed_is_not_carried_over_from_the_last_order() {
-        let mut s = watched(&TACKS_AND_JIBE);
-        let mut rng = Scripted::new(vec![0.9]);
-        s.begin_order(&mut rng);
-        // An order given at 4 m/s: 1 m/s would be a stall.
-        assert_eq!(s.observe(&at(0.0, 40.0, 4.0)), Verdict::Continue);
-        s.record_success(3.0);
-        // The next order is given at 0.4 m/s, with no reading at its first step: 0.2 m/s
-        // through the wind is this light-air tack's pace, not a stall.
-        s.begin_order(&mut rng);
-        for i in 0..150 {
-            let speed = match i {
-                0 => f64::NAN,
-                1 => 0.4,
-                _ => 0.2,
-            };
-            assert_eq!(
-                s.observe(&at(0.1 * f64::from(i), 10.0, speed)),
-                Verdict::Continue,
-                "step {i}"
-            );
-        }
     }
 }

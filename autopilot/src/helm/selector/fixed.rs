@@ -1,7 +1,7 @@
 //! A strategy that always tries one procedure: the yardstick each procedure is measured by.
 
 use super::history::{restore_into, state_of};
-use super::{History, RankedEntry, SelectionStrategy, UnitRandom};
+use super::{Failure, History, RankedEntry, SelectionStrategy, UnitRandom};
 
 /// Always tries the same procedure, and tries it again after a timeout.
 ///
@@ -39,7 +39,7 @@ impl SelectionStrategy for FixedSelector {
         self.active = false;
     }
 
-    fn record_failure(&mut self) -> (usize, f64) {
+    fn record_failure(&mut self, _failure: Failure) -> (usize, f64) {
         let t = 1.5 * self.timeout;
         self.entries[self.procedure].record(t, false);
         (self.procedure, t)
@@ -85,14 +85,14 @@ impl SelectionStrategy for FixedSelector {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::helm::selector::Scripted;
+    use crate::helm::selector::{Scripted, TIMED_OUT};
 
     #[test]
     fn always_the_same_procedure() {
         let mut s = FixedSelector::new(2, 4, 10.0);
         let mut rng = Scripted::new(vec![0.5]);
         assert_eq!(s.begin_order(&mut rng), 2);
-        assert_eq!(s.record_failure(), (2, 15.0));
+        assert_eq!(s.record_failure(TIMED_OUT), (2, 15.0));
         s.record_success(4.0);
         let r = s.ranking();
         assert_eq!(r[0].procedure, 2);

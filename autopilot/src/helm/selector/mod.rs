@@ -3,6 +3,9 @@
 //! A strategy sorts the configured procedures when the navigation orders a change of tack, is
 //! told the outcome of every attempt, and names the next procedure after a failure. The paper's
 //! Algorithm 1 is [`PaperSelector`]; other strategies implement the same [`SelectionStrategy`].
+//! Which one the helm uses is a [`Strategy`], read once at the edge and built by
+//! [`Strategy::build`], the one factory. Strategies only rank: the helm watches the boat
+//! (completion, timeout, a stall in irons) and tells the strategy how each attempt ended.
 
 mod adaptive;
 mod aging;
@@ -10,6 +13,7 @@ mod fixed;
 mod history;
 mod paper;
 mod random;
+mod strategy;
 pub mod survival;
 
 pub use adaptive::{AdaptiveParams, AdaptiveSelector, ArmEstimate};
@@ -18,25 +22,31 @@ pub use fixed::FixedSelector;
 pub use history::History;
 pub use paper::{HISTORY_LEN, PaperSelector};
 pub use random::{Scripted, UnitRandom};
+pub use strategy::{Strategy, StrategyError};
 
-use super::procedure::{ManoeuvreState, traits};
-use crate::config::BoatConfig;
+use super::params::HelmParams;
+use super::procedure::{Traits, traits};
 use serde::{Deserialize, Serialize};
 
-/// The names of the strategies a boat configuration can choose (`tack.strategy`).
-pub const STRATEGY_NAMES: &[&str] = &[AgingSelector::NAME, AdaptiveSelector::NAME, PAPER];
-
-/// The name of the paper's strategy in configuration files.
-pub const PAPER: &str = "paper";
-
-/// What a strategy makes of one step of the attempt under way.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Verdict {
-    /// Let the attempt run (until it completes or times out).
-    Continue,
-    /// The attempt has failed already (the boat is in irons): end it now as a failure.
-    GiveUp,
+/// How an attempt failed, as the helm saw it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Failure {
+    /// It ran out of time, `elapsed_s` s after its start.
+    TimedOut {
+        /// Seconds since the attempt started.
+        elapsed_s: f64,
+    },
+    /// The helm's stall watcher saw the boat stalled in irons (or fallen back), `elapsed_s`
+    /// s after its start.
+    Stalled {
+        /// Seconds since the attempt started.
+        elapsed_s: f64,
+    },
 }
+
+/// For tests: an attempt that ran out of its 30 s.
+#[cfg(test)]
+pub(crate) const TIMED_OUT: Failure = Failure::TimedOut { elapsed_s: 30.0 };
 
 /// One procedure's line in the current ranking, for telemetry and the console.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -63,9 +73,9 @@ pub trait SelectionStrategy: std::fmt::Debug + Send {
     fn begin_order(&mut self, rng: &mut dyn UnitRandom) -> usize;
     /// The current attempt succeeded in `duration_s`.
     fn record_success(&mut self, duration_s: f64);
-    /// The current attempt timed out: record it; returns the procedure to try next and the
-    /// time recorded for the failure.
-    fn record_failure(&mut self) -> (usize, f64);
+    /// The current attempt failed (timed out, or stalled as the helm's watcher saw it):
+    /// record it; returns the procedure to try next and the time recorded for the failure.
+    fn record_failure(&mut self, failure: Failure) -> (usize, f64);
     /// The current attempt was cut off (new order, manual control): nothing is recorded.
     fn abandon(&mut self);
     /// The procedures in the order of the last sort, with their statistics.
@@ -74,11 +84,6 @@ pub trait SelectionStrategy: std::fmt::Debug + Send {
     fn timeout(&self) -> f64;
     /// Forgets every recorded time and counter.
     fn reset_statistics(&mut self);
-    /// One step of the attempt under way, before the helm checks completion and timeout.
-    /// A strategy may end the attempt early; the paper's never does.
-    fn observe(&mut self, _state: &ManoeuvreState) -> Verdict {
-        Verdict::Continue
-    }
     /// The distance made good the attempt now ending lost, m (the helm's estimate); called
     /// just before [`SelectionStrategy::record_success`] or
     /// [`SelectionStrategy::record_failure`]. The paper's selector counts only time.
@@ -94,37 +99,12 @@ pub trait SelectionStrategy: std::fmt::Debug + Send {
     ) -> Result<(), String>;
 }
 
-/// The aging selector over the helm's procedures ([`BoatConfig::helm_procedures`]), told their
-/// traits, with the configuration's parameters.
-pub fn aging_from_config(config: &BoatConfig) -> AgingSelector {
-    let t = &config.tack;
-    let names = config.helm_procedures();
-    let params = config.procedure_params();
-    let traits: Vec<_> = names.iter().map(|n| traits(n, &params)).collect();
-    AgingSelector::new(names.len(), t.timeout_s, t.exploration, t.aging)
-        .watching(&traits, t.in_irons)
-}
-
-/// The strategy the configuration names (`tack.strategy`), over the helm's procedures
-/// ([`BoatConfig::helm_procedures`]); an unknown name (validation prevents it) gives the
-/// paper's.
-pub fn from_config(config: &BoatConfig) -> Box<dyn SelectionStrategy> {
-    let t = &config.tack;
-    if t.strategy == AgingSelector::NAME {
-        Box::new(aging_from_config(config))
-    } else if t.strategy == AdaptiveSelector::NAME {
-        Box::new(AdaptiveSelector::new(
-            config.helm_procedures().len(),
-            config.recovery_index(),
-            t.timeout_s,
-            t.adaptive,
-            t.in_irons,
-        ))
-    } else {
-        Box::new(PaperSelector::new(
-            t.procedures.len(),
-            t.timeout_s,
-            t.exploration,
-        ))
-    }
+/// What a selector may know of each of the helm's procedures
+/// ([`HelmParams::helm_procedures`]), by position.
+pub fn procedure_traits(params: &HelmParams) -> Vec<Traits> {
+    params
+        .helm_procedures()
+        .iter()
+        .map(|p| traits(p.name(), &params.procedure))
+        .collect()
 }

@@ -12,7 +12,7 @@
 //! next entry, after the last the first again. An attempt cut off is not recorded.
 
 use super::history::{restore_into, state_of};
-use super::{History, RankedEntry, SelectionStrategy, UnitRandom};
+use super::{Failure, History, RankedEntry, SelectionStrategy, UnitRandom};
 
 /// How many times each entry remembers.
 pub const HISTORY_LEN: usize = 10;
@@ -98,6 +98,9 @@ pub struct PaperSelector {
 }
 
 impl PaperSelector {
+    /// The name in configuration files.
+    pub const NAME: &'static str = "paper";
+
     /// A selector over `count` procedures (initial positions `0..count`).
     ///
     /// `count` must be at least 1; the configuration guarantees it.
@@ -179,7 +182,7 @@ impl SelectionStrategy for PaperSelector {
         self.cursor = None;
     }
 
-    fn record_failure(&mut self) -> (usize, f64) {
+    fn record_failure(&mut self, _failure: Failure) -> (usize, f64) {
         let c = self.cursor.unwrap_or(0);
         let failed = self.order[c];
         let t = self.failure_time();
@@ -222,7 +225,7 @@ impl SelectionStrategy for PaperSelector {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::helm::selector::Scripted;
+    use crate::helm::selector::{Scripted, TIMED_OUT};
 
     const BT: usize = 0;
     const TSO: usize = 1;
@@ -245,7 +248,7 @@ mod tests {
         assert_eq!(rng.taken(), 3);
         assert_eq!(s.order(), &[TSO, BT, BJ]);
         assert!((s.weights()[TSO] - 0.04).abs() < 1e-12);
-        assert_eq!(s.record_failure().0, BT);
+        assert_eq!(s.record_failure(TIMED_OUT).0, BT);
         assert_eq!(s.times(TSO), vec![22.5]);
         s.record_success(8.0);
 
@@ -253,7 +256,7 @@ mod tests {
         let mut rng = Scripted::new(vec![0.9]);
         assert_eq!(s.begin_order(&mut rng), BT);
         assert_eq!(s.order(), &[BT, BJ, TSO]);
-        assert_eq!(s.record_failure().0, BJ);
+        assert_eq!(s.record_failure(TIMED_OUT).0, BJ);
         s.record_success(9.0);
 
         // 4. Weights 12.5, 22.5 and 9; nothing untried, so nothing drawn.
@@ -295,14 +298,14 @@ mod tests {
 
         // Order 2: TackSheetOut fails, TackIncreaseAngleToWind succeeds in 19 s.
         assert_eq!(s.begin_order(&mut never), TSO);
-        assert_eq!(s.record_failure().0, TIA);
+        assert_eq!(s.record_failure(TIMED_OUT).0, TIA);
         s.record_success(19.0);
 
         // Order 3: TackIncreaseAngleToWind fails, TackSheetOut fails, BasicJibe succeeds (19 s).
         assert_eq!(s.begin_order(&mut never), TIA);
         assert_eq!(s.order(), &[TIA, TSO, BJ, BT]);
-        assert_eq!(s.record_failure().0, TSO);
-        assert_eq!(s.record_failure().0, BJ);
+        assert_eq!(s.record_failure(TIMED_OUT).0, TSO);
+        assert_eq!(s.record_failure(TIMED_OUT).0, BJ);
         s.record_success(19.0);
 
         // What Algorithm 1 does next, and why the second leg's report cannot be reproduced.
@@ -316,9 +319,9 @@ mod tests {
         let mut s = PaperSelector::new(2, 10.0, 0.0);
         let mut rng = Scripted::new(vec![0.5]);
         assert_eq!(s.begin_order(&mut rng), 0);
-        assert_eq!(s.record_failure().0, 1);
-        assert_eq!(s.record_failure().0, 0);
-        assert_eq!(s.record_failure().0, 1);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 0);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
         assert_eq!(s.times(0), vec![15.0, 15.0]);
     }
 
