@@ -11,10 +11,11 @@ use std::fmt;
 use std::str::FromStr;
 
 /// A selection strategy.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum Strategy {
     /// The paper's selector with aging, an adaptive timeout and distance made good (the
     /// default).
+    #[default]
     Aging,
     /// The paper's Algorithm 1, exact.
     Paper,
@@ -22,12 +23,6 @@ pub enum Strategy {
     Adaptive,
     /// Always this procedure (one of the helm's): the yardstick.
     Fixed(ProcedureId),
-}
-
-impl Default for Strategy {
-    fn default() -> Self {
-        Self::Aging
-    }
 }
 
 /// The prefix of a fixed strategy's name: `fixed:BasicTack`.
