@@ -1,7 +1,8 @@
 //! The in-irons stall watcher: one piece of the helm beside the completion window.
 //!
 //! While an attempt runs, the helm asks the completion window whether the boat is on the new
-//! tack and this watcher whether it has stalled head to wind (an [`InIronsDetector`]); a stall
+//! tack and this watcher whether it has stalled head to wind (an [`InIronsDetector`], which
+//! InIronsRecovery also steers by); a stall
 //! ends the attempt at once as a [`Failure::Stalled`](super::selector::Failure) and the
 //! strategy, told so, ranks what to try next. Strategies only rank: none watches the boat.
 //!
@@ -10,8 +11,9 @@
 //! adaptive selector; the paper's and the fixed strategies wait for the timeout.
 
 use super::params::HelmParams;
-use super::procedure::{Crossing, InIronsDetector, ManoeuvreState, Traits};
+use super::procedure::{Crossing, InIronsParams, ManoeuvreState, Traits};
 use super::selector::{Strategy, procedure_traits};
+use sailing::wrap_180;
 
 /// Which attempts are watched, and for what.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -103,10 +105,137 @@ impl StallWatcher {
     }
 }
 
+/// The bow within this angle of the wind counts as head to wind (for the fall-back test).
+const HEAD_TO_WIND_DEG: f64 = 15.0;
+/// Beyond this angle on the old side the boat has not fallen back but borne away (a jibe).
+const FALL_BACK_LIMIT_DEG: f64 = 100.0;
+/// The new-side wind angle must beat its best by this much to count as progress, degrees.
+const PROGRESS_DEG: f64 = 2.0;
+/// Time out of a stall is taken off the stall time at this rate (a moment of speed in a
+/// gust does not start the count again).
+const UNSTALL_RATE: f64 = 2.0;
+/// Lowest stall speed whatever the speed at the order, m/s.
+const MIN_STALL_SPEED_MPS: f64 = 0.05;
+
+/// Watches an attempt for the two ways a tack fails.
+///
+/// - **Stalled in irons** ([`InIronsDetector::update`]): slow (below `speed_fraction` of the
+///   speed at the order, or `speed_mps` when that is not known) with the apparent wind within
+///   `awa_deg` of the bow and the bow not turning onto the new side, for `dwell_s` in all
+///   after `min_elapsed_s`; a moment out of it takes twice its time off the count.
+/// - **Fallen back** ([`InIronsDetector::fell_back`]): the bow came within 15 degrees of the
+///   wind, then the wind is back on the old side by more than `fall_back_deg`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InIronsDetector {
+    params: InIronsParams,
+    reference_speed: Option<f64>,
+    last: Option<f64>,
+    counting: bool,
+    stalled_for: f64,
+    best_side: f64,
+    reached_wind: bool,
+}
+
+impl InIronsDetector {
+    /// A detector with these thresholds.
+    pub fn new(params: InIronsParams) -> Self {
+        Self {
+            params,
+            reference_speed: None,
+            last: None,
+            counting: false,
+            stalled_for: 0.0,
+            best_side: f64::NAN,
+            reached_wind: false,
+        }
+    }
+
+    /// Forgets the attempt watched so far (the reference speed stays).
+    pub fn reset(&mut self) {
+        *self = Self {
+            reference_speed: self.reference_speed,
+            ..Self::new(self.params)
+        };
+    }
+
+    /// The boat's speed when the change of tack was ordered: the stall speed becomes
+    /// `speed_fraction` of it. A speed that is not a finite positive number clears it (the
+    /// absolute `speed_mps` applies again).
+    pub fn set_reference_speed(&mut self, speed: f64) {
+        self.reference_speed = (speed.is_finite() && speed > 0.0).then_some(speed);
+    }
+
+    /// The speed below which the boat has lost its way, m/s.
+    pub fn stall_speed(&self) -> f64 {
+        match self.reference_speed {
+            Some(v) => (self.params.speed_fraction * v).max(MIN_STALL_SPEED_MPS),
+            None => self.params.speed_mps,
+        }
+    }
+
+    /// Whether the state alone (no dwell) looks stalled head to wind.
+    pub fn looks_stalled(&self, state: &ManoeuvreState) -> bool {
+        state.speed.is_finite()
+            && state.speed < self.stall_speed()
+            && wrap_180(state.apparent_wind_angle).abs() < self.params.awa_deg
+    }
+
+    /// Feeds one step of the attempt; true once the boat has been stalled for the dwell time.
+    pub fn update(&mut self, state: &ManoeuvreState) -> bool {
+        if !state.elapsed.is_finite() {
+            return false;
+        }
+        if self.last.is_some_and(|t| state.elapsed < t) {
+            // A new attempt (elapsed went back): start over.
+            self.reset();
+        }
+        let dt = self.last.map_or(0.0, |t| state.elapsed - t);
+        self.last = Some(state.elapsed);
+        let side = new_side_angle(state);
+        let progress = side >= self.best_side + PROGRESS_DEG;
+        if progress || self.best_side.is_nan() {
+            self.best_side = side;
+        }
+        if state.elapsed < self.params.min_elapsed_s {
+            self.counting = false;
+            self.stalled_for = 0.0;
+            return false;
+        }
+        if !self.looks_stalled(state) || progress {
+            self.stalled_for = (self.stalled_for - UNSTALL_RATE * dt).max(0.0);
+            self.counting = false;
+            return false;
+        }
+        if self.counting {
+            self.stalled_for += dt;
+        }
+        self.counting = true;
+        self.stalled_for >= self.params.dwell_s
+    }
+
+    /// Feeds one step of the attempt; true when the boat, having come head to wind, has
+    /// fallen back onto the old tack.
+    pub fn fell_back(&mut self, state: &ManoeuvreState) -> bool {
+        let side = new_side_angle(state);
+        if !side.is_finite() {
+            return false;
+        }
+        if side.abs() < HEAD_TO_WIND_DEG {
+            self.reached_wind = true;
+        }
+        self.reached_wind && side < -self.params.fall_back_deg && side > -FALL_BACK_LIMIT_DEG
+    }
+}
+
+/// The apparent wind angle signed so that positive is on the side of the tack sought.
+pub(crate) fn new_side_angle(state: &ManoeuvreState) -> f64 {
+    wrap_180(state.apparent_wind_angle) * state.to.sign()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::helm::procedure::{InIronsParams, port_step as at};
+    use crate::helm::procedure::port_step as at;
 
     const JIBE: Traits = Traits {
         crossing: Crossing::Downwind,
@@ -306,5 +435,118 @@ mod tests {
                 .any(|e| matches!(e, crate::helm::HelmEvent::AttemptFailed { .. })),
             "{events:?}"
         );
+    }
+}
+
+#[cfg(test)]
+mod detector_tests {
+    use super::*;
+    use crate::helm::procedure::{port_step as state, steps};
+
+    /// The thresholds the timing tests are written for: 2.5 s of stall after 4 s.
+    fn timed() -> InIronsParams {
+        InIronsParams {
+            dwell_s: 2.5,
+            min_elapsed_s: 4.0,
+            ..InIronsParams::default()
+        }
+    }
+
+    #[test]
+    fn detector_needs_the_dwell_and_ignores_the_first_seconds() {
+        let mut d = InIronsDetector::new(timed());
+        assert!(!d.update(&state(0.5, 10.0, 0.05)));
+        assert!(!d.update(&state(3.0, 30.0, 0.1)));
+        assert!(!d.update(&state(5.0, 30.0, 0.1)));
+        assert!(!d.update(&state(7.4, 30.0, 0.1)));
+        assert!(d.update(&state(7.6, 30.0, 0.1)));
+        // Moving again, or the wind abeam: not in irons.
+        assert!(!d.update(&state(7.7, 30.0, 0.5)));
+        assert!(!d.update(&state(9.0, 90.0, 0.1)));
+        assert!(!d.update(&state(11.0, 90.0, 0.1)));
+    }
+
+    #[test]
+    fn a_moment_of_speed_does_not_restart_the_stall_count() {
+        let mut d = InIronsDetector::new(timed());
+        let mut fired = None;
+        for t in steps(0.0, 9.0) {
+            // Stalled 10 degrees off the bow, but for one step at 5 s a wave pushes it to 0.3.
+            let speed = if (t - 5.0).abs() < 0.05 { 0.3 } else { 0.1 };
+            if d.update(&state(t, 10.0, speed)) && fired.is_none() {
+                fired = Some(t);
+            }
+        }
+        // 2.5 s of stall counted from 4 s, the moment out of it costing twice its 0.1 s:
+        // about 6.9 s, where starting the count again would wait until 7.6 s.
+        let fired = fired.expect("stalled");
+        assert!((6.8..7.0).contains(&fired), "fired at {fired}");
+    }
+
+    #[test]
+    fn turning_onto_the_new_side_is_progress_not_a_stall() {
+        let mut d = InIronsDetector::new(InIronsParams::default());
+        // Slow (light air) but the bow keeps turning, 10 degrees a second, onto port tack.
+        for t in steps(0.0, 9.0) {
+            let awa = 40.0 - 10.0 * t;
+            assert!(!d.update(&state(t, awa, 0.1)), "at {t}: {awa}");
+        }
+    }
+
+    #[test]
+    fn the_stall_speed_is_a_fraction_of_the_speed_at_the_order() {
+        let mut d = InIronsDetector::new(InIronsParams::default());
+        // Unknown speed at the order: the absolute 0.15 m/s.
+        assert!(!d.looks_stalled(&state(5.0, 10.0, 0.25)));
+        // Ordered at 1.2 m/s in a breeze: drifting at 0.25 m/s is in irons.
+        d.set_reference_speed(1.2);
+        assert!((d.stall_speed() - 0.3).abs() < 1e-12);
+        assert!(d.looks_stalled(&state(5.0, 10.0, 0.25)));
+        // Ordered at 0.3 m/s in light air: 0.1 m/s through the wind is a tack's pace.
+        d.set_reference_speed(0.3);
+        assert!(!d.looks_stalled(&state(5.0, 10.0, 0.1)));
+        // Not a speed: ignored.
+        d.set_reference_speed(f64::NAN);
+        assert_eq!(d.stall_speed(), 0.15);
+    }
+
+    #[test]
+    fn falling_back_after_head_to_wind_is_seen_at_once() {
+        let mut d = InIronsDetector::new(InIronsParams::default());
+        // Port tack sought: the old side is positive. Bearing away first is not falling back.
+        assert!(!d.fell_back(&state(0.0, 45.0, 1.0)));
+        assert!(!d.fell_back(&state(1.0, 80.0, 1.0)));
+        // Head to wind, then back a little: not yet.
+        assert!(!d.fell_back(&state(5.0, 5.0, 0.3)));
+        assert!(!d.fell_back(&state(6.0, 20.0, 0.2)));
+        // 35 degrees on the old side: fallen back, whatever the speed.
+        assert!(d.fell_back(&state(7.0, 35.0, 0.6)));
+        // A new attempt starts clean.
+        d.reset();
+        assert!(!d.fell_back(&state(0.0, 35.0, 0.6)));
+    }
+
+    #[test]
+    fn bearing_away_through_downwind_is_not_falling_back() {
+        let mut d = InIronsDetector::new(InIronsParams::default());
+        // Head to wind first (port tack sought: the old side is positive)...
+        assert!(!d.fell_back(&state(1.0, 5.0, 0.1)));
+        // ... then beyond 100 degrees on the old side and round through downwind: bearing
+        // away (a jibe out of irons), not falling back.
+        for awa in [120.0, 150.0, 179.0, -179.0, -150.0, -100.0, -60.0] {
+            assert!(!d.fell_back(&state(2.0, awa, 1.0)), "{awa}");
+        }
+        // The limit is what tells them apart: 60 degrees on the old side is falling back.
+        assert!(d.fell_back(&state(3.0, 60.0, 1.0)));
+    }
+
+    #[test]
+    fn a_step_without_a_time_is_skipped() {
+        let mut d = InIronsDetector::new(timed());
+        assert!(!d.update(&state(f64::NAN, 10.0, 0.1)));
+        for t in steps(0.0, 7.0) {
+            d.update(&state(t, 10.0, 0.1));
+        }
+        assert!(d.update(&state(7.1, 10.0, 0.1)), "the stall is still seen");
     }
 }

@@ -13,7 +13,7 @@ mod sheet_out;
 
 pub use basic_jibe::BasicJibe;
 pub use basic_tack::BasicTack;
-pub use in_irons::{InIronsDetector, InIronsParams, InIronsRecovery};
+pub use in_irons::{InIronsParams, InIronsRecovery};
 pub use increase_angle::TackIncreaseAngleToWind;
 pub use sheet_out::TackSheetOut;
 
@@ -46,6 +46,13 @@ pub(crate) fn port_step(elapsed: f64, awa: f64, speed: f64) -> ManoeuvreState {
         elapsed,
         to: Tack::Port,
     }
+}
+
+/// For tests: the times of 0.1 s steps from `from` to `to`, both included.
+#[cfg(test)]
+pub(crate) fn steps(from: f64, to: f64) -> impl Iterator<Item = f64> {
+    let n = ((to - from) / 0.1).round() as i32;
+    (0..=n).map(move |i| from + 0.1 * f64::from(i))
 }
 
 /// How a procedure wants the boat steered.
