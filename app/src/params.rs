@@ -1,39 +1,13 @@
-//! The parameter editor's model: the list fed by PARAM_VALUE, local checks by type and range,
-//! and the fate of each value sent (accepted, or refused when the boat echoes the old value).
+//! The parameter editor's model: the list fed by PARAM_VALUE, local checks by type and by the
+//! parameter's one declaration (`contract::params`: range, named values, description, units),
+//! and the fate of each value sent (accepted, or refused when the boat answers its old value).
+
+use contract::params::ParamSpec;
 
 use std::time::Duration;
 
 /// How long a PARAM_SET waits for its PARAM_VALUE before it is reported unanswered.
 pub const PARAM_SET_TIMEOUT: Duration = Duration::from_secs(3);
-
-/// Ranges of the Windward parameters the console knows (name, min, max); others are checked by
-/// type only.
-pub const KNOWN_RANGES: &[(&str, f32, f32)] = &[
-    ("HELM_RUD_LIM", 1.0, 90.0),
-    ("HELM_BEAT_ANG", 20.0, 80.0),
-    ("HELM_DONE_MAX", 60.0, 180.0),
-    ("HELM_KP", 0.0, 10.0),
-    ("HELM_KI", 0.0, 10.0),
-    ("HELM_KD", 0.0, 10.0),
-    ("HELM_I_LIM", 0.0, 90.0),
-    ("SAIL_OUT_OFS", -1.0, 1.0),
-    ("TACK_TIMEOUT", 1.0, 600.0),
-    ("TACK_EXPLORE", 0.0, 1.0),
-    ("TIA_ANGLE", 1.0, 179.0),
-    ("TIA_DURATION", 0.0, 60.0),
-    ("TACK_PROC1", 0.0, 32.0),
-    ("TACK_PROC2", 0.0, 32.0),
-    ("TACK_PROC3", 0.0, 32.0),
-    ("TACK_PROC4", 0.0, 32.0),
-    ("TACK_PROC5", 0.0, 32.0),
-    ("TACK_PROC6", 0.0, 32.0),
-    ("FS_GCS_TIMEOUT", 1.0, 120.0),
-    ("FS_GCS_ACTION", 0.0, 10.0),
-    ("FS_GCS_ALL", 0.0, 1.0),
-    ("RC_TIMEOUT", 0.1, 10.0),
-    ("RC_RUD_CH", 1.0, 18.0),
-    ("RC_SHEET_CH", 1.0, 18.0),
-];
 
 /// What became of the last value sent for a parameter.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -104,12 +78,28 @@ pub fn type_name(ty: u8) -> &'static str {
 }
 
 impl ParamEntry {
-    /// The inclusive range known for this parameter, if any.
+    /// The parameter's declaration, when it is one of Windward's.
+    pub fn spec(&self) -> Option<&'static ParamSpec> {
+        contract::params::spec(&self.name)
+    }
+
+    /// The inclusive range declared for this parameter, if any.
     pub fn known_range(&self) -> Option<(f32, f32)> {
-        KNOWN_RANGES
-            .iter()
-            .find(|(n, _, _)| *n == self.name)
-            .map(|&(_, lo, hi)| (lo, hi))
+        self.spec().map(|s| (s.min as f32, s.max as f32))
+    }
+
+    /// One line about the parameter for the editor: its description, units and the name of
+    /// its value (`1st procedure tried; 1 = BasicTack`); None when it is not declared.
+    pub fn about(&self) -> Option<String> {
+        let s = self.spec()?;
+        let mut line = s.description.to_string();
+        if !s.units.is_empty() {
+            line.push_str(&format!(" ({})", s.units));
+        }
+        if let Some(name) = s.value_name(f64::from(self.value)) {
+            line.push_str(&format!("; {} = {name}", self.value));
+        }
+        Some(line)
     }
 
     /// Checks text typed for this parameter: the value to send, or why it is refused locally.
@@ -137,10 +127,10 @@ impl ParamEntry {
                 ));
             }
         }
-        if let Some((lo, hi)) = self.known_range()
-            && (v < f64::from(lo) || v > f64::from(hi))
-        {
-            return Err(format!("{} must be within [{lo}, {hi}]", self.name));
+        if let Some(spec) = self.spec() {
+            // Checked as the boat checks it: as the f32 that travels.
+            spec.check(f64::from(v as f32))
+                .map_err(|why| format!("{} {why}", self.name))?;
         }
         Ok(v as f32)
     }
@@ -170,5 +160,45 @@ mod tests {
         assert!(entry("X", 1).check("300").is_err());
         assert!(entry("X", 9).check("abc").is_err());
         assert_eq!(entry("X", 9).check("1e3"), Ok(1000.0));
+    }
+
+    /// The console's ranges are the declaration's: main's own copy let HELM_RUD_LIM 60 and
+    /// TACK_PROC1 9 through, and FS_GCS_ACTION 7.
+    #[test]
+    fn checks_by_the_one_declaration() {
+        for s in contract::params::SPECS {
+            let ty = match s.kind {
+                contract::params::ParamKind::Float => 9,
+                contract::params::ParamKind::Int => 6,
+            };
+            let e = entry(s.name, ty);
+            assert_eq!(e.known_range(), Some((s.min as f32, s.max as f32)));
+            assert_eq!(e.check(&s.default.to_string()), Ok(s.default as f32));
+            let above = if ty == 6 { s.max + 1.0 } else { s.max + 0.01 };
+            assert!(e.check(&above.to_string()).is_err(), "{} = {above}", s.name);
+        }
+        assert_eq!(
+            entry("HELM_RUD_LIM", 9).check("60"),
+            Err("HELM_RUD_LIM must be within [1, 40], got 60".into())
+        );
+        assert!(entry("TACK_PROC1", 6).check("9").is_err());
+        assert_eq!(
+            entry("FS_GCS_ACTION", 6).check("7"),
+            Err("FS_GCS_ACTION must be one of 0 none, 4 Hold, 10 Auto, got 7".into())
+        );
+    }
+
+    #[test]
+    fn says_what_a_parameter_is() {
+        let mut e = entry("TACK_PROC1", 6);
+        assert_eq!(
+            e.about().as_deref(),
+            Some("1st procedure tried; 1 = BasicTack")
+        );
+        e.name = "TACK_TIMEOUT".into();
+        e.value = 30.0;
+        assert_eq!(e.about().as_deref(), Some("tack attempt timeout (s)"));
+        e.name = "X".into();
+        assert_eq!(e.about(), None);
     }
 }

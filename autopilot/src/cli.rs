@@ -1,4 +1,4 @@
-//! The command line: `autopilot sim` and `autopilot eval`.
+//! The command line: `autopilot sim`, `autopilot eval` and `autopilot params`.
 
 use crate::config::BoatConfig;
 use crate::eval::{self, EvalOptions};
@@ -100,6 +100,13 @@ pub enum Command {
         #[arg(long, default_value = "30", value_parser = limits::calibration_s)]
         seconds: f64,
     },
+    /// The parameters a ground station may set: write their metadata file (JSON, schema
+    /// `windward.params/1`, as committed in assets/mavlink/parameters.json), or print the table.
+    Params {
+        /// Write the metadata (JSON) to this file instead of printing the table.
+        #[arg(long)]
+        metadata: Option<PathBuf>,
+    },
     /// Monte Carlo comparison of selection strategies over scenarios and seeds.
     Eval {
         /// Folder of scenario files.
@@ -200,6 +207,14 @@ pub fn run(cli: Cli) -> Result<(), String> {
             config,
             seconds,
         } => crate::runtime::cli::calibrate(&what, &config, seconds),
+        Command::Params { metadata } => match metadata {
+            Some(path) => std::fs::write(&path, contract::params::metadata_json())
+                .map_err(|e| format!("{}: cannot write: {e}", path.display())),
+            None => {
+                print!("{}", contract::params::readme_table());
+                Ok(())
+            }
+        },
         Command::Eval {
             scenarios,
             seeds,

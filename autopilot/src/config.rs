@@ -366,7 +366,8 @@ pub fn numeric_rules(c: &BoatConfig) -> Vec<(&'static str, f64, Bounds)> {
         (
             "helm.rudder_limit_deg",
             h.rudder_limit_deg,
-            Bounds::closed(1.0, 90.0),
+            // Beyond the rudder's mechanical limit the servos clamp it: refused, not ignored.
+            Bounds::closed(1.0, contract::params::RUDDER_MECHANICAL_LIMIT_DEG),
         ),
         // The navigation sails close hauled at this angle too: its range.
         (
@@ -574,7 +575,12 @@ mod tests {
             ),
             ("helm.pid.kp", "1e308", "must be within [0, 10], got 1e308"),
             ("helm.pid.kd", "-0.1", "must be within [0, 10], got -0.1"),
-            ("helm.rudder_limit_deg", "1e-300", "must be within [1, 90]"),
+            ("helm.rudder_limit_deg", "1e-300", "must be within [1, 40]"),
+            (
+                "helm.rudder_limit_deg",
+                "60",
+                "must be within [1, 40], got 60",
+            ),
             (
                 "tack.adaptive.attempt_discount",
                 "0",

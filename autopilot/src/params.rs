@@ -1,39 +1,19 @@
-//! The boat's parameters as the MAVLink parameter protocol sees them: names of at most 16
-//! characters, values as numbers, each with its range, read from and written to the boat
-//! configuration, the mode settings and the RC override mapping.
+//! The boat's parameters as the MAVLink parameter protocol sees them, each declared once in
+//! [`contract::params::SPECS`] (name, type, range, units, default, description, named values):
+//! here they are read from and written to the boat configuration and the mode settings.
 //!
-//! A value is accepted only if the whole configuration stays valid; a refused value leaves
-//! everything as it was and says why.
+//! A value is checked by its declaration, then the whole configuration it makes is validated
+//! (the rules that tie parameters together: a procedure listed twice or a gap in the list,
+//! HELM_DONE_MAX above HELM_BEAT_ANG) before anything is applied; a refused value leaves
+//! everything as it was and says why. A change answers with every parameter whose value it
+//! changed ([`Change`]): emptying a `TACK_PROCn` closes the gap, so the slots after it move
+//! up, and `TACK_PROCn` always read back the list the boat sails.
 
 use crate::config::BoatConfig;
 use crate::helm::procedure;
 use crate::modes::{FailsafeAction, ModeConfig};
-use serde::{Deserialize, Serialize};
-
-/// How a parameter's value is typed on the wire.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum ParamKind {
-    /// A real number.
-    Float,
-    /// An integer (sent as a float holding an integer value).
-    Int,
-}
-
-/// One parameter's description.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ParamSpec {
-    /// Its name, at most 16 characters.
-    pub name: &'static str,
-    /// Float or integer.
-    pub kind: ParamKind,
-    /// Smallest value accepted.
-    pub min: f64,
-    /// Largest value accepted.
-    pub max: f64,
-    /// What it sets.
-    pub doc: &'static str,
-}
+pub use contract::params::{PROCEDURE_SLOTS, ParamKind, ParamSpec};
+use contract::params::{SPECS, procedure_slot};
 
 /// What a change of parameter requires of its owner.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -72,152 +52,6 @@ impl RcMapping {
     }
 }
 
-/// Slots of the procedure list exposed as parameters.
-pub const PROCEDURE_SLOTS: usize = 6;
-
-const SPECS: &[ParamSpec] = &[
-    spec(
-        "HELM_RUD_LIM",
-        ParamKind::Float,
-        1.0,
-        90.0,
-        "rudder limit, deg",
-    ),
-    spec(
-        "HELM_BEAT_ANG",
-        ParamKind::Float,
-        20.0,
-        80.0,
-        "beating angle, deg",
-    ),
-    spec(
-        "HELM_DONE_MAX",
-        ParamKind::Float,
-        60.0,
-        180.0,
-        "completion window upper bound, deg",
-    ),
-    spec(
-        "HELM_KP",
-        ParamKind::Float,
-        0.0,
-        10.0,
-        "heading PID proportional gain",
-    ),
-    spec(
-        "HELM_KI",
-        ParamKind::Float,
-        0.0,
-        10.0,
-        "heading PID integral gain",
-    ),
-    spec(
-        "HELM_KD",
-        ParamKind::Float,
-        0.0,
-        10.0,
-        "heading PID derivative gain",
-    ),
-    spec(
-        "HELM_I_LIM",
-        ParamKind::Float,
-        0.0,
-        90.0,
-        "heading PID integral limit, deg",
-    ),
-    spec(
-        "SAIL_OUT_OFS",
-        ParamKind::Float,
-        -1.0,
-        1.0,
-        "sheet eased by sheet-out procedures",
-    ),
-    spec(
-        "TACK_TIMEOUT",
-        ParamKind::Float,
-        1.0,
-        600.0,
-        "tack attempt timeout, s",
-    ),
-    spec(
-        "TACK_EXPLORE",
-        ParamKind::Float,
-        0.0,
-        1.0,
-        "exploration coefficient",
-    ),
-    spec(
-        "TIA_ANGLE",
-        ParamKind::Float,
-        1.0,
-        179.0,
-        "TackIncreaseAngleToWind bear-away, deg",
-    ),
-    spec(
-        "TIA_DURATION",
-        ParamKind::Float,
-        0.0,
-        60.0,
-        "TackIncreaseAngleToWind duration, s",
-    ),
-    spec(
-        "TACK_PROC1",
-        ParamKind::Int,
-        0.0,
-        32.0,
-        "1st procedure (0 none, 1.. see docs)",
-    ),
-    spec("TACK_PROC2", ParamKind::Int, 0.0, 32.0, "2nd procedure"),
-    spec("TACK_PROC3", ParamKind::Int, 0.0, 32.0, "3rd procedure"),
-    spec("TACK_PROC4", ParamKind::Int, 0.0, 32.0, "4th procedure"),
-    spec("TACK_PROC5", ParamKind::Int, 0.0, 32.0, "5th procedure"),
-    spec("TACK_PROC6", ParamKind::Int, 0.0, 32.0, "6th procedure"),
-    spec(
-        "FS_GCS_TIMEOUT",
-        ParamKind::Float,
-        1.0,
-        120.0,
-        "ground station lost after, s",
-    ),
-    spec(
-        "FS_GCS_ACTION",
-        ParamKind::Int,
-        0.0,
-        10.0,
-        "on loss: 0 none, 4 hold, 10 auto",
-    ),
-    spec(
-        "FS_GCS_ALL",
-        ParamKind::Int,
-        0.0,
-        1.0,
-        "failsafe in every mode, not only manual",
-    ),
-    spec(
-        "RC_TIMEOUT",
-        ParamKind::Float,
-        0.1,
-        10.0,
-        "RC override expiry, s",
-    ),
-];
-
-const fn spec(
-    name: &'static str,
-    kind: ParamKind,
-    min: f64,
-    max: f64,
-    doc: &'static str,
-) -> ParamSpec {
-    ParamSpec {
-        name,
-        kind,
-        min,
-        max,
-        doc,
-    }
-}
-
 /// The parameters' backing state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Params {
@@ -243,15 +77,25 @@ pub enum ParamError {
     },
 }
 
+/// What an accepted change did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Change {
+    /// What the owner must rebuild.
+    pub affects: Affects,
+    /// The value in force of the parameter set, then of every other parameter whose value
+    /// changed with it (the `TACK_PROCn` after an emptied slot), in index order.
+    pub values: Vec<(&'static str, f64)>,
+}
+
 impl Params {
-    /// Every parameter's description, in their index order.
+    /// Every parameter's declaration, in their index order.
     pub fn specs() -> &'static [ParamSpec] {
         SPECS
     }
 
-    /// The description of a parameter.
+    /// The declaration of a parameter.
     pub fn spec(name: &str) -> Option<&'static ParamSpec> {
-        SPECS.iter().find(|s| s.name == name)
+        contract::params::spec(name)
     }
 
     /// The value of a parameter.
@@ -296,25 +140,15 @@ impl Params {
             .collect()
     }
 
-    /// Sets a parameter; on refusal nothing changes.
-    pub fn set(&mut self, name: &str, value: f64) -> Result<Affects, ParamError> {
+    /// Sets a parameter: checked by its declaration, then the whole configuration it makes
+    /// is validated before anything changes; on refusal nothing changes.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<Change, ParamError> {
         let spec = Self::spec(name).ok_or_else(|| ParamError::Unknown(name.to_string()))?;
         let refuse = |why: String| ParamError::Refused {
             name: name.to_string(),
             why,
         };
-        if !value.is_finite() {
-            return Err(refuse(format!("must be a finite number, got {value}")));
-        }
-        if value < spec.min || value > spec.max {
-            return Err(refuse(format!(
-                "must be within [{}, {}], got {value}",
-                spec.min, spec.max
-            )));
-        }
-        if spec.kind == ParamKind::Int && value.fract() != 0.0 {
-            return Err(refuse(format!("must be an integer, got {value}")));
-        }
+        spec.check(value).map_err(refuse)?;
         let mut next = self.clone();
         let b = &mut next.boat;
         let affects = match name {
@@ -356,8 +190,16 @@ impl Params {
         next.boat
             .validate()
             .map_err(|(key, rule)| refuse(format!("{key}: {rule}")))?;
+        let mut values: Vec<(&'static str, f64)> =
+            vec![(spec.name, next.get(name).unwrap_or(value))];
+        values.extend(
+            next.list()
+                .into_iter()
+                .filter(|(s, v)| s.name != spec.name && self.get(s.name) != Some(*v))
+                .map(|(s, v)| (s.name, v)),
+        );
         *self = next;
-        Ok(affects)
+        Ok(Change { affects, values })
     }
 }
 
@@ -366,13 +208,8 @@ fn set(field: &mut f64, value: f64) -> Affects {
     Affects::Helm
 }
 
-fn procedure_slot(name: &str) -> Option<usize> {
-    let n: usize = name.strip_prefix("TACK_PROC")?.parse().ok()?;
-    (1..=PROCEDURE_SLOTS).contains(&n).then(|| n - 1)
-}
-
 /// Puts procedure number `code` (1-based in [`procedure::NAMES`], 0 = none) in `slot` of the
-/// list; an emptied slot closes the gap.
+/// list; an emptied slot closes the gap (the procedures after it move up).
 fn set_procedure(list: &mut Vec<String>, slot: usize, code: usize) -> Result<(), String> {
     if code > procedure::NAMES.len() {
         return Err(format!(
@@ -430,10 +267,16 @@ mod tests {
     fn set_and_read_back() {
         let mut p = params();
         assert_eq!(p.get("TACK_TIMEOUT"), Some(30.0));
-        assert_eq!(p.set("TACK_TIMEOUT", 20.0), Ok(Affects::Helm));
+        assert_eq!(
+            p.set("TACK_TIMEOUT", 20.0).map(|c| c.affects),
+            Ok(Affects::Helm)
+        );
         assert_eq!(p.get("TACK_TIMEOUT"), Some(20.0));
         assert_eq!(p.boat.tack.timeout_s, 20.0);
-        assert_eq!(p.set("FS_GCS_ACTION", 4.0), Ok(Affects::Modes));
+        assert_eq!(
+            p.set("FS_GCS_ACTION", 4.0).map(|c| c.affects),
+            Ok(Affects::Modes)
+        );
         assert_eq!(p.modes.gcs_action, FailsafeAction::Hold);
     }
 
@@ -471,6 +314,111 @@ mod tests {
         p.set("TACK_PROC4", 1.0).expect("BasicTack last");
         assert_eq!(p.boat.tack.procedures.len(), 4);
         assert!(p.set("TACK_PROC6", 1.0).is_err(), "gap");
+    }
+
+    #[test]
+    fn every_default_is_the_declared_default() {
+        let p = params();
+        for s in Params::specs() {
+            assert_eq!(p.get(s.name), Some(s.default), "{}", s.name);
+        }
+    }
+
+    /// Every parameter's range edges, table-driven from the declaration: each edge is
+    /// accepted (where the rest of the default configuration allows it), just outside refused.
+    #[test]
+    fn every_range_edge() {
+        for s in Params::specs() {
+            let step = match s.kind {
+                ParamKind::Int => 1.0,
+                ParamKind::Float => 1e-3,
+            };
+            for outside in [s.min - step, s.max + step] {
+                let mut p = params();
+                let before = p.clone();
+                let e = p.set(s.name, outside).expect_err(s.name);
+                assert!(e.to_string().starts_with(s.name), "{e}");
+                assert_eq!(p, before, "{} = {outside}", s.name);
+            }
+            // Edges the declaration names or that are free values; the procedure list and the
+            // failsafe action have their own rules below.
+            if procedure_slot(s.name).is_some() || s.name == "FS_GCS_ACTION" {
+                continue;
+            }
+            for edge in [s.min, s.max] {
+                let mut p = params();
+                if s.name == "HELM_BEAT_ANG" {
+                    p.set("HELM_DONE_MAX", 180.0).expect("room above");
+                }
+                let c = p.set(s.name, edge).unwrap_or_else(|e| panic!("{e}"));
+                assert_eq!(c.values, vec![(s.name, edge)]);
+                assert_eq!(p.get(s.name), Some(edge));
+            }
+        }
+    }
+
+    #[test]
+    fn the_rudder_limit_stops_at_the_mechanical_limit() {
+        let mut p = params();
+        assert!(p.set("HELM_RUD_LIM", 40.0).is_ok());
+        let e = p.set("HELM_RUD_LIM", 60.0).expect_err("beyond the servos");
+        assert_eq!(
+            e.to_string(),
+            "HELM_RUD_LIM: must be within [1, 40], got 60"
+        );
+        assert_eq!(p.boat.helm.rudder_limit_deg, 40.0);
+    }
+
+    #[test]
+    fn cross_parameter_rules_are_checked_before_anything_changes() {
+        let cases: &[(&str, f64, &str)] = &[
+            (
+                "FS_GCS_ACTION",
+                7.0,
+                "must be one of 0 none, 4 Hold, 10 Auto",
+            ),
+            ("TACK_PROC2", 1.0, "BasicTack is already procedure 1"),
+            ("TACK_PROC6", 5.0, "fill slot 5 first"),
+            ("HELM_DONE_MAX", 60.0, "HELM_DONE_MAX"),
+        ];
+        for (name, value, why) in cases {
+            let mut p = params();
+            p.set("HELM_BEAT_ANG", 70.0).expect("beating angle");
+            let before = p.clone();
+            let e = p.set(name, *value).expect_err(name).to_string();
+            assert!(e.contains(why) || e.contains("beating"), "{name}: {e}");
+            assert_eq!(p, before, "{name}");
+        }
+    }
+
+    /// TACK_PROC1=0 then TACK_PROC2=1: the slots read back the list the boat sails
+    /// (today's link table read [0, 1, 3, 4] while the boat sailed [TackSheetOut, BasicTack,
+    /// BasicJibe]); a refused TACK_PROC1=1 then leaves TACK_PROC1 as it was, 2.
+    #[test]
+    fn procedure_slots_read_back_the_list_sailed() {
+        let mut p = params();
+        let c = p.set("TACK_PROC1", 0.0).expect("remove the first");
+        assert_eq!(
+            c.values,
+            vec![
+                ("TACK_PROC1", 2.0),
+                ("TACK_PROC2", 3.0),
+                ("TACK_PROC3", 4.0),
+                ("TACK_PROC4", 0.0)
+            ]
+        );
+        let c = p.set("TACK_PROC2", 1.0).expect("BasicTack second");
+        assert_eq!(c.values, vec![("TACK_PROC2", 1.0)]);
+        let slots: Vec<f64> = (1..=PROCEDURE_SLOTS)
+            .map(|n| p.get(&format!("TACK_PROC{n}")).expect("slot"))
+            .collect();
+        assert_eq!(slots, [2.0, 1.0, 4.0, 0.0, 0.0, 0.0]);
+        assert_eq!(
+            p.boat.tack.procedures,
+            ["TackSheetOut", "BasicTack", "BasicJibe"]
+        );
+        assert!(p.set("TACK_PROC1", 1.0).is_err(), "BasicTack is 2nd");
+        assert_eq!(p.get("TACK_PROC1"), Some(2.0));
     }
 
     #[test]

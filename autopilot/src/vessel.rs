@@ -9,7 +9,7 @@ use crate::helm::Helm;
 use crate::modes::VehicleMode;
 use crate::modes::{InControl, ManualDemand, ModeConfig, ModeDecision, ModeInputs, ModeLogic};
 use crate::navigation::mission::Mission;
-use crate::params::{Affects, ParamError, Params, RcMapping};
+use crate::params::{Affects, Change, ParamError, Params, RcMapping};
 use crate::persist::{LoadedStatistics, Notice, NoticeLevel, SelectorStatistics, StatisticsFile};
 use crate::pilot::{Autopilot, PilotOutput};
 use crate::sim::StrategyChoice;
@@ -259,17 +259,23 @@ impl Vessel {
                 CommandOutcome::Accepted
             }
             GroundCommand::SetParam { name, value } => match self.set_param(&name, value) {
-                Ok(()) => CommandOutcome::Accepted,
+                Ok(_) => CommandOutcome::Accepted,
                 Err(e) => CommandOutcome::Refused(e.to_string()),
             },
         }
     }
 
-    /// Sets a parameter and applies it; on refusal nothing changes.
-    pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+    /// Sets a parameter and applies it: checked by its declaration and every rule that ties
+    /// it to the others before anything is applied; on refusal nothing changes. Returns the
+    /// values in force of the parameter and of every other one it changed.
+    ///
+    /// A helm parameter changed during a change of tack abandons the attempt under way
+    /// (`attempt_abandoned`, reason `reconfigured`): the boat finishes the tack under the new
+    /// values, and nothing of that order is recorded by the selector.
+    pub fn set_param(&mut self, name: &str, value: f64) -> Result<Change, ParamError> {
         let before = self.params.clone();
-        let affects = self.params.set(name, value)?;
-        match affects {
+        let change = self.params.set(name, value)?;
+        match change.affects {
             Affects::Modes => self.modes.set_config(self.params.modes),
             Affects::Helm => {
                 if let Err(why) = self.rebuild_pilot() {
@@ -281,7 +287,7 @@ impl Vessel {
                 }
             }
         }
-        Ok(())
+        Ok(change)
     }
 
     /// Gives the autopilot core the changed parameters: a new helm whose selector takes the

@@ -200,7 +200,8 @@ fn a_changed_timeout_parameter_is_passed_to_the_link() {
     use link::{Downlink, Uplink};
     use std::time::Duration;
     let mut rig = Rig::new();
-    let set = |name: &str, value: f32| Uplink::ParamChanged {
+    let set = |name: &str, value: f32| Uplink::ParamSet {
+        request: link::ParamRequest(1),
         index: 0,
         name: name.to_string(),
         value,
@@ -208,10 +209,17 @@ fn a_changed_timeout_parameter_is_passed_to_the_link() {
     let out = handle_uplink(&mut rig.vessel, set("FS_GCS_TIMEOUT", 8.0));
     assert_eq!(
         out,
-        vec![Downlink::Timeouts {
-            rc_override: Duration::from_secs(1),
-            gcs: Duration::from_secs(8),
-        }]
+        vec![
+            Downlink::ParamAnswer {
+                request: link::ParamRequest(1),
+                values: vec![("FS_GCS_TIMEOUT".into(), 8.0)],
+                refused: None,
+            },
+            Downlink::Timeouts {
+                rc_override: Duration::from_secs(1),
+                gcs: Duration::from_secs(8),
+            }
+        ]
     );
     // Another parameter: nothing for the link's timeouts.
     let out = handle_uplink(&mut rig.vessel, set("FS_GCS_ACTION", 0.0));
@@ -368,4 +376,68 @@ fn statistics_of_other_strategies_survive_learning_and_a_reset() {
     let paper = reset.strategy("paper").expect("paper");
     assert_eq!(paper.attempts(), 0);
     assert!(paper.procedures.iter().all(|p| p.name != "Retired"));
+}
+
+/// A helm parameter changed from the ground during a change of tack: main rebuilt the helm,
+/// which started the order again with no abandoned event, and the selector learned the time
+/// from the change (10.9 s for 13.7 s sailed). Now the attempt under way is abandoned
+/// (reason `reconfigured`), the boat finishes the tack under the new values, and nothing of
+/// that order is recorded.
+#[test]
+fn a_parameter_changed_during_a_tack_abandons_the_attempt_and_records_nothing() {
+    use autopilot::helm::{AbandonReason, HelmEvent};
+    let mut rig = Rig::new();
+    let mut steps = 0;
+    while !matches!(rig.vessel.helm().state(), HelmState::Manoeuvring { .. }) {
+        rig.step();
+        steps += 1;
+        assert!(steps < 20_000, "no change of tack in 2000 s");
+    }
+    rig.run(0.5);
+    assert!(matches!(
+        rig.vessel.helm().state(),
+        HelmState::Manoeuvring { .. }
+    ));
+    let before = attempts(&rig.vessel);
+    let procedure = rig.vessel.helm().current_procedure();
+    rig.vessel.set_param("HELM_KP", 0.6).expect("accepted");
+    assert_eq!(rig.vessel.params().boat.helm.pid.kp, 0.6);
+    let mut events = Vec::new();
+    for _ in 0..1200 {
+        events.extend(rig.step().pilot.helm_events);
+        if events
+            .iter()
+            .any(|e| matches!(e, HelmEvent::TackCompleted { .. }))
+        {
+            break;
+        }
+    }
+    assert!(
+        matches!(events.first(), Some(HelmEvent::AttemptAbandoned {
+            reason: AbandonReason::Reconfigured,
+            procedure: p,
+            ..
+        }) if Some(*p) == procedure),
+        "{events:?}"
+    );
+    assert!(
+        events
+            .iter()
+            .any(|e| matches!(e, HelmEvent::TackCompleted { .. })),
+        "the tack is finished: {events:?}"
+    );
+    assert!(
+        !events.iter().any(|e| matches!(
+            e,
+            HelmEvent::AttemptStarted { .. }
+                | HelmEvent::AttemptSucceeded { .. }
+                | HelmEvent::AttemptFailed { .. }
+        )),
+        "neither restarted nor recorded: {events:?}"
+    );
+    assert_eq!(
+        attempts(&rig.vessel),
+        before,
+        "nothing learned of that order"
+    );
 }

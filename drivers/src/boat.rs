@@ -148,7 +148,7 @@ impl Default for Commands {
 }
 
 /// The largest rudder angle, deg, either way.
-pub const RUDDER_LIMIT_DEG: f64 = 40.0;
+pub const RUDDER_LIMIT_DEG: f64 = contract::params::RUDDER_MECHANICAL_LIMIT_DEG;
 
 impl Commands {
     /// The command made safe for the servos: finite, rudder within +-40 deg, sheet in `[0, 1]`.

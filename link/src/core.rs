@@ -25,7 +25,7 @@ use crate::budget::{Budget, BudgetRate};
 use crate::dialect::{CommandAck, CommandResult, DecodeError, Message, TackEvent};
 use crate::frame::{Frame, Header, encode_v2};
 use crate::gcs::{DEFAULT_GCS_TIMEOUT, GcsEvent, GcsTracker};
-use crate::params::{ParamError, ParamTable};
+use crate::params::{ParamError, ParamRequest, ParamTable};
 use crate::parser::{FrameError, FrameParser};
 use crate::peers::{Dest, MAX_PEERS, PeerTable, Route};
 use crate::rc::{RcChannels, RcOverrideState};
@@ -74,6 +74,18 @@ pub enum Downlink {
         target: AckTarget,
         /// The result.
         result: CommandResult,
+    },
+    /// The owner's answer to an [`Uplink::ParamSet`]: the values in force after it, the
+    /// parameter asked for first (the new value, or the old one when `refused`), then any other
+    /// the change moved. The first goes to the asker as its one PARAM_VALUE (followed by a
+    /// STATUSTEXT saying why when refused), the others to everyone.
+    ParamAnswer {
+        /// The request answered.
+        request: ParamRequest,
+        /// Name and value in force of each parameter, the one asked for first.
+        values: Vec<(String, f32)>,
+        /// Why the value was refused (None: accepted).
+        refused: Option<String>,
     },
     /// The owner changed a parameter itself: update the table and tell the ground.
     ParamUpdate {
@@ -171,6 +183,9 @@ pub struct LinkCore {
     budgets: Vec<(Route, Budget)>,
     strangers: Budget,
     pending_acks: VecDeque<(AckTarget, Route)>,
+    /// PARAM_SETs forwarded to the owner and who asked (the last [`PENDING_ACKS`]).
+    pending_params: VecDeque<(ParamRequest, Dest)>,
+    param_requests: u32,
     recent_acks: VecDeque<(AckTarget, Route)>,
     rc: RcOverrideState,
     gcs: GcsTracker,
@@ -208,6 +223,8 @@ impl LinkCore {
             budgets: Vec::new(),
             strangers: Budget::new(answer_budget),
             pending_acks: VecDeque::new(),
+            pending_params: VecDeque::new(),
+            param_requests: 0,
             recent_acks: VecDeque::new(),
             rc: RcOverrideState::new(config.rc_channels, config.rc_timeout),
             gcs: GcsTracker::new(config.gcs_timeout),
@@ -555,11 +572,19 @@ impl LinkCore {
         route
     }
 
+    /// A PARAM_SET: refused at once (one PARAM_VALUE with the old value, and why) when the
+    /// table refuses it by itself, otherwise forwarded to the owner, who answers.
     fn param_set(&mut self, now: Now, to: Dest, name: &str, value: f32) {
-        match self.params.set(name, value) {
+        match self.params.check(name, value) {
             Ok(index) => {
-                self.send_param(now, to, index);
-                self.uplink.push(Uplink::ParamChanged {
+                self.param_requests = self.param_requests.wrapping_add(1);
+                let request = ParamRequest(self.param_requests);
+                if self.pending_params.len() >= PENDING_ACKS {
+                    self.pending_params.pop_front();
+                }
+                self.pending_params.push_back((request, to));
+                self.uplink.push(Uplink::ParamSet {
+                    request,
                     index: index as u16,
                     name: name.to_owned(),
                     value,
@@ -574,6 +599,37 @@ impl LinkCore {
                 }
                 self.status(now, to, Severity::Warning, &e.to_string());
             }
+        }
+    }
+
+    /// The owner's answer to a PARAM_SET: the values in force stored, the first sent to the
+    /// asker (to everyone when the request is no longer remembered), the others to everyone.
+    fn param_answer(
+        &mut self,
+        now: Now,
+        request: ParamRequest,
+        values: Vec<(String, f32)>,
+        refused: Option<String>,
+    ) {
+        let asker = match self.pending_params.iter().position(|(r, _)| *r == request) {
+            Some(i) => self.pending_params.remove(i).map(|(_, to)| to),
+            None => {
+                self.stats.answers_unrouted += 1;
+                None
+            }
+        };
+        for (n, (name, value)) in values.into_iter().enumerate() {
+            let to = match (n, asker) {
+                (0, Some(to)) => to,
+                _ => Dest::All,
+            };
+            match self.params.set(&name, value) {
+                Ok(i) => self.send_param(now, to, i),
+                Err(e) => self.status(now, to, Severity::Error, &e.to_string()),
+            }
+        }
+        if let Some(why) = refused {
+            self.status(now, asker.unwrap_or(Dest::All), Severity::Warning, &why);
         }
     }
 
@@ -662,6 +718,11 @@ impl LinkCore {
                     self.send_ack(now, Dest::To(route), target, result);
                 }
             }
+            Downlink::ParamAnswer {
+                request,
+                values,
+                refused,
+            } => self.param_answer(now, request, values, refused),
             Downlink::ParamUpdate { name, value } => match self.params.set(&name, value) {
                 Ok(i) => self.send_param(now, Dest::All, i),
                 Err(e) => self.status(now, Dest::All, Severity::Error, &e.to_string()),

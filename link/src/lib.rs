@@ -59,7 +59,7 @@ pub use core::{Downlink, LinkConfig, LinkCore, Now};
 pub use dialect::{CommandResult, Message, windward};
 pub use frame::{Frame, Header};
 pub use gcs::{GcsEvent, GcsTracker};
-pub use params::{ParamDef, ParamError, ParamTable, ParamType};
+pub use params::{ParamDef, ParamError, ParamRequest, ParamTable, ParamType};
 pub use parser::{FrameError, FrameParser};
 pub use peers::{Dest, PeerTable, Route};
 pub use rc::{RcChannels, RcOverride, RcOverrideState};

@@ -1,10 +1,17 @@
 //! The parameter table and its protocol rules.
 //!
 //! The owner (the autopilot) builds a [`ParamTable`] of its parameters (names of at most 16
-//! characters, values as `f32`, a MAVLink type, a range and an optional validator) and hands it
-//! to the link. The link answers PARAM_REQUEST_LIST / PARAM_REQUEST_READ itself, validates
-//! PARAM_SET with [`ParamTable::set`], always answers PARAM_VALUE (the old value when refused),
-//! and forwards an accepted change as `Uplink::ParamChanged`; the control loop never waits.
+//! characters, values as `f32`, a MAVLink type, a range and an optional validator) from their
+//! one declaration (`contract::params`) and hands it to the link. The link answers
+//! PARAM_REQUEST_LIST / PARAM_REQUEST_READ itself.
+//!
+//! A PARAM_SET gets exactly one PARAM_VALUE, with the value in force after it. One the table
+//! refuses by itself ([`ParamTable::check`]: type, range, validator) is answered at once with
+//! the old value and a STATUSTEXT saying why. Any other goes to the owner as
+//! `Uplink::ParamSet` with a [`ParamRequest`], and nothing is stored yet: the owner checks the
+//! rules that tie parameters together and answers `Downlink::ParamAnswer` with the values in
+//! force (the new value, or the old one and why), which the link stores and sends to the
+//! asker. The control loop never waits.
 
 use std::fmt;
 use std::sync::Arc;
@@ -194,6 +201,10 @@ pub enum ParamError {
     },
 }
 
+/// A PARAM_SET forwarded to the owner, awaiting its answer: the link remembers who asked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct ParamRequest(pub u32);
+
 /// The parameters, in a fixed order (the PARAM_VALUE index).
 #[derive(Debug, Clone, Default)]
 pub struct ParamTable {
@@ -248,6 +259,16 @@ impl ParamTable {
     /// Every parameter, in index order.
     pub fn iter(&self) -> impl Iterator<Item = &ParamDef> {
         self.params.iter()
+    }
+
+    /// Checks a candidate value as [`ParamTable::set`] would, storing nothing; returns the
+    /// parameter's index.
+    pub fn check(&self, name: &str, value: f32) -> Result<usize, ParamError> {
+        let index = self
+            .index_of(name)
+            .ok_or_else(|| ParamError::Unknown(name.into()))?;
+        self.params[index].validate(value)?;
+        Ok(index)
     }
 
     /// Sets a parameter after validation; returns its index. On error the old value stays.
@@ -313,6 +334,13 @@ mod tests {
             Err(ParamError::NotFinite { .. })
         ));
         assert_eq!(t.by_name("SEL_TIMEOUT").map(ParamDef::value), Some(20.0));
+        assert_eq!(t.check("SEL_TIMEOUT", 25.0), Ok(0));
+        assert!(t.check("SEL_TIMEOUT", 500.0).is_err());
+        assert_eq!(
+            t.by_name("SEL_TIMEOUT").map(ParamDef::value),
+            Some(20.0),
+            "check stores nothing"
+        );
         assert!(matches!(
             t.set("RC_RUDDER_CH", 2.5),
             Err(ParamError::NotInteger { .. })

@@ -8,7 +8,7 @@
 //! | MAV_CMD_MISSION_START (300), param1 = 0 | [`Command::RestartMission`] |
 //! | MAV_CMD_MISSION_START param1 = n > 0, MAV_CMD_DO_SET_MISSION_CURRENT (224) param1 = n, MISSION_SET_CURRENT | [`Command::JumpToTask`] |
 //! | MAV_CMD_WINDWARD_RESET_SELECTOR (44101) | [`Command::ResetSelector`] |
-//! | PARAM_SET accepted by the table | [`Uplink::ParamChanged`] (the link answers PARAM_* itself) |
+//! | PARAM_SET within the table's type and range | [`Uplink::ParamSet`], answered by the owner's `Downlink::ParamAnswer` |
 //! | HEARTBEAT of a MAV_TYPE_GCS | [`Uplink::GcsHeartbeat`], [`Uplink::GcsConnected`], later [`Uplink::GcsLost`] |
 //!
 //! Commands carry an [`AckTarget`]: the owner answers with `Downlink::CommandAck` once it has
@@ -19,6 +19,7 @@ use crate::dialect::command::{
     MAV_CMD_DO_SET_MISSION_CURRENT, MAV_CMD_DO_SET_MODE, MAV_CMD_MISSION_START,
     MAV_CMD_WINDWARD_RESET_SELECTOR, MAV_CMD_WINDWARD_TACK_NOW,
 };
+use crate::params::ParamRequest;
 use crate::rc::RcOverride;
 use crate::telemetry::RoverMode;
 
@@ -66,13 +67,16 @@ pub enum Uplink {
     RcOverrideExpired,
     /// A command.
     Command(CommandRequest),
-    /// A parameter was set by a ground station (already validated and stored in the table).
-    ParamChanged {
+    /// A ground station asks to set a parameter (within the table's type and range; not
+    /// stored yet): the owner decides and answers `Downlink::ParamAnswer` with `request`.
+    ParamSet {
+        /// Whom the answer goes to.
+        request: ParamRequest,
         /// Its index.
         index: u16,
         /// Its name.
         name: String,
-        /// Its new value.
+        /// The value asked for.
         value: f32,
     },
     /// A ground station's heartbeat.

@@ -127,26 +127,112 @@ fn param_list_read_set() {
     feed(&mut c, at(20), read(9, ""));
     assert!(sent(&mut c).is_empty(), "no such index: no answer");
 
+    // Within the table's range: nothing stored nor answered yet, the owner decides.
     feed(&mut c, at(30), param_set("SEL_TIMEOUT", 20.0));
-    assert_eq!(
-        param_values(&sent(&mut c)),
-        vec![("SEL_TIMEOUT".into(), 20.0, 0, 3)]
-    );
-    assert_eq!(
-        c.take_uplink(),
-        vec![Uplink::ParamChanged {
+    assert!(param_values(&sent(&mut c)).is_empty(), "the owner answers");
+    let up = c.take_uplink();
+    let [
+        Uplink::ParamSet {
+            request,
             index: 0,
-            name: "SEL_TIMEOUT".into(),
-            value: 20.0
-        }]
+            name,
+            value,
+        },
+    ] = up.as_slice()
+    else {
+        panic!("{up:?}")
+    };
+    assert_eq!((name.as_str(), *value), ("SEL_TIMEOUT", 20.0));
+    c.downlink(
+        at(35),
+        Downlink::ParamAnswer {
+            request: *request,
+            values: vec![("SEL_TIMEOUT".into(), 20.0)],
+            refused: None,
+        },
+    );
+    let out = sent(&mut c);
+    assert_eq!(param_values(&out), vec![("SEL_TIMEOUT".into(), 20.0, 0, 3)]);
+    assert!(!out.iter().any(|m| m.name() == "STATUSTEXT"));
+    assert_eq!(
+        c.params().by_name("SEL_TIMEOUT").map(|p| p.value()),
+        Some(20.0)
     );
 
-    // Refused: the old value comes back, with a STATUSTEXT saying why; nothing goes up.
+    // Refused by the table itself: the old value comes back at once, with a STATUSTEXT
+    // saying why; nothing goes up.
     feed(&mut c, at(40), param_set("SEL_TIMEOUT", 500.0));
     let out = sent(&mut c);
     assert_eq!(param_values(&out), vec![("SEL_TIMEOUT".into(), 20.0, 0, 3)]);
     assert!(out.iter().any(|m| m.name() == "STATUSTEXT"));
     assert!(c.take_uplink().is_empty());
+}
+
+/// A PARAM_SET the owner refuses by a rule the table cannot see is answered by exactly one
+/// PARAM_VALUE, with the old value, and a STATUSTEXT saying why (main echoed the new value
+/// first, as if accepted, then the old one).
+#[test]
+fn a_param_set_the_owner_refuses_has_one_answer_the_old_value() {
+    let mut c = core();
+    feed(&mut c, at(0), param_set("HDG_KP", 7.0));
+    let out = sent(&mut c);
+    assert!(param_values(&out).is_empty(), "{:?}", param_values(&out));
+    let up = c.take_uplink();
+    let [Uplink::ParamSet { request, .. }] = up.as_slice() else {
+        panic!("{up:?}")
+    };
+    c.downlink(
+        at(10),
+        Downlink::ParamAnswer {
+            request: *request,
+            values: vec![("HDG_KP".into(), 0.5)],
+            refused: Some("HDG_KP: too lively".into()),
+        },
+    );
+    let out = sent(&mut c);
+    assert_eq!(param_values(&out), vec![("HDG_KP".into(), 0.5, 2, 3)]);
+    let texts: Vec<String> = out
+        .iter()
+        .filter_map(|m| match m {
+            Message::Common(m) => match m.as_ref() {
+                MavMessage::STATUSTEXT(t) => Some(t.text.to_str().unwrap_or_default().to_owned()),
+                _ => None,
+            },
+            _ => None,
+        })
+        .collect();
+    assert_eq!(texts, ["HDG_KP: too lively"]);
+    assert_eq!(c.params().by_name("HDG_KP").map(|p| p.value()), Some(0.5));
+}
+
+/// The other values an accepted change moved go to everyone, after the asker's answer.
+#[test]
+fn values_moved_by_a_change_are_stored_and_sent() {
+    let mut c = core();
+    feed(&mut c, at(0), param_set("SEL_TIMEOUT", 40.0));
+    let up = c.take_uplink();
+    let [Uplink::ParamSet { request, .. }] = up.as_slice() else {
+        panic!("{up:?}")
+    };
+    c.downlink(
+        at(10),
+        Downlink::ParamAnswer {
+            request: *request,
+            values: vec![("SEL_TIMEOUT".into(), 40.0), ("SEL_EXPLORE".into(), 0.5)],
+            refused: None,
+        },
+    );
+    assert_eq!(
+        param_values(&sent(&mut c)),
+        vec![
+            ("SEL_TIMEOUT".into(), 40.0, 0, 3),
+            ("SEL_EXPLORE".into(), 0.5, 1, 3)
+        ]
+    );
+    assert_eq!(
+        c.params().by_name("SEL_EXPLORE").map(|p| p.value()),
+        Some(0.5)
+    );
 }
 
 fn rc(ch1: u16, ch3: u16) -> Message {

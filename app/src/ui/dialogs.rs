@@ -81,12 +81,17 @@ impl Widget for ParamsDialog<'_> {
         let block = dialog(&title);
         let inner = block.inner(r);
         block.render(r, buf);
-        let [list, edit, hint] = Layout::vertical([
+        let [list, about, edit, hint] = Layout::vertical([
             Constraint::Min(3),
+            Constraint::Length(1),
             Constraint::Length(1),
             Constraint::Length(1),
         ])
         .areas(inner);
+        // What the selected parameter is, from its declaration.
+        if let Some(text) = p.entries.get(p.selected).and_then(|e| e.about()) {
+            Paragraph::new(Span::styled(format!(" {text}"), theme::LABEL)).render(about, buf);
+        }
         if p.entries.is_empty() {
             Paragraph::new(Span::styled(
                 " waiting for PARAM_VALUE (r asks again)",

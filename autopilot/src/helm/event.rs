@@ -11,6 +11,9 @@ pub enum AbandonReason {
     NewOrder,
     /// A human took control.
     Manual,
+    /// The helm's parameters changed during the attempt: the boat finishes the change of tack
+    /// under the new values, and nothing of that order is recorded.
+    Reconfigured,
 }
 
 /// One event of the helm, stamped with the step's time.

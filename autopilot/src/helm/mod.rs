@@ -128,6 +128,9 @@ struct Manoeuvre {
     order_started: f64,
     attempts: u32,
     attempt: Attempt,
+    /// Whether the selector records its attempts: false for an order taken over from a helm
+    /// whose parameters changed ([`Helm::take_over`]).
+    recorded: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -159,6 +162,10 @@ pub struct Helm {
     phase: Phase,
     steer_source: SteerSource,
     vmg: Option<(f64, f64)>,
+    /// The time of the last step.
+    time: f64,
+    /// Events to report at the next step (an attempt abandoned by [`Helm::take_over`]).
+    pending: Vec<HelmEvent>,
 }
 
 /// A configuration that names a procedure no build knows (validation prevents it).
@@ -198,7 +205,50 @@ impl Helm {
             phase: Phase::Off,
             steer_source: SteerSource::None,
             vmg: None,
+            time: 0.0,
+            pending: Vec::new(),
         })
+    }
+
+    /// Takes over from the helm this one replaces because the parameters changed. A change of
+    /// tack under way is not restarted: its attempt is abandoned (an `attempt_abandoned` event,
+    /// reason `reconfigured`, reported at the next step) and the boat finishes the manoeuvre
+    /// under the new values with the same procedure when it is still in the list (the first
+    /// otherwise), falling back in list order on a timeout; nothing of that order is recorded,
+    /// so the selector never learns a time measured from the change instead of the start.
+    /// Otherwise the helm goes on holding or on the new tack as the previous one was.
+    pub fn take_over(&mut self, previous: &Helm) {
+        self.time = previous.time;
+        self.vmg = previous.vmg;
+        self.pending = previous.pending.clone();
+        self.phase = match previous.phase {
+            Phase::Manoeuvring(m) if !self.procedures.is_empty() => {
+                let name = previous.procedures[m.attempt.procedure].name();
+                self.pending.push(HelmEvent::AttemptAbandoned {
+                    time: previous.time,
+                    procedure: name,
+                    index: m.attempt.procedure,
+                    elapsed: previous.time - m.attempt.started,
+                    reason: AbandonReason::Reconfigured,
+                });
+                let procedure = self
+                    .procedures
+                    .iter()
+                    .position(|p| p.name() == name)
+                    .unwrap_or(0);
+                self.procedures[procedure].begin(m.to);
+                Phase::Manoeuvring(Manoeuvre {
+                    attempt: Attempt {
+                        procedure,
+                        ..m.attempt
+                    },
+                    recorded: false,
+                    ..m
+                })
+            }
+            Phase::Manoeuvring(_) => Phase::Holding,
+            other => other,
+        };
     }
 
     /// The selection strategy, for telemetry.
@@ -246,7 +296,10 @@ impl Helm {
 
     /// One control step.
     pub fn step(&mut self, input: &HelmInput, rng: &mut dyn UnitRandom) -> HelmOutput {
-        let mut events = Vec::new();
+        let mut events = std::mem::take(&mut self.pending);
+        if input.time.is_finite() {
+            self.time = input.time;
+        }
         if input.mode == Mode::Manual {
             self.abandon(input.time, AbandonReason::Manual, &mut events);
             self.phase = Phase::Off;
@@ -311,6 +364,7 @@ impl Helm {
                             started: input.time,
                             progress: self.progress(input),
                         },
+                        recorded: true,
                     };
                     self.phase = Phase::Manoeuvring(m);
                     self.start_attempt(input.time, first, events);
@@ -324,18 +378,24 @@ impl Helm {
                 .progress
                 .step(input.time, input.heading, input.speed);
             self.phase = Phase::Manoeuvring(m);
-            let verdict = self.selector.observe(&manoeuvre_state(input, elapsed, to));
+            let verdict = if m.recorded {
+                self.selector.observe(&manoeuvre_state(input, elapsed, to))
+            } else {
+                Verdict::Continue
+            };
             let timeout = self.selector.timeout();
             if self.window.is_complete(input.apparent_wind_angle, to) && elapsed <= timeout {
-                self.selector
-                    .record_distance_lost(m.attempt.progress.lost());
-                self.selector.record_success(elapsed);
-                events.push(HelmEvent::AttemptSucceeded {
-                    time: input.time,
-                    procedure: self.procedures[m.attempt.procedure].name(),
-                    index: m.attempt.procedure,
-                    duration: elapsed,
-                });
+                if m.recorded {
+                    self.selector
+                        .record_distance_lost(m.attempt.progress.lost());
+                    self.selector.record_success(elapsed);
+                    events.push(HelmEvent::AttemptSucceeded {
+                        time: input.time,
+                        procedure: self.procedures[m.attempt.procedure].name(),
+                        index: m.attempt.procedure,
+                        duration: elapsed,
+                    });
+                }
                 events.push(HelmEvent::TackCompleted {
                     time: input.time,
                     to,
@@ -344,17 +404,32 @@ impl Helm {
                 });
                 self.phase = Phase::OnTack(to);
             } else if elapsed >= timeout || verdict == Verdict::GiveUp {
-                self.selector
-                    .record_distance_lost(m.attempt.progress.lost());
-                let (next, recorded) = self.selector.record_failure();
-                events.push(HelmEvent::AttemptFailed {
-                    time: input.time,
-                    procedure: self.procedures[m.attempt.procedure].name(),
-                    index: m.attempt.procedure,
-                    duration: elapsed,
-                    recorded,
-                    in_irons: verdict == Verdict::GiveUp && elapsed < timeout,
-                });
+                let name = self.procedures[m.attempt.procedure].name();
+                let next = if m.recorded {
+                    self.selector
+                        .record_distance_lost(m.attempt.progress.lost());
+                    let (next, recorded) = self.selector.record_failure();
+                    events.push(HelmEvent::AttemptFailed {
+                        time: input.time,
+                        procedure: name,
+                        index: m.attempt.procedure,
+                        duration: elapsed,
+                        recorded,
+                        in_irons: verdict == Verdict::GiveUp && elapsed < timeout,
+                    });
+                    next
+                } else {
+                    // An order taken over from a reconfigured helm: its attempts are not the
+                    // selector's; the next in list order is tried.
+                    events.push(HelmEvent::AttemptAbandoned {
+                        time: input.time,
+                        procedure: name,
+                        index: m.attempt.procedure,
+                        elapsed,
+                        reason: AbandonReason::Reconfigured,
+                    });
+                    (m.attempt.procedure + 1) % self.procedures.len()
+                };
                 m.attempt = Attempt {
                     procedure: next,
                     started: input.time,
@@ -422,7 +497,9 @@ impl Helm {
 
     fn abandon(&mut self, time: f64, reason: AbandonReason, events: &mut Vec<HelmEvent>) {
         if let Phase::Manoeuvring(m) = self.phase {
-            self.selector.abandon();
+            if m.recorded {
+                self.selector.abandon();
+            }
             events.push(HelmEvent::AttemptAbandoned {
                 time,
                 procedure: self.procedures[m.attempt.procedure].name(),

@@ -128,7 +128,8 @@ impl Autopilot {
         mission: &Mission,
         strategy: Box<dyn SelectionStrategy>,
     ) -> Result<(), String> {
-        let helm = Helm::with_selector(config, strategy).map_err(|e| e.to_string())?;
+        let mut helm = Helm::with_selector(config, strategy).map_err(|e| e.to_string())?;
+        helm.take_over(&self.helm);
         self.navigator
             .reconfigure(mission, nav_config(config))
             .map_err(|e| e.to_string())?;

@@ -296,38 +296,49 @@ pub fn handle_uplink(vessel: &mut Vessel, u: Uplink) -> Vec<Downlink> {
             let outcome = vessel.command(cmd);
             ack(&req, &outcome)
         }
-        Uplink::ParamChanged { name, value, .. } => {
-            let before = vessel.params().get(&name);
-            let timeouts = link_timeouts(vessel);
-            match vessel.command(GroundCommand::SetParam {
-                name: name.clone(),
-                value: f64::from(value),
-            }) {
-                CommandOutcome::Accepted => {
-                    // The link's RC override expiry and ground-station loss follow the
-                    // parameters too.
-                    let now = link_timeouts(vessel);
-                    if now != timeouts {
-                        vec![now]
-                    } else {
-                        Vec::new()
-                    }
-                }
-                CommandOutcome::Refused(why) => {
-                    // The link stored it already: put the old value back, and say why.
-                    let mut out = vec![Downlink::StatusText {
-                        severity: Severity::Warning,
-                        text: format!("param refused: {why}"),
-                    }];
-                    if let Some(v) = before {
-                        out.push(Downlink::ParamUpdate {
-                            name,
-                            value: v as f32,
-                        });
-                    }
-                    out
-                }
+        Uplink::ParamSet {
+            request,
+            name,
+            value,
+            ..
+        } => param_answer(vessel, request, &name, value),
+    }
+}
+
+/// The one answer to a PARAM_SET: the vessel checks every rule before anything is applied,
+/// and the link is given the values in force (the new one, or the old one and why).
+fn param_answer(
+    vessel: &mut Vessel,
+    request: link::ParamRequest,
+    name: &str,
+    value: f32,
+) -> Vec<Downlink> {
+    let timeouts = link_timeouts(vessel);
+    match vessel.set_param(name, f64::from(value)) {
+        Ok(change) => {
+            let mut out = vec![Downlink::ParamAnswer {
+                request,
+                values: change
+                    .values
+                    .iter()
+                    .map(|(n, v)| ((*n).to_string(), *v as f32))
+                    .collect(),
+                refused: None,
+            }];
+            // The link's RC override expiry and ground-station loss follow the parameters too.
+            let now = link_timeouts(vessel);
+            if now != timeouts {
+                out.push(now);
             }
+            out
+        }
+        Err(e) => {
+            let old = vessel.params().get(name).unwrap_or(f64::from(value));
+            vec![Downlink::ParamAnswer {
+                request,
+                values: vec![(name.to_string(), old as f32)],
+                refused: Some(format!("param refused: {e}")),
+            }]
         }
     }
 }

@@ -113,14 +113,9 @@ impl Default for ProcedureParams {
     }
 }
 
-/// The names of every procedure [`build`] knows.
-pub const NAMES: &[&str] = &[
-    BasicTack::NAME,
-    TackSheetOut::NAME,
-    TackIncreaseAngleToWind::NAME,
-    BasicJibe::NAME,
-    InIronsRecovery::NAME,
-];
+/// The names of every procedure [`build`] knows, in the order the contract numbers them
+/// (`TACK_PROCn` = position + 1; the test below builds each one).
+pub const NAMES: &[&str] = contract::params::PROCEDURES;
 
 /// The paper's four procedures, the default list in their initial order.
 pub const PAPER_NAMES: &[&str] = &[
