@@ -9,7 +9,8 @@
 //! - [`address`]: `udpin:` / `udpout:` / `serial:` addresses;
 //! - [`telemetry`]: what the boat reports, and the encoder to messages at configured rates;
 //! - [`uplink`]: commands decoded from the ground (RC override, modes, tack, mission, params);
-//! - [`params`]: the parameter table and protocol;
+//! - [`params`]: the parameter table and protocol (one PARAM_VALUE per PARAM_SET, the owner
+//!   deciding what passes the table's own type and range check);
 //! - [`gcs`] and [`rc`]: ground-station heartbeat tracking and RC override expiry (sans-IO);
 //! - [`peers`] and [`budget`]: who earns telemetry (a valid, signed when signing is on, frame)
 //!   and how many answers a sender may cause;
