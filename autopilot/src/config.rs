@@ -344,11 +344,12 @@ pub const MAX_MEMORY_ORDERS: u32 = 10_000;
 
 /// Every numeric key of the boat configuration with its value and its range, in file order.
 ///
-/// The ranges are those that make sense on a 1 m yacht: what the parameter protocol lets a
-/// ground station set where it has the parameter (`HELM_*`, `TACK_TIMEOUT`, `TIA_*`), and
-/// elsewhere the span from "does nothing" to "never happens" (a 600 s attempt timeout, a luff
+/// The ranges are those that make sense on a 1 m yacht: where a ground station has the
+/// parameter (`HELM_*`, `TACK_TIMEOUT`, `TIA_*`), its declared range (`contract::params`; the
+/// beating angle keeps the navigation's close-hauled range, which contains it), and elsewhere the span from "does nothing" to "never happens" (a 600 s attempt timeout, a luff
 /// of a minute, 100 seconds per metre of distance lost).
 pub fn numeric_rules(c: &BoatConfig) -> Vec<(&'static str, f64, Bounds)> {
+    use contract::params as P;
     let (h, t) = (&c.helm, &c.tack);
     let (ia, ag, ad, ir) = (
         &t.increase_angle_to_wind,
@@ -366,8 +367,8 @@ pub fn numeric_rules(c: &BoatConfig) -> Vec<(&'static str, f64, Bounds)> {
         (
             "helm.rudder_limit_deg",
             h.rudder_limit_deg,
-            // Beyond the rudder's mechanical limit the servos clamp it: refused, not ignored.
-            Bounds::closed(1.0, contract::params::RUDDER_MECHANICAL_LIMIT_DEG),
+            // Up to the rudder's mechanical limit, where the servos clamp it.
+            P::HELM_RUD_LIM.bounds(),
         ),
         // The navigation sails close hauled at this angle too: its range.
         (
@@ -378,32 +379,32 @@ pub fn numeric_rules(c: &BoatConfig) -> Vec<(&'static str, f64, Bounds)> {
         (
             "helm.completion_max_deg",
             h.completion_max_deg,
-            Bounds::closed(60.0, 180.0),
+            P::HELM_DONE_MAX.bounds(),
         ),
-        ("helm.pid.kp", h.pid.kp, Bounds::closed(0.0, 10.0)),
-        ("helm.pid.ki", h.pid.ki, Bounds::closed(0.0, 10.0)),
-        ("helm.pid.kd", h.pid.kd, Bounds::closed(0.0, 10.0)),
+        ("helm.pid.kp", h.pid.kp, P::HELM_KP.bounds()),
+        ("helm.pid.ki", h.pid.ki, P::HELM_KI.bounds()),
+        ("helm.pid.kd", h.pid.kd, P::HELM_KD.bounds()),
         (
             "helm.pid.integral_limit_deg",
             h.pid.integral_limit_deg,
-            Bounds::closed(0.0, 90.0),
+            P::HELM_I_LIM.bounds(),
         ),
         (
             "sail.sheet_out_offset",
             c.sail.sheet_out_offset,
-            Bounds::closed(-1.0, 1.0),
+            P::SAIL_OUT_OFS.bounds(),
         ),
-        ("tack.timeout_s", t.timeout_s, timeout),
-        ("tack.exploration", t.exploration, Bounds::closed(0.0, 1.0)),
+        ("tack.timeout_s", t.timeout_s, P::TACK_TIMEOUT.bounds()),
+        ("tack.exploration", t.exploration, P::TACK_EXPLORE.bounds()),
         (
             "tack.increase_angle_to_wind.angle_deg",
             ia.angle_deg,
-            Bounds::closed(1.0, 179.0),
+            P::TIA_ANGLE.bounds(),
         ),
         (
             "tack.increase_angle_to_wind.duration_s",
             ia.duration_s,
-            short,
+            P::TIA_DURATION.bounds(),
         ),
         ("tack.aging.recency", ag.recency, fraction),
         ("tack.aging.timeout_factor", ag.timeout_factor, factor),

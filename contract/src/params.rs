@@ -82,6 +82,12 @@ pub struct ParamSpec {
 }
 
 impl ParamSpec {
+    /// Its range, `[min, max]`, as the boat configuration's rules take it (the TOML key a
+    /// parameter sets has the parameter's range).
+    pub const fn bounds(&self) -> sailing::Bounds {
+        sailing::Bounds::closed(self.min, self.max)
+    }
+
     /// The named values, in increasing order (empty when there are none).
     pub fn named_values(&self) -> Vec<(i32, &'static str)> {
         match self.values {
@@ -165,132 +171,199 @@ const fn procedure(name: &'static str, default: f64, description: &'static str) 
     }
 }
 
+/// `HELM_RUD_LIM`.
+pub const HELM_RUD_LIM: ParamSpec = float(
+    "HELM_RUD_LIM",
+    1.0,
+    RUDDER_MECHANICAL_LIMIT_DEG,
+    "deg",
+    40.0,
+    "rudder limit of the helm, up to the rudder's mechanical limit",
+);
+
+/// `HELM_BEAT_ANG`.
+pub const HELM_BEAT_ANG: ParamSpec = float(
+    "HELM_BEAT_ANG",
+    21.0,
+    80.0,
+    "deg",
+    50.0,
+    "beating angle: close hauled, and the completion window's lower bound",
+);
+
+/// `HELM_DONE_MAX`.
+pub const HELM_DONE_MAX: ParamSpec = float(
+    "HELM_DONE_MAX",
+    60.0,
+    180.0,
+    "deg",
+    120.0,
+    "completion window's upper bound, above HELM_BEAT_ANG",
+);
+
+/// `HELM_KP`.
+pub const HELM_KP: ParamSpec = float(
+    "HELM_KP",
+    0.0,
+    10.0,
+    "",
+    0.5,
+    "heading PID proportional gain",
+);
+
+/// `HELM_KI`.
+pub const HELM_KI: ParamSpec = float("HELM_KI", 0.0, 10.0, "", 0.0, "heading PID integral gain");
+
+/// `HELM_KD`.
+pub const HELM_KD: ParamSpec = float("HELM_KD", 0.0, 10.0, "", 0.1, "heading PID derivative gain");
+
+/// `HELM_I_LIM`.
+pub const HELM_I_LIM: ParamSpec = float(
+    "HELM_I_LIM",
+    0.0,
+    90.0,
+    "deg",
+    40.0,
+    "heading PID integral limit",
+);
+
+/// `SAIL_OUT_OFS`.
+pub const SAIL_OUT_OFS: ParamSpec = float(
+    "SAIL_OUT_OFS",
+    -1.0,
+    1.0,
+    "",
+    0.2,
+    "sheet eased by the sheet-out procedures",
+);
+
+/// `TACK_TIMEOUT`.
+pub const TACK_TIMEOUT: ParamSpec = float(
+    "TACK_TIMEOUT",
+    1.0,
+    600.0,
+    "s",
+    30.0,
+    "tack attempt timeout",
+);
+
+/// `TACK_EXPLORE`.
+pub const TACK_EXPLORE: ParamSpec = float(
+    "TACK_EXPLORE",
+    0.0,
+    1.0,
+    "",
+    0.3,
+    "the selector's exploration coefficient",
+);
+
+/// `TIA_ANGLE`.
+pub const TIA_ANGLE: ParamSpec = float(
+    "TIA_ANGLE",
+    1.0,
+    179.0,
+    "deg",
+    80.0,
+    "TackIncreaseAngleToWind's apparent wind angle before it tacks",
+);
+
+/// `TIA_DURATION`.
+pub const TIA_DURATION: ParamSpec = float(
+    "TIA_DURATION",
+    0.0,
+    60.0,
+    "s",
+    4.0,
+    "TackIncreaseAngleToWind's time at that angle",
+);
+
+/// `TACK_PROC1`.
+pub const TACK_PROC1: ParamSpec = procedure("TACK_PROC1", 1.0, "1st procedure tried");
+
+/// `TACK_PROC2`.
+pub const TACK_PROC2: ParamSpec =
+    procedure("TACK_PROC2", 2.0, "2nd procedure, numbered as TACK_PROC1");
+
+/// `TACK_PROC3`.
+pub const TACK_PROC3: ParamSpec = procedure("TACK_PROC3", 3.0, "3rd procedure");
+
+/// `TACK_PROC4`.
+pub const TACK_PROC4: ParamSpec = procedure("TACK_PROC4", 4.0, "4th procedure");
+
+/// `TACK_PROC5`.
+pub const TACK_PROC5: ParamSpec = procedure("TACK_PROC5", 0.0, "5th procedure");
+
+/// `TACK_PROC6`.
+pub const TACK_PROC6: ParamSpec = procedure("TACK_PROC6", 0.0, "6th procedure");
+
+/// `FS_GCS_TIMEOUT`.
+pub const FS_GCS_TIMEOUT: ParamSpec = float(
+    "FS_GCS_TIMEOUT",
+    1.0,
+    120.0,
+    "s",
+    5.0,
+    "ground station lost after this long without its heartbeat",
+);
+
+/// `FS_GCS_ACTION`.
+pub const FS_GCS_ACTION: ParamSpec = ParamSpec {
+    name: "FS_GCS_ACTION",
+    kind: ParamKind::Int,
+    min: 0.0,
+    max: 10.0,
+    units: "",
+    default: 10.0,
+    description: "mode taken when the ground station steering is lost",
+    values: Values::Named(FS_GCS_ACTIONS),
+};
+
+/// `FS_GCS_ALL`.
+pub const FS_GCS_ALL: ParamSpec = ParamSpec {
+    name: "FS_GCS_ALL",
+    kind: ParamKind::Int,
+    min: 0.0,
+    max: 1.0,
+    units: "",
+    default: 0.0,
+    description: "ground-station failsafe in every mode, not only Manual",
+    values: Values::Named(NO_YES),
+};
+
+/// `RC_TIMEOUT`.
+pub const RC_TIMEOUT: ParamSpec = float(
+    "RC_TIMEOUT",
+    0.1,
+    10.0,
+    "s",
+    1.0,
+    "an RC override channel expires after this long without a refresh",
+);
+
 /// Every parameter, in index order (the PARAM_VALUE index).
 pub const SPECS: &[ParamSpec] = &[
-    float(
-        "HELM_RUD_LIM",
-        1.0,
-        RUDDER_MECHANICAL_LIMIT_DEG,
-        "deg",
-        40.0,
-        "rudder limit of the helm, up to the rudder's mechanical limit",
-    ),
-    float(
-        "HELM_BEAT_ANG",
-        21.0,
-        80.0,
-        "deg",
-        50.0,
-        "beating angle: close hauled, and the completion window's lower bound",
-    ),
-    float(
-        "HELM_DONE_MAX",
-        60.0,
-        180.0,
-        "deg",
-        120.0,
-        "completion window's upper bound, above HELM_BEAT_ANG",
-    ),
-    float(
-        "HELM_KP",
-        0.0,
-        10.0,
-        "",
-        0.5,
-        "heading PID proportional gain",
-    ),
-    float("HELM_KI", 0.0, 10.0, "", 0.0, "heading PID integral gain"),
-    float("HELM_KD", 0.0, 10.0, "", 0.1, "heading PID derivative gain"),
-    float(
-        "HELM_I_LIM",
-        0.0,
-        90.0,
-        "deg",
-        40.0,
-        "heading PID integral limit",
-    ),
-    float(
-        "SAIL_OUT_OFS",
-        -1.0,
-        1.0,
-        "",
-        0.2,
-        "sheet eased by the sheet-out procedures",
-    ),
-    float(
-        "TACK_TIMEOUT",
-        1.0,
-        600.0,
-        "s",
-        30.0,
-        "tack attempt timeout",
-    ),
-    float(
-        "TACK_EXPLORE",
-        0.0,
-        1.0,
-        "",
-        0.3,
-        "the selector's exploration coefficient",
-    ),
-    float(
-        "TIA_ANGLE",
-        1.0,
-        179.0,
-        "deg",
-        80.0,
-        "TackIncreaseAngleToWind's apparent wind angle before it tacks",
-    ),
-    float(
-        "TIA_DURATION",
-        0.0,
-        60.0,
-        "s",
-        4.0,
-        "TackIncreaseAngleToWind's time at that angle",
-    ),
-    procedure("TACK_PROC1", 1.0, "1st procedure tried"),
-    procedure("TACK_PROC2", 2.0, "2nd procedure, numbered as TACK_PROC1"),
-    procedure("TACK_PROC3", 3.0, "3rd procedure"),
-    procedure("TACK_PROC4", 4.0, "4th procedure"),
-    procedure("TACK_PROC5", 0.0, "5th procedure"),
-    procedure("TACK_PROC6", 0.0, "6th procedure"),
-    float(
-        "FS_GCS_TIMEOUT",
-        1.0,
-        120.0,
-        "s",
-        5.0,
-        "ground station lost after this long without its heartbeat",
-    ),
-    ParamSpec {
-        name: "FS_GCS_ACTION",
-        kind: ParamKind::Int,
-        min: 0.0,
-        max: 10.0,
-        units: "",
-        default: 10.0,
-        description: "mode taken when the ground station steering is lost",
-        values: Values::Named(FS_GCS_ACTIONS),
-    },
-    ParamSpec {
-        name: "FS_GCS_ALL",
-        kind: ParamKind::Int,
-        min: 0.0,
-        max: 1.0,
-        units: "",
-        default: 0.0,
-        description: "ground-station failsafe in every mode, not only Manual",
-        values: Values::Named(NO_YES),
-    },
-    float(
-        "RC_TIMEOUT",
-        0.1,
-        10.0,
-        "s",
-        1.0,
-        "an RC override channel expires after this long without a refresh",
-    ),
+    HELM_RUD_LIM,
+    HELM_BEAT_ANG,
+    HELM_DONE_MAX,
+    HELM_KP,
+    HELM_KI,
+    HELM_KD,
+    HELM_I_LIM,
+    SAIL_OUT_OFS,
+    TACK_TIMEOUT,
+    TACK_EXPLORE,
+    TIA_ANGLE,
+    TIA_DURATION,
+    TACK_PROC1,
+    TACK_PROC2,
+    TACK_PROC3,
+    TACK_PROC4,
+    TACK_PROC5,
+    TACK_PROC6,
+    FS_GCS_TIMEOUT,
+    FS_GCS_ACTION,
+    FS_GCS_ALL,
+    RC_TIMEOUT,
 ];
 
 /// The declaration of a parameter.

@@ -83,12 +83,12 @@ pub fn numeric_rules(c: &RunConfig) -> [(&'static str, f64, Bounds); 3] {
         (
             "modes.gcs_timeout_s",
             c.modes.gcs_timeout_s,
-            Bounds::closed(1.0, 120.0),
+            contract::params::FS_GCS_TIMEOUT.bounds(),
         ),
         (
             "modes.rc_override_timeout_s",
             c.modes.rc_override_timeout_s,
-            Bounds::closed(0.1, 10.0),
+            contract::params::RC_TIMEOUT.bounds(),
         ),
     ]
 }
