@@ -9,7 +9,8 @@
 //! - [`address`]: `udpin:` / `udpout:` / `serial:` addresses;
 //! - [`telemetry`]: what the boat reports, and the encoder to messages at configured rates;
 //! - [`uplink`]: commands decoded from the ground (RC override, modes, tack, mission, params);
-//! - [`params`]: the parameter table and protocol;
+//! - [`params`]: the parameter table and protocol (one PARAM_VALUE per PARAM_SET, the owner
+//!   deciding what passes the table's own type and range check);
 //! - [`gcs`] and [`rc`]: ground-station heartbeat tracking and RC override expiry (sans-IO);
 //! - [`peers`] and [`budget`]: who earns telemetry (a valid, signed when signing is on, frame)
 //!   and how many answers a sender may cause;
@@ -59,7 +60,7 @@ pub use core::{Downlink, LinkConfig, LinkCore, Now};
 pub use dialect::{CommandResult, Message, windward};
 pub use frame::{Frame, Header};
 pub use gcs::{GcsEvent, GcsTracker};
-pub use params::{ParamDef, ParamError, ParamTable, ParamType};
+pub use params::{ParamDef, ParamError, ParamRequest, ParamTable, ParamType};
 pub use parser::{FrameError, FrameParser};
 pub use peers::{Dest, PeerTable, Route};
 pub use rc::{RcChannels, RcOverride, RcOverrideState};

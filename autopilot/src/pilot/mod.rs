@@ -127,7 +127,8 @@ impl Autopilot {
     /// the navigation's new settings, while the task under way, the planning wind, the sensor
     /// health and the random stream go on. Refused without a change when they do not build.
     pub fn reconfigure(&mut self, params: &PilotParams, mission: &Mission) -> Result<(), String> {
-        let helm = Helm::new(&params.helm).map_err(|e| e.to_string())?;
+        let mut helm = Helm::new(&params.helm).map_err(|e| e.to_string())?;
+        helm.take_over(&self.helm);
         self.navigator
             .reconfigure(mission, params.nav)
             .map_err(|e| e.to_string())?;

@@ -50,15 +50,9 @@ pub const CENTROID_CLEARANCE_M: f64 = 2.0;
 
 /// The default detection range of an `obstacle_waypoints` task, metres.
 pub const DEFAULT_DETECT_RANGE_M: f64 = 20.0;
-/// The tack procedures a mission's `[tack] procedures` may name, in the helm's order (the
-/// autopilot checks that its helm builds exactly these).
-pub const PROCEDURE_NAMES: &[&str] = &[
-    "BasicTack",
-    "TackSheetOut",
-    "TackIncreaseAngleToWind",
-    "BasicJibe",
-    "InIronsRecovery",
-];
+/// The tack procedures a mission's `[tack] procedures` may name, in the helm's order: the
+/// procedures of the parameters' declaration ([`crate::params::PROCEDURES`]), one list.
+pub const PROCEDURE_NAMES: &[&str] = crate::params::PROCEDURES;
 
 /// A validated mission.
 #[derive(Debug, Clone, PartialEq)]

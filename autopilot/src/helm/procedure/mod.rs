@@ -120,14 +120,9 @@ impl Default for ProcedureParams {
     }
 }
 
-/// The names of every procedure [`build`] knows.
-pub const NAMES: &[&str] = &[
-    BasicTack::NAME,
-    TackSheetOut::NAME,
-    TackIncreaseAngleToWind::NAME,
-    BasicJibe::NAME,
-    InIronsRecovery::NAME,
-];
+/// The names of every procedure [`build`] knows, in the order the contract numbers them
+/// (`TACK_PROCn` = position + 1; the test below builds each one).
+pub const NAMES: &[&str] = contract::params::PROCEDURES;
 
 /// A procedure [`build`] knows, by its place in [`NAMES`]: a name checked once, where it is
 /// read (the configuration, a `--strategy fixed:NAME` flag), and never parsed again.
