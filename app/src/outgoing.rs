@@ -2,6 +2,7 @@
 
 use std::time::Duration;
 
+use contract::modes::RoverMode;
 use link::dialect::CommandLong;
 use link::dialect::command::{
     MAV_CMD_DO_SET_MISSION_CURRENT, MAV_CMD_DO_SET_MODE, MAV_CMD_MISSION_START,
@@ -9,7 +10,7 @@ use link::dialect::command::{
 };
 use link::frame::{EncodeError, Header, encode_v2};
 use link::signing::Signing;
-use link::{Message, RcChannels, RoverMode};
+use link::{Message, RcChannels};
 use mavlink::dialects::common::{
     HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavParamType, MavState, MavType,
     PARAM_REQUEST_LIST_DATA, PARAM_SET_DATA, RC_CHANNELS_OVERRIDE_DATA,

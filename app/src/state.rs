@@ -5,12 +5,13 @@
 
 use std::time::Duration;
 
+use contract::modes::RoverMode;
 use link::dialect::command::{
     MAV_CMD_DO_SET_MISSION_CURRENT, MAV_CMD_DO_SET_MODE, MAV_CMD_MISSION_START,
     MAV_CMD_WINDWARD_RESET_SELECTOR, MAV_CMD_WINDWARD_TACK_NOW,
 };
 use link::dialect::{CommandResult, Control, HelmState, Procedure, TackEventKind, TaskKind};
-use link::{Frame, Message, RcChannels, RoverMode};
+use link::{Frame, Message, RcChannels};
 use mavlink::dialects::common::{GpsFixType, MavMessage, MavSeverity, MavType};
 use sailing::Tack;
 
@@ -87,18 +88,19 @@ pub enum ModeDisplay {
 }
 
 impl ModeDisplay {
-    /// The text shown.
+    /// The text shown (the modes' names are the contract's, [`RoverMode::name`]).
     pub fn label(&self) -> String {
+        let manual = RoverMode::Manual.name();
         match self {
             Self::NoLink => "NO LINK".into(),
-            Self::Auto => "AUTO".into(),
-            Self::ManualRc => "MANUAL (RC)".into(),
-            Self::ManualConsole => "MANUAL (CONSOLE)".into(),
-            Self::ManualRequested => "MANUAL (CONSOLE) requested".into(),
-            Self::Manual => "MANUAL".into(),
-            Self::AutoRequested => "AUTO requested".into(),
-            Self::Hold => "HOLD".into(),
-            Self::Other(n) => format!("MODE {n}"),
+            Self::Auto => RoverMode::Auto.name(),
+            Self::ManualRc => format!("{manual} (RC)"),
+            Self::ManualConsole => format!("{manual} (CONSOLE)"),
+            Self::ManualRequested => format!("{manual} (CONSOLE) requested"),
+            Self::Manual => manual,
+            Self::AutoRequested => format!("{} requested", RoverMode::Auto.name()),
+            Self::Hold => RoverMode::Hold.name(),
+            Self::Other(n) => RoverMode::from_custom_mode(*n).name(),
         }
     }
 }
@@ -1071,17 +1073,9 @@ impl App {
     }
 }
 
-/// Upper-case name of a Rover mode.
+/// Upper-case name of a Rover mode (the contract's, [`RoverMode::name`]).
 pub fn mode_name(m: RoverMode) -> String {
-    match m {
-        RoverMode::Manual => "MANUAL".into(),
-        RoverMode::Hold => "HOLD".into(),
-        RoverMode::Auto => "AUTO".into(),
-        RoverMode::Loiter => "LOITER".into(),
-        RoverMode::Rtl => "RTL".into(),
-        RoverMode::Guided => "GUIDED".into(),
-        RoverMode::Other(n) => format!("MODE {n}"),
-    }
+    m.name()
 }
 
 fn step(v: u16, d: i8) -> u16 {

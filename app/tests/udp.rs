@@ -77,7 +77,7 @@ async fn console_decodes_the_boat_and_takes_over() {
         );
         let rc = uplink
             .iter()
-            .any(|u| matches!(u, Uplink::RcOverride(o) if o.rudder_us == Some(1500)));
+            .any(|u| matches!(u, Uplink::RcOverride(o) if o.rudder == link::RcField::Pulse(1500)));
         if pressed && manual && rc {
             assert!(session.app.link.frames > 10);
             assert_eq!(session.app.boat.gps.map(|g| g.1), Some(Some(11)));

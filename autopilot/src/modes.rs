@@ -1,59 +1,45 @@
-//! The vehicle's modes and who is in control, with the ground-station failsafe.
+//! The vehicle's modes and who is in control, with the ground-station failsafe and the RC
+//! override's expiry: the one owner of the control timeouts.
 //!
-//! Sans-IO: [`ModeLogic::step`] takes the time and what the boat and the link say, and decides
-//! the effective mode and the source of the servo commands.
+//! Sans-IO: [`ModeLogic::step`] takes the time and what the boat says, and decides the
+//! effective mode and the source of the servo commands. The link only reports what arrived
+//! (a ground station's heartbeat, an RC override's fields); the runtime hands each to
+//! [`ModeLogic::gcs_heartbeat`] / [`ModeLogic::rc_override`] stamped with the boat's clock, and
+//! this module alone decides, on that clock, when an override has expired and when the ground
+//! station is lost (ArduPilot's split: its GCS layer records when it last heard the ground
+//! station, the vehicle owns FS_GCS_TIMEOUT and RC_OVERRIDE_TIME).
 //!
 //! - A human on the transmitter (the RC multiplexer gives them the servos) always wins: the
 //!   autopilot commands nothing and records nothing.
 //! - `Manual` (asked by a ground station): the autopilot relays the ground station's RC
-//!   override to the servos; when the override expires the rudder is centred.
+//!   override to the servos, each channel on its own: a channel released (pulse 0, or 65534
+//!   above channel 8) or expired gives the rudder back to the centre and leaves the sheet where
+//!   it was last commanded, while the other channel stays overridden as long as it is renewed.
 //! - `Hold`: rudder centred, sheet fully eased: the boat luffs and drifts.
 //! - `Auto`: navigation and helm.
 //! - Ground station lost (no heartbeat for `gcs_timeout_s`) while it steers in `Manual`: the
 //!   configured failsafe action is taken (`Auto` or `Hold`); optionally in every mode.
+//!
+//! # The boundary rule ([`timed_out`])
+//! Something last heard at `t` has timed out at `now` once `now - t >= timeout`: an override
+//! set at 0 with a 1 s timeout is in force at 0.999 s and gone at exactly 1 s; a ground station
+//! last heard at 0 with a 5 s timeout is lost at exactly 5 s (ArduPilot's rule for both).
+//!
+//! # Timeouts in a sped-up simulation
+//! The timeouts are the ground station's: it sends heartbeats (1 Hz) and overrides (5 Hz for
+//! MAVProxy) by its own clock. When the boat's clock runs `scale` times faster than the
+//! ground's (`--speed`), [`ModeLogic::set_ground_time_scale`] stretches both timeouts to
+//! `scale` boat seconds per ground second, so that 1 Hz heartbeats 10 boat seconds apart at
+//! `--speed 10` are no loss. On the boat the scale is 1.
 
 use serde::{Deserialize, Serialize};
 
-/// The modes, numbered as ArduPilot Rover numbers them in HEARTBEAT.custom_mode.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum VehicleMode {
-    /// Steered by a ground station's RC override (or nothing).
-    Manual,
-    /// Rudder centred, sheet eased.
-    Hold,
-    /// The mission.
-    Auto,
-}
+pub use contract::modes::VehicleMode;
 
-impl VehicleMode {
-    /// ArduPilot Rover's number for the mode: 0 Manual, 4 Hold, 10 Auto.
-    pub fn custom_mode(self) -> u32 {
-        match self {
-            VehicleMode::Manual => 0,
-            VehicleMode::Hold => 4,
-            VehicleMode::Auto => 10,
-        }
-    }
-
-    /// The mode for ArduPilot Rover's number, if Windward has it.
-    pub fn from_custom_mode(n: u32) -> Option<Self> {
-        match n {
-            0 => Some(VehicleMode::Manual),
-            4 => Some(VehicleMode::Hold),
-            10 => Some(VehicleMode::Auto),
-            _ => None,
-        }
-    }
-
-    /// Upper-case name as shown to the operator.
-    pub fn name(self) -> &'static str {
-        match self {
-            VehicleMode::Manual => "MANUAL",
-            VehicleMode::Hold => "HOLD",
-            VehicleMode::Auto => "AUTO",
-        }
-    }
+/// The one boundary rule of the control timeouts: something last heard at `since` has timed out
+/// at `now` once `now - since >= timeout` (in force while strictly younger than the timeout).
+pub fn timed_out(since: f64, now: f64, timeout: f64) -> bool {
+    now - since >= timeout
 }
 
 /// Who commands the servos now.
@@ -81,23 +67,29 @@ pub enum FailsafeAction {
 }
 
 impl FailsafeAction {
-    /// The parameter encoding: 0 none, 4 hold, 10 auto (the mode numbers).
-    pub fn code(self) -> u32 {
+    /// The mode the action switches to, if any.
+    pub fn target(self) -> Option<VehicleMode> {
         match self {
-            FailsafeAction::None => 0,
-            FailsafeAction::Hold => 4,
-            FailsafeAction::Auto => 10,
+            FailsafeAction::None => None,
+            FailsafeAction::Hold => Some(VehicleMode::Hold),
+            FailsafeAction::Auto => Some(VehicleMode::Auto),
         }
+    }
+
+    /// The parameter encoding: 0 none, else the target's mode number (4 hold, 10 auto).
+    pub fn code(self) -> u32 {
+        self.target().map_or(0, VehicleMode::custom_mode)
     }
 
     /// The action for a parameter value.
     pub fn from_code(n: u32) -> Option<Self> {
-        match n {
-            0 => Some(FailsafeAction::None),
-            4 => Some(FailsafeAction::Hold),
-            10 => Some(FailsafeAction::Auto),
-            _ => None,
-        }
+        [
+            FailsafeAction::None,
+            FailsafeAction::Hold,
+            FailsafeAction::Auto,
+        ]
+        .into_iter()
+        .find(|a| a.code() == n)
     }
 }
 
@@ -159,33 +151,65 @@ pub enum ModeEvent {
         /// Time, s.
         time: f64,
     },
-    /// The RC override stopped coming while in Manual.
+    /// An RC override channel stopped coming for the timeout while in Manual.
     OverrideExpired {
         /// Time, s.
         time: f64,
+        /// The channel's servo.
+        servo: Servo,
     },
 }
 
-/// The servo positions asked by a ground station's RC override, already in the boat's units.
+/// A servo a ground station's RC override may drive.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Servo {
+    /// The rudder: centred when its override ends.
+    Rudder,
+    /// The sheet: left where it was last commanded when its override ends.
+    Sheet,
+}
+
+/// What one RC override asks of one servo's channel.
 #[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ChannelDemand<T> {
+    /// Leave the channel as it is (the field was "ignore", or refused as implausible).
+    Keep,
+    /// Give the channel back: its override ends now.
+    Release,
+    /// Override it with this value (renewed: its timeout starts again).
+    Set(T),
+}
+
+impl<T> ChannelDemand<T> {
+    /// The same demand with the value converted.
+    pub fn map<U>(self, f: impl FnOnce(T) -> U) -> ChannelDemand<U> {
+        match self {
+            ChannelDemand::Keep => ChannelDemand::Keep,
+            ChannelDemand::Release => ChannelDemand::Release,
+            ChannelDemand::Set(v) => ChannelDemand::Set(f(v)),
+        }
+    }
+}
+
+/// The servo positions of a ground station's RC override in force, in the boat's units.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ManualDemand {
-    /// Rudder, degrees (positive turns to starboard), if the override set it.
+    /// Rudder, degrees (positive turns to starboard), while its channel is overridden.
     pub rudder_deg: Option<f64>,
-    /// Sheet, 0..1, if the override set it.
+    /// Sheet, 0..1, while its channel is overridden.
     pub sheet: Option<f64>,
 }
 
 /// The inputs of one step of the mode logic.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModeInputs {
-    /// Time, s.
+    /// Time, s (the boat's clock).
     pub time: f64,
     /// A human holds the transmitter (the multiplexer gave them the servos).
     pub rc_human: bool,
     /// A mode asked by a ground station at this step.
     pub requested: Option<VehicleMode>,
-    /// Time of the last ground-station heartbeat, if any was ever seen.
-    pub last_gcs_heartbeat: Option<f64>,
 }
 
 /// The decision of one step.
@@ -201,16 +225,24 @@ pub struct ModeDecision {
     pub events: Vec<ModeEvent>,
 }
 
+/// One overridden channel: its value and when it was last set (boat seconds).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Held {
+    value: f64,
+    at: f64,
+}
+
 /// The mode logic's state.
 #[derive(Debug, Clone)]
 pub struct ModeLogic {
     config: ModeConfig,
+    ground_time_scale: f64,
     mode: VehicleMode,
     in_control: Option<InControl>,
     gcs_lost: bool,
-    override_at: Option<f64>,
-    demand: ManualDemand,
-    override_expired: bool,
+    last_gcs: Option<f64>,
+    rudder: Option<Held>,
+    sheet: Option<Held>,
 }
 
 impl ModeLogic {
@@ -218,15 +250,13 @@ impl ModeLogic {
     pub fn new(config: ModeConfig) -> Self {
         Self {
             config,
+            ground_time_scale: 1.0,
             mode: config.initial,
             in_control: None,
             gcs_lost: false,
-            override_at: None,
-            demand: ManualDemand {
-                rudder_deg: None,
-                sheet: None,
-            },
-            override_expired: true,
+            last_gcs: None,
+            rudder: None,
+            sheet: None,
         }
     }
 
@@ -235,9 +265,31 @@ impl ModeLogic {
         self.config
     }
 
-    /// Changes the settings (a parameter was set); the mode is kept.
+    /// Changes the settings (a parameter was set); the mode is kept, and the new timeouts apply
+    /// at once to what was last heard.
     pub fn set_config(&mut self, config: ModeConfig) {
         self.config = config;
+    }
+
+    /// Boat seconds per ground-station second: 1 on the boat, the speed factor of a sped-up
+    /// simulation. Both timeouts are stretched by it; a factor that is not a positive finite
+    /// number is taken as 1.
+    pub fn set_ground_time_scale(&mut self, scale: f64) {
+        self.ground_time_scale = if scale.is_finite() && scale > 0.0 {
+            scale
+        } else {
+            1.0
+        };
+    }
+
+    /// How long an override lasts without a renewal, boat seconds.
+    pub fn rc_override_timeout(&self) -> f64 {
+        self.config.rc_override_timeout_s * self.ground_time_scale
+    }
+
+    /// How long without a heartbeat before the ground station is lost, boat seconds.
+    pub fn gcs_timeout(&self) -> f64 {
+        self.config.gcs_timeout_s * self.ground_time_scale
     }
 
     /// The effective mode.
@@ -245,24 +297,55 @@ impl ModeLogic {
         self.mode
     }
 
-    /// Records an RC override received at `time` (values already converted; `None` leaves a
-    /// channel as it was).
-    pub fn rc_override(&mut self, time: f64, demand: ManualDemand) {
-        self.override_at = Some(time);
-        self.override_expired = false;
-        if demand.rudder_deg.is_some() {
-            self.demand.rudder_deg = demand.rudder_deg;
-        }
-        if demand.sheet.is_some() {
-            self.demand.sheet = demand.sheet;
+    /// A ground station's heartbeat heard at `time` (boat seconds).
+    pub fn gcs_heartbeat(&mut self, time: f64) {
+        self.last_gcs = Some(time);
+    }
+
+    /// An RC override received at `time` (boat seconds), each channel's demand already in the
+    /// boat's units: `Set` renews that channel alone, `Release` ends it, `Keep` leaves it.
+    pub fn rc_override(
+        &mut self,
+        time: f64,
+        rudder_deg: ChannelDemand<f64>,
+        sheet: ChannelDemand<f64>,
+    ) {
+        let apply = |slot: &mut Option<Held>, d: ChannelDemand<f64>| match d {
+            ChannelDemand::Keep => {}
+            ChannelDemand::Release => *slot = None,
+            ChannelDemand::Set(value) => *slot = Some(Held { value, at: time }),
+        };
+        apply(&mut self.rudder, rudder_deg);
+        apply(&mut self.sheet, sheet);
+    }
+
+    fn live(&self, slot: Option<Held>, time: f64) -> Option<f64> {
+        slot.filter(|h| !timed_out(h.at, time, self.rc_override_timeout()))
+            .map(|h| h.value)
+    }
+
+    /// The override in force at `time`, channel by channel.
+    pub fn manual_demand(&self, time: f64) -> ManualDemand {
+        ManualDemand {
+            rudder_deg: self.live(self.rudder, time),
+            sheet: self.live(self.sheet, time),
         }
     }
 
-    /// The override's demand while it is fresh.
-    pub fn manual_demand(&self, time: f64) -> Option<ManualDemand> {
-        match self.override_at {
-            Some(t) if time - t <= self.config.rc_override_timeout_s => Some(self.demand),
-            _ => None,
+    /// Forgets the channels expired at `time`; those that were (in Manual) become events.
+    fn expire_overrides(&mut self, time: f64, events: &mut Vec<ModeEvent>) {
+        let timeout = self.rc_override_timeout();
+        let manual = self.mode == VehicleMode::Manual;
+        for (slot, servo) in [
+            (&mut self.rudder, Servo::Rudder),
+            (&mut self.sheet, Servo::Sheet),
+        ] {
+            if slot.is_some_and(|h| timed_out(h.at, time, timeout)) {
+                *slot = None;
+                if manual {
+                    events.push(ModeEvent::OverrideExpired { time, servo });
+                }
+            }
         }
     }
 
@@ -279,19 +362,13 @@ impl ModeLogic {
                 why: "asked by the ground station".into(),
             });
         }
-        let lost = match i.last_gcs_heartbeat {
-            Some(t) => i.time - t > self.config.gcs_timeout_s,
-            None => false,
-        };
+        let lost = self
+            .last_gcs
+            .is_some_and(|t| timed_out(t, i.time, self.gcs_timeout()));
         if lost && !self.gcs_lost {
             events.push(ModeEvent::GcsLost { time: i.time });
             let applies = self.mode == VehicleMode::Manual || self.config.gcs_failsafe_in_all_modes;
-            let target = match self.config.gcs_action {
-                FailsafeAction::None => None,
-                FailsafeAction::Hold => Some(VehicleMode::Hold),
-                FailsafeAction::Auto => Some(VehicleMode::Auto),
-            };
-            if let (true, Some(m)) = (applies, target)
+            if let (true, Some(m)) = (applies, self.config.gcs_action.target())
                 && m != self.mode
             {
                 self.mode = m;
@@ -305,14 +382,7 @@ impl ModeLogic {
             events.push(ModeEvent::GcsRegained { time: i.time });
         }
         self.gcs_lost = lost;
-
-        if self.mode == VehicleMode::Manual
-            && !self.override_expired
-            && self.manual_demand(i.time).is_none()
-        {
-            self.override_expired = true;
-            events.push(ModeEvent::OverrideExpired { time: i.time });
-        }
+        self.expire_overrides(i.time, &mut events);
 
         let in_control = if i.rc_human {
             InControl::RcTransmitter
@@ -342,14 +412,28 @@ impl ModeLogic {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use ChannelDemand::{Keep, Release, Set};
+
+    /// Just under a whole second, exactly representable.
+    const EPS: f64 = 1.0 / 1024.0;
 
     fn inputs(time: f64) -> ModeInputs {
         ModeInputs {
             time,
             rc_human: false,
             requested: None,
-            last_gcs_heartbeat: Some(time),
         }
+    }
+
+    fn manual() -> ModeLogic {
+        ModeLogic::new(ModeConfig {
+            initial: VehicleMode::Manual,
+            ..ModeConfig::default()
+        })
+    }
+
+    fn lost_at(m: &mut ModeLogic, time: f64) -> bool {
+        m.step(&inputs(time)).gcs_lost
     }
 
     #[test]
@@ -359,6 +443,22 @@ mod tests {
         assert_eq!(VehicleMode::Auto.custom_mode(), 10);
         assert_eq!(VehicleMode::from_custom_mode(4), Some(VehicleMode::Hold));
         assert_eq!(VehicleMode::from_custom_mode(11), None);
+        for a in [
+            FailsafeAction::None,
+            FailsafeAction::Hold,
+            FailsafeAction::Auto,
+        ] {
+            assert_eq!(FailsafeAction::from_code(a.code()), Some(a));
+        }
+        assert_eq!(FailsafeAction::Hold.code(), 4);
+        assert_eq!(FailsafeAction::from_code(7), None);
+    }
+
+    #[test]
+    fn the_boundary_rule() {
+        assert!(!timed_out(0.0, 1.0 - EPS, 1.0));
+        assert!(timed_out(0.0, 1.0, 1.0));
+        assert!(timed_out(0.0, 1.0 + EPS, 1.0));
     }
 
     #[test]
@@ -375,18 +475,18 @@ mod tests {
     #[test]
     fn ground_station_takeover_and_failsafe_back_to_auto() {
         let mut m = ModeLogic::new(ModeConfig::default());
+        m.gcs_heartbeat(0.0);
         m.step(&inputs(0.0));
+        m.gcs_heartbeat(1.0);
         let d = m.step(&ModeInputs {
             requested: Some(VehicleMode::Manual),
             ..inputs(1.0)
         });
         assert_eq!(d.in_control, InControl::GroundStation);
-        // Heartbeats stop at t = 1; at 6.1 s the ground station is lost.
-        let mut hb = inputs(6.0);
-        hb.last_gcs_heartbeat = Some(1.0);
-        assert_eq!(m.step(&hb).mode, VehicleMode::Manual);
-        hb.time = 6.1;
-        let d = m.step(&hb);
+        // Heartbeats stop at t = 1; at exactly 6 s the ground station is lost.
+        assert!(!lost_at(&mut m, 6.0 - EPS));
+        assert_eq!(m.mode(), VehicleMode::Manual);
+        let d = m.step(&inputs(6.0));
         assert!(d.gcs_lost);
         assert_eq!(d.mode, VehicleMode::Auto);
         assert!(d.events.iter().any(|e| matches!(
@@ -397,8 +497,18 @@ mod tests {
             }
         )));
         // Once only.
-        hb.time = 7.0;
-        assert!(m.step(&hb).events.is_empty());
+        assert!(m.step(&inputs(7.0)).events.is_empty());
+        // A heartbeat brings it back.
+        m.gcs_heartbeat(8.0);
+        let d = m.step(&inputs(8.0));
+        assert!(!d.gcs_lost);
+        assert!(matches!(d.events[..], [ModeEvent::GcsRegained { .. }]));
+    }
+
+    #[test]
+    fn no_heartbeat_ever_is_no_loss() {
+        let mut m = manual();
+        assert!(!lost_at(&mut m, 1000.0));
     }
 
     #[test]
@@ -408,41 +518,113 @@ mod tests {
             ..ModeConfig::default()
         };
         let mut m = ModeLogic::new(cfg);
-        let mut hb = inputs(10.0);
-        hb.last_gcs_heartbeat = Some(1.0);
-        assert_eq!(m.step(&hb).mode, VehicleMode::Auto);
+        m.gcs_heartbeat(1.0);
+        assert_eq!(m.step(&inputs(10.0)).mode, VehicleMode::Auto);
         let mut m = ModeLogic::new(ModeConfig {
             initial: VehicleMode::Manual,
             ..cfg
         });
-        assert_eq!(m.step(&hb).mode, VehicleMode::Hold);
+        m.gcs_heartbeat(1.0);
+        assert_eq!(m.step(&inputs(10.0)).mode, VehicleMode::Hold);
     }
 
     #[test]
-    fn rc_override_expires() {
-        let mut m = ModeLogic::new(ModeConfig {
+    fn a_changed_gcs_timeout_applies_to_the_last_heartbeat() {
+        let mut m = manual();
+        m.gcs_heartbeat(0.0);
+        m.set_config(ModeConfig {
+            gcs_timeout_s: 2.0,
             initial: VehicleMode::Manual,
             ..ModeConfig::default()
         });
-        m.rc_override(
-            0.0,
-            ManualDemand {
-                rudder_deg: Some(10.0),
-                sheet: None,
-            },
+        assert!(!lost_at(&mut m, 2.0 - EPS));
+        assert!(lost_at(&mut m, 2.0));
+    }
+
+    #[test]
+    fn each_channel_expires_on_its_own_at_the_exact_timeout() {
+        let mut m = manual();
+        m.rc_override(0.0, Set(10.0), Set(0.3));
+        m.rc_override(0.5, Keep, Set(0.4));
+        let d = m.manual_demand(1.0 - EPS);
+        assert_eq!((d.rudder_deg, d.sheet), (Some(10.0), Some(0.4)));
+        assert!(m.step(&inputs(1.0 - EPS)).events.is_empty());
+        // The rudder (set at 0) is gone at exactly 1 s; the sheet (renewed at 0.5) is not.
+        let d = m.manual_demand(1.0);
+        assert_eq!((d.rudder_deg, d.sheet), (None, Some(0.4)));
+        let d = m.step(&inputs(1.0));
+        assert_eq!(
+            d.events,
+            vec![ModeEvent::OverrideExpired {
+                time: 1.0,
+                servo: Servo::Rudder
+            }]
         );
-        m.rc_override(
-            0.5,
-            ManualDemand {
-                rudder_deg: None,
-                sheet: Some(0.3),
-            },
+        assert_eq!(m.manual_demand(1.5 - EPS).sheet, Some(0.4));
+        let d = m.step(&inputs(1.5));
+        assert_eq!(
+            d.events,
+            vec![ModeEvent::OverrideExpired {
+                time: 1.5,
+                servo: Servo::Sheet
+            }]
         );
-        let d = m.manual_demand(1.0).expect("fresh");
-        assert_eq!((d.rudder_deg, d.sheet), (Some(10.0), Some(0.3)));
-        assert!(m.step(&inputs(1.4)).events.is_empty());
-        assert_eq!(m.manual_demand(1.6), None);
-        let d = m.step(&inputs(1.6));
-        assert!(matches!(d.events[..], [ModeEvent::OverrideExpired { .. }]));
+        assert_eq!(m.manual_demand(1.5), ManualDemand::default());
+        assert!(m.step(&inputs(5.0)).events.is_empty(), "reported once");
+    }
+
+    #[test]
+    fn a_released_rudder_ends_at_once_while_the_sheet_goes_on() {
+        let mut m = manual();
+        m.rc_override(0.0, Set(30.0), Set(0.2));
+        let mut t = 0.0;
+        for _ in 0..20 {
+            t += 0.25;
+            m.rc_override(t, Release, Set(0.2));
+            m.step(&inputs(t));
+            let d = m.manual_demand(t);
+            assert_eq!((d.rudder_deg, d.sheet), (None, Some(0.2)), "at {t}");
+        }
+    }
+
+    #[test]
+    fn an_expired_channel_does_not_come_back_with_a_longer_timeout() {
+        let mut m = manual();
+        m.rc_override(0.0, Set(10.0), Keep);
+        m.step(&inputs(1.0));
+        m.set_config(ModeConfig {
+            rc_override_timeout_s: 5.0,
+            initial: VehicleMode::Manual,
+            ..ModeConfig::default()
+        });
+        assert_eq!(m.manual_demand(2.0).rudder_deg, None);
+        // But one still in force is held the longer time.
+        m.rc_override(2.0, Set(10.0), Keep);
+        assert_eq!(m.manual_demand(7.0 - EPS).rudder_deg, Some(10.0));
+        assert_eq!(m.manual_demand(7.0).rudder_deg, None);
+    }
+
+    #[test]
+    fn a_sped_up_clock_stretches_both_timeouts() {
+        let mut m = manual();
+        m.set_ground_time_scale(10.0);
+        // 1 Hz heartbeats are 10 boat seconds apart: no loss.
+        for k in 0..10 {
+            let t = f64::from(k) * 10.0;
+            m.gcs_heartbeat(t);
+            assert!(!lost_at(&mut m, t + 9.9), "at {t}");
+        }
+        // Silent for 5 ground seconds, 50 boat seconds: lost, exactly then.
+        assert!(!lost_at(&mut m, 90.0 + 50.0 - EPS));
+        assert!(lost_at(&mut m, 140.0));
+        // 5 Hz overrides, 2 boat seconds apart, hold.
+        m.rc_override(0.0, Set(5.0), Keep);
+        assert_eq!(m.manual_demand(10.0 - EPS).rudder_deg, Some(5.0));
+        assert_eq!(m.manual_demand(10.0).rudder_deg, None);
+        // Nonsense scales are 1.
+        for bad in [0.0, -2.0, f64::NAN, f64::INFINITY] {
+            m.set_ground_time_scale(bad);
+            assert_eq!(m.gcs_timeout(), 5.0, "{bad}");
+        }
     }
 }

@@ -7,7 +7,7 @@
 use crate::config::BoatConfig;
 use crate::helm::Helm;
 use crate::modes::VehicleMode;
-use crate::modes::{InControl, ManualDemand, ModeConfig, ModeDecision, ModeInputs, ModeLogic};
+use crate::modes::{ChannelDemand, InControl, ModeConfig, ModeDecision, ModeInputs, ModeLogic};
 use crate::navigation::mission::Mission;
 use crate::params::{Affects, ParamError, Params, RcMapping};
 use crate::persist::{LoadedStatistics, Notice, NoticeLevel, SelectorStatistics, StatisticsFile};
@@ -31,15 +31,16 @@ pub enum GroundCommand {
     JumpToTask(usize),
     /// Forget the selector's statistics.
     ResetSelector,
-    /// An RC override, already sorted by the link into the rudder's and the sheet's pulses
-    /// (microseconds); `None` leaves that servo as it was.
+    /// An RC override, already sorted by the link into what it asks of the rudder's and the
+    /// sheet's channels (pulses in microseconds); each channel is renewed, released or left on
+    /// its own, and expires on its own ([`crate::modes`]).
     RcOverride {
         /// Rudder pulse: 1000 full port, 1500 centre, 2000 full starboard.
-        rudder_us: Option<u16>,
+        rudder: ChannelDemand<u16>,
         /// Sheet pulse: 1000 fully in, 2000 fully out.
-        sheet_us: Option<u16>,
+        sheet: ChannelDemand<u16>,
     },
-    /// A ground station's heartbeat.
+    /// A ground station's heartbeat (the mode logic times the ground station's loss).
     GcsHeartbeat,
     /// Set a parameter.
     SetParam {
@@ -83,7 +84,6 @@ pub struct Vessel {
     mission: Mission,
     strategy: StrategyChoice,
     now: f64,
-    last_gcs: Option<f64>,
     requested: Option<VehicleMode>,
     last_sheet: f64,
     reset_pending: bool,
@@ -114,7 +114,6 @@ impl Vessel {
             mission,
             strategy,
             now: 0.0,
-            last_gcs: None,
             requested: None,
             last_sheet: 0.5,
             reset_pending: false,
@@ -205,8 +204,14 @@ impl Vessel {
         self.modes.mode()
     }
 
-    /// Applies a ground station's command at time `now` (the time of the last step is used
-    /// when the command comes between steps).
+    /// Boat seconds per ground-station second (the simulation's speed factor; 1 on the boat):
+    /// the ground station's timeouts are stretched by it ([`ModeLogic::set_ground_time_scale`]).
+    pub fn set_ground_time_scale(&mut self, scale: f64) {
+        self.modes.set_ground_time_scale(scale);
+    }
+
+    /// Applies a ground station's command, at the time of the last step (commands come
+    /// between steps; an RC override or a heartbeat is timed from then on the boat's clock).
     pub fn command(&mut self, cmd: GroundCommand) -> CommandOutcome {
         let now = self.now;
         match cmd {
@@ -242,20 +247,17 @@ impl Vessel {
                 self.reset_pending = true;
                 CommandOutcome::Accepted
             }
-            GroundCommand::RcOverride {
-                rudder_us,
-                sheet_us,
-            } => {
+            GroundCommand::RcOverride { rudder, sheet } => {
                 let limit = self.params.boat.helm.rudder_limit_deg;
-                let demand = ManualDemand {
-                    rudder_deg: rudder_us.map(|us| RcMapping::rudder_from_us(us, limit)),
-                    sheet: sheet_us.map(RcMapping::sheet_from_us),
-                };
-                self.modes.rc_override(now, demand);
+                self.modes.rc_override(
+                    now,
+                    rudder.map(|us| RcMapping::rudder_from_us(us, limit)),
+                    sheet.map(RcMapping::sheet_from_us),
+                );
                 CommandOutcome::Accepted
             }
             GroundCommand::GcsHeartbeat => {
-                self.last_gcs = Some(now);
+                self.modes.gcs_heartbeat(now);
                 CommandOutcome::Accepted
             }
             GroundCommand::SetParam { name, value } => match self.set_param(&name, value) {
@@ -304,7 +306,6 @@ impl Vessel {
             time: readings.time,
             rc_human: readings.control == Controller::Human,
             requested: self.requested.take(),
-            last_gcs_heartbeat: self.last_gcs,
         });
         let autopilot_steers =
             decision.in_control == InControl::Autopilot && decision.mode == VehicleMode::Auto;
@@ -313,14 +314,12 @@ impl Vessel {
         let commands = match (decision.in_control, decision.mode) {
             (InControl::RcTransmitter, _) => None,
             (InControl::GroundStation, _) => {
+                // Each channel on its own: a rudder not overridden is centred, a sheet not
+                // overridden stays where it was last commanded.
                 let d = self.modes.manual_demand(readings.time);
-                let rudder = d.and_then(|d| d.rudder_deg).unwrap_or(0.0);
-                if let Some(s) = d.and_then(|d| d.sheet) {
-                    self.last_sheet = s;
-                }
                 Some(Commands {
-                    rudder_deg: rudder,
-                    sheet: self.last_sheet,
+                    rudder_deg: d.rudder_deg.unwrap_or(0.0),
+                    sheet: d.sheet.unwrap_or(self.last_sheet),
                 })
             }
             (InControl::Autopilot, VehicleMode::Hold) => Some(Commands {

@@ -2,7 +2,7 @@
 
 use autopilot::config::BoatConfig;
 use autopilot::helm::HelmState;
-use autopilot::modes::{InControl, ModeConfig, ModeEvent, VehicleMode};
+use autopilot::modes::{ChannelDemand, InControl, ModeConfig, ModeEvent, VehicleMode};
 use autopilot::navigation::events::NavEvent;
 use autopilot::sim::{Setup, StrategyChoice};
 use autopilot::vessel::{CommandOutcome, GroundCommand, Vessel, VesselStep};
@@ -87,8 +87,8 @@ fn ground_station_takeover_relays_the_override_and_records_nothing() {
     for _ in 0..200 {
         rig.vessel.command(GroundCommand::GcsHeartbeat);
         rig.vessel.command(GroundCommand::RcOverride {
-            rudder_us: Some(2000),
-            sheet_us: Some(1200),
+            rudder: ChannelDemand::Set(2000),
+            sheet: ChannelDemand::Set(1200),
         });
         let s = rig.step();
         assert_eq!(s.modes.in_control, InControl::GroundStation);
@@ -195,36 +195,32 @@ fn parameters_apply_or_are_refused() {
 }
 
 #[test]
-fn a_changed_timeout_parameter_is_passed_to_the_link() {
+fn a_changed_timeout_parameter_is_the_vessels_alone() {
     use autopilot::runtime::handle_uplink;
-    use link::{Downlink, Uplink};
-    use std::time::Duration;
+    use link::Uplink;
     let mut rig = Rig::new();
     let set = |name: &str, value: f32| Uplink::ParamChanged {
         index: 0,
         name: name.to_string(),
         value,
     };
-    let out = handle_uplink(&mut rig.vessel, set("FS_GCS_TIMEOUT", 8.0));
+    // Nothing goes to the link: it times nothing.
     assert_eq!(
-        out,
-        vec![Downlink::Timeouts {
-            rc_override: Duration::from_secs(1),
-            gcs: Duration::from_secs(8),
-        }]
+        handle_uplink(&mut rig.vessel, set("FS_GCS_TIMEOUT", 8.0)),
+        vec![]
     );
-    // Another parameter: nothing for the link's timeouts.
-    let out = handle_uplink(&mut rig.vessel, set("FS_GCS_ACTION", 0.0));
-    assert!(
-        !out.iter().any(|d| matches!(d, Downlink::Timeouts { .. })),
-        "{out:?}"
-    );
-    // A refused value changes nothing either: the old value goes back.
+    rig.vessel.command(GroundCommand::GcsHeartbeat);
+    rig.vessel
+        .command(GroundCommand::SetMode(VehicleMode::Manual));
+    // Lost after 8 s of silence, not 5.
+    let steps = rig.run(7.5);
+    assert!(!steps.iter().any(|s| s.modes.gcs_lost));
+    let steps = rig.run(1.0);
+    assert!(steps.iter().any(|s| s.modes.gcs_lost));
+    // A refused value changes nothing: the old value goes back.
     let out = handle_uplink(&mut rig.vessel, set("FS_GCS_TIMEOUT", -3.0));
-    assert!(
-        !out.iter().any(|d| matches!(d, Downlink::Timeouts { .. })),
-        "{out:?}"
-    );
+    assert!(!out.is_empty());
+    assert_eq!(rig.vessel.params().modes.gcs_timeout_s, 8.0);
 }
 
 #[test]

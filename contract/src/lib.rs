@@ -3,3 +3,6 @@
 //!
 //! Each module owns one piece of the contract; nothing here does I/O beyond parsing what it is
 //! handed, and nothing here knows the autopilot's core.
+
+/// The vehicle modes and their ArduPilot Rover numbers.
+pub mod modes;

@@ -24,7 +24,7 @@ use mavlink::dialects::common::{
 use crate::budget::{Budget, BudgetRate};
 use crate::dialect::{CommandAck, CommandResult, DecodeError, Message, TackEvent};
 use crate::frame::{Frame, Header, encode_v2};
-use crate::gcs::{DEFAULT_GCS_TIMEOUT, GcsEvent, GcsTracker};
+use crate::gcs::GcsTracker;
 use crate::params::{ParamError, ParamTable};
 use crate::parser::{FrameError, FrameParser};
 use crate::peers::{Dest, MAX_PEERS, PeerTable, Route};
@@ -82,14 +82,6 @@ pub enum Downlink {
         /// New value.
         value: f32,
     },
-    /// The owner's timeouts changed (its parameters): RC override expiry and ground-station
-    /// loss follow them from now on.
-    Timeouts {
-        /// How long an RC override lasts without a refresh.
-        rc_override: Duration,
-        /// How long without a heartbeat before a ground station counts as lost.
-        gcs: Duration,
-    },
     /// Any other message, sent as is.
     Message(Message),
 }
@@ -114,10 +106,6 @@ pub struct LinkConfig {
     pub rates: TelemetryRates,
     /// RC channels of the rudder and the sheet (also the servo outputs in SERVO_OUTPUT_RAW).
     pub rc_channels: RcChannels,
-    /// RC override timeout (default 1 s).
-    pub rc_timeout: Duration,
-    /// Ground-station heartbeat loss timeout (default 5 s).
-    pub gcs_timeout: Duration,
     /// The parameters.
     pub params: ParamTable,
     /// PARAM_VALUE messages sent per poll while streaming the list (default 20).
@@ -136,8 +124,6 @@ impl Default for LinkConfig {
             component_id: 1,
             rates: TelemetryRates::default(),
             rc_channels: RcChannels::default(),
-            rc_timeout: Duration::from_secs(1),
-            gcs_timeout: DEFAULT_GCS_TIMEOUT,
             params: ParamTable::new(),
             param_burst: 20,
             answer_budget: BudgetRate::default(),
@@ -209,8 +195,8 @@ impl LinkCore {
             strangers: Budget::new(answer_budget),
             pending_acks: VecDeque::new(),
             recent_acks: VecDeque::new(),
-            rc: RcOverrideState::new(config.rc_channels, config.rc_timeout),
-            gcs: GcsTracker::new(config.gcs_timeout),
+            rc: RcOverrideState::new(config.rc_channels),
+            gcs: GcsTracker::new(),
             stats: LinkStats::default(),
             rates: RateMeter::default(),
             status_id: 0,
@@ -449,14 +435,12 @@ impl LinkCore {
                 MavMessage::HEARTBEAT(hb) if hb.mavtype == MavType::MAV_TYPE_GCS && signed => {
                     self.peers.heartbeat(route);
                     self.uplink.push(Uplink::GcsHeartbeat { sysid: h.sysid });
-                    if let Some(GcsEvent::Connected { sysid }) =
-                        self.gcs.heartbeat(h.sysid, now.mono)
-                    {
-                        self.uplink.push(Uplink::GcsConnected { sysid });
+                    if self.gcs.heartbeat(h.sysid, now.mono) {
+                        self.uplink.push(Uplink::GcsConnected { sysid: h.sysid });
                     }
                 }
                 MavMessage::RC_CHANNELS_OVERRIDE(rc) if for_us(rc.target_system, us) => {
-                    let o = self.rc.apply(&raw_channels(&rc), now.mono);
+                    let o = self.rc.apply(&raw_channels(&rc));
                     self.uplink.push(Uplink::RcOverride(o));
                 }
                 // Superseded messages, still sent by older ground stations.
@@ -666,16 +650,14 @@ impl LinkCore {
                 Ok(i) => self.send_param(now, Dest::All, i),
                 Err(e) => self.status(now, Dest::All, Severity::Error, &e.to_string()),
             },
-            Downlink::Timeouts { rc_override, gcs } => {
-                self.rc.set_timeout(rc_override);
-                self.gcs.set_timeout(gcs);
-            }
             Downlink::Message(m) => self.send(now, &m),
         }
     }
 
-    /// Periodic work: telemetry due, the parameter streams, silent peers, ground-station loss,
-    /// RC override expiry, rates, timestamp persistence. Call it often (every 10 ms or so).
+    /// Periodic work: telemetry due, the parameter streams, silent peers, how long each ground
+    /// station has been silent, rates, timestamp persistence. Call it often (every 10 ms or
+    /// so). It decides no control timeout: RC override expiry and ground-station loss are the
+    /// owner's, from the [`Uplink`] items it reports.
     pub fn poll(&mut self, now: Now) {
         self.peers.expire(now.mono);
         self.stats.peers = self.peers.len();
@@ -684,19 +666,7 @@ impl LinkCore {
             self.send(now, &m);
         }
         self.stream_params(now);
-        for e in self.gcs.poll(now.mono) {
-            if let GcsEvent::Lost { sysid } = e {
-                self.uplink.push(Uplink::GcsLost { sysid });
-            }
-        }
-        if self.rc.expire(now.mono) {
-            self.uplink.push(Uplink::RcOverrideExpired);
-        }
-        self.stats.gcs = self
-            .gcs
-            .peers()
-            .map(|(sysid, p)| (sysid, now.mono.saturating_sub(p.last_seen)))
-            .collect();
+        self.stats.gcs = self.gcs.silences(now.mono);
         if let Some(s) = &mut self.signing {
             self.stats.refused = s.refusals();
             if let Err(e) = s.maybe_persist(now.mono) {

@@ -10,7 +10,8 @@
 //! - [`telemetry`]: what the boat reports, and the encoder to messages at configured rates;
 //! - [`uplink`]: commands decoded from the ground (RC override, modes, tack, mission, params);
 //! - [`params`]: the parameter table and protocol;
-//! - [`gcs`] and [`rc`]: ground-station heartbeat tracking and RC override expiry (sans-IO);
+//! - [`gcs`] and [`rc`]: when each ground station was last heard, and what an RC override
+//!   asks of each channel (sans-IO; the owner decides loss and expiry);
 //! - [`peers`] and [`budget`]: who earns telemetry (a valid, signed when signing is on, frame)
 //!   and how many answers a sender may cause;
 //! - [`stats`]: link statistics, every table bounded;
@@ -58,11 +59,11 @@ pub use address::{AddressError, LinkAddress};
 pub use core::{Downlink, LinkConfig, LinkCore, Now};
 pub use dialect::{CommandResult, Message, windward};
 pub use frame::{Frame, Header};
-pub use gcs::{GcsEvent, GcsTracker};
+pub use gcs::GcsTracker;
 pub use params::{ParamDef, ParamError, ParamTable, ParamType};
 pub use parser::{FrameError, FrameParser};
 pub use peers::{Dest, PeerTable, Route};
-pub use rc::{RcChannels, RcOverride, RcOverrideState};
+pub use rc::{Field as RcField, RcChannels, RcOverride, RcOverrideState};
 pub use server::{DownlinkSender, LinkHandle, LinkServer, StartError, unix_now};
 pub use signing::{Signing, SigningConfig, SigningKey};
 pub use stats::LinkStats;

@@ -1,16 +1,17 @@
-//! RC_CHANNELS_OVERRIDE semantics and expiry (sans-IO: the caller passes `now`).
+//! RC_CHANNELS_OVERRIDE semantics: what each message asks of the rudder's and the sheet's
+//! channels.
 //!
 //! Per MAVLink: on channels 1-8, 65535 means "ignore this field" and 0 "release the channel to
 //! the radio"; on channels 9-18, 0 and 65535 mean "ignore" and 65534 "release". Any other value is
-//! a pulse width in microseconds. An overridden channel expires `timeout` after the last message
-//! that set it (MAVProxy resends overrides at 5 Hz).
+//! a pulse width in microseconds. The link reports what arrived ([`RcOverride`], one field per
+//! channel) and nothing more: when an override expires (RC_OVERRIDE_TIME after the last message
+//! that set its channel; MAVProxy resends at 5 Hz) is decided by the link's owner, on its own
+//! clock (the autopilot's mode logic).
 //!
 //! A pulse outside [`PULSE_MIN_US`]..=[`PULSE_MAX_US`] (800..=2200 us, what any RC servo or
 //! receiver produces) is a glitch or a bug, never a command: it is refused, counted
-//! ([`RcOverrideState::refused_pulses`]) and changes nothing on its channel (the last good pulse
-//! stays in force until it expires), so it can never become full deflection by clamping.
-
-use std::time::Duration;
+//! ([`RcOverrideState::refused_pulses`]) and reported as [`Field::Ignore`], so it changes nothing
+//! on its channel (neither renews nor ends it) and can never become full deflection by clamping.
 
 /// Which RC channels (1-based, 1..=18) carry the rudder and the sheet.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -30,20 +31,25 @@ impl Default for RcChannels {
     }
 }
 
-/// The override in force: a pulse width per actuator, None when not overridden.
+/// What one RC_CHANNELS_OVERRIDE asks of one channel, once its markers are read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct RcOverride {
-    /// Rudder pulse, us.
-    pub rudder_us: Option<u16>,
-    /// Sheet pulse, us.
-    pub sheet_us: Option<u16>,
+pub enum Field {
+    /// Leave the channel as it is ("ignore", or an implausible pulse refused).
+    #[default]
+    Ignore,
+    /// Give the channel back to the radio.
+    Release,
+    /// Override with this pulse, us (within [`PULSE_MIN_US`]..=[`PULSE_MAX_US`]).
+    Pulse(u16),
 }
 
-impl RcOverride {
-    /// Whether any actuator is overridden.
-    pub fn is_active(&self) -> bool {
-        self.rudder_us.is_some() || self.sheet_us.is_some()
-    }
+/// What one RC_CHANNELS_OVERRIDE asks of the rudder's and the sheet's channels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct RcOverride {
+    /// The rudder's channel.
+    pub rudder: Field,
+    /// The sheet's channel.
+    pub sheet: Field,
 }
 
 /// The narrowest plausible override pulse, us.
@@ -89,24 +95,19 @@ pub fn channel_field(channel: u8, raw: u16) -> ChannelField {
     }
 }
 
-/// The override state: last pulse per actuator and when it was set.
+/// Reads RC_CHANNELS_OVERRIDE for the rudder's and the sheet's channels, counting refused
+/// pulses. It keeps no override and no time: the owner decides what is in force.
 #[derive(Debug, Clone)]
 pub struct RcOverrideState {
     channels: RcChannels,
-    timeout: Duration,
-    rudder: Option<(u16, Duration)>,
-    sheet: Option<(u16, Duration)>,
     refused: u64,
 }
 
 impl RcOverrideState {
-    /// No override yet; overrides last `timeout` after they were set.
-    pub fn new(channels: RcChannels, timeout: Duration) -> Self {
+    /// A reader of the rudder's and the sheet's `channels`.
+    pub fn new(channels: RcChannels) -> Self {
         Self {
             channels,
-            timeout,
-            rudder: None,
-            sheet: None,
             refused: 0,
         }
     }
@@ -116,71 +117,38 @@ impl RcOverrideState {
         self.refused
     }
 
-    /// Changes how long an override lasts (the owner's parameter changed).
-    pub fn set_timeout(&mut self, timeout: Duration) {
-        self.timeout = timeout;
-    }
-
     /// The channels.
     pub fn channels(&self) -> RcChannels {
         self.channels
     }
 
-    /// Applies one RC_CHANNELS_OVERRIDE's 18 raw channel values received at `now`, and returns
-    /// the override then in force.
-    /// An implausible pulse leaves its channel as it was and is counted.
-    pub fn apply(&mut self, raw: &[u16; 18], now: Duration) -> RcOverride {
-        let mut refused = 0;
-        let mut set = |slot: &mut Option<(u16, Duration)>, ch: u8| {
+    /// What one RC_CHANNELS_OVERRIDE's 18 raw channel values ask of the rudder and the sheet.
+    /// An implausible pulse is counted and becomes [`Field::Ignore`].
+    pub fn apply(&mut self, raw: &[u16; 18]) -> RcOverride {
+        let mut field = |ch: u8| {
             let Some(&value) = raw.get(usize::from(ch).wrapping_sub(1)) else {
-                return;
+                return Field::Ignore;
             };
             match channel_field(ch, value) {
-                ChannelField::Ignore => {}
-                ChannelField::Release => *slot = None,
-                ChannelField::Pulse(us) => *slot = Some((us, now)),
-                ChannelField::Implausible(_) => refused += 1,
+                ChannelField::Ignore => Field::Ignore,
+                ChannelField::Release => Field::Release,
+                ChannelField::Pulse(us) => Field::Pulse(us),
+                ChannelField::Implausible(_) => {
+                    self.refused += 1;
+                    Field::Ignore
+                }
             }
-        };
-        set(&mut self.rudder, self.channels.rudder);
-        set(&mut self.sheet, self.channels.sheet);
-        self.refused += refused;
-        self.current(now)
-    }
-
-    /// The override in force at `now` (expired channels are not).
-    pub fn current(&self, now: Duration) -> RcOverride {
-        let live = |slot: Option<(u16, Duration)>| {
-            slot.filter(|&(_, at)| now.saturating_sub(at) < self.timeout)
-                .map(|(us, _)| us)
         };
         RcOverride {
-            rudder_us: live(self.rudder),
-            sheet_us: live(self.sheet),
+            rudder: field(self.channels.rudder),
+            sheet: field(self.channels.sheet),
         }
-    }
-
-    /// Forgets channels that expired by `now`; true when the override was active and no longer
-    /// is (the moment to tell the owner).
-    pub fn expire(&mut self, now: Duration) -> bool {
-        let was_active = self.rudder.is_some() || self.sheet.is_some();
-        let timeout = self.timeout;
-        let keep = |slot: &mut Option<(u16, Duration)>| {
-            if slot.is_some_and(|(_, at)| now.saturating_sub(at) >= timeout) {
-                *slot = None;
-            }
-        };
-        keep(&mut self.rudder);
-        keep(&mut self.sheet);
-        was_active && self.rudder.is_none() && self.sheet.is_none()
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    const S: Duration = Duration::from_secs(1);
 
     fn raw(pairs: &[(usize, u16)]) -> [u16; 18] {
         // Channels 1-8 "ignore" = 65535, 9-18 "ignore" = 0.
@@ -226,65 +194,43 @@ mod tests {
         assert_eq!(channel_field(9, 65534), ChannelField::Release);
     }
 
+    fn over(rudder: Field, sheet: Field) -> RcOverride {
+        RcOverride { rudder, sheet }
+    }
+
     #[test]
-    fn a_glitch_is_never_full_deflection() {
+    fn a_glitch_is_never_a_command() {
         for glitch in [1u16, 500, 3000, 65534] {
-            // Nothing in force: the glitch sets nothing.
-            let mut s = RcOverrideState::new(RcChannels::default(), S);
-            let o = s.apply(&raw(&[(1, glitch), (3, glitch)]), Duration::ZERO);
+            let mut s = RcOverrideState::new(RcChannels::default());
+            let o = s.apply(&raw(&[(1, glitch), (3, glitch)]));
             assert_eq!(o, RcOverride::default(), "{glitch} us");
             assert_eq!(s.refused_pulses(), 2);
-            // A good pulse in force: it stays, and expires on its own time.
-            let o = s.apply(&raw(&[(1, 1600), (3, 1400)]), Duration::ZERO);
-            assert_eq!(o.rudder_us, Some(1600));
-            let o = s.apply(&raw(&[(1, glitch)]), Duration::from_millis(500));
-            assert_eq!(o.rudder_us, Some(1600), "{glitch} us");
-            assert_eq!(o.sheet_us, Some(1400));
+            let o = s.apply(&raw(&[(1, glitch), (3, 1400)]));
+            assert_eq!(o, over(Field::Ignore, Field::Pulse(1400)), "{glitch} us");
             assert_eq!(s.refused_pulses(), 3);
-            assert_eq!(
-                s.current(S).rudder_us,
-                None,
-                "the glitch did not refresh it"
-            );
         }
         // On high channels too.
         let ch = RcChannels {
             rudder: 9,
             sheet: 10,
         };
-        let mut s = RcOverrideState::new(ch, S);
-        let o = s.apply(&raw(&[(9, 3000), (10, 500)]), Duration::ZERO);
-        assert!(!o.is_active());
+        let mut s = RcOverrideState::new(ch);
+        assert_eq!(
+            s.apply(&raw(&[(9, 3000), (10, 500)])),
+            RcOverride::default()
+        );
         assert_eq!(s.refused_pulses(), 2);
     }
 
     #[test]
     fn set_ignore_release() {
-        let mut s = RcOverrideState::new(RcChannels::default(), S);
-        let o = s.apply(&raw(&[(1, 1600), (3, 1400)]), Duration::ZERO);
-        assert_eq!(
-            o,
-            RcOverride {
-                rudder_us: Some(1600),
-                sheet_us: Some(1400)
-            }
-        );
-        let o = s.apply(&raw(&[(1, 1700)]), Duration::from_millis(100));
-        assert_eq!(
-            o,
-            RcOverride {
-                rudder_us: Some(1700),
-                sheet_us: Some(1400)
-            }
-        );
-        let o = s.apply(&raw(&[(3, 0)]), Duration::from_millis(200));
-        assert_eq!(
-            o,
-            RcOverride {
-                rudder_us: Some(1700),
-                sheet_us: None
-            }
-        );
+        let mut s = RcOverrideState::new(RcChannels::default());
+        let o = s.apply(&raw(&[(1, 1600), (3, 1400)]));
+        assert_eq!(o, over(Field::Pulse(1600), Field::Pulse(1400)));
+        let o = s.apply(&raw(&[(1, 1700)]));
+        assert_eq!(o, over(Field::Pulse(1700), Field::Ignore));
+        let o = s.apply(&raw(&[(1, 0), (3, 1400)]));
+        assert_eq!(o, over(Field::Release, Field::Pulse(1400)));
     }
 
     #[test]
@@ -293,46 +239,10 @@ mod tests {
             rudder: 9,
             sheet: 10,
         };
-        let mut s = RcOverrideState::new(ch, S);
-        let o = s.apply(&raw(&[(9, 1550), (10, 1450)]), Duration::ZERO);
-        assert_eq!(
-            o,
-            RcOverride {
-                rudder_us: Some(1550),
-                sheet_us: Some(1450)
-            }
-        );
-        let o = s.apply(&raw(&[(9, 0), (10, 65534)]), Duration::ZERO);
-        assert_eq!(
-            o,
-            RcOverride {
-                rudder_us: Some(1550),
-                sheet_us: None
-            }
-        );
-    }
-
-    #[test]
-    fn expires_after_the_timeout_without_refresh() {
-        let mut s = RcOverrideState::new(RcChannels::default(), S);
-        s.apply(&raw(&[(1, 1600), (3, 1400)]), Duration::ZERO);
-        s.apply(&raw(&[(1, 1600)]), Duration::from_millis(600));
-        assert!(!s.expire(Duration::from_millis(999)));
-        assert_eq!(s.current(Duration::from_millis(1000)).sheet_us, None);
-        assert_eq!(s.current(Duration::from_millis(1000)).rudder_us, Some(1600));
-        assert!(!s.expire(Duration::from_millis(1000)), "rudder still live");
-        assert!(s.expire(Duration::from_millis(1600)));
-        assert!(!s.current(Duration::from_millis(1600)).is_active());
-        assert!(!s.expire(Duration::from_millis(5000)), "reported once");
-    }
-
-    #[test]
-    fn a_timeout_set_later_applies_to_the_override_in_force() {
-        let mut s = RcOverrideState::new(RcChannels::default(), S);
-        s.apply(&raw(&[(1, 1700)]), Duration::ZERO);
-        s.set_timeout(3 * S);
-        assert_eq!(s.current(2 * S).rudder_us, Some(1700));
-        assert!(!s.expire(2 * S));
-        assert!(s.expire(3 * S));
+        let mut s = RcOverrideState::new(ch);
+        let o = s.apply(&raw(&[(9, 1550), (10, 1450)]));
+        assert_eq!(o, over(Field::Pulse(1550), Field::Pulse(1450)));
+        let o = s.apply(&raw(&[(9, 0), (10, 65534)]));
+        assert_eq!(o, over(Field::Ignore, Field::Release));
     }
 }

@@ -37,7 +37,7 @@ use crate::uplink::Uplink;
 pub const CHANNEL_CAPACITY: usize = 256;
 /// Most commands and parameter changes held while the owner's channel is full.
 const PENDING_CAPACITY: usize = 1024;
-/// Period of the link task's poll (telemetry schedule, timeouts).
+/// Period of the link task's poll (telemetry schedule, parameter streams, silent peers).
 const POLL_PERIOD: Duration = Duration::from_millis(10);
 
 /// Why a link could not start.

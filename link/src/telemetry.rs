@@ -31,72 +31,9 @@ use mavlink::dialects::common::{
 use crate::dialect::{Message, Procedure, SailingState, Wind};
 use crate::rc::RcChannels;
 
-/// A mode, numbered as ArduPilot Rover numbers its modes in HEARTBEAT.custom_mode.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum RoverMode {
-    /// 0: a human (RC or a ground station's override) steers.
-    #[default]
-    Manual,
-    /// 4: stop and hold (for a sailboat: head to wind or drift).
-    Hold,
-    /// 5: loiter around a point.
-    Loiter,
-    /// 10: the mission.
-    Auto,
-    /// 11: return to launch.
-    Rtl,
-    /// 15: guided by a ground station.
-    Guided,
-    /// Another custom mode number.
-    Other(u32),
-}
-
-impl RoverMode {
-    /// The custom_mode number.
-    pub fn custom_mode(self) -> u32 {
-        match self {
-            Self::Manual => 0,
-            Self::Hold => 4,
-            Self::Loiter => 5,
-            Self::Auto => 10,
-            Self::Rtl => 11,
-            Self::Guided => 15,
-            Self::Other(n) => n,
-        }
-    }
-
-    /// From a custom_mode number.
-    pub fn from_custom_mode(n: u32) -> Self {
-        match n {
-            0 => Self::Manual,
-            4 => Self::Hold,
-            5 => Self::Loiter,
-            10 => Self::Auto,
-            11 => Self::Rtl,
-            15 => Self::Guided,
-            n => Self::Other(n),
-        }
-    }
-
-    /// HEARTBEAT.base_mode flags for this mode, as ArduPilot Rover sets them.
-    pub fn base_mode(self, armed: bool) -> u8 {
-        let mut f = MavModeFlag::MAV_MODE_FLAG_CUSTOM_MODE_ENABLED;
-        f |= match self {
-            Self::Manual => MavModeFlag::MAV_MODE_FLAG_MANUAL_INPUT_ENABLED,
-            Self::Hold => MavModeFlag::MAV_MODE_FLAG_STABILIZE_ENABLED,
-            Self::Loiter | Self::Auto | Self::Rtl | Self::Guided => {
-                MavModeFlag::MAV_MODE_FLAG_AUTO_ENABLED
-                    | MavModeFlag::MAV_MODE_FLAG_GUIDED_ENABLED
-                    | MavModeFlag::MAV_MODE_FLAG_STABILIZE_ENABLED
-            }
-            Self::Other(_) => MavModeFlag::empty(),
-        };
-        if armed {
-            f |= MavModeFlag::MAV_MODE_FLAG_SAFETY_ARMED;
-        }
-        f.bits()
-    }
-}
+/// A mode, numbered as ArduPilot Rover numbers its modes in HEARTBEAT.custom_mode: declared
+/// once, in the boat–ground contract.
+pub use contract::modes::RoverMode;
 
 /// HEARTBEAT.system_status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -793,6 +730,28 @@ mod tests {
         assert_eq!(RoverMode::from_custom_mode(10), RoverMode::Auto);
         assert_eq!(RoverMode::Manual.base_mode(false), 1 | 64);
         assert_eq!(RoverMode::Auto.base_mode(true), 1 | 4 | 8 | 16 | 128);
+    }
+
+    #[test]
+    fn the_contracts_mode_flags_are_the_dialects() {
+        use contract::modes::flag;
+        type F = MavModeFlag;
+        for (ours, theirs) in [
+            (
+                flag::CUSTOM_MODE_ENABLED,
+                F::MAV_MODE_FLAG_CUSTOM_MODE_ENABLED,
+            ),
+            (flag::AUTO_ENABLED, F::MAV_MODE_FLAG_AUTO_ENABLED),
+            (flag::GUIDED_ENABLED, F::MAV_MODE_FLAG_GUIDED_ENABLED),
+            (flag::STABILIZE_ENABLED, F::MAV_MODE_FLAG_STABILIZE_ENABLED),
+            (
+                flag::MANUAL_INPUT_ENABLED,
+                F::MAV_MODE_FLAG_MANUAL_INPUT_ENABLED,
+            ),
+            (flag::SAFETY_ARMED, F::MAV_MODE_FLAG_SAFETY_ARMED),
+        ] {
+            assert_eq!(ours, theirs.bits());
+        }
     }
 
     #[test]

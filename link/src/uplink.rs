@@ -2,14 +2,17 @@
 //!
 //! | message | becomes |
 //! |---|---|
-//! | RC_CHANNELS_OVERRIDE | [`Uplink::RcOverride`] (the override then in force), later [`Uplink::RcOverrideExpired`] |
+//! | RC_CHANNELS_OVERRIDE | [`Uplink::RcOverride`] (what it asks of the rudder's and the sheet's channels) |
 //! | COMMAND_LONG / COMMAND_INT MAV_CMD_DO_SET_MODE (176), SET_MODE | [`Command::SetMode`] (param2 / custom_mode) |
 //! | MAV_CMD_WINDWARD_TACK_NOW (44100) | [`Command::TackNow`] |
 //! | MAV_CMD_MISSION_START (300), param1 = 0 | [`Command::RestartMission`] |
 //! | MAV_CMD_MISSION_START param1 = n > 0, MAV_CMD_DO_SET_MISSION_CURRENT (224) param1 = n, MISSION_SET_CURRENT | [`Command::JumpToTask`] |
 //! | MAV_CMD_WINDWARD_RESET_SELECTOR (44101) | [`Command::ResetSelector`] |
 //! | PARAM_SET accepted by the table | [`Uplink::ParamChanged`] (the link answers PARAM_* itself) |
-//! | HEARTBEAT of a MAV_TYPE_GCS | [`Uplink::GcsHeartbeat`], [`Uplink::GcsConnected`], later [`Uplink::GcsLost`] |
+//! | HEARTBEAT of a MAV_TYPE_GCS | [`Uplink::GcsHeartbeat`], and [`Uplink::GcsConnected`] the first time its system id is heard |
+//!
+//! The link reports what arrived, not what it means for control: RC override expiry and
+//! ground-station loss are decided by the owner, on its own clock, from these items.
 //!
 //! Commands carry an [`AckTarget`]: the owner answers with `Downlink::CommandAck` once it has
 //! accepted or denied the command. Unknown commands are answered UNSUPPORTED by the link.
@@ -60,10 +63,8 @@ pub struct CommandRequest {
 /// One item from the link to its owner.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Uplink {
-    /// The RC override in force after an RC_CHANNELS_OVERRIDE.
+    /// What an RC_CHANNELS_OVERRIDE asks of the rudder's and the sheet's channels.
     RcOverride(RcOverride),
-    /// The override expired (no RC_CHANNELS_OVERRIDE for the timeout).
-    RcOverrideExpired,
     /// A command.
     Command(CommandRequest),
     /// A parameter was set by a ground station (already validated and stored in the table).
@@ -80,13 +81,8 @@ pub enum Uplink {
         /// Its system id.
         sysid: u8,
     },
-    /// A ground station appeared (or came back).
+    /// A ground station heard for the first time (after its [`Uplink::GcsHeartbeat`]).
     GcsConnected {
-        /// Its system id.
-        sysid: u8,
-    },
-    /// A ground station's heartbeats stopped for the timeout.
-    GcsLost {
         /// Its system id.
         sysid: u8,
     },

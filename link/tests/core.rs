@@ -1,5 +1,5 @@
-//! The sans-IO link driven with explicit times: parameters, RC override, commands, heartbeat
-//! loss, signing policy.
+//! The sans-IO link driven with explicit times: parameters, RC override, commands, heartbeats,
+//! signing policy.
 
 use std::time::Duration;
 
@@ -8,7 +8,7 @@ use link::dialect::command::{CommandLong, MAV_CMD_WINDWARD_TACK_NOW};
 use link::dialect::{CommandAck, CommandResult, Message};
 use link::frame::{Header, encode_v2};
 use link::signing::{EPOCH_2015_UNIX_S, MemoryTimestampStore, Signing, SigningConfig, SigningKey};
-use link::{Command, FrameParser, ParamDef, ParamTable, ParamType, RcOverride, Uplink};
+use link::{Command, FrameParser, ParamDef, ParamTable, ParamType, RcField, RcOverride, Uplink};
 use mavlink::dialects::common::{
     HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavParamType, MavState, MavType,
     PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA, PARAM_SET_DATA, RC_CHANNELS_OVERRIDE_DATA,
@@ -167,30 +167,29 @@ fn rc(ch1: u16, ch3: u16) -> Message {
 }
 
 #[test]
-fn rc_override_then_expiry() {
+fn rc_override_fields_are_reported_and_never_expired_by_the_link() {
     let mut c = core();
     feed(&mut c, at(0), rc(1600, 1400));
     assert_eq!(
         c.take_uplink(),
         vec![Uplink::RcOverride(RcOverride {
-            rudder_us: Some(1600),
-            sheet_us: Some(1400)
+            rudder: RcField::Pulse(1600),
+            sheet: RcField::Pulse(1400)
         })]
     );
-    feed(&mut c, at(200), rc(1700, u16::MAX));
+    feed(&mut c, at(200), rc(0, u16::MAX));
     assert_eq!(
         c.take_uplink(),
         vec![Uplink::RcOverride(RcOverride {
-            rudder_us: Some(1700),
-            sheet_us: Some(1400)
+            rudder: RcField::Release,
+            sheet: RcField::Ignore
         })]
     );
-    c.poll(at(900));
-    assert!(c.take_uplink().is_empty());
-    c.poll(at(1000)); // sheet (set at 0) expired, rudder (200) still live
-    assert!(c.take_uplink().is_empty());
-    c.poll(at(1200));
-    assert_eq!(c.take_uplink(), vec![Uplink::RcOverrideExpired]);
+    // However long nothing comes, the link says nothing: expiry is the owner's.
+    for ms in [900, 1000, 1200, 60_000] {
+        c.poll(at(ms));
+        assert!(c.take_uplink().is_empty(), "at {ms} ms");
+    }
 }
 
 fn gcs_heartbeat() -> Message {
@@ -206,7 +205,7 @@ fn gcs_heartbeat() -> Message {
 }
 
 #[test]
-fn gcs_heartbeat_loss() {
+fn gcs_heartbeats_are_reported_and_never_lost_by_the_link() {
     let mut c = core();
     feed(&mut c, at(0), gcs_heartbeat());
     assert_eq!(
@@ -218,11 +217,12 @@ fn gcs_heartbeat_loss() {
     );
     feed(&mut c, at(1000), gcs_heartbeat());
     assert_eq!(c.take_uplink(), vec![Uplink::GcsHeartbeat { sysid: 255 }]);
-    c.poll(at(5999));
+    // Silent for a minute: the link records how long, and decides nothing.
+    c.poll(at(61_000));
     assert!(c.take_uplink().is_empty());
-    c.poll(at(6000));
-    assert_eq!(c.take_uplink(), vec![Uplink::GcsLost { sysid: 255 }]);
-    assert_eq!(c.stats().gcs, vec![(255, Duration::from_secs(5))]);
+    assert_eq!(c.stats().gcs, vec![(255, Duration::from_secs(60))]);
+    feed(&mut c, at(62_000), gcs_heartbeat());
+    assert_eq!(c.take_uplink(), vec![Uplink::GcsHeartbeat { sysid: 255 }]);
 }
 
 fn command(cmd: u16, p2: f32) -> Message {
@@ -383,13 +383,13 @@ fn implausible_rc_pulses_change_nothing() {
             "{glitch} us"
         );
         feed(&mut c, at(100), rc(1600, 1400));
-        feed(&mut c, at(200), rc(glitch, u16::MAX));
+        feed(&mut c, at(200), rc(glitch, 1400));
         let up = c.take_uplink();
         assert_eq!(
             up.last(),
             Some(&Uplink::RcOverride(RcOverride {
-                rudder_us: Some(1600),
-                sheet_us: Some(1400)
+                rudder: RcField::Ignore,
+                sheet: RcField::Pulse(1400)
             })),
             "{glitch} us"
         );

@@ -13,7 +13,7 @@ pub mod statistics;
 pub mod telemetry;
 
 use crate::config::BoatConfig;
-use crate::modes::{ModeConfig, VehicleMode};
+use crate::modes::{ChannelDemand, ModeConfig, ModeEvent, VehicleMode};
 use crate::persist::{Notice, NoticeLevel};
 use crate::sim::{Setup, StrategyChoice};
 use crate::vessel::{CommandOutcome, GroundCommand, Vessel};
@@ -169,8 +169,6 @@ pub async fn open_link(
             rudder: opts.rc_channels.0,
             sheet: opts.rc_channels.1,
         },
-        rc_timeout: Duration::from_secs_f64(params.modes.rc_override_timeout_s),
-        gcs_timeout: Duration::from_secs_f64(params.modes.gcs_timeout_s),
         params: params_table::param_table(params)?,
         tlog: opts.tlog.as_ref().and_then(|path| flight_log(vessel, path)),
         ..LinkConfig::default()
@@ -248,42 +246,43 @@ fn ack(req: &CommandRequest, outcome: &CommandOutcome) -> Vec<Downlink> {
     out
 }
 
-/// The vessel's RC override and ground-station timeouts, for the link.
-fn link_timeouts(vessel: &Vessel) -> Downlink {
-    let m = &vessel.params().modes;
-    let secs = |s: f64| Duration::try_from_secs_f64(s.max(0.0)).unwrap_or(Duration::MAX);
-    Downlink::Timeouts {
-        rc_override: secs(m.rc_override_timeout_s),
-        gcs: secs(m.gcs_timeout_s),
+/// What an RC override field asks of the vessel's channel.
+fn channel_demand(f: link::RcField) -> ChannelDemand<u16> {
+    match f {
+        link::RcField::Ignore => ChannelDemand::Keep,
+        link::RcField::Release => ChannelDemand::Release,
+        link::RcField::Pulse(us) => ChannelDemand::Set(us),
     }
 }
 
-/// Applies one uplink item to the vessel; returns what to send back.
+/// Applies one uplink item to the vessel, at the time of its last step (the boat's clock);
+/// returns what to send back. RC overrides and heartbeats only feed the vessel's mode logic,
+/// which alone decides their expiry and the ground station's loss.
 pub fn handle_uplink(vessel: &mut Vessel, u: Uplink) -> Vec<Downlink> {
     match u {
         Uplink::RcOverride(o) => {
             vessel.command(GroundCommand::RcOverride {
-                rudder_us: o.rudder_us,
-                sheet_us: o.sheet_us,
+                rudder: channel_demand(o.rudder),
+                sheet: channel_demand(o.sheet),
             });
             Vec::new()
         }
-        Uplink::RcOverrideExpired => Vec::new(),
-        Uplink::GcsHeartbeat { .. } | Uplink::GcsConnected { .. } => {
+        Uplink::GcsHeartbeat { .. } => {
             vessel.command(GroundCommand::GcsHeartbeat);
             Vec::new()
         }
-        Uplink::GcsLost { .. } => Vec::new(),
+        Uplink::GcsConnected { .. } => Vec::new(),
         Uplink::Command(req) => {
             let cmd = match req.command {
-                link::Command::SetMode(m) => match VehicleMode::from_custom_mode(m.custom_mode()) {
+                link::Command::SetMode(m) => match m.vehicle() {
                     Some(mode) => GroundCommand::SetMode(mode),
                     None => {
                         return ack(
                             &req,
                             &CommandOutcome::Refused(format!(
-                                "mode {} is not a Windward mode (0 Manual, 4 Hold, 10 Auto)",
-                                m.custom_mode()
+                                "mode {} is not a Windward mode ({})",
+                                m.custom_mode(),
+                                VehicleMode::numbers_text()
                             )),
                         );
                     }
@@ -298,21 +297,11 @@ pub fn handle_uplink(vessel: &mut Vessel, u: Uplink) -> Vec<Downlink> {
         }
         Uplink::ParamChanged { name, value, .. } => {
             let before = vessel.params().get(&name);
-            let timeouts = link_timeouts(vessel);
             match vessel.command(GroundCommand::SetParam {
                 name: name.clone(),
                 value: f64::from(value),
             }) {
-                CommandOutcome::Accepted => {
-                    // The link's RC override expiry and ground-station loss follow the
-                    // parameters too.
-                    let now = link_timeouts(vessel);
-                    if now != timeouts {
-                        vec![now]
-                    } else {
-                        Vec::new()
-                    }
-                }
+                CommandOutcome::Accepted => Vec::new(),
                 CommandOutcome::Refused(why) => {
                     // The link stored it already: put the old value back, and say why.
                     let mut out = vec![Downlink::StatusText {
@@ -453,6 +442,8 @@ pub async fn control_loop_with<B: Backend, S: SaveStatistics>(
     } else {
         1.0
     };
+    // The ground station's timeouts are in its seconds: `speed` boat seconds each.
+    vessel.set_ground_time_scale(speed);
     let mut interval = tokio::time::interval(Duration::from_secs_f64(dt / speed));
     interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     tokio::pin!(shutdown);
@@ -492,6 +483,20 @@ pub async fn control_loop_with<B: Backend, S: SaveStatistics>(
             });
         }
         let step = vessel.step(&r);
+        // A ground station back after a loss hears the standing notices again, as a new one.
+        if step
+            .modes
+            .events
+            .iter()
+            .any(|e| matches!(e, ModeEvent::GcsRegained { .. }))
+        {
+            for n in vessel.notices() {
+                link.downlink.send(notice_text(n));
+            }
+            if let Some(d) = &save_failing {
+                link.downlink.send(d.clone());
+            }
+        }
         if let Some(c) = step.commands {
             boat.command(c);
         }

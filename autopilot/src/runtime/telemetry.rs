@@ -1,7 +1,7 @@
 //! The vessel's state and events mapped onto the link's telemetry and downlink messages.
 
 use crate::helm::{HelmEvent, HelmState};
-use crate::modes::{InControl, ModeEvent, VehicleMode};
+use crate::modes::{InControl, ModeEvent, Servo, VehicleMode};
 use crate::navigation::events::{NavEvent, TaskKind};
 use crate::params::RcMapping;
 use crate::pilot::health::FaultEvent;
@@ -12,12 +12,8 @@ use link::telemetry::{
     SystemStatus,
 };
 use link::windward::{self, Procedure, SailingState, TackEvent, TackEventKind, Wind};
-use link::{Downlink, RoverMode, Severity, Telemetry};
+use link::{Downlink, Severity, Telemetry};
 use sailing::wrap_360;
-
-fn rover_mode(m: VehicleMode) -> RoverMode {
-    RoverMode::from_custom_mode(m.custom_mode())
-}
 
 fn helm_state(s: HelmState) -> (windward::HelmState, Option<sailing::Tack>) {
     match s {
@@ -102,7 +98,7 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
     Telemetry {
         time_boot_ms: (r.time.max(0.0) * 1000.0) as u32,
         status: Status {
-            mode: rover_mode(step.modes.mode),
+            mode: step.modes.mode.rover(),
             armed: true,
             system_status: if pilot.degraded.is_some() || step.modes.gcs_lost {
                 SystemStatus::Critical
@@ -314,9 +310,12 @@ pub fn events(time: f64, step: &VesselStep) -> Vec<Downlink> {
             ),
             ModeEvent::GcsLost { .. } => text(Severity::Critical, "ground station lost".into()),
             ModeEvent::GcsRegained { .. } => text(Severity::Info, "ground station back".into()),
-            ModeEvent::OverrideExpired { .. } => text(
+            ModeEvent::OverrideExpired { servo, .. } => text(
                 Severity::Warning,
-                "RC override expired: rudder centred".into(),
+                match servo {
+                    Servo::Rudder => "RC override expired: rudder centred".into(),
+                    Servo::Sheet => "RC override expired: sheet held".into(),
+                },
             ),
         });
     }
