@@ -7,7 +7,7 @@
 //! [`ModeLogic::gcs_heartbeat`] / [`ModeLogic::rc_override`] stamped with the boat's clock, and
 //! this module alone decides, on that clock, when an override has expired and when the ground
 //! station is lost (ArduPilot's split: its GCS layer records when it last heard the ground
-//! station, the vehicle owns FS_GCS_TIMEOUT and RC_OVERRIDE_TIME).
+//! station, the vehicle owns FS_GCS_TIMEOUT and RC_TIMEOUT).
 //!
 //! - A human on the transmitter (the RC multiplexer gives them the servos) always wins: the
 //!   autopilot commands nothing and records nothing.

@@ -308,7 +308,8 @@ impl Vessel {
             requested: self.requested.take(),
         });
         let autopilot_steers =
-            decision.in_control == InControl::Autopilot && decision.mode == VehicleMode::Auto;
+            crate::helm::Mode::of(decision.mode, decision.in_control == InControl::Autopilot)
+                == crate::helm::Mode::Auto;
         // Not the helm's turn (Manual, Hold, the transmitter): it commands and records nothing.
         let pilot = self.pilot.step_in(readings, autopilot_steers);
         let commands = match (decision.in_control, decision.mode) {

@@ -1,7 +1,7 @@
 //! The control timeouts through the whole boat side: MAVLink frames into the link, its uplink
 //! into the vessel, the vessel's servo commands and modes out. The vessel's mode logic alone
 //! decides RC override expiry (channel by channel) and ground-station loss, on the boat's clock,
-//! with one boundary rule: timed out once `now - last >= timeout` (RC_OVERRIDE_TIME 1 s,
+//! with one boundary rule: timed out once `now - last >= timeout` (RC_TIMEOUT 1 s,
 //! FS_GCS_TIMEOUT 5 s by default).
 
 use std::path::{Path, PathBuf};

@@ -4,7 +4,7 @@
 //! Per MAVLink: on channels 1-8, 65535 means "ignore this field" and 0 "release the channel to
 //! the radio"; on channels 9-18, 0 and 65535 mean "ignore" and 65534 "release". Any other value is
 //! a pulse width in microseconds. The link reports what arrived ([`RcOverride`], one field per
-//! channel) and nothing more: when an override expires (RC_OVERRIDE_TIME after the last message
+//! channel) and nothing more: when an override expires (RC_TIMEOUT after the last message
 //! that set its channel; MAVProxy resends at 5 Hz) is decided by the link's owner, on its own
 //! clock (the autopilot's mode logic).
 //!
