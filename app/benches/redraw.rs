@@ -13,7 +13,6 @@ use ratatui::backend::CrosstermBackend;
 use ratatui::layout::Rect;
 use ratatui::{Terminal, TerminalOptions, Viewport};
 
-use app::outgoing::Encoder;
 use app::session::{FRAME_PERIOD, Session};
 use app::state::App;
 use app::ui::Console;
@@ -79,7 +78,7 @@ fn main() {
         "assets/missions/paper-trial.toml",
     )))
     .ok();
-    let mut session = Session::new(App::new(map), Encoder::new(None));
+    let mut session = Session::new(App::new(map), None);
     let mut enc = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
     let mut seq = 0u8;
     let start = Instant::now();

@@ -6,7 +6,6 @@ use clap::Parser;
 
 use app::cli::{Cli, CliCommand, TlogArgs, asset};
 use app::mission::MissionMap;
-use app::outgoing::Encoder;
 use app::session::Session;
 use app::state::{App, Level};
 
@@ -51,9 +50,9 @@ async fn connect(
     tlog: TlogArgs,
 ) -> Result<(), String> {
     let map = mission.map(|m| MissionMap::load(&m)).transpose()?;
-    let encoder = Encoder::new(signing(key.as_deref())?);
+    let signing = signing(key.as_deref())?;
     let io = app::connection::open(&address).await?;
-    let (session, path) = with_tlog(Session::new(App::new(map), encoder), tlog)?;
+    let (session, path) = with_tlog(Session::new(App::new(map), signing), tlog)?;
     logged(app::run::run(session, io).await, path)
 }
 
@@ -96,7 +95,7 @@ async fn sim(
     let map = MissionMap::load(&mission)?;
     let mut app = App::new(Some(map));
     app.log(Level::Info, format!("simulated boat, seed {seed}"));
-    let (session, path) = with_tlog(Session::new(app, Encoder::new(None)), tlog)?;
+    let (session, path) = with_tlog(Session::new(app, None), tlog)?;
     let host = app::sim::start(scenario, mission, config, seed).await?;
     let result = async {
         let address = app::sim::console_address(&host)?;

@@ -1,18 +1,19 @@
-//! What the console sends, as plain values ([`Outgoing`]), and the encoder that frames them.
+//! What the console sends, as plain values ([`Outgoing`]), and the messages they are. The
+//! link's [`Connection`] frames them ([`connection`]).
 
-use std::time::Duration;
-
+use link::Connection;
 use link::dialect::CommandLong;
 use link::dialect::command::{
     MAV_CMD_DO_SET_MISSION_CURRENT, MAV_CMD_DO_SET_MODE, MAV_CMD_MISSION_START,
     MAV_CMD_WINDWARD_RESET_SELECTOR, MAV_CMD_WINDWARD_TACK_NOW,
 };
-use link::frame::{EncodeError, Header, encode_v2};
+use link::rc::ChannelField;
+use link::rc::mapping::{override_fields, override_message};
 use link::signing::Signing;
 use link::{Message, RcChannels, RoverMode};
 use mavlink::dialects::common::{
     HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavParamType, MavState, MavType,
-    PARAM_REQUEST_LIST_DATA, PARAM_SET_DATA, RC_CHANNELS_OVERRIDE_DATA,
+    PARAM_REQUEST_LIST_DATA, PARAM_SET_DATA,
 };
 
 /// The console's system id (255, as ground stations use).
@@ -20,12 +21,11 @@ pub const GCS_SYSTEM_ID: u8 = 255;
 /// The console's component id (MAV_COMP_ID_MISSIONPLANNER).
 pub const GCS_COMPONENT_ID: u8 = 190;
 
-/// Pulse width of a centred rudder, us.
-pub const RUDDER_CENTRE_US: u16 = 1500;
-/// Shortest pulse (rudder full to port, sheet fully in), us.
-pub const PULSE_MIN_US: u16 = 1000;
-/// Longest pulse (rudder full to starboard, sheet fully out), us.
-pub const PULSE_MAX_US: u16 = 2000;
+/// The console's end of the link: its ids, its sequence numbers, signed when `signing` is
+/// given.
+pub fn connection(signing: Option<Signing>) -> Connection {
+    Connection::new(GCS_SYSTEM_ID, GCS_COMPONENT_ID, signing)
+}
 
 /// One thing to send to the boat.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,16 +62,6 @@ pub enum Outgoing {
         /// MAV_PARAM_TYPE number.
         ty: u8,
     },
-}
-
-/// The raw value of an RC override field that releases `channel` (1-based) to the radio.
-fn release(channel: u8) -> u16 {
-    if channel <= 8 { 0 } else { 65534 }
-}
-
-/// The raw value of an RC override field that leaves `channel` alone.
-fn ignore(channel: u8) -> u16 {
-    if channel <= 8 { u16::MAX } else { 0 }
 }
 
 fn command(target: (u8, u8), command: u16, p1: f32, p2: f32) -> Message {
@@ -113,8 +103,15 @@ impl Outgoing {
             Self::RcOverride {
                 rudder_us,
                 sheet_us,
-            } => rc_override(target, rc, *rudder_us, *sheet_us),
-            Self::RcRelease => rc_override(target, rc, release(rc.rudder), release(rc.sheet)),
+            } => rc_override(
+                target,
+                rc,
+                ChannelField::Pulse(*rudder_us),
+                ChannelField::Pulse(*sheet_us),
+            ),
+            Self::RcRelease => {
+                rc_override(target, rc, ChannelField::Release, ChannelField::Release)
+            }
             Self::ParamRequestList => MavMessage::PARAM_REQUEST_LIST(PARAM_REQUEST_LIST_DATA {
                 target_system: target.0,
                 target_component: target.1,
@@ -145,91 +142,26 @@ pub fn param_type(code: u8) -> MavParamType {
     }
 }
 
-fn rc_override(target: (u8, u8), rc: RcChannels, rudder: u16, sheet: u16) -> Message {
-    let mut ch = [0u16; 18];
-    for (i, c) in ch.iter_mut().enumerate() {
-        *c = ignore(i as u8 + 1);
-    }
-    for (channel, v) in [(rc.rudder, rudder), (rc.sheet, sheet)] {
-        if let Some(slot) = ch.get_mut(usize::from(channel).wrapping_sub(1)) {
-            *slot = v;
-        }
-    }
-    MavMessage::RC_CHANNELS_OVERRIDE(RC_CHANNELS_OVERRIDE_DATA {
-        target_system: target.0,
-        target_component: target.1,
-        chan1_raw: ch[0],
-        chan2_raw: ch[1],
-        chan3_raw: ch[2],
-        chan4_raw: ch[3],
-        chan5_raw: ch[4],
-        chan6_raw: ch[5],
-        chan7_raw: ch[6],
-        chan8_raw: ch[7],
-        chan9_raw: ch[8],
-        chan10_raw: ch[9],
-        chan11_raw: ch[10],
-        chan12_raw: ch[11],
-        chan13_raw: ch[12],
-        chan14_raw: ch[13],
-        chan15_raw: ch[14],
-        chan16_raw: ch[15],
-        chan17_raw: ch[16],
-        chan18_raw: ch[17],
-    })
-    .into()
-}
-
-/// Frames messages as the console: MAVLink 2, its own sequence numbers, signed when a key is
-/// given.
-#[derive(Debug)]
-pub struct Encoder {
-    seq: u8,
-    signing: Option<Signing>,
-}
-
-impl Encoder {
-    /// An encoder; `signing` signs every frame.
-    pub fn new(signing: Option<Signing>) -> Self {
-        Self { seq: 0, signing }
-    }
-
-    /// Whether frames are signed.
-    pub fn signs(&self) -> bool {
-        self.signing.is_some()
-    }
-
-    /// The frame of `msg`; `unix_now` is the wall clock (for signing timestamps).
-    pub fn encode(&mut self, msg: &Message, unix_now: Duration) -> Result<Vec<u8>, EncodeError> {
-        let header = Header {
-            seq: self.seq,
-            sysid: GCS_SYSTEM_ID,
-            compid: GCS_COMPONENT_ID,
-        };
-        self.seq = self.seq.wrapping_add(1);
-        let payload = msg.encode();
-        match &mut self.signing {
-            None => encode_v2(header, msg.id(), &payload, None),
-            Some(s) => {
-                let mut sign = |part: &[u8]| s.sign(unix_now, part);
-                encode_v2(header, msg.id(), &payload, Some(&mut sign))
-            }
-        }
-    }
+fn rc_override(
+    target: (u8, u8),
+    rc: RcChannels,
+    rudder: ChannelField,
+    sheet: ChannelField,
+) -> Message {
+    MavMessage::RC_CHANNELS_OVERRIDE(override_message(target, override_fields(rc, rudder, sheet)))
+        .into()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use link::FrameParser;
+    use std::time::Duration;
 
     fn round_trip(o: &Outgoing) -> Message {
-        let mut e = Encoder::new(None);
-        let bytes = e
-            .encode(&o.to_message((1, 1), RcChannels::default()), Duration::ZERO)
+        let bytes = connection(None)
+            .send(&o.to_message((1, 1), RcChannels::default()), Duration::ZERO)
             .expect("frames");
-        let mut p = FrameParser::new();
-        let frames = p.parse_all(&bytes);
+        let frames = link::FrameParser::new().parse_all(&bytes);
         assert_eq!(frames.len(), 1);
         let f = frames
             .into_iter()

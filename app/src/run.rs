@@ -42,13 +42,16 @@ pub async fn run(mut session: Session, mut io: LinkIo) -> Result<(), String> {
     tick.set_missed_tick_behavior(MissedTickBehavior::Skip);
     let result = loop {
         tokio::select! {
-            Some((bytes, datagram)) = io.rx.recv() => {
-                session.on_bytes_at(start.elapsed(), unix_now(), &bytes, datagram);
+            Some(inbound) = io.recv() => {
+                let datagram = inbound.peer.is_some();
+                let frames =
+                    session.on_bytes_at(start.elapsed(), unix_now(), &inbound.bytes, datagram);
+                io.heard(&inbound, frames);
             }
             ev = keys.rx.recv() => match ev {
                 Some(Event::Key(k)) if k.kind != KeyEventKind::Release => {
                     for f in session.on_key(start.elapsed(), k, unix_now()) {
-                        let _ = io.tx.try_send(f);
+                        io.send(&f);
                     }
                 }
                 Some(Event::Resize(_, _)) => session.app.dirty = true,
@@ -58,7 +61,7 @@ pub async fn run(mut session: Session, mut io: LinkIo) -> Result<(), String> {
             _ = tick.tick() => {
                 let (frames, redraw) = session.on_tick(start.elapsed(), unix_now());
                 for f in frames {
-                    let _ = io.tx.try_send(f);
+                    io.send(&f);
                 }
                 if redraw {
                     let app = &session.app;
@@ -75,7 +78,7 @@ pub async fn run(mut session: Session, mut io: LinkIo) -> Result<(), String> {
     if session.app.console_steers() {
         // Give the rudder and sheet back rather than leave an override to expire.
         for f in session.frames(&[crate::outgoing::Outgoing::RcRelease], unix_now()) {
-            let _ = io.tx.send(f).await;
+            io.send(&f);
         }
         tokio::time::sleep(Duration::from_millis(50)).await;
     }

@@ -1,15 +1,17 @@
 //! One console session without a terminal or a socket: bytes, keys and ticks in; frames to send
 //! and "redraw now" out. The terminal loop ([`crate::run`]) and the redraw bench both drive it.
 //! With a flight log ([`Session::with_tlog`]) every whole frame received is appended to it.
+//! Bytes are parsed and frames made by the link's [`Connection`], as the boat's link does.
 
 use std::time::Duration;
 
-use link::FrameParser;
+use link::Connection;
+use link::signing::Signing;
 use link::tlog::TlogWriter;
 use ratatui::crossterm::event::KeyEvent;
 
 use crate::action::key_to_action;
-use crate::outgoing::{Encoder, Outgoing};
+use crate::outgoing::{Outgoing, connection};
 use crate::state::{App, Level};
 
 /// The redraw tick: the screen is redrawn on it when something changed, so at most 30 times a
@@ -21,21 +23,25 @@ pub const FRAME_PERIOD: Duration = Duration::from_millis(34);
 pub struct Session {
     /// The state.
     pub app: App,
-    parser: FrameParser,
-    encoder: Encoder,
+    link: Connection,
     tlog: Option<TlogWriter>,
 }
 
 impl Session {
-    /// A session on `app`, framing with `encoder`.
-    pub fn new(mut app: App, encoder: Encoder) -> Self {
-        app.signing = encoder.signs();
+    /// A session on `app`, signing what it sends when `signing` is given.
+    pub fn new(mut app: App, signing: Option<Signing>) -> Self {
+        let link = connection(signing);
+        app.signing = link.signs();
         Self {
             app,
-            parser: FrameParser::new(),
-            encoder,
+            link,
             tlog: None,
         }
+    }
+
+    /// The console's end of the link (its statistics).
+    pub fn link(&self) -> &Connection {
+        &self.link
     }
 
     /// The session, logging every whole frame it receives to `tlog`.
@@ -59,31 +65,36 @@ impl Session {
     }
 
     /// Bytes from the link; `datagram` when they are one whole datagram (UDP). Frames are
-    /// logged with the system clock's time; [`Session::on_bytes_at`] takes it.
-    pub fn on_bytes(&mut self, now: Duration, bytes: &[u8], datagram: bool) {
-        self.on_bytes_at(now, link::unix_now(), bytes, datagram);
+    /// logged with the system clock's time; [`Session::on_bytes_at`] takes it. Returns the
+    /// number of whole frames they held.
+    pub fn on_bytes(&mut self, now: Duration, bytes: &[u8], datagram: bool) -> usize {
+        self.on_bytes_at(now, link::unix_now(), bytes, datagram)
     }
 
     /// Bytes from the link received at `now` (console time) and `unix` (since the Unix epoch,
-    /// the flight log's timestamp); `datagram` when they are one whole datagram (UDP).
-    pub fn on_bytes_at(&mut self, now: Duration, unix: Duration, bytes: &[u8], datagram: bool) {
-        self.parser.push(bytes);
-        loop {
-            let item = if datagram {
-                self.parser.next_at_end()
-            } else {
-                self.parser.next()
-            };
+    /// the flight log's timestamp); `datagram` when they are one whole datagram (UDP). Returns
+    /// the number of whole frames they held (a sender earns the console's replies by them).
+    pub fn on_bytes_at(
+        &mut self,
+        now: Duration,
+        unix: Duration,
+        bytes: &[u8],
+        datagram: bool,
+    ) -> usize {
+        let mut frames = 0;
+        for item in self.link.receive(bytes, datagram) {
             match item {
-                None => break,
-                Some(Ok(frame)) => {
+                Ok(frame) => {
+                    frames += 1;
                     self.record(unix, frame.bytes());
                     self.app.receive(now, &frame);
                 }
-                Some(Err(link::FrameError::Garbage(_))) => {}
-                Some(Err(_)) => self.app.receive_error(),
+                Err(link::FrameError::Garbage(_)) => {}
+                Err(_) => self.app.receive_error(),
             }
         }
+        self.link.poll(now);
+        frames
     }
 
     fn record(&mut self, unix: Duration, frame: &[u8]) {
@@ -114,8 +125,8 @@ impl Session {
         let target = self.app.link.boat.unwrap_or((1, 1));
         out.iter()
             .filter_map(|o| {
-                self.encoder
-                    .encode(&o.to_message(target, self.app.rc_channels), unix)
+                self.link
+                    .send(&o.to_message(target, self.app.rc_channels), unix)
                     .ok()
             })
             .collect()

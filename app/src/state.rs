@@ -17,9 +17,11 @@ use sailing::Tack;
 use crate::action::{Action, InputMode};
 use crate::geo::LocalFrame;
 use crate::mission::MissionMap;
-use crate::outgoing::{Outgoing, PULSE_MAX_US, PULSE_MIN_US, RUDDER_CENTRE_US};
+use crate::outgoing::Outgoing;
 use crate::params::{PARAM_SET_TIMEOUT, ParamEntry, ParamStatus};
 use crate::ring::Ring;
+use link::rc::mapping::{SERVO_CENTRE_US as RUDDER_CENTRE_US, sheet_to_us, step_pulse};
+use link::stats::StreamStats;
 
 /// Points of the track kept.
 pub const TRACK_CAP: usize = 2000;
@@ -174,9 +176,8 @@ pub struct LinkHealth {
     pub signed: bool,
     /// Frames that failed to decode or were corrupt.
     pub errors: u64,
-    recent_rx: f64,
-    recent_lost: f64,
-    last_seq: Option<u8>,
+    /// Sequence loss of the boat's frames, counted as the boat's link counts it.
+    pub stream: StreamStats,
     window_start: Duration,
     window_count: u32,
     /// Frames per second over the last second.
@@ -186,24 +187,12 @@ pub struct LinkHealth {
 impl LinkHealth {
     /// Fraction of the boat's recent frames received (1 with no loss), None before any frame.
     pub fn quality(&self) -> Option<f64> {
-        let total = self.recent_rx + self.recent_lost;
-        (total > 0.0).then(|| self.recent_rx / total)
+        self.stream.recent_quality()
     }
 
     fn frame(&mut self, now: Duration, seq: u8) {
         self.frames += 1;
-        let lost = self
-            .last_seq
-            .map_or(0, |l| seq.wrapping_sub(l).wrapping_sub(1));
-        // A jump of more than half the sequence space is a restart, not a loss.
-        let lost = if lost > 128 { 0 } else { lost };
-        self.last_seq = Some(seq);
-        self.recent_rx += 1.0;
-        self.recent_lost += f64::from(lost);
-        if self.recent_rx + self.recent_lost > 200.0 {
-            self.recent_rx /= 2.0;
-            self.recent_lost /= 2.0;
-        }
+        self.stream.record(seq);
         if now.saturating_sub(self.window_start) >= Duration::from_secs(1) {
             self.rate = self.window_count;
             self.window_start = now;
@@ -942,7 +931,7 @@ impl App {
                     } else {
                         &mut self.sheet_us
                     };
-                    *v = step(*v, d);
+                    *v = step_pulse(*v, d, RC_STEP_US);
                     out.push(self.rc_now());
                 } else {
                     self.log(Level::Warning, "not steering: press m to take over");
@@ -1082,21 +1071,6 @@ pub fn mode_name(m: RoverMode) -> String {
         RoverMode::Guided => "GUIDED".into(),
         RoverMode::Other(n) => format!("MODE {n}"),
     }
-}
-
-fn step(v: u16, d: i8) -> u16 {
-    let v = i32::from(v) + i32::from(d) * i32::from(RC_STEP_US);
-    v.clamp(i32::from(PULSE_MIN_US), i32::from(PULSE_MAX_US)) as u16
-}
-
-/// A sheet (0 fully in .. 1 fully out) as a pulse, us.
-pub fn sheet_to_us(sheet: f64) -> u16 {
-    let s = if sheet.is_finite() {
-        sheet.clamp(0.0, 1.0)
-    } else {
-        0.5
-    };
-    (f64::from(PULSE_MIN_US) + s * f64::from(PULSE_MAX_US - PULSE_MIN_US)).round() as u16
 }
 
 /// A value shown for editing: integers without a fraction.

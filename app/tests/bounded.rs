@@ -5,7 +5,6 @@ mod common;
 
 use std::time::Duration;
 
-use app::outgoing::Encoder;
 use app::session::{FRAME_PERIOD, Session};
 use app::state::{App, CHART_CAP, HISTORY_CAP, LOG_CAP, TRACK_CAP};
 use link::{RcChannels, RoverMode, TelemetryEncoder, TelemetryRates};
@@ -41,7 +40,7 @@ fn hundred_thousand_messages_keep_buffers_at_their_caps() {
 
 #[test]
 fn redraws_are_coalesced_to_the_tick() {
-    let mut s = Session::new(App::new(None), Encoder::new(None));
+    let mut s = Session::new(App::new(None), None);
     let mut enc = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
     let mut seq = 0u8;
     let (mut redraws, mut messages) = (0u32, 0u32);

@@ -11,7 +11,6 @@ use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 use ratatui::layout::Rect;
 use ratatui::widgets::Widget;
 
-use app::outgoing::Encoder;
 use app::replay::{Replay, ReplayAction as A, Speed, replay_key};
 use app::session::Session;
 use app::state::App;
@@ -270,7 +269,7 @@ fn the_console_logs_what_it_receives_and_replays_it() {
     let d = common::tmp_dir("session-tlog");
     let path = d.join("logs/console.tlog");
     let writer = app::flightlog::open(&path).expect("open");
-    let mut session = Session::new(App::new(None), Encoder::new(None)).with_tlog(writer);
+    let mut session = Session::new(App::new(None), None).with_tlog(writer);
     assert!(session.recording());
     let records = common::sail_records();
     let unix = |us: u64| Duration::from_micros(T0 + us);
@@ -308,7 +307,7 @@ fn the_console_logs_what_it_receives_and_replays_it() {
         max_bytes: 0,
         keep: 0,
     }) {
-        let mut s = Session::new(App::new(None), Encoder::new(None)).with_tlog(full);
+        let mut s = Session::new(App::new(None), None).with_tlog(full);
         let f = common::frame(0, &records[0].1);
         s.on_bytes_at(Duration::ZERO, unix(0), &f, true);
         assert!(!s.recording());

@@ -44,31 +44,32 @@ pub enum Affects {
     Modes,
 }
 
-/// How a ground station's RC override pulses map onto the servos: rudder 1000 us full port,
-/// 1500 centre, 2000 full starboard; sheet 1000 us fully in, 2000 us fully out. (Which channels
-/// carry them is the link's setting, `[link]` of the run configuration.)
+/// How a ground station's RC override pulses map onto the servos: the link's one mapping
+/// ([`link::rc::mapping`]: rudder 1000 us full port, 1500 centre, 2000 full starboard; sheet
+/// 1000 us fully in, 2000 us fully out), which the console uses too. (Which channels carry them
+/// is the link's setting, `[link]` of the run configuration.)
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RcMapping;
 
 impl RcMapping {
     /// Rudder degrees for a pulse, within `±limit`.
     pub fn rudder_from_us(us: u16, limit: f64) -> f64 {
-        ((f64::from(us) - 1500.0) / 500.0).clamp(-1.0, 1.0) * limit
+        link::rc::mapping::rudder_from_us(us, limit)
     }
 
     /// Sheet for a pulse, within [0, 1].
     pub fn sheet_from_us(us: u16) -> f64 {
-        ((f64::from(us) - 1000.0) / 1000.0).clamp(0.0, 1.0)
+        link::rc::mapping::sheet_from_us(us)
     }
 
     /// The pulse for a rudder angle (as SERVO_OUTPUT_RAW reports it).
     pub fn rudder_to_us(deg: f64, limit: f64) -> u16 {
-        (1500.0 + 500.0 * (deg / limit).clamp(-1.0, 1.0)).round() as u16
+        link::rc::mapping::rudder_to_us(deg, limit)
     }
 
     /// The pulse for a sheet.
     pub fn sheet_to_us(sheet: f64) -> u16 {
-        (1000.0 + 1000.0 * sheet.clamp(0.0, 1.0)).round() as u16
+        link::rc::mapping::sheet_to_us(sheet)
     }
 }
 

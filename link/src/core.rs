@@ -17,16 +17,14 @@ use std::collections::VecDeque;
 use std::time::Duration;
 
 use mavlink::dialects::common::MavType;
-use mavlink::dialects::common::{
-    MavMessage, MavParamType, PARAM_VALUE_DATA, RC_CHANNELS_OVERRIDE_DATA,
-};
+use mavlink::dialects::common::{MavMessage, MavParamType, PARAM_VALUE_DATA};
 
 use crate::budget::{Budget, BudgetRate};
 use crate::dialect::{CommandAck, CommandResult, DecodeError, Message, TackEvent};
-use crate::frame::{Frame, Header, encode_v2};
+use crate::frame::{Frame, Framer, Header};
 use crate::gcs::{DEFAULT_GCS_TIMEOUT, GcsEvent, GcsTracker};
 use crate::params::{ParamError, ParamTable};
-use crate::parser::{FrameError, FrameParser};
+use crate::parser::FrameParser;
 use crate::peers::{Dest, MAX_PEERS, PeerTable, Route};
 use crate::rc::{RcChannels, RcOverrideState};
 use crate::signing::{Signing, Verdict};
@@ -159,7 +157,7 @@ const MAX_ROUTES: usize = MAX_PEERS + 8;
 pub struct LinkCore {
     system_id: u8,
     component_id: u8,
-    seq: u8,
+    framer: Framer,
     param_burst: usize,
     signing: Option<Signing>,
     encoder: TelemetryEncoder,
@@ -196,7 +194,7 @@ impl LinkCore {
         Self {
             system_id: config.system_id,
             component_id: config.component_id,
-            seq: 0,
+            framer: Framer::new(config.system_id, config.component_id),
             param_burst: config.param_burst.max(1),
             signing,
             encoder: TelemetryEncoder::new(config.rates, config.rc_channels),
@@ -290,30 +288,11 @@ impl LinkCore {
         at_end: bool,
     ) {
         self.stats.rx_bytes += bytes.len() as u64;
-        parser.push(bytes);
-        loop {
-            let item = if at_end {
-                parser.next_at_end()
-            } else {
-                parser.next()
-            };
+        for item in parser.feed(bytes, at_end) {
             match item {
-                None => break,
-                Some(Ok(frame)) => self.receive(now, route, &frame),
-                Some(Err(e)) => self.count_error(&e),
+                Ok(frame) => self.receive(now, route, &frame),
+                Err(e) => self.stats.count_error(&e),
             }
-        }
-    }
-
-    fn count_error(&mut self, e: &FrameError) {
-        let s = &mut self.stats;
-        match e {
-            FrameError::Garbage(n) => s.garbage_bytes += *n as u64,
-            FrameError::BadCrc { .. } => s.crc_errors += 1,
-            FrameError::UnknownMessage(_) | FrameError::UnsupportedFlags(_) => {
-                s.unknown_messages += 1
-            }
-            FrameError::Truncated { .. } => s.truncated += 1,
         }
     }
 
@@ -456,7 +435,7 @@ impl LinkCore {
                     }
                 }
                 MavMessage::RC_CHANNELS_OVERRIDE(rc) if for_us(rc.target_system, us) => {
-                    let o = self.rc.apply(&raw_channels(&rc), now.mono);
+                    let o = self.rc.apply(&crate::rc::mapping::fields_of(&rc), now.mono);
                     self.uplink.push(Uplink::RcOverride(o));
                 }
                 // Superseded messages, still sent by older ground stations.
@@ -621,23 +600,8 @@ impl LinkCore {
 
     /// Frames and sends a message to `dest` (signed when a key is configured).
     pub fn send_to(&mut self, now: Now, dest: Dest, msg: &Message) {
-        let header = Header {
-            seq: self.seq,
-            sysid: self.system_id,
-            compid: self.component_id,
-        };
-        let payload = msg.encode();
-        let frame = match &mut self.signing {
-            Some(s) => {
-                let mut sign = |part: &[u8]| s.sign(now.unix, part);
-                encode_v2(header, msg.id(), &payload, Some(&mut sign))
-            }
-            None => encode_v2(header, msg.id(), &payload, None),
-        };
-        if let Ok(bytes) = frame {
-            self.seq = self.seq.wrapping_add(1);
-            self.stats.tx_frames += 1;
-            self.stats.tx_bytes += bytes.len() as u64;
+        if let Ok(bytes) = self.framer.frame(msg, self.signing.as_mut(), now.unix) {
+            self.stats.count_sent(bytes.len());
             self.out.push((dest, bytes));
         }
     }
@@ -714,29 +678,6 @@ impl LinkCore {
             None => Ok(()),
         }
     }
-}
-
-fn raw_channels(rc: &RC_CHANNELS_OVERRIDE_DATA) -> [u16; 18] {
-    [
-        rc.chan1_raw,
-        rc.chan2_raw,
-        rc.chan3_raw,
-        rc.chan4_raw,
-        rc.chan5_raw,
-        rc.chan6_raw,
-        rc.chan7_raw,
-        rc.chan8_raw,
-        rc.chan9_raw,
-        rc.chan10_raw,
-        rc.chan11_raw,
-        rc.chan12_raw,
-        rc.chan13_raw,
-        rc.chan14_raw,
-        rc.chan15_raw,
-        rc.chan16_raw,
-        rc.chan17_raw,
-        rc.chan18_raw,
-    ]
 }
 
 fn param_type(t: crate::params::ParamType) -> MavParamType {

@@ -231,3 +231,88 @@ pub fn encode_v1(header: Header, msgid: u8, payload: &[u8]) -> Result<Vec<u8>, E
     out.extend_from_slice(&crc.to_le_bytes());
     Ok(out)
 }
+
+/// Frames the messages of one sender: its (system, component) ids and its own sequence number,
+/// MAVLink 2, signed when a [`Signing`](crate::signing::Signing) is handed in. The boat
+/// ([`crate::core::LinkCore`]) and the ground station ([`crate::connection::Connection`]) both
+/// frame with it.
+#[derive(Debug, Clone)]
+pub struct Framer {
+    sysid: u8,
+    compid: u8,
+    seq: u8,
+}
+
+impl Framer {
+    /// A framer for the sender `sysid`, `compid`, starting at sequence number 0.
+    pub fn new(sysid: u8, compid: u8) -> Self {
+        Self {
+            sysid,
+            compid,
+            seq: 0,
+        }
+    }
+
+    /// The sender's (system, component) ids.
+    pub fn ids(&self) -> (u8, u8) {
+        (self.sysid, self.compid)
+    }
+
+    /// The frame of `msg` with the next sequence number, signed with `signing` at `unix_now`
+    /// (the wall clock since the Unix epoch) when it is given. A message that cannot be framed
+    /// uses no sequence number.
+    pub fn frame(
+        &mut self,
+        msg: &Message,
+        signing: Option<&mut crate::signing::Signing>,
+        unix_now: std::time::Duration,
+    ) -> Result<Vec<u8>, EncodeError> {
+        let header = Header {
+            seq: self.seq,
+            sysid: self.sysid,
+            compid: self.compid,
+        };
+        let payload = msg.encode();
+        let bytes = match signing {
+            Some(s) => {
+                let mut sign = |part: &[u8]| s.sign(unix_now, part);
+                encode_v2(header, msg.id(), &payload, Some(&mut sign))
+            }
+            None => encode_v2(header, msg.id(), &payload, None),
+        }?;
+        self.seq = self.seq.wrapping_add(1);
+        Ok(bytes)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::parser::FrameParser;
+
+    #[test]
+    fn a_framer_numbers_its_frames_and_names_its_sender() {
+        let mut f = Framer::new(255, 190);
+        let hb = Message::decode(0, &[0, 0, 0, 0, 6, 8, 0, 4, 3]).expect("heartbeat");
+        let mut bytes = Vec::new();
+        for _ in 0..300 {
+            bytes.extend(
+                f.frame(&hb, None, std::time::Duration::ZERO)
+                    .expect("frames"),
+            );
+        }
+        let frames: Vec<Frame> = FrameParser::new()
+            .parse_all(&bytes)
+            .into_iter()
+            .map(|r| r.expect("whole"))
+            .collect();
+        assert_eq!(frames.len(), 300);
+        assert_eq!(frames[299].header.seq, (299 % 256) as u8);
+        assert!(
+            frames
+                .iter()
+                .all(|fr| (fr.header.sysid, fr.header.compid) == (255, 190))
+        );
+        assert_eq!(f.ids(), (255, 190));
+    }
+}

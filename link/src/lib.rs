@@ -4,7 +4,10 @@
 //! state onto [`Telemetry`] and the [`Uplink`] commands onto its own inputs.
 //!
 //! - [`dialect`]: MAVLink `common` plus Windward's messages (`assets/mavlink/windward.xml`);
-//! - [`frame`] and [`parser`]: MAVLink 1/2 framing and a resynchronising stream parser;
+//! - [`frame`] and [`parser`]: MAVLink 1/2 framing ([`Framer`]: a sender's ids, sequence
+//!   numbers and signing) and a resynchronising stream parser with its parse loop;
+//! - [`connection`]: one end of a link, sans-IO (parser, framer, statistics): what a ground
+//!   station holds, built of the same pieces as [`core`];
 //! - [`signing`]: MAVLink 2 signing, its timestamps and its policy;
 //! - [`address`]: `udpin:` / `udpout:` / `serial:` addresses;
 //! - [`telemetry`]: what the boat reports, and the encoder to messages at configured rates;
@@ -15,7 +18,8 @@
 //!   and how many answers a sender may cause;
 //! - [`stats`]: link statistics, every table bounded;
 //! - [`core`]: the sans-IO link (bytes and time in, uplink and bytes out);
-//! - [`server`] and [`transport`]: the tokio tasks serving a link on sockets and serial ports.
+//! - [`server`] and [`transport`]: the tokio tasks serving a link on sockets and serial ports
+//!   ([`transport::connect`] opens a ground station's one link on the same transports).
 //!
 //! # Who is answered
 //! No stranger can blind the ground station nor make the boat flood it:
@@ -37,6 +41,7 @@
 
 pub mod address;
 pub mod budget;
+pub mod connection;
 pub mod core;
 pub mod crc;
 pub mod dialect;
@@ -55,9 +60,10 @@ pub mod transport;
 pub mod uplink;
 
 pub use address::{AddressError, LinkAddress};
+pub use connection::Connection;
 pub use core::{Downlink, LinkConfig, LinkCore, Now};
 pub use dialect::{CommandResult, Message, windward};
-pub use frame::{Frame, Header};
+pub use frame::{Frame, Framer, Header};
 pub use gcs::{GcsEvent, GcsTracker};
 pub use params::{ParamDef, ParamError, ParamTable, ParamType};
 pub use parser::{FrameError, FrameParser};

@@ -51,6 +51,25 @@ pub struct FrameParser {
     buf: Vec<u8>,
 }
 
+/// The frames and errors of bytes fed to a parser ([`FrameParser::feed`]).
+#[derive(Debug)]
+pub struct Feed<'a> {
+    parser: &'a mut FrameParser,
+    at_end: bool,
+}
+
+impl Iterator for Feed<'_> {
+    type Item = Result<Frame, FrameError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        if self.at_end {
+            self.parser.next_at_end()
+        } else {
+            self.parser.next()
+        }
+    }
+}
+
 enum Step {
     Frame(Frame),
     Error(FrameError),
@@ -94,15 +113,22 @@ impl FrameParser {
         }
     }
 
+    /// Takes in `bytes` and yields every frame and error they complete, in order: the one
+    /// parse loop of both ends. `at_end` when no more bytes will follow (one UDP datagram):
+    /// a frame cut short is then reported as truncated; otherwise it waits for the next read
+    /// (a serial port, a frame split across reads).
+    pub fn feed<'a>(&'a mut self, bytes: &[u8], at_end: bool) -> Feed<'a> {
+        self.push(bytes);
+        Feed {
+            parser: self,
+            at_end,
+        }
+    }
+
     /// Parses one whole datagram (or any input known to be complete): every frame and error
     /// in it, in order. Bytes buffered before are included.
     pub fn parse_all(&mut self, bytes: &[u8]) -> Vec<Result<Frame, FrameError>> {
-        self.push(bytes);
-        let mut out = Vec::new();
-        while let Some(item) = self.next_at_end() {
-            out.push(item);
-        }
-        out
+        self.feed(bytes, true).collect()
     }
 
     fn skip(&mut self, n: usize) {

@@ -12,6 +12,8 @@
 
 use std::time::Duration;
 
+pub mod mapping;
+
 /// Which RC channels (1-based, 1..=18) carry the rudder and the sheet.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct RcChannels {

@@ -4,13 +4,20 @@
 use std::collections::BTreeMap;
 use std::time::Duration;
 
+use crate::parser::FrameError;
 use crate::signing::RefusalCounts;
 
 /// Most (sysid, compid) senders whose loss is tracked; a new one beyond replaces the sender
 /// heard least recently, so a flood of identities costs a bounded table.
 pub const MAX_STREAMS: usize = 32;
 
-/// Received and lost frames of one (sysid, compid) sender, from its sequence numbers.
+/// Frames of the recent window of [`StreamStats::recent_quality`]: when received and lost
+/// frames pass it, both are halved, so older frames weigh less and less.
+pub const RECENT_WINDOW: u32 = 200;
+
+/// Received and lost frames of one (sysid, compid) sender, from its sequence numbers: a gap
+/// of n in the (wrapping, 8-bit) sequence is n frames lost, as pymavlink and QGroundControl
+/// count it. Both ends of the link count with it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct StreamStats {
     /// Frames received.
@@ -18,6 +25,8 @@ pub struct StreamStats {
     /// Frames missing between those received (sequence gaps).
     pub lost: u64,
     last_seq: Option<u8>,
+    /// Received and lost frames of the recent window (halved as it fills).
+    recent: (u32, u32),
     /// The link's frame count when this sender was last heard (recency for eviction).
     heard: u64,
 }
@@ -25,11 +34,26 @@ pub struct StreamStats {
 impl StreamStats {
     /// Records a frame with sequence number `seq`.
     pub fn record(&mut self, seq: u8) {
-        if let Some(last) = self.last_seq {
-            self.lost += u64::from(seq.wrapping_sub(last.wrapping_add(1)));
-        }
+        let gap = self
+            .last_seq
+            .map_or(0, |last| seq.wrapping_sub(last.wrapping_add(1)));
+        self.lost += u64::from(gap);
         self.last_seq = Some(seq);
         self.received += 1;
+        let (rx, lost) = &mut self.recent;
+        *rx += 1;
+        *lost += u32::from(gap);
+        if *rx + *lost > RECENT_WINDOW {
+            *rx /= 2;
+            *lost /= 2;
+        }
+    }
+
+    /// The fraction of the recent frames that arrived (1 without loss; see
+    /// [`RECENT_WINDOW`]), None before any frame.
+    pub fn recent_quality(&self) -> Option<f64> {
+        let (rx, lost) = self.recent;
+        (rx + lost > 0).then(|| f64::from(rx) / f64::from(rx + lost))
     }
 
     /// Lost / (received + lost), 0 when nothing came.
@@ -119,6 +143,24 @@ impl LinkStats {
         s.heard = heard;
     }
 
+    /// Counts bytes the parser dropped, by why ([`FrameError`]).
+    pub fn count_error(&mut self, e: &FrameError) {
+        match e {
+            FrameError::Garbage(n) => self.garbage_bytes += *n as u64,
+            FrameError::BadCrc { .. } => self.crc_errors += 1,
+            FrameError::UnknownMessage(_) | FrameError::UnsupportedFlags(_) => {
+                self.unknown_messages += 1
+            }
+            FrameError::Truncated { .. } => self.truncated += 1,
+        }
+    }
+
+    /// Counts a frame sent.
+    pub fn count_sent(&mut self, bytes: usize) {
+        self.tx_frames += 1;
+        self.tx_bytes += bytes as u64;
+    }
+
     /// Frames lost over all senders.
     pub fn lost_frames(&self) -> u64 {
         self.streams.values().map(|s| s.lost).sum()
@@ -127,7 +169,7 @@ impl LinkStats {
 
 /// Computes the per-second rates from counters sampled at least a second apart.
 #[derive(Debug, Clone, Default)]
-pub(crate) struct RateMeter {
+pub struct RateMeter {
     at: Option<Duration>,
     rx_bytes: u64,
     tx_bytes: u64,
@@ -136,7 +178,9 @@ pub(crate) struct RateMeter {
 }
 
 impl RateMeter {
-    pub(crate) fn update(&mut self, now: Duration, s: &mut LinkStats) {
+    /// Updates the rates of `s` at `now` (any monotonic origin) when a second has passed
+    /// since the last update.
+    pub fn update(&mut self, now: Duration, s: &mut LinkStats) {
         let Some(at) = self.at else {
             *self = Self {
                 at: Some(now),
@@ -182,6 +226,47 @@ mod tests {
         assert_eq!(s.received, 7);
         assert_eq!(s.lost, 1 + 2);
         assert!((s.loss_ratio() - 0.3).abs() < 1e-9);
+    }
+
+    #[test]
+    fn recent_quality_forgets_old_loss() {
+        let mut s = StreamStats::default();
+        assert_eq!(s.recent_quality(), None);
+        s.record(0);
+        s.record(11); // 10 lost
+        assert!((s.recent_quality().expect("frames") - 2.0 / 12.0).abs() < 1e-9);
+        for seq in 12..=255u8 {
+            s.record(seq);
+        }
+        for seq in 0..=255u8 {
+            s.record(seq);
+        }
+        assert!(s.recent_quality().expect("frames") > 0.98);
+        assert_eq!(s.lost, 10, "the totals keep every loss");
+    }
+
+    #[test]
+    fn errors_are_counted_by_kind() {
+        let mut s = LinkStats::default();
+        s.count_error(&FrameError::Garbage(7));
+        s.count_error(&FrameError::Garbage(3));
+        s.count_error(&FrameError::BadCrc {
+            msgid: 0,
+            got: 1,
+            expected: 2,
+        });
+        s.count_error(&FrameError::UnknownMessage(9999));
+        s.count_error(&FrameError::UnsupportedFlags(4));
+        s.count_error(&FrameError::Truncated { have: 3, need: 12 });
+        assert_eq!(
+            (
+                s.garbage_bytes,
+                s.crc_errors,
+                s.unknown_messages,
+                s.truncated
+            ),
+            (10, 1, 2, 1)
+        );
     }
 
     #[test]

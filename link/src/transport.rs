@@ -4,6 +4,10 @@
 //! takes frames to send without ever blocking it (`try_send`; a full queue drops and counts).
 //! A listening socket sends only to the peers the link names (see [`crate::peers`]); a
 //! `udpout:` socket hears only its far end (datagrams from any other address are dropped).
+//!
+//! The boat's [`crate::server::LinkServer`] starts every transport it serves; a ground station
+//! opens its one link with [`connect`] and sends through the [`TransportWriter`] it returns:
+//! the same sockets, serial threads and rules at both ends.
 
 use std::io::{Read, Write};
 use std::net::SocketAddr;
@@ -107,6 +111,71 @@ impl Transport {
             }
         }
     }
+}
+
+impl Transport {
+    /// What it is, for a log: the address, and the local socket of a UDP link.
+    pub fn describe(&self, address: &LinkAddress) -> String {
+        let local = match self {
+            Self::UdpIn(s) | Self::UdpOut(s, _) => s.local_addr().ok(),
+            Self::Serial(_) => None,
+        };
+        match local {
+            Some(l) => format!("{address} (local {l})"),
+            None => address.to_string(),
+        }
+    }
+}
+
+/// The sending half of a ground station's transport ([`connect`]). It never blocks: a frame
+/// the socket or the serial queue cannot take is dropped (and `false` returned).
+#[derive(Debug)]
+pub struct TransportWriter(Writer);
+
+impl TransportWriter {
+    /// Whether this is a listening (`udpin:`) socket, whose far end is whoever earned it by a
+    /// valid frame ([`send_to`](Self::send_to)) rather than a fixed address.
+    pub fn is_listening(&self) -> bool {
+        self.0.is_listening()
+    }
+
+    /// Sends a frame to the fixed far end (`udpout:`, `serial:`); a listening socket has none
+    /// and sends nothing. False when the frame was not sent.
+    pub fn send(&self, bytes: &[u8]) -> bool {
+        !self.0.is_listening() && self.0.send(bytes) == 0
+    }
+
+    /// Sends a frame to `peer` on a listening socket (to the fixed far end otherwise). False
+    /// when it was dropped.
+    pub fn send_to(&self, bytes: &[u8], peer: SocketAddr) -> bool {
+        self.0.send_to(bytes, peer) == 0
+    }
+}
+
+/// A ground station's link, open: what it reads comes on `inbound` (UDP datagrams with their
+/// sender; serial reads with none), what it sends goes through `writer`.
+#[derive(Debug)]
+pub struct Connected {
+    /// Bytes read.
+    pub inbound: mpsc::Receiver<Inbound>,
+    /// The sending half.
+    pub writer: TransportWriter,
+    /// What it is, for the log ([`Transport::describe`]).
+    pub describe: String,
+}
+
+/// Opens `address` for a ground station (inside a tokio runtime) and starts its reader, as
+/// the boat's server does: a `udpout:` socket hears only its far end.
+pub async fn connect(address: &LinkAddress) -> Result<Connected, OpenError> {
+    let t = Transport::open(address).await?;
+    let describe = t.describe(address);
+    let (tx, inbound) = mpsc::channel(1024);
+    let writer = TransportWriter(spawn(0, t, tx));
+    Ok(Connected {
+        inbound,
+        writer,
+        describe,
+    })
 }
 
 /// The sending half of a running transport.

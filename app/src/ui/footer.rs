@@ -6,11 +6,11 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget};
 
-use crate::outgoing::{PULSE_MAX_US, PULSE_MIN_US};
 use crate::replay::REPLAY_KEYS;
 use crate::state::{App, Overlay};
 use crate::theme;
 use crate::ui::history::clock;
+use link::rc::mapping::pulse_fraction;
 
 /// The footer line.
 #[derive(Debug, Clone, Copy)]
@@ -19,8 +19,7 @@ pub struct Footer<'a>(pub &'a App);
 /// A gauge of a pulse between 1000 and 2000 us, `n` characters wide.
 pub fn gauge(us: u16, n: usize) -> String {
     let n = n.max(3);
-    let f = f64::from(us.clamp(PULSE_MIN_US, PULSE_MAX_US) - PULSE_MIN_US)
-        / f64::from(PULSE_MAX_US - PULSE_MIN_US);
+    let f = pulse_fraction(us);
     let at = (f * (n - 1) as f64).round() as usize;
     (0..n)
         .map(|i| {
