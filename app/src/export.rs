@@ -2,11 +2,9 @@
 //! tack attempts and a GPX 1.1 track. The formats are an interface: they are described in the
 //! app's README (`app/README.md`, "Flight data"); change them there first.
 //!
-//! The log is streamed ([`stream::TlogStream`]), never read whole: only a regular file is
+//! The log is streamed ([`link::tlog::TlogReader`]), never read whole: only a regular file is
 //! taken (not `/dev/zero`, a pipe or a folder), and no output may be the log itself or the
 //! other output. A log with no frame at all is an error, not an empty export.
-
-pub mod stream;
 
 use std::borrow::Cow;
 use std::fs::File;
@@ -332,7 +330,7 @@ fn open_log(log: &Path) -> Result<File, String> {
 pub fn export(log: &Path, tacks: Option<&Path>, track: Option<&Path>) -> Result<Summary, String> {
     check_outputs(log, tacks, track)?;
     let file = open_log(log)?;
-    let mut stream = stream::TlogStream::new(BufReader::new(file));
+    let mut stream = link::tlog::TlogReader::new(BufReader::new(file));
     let mut frames = 0usize;
     let flight = Flight::from_records(stream.by_ref().inspect(|_| frames += 1));
     if let Some(e) = stream.take_error() {

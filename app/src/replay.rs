@@ -145,7 +145,9 @@ pub struct Replay {
 impl Replay {
     /// Reads a log file. A log without a single whole frame is an error.
     pub fn open(path: &Path, mission: Option<MissionMap>) -> Result<Self, String> {
-        let reader = TlogReader::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        // The replay holds every record (to seek back): the file is read whole.
+        let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let reader = TlogReader::from_bytes(bytes);
         let name = path.file_name().map_or_else(
             || path.display().to_string(),
             |n| n.to_string_lossy().into(),
@@ -163,7 +165,11 @@ impl Replay {
 
     /// A replay of the records `reader` yields, named `name` in the log pane, playing at x1
     /// from the start.
-    pub fn new(name: &str, mut reader: TlogReader, mission: Option<MissionMap>) -> Self {
+    pub fn new<R: std::io::Read>(
+        name: &str,
+        mut reader: TlogReader<R>,
+        mission: Option<MissionMap>,
+    ) -> Self {
         let mut records: Vec<TlogRecord> = reader.by_ref().collect();
         // Time-driven: in timestamp order (stable: frames of one instant keep their order).
         records.sort_by_key(|r| r.unix_us);
@@ -171,7 +177,7 @@ impl Replay {
         let end_us = records.last().map_or(0, |r| r.unix_us);
         let mut r = Self {
             records,
-            skipped: reader.skipped,
+            skipped: usize::try_from(reader.skipped).unwrap_or(usize::MAX),
             name: name.to_owned(),
             mission: mission.clone(),
             start_us,

@@ -320,3 +320,27 @@ fn the_console_logs_what_it_receives_and_replays_it() {
         );
     }
 }
+
+/// Today's fault: the replay's reader refused records stamped before 2000, so the log of a
+/// Raspberry Pi without a real-time clock (stamped from 1970 until GPS or NTP set it), which
+/// `windward export` reads, could not be replayed ("no whole frame in the log"). One reader
+/// now serves both.
+#[test]
+fn a_log_stamped_from_1970_replays_as_export_reads_it() {
+    let mut bytes = Vec::new();
+    let records = common::sail_records();
+    for (i, (dt, m)) in records.iter().enumerate() {
+        // 12 s after the epoch: the Pi's clock at boot.
+        bytes.extend_from_slice(&(12_000_000 + dt).to_be_bytes());
+        bytes.extend_from_slice(&common::frame(i as u8, m));
+    }
+    let d = common::tmp_dir("replay-1970");
+    let p = d.join("pi.tlog");
+    std::fs::write(&p, &bytes).expect("write");
+    let mut r = Replay::open(&p, None).expect("a log from a clock never set replays");
+    assert_eq!(r.frames(), records.len());
+    assert_eq!(r.skipped(), 0);
+    r.update(A::End);
+    assert_eq!(r.applied(), r.frames());
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -2,13 +2,14 @@
 //! microseconds since the Unix epoch. MAVProxy, pymavlink and QGroundControl read and write it.
 //!
 //! [`TlogWriter`] appends (and rotates by size: `name.tlog`, then `name.1.tlog`, ...);
-//! [`TlogReader`] reads a log back up to its last whole frame: a log cut in the middle of a
-//! frame, or with corrupt bytes inside, yields every whole frame it still holds.
+//! [`TlogReader`] reads a log back (streamed, from any reader) up to its last whole frame: a
+//! log cut in the middle of a frame, or with corrupt bytes inside, yields every whole frame it
+//! still holds; a log stamped from 1970 (a clock never set) is read and counted.
 
 use crate::frame::{Frame, MAX_FRAME_LEN};
 use crate::parser::FrameParser;
 use std::fs::{File, OpenOptions};
-use std::io::{self, Read, Write};
+use std::io::{self, BufReader, Read, Write};
 use std::path::{Path, PathBuf};
 
 /// Where and how a link logs.
@@ -110,37 +111,92 @@ pub struct TlogRecord {
     pub frame: Frame,
 }
 
-/// Reads the records of a log.
+/// 2000-01-01 in µs since the Unix epoch: records before it come from a clock never set (a
+/// Raspberry Pi without a real-time clock stamps from 1970 until GPS or NTP set it). They are
+/// read, and counted ([`TlogReader::unset_clock`]).
+pub const CLOCK_SET_US: u64 = 946_684_800_000_000;
+/// 2100-01-01 in µs: a timestamp from then on is taken as corrupt bytes.
+pub const TOO_LATE_US: u64 = 4_102_444_800_000_000;
+
+/// One record at most: its timestamp and the largest frame.
+const RECORD_MAX: usize = 8 + MAX_FRAME_LEN;
+/// Bytes read at a time.
+const CHUNK: usize = 64 * 1024;
+
+/// Reads the records of a log from any reader, a window of it in memory at a time (never the
+/// whole file), resynchronising over corrupt bytes: the CRC of the frame after a timestamp is
+/// what tells a record from noise. The one reader of the boat's tools, the console's replay
+/// and its export.
 #[derive(Debug)]
-pub struct TlogReader {
-    data: Vec<u8>,
+pub struct TlogReader<R> {
+    src: R,
+    buf: Vec<u8>,
+    scratch: Box<[u8]>,
     pos: usize,
-    /// Bytes skipped because no whole frame could be read there.
-    pub skipped: usize,
+    eof: bool,
+    error: Option<io::Error>,
+    /// Bytes skipped because no whole record could be read there.
+    pub skipped: u64,
+    /// Records stamped before 2000 ([`CLOCK_SET_US`]: a clock never set).
+    pub unset_clock: u64,
 }
 
-/// Timestamps outside [2000, 2100) are taken as corruption while resynchronising.
-const PLAUSIBLE_US: std::ops::Range<u64> = 946_684_800_000_000..4_102_444_800_000_000;
-
-impl TlogReader {
-    /// Reads a whole log file.
+impl TlogReader<BufReader<File>> {
+    /// Reads a log file.
     pub fn open(path: &Path) -> io::Result<Self> {
-        let mut data = Vec::new();
-        File::open(path)?.read_to_end(&mut data)?;
-        Ok(Self::from_bytes(data))
+        Ok(Self::new(BufReader::new(File::open(path)?)))
     }
+}
 
+impl TlogReader<io::Cursor<Vec<u8>>> {
     /// A reader over bytes.
     pub fn from_bytes(data: Vec<u8>) -> Self {
+        Self::new(io::Cursor::new(data))
+    }
+}
+
+impl<R: Read> TlogReader<R> {
+    /// A reader over `src`.
+    pub fn new(src: R) -> Self {
         Self {
-            data,
+            src,
+            buf: Vec::with_capacity(2 * CHUNK),
+            scratch: vec![0; CHUNK].into_boxed_slice(),
             pos: 0,
+            eof: false,
+            error: None,
             skipped: 0,
+            unset_clock: 0,
+        }
+    }
+
+    /// The read error that ended the records, if one did.
+    pub fn take_error(&mut self) -> Option<io::Error> {
+        self.error.take()
+    }
+
+    /// Makes at least one whole record's worth of bytes available after `pos`, unless the
+    /// source ends first.
+    fn fill(&mut self) {
+        while !self.eof && self.buf.len() - self.pos < RECORD_MAX {
+            if self.pos > CHUNK {
+                self.buf.drain(..self.pos);
+                self.pos = 0;
+            }
+            match self.src.read(&mut self.scratch) {
+                Ok(0) => self.eof = true,
+                Ok(n) => self.buf.extend_from_slice(&self.scratch[..n]),
+                Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
+                Err(e) => {
+                    self.error = Some(e);
+                    self.eof = true;
+                }
+            }
         }
     }
 
     fn frame_at(&self, at: usize) -> Option<(Frame, usize)> {
-        let rest = self.data.get(at..)?;
+        let rest = self.buf.get(at..)?;
         let magic = *rest.first()?;
         if magic != 0xFD && magic != 0xFE {
             return None;
@@ -159,26 +215,33 @@ impl TlogReader {
     }
 }
 
-impl Iterator for TlogReader {
+impl<R: Read> Iterator for TlogReader<R> {
     type Item = TlogRecord;
 
     fn next(&mut self) -> Option<TlogRecord> {
-        while self.pos + 8 < self.data.len() {
-            let ts_bytes: [u8; 8] = self.data[self.pos..self.pos + 8].try_into().ok()?;
-            let unix_us = u64::from_be_bytes(ts_bytes);
-            if PLAUSIBLE_US.contains(&unix_us)
+        loop {
+            self.fill();
+            if self.pos + 8 >= self.buf.len() {
+                self.skipped += (self.buf.len() - self.pos) as u64;
+                self.pos = self.buf.len();
+                return None;
+            }
+            let mut ts = [0u8; 8];
+            ts.copy_from_slice(&self.buf[self.pos..self.pos + 8]);
+            let unix_us = u64::from_be_bytes(ts);
+            if unix_us < TOO_LATE_US
                 && let Some((frame, n)) = self.frame_at(self.pos + 8)
             {
                 self.pos += 8 + n;
+                if unix_us < CLOCK_SET_US {
+                    self.unset_clock += 1;
+                }
                 return Some(TlogRecord { unix_us, frame });
             }
             // Not a record here: move on one byte and look again.
             self.pos += 1;
             self.skipped += 1;
         }
-        self.skipped += self.data.len().saturating_sub(self.pos);
-        self.pos = self.data.len();
-        None
     }
 }
 
@@ -262,5 +325,112 @@ mod tests {
             .map(|f| TlogReader::open(f).expect("read").count())
             .sum();
         assert!(total > 0 && total < 30);
+    }
+
+    fn record_log(t0: u64, n: usize) -> Vec<u8> {
+        let mut out = Vec::new();
+        for i in 0..n {
+            out.extend_from_slice(&(t0 + i as u64 * 100_000).to_be_bytes());
+            let h = Header {
+                seq: i as u8,
+                sysid: 1,
+                compid: 1,
+            };
+            // HEARTBEAT (0) of 9 bytes, STATUSTEXT (253) of 20 and 54.
+            let f = match i % 3 {
+                0 => frame(i as u8),
+                k => {
+                    let mut p = vec![b'x'; [0, 20, 54][k]];
+                    p[0] = 6;
+                    encode_v2(h, 253, &p, None).expect("encode")
+                }
+            };
+            out.extend_from_slice(&f);
+        }
+        out
+    }
+
+    /// Hands out at most `step` bytes per read.
+    struct Trickle<'a> {
+        data: &'a [u8],
+        step: usize,
+    }
+
+    impl Read for Trickle<'_> {
+        fn read(&mut self, out: &mut [u8]) -> io::Result<usize> {
+            let n = self.data.len().min(self.step).min(out.len());
+            out[..n].copy_from_slice(&self.data[..n]);
+            self.data = &self.data[n..];
+            Ok(n)
+        }
+    }
+
+    #[test]
+    fn the_same_records_whatever_the_reads() {
+        let mut cases = vec![record_log(T0, 3000)];
+        // Torn at the end, corrupt inside, garbage in front.
+        let mut torn = record_log(T0, 40);
+        torn.truncate(torn.len() - 7);
+        cases.push(torn);
+        let mut corrupt = record_log(T0, 40);
+        corrupt[8 + 20] ^= 0xFF;
+        corrupt[500] ^= 0x55;
+        cases.push(corrupt);
+        let mut front = vec![0xFD; 300];
+        front.extend(record_log(T0, 10));
+        cases.push(front);
+        for data in &cases {
+            let mut r = TlogReader::from_bytes(data.clone());
+            let whole: Vec<TlogRecord> = r.by_ref().collect();
+            assert!(!whole.is_empty());
+            for step in [1, 7, 300, 70_000] {
+                let mut s = TlogReader::new(Trickle { data, step });
+                let streamed: Vec<TlogRecord> = s.by_ref().collect();
+                assert_eq!(streamed, whole, "step {step}");
+                assert_eq!(s.unset_clock, 0);
+                assert_eq!(s.skipped, r.skipped, "step {step}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_log_from_a_clock_never_set_is_read_and_counted() {
+        for t0 in [0, 12_000_000, CLOCK_SET_US - 10_000_000] {
+            let data = record_log(t0, 50);
+            let mut s = TlogReader::new(&data[..]);
+            let records: Vec<TlogRecord> = s.by_ref().collect();
+            assert_eq!(records.len(), 50, "from {t0}");
+            assert_eq!(s.unset_clock, 50);
+            assert_eq!(s.skipped, 0);
+            assert_eq!(records[1].unix_us, t0 + 100_000);
+        }
+        // Stamps from 2100 on are corruption.
+        let late = record_log(TOO_LATE_US, 5);
+        let mut s = TlogReader::new(&late[..]);
+        assert_eq!(s.by_ref().count(), 0);
+    }
+
+    #[test]
+    fn zeros_stream_through_in_bounded_memory() {
+        let mut s = TlogReader::new(io::repeat(0).take(10 * 1024 * 1024));
+        assert_eq!(s.by_ref().count(), 0);
+        assert_eq!(s.skipped, 10 * 1024 * 1024);
+        assert!(s.buf.capacity() <= 4 * CHUNK, "{}", s.buf.capacity());
+    }
+
+    #[test]
+    fn a_read_error_ends_the_records_and_is_kept() {
+        struct Broken;
+        impl Read for Broken {
+            fn read(&mut self, _: &mut [u8]) -> io::Result<usize> {
+                Err(io::Error::other("bad sector"))
+            }
+        }
+        let mut s = TlogReader::new(Broken);
+        assert!(s.next().is_none());
+        assert!(
+            s.take_error()
+                .is_some_and(|e| e.to_string() == "bad sector")
+        );
     }
 }
