@@ -12,8 +12,7 @@ use link::rc::mapping::{override_fields, override_message};
 use link::signing::Signing;
 use link::{Message, RcChannels, RoverMode};
 use mavlink::dialects::common::{
-    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavParamType, MavState, MavType,
-    PARAM_REQUEST_LIST_DATA, PARAM_SET_DATA,
+    MavMessage, MavModeFlag, MavParamType, PARAM_REQUEST_LIST_DATA, PARAM_SET_DATA,
 };
 
 /// The console's system id (255, as ground stations use).
@@ -79,15 +78,7 @@ impl Outgoing {
     /// the channels `rc`.
     pub fn to_message(&self, target: (u8, u8), rc: RcChannels) -> Message {
         match self {
-            Self::Heartbeat => MavMessage::HEARTBEAT(HEARTBEAT_DATA {
-                custom_mode: 0,
-                mavtype: MavType::MAV_TYPE_GCS,
-                autopilot: MavAutopilot::MAV_AUTOPILOT_INVALID,
-                base_mode: MavModeFlag::empty(),
-                system_status: MavState::MAV_STATE_ACTIVE,
-                mavlink_version: 3,
-            })
-            .into(),
+            Self::Heartbeat => link::connection::gcs_heartbeat(),
             Self::SetMode(m) => command(
                 target,
                 MAV_CMD_DO_SET_MODE,
@@ -256,6 +247,6 @@ mod tests {
         let MavMessage::HEARTBEAT(h) = *c else {
             panic!("heartbeat")
         };
-        assert_eq!(h.mavtype, MavType::MAV_TYPE_GCS);
+        assert_eq!(h.mavtype, mavlink::dialects::common::MavType::MAV_TYPE_GCS);
     }
 }

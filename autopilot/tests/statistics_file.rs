@@ -7,9 +7,7 @@ use autopilot::persist::StatisticsFile;
 use link::Message;
 use link::frame::{Header, encode_v2};
 use link::parser::FrameParser;
-use mavlink::dialects::common::{
-    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavSeverity, MavState, MavType,
-};
+use mavlink::dialects::common::{MavMessage, MavSeverity};
 use std::net::UdpSocket;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
@@ -138,15 +136,7 @@ fn an_unparsable_file_is_set_aside_and_the_boat_sails() {
 
 /// A ground station's HEARTBEAT frame.
 fn gcs_heartbeat(seq: u8) -> Vec<u8> {
-    let m: Message = MavMessage::HEARTBEAT(HEARTBEAT_DATA {
-        custom_mode: 0,
-        mavtype: MavType::MAV_TYPE_GCS,
-        autopilot: MavAutopilot::MAV_AUTOPILOT_INVALID,
-        base_mode: MavModeFlag::empty(),
-        system_status: MavState::MAV_STATE_ACTIVE,
-        mavlink_version: 3,
-    })
-    .into();
+    let m = link::connection::gcs_heartbeat();
     let h = Header {
         seq,
         sysid: 255,

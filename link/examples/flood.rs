@@ -23,14 +23,11 @@ use std::time::{Duration, Instant};
 use link::core::LinkConfig;
 use link::dialect::command::CommandLong;
 use link::dialect::{CommandResult, Message, Wind};
-use link::frame::{Header, encode_v2};
+use link::frame::{Header, encode_message};
 use link::signing::{MemoryTimestampStore, Signing, SigningConfig, SigningKey};
 use link::telemetry::{Attitude, GpsRaw, MissionProgress, Nav, Position, Power, Servos, Telemetry};
 use link::{FrameParser, LinkServer, ParamDef, ParamTable, ParamType, Transport, Uplink, unix_now};
-use mavlink::dialects::common::{
-    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
-    PARAM_REQUEST_LIST_DATA, RC_CHANNELS_OVERRIDE_DATA,
-};
+use mavlink::dialects::common::{MavMessage, PARAM_REQUEST_LIST_DATA, RC_CHANNELS_OVERRIDE_DATA};
 use tokio::net::UdpSocket;
 use tokio::sync::oneshot;
 
@@ -130,15 +127,7 @@ fn telemetry() -> Telemetry {
 }
 
 fn heartbeat() -> Message {
-    MavMessage::HEARTBEAT(HEARTBEAT_DATA {
-        custom_mode: 0,
-        mavtype: MavType::MAV_TYPE_GCS,
-        autopilot: MavAutopilot::MAV_AUTOPILOT_INVALID,
-        base_mode: MavModeFlag::empty(),
-        system_status: MavState::MAV_STATE_ACTIVE,
-        mavlink_version: 3,
-    })
-    .into()
+    link::connection::gcs_heartbeat()
 }
 
 fn param_request_list() -> Message {
@@ -150,15 +139,7 @@ fn param_request_list() -> Message {
 }
 
 fn encode(h: Header, m: &Message, signer: Option<&mut Signing>) -> Vec<u8> {
-    let r = match signer {
-        Some(s) => {
-            let now = unix_now();
-            let mut sign = |part: &[u8]| s.sign(now, part);
-            encode_v2(h, m.id(), &m.encode(), Some(&mut sign))
-        }
-        None => encode_v2(h, m.id(), &m.encode(), None),
-    };
-    r.unwrap_or_default()
+    encode_message(h, m, signer, unix_now()).unwrap_or_default()
 }
 
 fn signing(key: &SigningKey, link_id: u8) -> Option<Signing> {

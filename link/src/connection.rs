@@ -11,6 +11,10 @@
 
 use std::time::Duration;
 
+use mavlink::dialects::common::{
+    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
+};
+
 use crate::dialect::Message;
 use crate::frame::{EncodeError, Frame, Framer};
 use crate::parser::{FrameError, FrameParser};
@@ -90,4 +94,18 @@ impl Connection {
     pub fn stream(&self, sender: (u8, u8)) -> Option<&StreamStats> {
         self.stats.streams.get(&sender)
     }
+}
+
+/// A ground station's HEARTBEAT (MAV_TYPE_GCS, no autopilot, active), as the console and
+/// MAVProxy send it once a second.
+pub fn gcs_heartbeat() -> Message {
+    MavMessage::HEARTBEAT(HEARTBEAT_DATA {
+        custom_mode: 0,
+        mavtype: MavType::MAV_TYPE_GCS,
+        autopilot: MavAutopilot::MAV_AUTOPILOT_INVALID,
+        base_mode: MavModeFlag::empty(),
+        system_status: MavState::MAV_STATE_ACTIVE,
+        mavlink_version: 3,
+    })
+    .into()
 }

@@ -232,6 +232,24 @@ pub fn encode_v1(header: Header, msgid: u8, payload: &[u8]) -> Result<Vec<u8>, E
     Ok(out)
 }
 
+/// The MAVLink 2 frame of `msg` under `header`, signed with `signing` at `unix_now` (the wall
+/// clock since the Unix epoch) when it is given: [`encode_v2`] of a [`Message`].
+pub fn encode_message(
+    header: Header,
+    msg: &Message,
+    signing: Option<&mut crate::signing::Signing>,
+    unix_now: std::time::Duration,
+) -> Result<Vec<u8>, EncodeError> {
+    let payload = msg.encode();
+    match signing {
+        Some(s) => {
+            let mut sign = |part: &[u8]| s.sign(unix_now, part);
+            encode_v2(header, msg.id(), &payload, Some(&mut sign))
+        }
+        None => encode_v2(header, msg.id(), &payload, None),
+    }
+}
+
 /// Frames the messages of one sender: its (system, component) ids and its own sequence number,
 /// MAVLink 2, signed when a [`Signing`](crate::signing::Signing) is handed in. The boat
 /// ([`crate::core::LinkCore`]) and the ground station ([`crate::connection::Connection`]) both
@@ -272,14 +290,7 @@ impl Framer {
             sysid: self.sysid,
             compid: self.compid,
         };
-        let payload = msg.encode();
-        let bytes = match signing {
-            Some(s) => {
-                let mut sign = |part: &[u8]| s.sign(unix_now, part);
-                encode_v2(header, msg.id(), &payload, Some(&mut sign))
-            }
-            None => encode_v2(header, msg.id(), &payload, None),
-        }?;
+        let bytes = encode_message(header, msg, signing, unix_now)?;
         self.seq = self.seq.wrapping_add(1);
         Ok(bytes)
     }

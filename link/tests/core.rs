@@ -10,8 +10,8 @@ use link::frame::{Header, encode_v2};
 use link::signing::{EPOCH_2015_UNIX_S, MemoryTimestampStore, Signing, SigningConfig, SigningKey};
 use link::{Command, FrameParser, ParamDef, ParamTable, ParamType, RcOverride, Uplink};
 use mavlink::dialects::common::{
-    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavParamType, MavState, MavType,
-    PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA, PARAM_SET_DATA, RC_CHANNELS_OVERRIDE_DATA,
+    MavMessage, MavParamType, PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA, PARAM_SET_DATA,
+    RC_CHANNELS_OVERRIDE_DATA,
 };
 
 const GCS: Header = Header {
@@ -194,15 +194,7 @@ fn rc_override_then_expiry() {
 }
 
 fn gcs_heartbeat() -> Message {
-    MavMessage::HEARTBEAT(HEARTBEAT_DATA {
-        custom_mode: 0,
-        mavtype: MavType::MAV_TYPE_GCS,
-        autopilot: MavAutopilot::MAV_AUTOPILOT_INVALID,
-        base_mode: MavModeFlag::empty(),
-        system_status: MavState::MAV_STATE_ACTIVE,
-        mavlink_version: 3,
-    })
-    .into()
+    link::connection::gcs_heartbeat()
 }
 
 #[test]

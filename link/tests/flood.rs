@@ -7,7 +7,7 @@ use std::time::Duration;
 
 use link::core::{LinkConfig, LinkCore, Now};
 use link::dialect::Message;
-use link::frame::{Header, encode_v2};
+use link::frame::{Header, encode_message};
 use link::signing::{MemoryTimestampStore, Signing, SigningConfig, SigningKey};
 use link::{FrameParser, LinkHandle, LinkServer, ParamDef, ParamTable, ParamType, Telemetry};
 use link::{TelemetryRates, Transport, unix_now};
@@ -62,14 +62,7 @@ fn param_request_list() -> Message {
 }
 
 fn frame(h: Header, m: &Message, signer: Option<&mut Signing>) -> Vec<u8> {
-    match signer {
-        Some(s) => {
-            let now = unix_now();
-            let mut sign = |part: &[u8]| s.sign(now, part);
-            encode_v2(h, m.id(), &m.encode(), Some(&mut sign)).expect("known")
-        }
-        None => encode_v2(h, m.id(), &m.encode(), None).expect("known"),
-    }
+    encode_message(h, m, signer, unix_now()).expect("known")
 }
 
 fn signing(key: &SigningKey, link_id: u8) -> Signing {

@@ -10,10 +10,7 @@ use link::dialect::{CommandResult, Message};
 use link::frame::{Header, encode_v2};
 use link::signing::{EPOCH_2015_UNIX_S, MemoryTimestampStore, Signing, SigningConfig, SigningKey};
 use link::{Dest, FrameParser, ParamDef, ParamTable, ParamType, Route, Severity, Uplink};
-use mavlink::dialects::common::{
-    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
-    PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA,
-};
+use mavlink::dialects::common::{MavMessage, PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA};
 
 const GCS: Header = Header {
     seq: 0,
@@ -57,15 +54,7 @@ fn core(signing: Option<Signing>) -> LinkCore {
 }
 
 fn heartbeat() -> Message {
-    MavMessage::HEARTBEAT(HEARTBEAT_DATA {
-        custom_mode: 0,
-        mavtype: MavType::MAV_TYPE_GCS,
-        autopilot: MavAutopilot::MAV_AUTOPILOT_INVALID,
-        base_mode: MavModeFlag::empty(),
-        system_status: MavState::MAV_STATE_ACTIVE,
-        mavlink_version: 3,
-    })
-    .into()
+    link::connection::gcs_heartbeat()
 }
 
 fn list() -> Message {
