@@ -81,6 +81,9 @@ async fn console_decodes_the_boat_and_takes_over() {
             .any(|u| matches!(u, Uplink::RcOverride(o) if o.rudder_us == Some(1500)));
         if pressed && manual && rc {
             assert!(session.app.link.frames > 10);
+            let stats = session.link().stats();
+            assert!(stats.rx_frames >= session.app.link.frames, "{stats:?}");
+            assert_eq!(stats.lost_frames(), 0, "loopback loses nothing");
             assert_eq!(session.app.boat.gps.map(|g| g.1), Some(Some(11)));
             assert!(
                 uplink
