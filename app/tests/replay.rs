@@ -11,7 +11,6 @@ use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 use ratatui::layout::Rect;
 use ratatui::widgets::Widget;
 
-use app::outgoing::Encoder;
 use app::replay::{Replay, ReplayAction as A, Speed, replay_key};
 use app::session::Session;
 use app::state::App;
@@ -270,7 +269,7 @@ fn the_console_logs_what_it_receives_and_replays_it() {
     let d = common::tmp_dir("session-tlog");
     let path = d.join("logs/console.tlog");
     let writer = app::flightlog::open(&path).expect("open");
-    let mut session = Session::new(App::new(None), Encoder::new(None)).with_tlog(writer);
+    let mut session = Session::new(App::new(None), None).with_tlog(writer);
     assert!(session.recording());
     let records = common::sail_records();
     let unix = |us: u64| Duration::from_micros(T0 + us);
@@ -308,7 +307,7 @@ fn the_console_logs_what_it_receives_and_replays_it() {
         max_bytes: 0,
         keep: 0,
     }) {
-        let mut s = Session::new(App::new(None), Encoder::new(None)).with_tlog(full);
+        let mut s = Session::new(App::new(None), None).with_tlog(full);
         let f = common::frame(0, &records[0].1);
         s.on_bytes_at(Duration::ZERO, unix(0), &f, true);
         assert!(!s.recording());
@@ -320,4 +319,28 @@ fn the_console_logs_what_it_receives_and_replays_it() {
                 .any(|l| l.text.contains("no longer recording"))
         );
     }
+}
+
+/// Today's fault: the replay's reader refused records stamped before 2000, so the log of a
+/// Raspberry Pi without a real-time clock (stamped from 1970 until GPS or NTP set it), which
+/// `windward export` reads, could not be replayed ("no whole frame in the log"). One reader
+/// now serves both.
+#[test]
+fn a_log_stamped_from_1970_replays_as_export_reads_it() {
+    let mut bytes = Vec::new();
+    let records = common::sail_records();
+    for (i, (dt, m)) in records.iter().enumerate() {
+        // 12 s after the epoch: the Pi's clock at boot.
+        bytes.extend_from_slice(&(12_000_000 + dt).to_be_bytes());
+        bytes.extend_from_slice(&common::frame(i as u8, m));
+    }
+    let d = common::tmp_dir("replay-1970");
+    let p = d.join("pi.tlog");
+    std::fs::write(&p, &bytes).expect("write");
+    let mut r = Replay::open(&p, None).expect("a log from a clock never set replays");
+    assert_eq!(r.frames(), records.len());
+    assert_eq!(r.skipped(), 0);
+    r.update(A::End);
+    assert_eq!(r.applied(), r.frames());
+    let _ = std::fs::remove_dir_all(&d);
 }

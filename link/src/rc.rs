@@ -13,6 +13,8 @@
 //! ([`RcOverrideState::refused_pulses`]) and reported as [`Field::Ignore`], so it changes nothing
 //! on its channel (neither renews nor ends it) and can never become full deflection by clamping.
 
+pub mod mapping;
+
 /// Which RC channels (1-based, 1..=18) carry the rudder and the sheet.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct RcChannels {
