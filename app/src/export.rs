@@ -14,9 +14,9 @@ use std::io::{self, BufReader, BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use link::Message;
+use link::dialect::generated::MavMessage;
 use link::dialect::{TackEvent, TackEventKind};
 use link::tlog::TlogRecord;
-use mavlink::dialects::common::MavMessage;
 
 use crate::timefmt::iso8601_us;
 

@@ -7,13 +7,13 @@ use link::dialect::command::{
     MAV_CMD_DO_SET_MISSION_CURRENT, MAV_CMD_DO_SET_MODE, MAV_CMD_MISSION_START,
     MAV_CMD_WINDWARD_RESET_SELECTOR, MAV_CMD_WINDWARD_TACK_NOW,
 };
-use link::frame::{EncodeError, Header, encode_v2};
-use link::signing::Signing;
-use link::{Message, RcChannels, RoverMode};
-use mavlink::dialects::common::{
+use link::dialect::generated::{
     HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavParamType, MavState, MavType,
     PARAM_REQUEST_LIST_DATA, PARAM_SET_DATA, RC_CHANNELS_OVERRIDE_DATA,
 };
+use link::frame::{EncodeError, Header, encode_v2};
+use link::signing::Signing;
+use link::{Message, RcChannels, RoverMode};
 
 /// The console's system id (255, as ground stations use).
 pub const GCS_SYSTEM_ID: u8 = 255;

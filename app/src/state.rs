@@ -9,9 +9,9 @@ use link::dialect::command::{
     MAV_CMD_DO_SET_MISSION_CURRENT, MAV_CMD_DO_SET_MODE, MAV_CMD_MISSION_START,
     MAV_CMD_WINDWARD_RESET_SELECTOR, MAV_CMD_WINDWARD_TACK_NOW,
 };
+use link::dialect::generated::{GpsFixType, MavMessage, MavSeverity, MavType};
 use link::dialect::{CommandResult, Control, HelmState, Procedure, TackEventKind, TaskKind};
 use link::{Frame, Message, RcChannels, RoverMode};
-use mavlink::dialects::common::{GpsFixType, MavMessage, MavSeverity, MavType};
 use sailing::Tack;
 
 use crate::action::{Action, InputMode};

@@ -7,9 +7,9 @@ use std::path::Path;
 use std::process::Command;
 
 use link::Message;
+use link::dialect::generated::{GLOBAL_POSITION_INT_DATA, MavMessage};
 use link::dialect::{TackEvent, TackEventKind};
 use link::tlog::TlogReader;
-use mavlink::dialects::common::{GLOBAL_POSITION_INT_DATA, MavMessage};
 use quick_xml::events::Event;
 use sailing::Tack;
 

@@ -10,10 +10,10 @@ use app::action::{InputMode, key_to_action};
 use app::outgoing::Outgoing;
 use app::state::{App, ModeDisplay, Overlay, Takeover};
 use link::RoverMode;
-use link::dialect::{Control, SailingState};
-use mavlink::dialects::common::{
+use link::dialect::generated::{
     HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
 };
+use link::dialect::{Control, SailingState};
 
 fn key(app: &mut App, c: KeyCode) -> Vec<Outgoing> {
     let a = key_to_action(app.input_mode(), KeyEvent::new(c, KeyModifiers::NONE));
@@ -200,7 +200,7 @@ fn help_lists_and_closes() {
 #[test]
 fn param_editor_sends_checked_values_and_shows_refusals() {
     use app::params::ParamStatus;
-    use mavlink::dialects::common::{MavParamType, PARAM_VALUE_DATA};
+    use link::dialect::generated::{MavParamType, PARAM_VALUE_DATA};
     let pv = |v: f32| {
         link::Message::from(MavMessage::PARAM_VALUE(PARAM_VALUE_DATA {
             param_value: v,

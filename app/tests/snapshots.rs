@@ -153,7 +153,7 @@ fn param_editor_with_refusal() {
 
 /// Three parameters; TACK_EXPLORE's set to 0.5 answered with the old value (refused).
 pub fn feed_params(a: &mut App) {
-    use mavlink::dialects::common::{MavMessage, MavParamType, PARAM_VALUE_DATA};
+    use link::dialect::generated::{MavMessage, MavParamType, PARAM_VALUE_DATA};
     let pv = |name: &str, v: f32, i: u16, ty| {
         link::Message::from(MavMessage::PARAM_VALUE(PARAM_VALUE_DATA {
             param_value: v,

@@ -5,11 +5,11 @@
 
 use autopilot::persist::StatisticsFile;
 use link::Message;
-use link::frame::{Header, encode_v2};
-use link::parser::FrameParser;
-use mavlink::dialects::common::{
+use link::dialect::generated::{
     HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavSeverity, MavState, MavType,
 };
+use link::frame::{Header, encode_v2};
+use link::parser::FrameParser;
 use std::net::UdpSocket;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};

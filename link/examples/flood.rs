@@ -22,15 +22,15 @@ use std::time::{Duration, Instant};
 
 use link::core::LinkConfig;
 use link::dialect::command::CommandLong;
+use link::dialect::generated::{
+    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
+    PARAM_REQUEST_LIST_DATA, RC_CHANNELS_OVERRIDE_DATA,
+};
 use link::dialect::{CommandResult, Message, Wind};
 use link::frame::{Header, encode_v2};
 use link::signing::{MemoryTimestampStore, Signing, SigningConfig, SigningKey};
 use link::telemetry::{Attitude, GpsRaw, MissionProgress, Nav, Position, Power, Servos, Telemetry};
 use link::{FrameParser, LinkServer, ParamDef, ParamTable, ParamType, Transport, Uplink, unix_now};
-use mavlink::dialects::common::{
-    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
-    PARAM_REQUEST_LIST_DATA, RC_CHANNELS_OVERRIDE_DATA,
-};
 use tokio::net::UdpSocket;
 use tokio::sync::oneshot;
 

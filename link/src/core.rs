@@ -16,8 +16,8 @@
 use std::collections::VecDeque;
 use std::time::Duration;
 
-use mavlink::dialects::common::MavType;
-use mavlink::dialects::common::{
+use crate::dialect::generated::MavType;
+use crate::dialect::generated::{
     MavMessage, MavParamType, PARAM_VALUE_DATA, RC_CHANNELS_OVERRIDE_DATA,
 };
 

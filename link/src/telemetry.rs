@@ -20,7 +20,7 @@
 
 use std::time::Duration;
 
-use mavlink::dialects::common::{
+use crate::dialect::generated::{
     ATTITUDE_DATA, BATTERY_STATUS_DATA, GLOBAL_POSITION_INT_DATA, GPS_RAW_INT_DATA, GpsFixType,
     HEARTBEAT_DATA, MISSION_CURRENT_DATA, MavAutopilot, MavBatteryFault, MavBatteryFunction,
     MavBatteryType, MavMessage, MavModeFlag, MavSeverity, MavState, MavSysStatusSensor,
@@ -410,9 +410,9 @@ impl TelemetryEncoder {
             out.push(vfr_hud(t));
         }
         if due[5]
-            && let Some(w) = t.wind
+            && let Some(w) = &t.wind
         {
-            out.push(Message::Wind(w));
+            out.push(Message::Wind(w.clone()));
         }
         if due[6] {
             out.push(sys_status(t));

@@ -7,13 +7,13 @@ mod frames;
 use std::time::Duration;
 
 use link::dialect::command::{MAV_CMD_DO_SET_MODE, MAV_CMD_WINDWARD_TACK_NOW};
+use link::dialect::generated::{MavAutopilot, MavMessage, MavState, MavType};
 use link::dialect::{HelmState, Message, TackEventKind, TaskKind};
 use link::frame::{Header, Version, encode_v2};
 use link::signing::{
     EPOCH_2015_UNIX_S, MemoryTimestampStore, Refusal, Signing, SigningConfig, SigningKey,
 };
 use link::{FrameError, FrameParser};
-use mavlink::dialects::common::{MavAutopilot, MavMessage, MavState, MavType};
 use sailing::Tack;
 
 fn parse_one(bytes: &[u8]) -> link::Frame {

@@ -5,14 +5,14 @@ use std::time::Duration;
 
 use link::core::{Downlink, LinkConfig, LinkCore, Now};
 use link::dialect::command::{CommandLong, MAV_CMD_WINDWARD_TACK_NOW};
+use link::dialect::generated::{
+    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavParamType, MavState, MavType,
+    PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA, PARAM_SET_DATA, RC_CHANNELS_OVERRIDE_DATA,
+};
 use link::dialect::{CommandAck, CommandResult, Message};
 use link::frame::{Header, encode_v2};
 use link::signing::{EPOCH_2015_UNIX_S, MemoryTimestampStore, Signing, SigningConfig, SigningKey};
 use link::{Command, FrameParser, ParamDef, ParamTable, ParamType, RcOverride, Uplink};
-use mavlink::dialects::common::{
-    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavParamType, MavState, MavType,
-    PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA, PARAM_SET_DATA, RC_CHANNELS_OVERRIDE_DATA,
-};
 
 const GCS: Header = Header {
     seq: 0,

@@ -7,14 +7,14 @@ use std::time::Duration;
 
 use link::core::{LinkConfig, LinkCore, Now};
 use link::dialect::Message;
+use link::dialect::generated::{
+    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
+    PARAM_REQUEST_LIST_DATA,
+};
 use link::frame::{Header, encode_v2};
 use link::signing::{MemoryTimestampStore, Signing, SigningConfig, SigningKey};
 use link::{FrameParser, LinkHandle, LinkServer, ParamDef, ParamTable, ParamType, Telemetry};
 use link::{TelemetryRates, Transport, unix_now};
-use mavlink::dialects::common::{
-    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
-    PARAM_REQUEST_LIST_DATA,
-};
 use tokio::net::UdpSocket;
 use tokio::sync::oneshot;
 use tokio::task::JoinHandle;

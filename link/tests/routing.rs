@@ -6,14 +6,14 @@ use std::time::Duration;
 
 use link::core::{Downlink, LinkConfig, LinkCore, Now};
 use link::dialect::command::{CommandLong, MAV_CMD_WINDWARD_TACK_NOW};
+use link::dialect::generated::{
+    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
+    PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA,
+};
 use link::dialect::{CommandResult, Message};
 use link::frame::{Header, encode_v2};
 use link::signing::{EPOCH_2015_UNIX_S, MemoryTimestampStore, Signing, SigningConfig, SigningKey};
 use link::{Dest, FrameParser, ParamDef, ParamTable, ParamType, Route, Severity, Uplink};
-use mavlink::dialects::common::{
-    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
-    PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA,
-};
 
 const GCS: Header = Header {
     seq: 0,

@@ -96,8 +96,8 @@ async fn udp_round_trip() {
     recv_messages(&gcs, "HEARTBEAT").await;
 
     // A flood of datagrams: the owner's calls stay immediate, extra RC overrides are dropped.
-    let rc = Message::from(mavlink::dialects::common::MavMessage::RC_CHANNELS_OVERRIDE(
-        mavlink::dialects::common::RC_CHANNELS_OVERRIDE_DATA {
+    let rc = Message::from(link::dialect::generated::MavMessage::RC_CHANNELS_OVERRIDE(
+        link::dialect::generated::RC_CHANNELS_OVERRIDE_DATA {
             chan1_raw: 1500,
             target_system: 1,
             ..Default::default()

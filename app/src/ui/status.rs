@@ -7,7 +7,7 @@ use ratatui::layout::{Alignment, Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget};
 
-use mavlink::dialects::common::GpsFixType;
+use link::dialect::generated::GpsFixType;
 
 use crate::state::{App, helm_name, task_name};
 use crate::theme;

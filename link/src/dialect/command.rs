@@ -1,24 +1,34 @@
-//! COMMAND_LONG, COMMAND_INT and COMMAND_ACK with the command as a plain number.
+//! COMMAND_LONG, COMMAND_INT and COMMAND_ACK with the command as a plain number, over the
+//! generated messages.
 //!
-//! The `mavlink` crate decodes the command field into its `MavCmd` enum and refuses ids it does
-//! not know, such as Windward's own commands (44100+), so these three are coded here.
+//! The build script generates every field that the XML types by `MAV_CMD` as a plain `u16`
+//! (`link/build.rs` says why), so a command this dialect does not know still decodes and can be
+//! answered with COMMAND_ACK UNSUPPORTED. The command numbers below come from the generated
+//! [`MavCmd`] enum, that is from `assets/mavlink/windward.xml` and `common.xml`.
 
-use super::DecodeError;
-use super::wire::{Reader, Writer};
-use crate::crc::{FieldSpec, crc_extra};
+use num_traits::FromPrimitive;
+
+use super::generated::{
+    COMMAND_ACK_DATA, COMMAND_INT_DATA, COMMAND_LONG_DATA, MavCmd, MavFrame, MavResult,
+};
 
 /// MAV_CMD_DO_SET_MODE: param1 base mode, param2 custom mode.
-pub const MAV_CMD_DO_SET_MODE: u16 = 176;
+pub const MAV_CMD_DO_SET_MODE: u16 = MavCmd::MAV_CMD_DO_SET_MODE as u16;
 /// MAV_CMD_DO_SET_MISSION_CURRENT: param1 the mission item (task) to jump to.
-pub const MAV_CMD_DO_SET_MISSION_CURRENT: u16 = 224;
+pub const MAV_CMD_DO_SET_MISSION_CURRENT: u16 = MavCmd::MAV_CMD_DO_SET_MISSION_CURRENT as u16;
 /// MAV_CMD_MISSION_START: start (restart) the mission from its first item.
-pub const MAV_CMD_MISSION_START: u16 = 300;
+pub const MAV_CMD_MISSION_START: u16 = MavCmd::MAV_CMD_MISSION_START as u16;
 /// MAV_CMD_REQUEST_MESSAGE: param1 the id of a message to send once.
-pub const MAV_CMD_REQUEST_MESSAGE: u16 = 512;
+pub const MAV_CMD_REQUEST_MESSAGE: u16 = MavCmd::MAV_CMD_REQUEST_MESSAGE as u16;
 /// MAV_CMD_WINDWARD_TACK_NOW (Windward dialect): change tack now.
-pub const MAV_CMD_WINDWARD_TACK_NOW: u16 = 44100;
+pub const MAV_CMD_WINDWARD_TACK_NOW: u16 = MavCmd::MAV_CMD_WINDWARD_TACK_NOW as u16;
 /// MAV_CMD_WINDWARD_RESET_SELECTOR (Windward dialect): forget the selector's statistics.
-pub const MAV_CMD_WINDWARD_RESET_SELECTOR: u16 = 44101;
+pub const MAV_CMD_WINDWARD_RESET_SELECTOR: u16 = MavCmd::MAV_CMD_WINDWARD_RESET_SELECTOR as u16;
+
+/// The dialect's name of command number `command`, or None when the dialect lacks it.
+pub fn command_name(command: u16) -> Option<MavCmd> {
+    MavCmd::from_u16(command)
+}
 
 /// COMMAND_LONG (76).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -35,101 +45,36 @@ pub struct CommandLong {
     pub params: [f32; 7],
 }
 
-impl CommandLong {
-    /// Message id.
-    pub const ID: u32 = 76;
-    /// Untruncated payload length.
-    pub const LEN: usize = 33;
-    /// CRC_EXTRA (152).
-    pub const CRC_EXTRA: u8 = crc_extra(
-        "COMMAND_LONG",
-        &[
-            FieldSpec {
-                ty: "float",
-                name: "param1",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "float",
-                name: "param2",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "float",
-                name: "param3",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "float",
-                name: "param4",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "float",
-                name: "param5",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "float",
-                name: "param6",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "float",
-                name: "param7",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "uint16_t",
-                name: "command",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "uint8_t",
-                name: "target_system",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "uint8_t",
-                name: "target_component",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "uint8_t",
-                name: "confirmation",
-                array_len: 0,
-            },
-        ],
-    );
-
-    /// Payload bytes (untruncated).
-    pub fn encode(&self) -> Vec<u8> {
-        let mut w = Writer::with_capacity(Self::LEN);
-        for p in self.params {
-            w.f32(p);
+impl From<COMMAND_LONG_DATA> for CommandLong {
+    fn from(m: COMMAND_LONG_DATA) -> Self {
+        Self {
+            target_system: m.target_system,
+            target_component: m.target_component,
+            command: m.command,
+            confirmation: m.confirmation,
+            params: [
+                m.param1, m.param2, m.param3, m.param4, m.param5, m.param6, m.param7,
+            ],
         }
-        w.u16(self.command)
-            .u8(self.target_system)
-            .u8(self.target_component)
-            .u8(self.confirmation);
-        w.buf
     }
+}
 
-    /// Decodes a payload.
-    pub fn decode(payload: &[u8]) -> Result<Self, DecodeError> {
-        check_len(Self::ID, payload, Self::LEN)?;
-        let mut r = Reader::new(payload);
-        let mut params = [0f32; 7];
-        for p in &mut params {
-            *p = r.f32();
+impl From<CommandLong> for COMMAND_LONG_DATA {
+    fn from(c: CommandLong) -> Self {
+        let [param1, param2, param3, param4, param5, param6, param7] = c.params;
+        Self {
+            param1,
+            param2,
+            param3,
+            param4,
+            param5,
+            param6,
+            param7,
+            command: c.command,
+            target_system: c.target_system,
+            target_component: c.target_component,
+            confirmation: c.confirmation,
         }
-        Ok(Self {
-            params,
-            command: r.u16(),
-            target_system: r.u8(),
-            target_component: r.u8(),
-            confirmation: r.u8(),
-        })
     }
 }
 
@@ -141,7 +86,7 @@ pub struct CommandInt {
     /// Component that should execute the command (0 for all).
     pub target_component: u8,
     /// MAV_FRAME of x, y, z.
-    pub frame: u8,
+    pub frame: MavFrame,
     /// The MAV_CMD number.
     pub command: u16,
     /// Unused (0).
@@ -158,126 +103,47 @@ pub struct CommandInt {
     pub z: f32,
 }
 
-impl CommandInt {
-    /// Message id.
-    pub const ID: u32 = 75;
-    /// Untruncated payload length.
-    pub const LEN: usize = 35;
-    /// CRC_EXTRA (158).
-    pub const CRC_EXTRA: u8 = crc_extra(
-        "COMMAND_INT",
-        &[
-            FieldSpec {
-                ty: "float",
-                name: "param1",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "float",
-                name: "param2",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "float",
-                name: "param3",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "float",
-                name: "param4",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "int32_t",
-                name: "x",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "int32_t",
-                name: "y",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "float",
-                name: "z",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "uint16_t",
-                name: "command",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "uint8_t",
-                name: "target_system",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "uint8_t",
-                name: "target_component",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "uint8_t",
-                name: "frame",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "uint8_t",
-                name: "current",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "uint8_t",
-                name: "autocontinue",
-                array_len: 0,
-            },
-        ],
-    );
-
-    /// Payload bytes (untruncated).
-    pub fn encode(&self) -> Vec<u8> {
-        let mut w = Writer::with_capacity(Self::LEN);
-        for p in self.params {
-            w.f32(p);
+impl From<COMMAND_INT_DATA> for CommandInt {
+    fn from(m: COMMAND_INT_DATA) -> Self {
+        Self {
+            target_system: m.target_system,
+            target_component: m.target_component,
+            frame: m.frame,
+            command: m.command,
+            current: m.current,
+            autocontinue: m.autocontinue,
+            params: [m.param1, m.param2, m.param3, m.param4],
+            x: m.x,
+            y: m.y,
+            z: m.z,
         }
-        w.i32(self.x)
-            .i32(self.y)
-            .f32(self.z)
-            .u16(self.command)
-            .u8(self.target_system)
-            .u8(self.target_component)
-            .u8(self.frame)
-            .u8(self.current)
-            .u8(self.autocontinue);
-        w.buf
-    }
-
-    /// Decodes a payload.
-    pub fn decode(payload: &[u8]) -> Result<Self, DecodeError> {
-        check_len(Self::ID, payload, Self::LEN)?;
-        let mut r = Reader::new(payload);
-        let mut params = [0f32; 4];
-        for p in &mut params {
-            *p = r.f32();
-        }
-        Ok(Self {
-            params,
-            x: r.i32(),
-            y: r.i32(),
-            z: r.f32(),
-            command: r.u16(),
-            target_system: r.u8(),
-            target_component: r.u8(),
-            frame: r.u8(),
-            current: r.u8(),
-            autocontinue: r.u8(),
-        })
     }
 }
 
-/// MAV_RESULT values of a COMMAND_ACK.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+impl From<CommandInt> for COMMAND_INT_DATA {
+    fn from(c: CommandInt) -> Self {
+        let [param1, param2, param3, param4] = c.params;
+        Self {
+            param1,
+            param2,
+            param3,
+            param4,
+            x: c.x,
+            y: c.y,
+            z: c.z,
+            command: c.command,
+            target_system: c.target_system,
+            target_component: c.target_component,
+            frame: c.frame,
+            current: c.current,
+            autocontinue: c.autocontinue,
+        }
+    }
+}
+
+/// MAV_RESULT values of a COMMAND_ACK: the five Windward answers by name, any other by its
+/// generated value. Two results are equal when their numbers are.
+#[derive(Debug, Clone, Copy)]
 pub enum CommandResult {
     /// MAV_RESULT_ACCEPTED (0): valid and executed.
     Accepted,
@@ -289,33 +155,54 @@ pub enum CommandResult {
     Unsupported,
     /// MAV_RESULT_FAILED (4): valid, but execution failed.
     Failed,
-    /// Another MAV_RESULT number.
-    Other(u8),
+    /// Another MAV_RESULT.
+    Other(MavResult),
+}
+
+impl From<MavResult> for CommandResult {
+    fn from(r: MavResult) -> Self {
+        match r {
+            MavResult::MAV_RESULT_ACCEPTED => Self::Accepted,
+            MavResult::MAV_RESULT_TEMPORARILY_REJECTED => Self::TemporarilyRejected,
+            MavResult::MAV_RESULT_DENIED => Self::Denied,
+            MavResult::MAV_RESULT_UNSUPPORTED => Self::Unsupported,
+            MavResult::MAV_RESULT_FAILED => Self::Failed,
+            other => Self::Other(other),
+        }
+    }
+}
+
+impl From<CommandResult> for MavResult {
+    fn from(r: CommandResult) -> Self {
+        match r {
+            CommandResult::Accepted => Self::MAV_RESULT_ACCEPTED,
+            CommandResult::TemporarilyRejected => Self::MAV_RESULT_TEMPORARILY_REJECTED,
+            CommandResult::Denied => Self::MAV_RESULT_DENIED,
+            CommandResult::Unsupported => Self::MAV_RESULT_UNSUPPORTED,
+            CommandResult::Failed => Self::MAV_RESULT_FAILED,
+            CommandResult::Other(other) => other,
+        }
+    }
+}
+
+impl PartialEq for CommandResult {
+    fn eq(&self, other: &Self) -> bool {
+        self.code() == other.code()
+    }
+}
+
+impl Eq for CommandResult {}
+
+impl std::hash::Hash for CommandResult {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        self.code().hash(state);
+    }
 }
 
 impl CommandResult {
     /// The MAV_RESULT number.
     pub fn code(self) -> u8 {
-        match self {
-            Self::Accepted => 0,
-            Self::TemporarilyRejected => 1,
-            Self::Denied => 2,
-            Self::Unsupported => 3,
-            Self::Failed => 4,
-            Self::Other(n) => n,
-        }
-    }
-
-    /// From a MAV_RESULT number.
-    pub fn from_code(code: u8) -> Self {
-        match code {
-            0 => Self::Accepted,
-            1 => Self::TemporarilyRejected,
-            2 => Self::Denied,
-            3 => Self::Unsupported,
-            4 => Self::Failed,
-            n => Self::Other(n),
-        }
+        MavResult::from(self) as u8
     }
 }
 
@@ -337,27 +224,6 @@ pub struct CommandAck {
 }
 
 impl CommandAck {
-    /// Message id.
-    pub const ID: u32 = 77;
-    /// Untruncated payload length, extensions included.
-    pub const LEN: usize = 10;
-    /// CRC_EXTRA (143): extension fields do not enter it.
-    pub const CRC_EXTRA: u8 = crc_extra(
-        "COMMAND_ACK",
-        &[
-            FieldSpec {
-                ty: "uint16_t",
-                name: "command",
-                array_len: 0,
-            },
-            FieldSpec {
-                ty: "uint8_t",
-                name: "result",
-                array_len: 0,
-            },
-        ],
-    );
-
     /// An acknowledgement of `command` from (`target_system`, `target_component`).
     pub fn new(
         command: u16,
@@ -374,55 +240,48 @@ impl CommandAck {
             target_component,
         }
     }
+}
 
-    /// Payload bytes (untruncated).
-    pub fn encode(&self) -> Vec<u8> {
-        let mut w = Writer::with_capacity(Self::LEN);
-        w.u16(self.command)
-            .u8(self.result.code())
-            .u8(self.progress)
-            .i32(self.result_param2)
-            .u8(self.target_system)
-            .u8(self.target_component);
-        w.buf
-    }
-
-    /// Decodes a payload.
-    pub fn decode(payload: &[u8]) -> Result<Self, DecodeError> {
-        check_len(Self::ID, payload, Self::LEN)?;
-        let mut r = Reader::new(payload);
-        Ok(Self {
-            command: r.u16(),
-            result: CommandResult::from_code(r.u8()),
-            progress: r.u8(),
-            result_param2: r.i32(),
-            target_system: r.u8(),
-            target_component: r.u8(),
-        })
+impl From<COMMAND_ACK_DATA> for CommandAck {
+    fn from(m: COMMAND_ACK_DATA) -> Self {
+        Self {
+            command: m.command,
+            result: m.result.into(),
+            progress: m.progress,
+            result_param2: m.result_param2,
+            target_system: m.target_system,
+            target_component: m.target_component,
+        }
     }
 }
 
-pub(crate) fn check_len(id: u32, payload: &[u8], max: usize) -> Result<(), DecodeError> {
-    if payload.len() > max {
-        Err(DecodeError::PayloadTooLong {
-            id,
-            max,
-            actual: payload.len(),
-        })
-    } else {
-        Ok(())
+impl From<CommandAck> for COMMAND_ACK_DATA {
+    fn from(a: CommandAck) -> Self {
+        Self {
+            command: a.command,
+            result: a.result.into(),
+            progress: a.progress,
+            result_param2: a.result_param2,
+            target_system: a.target_system,
+            target_component: a.target_component,
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dialect::{DecodeError, Message};
 
     #[test]
-    fn crc_extras_match_the_mavlink_definitions() {
-        assert_eq!(CommandLong::CRC_EXTRA, 152);
-        assert_eq!(CommandInt::CRC_EXTRA, 158);
-        assert_eq!(CommandAck::CRC_EXTRA, 143);
+    fn command_numbers_are_the_xml_ones() {
+        // The numbers of assets/mavlink/windward.xml and common.xml, read through the generator.
+        assert_eq!(MAV_CMD_WINDWARD_TACK_NOW, 44100);
+        assert_eq!(MAV_CMD_WINDWARD_RESET_SELECTOR, 44101);
+        assert_eq!(MAV_CMD_DO_SET_MODE, 176);
+        assert_eq!(MAV_CMD_MISSION_START, 300);
+        assert_eq!(command_name(44100), Some(MavCmd::MAV_CMD_WINDWARD_TACK_NOW));
+        assert_eq!(command_name(43999), None);
     }
 
     #[test]
@@ -434,15 +293,52 @@ mod tests {
             confirmation: 2,
             params: [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0],
         };
-        let bytes = c.encode();
-        assert_eq!(bytes.len(), CommandLong::LEN);
-        assert_eq!(CommandLong::decode(&bytes), Ok(c));
+        let bytes = Message::CommandLong(c).encode();
+        assert_eq!(Message::decode(76, &bytes), Ok(Message::CommandLong(c)));
+    }
+
+    #[test]
+    fn an_unknown_command_decodes_with_its_number() {
+        for id in [75, 76] {
+            let m = if id == 76 {
+                Message::CommandLong(CommandLong {
+                    command: 43999,
+                    ..CommandLong::default()
+                })
+            } else {
+                Message::CommandInt(CommandInt {
+                    command: 43999,
+                    ..CommandInt::default()
+                })
+            };
+            assert_eq!(Message::decode(id, &m.encode()), Ok(m));
+        }
+        let ack = Message::CommandAck(CommandAck::new(43999, CommandResult::Unsupported, 255, 190));
+        assert_eq!(Message::decode(77, &ack.encode()), Ok(ack));
     }
 
     #[test]
     fn truncated_payload_reads_zeros() {
-        let ack = CommandAck::decode(&[0x45, 0xac]).expect("decodes");
+        let Ok(Message::CommandAck(ack)) = Message::decode(77, &[0x45, 0xac]) else {
+            panic!("an ack")
+        };
         assert_eq!(ack.command, MAV_CMD_WINDWARD_RESET_SELECTOR);
         assert_eq!(ack.result, CommandResult::Accepted);
+    }
+
+    #[test]
+    fn other_results_pass_through_and_bad_ones_are_refused() {
+        let Ok(Message::CommandAck(ack)) = Message::decode(77, &[176, 0, 5]) else {
+            panic!("an ack")
+        };
+        assert_eq!(
+            ack.result,
+            CommandResult::Other(MavResult::MAV_RESULT_IN_PROGRESS)
+        );
+        assert_eq!(ack.result.code(), 5);
+        assert!(matches!(
+            Message::decode(77, &[176, 0, 200]),
+            Err(DecodeError::InvalidEnum { value: 200, .. })
+        ));
     }
 }

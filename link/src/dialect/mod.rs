@@ -1,17 +1,24 @@
-//! The Windward dialect: MAVLink `common` (from the `mavlink` crate) plus Windward's messages
-//! (`assets/mavlink/windward.xml`, documented in `assets/mavlink/README.md`).
+//! The Windward dialect: `assets/mavlink/windward.xml`, which includes MAVLink's `common.xml`,
+//! generated at build time by the `mavlink` crate's own generator (`link/build.rs`).
 //!
-//! [`Message`] is one decoded payload. Three common messages whose command field the `mavlink`
-//! crate would refuse for unknown command numbers (COMMAND_LONG, COMMAND_INT, COMMAND_ACK) are
-//! coded in [`command`], with the command as a plain `u16`; Windward's messages and WIND are
-//! coded in [`windward`]; every other common message goes through `mavlink::dialects::common`.
+//! [`generated`] holds every message and enum of the XML (all of common: the mission protocol,
+//! AUTOPILOT_VERSION, message intervals, ...), with their CRC_EXTRA; nothing of the wire is
+//! written by hand. [`Message`] is one decoded payload: a common message as generated, or one
+//! of Windward's messages and the three command messages as the plain Rust types of
+//! [`windward`] and [`command`] (strings, `Option<Tack>`, the command as a number, so that a
+//! command the dialect does not know is still answered).
 
 pub mod command;
 pub mod windward;
-mod wire;
 
-use mavlink::dialects::common::MavMessage;
-use mavlink::{MavlinkVersion, Message as _};
+include!(concat!(env!("OUT_DIR"), "/dialect.rs"));
+
+pub use generated::MavMessage;
+use generated::{
+    COMMAND_ACK_DATA, COMMAND_INT_DATA, COMMAND_LONG_DATA, WIND_DATA, WINDWARD_PROCEDURE_DATA,
+    WINDWARD_SAILING_STATE_DATA, WINDWARD_TACK_EVENT_DATA,
+};
+use mavlink_core::{MavlinkVersion, Message as _, MessageData as _};
 
 pub use command::{CommandAck, CommandInt, CommandLong, CommandResult};
 pub use windward::{
@@ -80,17 +87,31 @@ impl From<MavMessage> for Message {
 }
 
 impl Message {
+    /// This message as the generated dialect has it.
+    pub fn to_generated(&self) -> MavMessage {
+        match self {
+            Self::Common(m) => m.as_ref().clone(),
+            Self::CommandLong(m) => MavMessage::COMMAND_LONG((*m).into()),
+            Self::CommandInt(m) => MavMessage::COMMAND_INT((*m).into()),
+            Self::CommandAck(m) => MavMessage::COMMAND_ACK((*m).into()),
+            Self::Wind(m) => MavMessage::WIND(m.clone()),
+            Self::Procedure(m) => MavMessage::WINDWARD_PROCEDURE(m.into()),
+            Self::TackEvent(m) => MavMessage::WINDWARD_TACK_EVENT(m.into()),
+            Self::SailingState(m) => MavMessage::WINDWARD_SAILING_STATE(m.into()),
+        }
+    }
+
     /// The message id.
     pub fn id(&self) -> u32 {
         match self {
             Self::Common(m) => m.message_id(),
-            Self::CommandLong(_) => CommandLong::ID,
-            Self::CommandInt(_) => CommandInt::ID,
-            Self::CommandAck(_) => CommandAck::ID,
-            Self::Wind(_) => windward::WIND_ID,
-            Self::Procedure(_) => windward::WINDWARD_PROCEDURE_ID,
-            Self::TackEvent(_) => windward::WINDWARD_TACK_EVENT_ID,
-            Self::SailingState(_) => windward::WINDWARD_SAILING_STATE_ID,
+            Self::CommandLong(_) => COMMAND_LONG_DATA::ID,
+            Self::CommandInt(_) => COMMAND_INT_DATA::ID,
+            Self::CommandAck(_) => COMMAND_ACK_DATA::ID,
+            Self::Wind(_) => WIND_DATA::ID,
+            Self::Procedure(_) => WINDWARD_PROCEDURE_DATA::ID,
+            Self::TackEvent(_) => WINDWARD_TACK_EVENT_DATA::ID,
+            Self::SailingState(_) => WINDWARD_SAILING_STATE_DATA::ID,
         }
     }
 
@@ -98,97 +119,79 @@ impl Message {
     pub fn name(&self) -> &'static str {
         match self {
             Self::Common(m) => m.message_name(),
-            Self::CommandLong(_) => "COMMAND_LONG",
-            Self::CommandInt(_) => "COMMAND_INT",
-            Self::CommandAck(_) => "COMMAND_ACK",
-            Self::Wind(_) => "WIND",
-            Self::Procedure(_) => "WINDWARD_PROCEDURE",
-            Self::TackEvent(_) => "WINDWARD_TACK_EVENT",
-            Self::SailingState(_) => "WINDWARD_SAILING_STATE",
+            Self::CommandLong(_) => COMMAND_LONG_DATA::NAME,
+            Self::CommandInt(_) => COMMAND_INT_DATA::NAME,
+            Self::CommandAck(_) => COMMAND_ACK_DATA::NAME,
+            Self::Wind(_) => WIND_DATA::NAME,
+            Self::Procedure(_) => WINDWARD_PROCEDURE_DATA::NAME,
+            Self::TackEvent(_) => WINDWARD_TACK_EVENT_DATA::NAME,
+            Self::SailingState(_) => WINDWARD_SAILING_STATE_DATA::NAME,
         }
     }
 
-    /// The payload, untruncated (the frame encoder drops trailing zeros for MAVLink 2).
+    /// The payload as MAVLink 2 sends it (trailing zeros dropped; a receiver reads missing
+    /// bytes as zeros).
     pub fn encode(&self) -> Vec<u8> {
-        match self {
-            Self::Common(m) => {
-                let mut buf = [0u8; 255];
-                let n = m.ser(MavlinkVersion::V2, &mut buf);
-                buf[..n].to_vec()
-            }
-            Self::CommandLong(m) => m.encode(),
-            Self::CommandInt(m) => m.encode(),
-            Self::CommandAck(m) => m.encode(),
-            Self::Wind(m) => m.encode(),
-            Self::Procedure(m) => m.encode(),
-            Self::TackEvent(m) => m.encode(),
-            Self::SailingState(m) => m.encode(),
-        }
+        let mut buf = [0u8; 255];
+        let n = match self {
+            Self::Common(m) => m.ser(MavlinkVersion::V2, &mut buf),
+            other => other.to_generated().ser(MavlinkVersion::V2, &mut buf),
+        };
+        buf[..n].to_vec()
     }
 
     /// Decodes the payload of message `id` (a MAVLink 2 payload may be truncated).
     pub fn decode(id: u32, payload: &[u8]) -> Result<Self, DecodeError> {
-        Ok(match id {
-            CommandLong::ID => Self::CommandLong(CommandLong::decode(payload)?),
-            CommandInt::ID => Self::CommandInt(CommandInt::decode(payload)?),
-            CommandAck::ID => Self::CommandAck(CommandAck::decode(payload)?),
-            windward::WIND_ID => Self::Wind(Wind::decode(payload)?),
-            windward::WINDWARD_PROCEDURE_ID => Self::Procedure(Procedure::decode(payload)?),
-            windward::WINDWARD_TACK_EVENT_ID => Self::TackEvent(TackEvent::decode(payload)?),
-            windward::WINDWARD_SAILING_STATE_ID => {
-                Self::SailingState(SailingState::decode(payload)?)
-            }
-            _ => match MavMessage::parse(MavlinkVersion::V2, id, payload) {
-                Ok(m) => Self::Common(Box::new(m)),
-                Err(mavlink::error::ParserError::UnknownMessage { id }) => {
-                    return Err(DecodeError::UnknownMessage(id));
-                }
-                Err(mavlink::error::ParserError::InvalidEnum { enum_type, value }) => {
-                    return Err(DecodeError::InvalidEnum {
-                        name: enum_type,
-                        value,
-                    });
-                }
-                Err(mavlink::error::ParserError::InvalidPayloadSize {
-                    id,
-                    maximum,
-                    actual,
-                }) => {
-                    return Err(DecodeError::PayloadTooLong {
-                        id,
-                        max: maximum,
-                        actual,
-                    });
-                }
-                Err(e) => {
-                    return Err(DecodeError::Invalid {
-                        id,
-                        reason: e.to_string(),
-                    });
-                }
-            },
+        let m = MavMessage::parse(MavlinkVersion::V2, id, payload)
+            .map_err(|e| DecodeError::from_parser(id, e))?;
+        Ok(match m {
+            MavMessage::COMMAND_LONG(c) => Self::CommandLong(c.into()),
+            MavMessage::COMMAND_INT(c) => Self::CommandInt(c.into()),
+            MavMessage::COMMAND_ACK(c) => Self::CommandAck(c.into()),
+            MavMessage::WIND(w) => Self::Wind(w),
+            MavMessage::WINDWARD_PROCEDURE(p) => Self::Procedure(p.into()),
+            MavMessage::WINDWARD_TACK_EVENT(e) => Self::TackEvent(e.into()),
+            MavMessage::WINDWARD_SAILING_STATE(s) => Self::SailingState(s.into()),
+            other => Self::Common(Box::new(other)),
         })
+    }
+}
+
+impl DecodeError {
+    fn from_parser(id: u32, e: mavlink_core::error::ParserError) -> Self {
+        use mavlink_core::error::ParserError;
+        match e {
+            ParserError::UnknownMessage { id } => Self::UnknownMessage(id),
+            ParserError::InvalidEnum { enum_type, value } => Self::InvalidEnum {
+                name: enum_type,
+                value,
+            },
+            ParserError::InvalidPayloadSize {
+                id,
+                maximum,
+                actual,
+            } => Self::PayloadTooLong {
+                id,
+                max: maximum,
+                actual,
+            },
+            e => Self::Invalid {
+                id,
+                reason: e.to_string(),
+            },
+        }
     }
 }
 
 /// CRC_EXTRA of message `id`, or None when the dialect does not know the id.
 pub fn crc_extra(id: u32) -> Option<u8> {
-    match id {
-        CommandLong::ID => Some(CommandLong::CRC_EXTRA),
-        CommandInt::ID => Some(CommandInt::CRC_EXTRA),
-        CommandAck::ID => Some(CommandAck::CRC_EXTRA),
-        windward::WIND_ID => Some(Wind::CRC_EXTRA),
-        windward::WINDWARD_PROCEDURE_ID => Some(Procedure::CRC_EXTRA),
-        windward::WINDWARD_TACK_EVENT_ID => Some(TackEvent::CRC_EXTRA),
-        windward::WINDWARD_SAILING_STATE_ID => Some(SailingState::CRC_EXTRA),
-        _ => MavMessage::default_message_from_id(id).map(|_| MavMessage::extra_crc(id)),
-    }
+    MavMessage::default_message_from_id(id).map(|_| MavMessage::extra_crc(id))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use mavlink::dialects::common::{HEARTBEAT_DATA, MavAutopilot, MavModeFlag, MavState, MavType};
+    use generated::{HEARTBEAT_DATA, MavAutopilot, MavModeFlag, MavState, MavType};
 
     #[test]
     fn known_and_unknown_ids() {

@@ -1,34 +1,58 @@
-//! Windward's own messages (`assets/mavlink/windward.xml`), coded by hand on the spec's rules:
-//! fields in wire order (sorted by type size, largest first, stable), little-endian, MAVLink 2
-//! trailing-zero truncation on the wire, CRC_EXTRA from the definition (checked in the tests
-//! against the values pymavlink's mavgen computes from the XML).
+//! Windward's own messages (`assets/mavlink/windward.xml`) as Rust types, over the generated
+//! ones: strings for `char[24]`, the valid recent times only, [`Option<Tack>`] for
+//! WINDWARD_TACK. The wire layout, the enum numbers and CRC_EXTRA are the generated code's;
+//! each conversion below names every field, so a field added to the XML does not compile
+//! until it is mapped here.
 
 use sailing::Tack;
 
-use super::DecodeError;
-use super::command::check_len;
-use super::wire::{Reader, Writer};
-use crate::crc::{FieldSpec, crc_extra};
+use super::generated::{
+    WIND_DATA, WINDWARD_PROCEDURE_DATA, WINDWARD_SAILING_STATE_DATA, WINDWARD_TACK_EVENT_DATA,
+    WindwardControl, WindwardHelmState, WindwardTack, WindwardTackEventKind, WindwardTaskKind,
+};
+use mavlink_core::types::CharArray;
 
-/// Message id of WINDWARD_PROCEDURE.
-pub const WINDWARD_PROCEDURE_ID: u32 = 44000;
-/// Message id of WINDWARD_TACK_EVENT.
-pub const WINDWARD_TACK_EVENT_ID: u32 = 44001;
-/// Message id of WINDWARD_SAILING_STATE.
-pub const WINDWARD_SAILING_STATE_ID: u32 = 44002;
-/// Message id of WIND (same as ardupilotmega.xml's).
-pub const WIND_ID: u32 = 168;
+/// WIND (168), as ardupilotmega.xml defines it (direction from, deg; speed and speed_z, m/s).
+pub type Wind = WIND_DATA;
 
 /// Length of a procedure name field (`char[24]`).
 pub const NAME_LEN: usize = 24;
 /// Number of recent times a WINDWARD_PROCEDURE carries.
 pub const LAST_TIMES_LEN: usize = 10;
 
-const fn f(ty: &'static str, name: &'static str, array_len: u8) -> FieldSpec {
-    FieldSpec {
-        ty,
-        name,
-        array_len,
+/// `s` as a `char[N]` field: cut at a character boundary to fit, NUL padded.
+fn chars<const N: usize>(s: &str) -> CharArray<N> {
+    let mut end = s.len().min(N);
+    while !s.is_char_boundary(end) {
+        end -= 1;
+    }
+    CharArray::from(&s[..end])
+}
+
+/// A `char[N]` field up to its first NUL, invalid UTF-8 replaced.
+fn string<const N: usize>(c: &CharArray<N>) -> String {
+    let bytes: &[u8; N] = c;
+    let end = bytes.iter().position(|&b| b == 0).unwrap_or(N);
+    String::from_utf8_lossy(&bytes[..end]).into_owned()
+}
+
+impl From<Option<Tack>> for WindwardTack {
+    fn from(t: Option<Tack>) -> Self {
+        match t {
+            None => Self::WINDWARD_TACK_UNKNOWN,
+            Some(Tack::Port) => Self::WINDWARD_TACK_PORT,
+            Some(Tack::Starboard) => Self::WINDWARD_TACK_STARBOARD,
+        }
+    }
+}
+
+impl From<WindwardTack> for Option<Tack> {
+    fn from(t: WindwardTack) -> Self {
+        match t {
+            WindwardTack::WINDWARD_TACK_UNKNOWN => None,
+            WindwardTack::WINDWARD_TACK_PORT => Some(Tack::Port),
+            WindwardTack::WINDWARD_TACK_STARBOARD => Some(Tack::Starboard),
+        }
     }
 }
 
@@ -60,146 +84,143 @@ pub struct Procedure {
 }
 
 impl Procedure {
-    /// Untruncated payload length.
-    pub const LEN: usize = 83;
-    /// CRC_EXTRA (139).
-    pub const CRC_EXTRA: u8 = crc_extra(
-        "WINDWARD_PROCEDURE",
-        &[
-            f("float", "weight", 0),
-            f("float", "mean", 0),
-            f("float", "last_times", 10),
-            f("uint16_t", "attempts", 0),
-            f("uint16_t", "successes", 0),
-            f("uint16_t", "failures", 0),
-            f("uint8_t", "index", 0),
-            f("uint8_t", "count", 0),
-            f("char", "name", 24),
-            f("uint8_t", "times_count", 0),
-            f("uint8_t", "initial_position", 0),
-            f("uint8_t", "running", 0),
-        ],
-    );
-
-    /// Payload bytes (untruncated). Only the last 10 times are sent.
+    /// The payload as MAVLink 2 sends it (to tell one list from another).
     pub fn encode(&self) -> Vec<u8> {
-        let mut w = Writer::with_capacity(Self::LEN);
-        w.f32(self.weight).f32(self.mean);
-        let skip = self.last_times.len().saturating_sub(LAST_TIMES_LEN);
-        let times = &self.last_times[skip..];
-        for i in 0..LAST_TIMES_LEN {
-            w.f32(times.get(i).copied().unwrap_or(0.0));
-        }
-        w.u16(self.attempts)
-            .u16(self.successes)
-            .u16(self.failures)
-            .u8(self.index)
-            .u8(self.count)
-            .chars(&self.name, NAME_LEN)
-            .u8(times.len() as u8)
-            .u8(self.initial_position)
-            .u8(u8::from(self.running));
-        w.buf
-    }
-
-    /// Decodes a payload.
-    pub fn decode(payload: &[u8]) -> Result<Self, DecodeError> {
-        check_len(WINDWARD_PROCEDURE_ID, payload, Self::LEN)?;
-        let mut r = Reader::new(payload);
-        let weight = r.f32();
-        let mean = r.f32();
-        let mut times = [0f32; LAST_TIMES_LEN];
-        for t in &mut times {
-            *t = r.f32();
-        }
-        let attempts = r.u16();
-        let successes = r.u16();
-        let failures = r.u16();
-        let index = r.u8();
-        let count = r.u8();
-        let name = r.chars(NAME_LEN);
-        let times_count = usize::from(r.u8()).min(LAST_TIMES_LEN);
-        Ok(Self {
-            index,
-            count,
-            name,
-            weight,
-            mean,
-            last_times: times[..times_count].to_vec(),
-            attempts,
-            successes,
-            failures,
-            initial_position: r.u8(),
-            running: r.u8() != 0,
-        })
+        super::Message::Procedure(self.clone()).encode()
     }
 }
 
-/// WINDWARD_TACK_EVENT_KIND.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum TackEventKind {
-    /// An attempt with a procedure started.
-    #[default]
-    Started,
-    /// The attempt reached the new tack.
-    Succeeded,
-    /// The attempt timed out.
-    Failed,
-    /// The attempt was interrupted by a new order.
-    Abandoned,
-    /// The whole manoeuvre is over.
-    Completed,
-    /// The attempt was given up before its timeout: stalled in irons or fallen back onto the
-    /// old tack.
-    InIrons,
-}
-
-impl TackEventKind {
-    fn code(self) -> u8 {
-        match self {
-            Self::Started => 0,
-            Self::Succeeded => 1,
-            Self::Failed => 2,
-            Self::Abandoned => 3,
-            Self::Completed => 4,
-            Self::InIrons => 5,
+impl From<&Procedure> for WINDWARD_PROCEDURE_DATA {
+    /// Only the last 10 times are sent.
+    fn from(p: &Procedure) -> Self {
+        let skip = p.last_times.len().saturating_sub(LAST_TIMES_LEN);
+        let times = &p.last_times[skip..];
+        let mut last_times = [0f32; LAST_TIMES_LEN];
+        last_times[..times.len()].copy_from_slice(times);
+        Self {
+            weight: p.weight,
+            mean: p.mean,
+            last_times,
+            attempts: p.attempts,
+            successes: p.successes,
+            failures: p.failures,
+            index: p.index,
+            count: p.count,
+            name: chars(&p.name),
+            times_count: times.len() as u8,
+            initial_position: p.initial_position,
+            running: u8::from(p.running),
         }
     }
-    fn from_code(v: u8) -> Result<Self, DecodeError> {
-        Ok(match v {
-            0 => Self::Started,
-            1 => Self::Succeeded,
-            2 => Self::Failed,
-            3 => Self::Abandoned,
-            4 => Self::Completed,
-            5 => Self::InIrons,
-            _ => {
-                return Err(DecodeError::InvalidEnum {
-                    name: "WINDWARD_TACK_EVENT_KIND",
-                    value: v.into(),
-                });
+}
+
+impl From<WINDWARD_PROCEDURE_DATA> for Procedure {
+    fn from(m: WINDWARD_PROCEDURE_DATA) -> Self {
+        let times_count = usize::from(m.times_count).min(LAST_TIMES_LEN);
+        Self {
+            index: m.index,
+            count: m.count,
+            name: string(&m.name),
+            weight: m.weight,
+            mean: m.mean,
+            last_times: m.last_times[..times_count].to_vec(),
+            attempts: m.attempts,
+            successes: m.successes,
+            failures: m.failures,
+            initial_position: m.initial_position,
+            running: m.running != 0,
+        }
+    }
+}
+
+/// Declares a Rust enum beside a generated one, with the conversions both ways; every
+/// variant is named on both sides, so the two cannot drift apart unnoticed.
+macro_rules! view_enum {
+    ($(#[$doc:meta])* $name:ident = $generated:ident {
+        $($(#[$vdoc:meta])* $variant:ident = $gvariant:ident,)*
+    }) => {
+        $(#[$doc])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+        pub enum $name {
+            $($(#[$vdoc])* $variant,)*
+        }
+        impl From<$name> for $generated {
+            fn from(v: $name) -> Self {
+                match v { $($name::$variant => Self::$gvariant,)* }
             }
-        })
+        }
+        impl From<$generated> for $name {
+            fn from(v: $generated) -> Self {
+                match v { $($generated::$gvariant => Self::$variant,)* }
+            }
+        }
+    };
+}
+
+view_enum! {
+    /// WINDWARD_TACK_EVENT_KIND.
+    TackEventKind = WindwardTackEventKind {
+        /// An attempt with a procedure started.
+        #[default]
+        Started = WINDWARD_TACK_EVENT_STARTED,
+        /// The attempt reached the new tack.
+        Succeeded = WINDWARD_TACK_EVENT_SUCCEEDED,
+        /// The attempt timed out.
+        Failed = WINDWARD_TACK_EVENT_FAILED,
+        /// The attempt was interrupted by a new order.
+        Abandoned = WINDWARD_TACK_EVENT_ABANDONED,
+        /// The whole manoeuvre is over.
+        Completed = WINDWARD_TACK_EVENT_COMPLETED,
+        /// The attempt was given up before its timeout: stalled in irons or fallen back onto
+        /// the old tack.
+        InIrons = WINDWARD_TACK_EVENT_IN_IRONS,
     }
 }
 
-fn tack_code(t: Option<Tack>) -> u8 {
-    match t {
-        None => 0,
-        Some(Tack::Port) => 1,
-        Some(Tack::Starboard) => 2,
+view_enum! {
+    /// WINDWARD_HELM_STATE.
+    HelmState = WindwardHelmState {
+        /// The helm commands nothing.
+        #[default]
+        Off = WINDWARD_HELM_OFF,
+        /// Holding a heading.
+        Holding = WINDWARD_HELM_HOLDING,
+        /// Tacking or jibing with a procedure.
+        Manoeuvring = WINDWARD_HELM_MANOEUVRING,
+        /// Sailing a tack at an angle to the wind.
+        OnTack = WINDWARD_HELM_ON_TACK,
     }
 }
 
-fn tack_from_code(v: u8) -> Result<Option<Tack>, DecodeError> {
-    match v {
-        0 => Ok(None),
-        1 => Ok(Some(Tack::Port)),
-        2 => Ok(Some(Tack::Starboard)),
-        _ => Err(DecodeError::InvalidEnum {
-            name: "WINDWARD_TACK",
-            value: v.into(),
-        }),
+view_enum! {
+    /// WINDWARD_TASK_KIND.
+    TaskKind = WindwardTaskKind {
+        /// No task.
+        #[default]
+        None = WINDWARD_TASK_NONE,
+        /// Sail to a waypoint.
+        ToWaypoint = WINDWARD_TASK_TO_WAYPOINT,
+        /// Keep station near a marker.
+        KeepStation = WINDWARD_TASK_KEEP_STATION,
+        /// Waypoint with an alternative when an obstacle is seen.
+        ObstacleWaypoints = WINDWARD_TASK_OBSTACLE_WAYPOINTS,
+        /// Return inside the safety zone.
+        ReturnToSafetyZone = WINDWARD_TASK_RETURN_TO_SAFETY_ZONE,
+        /// Start a timer that jumps to a label.
+        StartTimer = WINDWARD_TASK_START_TIMER,
+    }
+}
+
+view_enum! {
+    /// WINDWARD_CONTROL: who is in control of the boat.
+    Control = WindwardControl {
+        /// The autopilot steers.
+        #[default]
+        Autopilot = WINDWARD_CONTROL_AUTOPILOT,
+        /// A human on the RC transmitter.
+        Rc = WINDWARD_CONTROL_RC,
+        /// A ground station took over.
+        Gcs = WINDWARD_CONTROL_GCS,
     }
 }
 
@@ -222,136 +243,33 @@ pub struct TackEvent {
     pub attempt: u8,
 }
 
-impl TackEvent {
-    /// Untruncated payload length.
-    pub const LEN: usize = 36;
-    /// CRC_EXTRA (97).
-    pub const CRC_EXTRA: u8 = crc_extra(
-        "WINDWARD_TACK_EVENT",
-        &[
-            f("uint32_t", "time_boot_ms", 0),
-            f("float", "duration", 0),
-            f("uint8_t", "kind", 0),
-            f("uint8_t", "procedure_index", 0),
-            f("char", "procedure_name", 24),
-            f("uint8_t", "tack", 0),
-            f("uint8_t", "attempt", 0),
-        ],
-    );
-
-    /// Payload bytes (untruncated).
-    pub fn encode(&self) -> Vec<u8> {
-        let mut w = Writer::with_capacity(Self::LEN);
-        w.u32(self.time_boot_ms)
-            .f32(self.duration)
-            .u8(self.kind.code())
-            .u8(self.procedure_index)
-            .chars(&self.procedure_name, NAME_LEN)
-            .u8(tack_code(self.tack))
-            .u8(self.attempt);
-        w.buf
-    }
-
-    /// Decodes a payload.
-    pub fn decode(payload: &[u8]) -> Result<Self, DecodeError> {
-        check_len(WINDWARD_TACK_EVENT_ID, payload, Self::LEN)?;
-        let mut r = Reader::new(payload);
-        Ok(Self {
-            time_boot_ms: r.u32(),
-            duration: r.f32(),
-            kind: TackEventKind::from_code(r.u8())?,
-            procedure_index: r.u8(),
-            procedure_name: r.chars(NAME_LEN),
-            tack: tack_from_code(r.u8())?,
-            attempt: r.u8(),
-        })
-    }
-}
-
-/// WINDWARD_HELM_STATE.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum HelmState {
-    /// The helm commands nothing.
-    #[default]
-    Off,
-    /// Holding a heading.
-    Holding,
-    /// Tacking or jibing with a procedure.
-    Manoeuvring,
-    /// Sailing a tack at an angle to the wind.
-    OnTack,
-}
-
-/// WINDWARD_TASK_KIND.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum TaskKind {
-    /// No task.
-    #[default]
-    None,
-    /// Sail to a waypoint.
-    ToWaypoint,
-    /// Keep station near a marker.
-    KeepStation,
-    /// Waypoint with an alternative when an obstacle is seen.
-    ObstacleWaypoints,
-    /// Return inside the safety zone.
-    ReturnToSafetyZone,
-    /// Start a timer that jumps to a label.
-    StartTimer,
-}
-
-/// WINDWARD_CONTROL: who is in control of the boat.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum Control {
-    /// The autopilot steers.
-    #[default]
-    Autopilot,
-    /// A human on the RC transmitter.
-    Rc,
-    /// A ground station took over.
-    Gcs,
-}
-
-macro_rules! code_enum {
-    ($t:ty, $name:literal, [$($v:ident = $n:literal),*]) => {
-        impl $t {
-            /// The number on the wire.
-            pub fn code(self) -> u8 {
-                match self { $(Self::$v => $n),* }
-            }
-            /// From the number on the wire.
-            pub fn from_code(v: u8) -> Result<Self, DecodeError> {
-                match v {
-                    $($n => Ok(Self::$v),)*
-                    _ => Err(DecodeError::InvalidEnum { name: $name, value: v.into() }),
-                }
-            }
+impl From<&TackEvent> for WINDWARD_TACK_EVENT_DATA {
+    fn from(e: &TackEvent) -> Self {
+        Self {
+            time_boot_ms: e.time_boot_ms,
+            duration: e.duration,
+            kind: e.kind.into(),
+            procedure_index: e.procedure_index,
+            procedure_name: chars(&e.procedure_name),
+            tack: e.tack.into(),
+            attempt: e.attempt,
         }
-    };
+    }
 }
 
-code_enum!(
-    HelmState,
-    "WINDWARD_HELM_STATE",
-    [Off = 0, Holding = 1, Manoeuvring = 2, OnTack = 3]
-);
-code_enum!(
-    TaskKind,
-    "WINDWARD_TASK_KIND",
-    [
-        None = 0,
-        ToWaypoint = 1,
-        KeepStation = 2,
-        ObstacleWaypoints = 3,
-        ReturnToSafetyZone = 4,
-        StartTimer = 5
-    ]
-);
-code_enum!(
-    Control,
-    "WINDWARD_CONTROL",
-    [Autopilot = 0, Rc = 1, Gcs = 2]
-);
+impl From<WINDWARD_TACK_EVENT_DATA> for TackEvent {
+    fn from(m: WINDWARD_TACK_EVENT_DATA) -> Self {
+        Self {
+            time_boot_ms: m.time_boot_ms,
+            duration: m.duration,
+            kind: m.kind.into(),
+            procedure_index: m.procedure_index,
+            procedure_name: string(&m.procedure_name),
+            tack: m.tack.into(),
+            attempt: m.attempt,
+        }
+    }
+}
 
 /// WINDWARD_SAILING_STATE (44002).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -386,135 +304,60 @@ pub struct SailingState {
     pub tack: Option<Tack>,
 }
 
-impl SailingState {
-    /// Untruncated payload length.
-    pub const LEN: usize = 42;
-    /// CRC_EXTRA (228).
-    pub const CRC_EXTRA: u8 = crc_extra(
-        "WINDWARD_SAILING_STATE",
-        &[
-            f("uint32_t", "time_boot_ms", 0),
-            f("float", "apparent_wind_angle", 0),
-            f("float", "apparent_wind_speed", 0),
-            f("float", "true_wind_direction", 0),
-            f("float", "true_wind_speed", 0),
-            f("float", "rudder", 0),
-            f("float", "sheet", 0),
-            f("float", "selector_timeout", 0),
-            f("float", "selector_exploration", 0),
-            f("uint16_t", "task_index", 0),
-            f("uint8_t", "helm_state", 0),
-            f("uint8_t", "task_kind", 0),
-            f("uint8_t", "control", 0),
-            f("uint8_t", "tack", 0),
-        ],
-    );
-
-    /// Payload bytes (untruncated).
-    pub fn encode(&self) -> Vec<u8> {
-        let mut w = Writer::with_capacity(Self::LEN);
-        w.u32(self.time_boot_ms)
-            .f32(self.apparent_wind_angle)
-            .f32(self.apparent_wind_speed)
-            .f32(self.true_wind_direction)
-            .f32(self.true_wind_speed)
-            .f32(self.rudder)
-            .f32(self.sheet)
-            .f32(self.selector_timeout)
-            .f32(self.selector_exploration)
-            .u16(self.task_index)
-            .u8(self.helm_state.code())
-            .u8(self.task_kind.code())
-            .u8(self.control.code())
-            .u8(tack_code(self.tack));
-        w.buf
-    }
-
-    /// Decodes a payload.
-    pub fn decode(payload: &[u8]) -> Result<Self, DecodeError> {
-        check_len(WINDWARD_SAILING_STATE_ID, payload, Self::LEN)?;
-        let mut r = Reader::new(payload);
-        Ok(Self {
-            time_boot_ms: r.u32(),
-            apparent_wind_angle: r.f32(),
-            apparent_wind_speed: r.f32(),
-            true_wind_direction: r.f32(),
-            true_wind_speed: r.f32(),
-            rudder: r.f32(),
-            sheet: r.f32(),
-            selector_timeout: r.f32(),
-            selector_exploration: r.f32(),
-            task_index: r.u16(),
-            helm_state: HelmState::from_code(r.u8())?,
-            task_kind: TaskKind::from_code(r.u8())?,
-            control: Control::from_code(r.u8())?,
-            tack: tack_from_code(r.u8())?,
-        })
+impl From<&SailingState> for WINDWARD_SAILING_STATE_DATA {
+    fn from(s: &SailingState) -> Self {
+        Self {
+            time_boot_ms: s.time_boot_ms,
+            apparent_wind_angle: s.apparent_wind_angle,
+            apparent_wind_speed: s.apparent_wind_speed,
+            true_wind_direction: s.true_wind_direction,
+            true_wind_speed: s.true_wind_speed,
+            rudder: s.rudder,
+            sheet: s.sheet,
+            selector_timeout: s.selector_timeout,
+            selector_exploration: s.selector_exploration,
+            task_index: s.task_index,
+            helm_state: s.helm_state.into(),
+            task_kind: s.task_kind.into(),
+            control: s.control.into(),
+            tack: s.tack.into(),
+        }
     }
 }
 
-/// WIND (168), as ardupilotmega.xml defines it.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Wind {
-    /// Direction the wind comes from, deg.
-    pub direction: f32,
-    /// Speed in the ground plane, m/s.
-    pub speed: f32,
-    /// Vertical speed, m/s.
-    pub speed_z: f32,
-}
-
-impl Wind {
-    /// Untruncated payload length.
-    pub const LEN: usize = 12;
-    /// CRC_EXTRA (1).
-    pub const CRC_EXTRA: u8 = crc_extra(
-        "WIND",
-        &[
-            f("float", "direction", 0),
-            f("float", "speed", 0),
-            f("float", "speed_z", 0),
-        ],
-    );
-
-    /// Payload bytes (untruncated).
-    pub fn encode(&self) -> Vec<u8> {
-        let mut w = Writer::with_capacity(Self::LEN);
-        w.f32(self.direction).f32(self.speed).f32(self.speed_z);
-        w.buf
-    }
-
-    /// Decodes a payload.
-    pub fn decode(payload: &[u8]) -> Result<Self, DecodeError> {
-        check_len(WIND_ID, payload, Self::LEN)?;
-        let mut r = Reader::new(payload);
-        Ok(Self {
-            direction: r.f32(),
-            speed: r.f32(),
-            speed_z: r.f32(),
-        })
+impl From<WINDWARD_SAILING_STATE_DATA> for SailingState {
+    fn from(m: WINDWARD_SAILING_STATE_DATA) -> Self {
+        Self {
+            time_boot_ms: m.time_boot_ms,
+            apparent_wind_angle: m.apparent_wind_angle,
+            apparent_wind_speed: m.apparent_wind_speed,
+            true_wind_direction: m.true_wind_direction,
+            true_wind_speed: m.true_wind_speed,
+            rudder: m.rudder,
+            sheet: m.sheet,
+            selector_timeout: m.selector_timeout,
+            selector_exploration: m.selector_exploration,
+            task_index: m.task_index,
+            helm_state: m.helm_state.into(),
+            task_kind: m.task_kind.into(),
+            control: m.control.into(),
+            tack: m.tack.into(),
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dialect::{DecodeError, Message, crc_extra};
 
     #[test]
     fn crc_extras_match_pymavlink() {
         // Values printed by pymavlink 2.4.50's mavgen for assets/mavlink/windward.xml.
-        assert_eq!(Procedure::CRC_EXTRA, 139);
-        assert_eq!(TackEvent::CRC_EXTRA, 97);
-        assert_eq!(SailingState::CRC_EXTRA, 228);
-        assert_eq!(Wind::CRC_EXTRA, 1);
-    }
-
-    #[test]
-    fn lengths_are_the_definitions() {
-        assert_eq!(Procedure::default().encode().len(), Procedure::LEN);
-        assert_eq!(TackEvent::default().encode().len(), TackEvent::LEN);
-        assert_eq!(SailingState::default().encode().len(), SailingState::LEN);
-        assert_eq!(Wind::default().encode().len(), Wind::LEN);
+        assert_eq!(crc_extra(44000), Some(139));
+        assert_eq!(crc_extra(44001), Some(97));
+        assert_eq!(crc_extra(44002), Some(228));
+        assert_eq!(crc_extra(168), Some(1));
     }
 
     #[test]
@@ -532,12 +375,13 @@ mod tests {
             initial_position: 2,
             running: true,
         };
-        let back = Procedure::decode(&p.encode()).expect("decodes");
+        let Ok(Message::Procedure(back)) = Message::decode(44000, &p.encode()) else {
+            panic!("a procedure")
+        };
         assert_eq!(
             back.last_times,
             (3..=12).map(|t| t as f32).collect::<Vec<_>>()
         );
-        assert_eq!(back.name, p.name);
         assert_eq!(
             Procedure {
                 last_times: back.last_times.clone(),
@@ -549,21 +393,32 @@ mod tests {
 
     #[test]
     fn long_names_are_cut_at_a_character_boundary() {
-        let e = TackEvent {
+        let e = Message::TackEvent(TackEvent {
             procedure_name: "ééééééééééééé".into(),
             ..TackEvent::default()
+        });
+        let Ok(Message::TackEvent(back)) = Message::decode(44001, &e.encode()) else {
+            panic!("a tack event")
         };
-        let back = TackEvent::decode(&e.encode()).expect("decodes");
         assert_eq!(back.procedure_name, "éééééééééééé");
     }
 
     #[test]
     fn invalid_enum_is_an_error() {
-        let mut bytes = SailingState::default().encode();
+        let mut bytes = Message::SailingState(SailingState::default()).encode();
+        bytes.resize(42, 0);
         bytes[38] = 9;
         assert!(matches!(
-            SailingState::decode(&bytes),
-            Err(DecodeError::InvalidEnum { .. })
+            Message::decode(44002, &bytes),
+            Err(DecodeError::InvalidEnum { value: 9, .. })
         ));
+    }
+
+    #[test]
+    fn tacks_map_both_ways() {
+        for t in [None, Some(Tack::Port), Some(Tack::Starboard)] {
+            assert_eq!(Option::<Tack>::from(WindwardTack::from(t)), t);
+        }
+        assert_eq!(WindwardTack::from(Some(Tack::Starboard)) as u8, 2);
     }
 }
