@@ -262,10 +262,11 @@ fn a_tack_given_up_in_irons_goes_down_as_in_irons_not_as_a_timeout() {
     // Light air and chop: the first BasicTack of the default selector stalls head to wind.
     let mut rig = Rig::sailing("light-chop", true);
     let mut kinds = Vec::new();
+    let mut encoder = telemetry::EventEncoder::new();
     for _ in 0..1200 {
         let time = rig.sim.readings().time;
         let step = rig.step();
-        for d in telemetry::events(time, &step) {
+        for d in encoder.events(time, &step) {
             if let Downlink::TackEvent(e) = d {
                 kinds.push((e.kind, e.duration));
             }
@@ -279,6 +280,45 @@ fn a_tack_given_up_in_irons_goes_down_as_in_irons_not_as_a_timeout() {
     assert!(!in_irons.is_empty(), "{kinds:?}");
     // Given up well before the cold-start timeout of 15 s.
     assert!(in_irons.iter().all(|d| *d < 15.0), "{kinds:?}");
+}
+
+#[test]
+fn every_tack_event_names_its_attempt_from_1_and_its_tack() {
+    use autopilot::runtime::telemetry;
+    use link::Downlink;
+    use link::dialect::TackEventKind;
+    // Light chop: stalls, fallbacks and successes within the first two minutes.
+    let mut rig = Rig::sailing("light-chop", true);
+    let mut encoder = telemetry::EventEncoder::new();
+    let mut events = Vec::new();
+    for _ in 0..1200 {
+        let time = rig.sim.readings().time;
+        let step = rig.step();
+        for d in encoder.events(time, &step) {
+            if let Downlink::TackEvent(e) = d {
+                events.push(e);
+            }
+        }
+    }
+    let succeeded: Vec<_> = events
+        .iter()
+        .filter(|e| e.kind == TackEventKind::Succeeded)
+        .collect();
+    assert!(!succeeded.is_empty(), "{events:?}");
+    assert!(
+        events.iter().all(|e| e.attempt >= 1 && e.tack.is_some()),
+        "{events:?}"
+    );
+    // A success is the attempt its manoeuvre's completion counts, on the tack it reached.
+    for pair in events.windows(2) {
+        if pair[0].kind == TackEventKind::Succeeded {
+            assert_eq!(pair[1].kind, TackEventKind::Completed);
+            assert_eq!(
+                (pair[0].attempt, pair[0].tack),
+                (pair[1].attempt, pair[1].tack)
+            );
+        }
+    }
 }
 
 #[test]

@@ -459,6 +459,7 @@ pub async fn control_loop_with<B: Backend, S: SaveStatistics>(
     let mut gps_clock = opts.clock.clone().map(boat_time::GpsClockFeed::new);
     // A save failing now, told again to a ground station that connects.
     let mut save_failing: Option<Downlink> = None;
+    let mut tack_events = telemetry::EventEncoder::new();
     for n in vessel.notices() {
         link.downlink.send(notice_text(n));
     }
@@ -529,7 +530,7 @@ pub async fn control_loop_with<B: Backend, S: SaveStatistics>(
             .send(Downlink::Telemetry(Box::new(telemetry::telemetry(
                 vessel, &r, &step,
             ))));
-        for d in telemetry::events(r.time, &step) {
+        for d in tack_events.events(r.time, &step) {
             log_event(r.time, &d);
             link.downlink.send(d);
         }

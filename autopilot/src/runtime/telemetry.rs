@@ -200,93 +200,117 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
     }
 }
 
-/// The downlink messages for the events of one step: tack events, and STATUSTEXT for faults,
-/// modes and navigation.
-pub fn events(time: f64, step: &VesselStep) -> Vec<Downlink> {
-    let ms = (time.max(0.0) * 1000.0) as u32;
-    let mut out = Vec::new();
-    let tack_event = |kind, index: usize, name: &str, duration: f64, tack, attempt: u32| {
-        Downlink::TackEvent(TackEvent {
-            time_boot_ms: ms,
-            duration: duration as f32,
-            kind,
-            procedure_index: index as u8,
-            procedure_name: name.to_string(),
-            tack,
-            attempt: attempt.min(255) as u8,
-        })
-    };
-    for e in &step.pilot.helm_events {
-        out.push(match e {
-            HelmEvent::AttemptStarted {
-                procedure,
-                index,
-                to,
-                attempt,
-                ..
-            } => tack_event(
-                TackEventKind::Started,
-                *index,
-                procedure,
-                0.0,
-                Some(*to),
-                *attempt,
-            ),
-            HelmEvent::AttemptSucceeded {
-                procedure,
-                index,
-                duration,
-                ..
-            } => tack_event(
-                TackEventKind::Succeeded,
-                *index,
-                procedure,
-                *duration,
-                None,
-                0,
-            ),
-            HelmEvent::AttemptFailed {
-                procedure,
-                index,
-                duration,
-                in_irons,
-                ..
-            } => {
-                let kind = if *in_irons {
-                    TackEventKind::InIrons
-                } else {
-                    TackEventKind::Failed
-                };
-                tack_event(kind, *index, procedure, *duration, None, 0)
-            }
-            HelmEvent::AttemptAbandoned {
-                procedure,
-                index,
-                elapsed,
-                ..
-            } => tack_event(
-                TackEventKind::Abandoned,
-                *index,
-                procedure,
-                *elapsed,
-                None,
-                0,
-            ),
-            HelmEvent::TackCompleted {
-                to,
-                duration,
-                attempts,
-                ..
-            } => tack_event(
-                TackEventKind::Completed,
-                255,
-                "",
-                *duration,
-                Some(*to),
-                *attempts,
-            ),
-        });
+/// The downlink messages of the vessel's events, step after step.
+///
+/// A WINDWARD_TACK_EVENT names the attempt (from 1) and the tack it goes to. The helm says
+/// both when an attempt starts; the encoder keeps them for the events that end the attempt
+/// (succeeded, failed, in irons, abandoned), so none of those goes down as attempt 0 of an
+/// unknown tack.
+#[derive(Debug, Clone, Default)]
+pub struct EventEncoder {
+    /// The tack and number of the attempt under way, from its `AttemptStarted`.
+    attempt: Option<(sailing::Tack, u32)>,
+}
+
+impl EventEncoder {
+    /// An encoder with no attempt under way.
+    pub fn new() -> Self {
+        Self::default()
     }
+
+    /// The downlink messages for the events of one step: tack events, and STATUSTEXT for
+    /// faults, modes and navigation.
+    pub fn events(&mut self, time: f64, step: &VesselStep) -> Vec<Downlink> {
+        let mut out = self.tack_events(time, &step.pilot.helm_events);
+        out.extend(status_texts(step));
+        out
+    }
+
+    fn tack_events(&mut self, time: f64, events: &[HelmEvent]) -> Vec<Downlink> {
+        let ms = (time.max(0.0) * 1000.0) as u32;
+        let event = |kind, index: usize, name: &str, duration: f64, attempt: Option<(_, u32)>| {
+            Downlink::TackEvent(TackEvent {
+                time_boot_ms: ms,
+                duration: duration as f32,
+                kind,
+                procedure_index: index as u8,
+                procedure_name: name.to_string(),
+                tack: attempt.map(|(to, _)| to),
+                attempt: attempt.map_or(0, |(_, n)| n.min(255) as u8),
+            })
+        };
+        let mut out = Vec::new();
+        for e in events {
+            out.push(match e {
+                HelmEvent::AttemptStarted {
+                    procedure,
+                    index,
+                    to,
+                    attempt,
+                    ..
+                } => {
+                    self.attempt = Some((*to, *attempt));
+                    event(TackEventKind::Started, *index, procedure, 0.0, self.attempt)
+                }
+                HelmEvent::AttemptSucceeded {
+                    procedure,
+                    index,
+                    duration,
+                    ..
+                } => event(
+                    TackEventKind::Succeeded,
+                    *index,
+                    procedure,
+                    *duration,
+                    self.attempt.take(),
+                ),
+                HelmEvent::AttemptFailed {
+                    procedure,
+                    index,
+                    duration,
+                    in_irons,
+                    ..
+                } => {
+                    let kind = if *in_irons {
+                        TackEventKind::InIrons
+                    } else {
+                        TackEventKind::Failed
+                    };
+                    event(kind, *index, procedure, *duration, self.attempt.take())
+                }
+                HelmEvent::AttemptAbandoned {
+                    procedure,
+                    index,
+                    elapsed,
+                    ..
+                } => event(
+                    TackEventKind::Abandoned,
+                    *index,
+                    procedure,
+                    *elapsed,
+                    self.attempt.take(),
+                ),
+                HelmEvent::TackCompleted {
+                    to,
+                    duration,
+                    attempts,
+                    ..
+                } => event(
+                    TackEventKind::Completed,
+                    255,
+                    "",
+                    *duration,
+                    Some((*to, *attempts)),
+                ),
+            });
+        }
+        out
+    }
+}
+
+/// STATUSTEXT for the faults, mode changes and navigation events of one step.
+fn status_texts(step: &VesselStep) -> Vec<Downlink> {
+    let mut out = Vec::new();
     let text = |severity, text: String| Downlink::StatusText { severity, text };
     for f in &step.pilot.faults {
         out.push(match f {
@@ -338,4 +362,105 @@ pub fn events(time: f64, step: &VesselStep) -> Vec<Downlink> {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::helm::AbandonReason;
+    use link::dialect::TackEvent;
+    use sailing::Tack;
+
+    fn started(attempt: u32, to: Tack) -> HelmEvent {
+        HelmEvent::AttemptStarted {
+            time: 0.0,
+            procedure: "BasicTack",
+            index: 0,
+            to,
+            attempt,
+        }
+    }
+
+    fn tack_events(encoder: &mut EventEncoder, events: &[HelmEvent]) -> Vec<TackEvent> {
+        encoder
+            .tack_events(1.0, events)
+            .into_iter()
+            .filter_map(|d| match d {
+                Downlink::TackEvent(e) => Some(e),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_events_ending_an_attempt_carry_its_number_and_tack() {
+        let mut encoder = EventEncoder::new();
+        let first = tack_events(&mut encoder, &[started(1, Tack::Port)]);
+        // The next step: a fallback, then its success and the completion.
+        let rest = tack_events(
+            &mut encoder,
+            &[
+                HelmEvent::AttemptFailed {
+                    time: 1.0,
+                    procedure: "BasicTack",
+                    index: 0,
+                    duration: 15.0,
+                    recorded: 15.0,
+                    in_irons: true,
+                },
+                started(2, Tack::Port),
+                HelmEvent::AttemptSucceeded {
+                    time: 1.0,
+                    procedure: "BasicJibe",
+                    index: 3,
+                    duration: 9.0,
+                },
+                HelmEvent::TackCompleted {
+                    time: 1.0,
+                    to: Tack::Port,
+                    duration: 24.0,
+                    attempts: 2,
+                },
+            ],
+        );
+        let seen: Vec<_> = first
+            .iter()
+            .chain(&rest)
+            .map(|e| (e.kind, e.attempt, e.tack))
+            .collect();
+        let port = Some(Tack::Port);
+        assert_eq!(
+            seen,
+            [
+                (TackEventKind::Started, 1, port),
+                (TackEventKind::InIrons, 1, port),
+                (TackEventKind::Started, 2, port),
+                (TackEventKind::Succeeded, 2, port),
+                (TackEventKind::Completed, 2, port),
+            ]
+        );
+    }
+
+    #[test]
+    fn an_abandoned_attempt_is_named_and_the_next_order_starts_afresh() {
+        let mut encoder = EventEncoder::new();
+        let abandoned = HelmEvent::AttemptAbandoned {
+            time: 1.0,
+            procedure: "BasicTack",
+            index: 0,
+            elapsed: 3.0,
+            reason: AbandonReason::Manual,
+        };
+        let seen = tack_events(
+            &mut encoder,
+            &[started(1, Tack::Starboard), abandoned.clone()],
+        );
+        assert_eq!(
+            (seen[1].kind, seen[1].attempt, seen[1].tack),
+            (TackEventKind::Abandoned, 1, Some(Tack::Starboard))
+        );
+        // An end with no start seen (the encoder began mid-attempt) claims nothing.
+        let orphan = tack_events(&mut encoder, &[abandoned]);
+        assert_eq!((orphan[0].attempt, orphan[0].tack), (0, None));
+    }
 }
