@@ -3,7 +3,8 @@
 //! It knows MAVLink and plain link-level types, nothing of the autopilot: the autopilot maps its
 //! state onto [`Telemetry`] and the [`Uplink`] commands onto its own inputs.
 //!
-//! - [`dialect`]: MAVLink `common` plus Windward's messages (`assets/mavlink/windward.xml`);
+//! - [`dialect`]: `assets/mavlink/windward.xml` (MAVLink `common` plus Windward's messages),
+//!   generated at build time by `mavlink-bindgen` (`build.rs`);
 //! - [`frame`] and [`parser`]: MAVLink 1/2 framing and a resynchronising stream parser;
 //! - [`signing`]: MAVLink 2 signing, its timestamps and its policy;
 //! - [`address`]: `udpin:` / `udpout:` / `serial:` addresses;

@@ -4,6 +4,9 @@
 #[path = "golden/frames.rs"]
 mod frames;
 
+#[path = "golden/crc_extra.rs"]
+mod crc_golden;
+
 use std::time::Duration;
 
 use link::dialect::command::{MAV_CMD_DO_SET_MODE, MAV_CMD_WINDWARD_TACK_NOW};
@@ -326,4 +329,65 @@ fn split_stream_and_truncation() {
         "{items:?}"
     );
     assert!(items.iter().all(Result::is_err));
+}
+
+#[test]
+fn every_message_of_the_xml_has_pymavlinks_id_name_and_crc_extra() {
+    use link::dialect::MavMessage;
+    use mavlink_core::Message as _;
+    for &(id, name, crc) in crc_golden::CRC_EXTRA {
+        assert_eq!(link::dialect::crc_extra(id), Some(crc), "{name} ({id})");
+        let m = MavMessage::default_message_from_id(id).expect("generated");
+        assert_eq!(m.message_name(), name);
+    }
+    // Nothing more either: the generated dialect is exactly windward.xml's.
+    assert_eq!(MavMessage::all_ids().len(), crc_golden::CRC_EXTRA.len());
+}
+
+#[test]
+fn a_command_no_dialect_has_decodes_from_pymavlinks_frame_and_round_trips() {
+    let f = parse_one(crc_golden::COMMAND_LONG_UNKNOWN_V2);
+    let Ok(Message::CommandLong(c)) = f.message() else {
+        panic!("command long")
+    };
+    assert_eq!(
+        (c.command, c.target_system, c.params[0], c.params[1]),
+        (43999, 1, 1.0, 2.0)
+    );
+    assert_eq!(link::dialect::command::command_name(c.command), None);
+    let ours = encode_v2(f.header, 76, &Message::CommandLong(c).encode(), None).expect("known");
+    assert_eq!(ours, crc_golden::COMMAND_LONG_UNKNOWN_V2);
+}
+
+#[test]
+fn a_command_no_dialect_has_is_answered_unsupported_to_its_sender() {
+    use link::core::{LinkConfig, LinkCore, Now};
+    use link::dialect::{CommandAck, CommandResult};
+    let now = Now {
+        mono: Duration::from_secs(1),
+        unix: Duration::from_secs(EPOCH_2015_UNIX_S + 100_000),
+    };
+    let mut core = LinkCore::new(LinkConfig::default(), None);
+    core.receive_bytes(
+        now,
+        &mut FrameParser::new(),
+        crc_golden::COMMAND_LONG_UNKNOWN_V2,
+        true,
+    );
+    assert!(core.take_uplink().is_empty());
+    let answers: Vec<Message> = core
+        .take_outgoing()
+        .iter()
+        .flat_map(|b| FrameParser::new().parse_all(b))
+        .filter_map(|f| f.ok()?.message().ok())
+        .collect();
+    assert_eq!(
+        answers,
+        vec![Message::CommandAck(CommandAck::new(
+            43999,
+            CommandResult::Unsupported,
+            255,
+            190
+        ))]
+    );
 }

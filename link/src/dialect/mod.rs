@@ -49,7 +49,7 @@ pub enum DecodeError {
         /// The value received.
         value: u64,
     },
-    /// Another error from the `mavlink` crate's decoder.
+    /// Another error from the generated decoder.
     #[error("message {id}: {reason}")]
     Invalid {
         /// Message id.
