@@ -8,13 +8,13 @@ use link::dialect::command::{
     MAV_CMD_DO_SET_MISSION_CURRENT, MAV_CMD_DO_SET_MODE, MAV_CMD_MISSION_START,
     MAV_CMD_WINDWARD_RESET_SELECTOR, MAV_CMD_WINDWARD_TACK_NOW,
 };
+use link::dialect::generated::{
+    MavMessage, MavModeFlag, MavParamType, PARAM_REQUEST_LIST_DATA, PARAM_SET_DATA,
+};
 use link::rc::ChannelField;
 use link::rc::mapping::{override_fields, override_message};
 use link::signing::Signing;
 use link::{Message, RcChannels};
-use mavlink::dialects::common::{
-    MavMessage, MavModeFlag, MavParamType, PARAM_REQUEST_LIST_DATA, PARAM_SET_DATA,
-};
 
 /// The console's system id (255, as ground stations use).
 pub const GCS_SYSTEM_ID: u8 = 255;
@@ -248,6 +248,6 @@ mod tests {
         let MavMessage::HEARTBEAT(h) = *c else {
             panic!("heartbeat")
         };
-        assert_eq!(h.mavtype, mavlink::dialects::common::MavType::MAV_TYPE_GCS);
+        assert_eq!(h.mavtype, link::dialect::generated::MavType::MAV_TYPE_GCS);
     }
 }

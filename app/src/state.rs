@@ -10,9 +10,9 @@ use link::dialect::command::{
     MAV_CMD_DO_SET_MISSION_CURRENT, MAV_CMD_DO_SET_MODE, MAV_CMD_MISSION_START,
     MAV_CMD_WINDWARD_RESET_SELECTOR, MAV_CMD_WINDWARD_TACK_NOW,
 };
+use link::dialect::generated::{GpsFixType, MavMessage, MavSeverity, MavType};
 use link::dialect::{CommandResult, Control, HelmState, Procedure, TackEventKind, TaskKind};
 use link::{Frame, Message, RcChannels};
-use mavlink::dialects::common::{GpsFixType, MavMessage, MavSeverity, MavType};
 use sailing::Tack;
 
 use crate::action::{Action, InputMode};
@@ -20,9 +20,9 @@ use crate::mission::MissionMap;
 use crate::outgoing::Outgoing;
 use crate::params::{PARAM_SET_TIMEOUT, ParamEntry, ParamStatus};
 use crate::ring::Ring;
-use sailing::geo::{LatLon, LocalFrame};
 use link::rc::mapping::{SERVO_CENTRE_US as RUDDER_CENTRE_US, sheet_to_us, step_pulse};
 use link::stats::StreamStats;
+use sailing::geo::{LatLon, LocalFrame};
 
 /// Points of the track kept.
 pub const TRACK_CAP: usize = 2000;

@@ -15,12 +15,11 @@ use autopilot::runtime::{
 use autopilot::vessel::{GroundCommand, Vessel};
 use drivers::boat::{Commands, Readings};
 use link::core::{LinkConfig, LinkCore, Now};
-use link::parser::FrameParser;
-use mavlink::MavHeader;
-use mavlink::dialects::common::{
+use link::dialect::generated::{
     HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
     RC_CHANNELS_OVERRIDE_DATA,
 };
+use link::parser::FrameParser;
 
 /// A time just short of a whole one, exactly representable.
 const EPS: f64 = 1.0 / 1024.0;
@@ -46,14 +45,13 @@ fn vessel() -> (Vessel, SimBackend) {
 }
 
 fn frame(seq: u8, msg: &MavMessage) -> Vec<u8> {
-    let header = MavHeader {
-        system_id: 255,
-        component_id: 190,
-        sequence: seq,
+    let header = link::frame::Header {
+        seq,
+        sysid: 255,
+        compid: 190,
     };
-    let mut bytes = Vec::new();
-    mavlink::write_v2_msg(&mut bytes, header, msg).expect("encoded");
-    bytes
+    let msg = link::Message::Common(Box::new(msg.clone()));
+    link::frame::encode_message(header, &msg, None, std::time::Duration::ZERO).expect("encoded")
 }
 
 fn gcs_heartbeat() -> MavMessage {

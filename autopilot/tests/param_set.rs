@@ -3,17 +3,15 @@
 //! into the link, and the PARAM_VALUE / STATUSTEXT frames that come out.
 
 use autopilot::config::BoatConfig;
+use autopilot::helm::Strategy;
 use autopilot::modes::ModeConfig;
 use autopilot::navigation::mission::Mission;
 use autopilot::runtime::{handle_uplink, params_table::param_table};
-use autopilot::helm::Strategy;
 use autopilot::vessel::Vessel;
 use link::core::{LinkConfig, LinkCore, Now};
+use link::dialect::generated::{MavMessage, MavParamType, PARAM_REQUEST_LIST_DATA, PARAM_SET_DATA};
 use link::frame::{Header, encode_v2};
 use link::{FrameParser, Message};
-use mavlink::dialects::common::{
-    MavMessage, MavParamType, PARAM_REQUEST_LIST_DATA, PARAM_SET_DATA,
-};
 use std::path::Path;
 use std::time::Duration;
 
@@ -34,14 +32,8 @@ impl Boat {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets");
         let boat = BoatConfig::load(root.join("boat.toml")).expect("boat");
         let mission = Mission::load(root.join("missions/paper-trial.toml")).expect("mission");
-        let vessel = Vessel::new(
-            boat,
-            ModeConfig::default(),
-            mission,
-            Strategy::Paper,
-            1,
-        )
-        .expect("vessel");
+        let vessel =
+            Vessel::new(boat, ModeConfig::default(), mission, Strategy::Paper, 1).expect("vessel");
         let link = LinkCore::new(
             LinkConfig {
                 params: param_table(vessel.params()).expect("table"),

@@ -5,9 +5,9 @@
 
 use autopilot::persist::StatisticsFile;
 use link::Message;
+use link::dialect::generated::{MavMessage, MavSeverity};
 use link::frame::{Header, encode_v2};
 use link::parser::FrameParser;
-use mavlink::dialects::common::{MavMessage, MavSeverity};
 use std::net::UdpSocket;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};

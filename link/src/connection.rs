@@ -11,7 +11,7 @@
 
 use std::time::Duration;
 
-use mavlink::dialects::common::{
+use crate::dialect::generated::{
     HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
 };
 

@@ -16,8 +16,8 @@
 use std::collections::VecDeque;
 use std::time::Duration;
 
-use mavlink::dialects::common::MavType;
-use mavlink::dialects::common::{MavMessage, MavParamType, PARAM_VALUE_DATA};
+use crate::dialect::generated::MavType;
+use crate::dialect::generated::{MavMessage, MavParamType, PARAM_VALUE_DATA};
 
 use crate::budget::{Budget, BudgetRate};
 use crate::dialect::{CommandAck, CommandResult, DecodeError, Message, TackEvent};

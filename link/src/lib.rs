@@ -3,7 +3,8 @@
 //! It knows MAVLink and plain link-level types, nothing of the autopilot: the autopilot maps its
 //! state onto [`Telemetry`] and the [`Uplink`] commands onto its own inputs.
 //!
-//! - [`dialect`]: MAVLink `common` plus Windward's messages (`assets/mavlink/windward.xml`);
+//! - [`dialect`]: `assets/mavlink/windward.xml` (MAVLink `common` plus Windward's messages),
+//!   generated at build time by `mavlink-bindgen` (`build.rs`);
 //! - [`frame`] and [`parser`]: MAVLink 1/2 framing ([`Framer`]: a sender's ids, sequence
 //!   numbers and signing) and a resynchronising stream parser with its parse loop;
 //! - [`connection`]: one end of a link, sans-IO (parser, framer, statistics): what a ground

@@ -4,12 +4,12 @@
 
 use std::time::Duration;
 
+use link::dialect::generated::MavMessage;
 use link::frame::Framer;
 use link::rc::ChannelField;
 use link::rc::mapping::{override_fields, override_message};
 use link::signing::{MemoryTimestampStore, Signing, SigningConfig, SigningKey};
 use link::{Connection, FrameError, FrameParser, LinkConfig, LinkCore, Message, Now, RcChannels};
-use mavlink::dialects::common::MavMessage;
 
 const UNIX: Duration = Duration::from_secs(1_777_593_600);
 

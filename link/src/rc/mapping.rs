@@ -7,7 +7,7 @@
 //! starboard (the rudder limit is full deflection). Sheet: [`SERVO_MIN_US`] fully in,
 //! [`SERVO_MAX_US`] fully out. Which channels carry them is [`RcChannels`].
 
-use mavlink::dialects::common::RC_CHANNELS_OVERRIDE_DATA;
+use crate::dialect::generated::RC_CHANNELS_OVERRIDE_DATA;
 
 use super::{ChannelField, RcChannels};
 
