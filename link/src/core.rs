@@ -687,6 +687,7 @@ impl LinkCore {
         self.peers.expire(now.mono);
         self.stats.peers = self.peers.len();
         self.stats.peers_evicted = self.peers.evicted();
+        self.stats.rc_pulses_refused = self.rc.refused_pulses();
         for m in self.encoder.poll(now.mono, &self.telemetry) {
             self.send(now, &m);
         }

@@ -99,6 +99,8 @@ pub struct LinkStats {
     pub peers: usize,
     /// UDP peers evicted to make room for a newcomer.
     pub peers_evicted: u64,
+    /// RC override pulses refused as implausible (outside 800..2200 us), never obeyed.
+    pub rc_pulses_refused: u64,
     /// Requests (parameter reads, lists and sets, commands) not answered: over the sender's
     /// answer budget, or from a sender that is not a peer.
     pub requests_limited: u64,

@@ -471,5 +471,8 @@ fn implausible_rc_pulses_change_nothing() {
             })),
             "{glitch} us"
         );
+        // Refused, and counted where the operator sees the link's health.
+        c.poll(at(300));
+        assert_eq!(c.stats().rc_pulses_refused, 3, "{glitch} us");
     }
 }
