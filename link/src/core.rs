@@ -159,7 +159,9 @@ pub struct LinkCore {
     param_burst: usize,
     signing: Option<Signing>,
     encoder: TelemetryEncoder,
-    telemetry: Telemetry,
+    /// The owner's latest telemetry; none before the first: the link announces nothing it
+    /// has not been told (no HEARTBEAT saying MANUAL before the boat has said its mode).
+    telemetry: Option<Telemetry>,
     params: ParamTable,
     param_streams: VecDeque<(Route, VecDeque<usize>)>,
     peers: PeerTable,
@@ -199,7 +201,7 @@ impl LinkCore {
             param_burst: config.param_burst.max(1),
             signing,
             encoder: TelemetryEncoder::new(config.rates, config.rc_channels),
-            telemetry: Telemetry::default(),
+            telemetry: None,
             params: config.params,
             param_streams: VecDeque::new(),
             peers: PeerTable::default(),
@@ -649,7 +651,7 @@ impl LinkCore {
     /// Handles one item from the owner.
     pub fn downlink(&mut self, now: Now, d: Downlink) {
         match d {
-            Downlink::Telemetry(t) => self.telemetry = *t,
+            Downlink::Telemetry(t) => self.telemetry = Some(*t),
             Downlink::StatusText { severity, text } => self.status(now, Dest::All, severity, &text),
             Downlink::StatusReply {
                 target,
@@ -688,8 +690,10 @@ impl LinkCore {
         self.stats.peers = self.peers.len();
         self.stats.peers_evicted = self.peers.evicted();
         self.stats.rc_pulses_refused = self.rc.refused_pulses();
-        for m in self.encoder.poll(now.mono, &self.telemetry) {
-            self.send(now, &m);
+        if let Some(t) = &self.telemetry {
+            for m in self.encoder.poll(now.mono, t) {
+                self.send(now, &m);
+            }
         }
         self.stream_params(now);
         self.stats.gcs = self.gcs.silences(now.mono);

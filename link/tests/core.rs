@@ -426,9 +426,42 @@ fn with_a_key_unsigned_commands_are_refused_and_counted() {
     assert!(c.take_uplink().is_empty());
     assert_eq!(c.stats().refused.replay, 1);
     // Our own frames are signed.
+    c.downlink(at(0), link::Downlink::Telemetry(Box::default()));
     c.poll(at(0));
     let out = c.take_outgoing();
     assert!(!out.is_empty() && out.iter().all(|f| f[2] & 1 == 1));
+}
+
+#[test]
+fn nothing_is_announced_before_the_owner_has_told_its_state() {
+    // A HEARTBEAT before the owner's first telemetry would say MANUAL (mode 0) whatever the
+    // boat is doing; a ground station would take it for the truth.
+    let mut c = core();
+    c.poll(at(0));
+    c.poll(at(1500));
+    assert!(c.take_outgoing().is_empty());
+    c.downlink(
+        at(1600),
+        link::Downlink::Telemetry(Box::new(link::Telemetry {
+            status: link::telemetry::Status {
+                mode: link::RoverMode::Auto,
+                ..Default::default()
+            },
+            ..Default::default()
+        })),
+    );
+    c.poll(at(1600));
+    let modes: Vec<u32> = sent(&mut c)
+        .iter()
+        .filter_map(|m| match m {
+            Message::Common(c) => match c.as_ref() {
+                MavMessage::HEARTBEAT(h) => Some(h.custom_mode),
+                _ => None,
+            },
+            _ => None,
+        })
+        .collect();
+    assert_eq!(modes, vec![10], "the first HEARTBEAT says Auto");
 }
 
 #[test]
