@@ -27,20 +27,11 @@ impl Utc {
         let micros = (unix_us % 1_000_000) as u32;
         let days = (secs / 86_400) as i64;
         let sod = (secs % 86_400) as u32;
-        // Howard Hinnant's civil_from_days.
-        let z = days + 719_468;
-        let era = z.div_euclid(146_097);
-        let doe = z.rem_euclid(146_097);
-        let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
-        let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-        let mp = (5 * doy + 2) / 153;
-        let day = (doy - (153 * mp + 2) / 5 + 1) as u32;
-        let month = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
-        let year = yoe + era * 400 + i64::from(month <= 2);
+        let date = sailing::calendar::civil_from_days(days);
         Self {
-            year,
-            month,
-            day,
+            year: date.year,
+            month: u32::from(date.month),
+            day: u32::from(date.day),
             hour: sod / 3600,
             minute: sod / 60 % 60,
             second: sod % 60,

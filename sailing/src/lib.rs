@@ -11,6 +11,7 @@
 
 pub mod angle;
 pub mod bounds;
+pub mod calendar;
 pub mod geo;
 pub mod polygon;
 pub mod tack;

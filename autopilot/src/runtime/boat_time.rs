@@ -29,34 +29,12 @@ pub fn gps_time(receiver: &GpsReceiver, now: f64) -> Option<Duration> {
     unix_from_utc(s.date?, s.utc?)
 }
 
-/// Days from 1970-01-01 to the proleptic Gregorian date (H. Hinnant's days_from_civil).
-fn days_from_civil(year: i64, month: i64, day: i64) -> i64 {
-    let y = if month <= 2 { year - 1 } else { year };
-    let era = y.div_euclid(400);
-    let yoe = y - era * 400;
-    let mp = (month + 9) % 12;
-    let doy = (153 * mp + 2) / 5 + day - 1;
-    let doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-    era * 146_097 + doe - 719_468
-}
-
-fn days_in_month(year: u16, month: u8) -> u8 {
-    match month {
-        1 | 3 | 5 | 7 | 8 | 10 | 12 => 31,
-        4 | 6 | 9 | 11 => 30,
-        _ if (year.is_multiple_of(4) && !year.is_multiple_of(100)) || year.is_multiple_of(400) => {
-            29
-        }
-        _ => 28,
-    }
-}
-
 /// The time since the Unix epoch of a UTC date and time of day; None when either is not a real
 /// date or time, before 1970, or within [`MIDNIGHT_SEAM_S`] of midnight.
 pub fn unix_from_utc(date: Date, time: UtcTime) -> Option<Duration> {
     let valid_date = (1..=12).contains(&date.month)
         && date.day >= 1
-        && date.day <= days_in_month(date.year, date.month)
+        && date.day <= sailing::calendar::days_in_month(i64::from(date.year), date.month)
         && date.year >= 1970;
     let valid_time = time.hour < 24 && time.minute < 60 && (0.0..61.0).contains(&time.second);
     if !valid_date || !valid_time {
@@ -66,7 +44,7 @@ pub fn unix_from_utc(date: Date, time: UtcTime) -> Option<Duration> {
     if !(MIDNIGHT_SEAM_S..=86_400.0 - MIDNIGHT_SEAM_S).contains(&of_day) {
         return None;
     }
-    let days = days_from_civil(
+    let days = sailing::calendar::days_from_civil(
         i64::from(date.year),
         i64::from(date.month),
         i64::from(date.day),

@@ -336,30 +336,16 @@ struct Civil {
     centis: u32,
 }
 
-/// Days since 1970-01-01 to a proleptic Gregorian date (Howard Hinnant's algorithm).
-fn civil_from_days(z: i64) -> (i64, u8, u8) {
-    let z = z + 719_468;
-    let era = z.div_euclid(146_097);
-    let doe = z.rem_euclid(146_097);
-    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
-    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-    let mp = (5 * doy + 2) / 153;
-    let day = (doy - (153 * mp + 2) / 5 + 1) as u8;
-    let month = if mp < 10 { mp + 3 } else { mp - 9 } as u8;
-    let year = yoe + era * 400 + i64::from(month <= 2);
-    (year, month, day)
-}
-
 fn civil(unix: f64) -> Civil {
     let centis_total = (unix * 100.0).round() as i64;
     let secs = centis_total.div_euclid(100);
     let days = secs.div_euclid(86_400);
     let sod = secs.rem_euclid(86_400);
-    let (year, month, day) = civil_from_days(days);
+    let date = sailing::calendar::civil_from_days(days);
     Civil {
-        year,
-        month,
-        day,
+        year: date.year,
+        month: date.month,
+        day: date.day,
         hour: (sod / 3600) as u8,
         minute: (sod / 60 % 60) as u8,
         centis: ((sod % 60) * 100 + centis_total.rem_euclid(100)) as u32,
@@ -584,9 +570,13 @@ mod tests {
 
     #[test]
     fn civil_dates_round_trip_known_days() {
-        assert_eq!(civil_from_days(0), (1970, 1, 1));
-        assert_eq!(civil_from_days(19_875), (2024, 6, 1));
-        assert_eq!(civil_from_days(11_016), (2000, 2, 29));
+        let date = |days| {
+            let d = sailing::calendar::civil_from_days(days);
+            (d.year, d.month, d.day)
+        };
+        assert_eq!(date(0), (1970, 1, 1));
+        assert_eq!(date(19_875), (2024, 6, 1));
+        assert_eq!(date(11_016), (2000, 2, 29));
         let c = civil(START + 3_599.996);
         assert_eq!(
             (c.hour, c.minute, c.centis),
