@@ -15,10 +15,7 @@ use autopilot::runtime::{
 use autopilot::vessel::{GroundCommand, Vessel};
 use drivers::boat::{Commands, Readings};
 use link::core::{LinkConfig, LinkCore, Now};
-use link::dialect::generated::{
-    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
-    RC_CHANNELS_OVERRIDE_DATA,
-};
+use link::dialect::generated::{MavMessage, RC_CHANNELS_OVERRIDE_DATA};
 use link::parser::FrameParser;
 
 /// A time just short of a whole one, exactly representable.
@@ -54,15 +51,12 @@ fn frame(seq: u8, msg: &MavMessage) -> Vec<u8> {
     link::frame::encode_message(header, &msg, None, std::time::Duration::ZERO).expect("encoded")
 }
 
+/// A ground station's heartbeat, as the console sends it.
 fn gcs_heartbeat() -> MavMessage {
-    MavMessage::HEARTBEAT(HEARTBEAT_DATA {
-        custom_mode: 0,
-        mavtype: MavType::MAV_TYPE_GCS,
-        autopilot: MavAutopilot::MAV_AUTOPILOT_INVALID,
-        base_mode: MavModeFlag::empty(),
-        system_status: MavState::MAV_STATE_ACTIVE,
-        mavlink_version: 3,
-    })
+    match link::connection::gcs_heartbeat() {
+        link::Message::Common(m) => *m,
+        other => panic!("a common message: {other:?}"),
+    }
 }
 
 /// An override of channel 1 (rudder) and 3 (sheet); 65535 is "ignore", 0 "release".

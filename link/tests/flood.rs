@@ -7,10 +7,7 @@ use std::time::Duration;
 
 use link::core::{LinkConfig, LinkCore, Now};
 use link::dialect::Message;
-use link::dialect::generated::{
-    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
-    PARAM_REQUEST_LIST_DATA,
-};
+use link::dialect::generated::{MavMessage, PARAM_REQUEST_LIST_DATA};
 use link::frame::{Header, encode_message};
 use link::signing::{MemoryTimestampStore, Signing, SigningConfig, SigningKey};
 use link::{FrameParser, LinkHandle, LinkServer, ParamDef, ParamTable, ParamType, Telemetry};
@@ -41,16 +38,9 @@ fn params() -> ParamTable {
     t
 }
 
-fn heartbeat(mavtype: MavType) -> Message {
-    MavMessage::HEARTBEAT(HEARTBEAT_DATA {
-        custom_mode: 0,
-        mavtype,
-        autopilot: MavAutopilot::MAV_AUTOPILOT_INVALID,
-        base_mode: MavModeFlag::empty(),
-        system_status: MavState::MAV_STATE_ACTIVE,
-        mavlink_version: 3,
-    })
-    .into()
+/// A ground station's heartbeat, as the console sends it.
+fn heartbeat() -> Message {
+    link::connection::gcs_heartbeat()
 }
 
 fn param_request_list() -> Message {
@@ -162,7 +152,7 @@ fn keep_sending(
 async fn garbage_senders_do_not_blind_the_station() {
     let boat = boat(None).await;
     let gcs = std::sync::Arc::new(station(boat.addr).await);
-    let hb = frame(STATION, &heartbeat(MavType::MAV_TYPE_GCS), None);
+    let hb = frame(STATION, &heartbeat(), None);
     let beat = keep_sending(gcs.clone(), hb, Duration::from_secs(1));
     let before = receive_for(&gcs, Duration::from_secs(2)).await.len();
     assert!(
@@ -195,7 +185,7 @@ async fn garbage_senders_do_not_blind_the_station() {
 async fn valid_strangers_do_not_evict_the_station_in_control() {
     let boat = boat(None).await;
     let gcs = std::sync::Arc::new(station(boat.addr).await);
-    let hb = frame(STATION, &heartbeat(MavType::MAV_TYPE_GCS), None);
+    let hb = frame(STATION, &heartbeat(), None);
     let beat = keep_sending(gcs.clone(), hb, Duration::from_secs(1));
     let before = receive_for(&gcs, Duration::from_secs(2)).await.len();
     // 24 strangers with valid frames (spoofing the station's identity) take every other place.
@@ -203,7 +193,7 @@ async fn valid_strangers_do_not_evict_the_station_in_control() {
     for i in 0..24u8 {
         let s = std::sync::Arc::new(station(boat.addr).await);
         let h = Header { seq: i, ..STATION };
-        let bytes = frame(h, &heartbeat(MavType::MAV_TYPE_GCS), None);
+        let bytes = frame(h, &heartbeat(), None);
         strangers.push(keep_sending(s, bytes, Duration::from_millis(20)));
     }
     sleep(Duration::from_millis(200)).await;
@@ -229,7 +219,7 @@ async fn an_unsigned_sender_is_no_peer_when_signing_is_on() {
     // The signed station gets telemetry.
     let gcs = station(boat.addr).await;
     let mut gcs_signing = signing(&key, 1);
-    let hb = heartbeat(MavType::MAV_TYPE_GCS);
+    let hb = heartbeat();
     gcs.send(&frame(STATION, &hb, Some(&mut gcs_signing)))
         .await
         .expect("send");
@@ -259,7 +249,7 @@ async fn a_parameter_list_goes_only_to_who_asked_and_a_flood_of_them_is_bounded(
     let gcs = std::sync::Arc::new(station(boat.addr).await);
     let beat = keep_sending(
         gcs.clone(),
-        frame(STATION, &heartbeat(MavType::MAV_TYPE_GCS), None),
+        frame(STATION, &heartbeat(), None),
         Duration::from_secs(1),
     );
     assert!(
@@ -359,7 +349,7 @@ fn heartbeat_identities_leave_bounded_tables() {
             sysid,
             compid,
         };
-        let bytes = frame(h, &heartbeat(MavType::MAV_TYPE_GCS), None);
+        let bytes = frame(h, &heartbeat(), None);
         c.receive_bytes(at(u64::from(id) / 100), &mut parser, &bytes, true);
     }
     c.poll(at(700));
