@@ -13,7 +13,8 @@
 //! cargo run --release -p link --example flood [-- --seconds S]
 //! ```
 //! Each window lasts S seconds (default 5); the whole run about 9 S seconds. It uses only the
-//! link's public API, so the same file measures any version of the crate.
+//! link's public API and its `testkit` (the same ground-station frames and parameter tables as
+//! the link's tests).
 
 use std::net::{SocketAddr, UdpSocket as StdUdpSocket};
 use std::sync::Arc;
@@ -22,20 +23,16 @@ use std::time::{Duration, Instant};
 
 use link::core::LinkConfig;
 use link::dialect::command::CommandLong;
-use link::dialect::generated::{MavMessage, PARAM_REQUEST_LIST_DATA, RC_CHANNELS_OVERRIDE_DATA};
-use link::dialect::{CommandResult, Message, Wind};
+use link::dialect::{CommandResult, Message};
 use link::frame::{Header, encode_message};
-use link::signing::{MemoryTimestampStore, Signing, SigningConfig, SigningKey};
-use link::telemetry::{Attitude, GpsRaw, MissionProgress, Nav, Position, Power, Servos, Telemetry};
-use link::{FrameParser, LinkServer, ParamDef, ParamTable, ParamType, Transport, Uplink, unix_now};
-use tokio::net::UdpSocket;
-use tokio::sync::oneshot;
-
-const STATION: Header = Header {
-    seq: 0,
-    sysid: 255,
-    compid: 190,
+use link::signing::{Signing, SigningKey};
+use link::testkit::{
+    GCS, Server, full_telemetry, param_request_list, param_table, rc_override, serve,
 };
+use link::{FrameParser, ParamTable, Transport, Uplink, unix_now};
+use tokio::net::UdpSocket;
+
+const STATION: Header = GCS;
 const FLOOD_PORTS: usize = 64;
 const FLOOD_RATE: u32 = 10_000;
 const PARAMS: usize = 30;
@@ -83,77 +80,23 @@ fn parse_seconds() -> Result<f64, String> {
 }
 
 fn params() -> ParamTable {
-    let mut t = ParamTable::new();
-    for i in 0..PARAMS {
-        if let Err(e) = t.add(ParamDef::new(
-            format!("PARAM_{i:02}"),
-            1.0,
-            ParamType::F32,
-            0.0,
-            10.0,
-        )) {
-            eprintln!("flood: {e}");
-        }
-    }
-    t
-}
-
-fn telemetry() -> Telemetry {
-    Telemetry {
-        time_boot_ms: 1000,
-        position: Some(Position {
-            lat_deg: 50.9,
-            lon_deg: -1.4,
-            heading_deg: Some(45.0),
-            v_north: 0.5,
-            v_east: 0.5,
-        }),
-        gps: Some(GpsRaw::default()),
-        attitude: Some(Attitude::default()),
-        wind: Some(Wind::default()),
-        power: Some(Power::default()),
-        servos: Some(Servos {
-            rudder_us: 1500,
-            sheet_us: 1200,
-        }),
-        nav: Some(Nav::default()),
-        mission: Some(MissionProgress {
-            current: 1,
-            total: 3,
-            active: true,
-        }),
-        ..Telemetry::default()
-    }
+    param_table(
+        (0..PARAMS).map(|i| (format!("PARAM_{i:02}"), 1.0)),
+        0.0,
+        10.0,
+    )
 }
 
 fn heartbeat() -> Message {
     link::connection::gcs_heartbeat()
 }
 
-fn param_request_list() -> Message {
-    MavMessage::PARAM_REQUEST_LIST(PARAM_REQUEST_LIST_DATA {
-        target_system: 1,
-        target_component: 1,
-    })
-    .into()
-}
-
 fn encode(h: Header, m: &Message, signer: Option<&mut Signing>) -> Vec<u8> {
     encode_message(h, m, signer, unix_now()).unwrap_or_default()
 }
 
-fn signing(key: &SigningKey, link_id: u8) -> Option<Signing> {
-    let config = SigningConfig {
-        link_id,
-        ..SigningConfig::new(key.clone())
-    };
-    match Signing::new(config, Box::new(MemoryTimestampStore::new()), unix_now()) {
-        Ok(s) => Some(s),
-        Err(e) => {
-            eprintln!("flood: signing: {e}");
-            None
-        }
-    }
+fn signing(key: &SigningKey, link_id: u8) -> Signing {
+    link::testkit::signing(key, link_id, unix_now())
 }
 
 /// A running boat: the link on a listening socket, and an owner that acknowledges every
@@ -161,29 +104,24 @@ fn signing(key: &SigningKey, link_id: u8) -> Option<Signing> {
 struct Boat {
     addr: SocketAddr,
     stats: tokio::sync::watch::Receiver<link::LinkStats>,
-    stop: oneshot::Sender<()>,
     owner: tokio::task::JoinHandle<()>,
-    task: tokio::task::JoinHandle<()>,
+    server: Server,
 }
 
 async fn boat(signing: Option<Signing>) -> Option<Boat> {
     let sock = UdpSocket::bind("127.0.0.1:0").await.ok()?;
     let addr = sock.local_addr().ok()?;
-    let (stop, stop_rx) = oneshot::channel::<()>();
     let config = LinkConfig {
         params: params(),
         ..LinkConfig::default()
     };
-    let (mut link, task) =
-        LinkServer::start(config, signing, vec![Transport::UdpIn(sock)], async {
-            let _ = stop_rx.await;
-        });
+    let (mut link, server) = serve(config, signing, vec![Transport::UdpIn(sock)]);
     let stats = link.stats.clone();
     let owner = tokio::spawn(async move {
         let mut tick = tokio::time::interval(Duration::from_millis(100));
         loop {
             tick.tick().await;
-            link.downlink.telemetry(telemetry());
+            link.downlink.telemetry(full_telemetry());
             while let Ok(u) = link.uplink.try_recv() {
                 if let Uplink::Command(req) = u
                     && let Some(ack) = req.ack(CommandResult::Accepted)
@@ -196,17 +134,15 @@ async fn boat(signing: Option<Signing>) -> Option<Boat> {
     Some(Boat {
         addr,
         stats,
-        stop,
         owner,
-        task,
+        server,
     })
 }
 
 impl Boat {
     async fn stop(self) {
         self.owner.abort();
-        let _ = self.stop.send(());
-        let _ = tokio::time::timeout(Duration::from_secs(5), self.task).await;
+        self.server.stop().await;
     }
 }
 
@@ -309,18 +245,8 @@ fn sockets(n: usize) -> Vec<StdUdpSocket> {
 /// Half garbage, half valid frames that look like the station's (unsigned, or signed with a
 /// wrong key when `forge`).
 fn hostile_datagrams(forge: bool) -> Vec<Vec<u8>> {
-    let mut wrong = if forge {
-        signing(&SigningKey::from_passphrase("not the key"), 7)
-    } else {
-        None
-    };
-    let rc = Message::from(MavMessage::RC_CHANNELS_OVERRIDE(
-        RC_CHANNELS_OVERRIDE_DATA {
-            chan1_raw: 1900,
-            target_system: 1,
-            ..Default::default()
-        },
-    ));
+    let mut wrong = forge.then(|| signing(&SigningKey::from_passphrase("not the key"), 7));
+    let rc = rc_override(1900, u16::MAX);
     let command = Message::CommandLong(CommandLong {
         target_system: 1,
         target_component: 1,
@@ -344,7 +270,7 @@ fn hostile_datagrams(forge: bool) -> Vec<Vec<u8>> {
 
 async fn flood(window: Duration, signed: bool) {
     let key = SigningKey::from_passphrase("flood measurement");
-    let boat_signing = if signed { signing(&key, 0) } else { None };
+    let boat_signing = signed.then(|| signing(&key, 0));
     let Some(boat) = boat(boat_signing).await else {
         eprintln!("flood: cannot start the boat");
         return;
@@ -355,7 +281,7 @@ async fn flood(window: Duration, signed: bool) {
     if sock.connect(boat.addr).await.is_err() {
         return;
     }
-    let mut station_signing = if signed { signing(&key, 1) } else { None };
+    let mut station_signing = signed.then(|| signing(&key, 1));
     let _ = station_window(&sock, &mut station_signing, Duration::from_secs(1)).await;
     let before = station_window(&sock, &mut station_signing, window).await;
     let stop = Arc::new(AtomicBool::new(false));

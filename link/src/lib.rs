@@ -21,6 +21,8 @@
 //!   and how many answers a sender may cause;
 //! - [`stats`]: link statistics, every table bounded;
 //! - [`core`]: the sans-IO link (bytes and time in, uplink and bytes out);
+//! - `testkit` (feature `testkit`): scaffolding for tests and examples of the link and its
+//!   users (a ground station's frames, times, parameter tables, readers of the answers);
 //! - [`server`] and [`transport`]: the tokio tasks serving a link on sockets and serial ports
 //!   ([`transport::connect`] opens a ground station's one link on the same transports).
 //!
@@ -58,6 +60,8 @@ pub mod server;
 pub mod signing;
 pub mod stats;
 pub mod telemetry;
+#[cfg(any(test, feature = "testkit"))]
+pub mod testkit;
 pub mod tlog;
 pub mod transport;
 pub mod uplink;

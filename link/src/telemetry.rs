@@ -685,41 +685,7 @@ mod tests {
     }
 
     fn full() -> Telemetry {
-        Telemetry {
-            time_boot_ms: 1000,
-            status: Status {
-                mode: RoverMode::Auto,
-                armed: true,
-                system_status: SystemStatus::Active,
-            },
-            position: Some(Position {
-                lat_deg: 50.9,
-                lon_deg: -1.4,
-                heading_deg: Some(45.0),
-                v_north: 0.5,
-                v_east: 0.5,
-            }),
-            gps: Some(GpsRaw::default()),
-            attitude: Some(Attitude::default()),
-            wind: Some(Wind::default()),
-            power: Some(Power {
-                voltage: 7.4,
-                ..Power::default()
-            }),
-            health: Health::default(),
-            servos: Some(Servos {
-                rudder_us: 1500,
-                sheet_us: 1200,
-            }),
-            nav: Some(Nav::default()),
-            mission: Some(MissionProgress {
-                current: 1,
-                total: 3,
-                active: true,
-            }),
-            sailing: Some(SailingState::default()),
-            procedures: vec![Procedure::default(); 4],
-        }
+        crate::testkit::full_telemetry()
     }
 
     #[test]

@@ -5,126 +5,64 @@ use std::time::Duration;
 
 use link::core::{Downlink, LinkConfig, LinkCore, Now};
 use link::dialect::command::{CommandLong, MAV_CMD_WINDWARD_TACK_NOW};
-use link::dialect::generated::{
-    MavMessage, MavParamType, PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA, PARAM_SET_DATA,
-    RC_CHANNELS_OVERRIDE_DATA,
-};
+use link::dialect::generated::MavMessage;
 use link::dialect::{CommandAck, CommandResult, Message};
-use link::frame::{Header, encode_v2};
-use link::signing::{EPOCH_2015_UNIX_S, MemoryTimestampStore, Signing, SigningConfig, SigningKey};
-use link::{Command, FrameParser, ParamDef, ParamTable, ParamType, RcField, RcOverride, Uplink};
-
-const GCS: Header = Header {
-    seq: 0,
-    sysid: 255,
-    compid: 190,
+use link::frame::encode_message;
+use link::signing::{Signing, SigningKey};
+use link::testkit::{
+    GCS, at, frame, messages, param_request_list, param_request_read, param_set, param_table,
+    param_values, rc_override, signing, status_texts,
 };
-
-fn at(ms: u64) -> Now {
-    Now {
-        mono: Duration::from_millis(ms),
-        unix: Duration::from_secs(EPOCH_2015_UNIX_S + 100_000) + Duration::from_millis(ms),
-    }
-}
+use link::{Command, FrameParser, ParamTable, RcField, RcOverride, Uplink};
 
 fn params() -> ParamTable {
-    let mut t = ParamTable::new();
-    for (name, v) in [("SEL_TIMEOUT", 30.0), ("SEL_EXPLORE", 0.3), ("HDG_KP", 0.5)] {
-        t.add(ParamDef::new(name, v, ParamType::F32, 0.0, 100.0))
-            .expect("valid");
-    }
-    t
+    param_table(
+        [("SEL_TIMEOUT", 30.0), ("SEL_EXPLORE", 0.3), ("HDG_KP", 0.5)],
+        0.0,
+        100.0,
+    )
 }
 
 fn core() -> LinkCore {
+    core_signing(None)
+}
+
+fn core_signing(signing: Option<Signing>) -> LinkCore {
     LinkCore::new(
         LinkConfig {
             params: params(),
             ..LinkConfig::default()
         },
-        None,
+        signing,
     )
 }
 
-fn frame(msg: Message) -> Vec<u8> {
-    encode_v2(GCS, msg.id(), &msg.encode(), None).expect("known")
-}
-
 fn feed(c: &mut LinkCore, now: Now, msg: Message) {
-    c.receive_bytes(now, &mut FrameParser::new(), &frame(msg), true);
+    c.receive_bytes(now, &mut FrameParser::new(), &frame(GCS, &msg), true);
 }
 
 fn sent(c: &mut LinkCore) -> Vec<Message> {
-    c.take_outgoing()
-        .iter()
-        .flat_map(|b| FrameParser::new().parse_all(b))
-        .filter_map(|f| f.ok()?.message().ok())
-        .collect()
-}
-
-fn param_values(ms: &[Message]) -> Vec<(String, f32, u16, u16)> {
-    ms.iter()
-        .filter_map(|m| match m {
-            Message::Common(c) => match c.as_ref() {
-                MavMessage::PARAM_VALUE(p) => Some((
-                    p.param_id.to_str().unwrap_or_default().to_owned(),
-                    p.param_value,
-                    p.param_index,
-                    p.param_count,
-                )),
-                _ => None,
-            },
-            _ => None,
-        })
-        .collect()
-}
-
-fn param_set(name: &str, v: f32) -> Message {
-    MavMessage::PARAM_SET(PARAM_SET_DATA {
-        param_value: v,
-        target_system: 1,
-        target_component: 1,
-        param_id: name.into(),
-        param_type: MavParamType::MAV_PARAM_TYPE_REAL32,
-    })
-    .into()
+    messages(&c.take_outgoing())
 }
 
 #[test]
 fn param_list_read_set() {
     let mut c = core();
-    feed(
-        &mut c,
-        at(0),
-        MavMessage::PARAM_REQUEST_LIST(PARAM_REQUEST_LIST_DATA {
-            target_system: 1,
-            target_component: 1,
-        })
-        .into(),
-    );
+    feed(&mut c, at(0), param_request_list());
     let v = param_values(&sent(&mut c));
     assert_eq!(
         v.iter().map(|p| (p.2, p.3)).collect::<Vec<_>>(),
         vec![(0, 3), (1, 3), (2, 3)]
     );
 
-    let read = |index: i16, name: &str| -> Message {
-        MavMessage::PARAM_REQUEST_READ(PARAM_REQUEST_READ_DATA {
-            param_index: index,
-            target_system: 1,
-            target_component: 1,
-            param_id: name.into(),
-        })
-        .into()
-    };
-    feed(&mut c, at(10), read(-1, "HDG_KP"));
+    feed(&mut c, at(10), param_request_read(-1, "HDG_KP"));
     assert_eq!(
         param_values(&sent(&mut c)),
         vec![("HDG_KP".into(), 0.5, 2, 3)]
     );
-    feed(&mut c, at(20), read(1, ""));
+    feed(&mut c, at(20), param_request_read(1, ""));
     assert_eq!(param_values(&sent(&mut c))[0].0, "SEL_EXPLORE");
-    feed(&mut c, at(20), read(9, ""));
+    feed(&mut c, at(20), param_request_read(9, ""));
     assert!(sent(&mut c).is_empty(), "no such index: no answer");
 
     // Within the table's range: nothing stored nor answered yet, the owner decides.
@@ -168,6 +106,23 @@ fn param_list_read_set() {
     assert!(c.take_uplink().is_empty());
 }
 
+/// The owner's answer, at 10 ms, to the one PARAM_SET gone up: the `values` in force after it,
+/// and why it was `refused`.
+fn answer(c: &mut LinkCore, values: &[(&str, f32)], refused: Option<&str>) {
+    let up = c.take_uplink();
+    let [Uplink::ParamSet { request, .. }] = up.as_slice() else {
+        panic!("{up:?}")
+    };
+    c.downlink(
+        at(10),
+        Downlink::ParamAnswer {
+            request: *request,
+            values: values.iter().map(|(n, v)| ((*n).to_owned(), *v)).collect(),
+            refused: refused.map(str::to_owned),
+        },
+    );
+}
+
 /// A PARAM_SET the owner refuses by a rule the table cannot see is answered by exactly one
 /// PARAM_VALUE, with the old value, and a STATUSTEXT saying why (main echoed the new value
 /// first, as if accepted, then the old one).
@@ -177,31 +132,10 @@ fn a_param_set_the_owner_refuses_has_one_answer_the_old_value() {
     feed(&mut c, at(0), param_set("HDG_KP", 7.0));
     let out = sent(&mut c);
     assert!(param_values(&out).is_empty(), "{:?}", param_values(&out));
-    let up = c.take_uplink();
-    let [Uplink::ParamSet { request, .. }] = up.as_slice() else {
-        panic!("{up:?}")
-    };
-    c.downlink(
-        at(10),
-        Downlink::ParamAnswer {
-            request: *request,
-            values: vec![("HDG_KP".into(), 0.5)],
-            refused: Some("HDG_KP: too lively".into()),
-        },
-    );
+    answer(&mut c, &[("HDG_KP", 0.5)], Some("HDG_KP: too lively"));
     let out = sent(&mut c);
     assert_eq!(param_values(&out), vec![("HDG_KP".into(), 0.5, 2, 3)]);
-    let texts: Vec<String> = out
-        .iter()
-        .filter_map(|m| match m {
-            Message::Common(m) => match m.as_ref() {
-                MavMessage::STATUSTEXT(t) => Some(t.text.to_str().unwrap_or_default().to_owned()),
-                _ => None,
-            },
-            _ => None,
-        })
-        .collect();
-    assert_eq!(texts, ["HDG_KP: too lively"]);
+    assert_eq!(status_texts(&out), ["HDG_KP: too lively"]);
     assert_eq!(c.params().by_name("HDG_KP").map(|p| p.value()), Some(0.5));
 }
 
@@ -210,18 +144,7 @@ fn a_param_set_the_owner_refuses_has_one_answer_the_old_value() {
 fn values_moved_by_a_change_are_stored_and_sent() {
     let mut c = core();
     feed(&mut c, at(0), param_set("SEL_TIMEOUT", 40.0));
-    let up = c.take_uplink();
-    let [Uplink::ParamSet { request, .. }] = up.as_slice() else {
-        panic!("{up:?}")
-    };
-    c.downlink(
-        at(10),
-        Downlink::ParamAnswer {
-            request: *request,
-            values: vec![("SEL_TIMEOUT".into(), 40.0), ("SEL_EXPLORE".into(), 0.5)],
-            refused: None,
-        },
-    );
+    answer(&mut c, &[("SEL_TIMEOUT", 40.0), ("SEL_EXPLORE", 0.5)], None);
     assert_eq!(
         param_values(&sent(&mut c)),
         vec![
@@ -236,20 +159,7 @@ fn values_moved_by_a_change_are_stored_and_sent() {
 }
 
 fn rc(ch1: u16, ch3: u16) -> Message {
-    MavMessage::RC_CHANNELS_OVERRIDE(RC_CHANNELS_OVERRIDE_DATA {
-        chan1_raw: ch1,
-        chan2_raw: u16::MAX,
-        chan3_raw: ch3,
-        chan4_raw: u16::MAX,
-        chan5_raw: u16::MAX,
-        chan6_raw: u16::MAX,
-        chan7_raw: u16::MAX,
-        chan8_raw: u16::MAX,
-        target_system: 1,
-        target_component: 1,
-        ..Default::default()
-    })
-    .into()
+    rc_override(ch1, ch3)
 }
 
 #[test]
@@ -380,19 +290,7 @@ fn telemetry_and_events_go_out() {
 fn with_a_key_unsigned_commands_are_refused_and_counted() {
     let key = SigningKey::from_passphrase("k");
     let now = at(0);
-    let signing = Signing::new(
-        SigningConfig::new(key.clone()),
-        Box::new(MemoryTimestampStore::new()),
-        now.unix,
-    )
-    .expect("new");
-    let mut c = LinkCore::new(
-        LinkConfig {
-            params: params(),
-            ..LinkConfig::default()
-        },
-        Some(signing),
-    );
+    let mut c = core_signing(Some(signing(&key, 0, now.unix)));
     feed(&mut c, now, command(44100, 0.0));
     feed(&mut c, now, rc(1500, 1500));
     feed(&mut c, now, param_set("HDG_KP", 1.0));
@@ -403,18 +301,8 @@ fn with_a_key_unsigned_commands_are_refused_and_counted() {
     feed(&mut c, now, gcs_heartbeat());
     assert!(c.take_uplink().is_empty());
     // Signed by the ground station: obeyed.
-    let mut gcs = Signing::new(
-        SigningConfig {
-            link_id: 3,
-            ..SigningConfig::new(key)
-        },
-        Box::new(MemoryTimestampStore::new()),
-        now.unix,
-    )
-    .expect("new");
-    let m = command(44100, 0.0);
-    let mut sign = |part: &[u8]| gcs.sign(now.unix, part);
-    let bytes = encode_v2(GCS, m.id(), &m.encode(), Some(&mut sign)).expect("known");
+    let mut gcs = signing(&key, 3, now.unix);
+    let bytes = encode_message(GCS, &command(44100, 0.0), Some(&mut gcs), now.unix).expect("known");
     c.receive_bytes(now, &mut FrameParser::new(), &bytes, true);
     let up = c.take_uplink();
     assert!(

@@ -5,107 +5,61 @@
 use std::net::SocketAddr;
 use std::time::Duration;
 
-use link::core::{LinkConfig, LinkCore, Now};
+use link::core::{LinkConfig, LinkCore};
 use link::dialect::Message;
-use link::dialect::generated::{MavMessage, PARAM_REQUEST_LIST_DATA};
 use link::frame::{Header, encode_message};
-use link::signing::{MemoryTimestampStore, Signing, SigningConfig, SigningKey};
-use link::{FrameParser, LinkHandle, LinkServer, ParamDef, ParamTable, ParamType, Telemetry};
+use link::signing::{Signing, SigningKey};
+use link::testkit::{
+    GCS, Server, at, messages, numbered_params, param_request_list, param_values, serve,
+};
+use link::{FrameParser, LinkHandle, LinkStats, Telemetry};
 use link::{TelemetryRates, Transport, unix_now};
 use tokio::net::UdpSocket;
-use tokio::sync::oneshot;
 use tokio::task::JoinHandle;
 use tokio::time::{Instant, sleep};
 
-const STATION: Header = Header {
-    seq: 0,
-    sysid: 255,
-    compid: 190,
-};
-
-fn params() -> ParamTable {
-    let mut t = ParamTable::new();
-    for i in 0..10 {
-        t.add(ParamDef::new(
-            format!("P{i}"),
-            1.0,
-            ParamType::F32,
-            0.0,
-            10.0,
-        ))
-        .expect("valid");
-    }
-    t
-}
+const STATION: Header = GCS;
 
 /// A ground station's heartbeat, as the console sends it.
 fn heartbeat() -> Message {
     link::connection::gcs_heartbeat()
 }
 
-fn param_request_list() -> Message {
-    MavMessage::PARAM_REQUEST_LIST(PARAM_REQUEST_LIST_DATA {
-        target_system: 1,
-        target_component: 1,
-    })
-    .into()
-}
-
+/// The frame of `m` from `h`, signed by `signer` at the wall clock's time when given.
 fn frame(h: Header, m: &Message, signer: Option<&mut Signing>) -> Vec<u8> {
     encode_message(h, m, signer, unix_now()).expect("known")
 }
 
 fn signing(key: &SigningKey, link_id: u8) -> Signing {
-    Signing::new(
-        SigningConfig {
-            link_id,
-            ..SigningConfig::new(key.clone())
-        },
-        Box::new(MemoryTimestampStore::new()),
-        unix_now(),
-    )
-    .expect("new")
+    link::testkit::signing(key, link_id, unix_now())
 }
 
 struct Boat {
     addr: SocketAddr,
     link: LinkHandle,
-    stop: oneshot::Sender<()>,
-    task: JoinHandle<()>,
+    server: Server,
 }
 
 async fn boat(signing: Option<Signing>) -> Boat {
     let sock = UdpSocket::bind("127.0.0.1:0").await.expect("bind");
     let addr = sock.local_addr().expect("addr");
-    let (stop, stop_rx) = oneshot::channel::<()>();
     // Heartbeats at 20 Hz: enough telemetry to count in a second or two.
     let config = LinkConfig {
-        params: params(),
+        params: numbered_params(10),
         rates: TelemetryRates {
             heartbeat: 20.0,
             ..TelemetryRates::default()
         },
         ..LinkConfig::default()
     };
-    let (link, task) = LinkServer::start(config, signing, vec![Transport::UdpIn(sock)], async {
-        let _ = stop_rx.await;
-    });
+    let (link, server) = serve(config, signing, vec![Transport::UdpIn(sock)]);
     link.downlink.telemetry(Telemetry::default());
-    Boat {
-        addr,
-        link,
-        stop,
-        task,
-    }
+    Boat { addr, link, server }
 }
 
 impl Boat {
     async fn stop(self) {
-        let _ = self.stop.send(());
-        tokio::time::timeout(Duration::from_secs(5), self.task)
-            .await
-            .expect("stops")
-            .expect("no panic");
+        self.server.stop().await;
     }
 }
 
@@ -148,35 +102,41 @@ fn keep_sending(
     })
 }
 
-#[tokio::test]
-async fn garbage_senders_do_not_blind_the_station() {
-    let boat = boat(None).await;
+/// The telemetry frames the station in control receives in 2 s before and in 2 s during a
+/// flood of `floods` (each from its own port, every 20 ms), and the link's statistics after.
+async fn telemetry_under_flood(boat: &Boat, floods: Vec<Vec<u8>>) -> (usize, usize, LinkStats) {
     let gcs = std::sync::Arc::new(station(boat.addr).await);
     let hb = frame(STATION, &heartbeat(), None);
     let beat = keep_sending(gcs.clone(), hb, Duration::from_secs(1));
     let before = receive_for(&gcs, Duration::from_secs(2)).await.len();
-    assert!(
-        before >= 30,
-        "telemetry before the flood: {before} frames in 2 s"
-    );
-
-    // 20 strangers (more than the peer table holds) each send one byte every 20 ms.
     let mut strangers = Vec::new();
-    for _ in 0..20 {
+    for bytes in floods {
         let s = std::sync::Arc::new(station(boat.addr).await);
-        strangers.push(keep_sending(s, vec![0x55], Duration::from_millis(20)));
+        strangers.push(keep_sending(s, bytes, Duration::from_millis(20)));
     }
     sleep(Duration::from_millis(200)).await;
     let during = receive_for(&gcs, Duration::from_secs(2)).await.len();
-    assert!(
-        during * 10 >= before * 7,
-        "telemetry during the flood: {during} frames in 2 s, {before} before"
-    );
     for s in strangers {
         s.abort();
     }
     beat.abort();
     let stats = boat.link.stats.borrow().clone();
+    (before, during, stats)
+}
+
+#[tokio::test]
+async fn garbage_senders_do_not_blind_the_station() {
+    let boat = boat(None).await;
+    // 20 strangers (more than the peer table holds) each send one byte every 20 ms.
+    let (before, during, stats) = telemetry_under_flood(&boat, vec![vec![0x55]; 20]).await;
+    assert!(
+        before >= 30,
+        "telemetry before the flood: {before} frames in 2 s"
+    );
+    assert!(
+        during * 10 >= before * 7,
+        "telemetry during the flood: {during} frames in 2 s, {before} before"
+    );
     assert_eq!(stats.peers, 1, "only the station is a peer: {stats:?}");
     boat.stop().await;
 }
@@ -184,29 +144,15 @@ async fn garbage_senders_do_not_blind_the_station() {
 #[tokio::test]
 async fn valid_strangers_do_not_evict_the_station_in_control() {
     let boat = boat(None).await;
-    let gcs = std::sync::Arc::new(station(boat.addr).await);
-    let hb = frame(STATION, &heartbeat(), None);
-    let beat = keep_sending(gcs.clone(), hb, Duration::from_secs(1));
-    let before = receive_for(&gcs, Duration::from_secs(2)).await.len();
     // 24 strangers with valid frames (spoofing the station's identity) take every other place.
-    let mut strangers = Vec::new();
-    for i in 0..24u8 {
-        let s = std::sync::Arc::new(station(boat.addr).await);
-        let h = Header { seq: i, ..STATION };
-        let bytes = frame(h, &heartbeat(), None);
-        strangers.push(keep_sending(s, bytes, Duration::from_millis(20)));
-    }
-    sleep(Duration::from_millis(200)).await;
-    let during = receive_for(&gcs, Duration::from_secs(2)).await.len();
+    let floods = (0..24u8)
+        .map(|i| frame(Header { seq: i, ..STATION }, &heartbeat(), None))
+        .collect();
+    let (before, during, stats) = telemetry_under_flood(&boat, floods).await;
     assert!(
         during * 10 >= before * 7,
         "telemetry during the flood: {during} frames in 2 s, {before} before"
     );
-    for s in strangers {
-        s.abort();
-    }
-    beat.abort();
-    let stats = boat.link.stats.borrow().clone();
     assert!(stats.peers <= link::peers::MAX_PEERS, "{stats:?}");
     assert!(stats.peers_evicted > 0, "{stats:?}");
     boat.stop().await;
@@ -297,18 +243,11 @@ async fn a_parameter_list_goes_only_to_who_asked_and_a_flood_of_them_is_bounded(
     boat.stop().await;
 }
 
-fn at(ms: u64) -> Now {
-    Now {
-        mono: Duration::from_millis(ms),
-        unix: Duration::from_secs(1_700_000_000) + Duration::from_millis(ms),
-    }
-}
-
 #[test]
 fn a_request_flood_on_one_link_costs_bounded_frames() {
     let mut c = LinkCore::new(
         LinkConfig {
-            params: params(),
+            params: numbered_params(10),
             ..LinkConfig::default()
         },
         None,
@@ -322,13 +261,7 @@ fn a_request_flood_on_one_link_costs_bounded_frames() {
             c.receive_bytes(at(tick * 10), &mut parser, &request, true);
         }
         c.poll(at(tick * 10));
-        frames += c
-            .take_outgoing()
-            .iter()
-            .flat_map(|b| FrameParser::new().parse_all(b))
-            .filter_map(|f| f.ok()?.message().ok())
-            .filter(|m| m.name() == "PARAM_VALUE")
-            .count();
+        frames += param_values(&messages(&c.take_outgoing())).len();
     }
     // The budget: 100 at once, then 50 a second.
     assert!(frames >= 1000, "the link still answers: {frames}");
@@ -368,14 +301,10 @@ async fn a_udpout_link_hears_only_its_far_end() {
     let gcs = UdpSocket::bind("127.0.0.1:0").await.expect("bind");
     let sock = UdpSocket::bind("127.0.0.1:0").await.expect("bind");
     let boat_addr = sock.local_addr().expect("addr");
-    let (stop, stop_rx) = oneshot::channel::<()>();
-    let (mut link, task) = LinkServer::start(
+    let (mut link, server) = serve(
         LinkConfig::default(),
         None,
         vec![Transport::UdpOut(sock, gcs.local_addr().expect("addr"))],
-        async {
-            let _ = stop_rx.await;
-        },
     );
     let command = |command| {
         Message::CommandLong(link::dialect::command::CommandLong {
@@ -400,6 +329,5 @@ async fn a_udpout_link_hears_only_its_far_end() {
         matches!(&up, link::Uplink::Command(r) if r.command == link::Command::TackNow),
         "{up:?}"
     );
-    let _ = stop.send(());
-    task.await.expect("no panic");
+    server.stop().await;
 }

@@ -2,28 +2,16 @@
 //! peer's place (a valid frame, signed when signing is on); the answer budgets.
 
 use std::net::SocketAddr;
-use std::time::Duration;
 
 use link::core::{Downlink, LinkConfig, LinkCore, Now};
 use link::dialect::command::{CommandLong, MAV_CMD_WINDWARD_TACK_NOW};
-use link::dialect::generated::{MavMessage, PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA};
 use link::dialect::{CommandResult, Message};
-use link::frame::{Header, encode_v2};
-use link::signing::{EPOCH_2015_UNIX_S, MemoryTimestampStore, Signing, SigningConfig, SigningKey};
-use link::{Dest, FrameParser, ParamDef, ParamTable, ParamType, Route, Severity, Uplink};
-
-const GCS: Header = Header {
-    seq: 0,
-    sysid: 255,
-    compid: 190,
+use link::frame::encode_message;
+use link::signing::{Signing, SigningKey};
+use link::testkit::{
+    GCS, at, frame, numbered_params, param_request_list, param_request_read, signing,
 };
-
-fn at(ms: u64) -> Now {
-    Now {
-        mono: Duration::from_millis(ms),
-        unix: Duration::from_secs(EPOCH_2015_UNIX_S + 100_000) + Duration::from_millis(ms),
-    }
-}
+use link::{Dest, FrameParser, Route, Severity, Uplink};
 
 fn udp(port: u16) -> Route {
     Route::Udp {
@@ -33,20 +21,9 @@ fn udp(port: u16) -> Route {
 }
 
 fn core(signing: Option<Signing>) -> LinkCore {
-    let mut t = ParamTable::new();
-    for i in 0..5 {
-        t.add(ParamDef::new(
-            format!("P{i}"),
-            1.0,
-            ParamType::F32,
-            0.0,
-            10.0,
-        ))
-        .expect("valid");
-    }
     LinkCore::new(
         LinkConfig {
-            params: t,
+            params: numbered_params(5),
             ..LinkConfig::default()
         },
         signing,
@@ -57,22 +34,8 @@ fn heartbeat() -> Message {
     link::connection::gcs_heartbeat()
 }
 
-fn list() -> Message {
-    MavMessage::PARAM_REQUEST_LIST(PARAM_REQUEST_LIST_DATA {
-        target_system: 1,
-        target_component: 1,
-    })
-    .into()
-}
-
 fn read(index: i16) -> Message {
-    MavMessage::PARAM_REQUEST_READ(PARAM_REQUEST_READ_DATA {
-        param_index: index,
-        target_system: 1,
-        target_component: 1,
-        param_id: "".into(),
-    })
-    .into()
+    param_request_read(index, "")
 }
 
 fn tack_now() -> Message {
@@ -89,7 +52,7 @@ fn feed(c: &mut LinkCore, now: Now, from: Route, bytes: &[u8]) {
 }
 
 fn unsigned(m: &Message) -> Vec<u8> {
-    encode_v2(GCS, m.id(), &m.encode(), None).expect("known")
+    frame(GCS, m)
 }
 
 /// The messages sent, each with where it went.
@@ -128,41 +91,24 @@ fn garbage_and_bad_frames_earn_nothing_a_valid_frame_earns_a_place() {
 #[test]
 fn with_signing_only_a_signed_frame_earns_a_place() {
     let key = SigningKey::from_passphrase("routing");
-    let s = |link_id| {
-        Signing::new(
-            SigningConfig {
-                link_id,
-                ..SigningConfig::new(key.clone())
-            },
-            Box::new(MemoryTimestampStore::new()),
-            at(0).unix,
-        )
-        .expect("new")
-    };
+    let s = |link_id| signing(&key, link_id, at(0).unix);
     let mut c = core(Some(s(0)));
     // Unsigned read-only messages are accepted, but make no peer and get no answer.
     feed(&mut c, at(0), udp(1), &unsigned(&heartbeat()));
-    feed(&mut c, at(0), udp(1), &unsigned(&list()));
+    feed(&mut c, at(0), udp(1), &unsigned(&param_request_list()));
     c.poll(at(10));
     assert!(c.peers().is_empty());
     assert!(routed(&mut c).iter().all(|(d, _)| *d != Dest::To(udp(1))));
     assert_eq!(c.stats().requests_limited, 1);
     // A wrong key neither.
-    let mut wrong = Signing::new(
-        SigningConfig::new(SigningKey::from_passphrase("other")),
-        Box::new(MemoryTimestampStore::new()),
-        at(0).unix,
-    )
-    .expect("new");
+    let mut wrong = signing(&SigningKey::from_passphrase("other"), 0, at(0).unix);
     let m = heartbeat();
-    let mut sign = |part: &[u8]| wrong.sign(at(0).unix, part);
-    let forged = encode_v2(GCS, m.id(), &m.encode(), Some(&mut sign)).expect("known");
+    let forged = encode_message(GCS, &m, Some(&mut wrong), at(0).unix).expect("known");
     feed(&mut c, at(0), udp(2), &forged);
     assert!(c.peers().is_empty());
     // Signed with the key: a peer, in control.
     let mut gcs = s(3);
-    let mut sign = |part: &[u8]| gcs.sign(at(0).unix, part);
-    let good = encode_v2(GCS, m.id(), &m.encode(), Some(&mut sign)).expect("known");
+    let good = encode_message(GCS, &m, Some(&mut gcs), at(0).unix).expect("known");
     feed(&mut c, at(0), udp(3), &good);
     assert!(c.peers().is_peer(udp(3)));
     assert_eq!(c.peers().control(), Some(udp(3)));
@@ -174,7 +120,7 @@ fn answers_go_to_who_asked_telemetry_to_all() {
     feed(&mut c, at(0), udp(1), &unsigned(&heartbeat()));
     feed(&mut c, at(0), udp(2), &unsigned(&heartbeat()));
     routed(&mut c);
-    feed(&mut c, at(10), udp(2), &unsigned(&list()));
+    feed(&mut c, at(10), udp(2), &unsigned(&param_request_list()));
     feed(&mut c, at(10), udp(2), &unsigned(&read(3)));
     // An unknown command is answered UNSUPPORTED by the link itself, to the asker.
     let unknown = Message::CommandLong(CommandLong {
@@ -250,7 +196,7 @@ fn strangers_share_one_budget_the_station_in_control_keeps_its_own() {
     // of 100 frames (20 lists of 5).
     for port in 10..20 {
         for _ in 0..100 {
-            feed(&mut c, at(10), udp(port), &unsigned(&list()));
+            feed(&mut c, at(10), udp(port), &unsigned(&param_request_list()));
         }
     }
     for ms in (20..=200).step_by(10) {
@@ -264,7 +210,7 @@ fn strangers_share_one_budget_the_station_in_control_keeps_its_own() {
     assert!(to_strangers <= 100 + 50 / 5, "{to_strangers}");
     assert!(out.iter().all(|(d, _)| *d != Dest::To(udp(1))));
     // The station in control still gets its list at once.
-    feed(&mut c, at(210), udp(1), &unsigned(&list()));
+    feed(&mut c, at(210), udp(1), &unsigned(&param_request_list()));
     let out = routed(&mut c);
     assert_eq!(
         out.iter()

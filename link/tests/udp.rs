@@ -6,7 +6,7 @@ use std::time::Duration;
 use link::core::{Downlink, LinkConfig};
 use link::dialect::command::CommandLong;
 use link::dialect::{CommandAck, CommandResult, Message};
-use link::frame::{Header, encode_v2};
+use link::testkit::{GCS, frame, rc_override, serve};
 use link::{Command, FrameParser, LinkServer, Telemetry, Transport, Uplink};
 use tokio::net::UdpSocket;
 use tokio::sync::oneshot;
@@ -44,15 +44,7 @@ async fn recv_messages(sock: &UdpSocket, want: &str) -> Vec<Message> {
 async fn udp_round_trip() {
     let boat = UdpSocket::bind("127.0.0.1:0").await.expect("bind");
     let boat_addr = boat.local_addr().expect("addr");
-    let (stop_tx, stop_rx) = oneshot::channel::<()>();
-    let (mut link, task) = LinkServer::start(
-        LinkConfig::default(),
-        None,
-        vec![Transport::UdpIn(boat)],
-        async {
-            let _ = stop_rx.await;
-        },
-    );
+    let (mut link, server) = serve(LinkConfig::default(), None, vec![Transport::UdpIn(boat)]);
     link.downlink.telemetry(Telemetry::default());
 
     let gcs = UdpSocket::bind("127.0.0.1:0").await.expect("bind");
@@ -63,14 +55,7 @@ async fn udp_round_trip() {
         command: 44100,
         ..CommandLong::default()
     });
-    let h = Header {
-        seq: 0,
-        sysid: 255,
-        compid: 190,
-    };
-    gcs.send(&encode_v2(h, cmd.id(), &cmd.encode(), None).expect("known"))
-        .await
-        .expect("send");
+    gcs.send(&frame(GCS, &cmd)).await.expect("send");
 
     // The command comes up...
     let up = tokio::time::timeout(Duration::from_secs(5), link.uplink.recv())
@@ -96,14 +81,7 @@ async fn udp_round_trip() {
     recv_messages(&gcs, "HEARTBEAT").await;
 
     // A flood of datagrams: the owner's calls stay immediate, extra RC overrides are dropped.
-    let rc = Message::from(link::dialect::generated::MavMessage::RC_CHANNELS_OVERRIDE(
-        link::dialect::generated::RC_CHANNELS_OVERRIDE_DATA {
-            chan1_raw: 1500,
-            target_system: 1,
-            ..Default::default()
-        },
-    ));
-    let bytes = encode_v2(h, rc.id(), &rc.encode(), None).expect("known");
+    let bytes = frame(GCS, &rc_override(1500, u16::MAX));
     for _ in 0..2000 {
         let _ = gcs.send(&bytes).await;
     }
@@ -122,11 +100,7 @@ async fn udp_round_trip() {
     assert!(stats.rx_frames > 1000, "{stats:?}");
     assert!(stats.tx_frames > 0);
 
-    let _ = stop_tx.send(());
-    tokio::time::timeout(Duration::from_secs(5), task)
-        .await
-        .expect("stops")
-        .expect("no panic");
+    server.stop().await;
     let _ = Downlink::Message; // the variant exists for raw messages
 }
 
