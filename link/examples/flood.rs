@@ -27,7 +27,7 @@ use link::dialect::{CommandResult, Message};
 use link::frame::{Header, encode_message};
 use link::signing::{Signing, SigningKey};
 use link::testkit::{
-    GCS, Server, full_telemetry, param_request_list, param_table, rc_override, serve,
+    GCS, Server, full_telemetry, param_request_list, param_table, rc_override, sender, serve,
 };
 use link::{FrameParser, ParamTable, Transport, Uplink, unix_now};
 use tokio::net::UdpSocket;
@@ -419,19 +419,13 @@ async fn identities(window: Duration) {
         return;
     };
     let before = cpu_over(window).await;
-    let Ok(sender) = StdUdpSocket::bind("127.0.0.1:0") else {
+    let Ok(socket) = StdUdpSocket::bind("127.0.0.1:0") else {
         return;
     };
     let target = boat.addr;
     let burst = std::thread::spawn(move || {
         for id in 0..=u16::MAX {
-            let [sysid, compid] = id.to_be_bytes();
-            let h = Header {
-                seq: 0,
-                sysid,
-                compid,
-            };
-            let _ = sender.send_to(&encode(h, &heartbeat(), None), target);
+            let _ = socket.send_to(&encode(sender(id), &heartbeat(), None), target);
             if id % 64 == 0 {
                 std::thread::sleep(Duration::from_millis(1));
             }

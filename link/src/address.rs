@@ -143,36 +143,27 @@ mod tests {
 
     #[test]
     fn parses_the_three_kinds() {
-        assert_eq!(
-            p("udpin:127.0.0.1:14550"),
-            Ok(LinkAddress::UdpIn("127.0.0.1:14550".into()))
-        );
-        assert_eq!(
-            p("udpin:0.0.0.0:0"),
-            Ok(LinkAddress::UdpIn("0.0.0.0:0".into()))
-        );
-        assert_eq!(
-            p("udp:[::1]:14550"),
-            Ok(LinkAddress::UdpIn("[::1]:14550".into()))
-        );
-        assert_eq!(
-            p("udpout:localhost:14551"),
-            Ok(LinkAddress::UdpOut("localhost:14551".into()))
-        );
-        assert_eq!(
-            p("serial:/dev/ttyUSB0:115200"),
-            Ok(LinkAddress::Serial {
-                device: "/dev/ttyUSB0".into(),
-                baud: 115_200
-            })
-        );
-        assert_eq!(
-            p("serial:/dev/ttyUSB0"),
-            Ok(LinkAddress::Serial {
-                device: "/dev/ttyUSB0".into(),
-                baud: 57_600
-            })
-        );
+        let udp_in = |a: &str| LinkAddress::UdpIn(a.into());
+        let serial = |device: &str, baud| LinkAddress::Serial {
+            device: device.into(),
+            baud,
+        };
+        for (text, address) in [
+            ("udpin:127.0.0.1:14550", udp_in("127.0.0.1:14550")),
+            ("udpin:0.0.0.0:0", udp_in("0.0.0.0:0")),
+            ("udp:[::1]:14550", udp_in("[::1]:14550")),
+            (
+                "udpout:localhost:14551",
+                LinkAddress::UdpOut("localhost:14551".into()),
+            ),
+            (
+                "serial:/dev/ttyUSB0:115200",
+                serial("/dev/ttyUSB0", 115_200),
+            ),
+            ("serial:/dev/ttyUSB0", serial("/dev/ttyUSB0", 57_600)),
+        ] {
+            assert_eq!(p(text), Ok(address), "{text}");
+        }
     }
 
     #[test]

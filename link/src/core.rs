@@ -414,20 +414,12 @@ impl LinkCore {
         let to = Dest::To(route);
         match msg {
             Message::CommandLong(c) if for_us(c.target_system, us) => {
-                self.command(
-                    now,
-                    route,
-                    ack(c.command),
-                    command_from(c.command, c.params[0], c.params[1]),
-                );
+                let asked = command_from(c.command, c.params[0], c.params[1]);
+                self.command(now, route, ack(c.command), asked);
             }
             Message::CommandInt(c) if for_us(c.target_system, us) => {
-                self.command(
-                    now,
-                    route,
-                    ack(c.command),
-                    command_from(c.command, c.params[0], c.params[1]),
-                );
+                let asked = command_from(c.command, c.params[0], c.params[1]);
+                self.command(now, route, ack(c.command), asked);
             }
             Message::Common(m) => match *m {
                 MavMessage::HEARTBEAT(hb) if hb.mavtype == MavType::MAV_TYPE_GCS && signed => {

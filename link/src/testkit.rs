@@ -36,6 +36,17 @@ pub const GCS: Header = Header {
     compid: 190,
 };
 
+/// The header (sequence 0) of the sender numbered `id`: its system id the high byte, its
+/// component id the low one; the 65,536 numbers are every identity there is.
+pub fn sender(id: u16) -> Header {
+    let [sysid, compid] = id.to_be_bytes();
+    Header {
+        seq: 0,
+        sysid,
+        compid,
+    }
+}
+
 /// The link's time `ms` milliseconds after the start: monotonic `ms`, and a wall clock
 /// (signing timestamps) well after the MAVLink signing epoch.
 pub fn at(ms: u64) -> Now {
@@ -252,6 +263,12 @@ mod tests {
         ];
         let datagrams: Vec<Vec<u8>> = sent.iter().map(|m| frame(GCS, m)).collect();
         assert_eq!(messages(&datagrams), sent);
+    }
+
+    #[test]
+    fn sender_numbers_are_identities() {
+        assert_eq!((sender(0x0102).sysid, sender(0x0102).compid), (1, 2));
+        assert_eq!(sender(u16::MAX).sysid, 255);
     }
 
     #[test]

@@ -66,13 +66,7 @@ fn heartbeat_v2_golden() {
     assert_eq!(ours_hb.system_status, MavState::MAV_STATE_ACTIVE);
     assert_eq!(ours_hb.mavlink_version, 3);
     // And the framing of the golden message gives the golden bytes.
-    let h = Header {
-        seq: 0,
-        sysid: 1,
-        compid: 1,
-    };
-    let bytes = encode_v2(h, 0, &f.message().expect("decodes").encode(), None).expect("known");
-    assert_eq!(bytes, frames::HEARTBEAT_V2);
+    assert_framed_as(0, f.message().expect("decodes"), frames::HEARTBEAT_V2);
 }
 
 #[test]
@@ -82,15 +76,20 @@ fn heartbeat_v1_is_read() {
     assert!(matches!(f.message(), Ok(Message::Common(_))));
 }
 
-#[test]
-fn windward_messages_golden() {
+/// Asserts that our framing of `m` (system 1, component 1, sequence `seq`) is `golden`.
+fn assert_framed_as(seq: u8, m: Message, golden: &[u8]) {
     let h = Header {
-        seq: 7,
+        seq,
         sysid: 1,
         compid: 1,
     };
-    let s = parse_one(frames::SAILING_STATE_V2);
-    let Ok(Message::SailingState(st)) = s.message() else {
+    let ours = encode_v2(h, m.id(), &m.encode(), None).expect("known");
+    assert_eq!(ours, golden);
+}
+
+#[test]
+fn windward_messages_golden() {
+    let Ok(Message::SailingState(st)) = parse_one(frames::SAILING_STATE_V2).message() else {
         panic!("sailing state")
     };
     assert_eq!(st.time_boot_ms, 123_456);
@@ -100,23 +99,19 @@ fn windward_messages_golden() {
     assert_eq!(st.helm_state, HelmState::OnTack);
     assert_eq!(st.task_kind, TaskKind::ToWaypoint);
     assert_eq!(st.tack, Some(Tack::Starboard));
-    let ours = encode_v2(h, s.msgid, &Message::SailingState(st).encode(), None).expect("known");
-    assert_eq!(ours, frames::SAILING_STATE_V2);
+    assert_framed_as(7, Message::SailingState(st), frames::SAILING_STATE_V2);
 
-    let e = parse_one(frames::TACK_EVENT_V2);
-    let Ok(Message::TackEvent(ev)) = e.message() else {
+    let Ok(Message::TackEvent(ev)) = parse_one(frames::TACK_EVENT_V2).message() else {
         panic!("tack event")
     };
     assert_eq!(ev.kind, TackEventKind::Succeeded);
     assert_eq!(ev.procedure_name, "TackSheetOut");
     assert_eq!(ev.duration, 9.5);
     assert_eq!(ev.tack, Some(Tack::Port));
-    let ours = encode_v2(h, e.msgid, &Message::TackEvent(ev).encode(), None).expect("known");
-    assert_eq!(ours, frames::TACK_EVENT_V2);
+    assert_framed_as(7, Message::TackEvent(ev), frames::TACK_EVENT_V2);
 
     // The kind added for a tack given up in irons (5), as pymavlink encodes it.
-    let e = parse_one(frames::TACK_EVENT_IN_IRONS_V2);
-    let Ok(Message::TackEvent(ev)) = e.message() else {
+    let Ok(Message::TackEvent(ev)) = parse_one(frames::TACK_EVENT_IN_IRONS_V2).message() else {
         panic!("tack event")
     };
     assert_eq!(ev.kind, TackEventKind::InIrons);
@@ -124,18 +119,15 @@ fn windward_messages_golden() {
         (ev.procedure_name.as_str(), ev.duration),
         ("BasicTack", 5.2)
     );
-    let ours = encode_v2(h, e.msgid, &Message::TackEvent(ev).encode(), None).expect("known");
-    assert_eq!(ours, frames::TACK_EVENT_IN_IRONS_V2);
+    assert_framed_as(7, Message::TackEvent(ev), frames::TACK_EVENT_IN_IRONS_V2);
 
-    let p = parse_one(frames::PROCEDURE_V2);
-    let Ok(Message::Procedure(pr)) = p.message() else {
+    let Ok(Message::Procedure(pr)) = parse_one(frames::PROCEDURE_V2).message() else {
         panic!("procedure")
     };
     assert_eq!(pr.name, "BasicJibe");
     assert_eq!(pr.last_times, vec![19.0]);
     assert_eq!((pr.count, pr.initial_position, pr.running), (4, 3, false));
-    let ours = encode_v2(h, p.msgid, &Message::Procedure(pr).encode(), None).expect("known");
-    assert_eq!(ours, frames::PROCEDURE_V2);
+    assert_framed_as(7, Message::Procedure(pr), frames::PROCEDURE_V2);
 }
 
 #[test]

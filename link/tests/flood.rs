@@ -10,7 +10,7 @@ use link::dialect::Message;
 use link::frame::{Header, encode_message};
 use link::signing::{Signing, SigningKey};
 use link::testkit::{
-    GCS, Server, at, messages, numbered_params, param_request_list, param_values, serve,
+    GCS, Server, at, messages, numbered_params, param_request_list, param_values, sender, serve,
 };
 use link::{FrameParser, LinkHandle, LinkStats, Telemetry};
 use link::{TelemetryRates, Transport, unix_now};
@@ -276,13 +276,7 @@ fn heartbeat_identities_leave_bounded_tables() {
     let mut c = LinkCore::new(LinkConfig::default(), None);
     let mut parser = FrameParser::new();
     for id in 0..=u16::MAX {
-        let [sysid, compid] = id.to_be_bytes();
-        let h = Header {
-            seq: 0,
-            sysid,
-            compid,
-        };
-        let bytes = frame(h, &heartbeat(), None);
+        let bytes = frame(sender(id), &heartbeat(), None);
         c.receive_bytes(at(u64::from(id) / 100), &mut parser, &bytes, true);
     }
     c.poll(at(700));

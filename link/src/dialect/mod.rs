@@ -195,10 +195,14 @@ mod tests {
 
     #[test]
     fn known_and_unknown_ids() {
-        assert_eq!(crc_extra(0), Some(50));
-        assert_eq!(crc_extra(76), Some(152));
-        assert_eq!(crc_extra(44002), Some(228));
-        assert_eq!(crc_extra(43999), None);
+        for (id, crc) in [
+            (0, Some(50)),
+            (76, Some(152)),
+            (44002, Some(228)),
+            (43999, None),
+        ] {
+            assert_eq!(crc_extra(id), crc, "message {id}");
+        }
     }
 
     #[test]

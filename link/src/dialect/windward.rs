@@ -354,10 +354,9 @@ mod tests {
     #[test]
     fn crc_extras_match_pymavlink() {
         // Values printed by pymavlink 2.4.50's mavgen for assets/mavlink/windward.xml.
-        assert_eq!(crc_extra(44000), Some(139));
-        assert_eq!(crc_extra(44001), Some(97));
-        assert_eq!(crc_extra(44002), Some(228));
-        assert_eq!(crc_extra(168), Some(1));
+        for (id, crc) in [(44000, 139), (44001, 97), (44002, 228), (168, 1)] {
+            assert_eq!(crc_extra(id), Some(crc), "message {id}");
+        }
     }
 
     #[test]
