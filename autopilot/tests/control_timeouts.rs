@@ -4,19 +4,21 @@
 //! with one boundary rule: timed out once `now - last >= timeout` (RC_TIMEOUT 1 s,
 //! FS_GCS_TIMEOUT 5 s by default).
 
-use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use autopilot::modes::VehicleMode;
 use autopilot::runtime::{
-    Backend, LinkOptions, LoopOptions, OpenLink, SimBackend, control_loop, handle_uplink,
-    open_link, sim_vessel,
+    Backend, LinkOptions, LoopOptions, OpenLink, SimBackend, control_loop, handle_uplink, open_link,
 };
 use autopilot::vessel::{GroundCommand, Vessel};
 use drivers::boat::{Commands, Readings};
+use link::connection::gcs_heartbeat;
 use link::core::{LinkConfig, LinkCore, Now};
-use link::dialect::generated::{MavMessage, RC_CHANNELS_OVERRIDE_DATA};
 use link::parser::FrameParser;
+use link::testkit::{self, GCS, rc_override as rc};
+use link::{Header, Message};
+
+mod common;
 
 /// A time just short of a whole one, exactly representable.
 const EPS: f64 = 1.0 / 1024.0;
@@ -25,55 +27,13 @@ const FULL_STARBOARD_US: u16 = 2000;
 /// Sheet pulse of 0.2 (fairly close-hauled), us.
 const SHEET_US: u16 = 1200;
 
-fn assets() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets")
-}
-
 fn vessel() -> (Vessel, SimBackend) {
-    let a = assets();
-    sim_vessel(
-        &a.join("scenarios/medium-flat.toml"),
-        &a.join("missions/paper-trial.toml"),
-        &a.join("boat.toml"),
-        1,
-        "config",
-    )
-    .expect("vessel")
+    common::shipped_vessel("medium-flat.toml")
 }
 
-fn frame(seq: u8, msg: &MavMessage) -> Vec<u8> {
-    let header = link::frame::Header {
-        seq,
-        sysid: 255,
-        compid: 190,
-    };
-    let msg = link::Message::Common(Box::new(msg.clone()));
-    link::frame::encode_message(header, &msg, None, std::time::Duration::ZERO).expect("encoded")
-}
-
-/// A ground station's heartbeat, as the console sends it.
-fn gcs_heartbeat() -> MavMessage {
-    match link::connection::gcs_heartbeat() {
-        link::Message::Common(m) => *m,
-        other => panic!("a common message: {other:?}"),
-    }
-}
-
-/// An override of channel 1 (rudder) and 3 (sheet); 65535 is "ignore", 0 "release".
-fn rc(ch1: u16, ch3: u16) -> MavMessage {
-    MavMessage::RC_CHANNELS_OVERRIDE(RC_CHANNELS_OVERRIDE_DATA {
-        chan1_raw: ch1,
-        chan2_raw: u16::MAX,
-        chan3_raw: ch3,
-        chan4_raw: u16::MAX,
-        chan5_raw: u16::MAX,
-        chan6_raw: u16::MAX,
-        chan7_raw: u16::MAX,
-        chan8_raw: u16::MAX,
-        target_system: 1,
-        target_component: 1,
-        ..Default::default()
-    })
+/// The ground station's frame of `msg`, with sequence number `seq`.
+fn frame(seq: u8, msg: &Message) -> Vec<u8> {
+    testkit::frame(Header { seq, ..GCS }, msg)
 }
 
 /// The boat side with explicit times: a sans-IO link whose clock is the boat's, a vessel in
@@ -102,7 +62,7 @@ impl Boat {
     }
 
     /// A frame arriving from the ground station at boat time `t` (after the step at `t`).
-    fn receive(&mut self, t: f64, msg: &MavMessage) {
+    fn receive(&mut self, t: f64, msg: &Message) {
         let now = Now {
             mono: Duration::from_secs_f64(t),
             unix: Duration::from_secs(1_800_000_000) + Duration::from_secs_f64(t),

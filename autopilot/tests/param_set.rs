@@ -9,17 +9,12 @@ use autopilot::navigation::mission::Mission;
 use autopilot::runtime::{handle_uplink, params_table::param_table};
 use autopilot::vessel::Vessel;
 use link::core::{LinkConfig, LinkCore, Now};
-use link::dialect::generated::{MavMessage, MavParamType, PARAM_REQUEST_LIST_DATA, PARAM_SET_DATA};
-use link::frame::{Header, encode_v2};
+use link::testkit::{
+    GCS, frame, messages, param_request_list, param_set, param_values, status_texts,
+};
 use link::{FrameParser, Message};
 use std::path::Path;
 use std::time::Duration;
-
-const GCS: Header = Header {
-    seq: 0,
-    sysid: 255,
-    compid: 190,
-};
 
 struct Boat {
     vessel: Vessel,
@@ -59,7 +54,7 @@ impl Boat {
     /// Sends a message from the ground station; the vessel handles what goes up, the link
     /// what comes back; returns the messages the boat sent.
     fn send(&mut self, msg: Message) -> Vec<Message> {
-        let bytes = encode_v2(GCS, msg.id(), &msg.encode(), None).expect("known");
+        let bytes = frame(GCS, &msg);
         let now = self.now();
         self.link
             .receive_bytes(now, &mut FrameParser::new(), &bytes, true);
@@ -73,39 +68,19 @@ impl Boat {
             let now = self.now();
             self.link.poll(now);
         }
-        self.link
-            .take_outgoing()
-            .iter()
-            .flat_map(|b| FrameParser::new().parse_all(b))
-            .filter_map(|f| f.ok()?.message().ok())
+        messages(&self.link.take_outgoing())
+            .into_iter()
             .filter(|m| matches!(m.name(), "PARAM_VALUE" | "STATUSTEXT"))
             .collect()
     }
 
     fn set(&mut self, name: &str, value: f32) -> Vec<Message> {
-        self.send(
-            MavMessage::PARAM_SET(PARAM_SET_DATA {
-                param_value: value,
-                target_system: 1,
-                target_component: 1,
-                param_id: name.into(),
-                param_type: MavParamType::MAV_PARAM_TYPE_REAL32,
-            })
-            .into(),
-        )
+        self.send(param_set(name, value))
     }
 
     /// Every parameter as a ground station reads it (PARAM_REQUEST_LIST).
     fn read_all(&mut self) -> Vec<(String, f32)> {
-        values(
-            &self.send(
-                MavMessage::PARAM_REQUEST_LIST(PARAM_REQUEST_LIST_DATA {
-                    target_system: 1,
-                    target_component: 1,
-                })
-                .into(),
-            ),
-        )
+        values(&self.send(param_request_list()))
     }
 
     fn slots(&mut self) -> Vec<f32> {
@@ -117,30 +92,11 @@ impl Boat {
     }
 }
 
+/// The PARAM_VALUEs among `ms`: (name, value).
 fn values(ms: &[Message]) -> Vec<(String, f32)> {
-    ms.iter()
-        .filter_map(|m| match m {
-            Message::Common(c) => match c.as_ref() {
-                MavMessage::PARAM_VALUE(p) => Some((
-                    p.param_id.to_str().unwrap_or_default().to_owned(),
-                    p.param_value,
-                )),
-                _ => None,
-            },
-            _ => None,
-        })
-        .collect()
-}
-
-fn texts(ms: &[Message]) -> Vec<String> {
-    ms.iter()
-        .filter_map(|m| match m {
-            Message::Common(c) => match c.as_ref() {
-                MavMessage::STATUSTEXT(t) => Some(t.text.to_str().unwrap_or_default().to_owned()),
-                _ => None,
-            },
-            _ => None,
-        })
+    param_values(ms)
+        .into_iter()
+        .map(|(name, value, ..)| (name, value))
         .collect()
 }
 
@@ -199,7 +155,7 @@ fn a_refused_param_set_has_one_answer_the_old_value_and_why() {
             "{name} = {value}"
         );
         // One text (in 50-byte chunks), saying why.
-        let t = texts(&out).concat();
+        let t = status_texts(&out).concat();
         assert!(
             t.starts_with("param refused: ") && t.contains(why),
             "{name}: {t}"
@@ -213,12 +169,12 @@ fn an_accepted_param_set_has_one_answer_the_new_value() {
     let mut boat = Boat::new();
     let out = boat.set("TACK_TIMEOUT", 20.0);
     assert_eq!(values(&out), vec![("TACK_TIMEOUT".to_string(), 20.0)]);
-    assert!(texts(&out).is_empty());
+    assert!(status_texts(&out).is_empty());
     assert_eq!(boat.vessel.params().get("TACK_TIMEOUT"), Some(20.0));
     // Refused by the link's table (the declared range) without asking the vessel.
     let out = boat.set("HELM_RUD_LIM", 60.0);
     assert_eq!(values(&out), vec![("HELM_RUD_LIM".to_string(), 40.0)]);
-    assert_eq!(texts(&out).len(), 1);
+    assert_eq!(status_texts(&out).len(), 1);
 }
 
 /// TACK_PROC1=0 then TACK_PROC2=1: main's parameters read [0, 1, 3, 4, 0, 0] while the boat

@@ -6,21 +6,20 @@ use std::os::unix::fs::PermissionsExt;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use autopilot::runtime::{LinkOptions, LoopOptions, OpenLink, control_loop, open_link, sim_vessel};
+use autopilot::runtime::{LinkOptions, LoopOptions, OpenLink, control_loop, open_link};
 use link::FrameParser;
 use link::dialect::command::{CommandLong, MAV_CMD_DO_SET_MODE};
 use link::dialect::{CommandResult, Message};
-use link::frame::{Header, encode_v2};
+use link::frame::encode_message;
 use link::signing::{
-    FUTURE_SLACK, FileTimestampStore, MAX_TIMESTAMP, MemoryTimestampStore, Signing, SigningConfig,
-    SigningKey, TimestampStore, timestamp_from_unix,
+    FUTURE_SLACK, FileTimestampStore, MAX_TIMESTAMP, SigningKey, TimestampStore,
+    timestamp_from_unix,
 };
+use link::testkit::GCS;
 
 const PASSPHRASE: &str = "windward restarts";
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
+mod common;
 
 fn temp_dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("windward-{name}-{}", std::process::id()));
@@ -38,15 +37,7 @@ fn options(key: &Path) -> LinkOptions {
 }
 
 fn sim() -> (autopilot::vessel::Vessel, autopilot::runtime::SimBackend) {
-    let r = root();
-    sim_vessel(
-        &r.join("assets/scenarios/light-chop.toml"),
-        &r.join("assets/missions/paper-trial.toml"),
-        &r.join("assets/boat.toml"),
-        1,
-        "config",
-    )
-    .expect("shipped files")
+    common::shipped_vessel("light-chop.toml")
 }
 
 fn runtime() -> tokio::runtime::Runtime {
@@ -103,12 +94,8 @@ fn station_asks_for_hold(key: &Path) -> Option<CommandResult> {
             .await
             .expect("bind");
         let boat_addr = udp_addr.expect("bound");
-        let mut station = Signing::new(
-            SigningConfig::new(SigningKey::from_passphrase(PASSPHRASE)),
-            Box::new(MemoryTimestampStore::new()),
-            link::unix_now(),
-        )
-        .expect("memory");
+        let key = SigningKey::from_passphrase(PASSPHRASE);
+        let mut station = link::testkit::signing(&key, 0, link::unix_now());
         let m = Message::CommandLong(CommandLong {
             target_system: 1,
             target_component: 1,
@@ -116,18 +103,12 @@ fn station_asks_for_hold(key: &Path) -> Option<CommandResult> {
             confirmation: 0,
             params: [1.0, 4.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         });
-        let header = Header {
-            seq: 0,
-            sysid: 255,
-            compid: 190,
-        };
         let mut result = None;
         let deadline = tokio::time::Instant::now() + Duration::from_secs(3);
         let mut buf = vec![0u8; 2048];
         'outer: while tokio::time::Instant::now() < deadline {
-            let now = link::unix_now();
-            let mut sign = |part: &[u8]| station.sign(now, part);
-            let bytes = encode_v2(header, m.id(), &m.encode(), Some(&mut sign)).expect("known");
+            let bytes =
+                encode_message(GCS, &m, Some(&mut station), link::unix_now()).expect("known");
             sock.send_to(&bytes, boat_addr).await.expect("send");
             let until = tokio::time::Instant::now() + Duration::from_millis(300);
             while let Ok(Ok((n, _))) =

@@ -6,7 +6,7 @@
 use autopilot::persist::StatisticsFile;
 use link::Message;
 use link::dialect::generated::{MavMessage, MavSeverity};
-use link::frame::{Header, encode_v2};
+use link::frame::Header;
 use link::parser::FrameParser;
 use std::net::UdpSocket;
 use std::path::{Path, PathBuf};
@@ -136,13 +136,11 @@ fn an_unparsable_file_is_set_aside_and_the_boat_sails() {
 
 /// A ground station's HEARTBEAT frame.
 fn gcs_heartbeat(seq: u8) -> Vec<u8> {
-    let m = link::connection::gcs_heartbeat();
     let h = Header {
         seq,
-        sysid: 255,
-        compid: 190,
+        ..link::testkit::GCS
     };
-    encode_v2(h, m.id(), &m.encode(), None).expect("encode")
+    link::testkit::frame(h, &link::connection::gcs_heartbeat())
 }
 
 /// Acting as a ground station on `sock` (a heartbeat to whoever sends to it, every 200 ms):

@@ -170,22 +170,24 @@ fn signing_at(unix_s: u64) -> (Signing, Duration) {
 /// pymavlink signed these frames with timestamp 300_000_000_000 (3,000,000 s after 2015).
 const SIGNED_AT: u64 = EPOCH_2015_UNIX_S + 3_000_000;
 
+/// The golden frame `bytes`, checked to be a COMMAND_LONG of `command`.
+fn command_frame(bytes: &[u8], command: u16) -> link::Frame {
+    let f = parse_one(bytes);
+    let Ok(Message::CommandLong(c)) = f.message() else {
+        panic!("a command: {:?}", f.message())
+    };
+    assert_eq!(c.command, command);
+    f
+}
+
 #[test]
 fn pymavlink_signature_is_accepted_then_replay_refused() {
     let (mut s, now) = signing_at(SIGNED_AT + 10);
-    let f = parse_one(frames::SIGNED_TACK_NOW_V2);
-    let Ok(Message::CommandLong(c)) = f.message() else {
-        panic!("command")
-    };
-    assert_eq!(c.command, MAV_CMD_WINDWARD_TACK_NOW);
+    let f = command_frame(frames::SIGNED_TACK_NOW_V2, MAV_CMD_WINDWARD_TACK_NOW);
     assert_eq!(s.check(&f, now), Ok(link::signing::Verdict::Signed));
     assert_eq!(s.check(&f, now), Err(Refusal::Replay));
     // The next frame of the stream (timestamp + 1) is accepted, once.
-    let g = parse_one(frames::SIGNED_SET_MODE_V2);
-    let Ok(Message::CommandLong(c)) = g.message() else {
-        panic!("command")
-    };
-    assert_eq!(c.command, MAV_CMD_DO_SET_MODE);
+    let g = command_frame(frames::SIGNED_SET_MODE_V2, MAV_CMD_DO_SET_MODE);
     assert_eq!(s.check(&g, now), Ok(link::signing::Verdict::Signed));
     assert_eq!(s.check(&g, now), Err(Refusal::Replay));
     // And the first one, older than the stream's last, is still a replay.

@@ -1,9 +1,14 @@
 //! A simple kinematic boat for testing the helm without the simulator: it turns at a rate
-//! proportional to the rudder and moves at a fixed speed, in a steady true wind.
+//! proportional to the rudder and moves at a fixed speed, in a steady true wind; and the
+//! vessel on the simulated boat of a shipped scenario.
 
 #![allow(dead_code)]
 
+use std::path::Path;
+
 use autopilot::helm::{Helm, HelmInput, HelmOutput, Mode, Order, UnitRandom};
+use autopilot::runtime::{SimBackend, sim_vessel};
+use autopilot::vessel::Vessel;
 use sailing::{TrueWind, Velocity, wrap_360};
 
 /// Degrees per second of turn per degree of rudder.
@@ -67,4 +72,19 @@ impl KinematicBoat {
         self.time += self.dt;
         out
     }
+}
+
+/// The vessel sailing the paper's trial with the default boat (`assets/boat.toml`, its own
+/// strategy) on the simulated boat of the shipped `scenario` (a file of `assets/scenarios`),
+/// seed 1.
+pub fn shipped_vessel(scenario: &str) -> (Vessel, SimBackend) {
+    let assets = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets");
+    sim_vessel(
+        &assets.join("scenarios").join(scenario),
+        &assets.join("missions/paper-trial.toml"),
+        &assets.join("boat.toml"),
+        1,
+        "config",
+    )
+    .expect("the shipped files")
 }
