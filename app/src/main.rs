@@ -83,7 +83,8 @@ fn export(
     Ok(())
 }
 
-#[cfg(feature = "sim")]
+/// `windward sim`: the console on the autopilot sailing the simulated boat in this process (a
+/// clear error in a build without the `sim` feature).
 async fn sim(
     scenario: std::path::PathBuf,
     mission: std::path::PathBuf,
@@ -92,41 +93,30 @@ async fn sim(
     tlog: TlogArgs,
 ) -> Result<(), String> {
     let (scenario, mission, config) = (asset(&scenario), asset(&mission), asset(&config));
-    let map = MissionMap::load(&mission)?;
-    let mut app = App::new(Some(map));
-    app.log(Level::Info, format!("simulated boat, seed {seed}"));
-    let (session, path) = with_tlog(Session::new(app, None), tlog)?;
-    let host = app::sim::start(scenario, mission, config, seed).await?;
-    let result = async {
-        let address = app::sim::console_address(&host)?;
-        let io = app::connection::open(&address).await?;
-        app::run::run(session, io).await
+    #[cfg(feature = "sim")]
+    {
+        let map = MissionMap::load(&mission)?;
+        let mut app = App::new(Some(map));
+        app.log(Level::Info, format!("simulated boat, seed {seed}"));
+        let (session, path) = with_tlog(Session::new(app, None), tlog)?;
+        let host = app::sim::start(scenario, mission, config, seed).await?;
+        let result = async {
+            let address = app::sim::console_address(&host)?;
+            let io = app::connection::open(&address).await?;
+            app::run::run(session, io).await
+        }
+        .await;
+        host.shutdown().await;
+        logged(result, path)
     }
-    .await;
-    host.shutdown().await;
-    logged(result, path)
-}
-
-#[cfg(not(feature = "sim"))]
-async fn sim(
-    scenario: std::path::PathBuf,
-    mission: std::path::PathBuf,
-    seed: u64,
-    config: std::path::PathBuf,
-    tlog: TlogArgs,
-) -> Result<(), String> {
-    let _ = (
-        asset(&scenario),
-        asset(&mission),
-        seed,
-        asset(&config),
-        tlog,
-    );
-    let _ = (with_tlog, logged);
-    Err(
-        "this windward was built without the `sim` feature (cargo build -p app --features sim)"
-            .into(),
-    )
+    #[cfg(not(feature = "sim"))]
+    {
+        let _ = (scenario, mission, seed, config, tlog, with_tlog, logged);
+        Err(
+            "this windward was built without the `sim` feature (cargo build -p app --features sim)"
+                .into(),
+        )
+    }
 }
 
 /// Prints an error of the console on standard error, escaped ([`sailing::escape_control`]):

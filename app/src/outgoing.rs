@@ -167,6 +167,14 @@ mod tests {
         f.message().expect("decodes")
     }
 
+    /// The common message `o` is sent as.
+    fn common_round_trip(o: &Outgoing) -> MavMessage {
+        match round_trip(o) {
+            Message::Common(c) => *c,
+            other => panic!("a common message: {other:?}"),
+        }
+    }
+
     #[test]
     fn set_mode_carries_the_custom_mode() {
         let Message::CommandLong(c) = round_trip(&Outgoing::SetMode(RoverMode::Auto)) else {
@@ -200,24 +208,18 @@ mod tests {
 
     #[test]
     fn rc_override_on_rudder_and_sheet_channels() {
-        let m = round_trip(&Outgoing::RcOverride {
+        let m = common_round_trip(&Outgoing::RcOverride {
             rudder_us: 1700,
             sheet_us: 1200,
         });
-        let Message::Common(c) = m else {
-            panic!("common")
-        };
-        let MavMessage::RC_CHANNELS_OVERRIDE(rc) = *c else {
+        let MavMessage::RC_CHANNELS_OVERRIDE(rc) = m else {
             panic!("rc")
         };
         assert_eq!(
             (rc.chan1_raw, rc.chan2_raw, rc.chan3_raw, rc.chan9_raw),
             (1700, u16::MAX, 1200, 0)
         );
-        let Message::Common(c) = round_trip(&Outgoing::RcRelease) else {
-            panic!("common")
-        };
-        let MavMessage::RC_CHANNELS_OVERRIDE(rc) = *c else {
+        let MavMessage::RC_CHANNELS_OVERRIDE(rc) = common_round_trip(&Outgoing::RcRelease) else {
             panic!("rc")
         };
         assert_eq!((rc.chan1_raw, rc.chan3_raw), (0, 0));
@@ -225,15 +227,12 @@ mod tests {
 
     #[test]
     fn param_set_names_the_parameter() {
-        let m = round_trip(&Outgoing::ParamSet {
+        let m = common_round_trip(&Outgoing::ParamSet {
             name: "TACK_TIMEOUT".into(),
             value: 25.0,
             ty: 9,
         });
-        let Message::Common(c) = m else {
-            panic!("common")
-        };
-        let MavMessage::PARAM_SET(p) = *c else {
+        let MavMessage::PARAM_SET(p) = m else {
             panic!("param set")
         };
         assert_eq!(p.param_id.to_str().unwrap_or_default(), "TACK_TIMEOUT");
@@ -242,10 +241,7 @@ mod tests {
 
     #[test]
     fn heartbeat_is_a_gcs() {
-        let Message::Common(c) = round_trip(&Outgoing::Heartbeat) else {
-            panic!("common")
-        };
-        let MavMessage::HEARTBEAT(h) = *c else {
+        let MavMessage::HEARTBEAT(h) = common_round_trip(&Outgoing::Heartbeat) else {
             panic!("heartbeat")
         };
         assert_eq!(h.mavtype, link::dialect::generated::MavType::MAV_TYPE_GCS);

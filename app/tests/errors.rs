@@ -3,6 +3,8 @@
 
 use std::process::Command;
 
+mod common;
+
 fn windward(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_windward"))
         .args(args)
@@ -12,24 +14,19 @@ fn windward(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn terminal_escapes_in_errors_are_shown_not_obeyed() {
-    let dir = std::env::temp_dir().join(format!("windward-app-esc-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("dir");
+    let dir = common::tmp_dir("esc");
     // A mission file whose bad line sets the terminal's title and clears the screen, and
     // flight logs whose very names do.
-    let mission = dir.join("mission.toml");
-    std::fs::write(
-        &mission,
+    let mission = common::file(
+        &dir,
+        "mission.toml",
         "accept_radius = \u{1b}]0;pwned\u{7}\u{1b}[2J\u{1b}[H\n",
-    )
-    .expect("write");
-    let mission = mission.display().to_string();
+    );
     let tlog = dir
         .join("\u{1b}]0;pwned\u{7}\u{1b}[2J.tlog")
         .display()
         .to_string();
-    let ok_tlog = dir.join("empty.tlog");
-    std::fs::write(&ok_tlog, b"").expect("write");
-    let ok_tlog = ok_tlog.display().to_string();
+    let ok_tlog = common::file(&dir, "empty.tlog", "");
     // (the run, whether its error quotes the escapes); a mission's error is the boat's own
     // (`contract::mission`), which quotes the bad line.
     let runs = [

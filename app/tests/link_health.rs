@@ -4,25 +4,17 @@
 use std::time::Duration;
 
 use app::state::App;
-use link::frame::{Header, encode_v2};
 use link::stats::StreamStats;
 use link::{FrameParser, Message};
+
+mod common;
 
 /// Today's fault: the console took a gap of more than 128 frames for a restart and counted no
 /// loss (quality 100 % after 200 frames lost), while the boat counts every one.
 #[test]
 fn a_long_gap_is_loss_on_the_console_as_on_the_boat() {
     let hb = Message::decode(0, &[0, 0, 0, 0, 11, 3, 81, 4, 3]).expect("heartbeat");
-    let frames: Vec<Vec<u8>> = (0..420u32)
-        .map(|i| {
-            let h = Header {
-                seq: i as u8,
-                sysid: 1,
-                compid: 1,
-            };
-            encode_v2(h, hb.id(), &hb.encode(), None).expect("frames")
-        })
-        .collect();
+    let frames: Vec<Vec<u8>> = (0..420u32).map(|i| common::frame(i as u8, &hb)).collect();
     let mut app = App::new(None);
     let mut counted = StreamStats::default();
     let mut parser = FrameParser::new();

@@ -41,43 +41,39 @@ fn status_bar_no_link() {
     insta::assert_snapshot!(render(ui::status::StatusBar(&App::default()), 80, 3));
 }
 
+/// The procedure list of [`app`], `compact` or not, drawn `width` by `height`.
+fn procedures(compact: bool, width: u16, height: u16) -> TestBackend {
+    let app = app();
+    render(
+        ui::procedures::ProcedureList { app: &app, compact },
+        width,
+        height,
+    )
+}
+
+/// The tack history of [`app`], `compact` or not, drawn `width` by `height`.
+fn history(compact: bool, width: u16, height: u16) -> TestBackend {
+    let app = app();
+    render(
+        ui::history::TackHistory { app: &app, compact },
+        width,
+        height,
+    )
+}
+
 #[test]
 fn procedure_list() {
-    let a = app();
-    insta::assert_snapshot!(render(
-        ui::procedures::ProcedureList {
-            app: &a,
-            compact: false
-        },
-        72,
-        8
-    ));
+    insta::assert_snapshot!(procedures(false, 72, 8));
 }
 
 #[test]
 fn procedure_list_compact() {
-    let a = app();
-    insta::assert_snapshot!(render(
-        ui::procedures::ProcedureList {
-            app: &a,
-            compact: true
-        },
-        44,
-        7
-    ));
+    insta::assert_snapshot!(procedures(true, 44, 7));
 }
 
 #[test]
 fn tack_history() {
-    let a = app();
-    insta::assert_snapshot!(render(
-        ui::history::TackHistory {
-            app: &a,
-            compact: false
-        },
-        64,
-        8
-    ));
+    insta::assert_snapshot!(history(false, 64, 8));
 }
 
 #[test]

@@ -29,6 +29,14 @@ fn wait_for(session: &str, what: &dyn Fn(&str) -> bool, limit: Duration) -> Opti
     None
 }
 
+/// Waits for a screen of which `what` holds; panics with `failure` and the screen when none
+/// comes within `limit`.
+fn expect_screen(session: &str, what: &dyn Fn(&str) -> bool, limit: Duration, failure: &str) {
+    if wait_for(session, what, limit).is_none() {
+        panic!("{failure}:\n{}", screen(session));
+    }
+}
+
 struct Session(String);
 
 impl Drop for Session {
@@ -64,37 +72,33 @@ fn windward_sim_in_tmux() {
     ]);
     let _session = Session(name.clone());
 
-    let procs = wait_for(
+    expect_screen(
         &name,
         &|s| s.contains("Procedures") && s.contains("Basic") && s.contains("AUTO"),
         Duration::from_secs(20),
+        "no procedure list",
     );
-    assert!(procs.is_some(), "no procedure list:\n{}", screen(&name));
-    let tack = wait_for(
+    expect_screen(
         &name,
         &|s| s.contains("started") || s.contains("success"),
         Duration::from_secs(60),
-    );
-    assert!(
-        tack.is_some(),
-        "no tack event within a minute:\n{}",
-        screen(&name)
+        "no tack event within a minute",
     );
 
     tmux(&["send-keys", "-t", &name, "m"]);
     // At once: the console shows the takeover it asked for.
-    let asked = wait_for(&name, &|s| s.contains("MANUAL"), Duration::from_secs(2));
-    assert!(asked.is_some(), "takeover not shown:\n{}", screen(&name));
+    expect_screen(
+        &name,
+        &|s| s.contains("MANUAL"),
+        Duration::from_secs(2),
+        "takeover not shown",
+    );
     // Then the autopilot's heartbeat confirms it (the log says who is in control).
-    let confirmed = wait_for(
+    expect_screen(
         &name,
         &|s| s.contains("ground station in control") || s.contains("mode MANUAL"),
         Duration::from_secs(10),
-    );
-    assert!(
-        confirmed.is_some(),
-        "autopilot never reported manual:\n{}",
-        screen(&name)
+        "autopilot never reported manual",
     );
 
     tmux(&["send-keys", "-t", &name, "q"]);

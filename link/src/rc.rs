@@ -224,15 +224,30 @@ mod tests {
         assert_eq!(s.refused_pulses(), 2);
     }
 
+    /// Applies each override of `steps` in turn to one state on `channels`: what each asks.
+    fn check_steps(channels: RcChannels, steps: &[(&[(usize, u16)], RcOverride)]) {
+        let mut s = RcOverrideState::new(channels);
+        for (fields, asked) in steps {
+            assert_eq!(s.apply(&raw(fields)), *asked, "{fields:?}");
+        }
+    }
+
     #[test]
     fn set_ignore_release() {
-        let mut s = RcOverrideState::new(RcChannels::default());
-        let o = s.apply(&raw(&[(1, 1600), (3, 1400)]));
-        assert_eq!(o, over(Field::Pulse(1600), Field::Pulse(1400)));
-        let o = s.apply(&raw(&[(1, 1700)]));
-        assert_eq!(o, over(Field::Pulse(1700), Field::Ignore));
-        let o = s.apply(&raw(&[(1, 0), (3, 1400)]));
-        assert_eq!(o, over(Field::Release, Field::Pulse(1400)));
+        check_steps(
+            RcChannels::default(),
+            &[
+                (
+                    &[(1, 1600), (3, 1400)],
+                    over(Field::Pulse(1600), Field::Pulse(1400)),
+                ),
+                (&[(1, 1700)], over(Field::Pulse(1700), Field::Ignore)),
+                (
+                    &[(1, 0), (3, 1400)],
+                    over(Field::Release, Field::Pulse(1400)),
+                ),
+            ],
+        );
     }
 
     #[test]
@@ -241,10 +256,15 @@ mod tests {
             rudder: 9,
             sheet: 10,
         };
-        let mut s = RcOverrideState::new(ch);
-        let o = s.apply(&raw(&[(9, 1550), (10, 1450)]));
-        assert_eq!(o, over(Field::Pulse(1550), Field::Pulse(1450)));
-        let o = s.apply(&raw(&[(9, 0), (10, 65534)]));
-        assert_eq!(o, over(Field::Ignore, Field::Release));
+        check_steps(
+            ch,
+            &[
+                (
+                    &[(9, 1550), (10, 1450)],
+                    over(Field::Pulse(1550), Field::Pulse(1450)),
+                ),
+                (&[(9, 0), (10, 65534)], over(Field::Ignore, Field::Release)),
+            ],
+        );
     }
 }

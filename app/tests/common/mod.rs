@@ -195,17 +195,12 @@ pub fn fed_app(mode: RoverMode) -> App {
 
 /// The boat's frame of a message (system 1, component 1).
 pub fn frame(seq: u8, m: &Message) -> Vec<u8> {
-    link::frame::encode_v2(
-        link::Header {
-            seq,
-            sysid: 1,
-            compid: 1,
-        },
-        m.id(),
-        &m.encode(),
-        None,
-    )
-    .expect("known message")
+    let boat = link::Header {
+        seq,
+        sysid: 1,
+        compid: 1,
+    };
+    link::testkit::frame(boat, m)
 }
 
 /// The first timestamp of the synthetic logs: 2025-12-06T05:46:40Z.
@@ -259,4 +254,11 @@ pub fn tmp_dir(name: &str) -> std::path::PathBuf {
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).expect("tmp dir");
     d
+}
+
+/// Writes `contents` to the file `name` in `dir`: its path, as text.
+pub fn file(dir: &Path, name: &str, contents: &str) -> String {
+    let path = dir.join(name);
+    std::fs::write(&path, contents).expect("write a test file");
+    path.display().to_string()
 }
