@@ -17,6 +17,7 @@ use crate::helm::selector::{AdaptiveParams, AgingParams, Strategy};
 use crate::navigation::mission::Mission;
 use crate::navigation::steering::NavConfig;
 use crate::pilot::PilotParams;
+use contract::params;
 use sailing::Bounds;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -47,12 +48,15 @@ pub struct HelmConfig {
     pub pid: PidGains,
 }
 
+/// The defaults of the keys a parameter sets are that parameter's declared default
+/// (`contract::params`), here and in [`SailConfig`], [`TackConfig`] and
+/// [`IncreaseAngleConfig`].
 impl Default for HelmConfig {
     fn default() -> Self {
         Self {
-            rudder_limit_deg: 40.0,
-            beating_angle_deg: 50.0,
-            completion_max_deg: 120.0,
+            rudder_limit_deg: params::HELM_RUD_LIM.default,
+            beating_angle_deg: params::HELM_BEAT_ANG.default,
+            completion_max_deg: params::HELM_DONE_MAX.default,
             pid: PidGains::default(),
         }
     }
@@ -98,7 +102,7 @@ impl Default for SailConfig {
     fn default() -> Self {
         Self {
             table: SailTable::default().points().to_vec(),
-            sheet_out_offset: 0.2,
+            sheet_out_offset: params::SAIL_OUT_OFS.default,
         }
     }
 }
@@ -136,11 +140,11 @@ impl Default for TackConfig {
     fn default() -> Self {
         Self {
             strategy: Strategy::Aging,
-            timeout_s: 30.0,
-            exploration: 0.3,
-            procedures: procedure::PAPER_NAMES
-                .iter()
-                .map(|s| s.to_string())
+            timeout_s: params::TACK_TIMEOUT.default,
+            exploration: params::TACK_EXPLORE.default,
+            procedures: params::default_procedures()
+                .into_iter()
+                .map(str::to_owned)
                 .collect(),
             in_irons_recovery: false,
             increase_angle_to_wind: IncreaseAngleConfig::default(),
@@ -164,8 +168,8 @@ pub struct IncreaseAngleConfig {
 impl Default for IncreaseAngleConfig {
     fn default() -> Self {
         Self {
-            angle_deg: 80.0,
-            duration_s: 4.0,
+            angle_deg: params::TIA_ANGLE.default,
+            duration_s: params::TIA_DURATION.default,
         }
     }
 }

@@ -32,6 +32,7 @@
 //! `scale` boat seconds per ground second, so that 1 Hz heartbeats 10 boat seconds apart at
 //! `--speed 10` are no loss. On the boat the scale is 1.
 
+use contract::params;
 use serde::{Deserialize, Serialize};
 
 pub use contract::modes::VehicleMode;
@@ -109,14 +110,19 @@ pub struct ModeConfig {
     pub rc_override_timeout_s: f64,
 }
 
+/// Auto at start; the rest the declared defaults of `FS_GCS_TIMEOUT`, `FS_GCS_ACTION`,
+/// `FS_GCS_ALL` and `RC_TIMEOUT` (`contract::params`).
 impl Default for ModeConfig {
     fn default() -> Self {
         Self {
             initial: VehicleMode::Auto,
-            gcs_timeout_s: 5.0,
-            gcs_action: FailsafeAction::Auto,
-            gcs_failsafe_in_all_modes: false,
-            rc_override_timeout_s: 1.0,
+            gcs_timeout_s: params::FS_GCS_TIMEOUT.default,
+            // The declared default is one of the named values (a contract test checks it), so
+            // the fallback is never taken.
+            gcs_action: FailsafeAction::from_code(params::FS_GCS_ACTION.default as u32)
+                .unwrap_or(FailsafeAction::None),
+            gcs_failsafe_in_all_modes: params::FS_GCS_ALL.default != 0.0,
+            rc_override_timeout_s: params::RC_TIMEOUT.default,
         }
     }
 }

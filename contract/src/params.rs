@@ -377,6 +377,20 @@ pub fn procedure_slot(name: &str) -> Option<usize> {
     (1..=PROCEDURE_SLOTS).contains(&n).then(|| n - 1)
 }
 
+/// The procedure list the `TACK_PROCn` defaults give, in slot order (the paper's four): the
+/// boat configuration's default `tack.procedures`.
+pub fn default_procedures() -> Vec<&'static str> {
+    SPECS
+        .iter()
+        .filter(|s| procedure_slot(s.name).is_some())
+        .filter_map(|s| {
+            PROCEDURES
+                .get((s.default as usize).checked_sub(1)?)
+                .copied()
+        })
+        .collect()
+}
+
 /// The `TACK_PROCn` name of a slot (0-based).
 pub fn procedure_param(slot: usize) -> String {
     format!("TACK_PROC{}", slot + 1)
@@ -488,6 +502,19 @@ mod tests {
                 s.name
             );
         }
+    }
+
+    #[test]
+    fn the_default_procedures_are_the_papers_four_in_order() {
+        assert_eq!(
+            default_procedures(),
+            [
+                "BasicTack",
+                "TackSheetOut",
+                "TackIncreaseAngleToWind",
+                "BasicJibe"
+            ]
+        );
     }
 
     #[test]

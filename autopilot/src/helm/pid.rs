@@ -1,5 +1,6 @@
 //! The heading controller: a PID on the signed heading error.
 
+use contract::params::{HELM_I_LIM, HELM_KD, HELM_KI, HELM_KP};
 use sailing::signed_difference;
 use serde::{Deserialize, Serialize};
 
@@ -18,13 +19,14 @@ pub struct PidGains {
 }
 
 impl Default for PidGains {
-    /// The reference implementation's gains: Kp 0.5, Ki 0, Kd 0.1, integral clamp 40 deg.
+    /// The reference implementation's gains (Kp 0.5, Ki 0, Kd 0.1, integral clamp 40 deg): the
+    /// declared defaults of `HELM_KP`, `HELM_KI`, `HELM_KD` and `HELM_I_LIM`.
     fn default() -> Self {
         Self {
-            kp: 0.5,
-            ki: 0.0,
-            kd: 0.1,
-            integral_limit_deg: 40.0,
+            kp: HELM_KP.default,
+            ki: HELM_KI.default,
+            kd: HELM_KD.default,
+            integral_limit_deg: HELM_I_LIM.default,
         }
     }
 }

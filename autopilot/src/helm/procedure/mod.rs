@@ -152,14 +152,6 @@ impl std::fmt::Display for ProcedureId {
     }
 }
 
-/// The paper's four procedures, the default list in their initial order.
-pub const PAPER_NAMES: &[&str] = &[
-    BasicTack::NAME,
-    TackSheetOut::NAME,
-    TackIncreaseAngleToWind::NAME,
-    BasicJibe::NAME,
-];
-
 /// How a procedure takes the boat onto the new tack.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Crossing {
