@@ -696,23 +696,7 @@ mod tests {
 
     #[test]
     fn every_numeric_key_refuses_every_value_outside_its_range() {
-        let family = [
-            "0",
-            "-1",
-            "1",
-            "0.5",
-            "nan",
-            "inf",
-            "-inf",
-            "1e300",
-            "-1e300",
-            "1e-300",
-            "1e308",
-            "-1e-300",
-            "1000000",
-            "600.5",
-            "90.000001",
-        ];
+        let family = sailing::testkit::family(&["1", "0.5", "1000000", "600.5", "90.000001"]);
         let rules = numeric_rules(&BoatConfig::default());
         assert!(rules.len() >= 34, "every numeric key has a rule");
         for (key, default, bounds) in rules {

@@ -86,23 +86,11 @@ pub fn threads(text: &str) -> Result<usize, String> {
 mod tests {
     use super::*;
 
-    /// Values that pass the number syntax but make no sense for any flag.
-    const ABSURD: &[&str] = &[
-        "0",
-        "-1",
-        "-0",
-        "nan",
-        "NaN",
-        "inf",
-        "-inf",
-        "1e300",
-        "-1e300",
-        "1e-300",
-        "1e308",
-        "1e12",
-        "18446744073709551615",
-        "18446744073709551616",
-    ];
+    /// Values that pass the number syntax but make no sense for any flag: the shared absurd
+    /// numbers, and the spellings a flag parser must also refuse (`-0`, `NaN`, 2^64).
+    fn absurd() -> Vec<&'static str> {
+        sailing::testkit::family(&["-0", "NaN", "18446744073709551616"])
+    }
 
     #[test]
     fn every_real_flag_refuses_absurd_values_with_its_name() {
@@ -114,7 +102,7 @@ mod tests {
             ("--seconds", calibration_s, CALIBRATION_S),
         ];
         for (flag, parse, bounds) in flags {
-            for text in ABSURD.iter().copied().chain(["x", "", "10 s"]) {
+            for text in absurd().into_iter().chain(["x", "", "10 s"]) {
                 let inside = text.parse::<f64>().is_ok_and(|v| bounds.contains(v));
                 match parse(text) {
                     Ok(v) => assert!(inside && bounds.contains(v), "{flag} {text} accepted"),
@@ -140,7 +128,7 @@ mod tests {
 
     #[test]
     fn whole_number_flags_are_bounded() {
-        for text in ABSURD.iter().copied().chain(["257", "100000", "1.5", "x"]) {
+        for text in absurd().into_iter().chain(["257", "100000", "1.5", "x"]) {
             let e = threads(text).expect_err(text);
             assert!(e.starts_with("--threads: "), "{e}");
         }

@@ -15,6 +15,8 @@ pub mod calendar;
 pub mod geo;
 pub mod polygon;
 pub mod tack;
+#[cfg(any(test, feature = "testkit"))]
+pub mod testkit;
 pub mod text;
 pub mod wind;
 

@@ -212,26 +212,11 @@ mod tests {
 
     #[test]
     fn every_numeric_key_refuses_values_outside_its_range() {
-        let family = [
-            "0",
-            "-1",
-            "0.05",
-            "1",
-            "5",
-            "nan",
-            "inf",
-            "-inf",
-            "1e300",
-            "1e-300",
-            "1e308",
-            "-1e-300",
-            "1000",
-            "18446744073709551615",
-        ];
+        let family = sailing::testkit::family(&["0.05", "1", "5", "1000"]);
         for (key, default, bounds) in numeric_rules(&load_with("defaults", "").expect("defaults")) {
             assert!(bounds.contains(default), "{key}: {default}");
             let (table, field) = key.rsplit_once('.').map_or(("", key), |(t, f)| (t, f));
-            for value in family {
+            for &value in &family {
                 let extra = if table.is_empty() {
                     format!("{field} = {value}\n")
                 } else {

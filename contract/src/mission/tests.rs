@@ -260,32 +260,11 @@ fn every_numeric_key_refuses_every_value_outside_its_range() {
             Bounds::below(0.0, 50.0),
         ),
     ];
-    let family = [
-        "0",
-        "-1",
-        "1",
-        "0.75",
-        "2",
-        "25",
-        "100",
-        "359.9",
-        "360",
-        "601",
-        "1001",
-        "86400",
-        "nan",
-        "inf",
-        "-inf",
-        "1e300",
-        "-1e300",
-        "1e-300",
-        "-1e-300",
-        "1e308",
-        "18446744073709551615",
-        "1e12",
-    ];
+    let family = sailing::testkit::family(&[
+        "1", "0.75", "2", "25", "100", "359.9", "360", "601", "1001", "86400",
+    ]);
     for (place, make, bounds) in keys {
-        for value in family {
+        for &value in &family {
             let x: f64 = value.parse().expect("number");
             match Mission::from_toml_str(&make(value), "bad.toml") {
                 Ok(_) => assert!(bounds.contains(x), "{place} = {value} accepted"),

@@ -953,33 +953,11 @@ direction = 0.0
             ("faults[0].magnitude", 0.0, 10_000.0, true, false),
             ("human_control[0].start", 0.0, 604_800.0, true, false),
         ];
-        let family = [
-            "0",
-            "-1",
-            "1",
-            "0.5",
-            "3",
-            "8",
-            "9",
-            "64",
-            "65",
-            "255",
-            "359",
-            "361",
-            "-361",
-            "nan",
-            "inf",
-            "-inf",
-            "1e300",
-            "-1e300",
-            "1e-300",
-            "-1e-300",
-            "1e308",
-            "1e12",
-            "18446744073709551615",
-        ];
+        let family = sailing::testkit::family(&[
+            "1", "0.5", "3", "8", "9", "64", "65", "255", "359", "361", "-361",
+        ]);
         for &(key, lo, hi, lo_in, whole) in keys {
-            for value in family {
+            for &value in &family {
                 let x: f64 = value.parse().expect("number");
                 let inside = x.is_finite()
                     && x <= hi
