@@ -41,6 +41,15 @@ fn status_bar_no_link() {
     insta::assert_snapshot!(render(ui::status::StatusBar(&App::default()), 80, 3));
 }
 
+/// The whole console on [`app`] after `actions`, drawn `width` by `height`.
+fn console_after(actions: &[Action], width: u16, height: u16) -> TestBackend {
+    let mut a = app();
+    for action in actions {
+        a.update(a.now, *action);
+    }
+    render(Console(&a), width, height)
+}
+
 /// The procedure list of [`app`], `compact` or not, drawn `width` by `height`.
 fn procedures(compact: bool, width: u16, height: u16) -> TestBackend {
     let app = app();
@@ -99,35 +108,24 @@ fn footer_when_steering() {
     insta::assert_snapshot!(render(ui::footer::Footer(&a), 80, 1));
 }
 
+/// The whole console, by layout and dialog (each snapshot named as its own test was).
 #[test]
-fn console_compact_80x24() {
-    insta::assert_snapshot!(render(Console(&app()), 80, 24));
-}
-
-#[test]
-fn console_compact_charts_80x24() {
-    let mut a = app();
-    a.update(a.now, Action::ToggleView);
-    insta::assert_snapshot!(render(Console(&a), 80, 24));
-}
-
-#[test]
-fn console_wide_160x45() {
-    insta::assert_snapshot!(render(Console(&app()), 160, 45));
-}
-
-#[test]
-fn help_dialog() {
-    let mut a = app();
-    a.update(a.now, Action::ToggleHelp);
-    insta::assert_snapshot!(render(Console(&a), 80, 24));
-}
-
-#[test]
-fn confirm_reset_dialog() {
-    let mut a = app();
-    a.update(a.now, Action::AskResetSelector);
-    insta::assert_snapshot!(render(Console(&a), 80, 24));
+fn consoles() {
+    let cases: [(&str, &[Action], u16, u16); 5] = [
+        ("console_compact_80x24", &[], 80, 24),
+        (
+            "console_compact_charts_80x24",
+            &[Action::ToggleView],
+            80,
+            24,
+        ),
+        ("console_wide_160x45", &[], 160, 45),
+        ("help_dialog", &[Action::ToggleHelp], 80, 24),
+        ("confirm_reset_dialog", &[Action::AskResetSelector], 80, 24),
+    ];
+    for (name, actions, width, height) in cases {
+        insta::assert_snapshot!(name, console_after(actions, width, height));
+    }
 }
 
 #[test]

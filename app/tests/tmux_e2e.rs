@@ -72,34 +72,38 @@ fn windward_sim_in_tmux() {
     ]);
     let _session = Session(name.clone());
 
-    expect_screen(
-        &name,
-        &|s| s.contains("Procedures") && s.contains("Basic") && s.contains("AUTO"),
-        Duration::from_secs(20),
-        "no procedure list",
-    );
-    expect_screen(
-        &name,
-        &|s| s.contains("started") || s.contains("success"),
-        Duration::from_secs(60),
-        "no tack event within a minute",
-    );
-
-    tmux(&["send-keys", "-t", &name, "m"]);
-    // At once: the console shows the takeover it asked for.
-    expect_screen(
-        &name,
-        &|s| s.contains("MANUAL"),
-        Duration::from_secs(2),
-        "takeover not shown",
-    );
-    // Then the autopilot's heartbeat confirms it (the log says who is in control).
-    expect_screen(
-        &name,
-        &|s| s.contains("ground station in control") || s.contains("mode MANUAL"),
-        Duration::from_secs(10),
-        "autopilot never reported manual",
-    );
+    // The console comes up with the procedure list; a tack follows within a minute. On `m`, at
+    // once the console shows the takeover it asked for; then the autopilot's heartbeat confirms
+    // it (the log says who is in control).
+    type Screen = (fn(&str) -> bool, u64, &'static str);
+    let up: [Screen; 2] = [
+        (
+            |s| s.contains("Procedures") && s.contains("Basic") && s.contains("AUTO"),
+            20,
+            "no procedure list",
+        ),
+        (
+            |s| s.contains("started") || s.contains("success"),
+            60,
+            "no tack event within a minute",
+        ),
+    ];
+    let takeover: [Screen; 2] = [
+        (|s| s.contains("MANUAL"), 2, "takeover not shown"),
+        (
+            |s| s.contains("ground station in control") || s.contains("mode MANUAL"),
+            10,
+            "autopilot never reported manual",
+        ),
+    ];
+    for (keys, screens) in [(None, up), (Some("m"), takeover)] {
+        if let Some(k) = keys {
+            tmux(&["send-keys", "-t", &name, k]);
+        }
+        for (what, seconds, failure) in screens {
+            expect_screen(&name, &what, Duration::from_secs(seconds), failure);
+        }
+    }
 
     tmux(&["send-keys", "-t", &name, "q"]);
 }

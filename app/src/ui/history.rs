@@ -1,9 +1,9 @@
 //! The tack history, newest first: time, procedure, result, duration, the wind at that moment.
 
 use ratatui::buffer::Buffer;
-use ratatui::layout::{Constraint, Rect};
+use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Paragraph, Row, Table, Widget};
+use ratatui::widgets::{Paragraph, Row, Widget};
 
 use link::dialect::TackEventKind;
 
@@ -66,15 +66,8 @@ impl Widget for TackHistory<'_> {
             .style(style)
         });
         let name_w = if self.compact { 12 } else { 23 };
-        let widths = [
-            Constraint::Length(5),
-            Constraint::Length(name_w),
-            Constraint::Length(9),
-            Constraint::Length(5),
-            Constraint::Length(7),
-        ];
         Widget::render(
-            Table::new(rows, widths).header(header).column_spacing(1),
+            super::table(rows, &[5, name_w, 9, 5, 7], header),
             inner,
             buf,
         );

@@ -15,7 +15,7 @@ pub mod status;
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
-use ratatui::widgets::{Block, Borders, Widget};
+use ratatui::widgets::{Block, Borders, Row, Table, Widget};
 
 use crate::state::{App, Overlay};
 use crate::theme;
@@ -43,6 +43,17 @@ pub fn pane(title: &str) -> Block<'_> {
             format!(" {title} "),
             theme::TITLE,
         ))
+}
+
+/// A table of `rows` under `header`, its columns `widths` characters wide, one space apart
+/// (the procedure list and the tack history).
+pub fn table<'a>(
+    rows: impl IntoIterator<Item = Row<'a>>,
+    widths: &[u16],
+    header: Row<'a>,
+) -> Table<'a> {
+    let widths: Vec<Constraint> = widths.iter().map(|w| Constraint::Length(*w)).collect();
+    Table::new(rows, widths).header(header).column_spacing(1)
 }
 
 /// The whole console.

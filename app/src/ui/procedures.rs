@@ -2,9 +2,9 @@
 //! sparkline, attempts / successes / failures; the running one marked.
 
 use ratatui::buffer::Buffer;
-use ratatui::layout::{Constraint, Rect};
+use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Cell, Paragraph, Row, Table, Widget};
+use ratatui::widgets::{Cell, Paragraph, Row, Widget};
 
 use crate::state::App;
 use crate::theme;
@@ -119,18 +119,8 @@ impl Widget for ProcedureList<'_> {
                 }
             });
         let name_w = if self.compact { 8 } else { 23 };
-        let widths = [
-            Constraint::Length(2),
-            Constraint::Length(name_w),
-            Constraint::Length(6),
-            Constraint::Length(5),
-            Constraint::Length(10),
-            Constraint::Length(3),
-            Constraint::Length(3),
-            Constraint::Length(4),
-        ];
         Widget::render(
-            Table::new(rows, widths).header(header).column_spacing(1),
+            super::table(rows, &[2, name_w, 6, 5, 10, 3, 3, 4], header),
             inner,
             buf,
         );
