@@ -50,39 +50,38 @@ fn console_after(actions: &[Action], width: u16, height: u16) -> TestBackend {
     render(Console(&a), width, height)
 }
 
-/// The procedure list of [`app`], `compact` or not, drawn `width` by `height`.
-fn procedures(compact: bool, width: u16, height: u16) -> TestBackend {
+/// The procedure list (`history` false) or the tack history of [`app`], `compact` or not,
+/// drawn `width` by `height`.
+fn list(history: bool, compact: bool, width: u16, height: u16) -> TestBackend {
     let app = app();
-    render(
-        ui::procedures::ProcedureList { app: &app, compact },
-        width,
-        height,
-    )
-}
-
-/// The tack history of [`app`], `compact` or not, drawn `width` by `height`.
-fn history(compact: bool, width: u16, height: u16) -> TestBackend {
-    let app = app();
-    render(
-        ui::history::TackHistory { app: &app, compact },
-        width,
-        height,
-    )
+    if history {
+        render(
+            ui::history::TackHistory { app: &app, compact },
+            width,
+            height,
+        )
+    } else {
+        render(
+            ui::procedures::ProcedureList { app: &app, compact },
+            width,
+            height,
+        )
+    }
 }
 
 #[test]
 fn procedure_list() {
-    insta::assert_snapshot!(procedures(false, 72, 8));
+    insta::assert_snapshot!(list(false, false, 72, 8));
 }
 
 #[test]
 fn procedure_list_compact() {
-    insta::assert_snapshot!(procedures(true, 44, 7));
+    insta::assert_snapshot!(list(false, true, 44, 7));
 }
 
 #[test]
 fn tack_history() {
-    insta::assert_snapshot!(history(false, 64, 8));
+    insta::assert_snapshot!(list(true, false, 64, 8));
 }
 
 #[test]

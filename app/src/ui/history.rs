@@ -31,9 +31,7 @@ pub fn clock(s: f64) -> String {
 
 impl Widget for TackHistory<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
-        let block = super::pane("Tack history");
-        let inner = block.inner(area);
-        block.render(area, buf);
+        let inner = super::draw_pane("Tack history", area, buf);
         if self.app.history.is_empty() {
             Paragraph::new(Line::from(Span::styled("no tack yet", theme::LABEL)))
                 .render(inner, buf);

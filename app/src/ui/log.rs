@@ -14,9 +14,7 @@ pub struct LogPane<'a>(pub &'a App);
 
 impl Widget for LogPane<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
-        let block = super::pane("Log");
-        let inner = block.inner(area);
-        block.render(area, buf);
+        let inner = super::draw_pane("Log", area, buf);
         let n = usize::from(inner.height);
         let log = &self.0.log;
         let lines: Vec<Line> = log

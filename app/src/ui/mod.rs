@@ -45,6 +45,14 @@ pub fn pane(title: &str) -> Block<'_> {
         ))
 }
 
+/// Draws a [`pane`] titled `title` over `area`: the area inside its border.
+pub fn draw_pane(title: &str, area: Rect, buf: &mut Buffer) -> Rect {
+    let block = pane(title);
+    let inner = block.inner(area);
+    block.render(area, buf);
+    inner
+}
+
 /// A table of `rows` under `header`, its columns `widths` characters wide, one space apart
 /// (the procedure list and the tack history).
 pub fn table<'a>(

@@ -58,9 +58,7 @@ fn num(v: f32) -> String {
 
 impl Widget for ProcedureList<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
-        let block = super::pane("Procedures (selector order)");
-        let inner = block.inner(area);
-        block.render(area, buf);
+        let inner = super::draw_pane("Procedures (selector order)", area, buf);
         if self.app.procedures.is_empty() {
             Paragraph::new(Line::from(Span::styled(
                 "waiting for WINDWARD_PROCEDURE",
