@@ -108,6 +108,106 @@
         <param index="6">Empty</param>
         <param index="7">Empty</param>
       </entry>
+      <entry value="44110" name="MAV_CMD_WINDWARD_MISSION" hasLocation="false" isDestination="false">
+        <description>Mission item (MISSION list): the mission's settings. A NAV_WAYPOINT whose acceptance radius (param2) is 0 takes this one.</description>
+        <param index="1" label="Accept Radius" units="m">Default acceptance radius of the marks, in (0, 1000].</param>
+        <param index="2" label="Zone Margin" units="m">Margin of the safety zone (the FENCE list's polygon), in [0, 1000]; NaN: the default, 5 m.</param>
+        <param index="3">Empty</param>
+        <param index="4">Empty</param>
+        <param index="5">Empty</param>
+        <param index="6">Empty</param>
+        <param index="7">Empty</param>
+      </entry>
+      <entry value="44111" name="MAV_CMD_WINDWARD_TACK" hasLocation="false" isDestination="false">
+        <description>Mission item (MISSION list): the mission's overrides of the tack selector.</description>
+        <param index="1" label="Timeout" units="s">Time allowed to one tack procedure, in [1, 600]. NaN: not given (the boat configuration's value).</param>
+        <param index="2" label="Exploration">Exploration coefficient of the selector, in [0, 1]. NaN: not given (the boat configuration's value).</param>
+        <param index="3">Empty</param>
+        <param index="4">Empty</param>
+        <param index="5">Empty</param>
+        <param index="6">Empty</param>
+        <param index="7">Empty</param>
+      </entry>
+      <entry value="44112" name="MAV_CMD_WINDWARD_PROCEDURES" hasLocation="false" isDestination="false">
+        <description>Mission item (MISSION list): the tack procedures the selector chooses among, in their initial order, numbered as the TACK_PROCn parameters (1 BasicTack, 2 TackSheetOut, 3 TackIncreaseAngleToWind, 4 BasicJibe, 5 InIronsRecovery); 0 ends the list.</description>
+        <param index="1" label="First">1st procedure.</param>
+        <param index="2" label="Second">2nd procedure, 0 none.</param>
+        <param index="3" label="Third">3rd procedure, 0 none.</param>
+        <param index="4" label="Fourth">4th procedure, 0 none.</param>
+        <param index="5">Empty</param>
+        <param index="6">Empty</param>
+        <param index="7" label="Fifth">5th procedure, 0 none.</param>
+      </entry>
+      <entry value="44113" name="MAV_CMD_WINDWARD_NAVIGATION" hasLocation="false" isDestination="false">
+        <description>Mission item (MISSION list): the mission's overrides of the navigation's angles and timing.</description>
+        <param index="1" label="Beating Angle" units="deg">Close-hauled angle to the wind, in (20, 90). NaN: not given (the boat configuration's value).</param>
+        <param index="2" label="Hysteresis" units="deg">Tack hysteresis, in [0, beating angle). NaN: not given (the boat configuration's value).</param>
+        <param index="3" label="Min Interval" units="s">Least time between two decisions to tack, in [0, 600]. NaN: not given (the boat configuration's value).</param>
+        <param index="4">Empty</param>
+        <param index="5">Empty</param>
+        <param index="6">Empty</param>
+        <param index="7">Empty</param>
+      </entry>
+      <entry value="44114" name="MAV_CMD_WINDWARD_TACK_VOTE" hasLocation="false" isDestination="false">
+        <description>Mission item (MISSION list): the mission's overrides of the rolling vote near a mark.</description>
+        <param index="1" label="Radius" units="m">Tack voting radius, in [0, 1000]. NaN: not given (the boat configuration's value).</param>
+        <param index="2" label="Samples">Number of samples of the vote, a whole number in [1, 10000]. NaN: not given (the boat configuration's value).</param>
+        <param index="3" label="Fraction">Fraction of the samples needed to tack, in (0.5, 1]. NaN: not given (the boat configuration's value).</param>
+        <param index="4">Empty</param>
+        <param index="5">Empty</param>
+        <param index="6">Empty</param>
+        <param index="7">Empty</param>
+      </entry>
+      <entry value="44115" name="MAV_CMD_WINDWARD_STATION" hasLocation="false" isDestination="false">
+        <description>Mission item (MISSION list): follows the NAV_LOITER_TIME of a keep-station task and gives its reaching angle (without it, 75 deg).</description>
+        <param index="1" label="Wind Angle" units="deg">Angle off the wind of the reaches sailed inside the station, in [30, 150].</param>
+        <param index="2">Empty</param>
+        <param index="3">Empty</param>
+        <param index="4">Empty</param>
+        <param index="5">Empty</param>
+        <param index="6">Empty</param>
+        <param index="7">Empty</param>
+      </entry>
+      <entry value="44116" name="MAV_CMD_WINDWARD_START_TIMER" hasLocation="false" isDestination="false">
+        <description>Mission item (MISSION list): a start-timer task: arms a timer and goes on at once; when it fires the mission jumps to the item param2 names.</description>
+        <param index="1" label="Delay" units="s">Seconds before the jump, in (0, 604800].</param>
+        <param index="2" label="Jump To">Sequence number of the item jumped to: the first item of a task.</param>
+        <param index="3">Empty</param>
+        <param index="4">Empty</param>
+        <param index="5">Empty</param>
+        <param index="6">Empty</param>
+        <param index="7">Empty</param>
+      </entry>
+      <entry value="44120" name="MAV_CMD_WINDWARD_OBSTACLE_ALTERNATIVE" hasLocation="true" isDestination="false">
+        <description>Mission item (MISSION list): follows the NAV_WAYPOINT of an obstacle-waypoints task and gives its alternative mark: the boat sails to the waypoint, or to this mark once an obstacle is sighted on the way.</description>
+        <param index="1" label="Detect Range" units="m">Sightings further than this do not count, in (0, 1000].</param>
+        <param index="2">Empty</param>
+        <param index="3">Empty</param>
+        <param index="4">Empty</param>
+        <param index="5" label="Latitude">Latitude of the alternative mark.</param>
+        <param index="6" label="Longitude">Longitude of the alternative mark.</param>
+        <param index="7" label="Altitude" units="m">Ignored.</param>
+      </entry>
+      <entry value="44121" name="MAV_CMD_WINDWARD_SIM_OBSTACLE" hasLocation="true" isDestination="false">
+        <description>Mission item (MISSION list): an obstacle the simulator places in the water (the boat does not keep out of it: it is seen and avoided by an obstacle-waypoints task, so it is not a fence).</description>
+        <param index="1" label="Radius" units="m">Radius of the obstacle, in (0, 1000].</param>
+        <param index="2">Empty</param>
+        <param index="3">Empty</param>
+        <param index="4">Empty</param>
+        <param index="5" label="Latitude">Latitude of its centre.</param>
+        <param index="6" label="Longitude">Longitude of its centre.</param>
+        <param index="7" label="Altitude" units="m">Ignored.</param>
+      </entry>
+      <entry value="44122" name="MAV_CMD_WINDWARD_SIM_START" hasLocation="true" isDestination="false">
+        <description>Mission item (MISSION list): where the simulator starts the boat.</description>
+        <param index="1" label="Heading" units="deg">Initial heading, in [0, 360).</param>
+        <param index="2">Empty</param>
+        <param index="3">Empty</param>
+        <param index="4">Empty</param>
+        <param index="5" label="Latitude">Latitude.</param>
+        <param index="6" label="Longitude">Longitude.</param>
+        <param index="7" label="Altitude" units="m">Ignored.</param>
+      </entry>
     </enum>
   </enums>
   <messages>

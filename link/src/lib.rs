@@ -12,6 +12,7 @@
 //! - [`signing`]: MAVLink 2 signing, its timestamps and its policy;
 //! - [`address`]: `udpin:` / `udpout:` / `serial:` addresses;
 //! - [`telemetry`]: what the boat reports, and the encoder to messages at configured rates;
+//! - [`mission`]: what a mission is in MAVLink mission items (MISSION, FENCE, RALLY);
 //! - [`uplink`]: commands decoded from the ground (RC override, modes, tack, mission, params);
 //! - [`params`]: the parameter table and protocol (one PARAM_VALUE per PARAM_SET, the owner
 //!   deciding what passes the table's own type and range check);
@@ -50,6 +51,7 @@ pub mod crc;
 pub mod dialect;
 pub mod frame;
 pub mod gcs;
+pub mod mission;
 pub mod params;
 pub mod parser;
 pub mod peers;

@@ -24,9 +24,7 @@ mod tests;
 
 pub use error::{MissionError, Problem};
 pub use navigation::{NavConfig, NavOverride};
-pub use spec::{SafetyZoneSpec, SimObstacle, Start, TackOverride, TaskSpec};
-
-use spec::MissionFile;
+pub use spec::{MissionFile, SafetyZoneSpec, SimObstacle, Start, TackOverride, TaskSpec};
 
 /// Every point of a mission must lie within this distance of the mission's centre, metres:
 /// the local frame is flat, and a point further away is almost surely a typing error.
@@ -50,6 +48,14 @@ pub const CENTROID_CLEARANCE_M: f64 = 2.0;
 
 /// The default detection range of an `obstacle_waypoints` task, metres.
 pub const DEFAULT_DETECT_RANGE_M: f64 = 20.0;
+/// The default `linger` of a `keep_station` task, seconds.
+pub const DEFAULT_LINGER_S: f64 = 300.0;
+/// The default `radius` of a `keep_station` task, metres.
+pub const DEFAULT_STATION_RADIUS_M: f64 = 5.0;
+/// The default `wind_angle` of a `keep_station` task, degrees off the wind.
+pub const DEFAULT_WIND_ANGLE_DEG: f64 = 75.0;
+/// The default `margin` of the safety zone, metres.
+pub const DEFAULT_MARGIN_M: f64 = 5.0;
 /// The tack procedures a mission's `[tack] procedures` may name, in the helm's order: the
 /// procedures of the parameters' declaration ([`crate::params::PROCEDURES`]), one list.
 pub const PROCEDURE_NAMES: &[&str] = crate::params::PROCEDURES;
@@ -89,6 +95,13 @@ impl Mission {
             source_name: source_name.to_string(),
             message: e.to_string(),
         })?;
+        Self::from_file(file, source_name)
+    }
+
+    /// Validates a mission given in the file's shape (built from MAVLink mission items or a
+    /// ground station's file) by the same rules as a TOML file; `source_name` names it in
+    /// errors and gives the name when `file.name` is absent.
+    pub fn from_file(file: MissionFile, source_name: &str) -> Result<Mission, MissionError> {
         let mut problems = Vec::new();
         let frame = validate::validate(&file, &mut problems);
         match frame {
@@ -118,6 +131,32 @@ impl Mission {
                 problems,
             }),
         }
+    }
+
+    /// The mission in the file's shape: [`Mission::from_file`] of it gives this mission back
+    /// (the name written out, the navigation overrides only when there are some).
+    pub fn to_file(&self) -> MissionFile {
+        MissionFile {
+            name: Some(self.name.clone()),
+            description: self.description.clone(),
+            accept_radius: self.accept_radius,
+            waypoints: self.waypoints.clone(),
+            tasks: self.tasks.clone(),
+            safety_zone: self.safety_zone.clone(),
+            obstacles: self.obstacles.clone(),
+            start: self.start,
+            tack: self.tack.clone(),
+            navigation: (self.navigation != NavOverride::default()).then_some(self.navigation),
+        }
+    }
+
+    /// The mission as a TOML mission file (the format of `assets/missions/README.md`), which
+    /// [`Mission::from_toml_str`] reads back as the same mission.
+    pub fn to_toml_string(&self) -> Result<String, MissionError> {
+        toml::to_string(&self.to_file()).map_err(|e| MissionError::Parse {
+            source_name: self.source.clone(),
+            message: format!("cannot write the mission as TOML: {e}"),
+        })
     }
 
     /// Where the mission came from (the path or the name given).

@@ -10,19 +10,19 @@ use sailing::geo::LatLon;
 use super::NavOverride;
 
 fn default_linger() -> f64 {
-    300.0
+    super::DEFAULT_LINGER_S
 }
 fn default_station_radius() -> f64 {
-    5.0
+    super::DEFAULT_STATION_RADIUS_M
 }
 fn default_wind_angle() -> f64 {
-    75.0
+    super::DEFAULT_WIND_ANGLE_DEG
 }
 fn default_detect_range() -> f64 {
     super::DEFAULT_DETECT_RANGE_M
 }
 fn default_margin() -> f64 {
-    5.0
+    super::DEFAULT_MARGIN_M
 }
 
 /// One task of the list, as written in the file (`kind = "..."` selects the variant).
@@ -159,25 +159,38 @@ pub struct TackOverride {
     pub procedures: Option<Vec<String>>,
 }
 
-/// The file's top level.
-#[derive(Debug, Clone, Deserialize)]
+/// The file's top level: a mission as written, before validation. [`super::Mission::from_file`]
+/// validates one built by other means (the MAVLink mission items, a ground station's file) by
+/// the same rules as a TOML file; [`super::Mission::to_file`] gives a mission back in this shape,
+/// which serialises to the TOML format.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub(super) struct MissionFile {
-    #[serde(default)]
-    pub(super) name: Option<String>,
-    #[serde(default)]
-    pub(super) description: Option<String>,
-    pub(super) accept_radius: f64,
-    pub(super) waypoints: BTreeMap<String, LatLon>,
-    pub(super) tasks: Vec<TaskSpec>,
-    #[serde(default)]
-    pub(super) safety_zone: Option<SafetyZoneSpec>,
-    #[serde(default)]
-    pub(super) obstacles: Vec<SimObstacle>,
-    #[serde(default)]
-    pub(super) start: Option<Start>,
-    #[serde(default)]
-    pub(super) tack: Option<TackOverride>,
-    #[serde(default)]
-    pub(super) navigation: Option<NavOverride>,
+pub struct MissionFile {
+    /// `name`: the mission's name.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// `description`: free text.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    /// `accept_radius`: the default acceptance radius of marks, metres.
+    pub accept_radius: f64,
+    /// `[waypoints]`: the waypoint table.
+    pub waypoints: BTreeMap<String, LatLon>,
+    /// `[[tasks]]`: the task list.
+    pub tasks: Vec<TaskSpec>,
+    /// `[safety_zone]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub safety_zone: Option<SafetyZoneSpec>,
+    /// `[[obstacles]]`: the simulator's obstacles.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub obstacles: Vec<SimObstacle>,
+    /// `[start]`: where the simulator starts the boat.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<Start>,
+    /// `[tack]`: the tack selector overrides.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tack: Option<TackOverride>,
+    /// `[navigation]`: the navigation overrides.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub navigation: Option<NavOverride>,
 }

@@ -553,3 +553,32 @@ fn load_names_the_file() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn every_mission_in_the_assets_writes_as_toml_and_reads_back_the_same() {
+    for entry in std::fs::read_dir(missions_dir()).expect("assets/missions") {
+        let path = entry.expect("entry").path();
+        if path.extension().is_none_or(|x| x != "toml") {
+            continue;
+        }
+        let m = Mission::load(&path).expect("a shipped mission loads");
+        let text = m.to_toml_string().expect("writes");
+        let back = Mission::from_toml_str(&text, m.source())
+            .unwrap_or_else(|e| panic!("{}: {e}\n{text}", path.display()));
+        assert_eq!(back, m, "{}\n{text}", path.display());
+        assert_eq!(
+            Mission::from_file(m.to_file(), m.source()).expect("valid"),
+            m
+        );
+    }
+}
+
+#[test]
+fn from_file_refuses_by_the_same_rules_as_the_toml_reader() {
+    let m = Mission::from_toml_str(GOOD, "good.toml").expect("good");
+    let mut file = m.to_file();
+    file.accept_radius = -1.0;
+    let e = Mission::from_file(file, "items").expect_err("refused");
+    assert!(has(e.problems(), "accept_radius", "must be within"), "{e}");
+    assert!(e.to_string().starts_with("items: invalid mission"), "{e}");
+}
