@@ -1,4 +1,5 @@
-//! The command line: `autopilot sim`, `autopilot eval` and `autopilot params`.
+//! The command line: `autopilot sim`, `autopilot eval`, `autopilot params` and
+//! `autopilot mission convert`.
 
 use crate::config::BoatConfig;
 use crate::eval::{self, EvalOptions};
@@ -107,6 +108,13 @@ pub enum Command {
         #[arg(long)]
         metadata: Option<PathBuf>,
     },
+    /// Mission files: `convert IN OUT` between Windward's TOML, QGroundControl's `.plan` and
+    /// the `QGC WPL 110` waypoint file of MAVProxy and Mission Planner.
+    Mission {
+        /// What to do with missions.
+        #[command(subcommand)]
+        action: MissionCommand,
+    },
     /// Monte Carlo comparison of selection strategies over scenarios and seeds.
     Eval {
         /// Folder of scenario files.
@@ -131,6 +139,55 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+}
+
+/// The `autopilot mission` subcommands.
+#[derive(Debug, Subcommand)]
+pub enum MissionCommand {
+    /// Convert a mission file: read IN, check it as the boat checks an upload, write OUT.
+    /// Formats by extension (.toml, .plan, .waypoints/.wpl/.txt) or by --from/--to.
+    Convert {
+        /// The mission to read.
+        input: PathBuf,
+        /// The file to write.
+        output: PathBuf,
+        /// IN's format: toml, plan or waypoints (default: by its extension).
+        #[arg(long, value_parser = mission_format)]
+        from: Option<link::mission::Format>,
+        /// OUT's format: toml, plan or waypoints (default: by its extension).
+        #[arg(long, value_parser = mission_format)]
+        to: Option<link::mission::Format>,
+    },
+}
+
+fn mission_format(name: &str) -> Result<link::mission::Format, String> {
+    link::mission::Format::from_name(name).ok_or_else(|| {
+        format!(
+            "`{name}` is not a mission format ({})",
+            link::mission::Format::NAMES
+        )
+    })
+}
+
+/// Runs `autopilot mission convert` and says what was converted.
+fn mission_convert(
+    input: &std::path::Path,
+    from: Option<link::mission::Format>,
+    output: &std::path::Path,
+    to: Option<link::mission::Format>,
+) -> Result<(), String> {
+    let m = link::mission::format::convert(input, from, output, to).map_err(|e| e.to_string())?;
+    let zone = m.safety_zone().map_or(String::new(), |z| {
+        format!(", a safety zone of {} corners", z.points.len())
+    });
+    println!(
+        "{} -> {}: {} tasks, {} marks{zone}",
+        input.display(),
+        output.display(),
+        m.tasks().len(),
+        m.waypoints().len()
+    );
+    Ok(())
 }
 
 /// Runs a parsed command line.
@@ -215,6 +272,15 @@ pub fn run(cli: Cli) -> Result<(), String> {
                 Ok(())
             }
         },
+        Command::Mission {
+            action:
+                MissionCommand::Convert {
+                    input,
+                    output,
+                    from,
+                    to,
+                },
+        } => mission_convert(&input, from, &output, to),
         Command::Eval {
             scenarios,
             seeds,

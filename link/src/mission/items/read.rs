@@ -479,15 +479,15 @@ fn read_fence(
     margin: Option<f64>,
     places: &mut Places,
 ) -> Result<Option<SafetyZoneSpec>, ItemError> {
+    if let Some(item) = fence.iter().find(|i| i.command != FENCE_POLYGON_INCLUSION) {
+        return Err(unsupported(
+            item,
+            "is not supported in the FENCE list: the safety zone is one inclusion polygon \
+             (NAV_FENCE_POLYGON_VERTEX_INCLUSION items)",
+        ));
+    }
     let mut points = Vec::new();
     for item in fence {
-        if item.command != FENCE_POLYGON_INCLUSION {
-            return Err(unsupported(
-                item,
-                "is not supported in the FENCE list: the safety zone is one inclusion polygon \
-                 (NAV_FENCE_POLYGON_VERTEX_INCLUSION items)",
-            ));
-        }
         let count = whole(item, 1, "the vertex count", f64::from(u16::MAX))?.unwrap_or(0);
         if count as usize != fence.len() {
             return Err(bad(
