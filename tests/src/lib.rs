@@ -44,3 +44,86 @@ pub fn opts(seed: u64, duration: f64) -> SimOptions {
         ..SimOptions::default()
     }
 }
+
+/// A binary of the workspace, built (as `cargo build -p PACKAGE --bin NAME` in the profile of
+/// this test) if need be: the end-to-end tests here drive `autopilot` and `windward` as a user
+/// does.
+pub fn binary(package: &str, name: &str) -> PathBuf {
+    let exe = std::env::current_exe().unwrap_or_default();
+    // target/<profile>/deps/<test> -> target/<profile>
+    let dir = exe
+        .parent()
+        .and_then(|d| d.parent())
+        .map(|d| d.to_path_buf())
+        .unwrap_or_default();
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut build = std::process::Command::new(cargo);
+    build
+        .current_dir(root())
+        .args(["build", "--quiet", "-p", package, "--bin", name]);
+    if dir.file_name().is_some_and(|n| n == "release") {
+        build.arg("--release");
+    }
+    let status = build.status();
+    assert!(
+        status.as_ref().is_ok_and(|s| s.success()),
+        "cargo build -p {package} --bin {name}: {status:?}"
+    );
+    dir.join(name)
+}
+
+/// Whether a program is on the PATH (run with `arg`, e.g. `-V`). In CI (`CI` set) a missing
+/// one fails the test that needs it (`.ci/run` installs it); elsewhere the test says so and
+/// checks nothing.
+pub fn have(program: &str, arg: &str, install: &str) -> bool {
+    let ok = std::process::Command::new(program)
+        .arg(arg)
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !ok {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI must have {program} ({install})"
+        );
+        eprintln!("{program} not installed ({install}): not checked here");
+    }
+    ok
+}
+
+/// Whether python3 imports `module` (see [`have`] for CI).
+pub fn have_python(module: &str, install: &str) -> bool {
+    let ok = std::process::Command::new("python3")
+        .args(["-c", &format!("import {module}")])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !ok {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI must have Python's {module} ({install})"
+        );
+        eprintln!("python3 {module} not installed ({install}): not checked here");
+    }
+    ok
+}
+
+/// Runs one of the Python checks of `tests/pymavlink/` against the `autopilot` binary; fails
+/// with its output unless it ends with `N passed, 0 failed, K skipped`. Returns its output.
+pub fn python_check(script: &str) -> String {
+    let autopilot = binary("autopilot", "autopilot");
+    let out = std::process::Command::new("python3")
+        .arg(root().join("tests/pymavlink").join(script))
+        .arg(&autopilot)
+        .arg(root())
+        .output()
+        .unwrap_or_else(|e| panic!("python3 {script}: {e}"));
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{script} failed:\n{stdout}\n{stderr}");
+    let last = stdout.lines().last().unwrap_or_default();
+    assert!(
+        last.contains(" passed, 0 failed, ") && last.ends_with(" skipped"),
+        "{script}: {stdout}"
+    );
+    println!("{stdout}");
+    stdout
+}
