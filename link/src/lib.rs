@@ -50,6 +50,7 @@ pub mod crc;
 pub mod dialect;
 pub mod frame;
 pub mod gcs;
+pub mod mission;
 pub mod params;
 pub mod parser;
 pub mod peers;

@@ -1,0 +1,281 @@
+//! MAVLink's mission microservice (<https://mavlink.io/en/services/mission.html>), sans-IO:
+//! messages and times in, messages to send and events out. No socket, no clock.
+//!
+//! - [`server`]: the boat's end. It serves downloads (MISSION_REQUEST_LIST -> MISSION_COUNT,
+//!   MISSION_REQUEST_INT or the older MISSION_REQUEST -> MISSION_ITEM_INT, MISSION_ACK) from
+//!   the items in force, and runs uploads (MISSION_COUNT -> MISSION_REQUEST_INT for each item,
+//!   re-requested after [`ITEM_TIMEOUT`] up to [`RETRIES`] times, then MISSION_ACK
+//!   OPERATION_CANCELLED). A complete upload, a MISSION_CLEAR_ALL, is handed to the owner to
+//!   decide; the owner's verdict is the MISSION_ACK. One upload at a time per mission type: a
+//!   second partner gets DENIED. A partial upload is never handed over.
+//! - [`client`]: a ground station's end ([`client::MissionClient`]): download, upload and clear,
+//!   each message resent after [`ITEM_TIMEOUT`] up to [`RETRIES`] times.
+//!
+//! The items are the generated [`Item`]s (`MISSION_ITEM_INT`), whatever they mean: the mapping
+//! to Windward's missions is not the protocol's business. [`same_item`] compares two items as
+//! the protocol carries them (the addressing fields aside).
+
+pub mod client;
+pub mod server;
+
+use std::time::Duration;
+
+use crate::dialect::Message;
+#[allow(deprecated)]
+use crate::dialect::generated::{
+    MISSION_ACK_DATA, MISSION_COUNT_DATA, MISSION_ITEM_DATA, MISSION_ITEM_INT_DATA,
+    MISSION_REQUEST_INT_DATA, MavMessage, MavMissionResult, MavMissionType,
+};
+
+/// One mission item as the protocol carries it.
+pub type Item = MISSION_ITEM_INT_DATA;
+
+/// How long either end waits for the next message of a transfer before it sends its last one
+/// again (1.5 s, as QGroundControl waits).
+pub const ITEM_TIMEOUT: Duration = Duration::from_millis(1500);
+
+/// How many times either end sends a message again before it gives the transfer up (5).
+pub const RETRIES: u32 = 5;
+
+/// The mission types served: the mission, the fence and the rally points.
+pub const MISSION_TYPES: [MavMissionType; 3] = [
+    MavMissionType::MAV_MISSION_TYPE_MISSION,
+    MavMissionType::MAV_MISSION_TYPE_FENCE,
+    MavMissionType::MAV_MISSION_TYPE_RALLY,
+];
+
+/// The index of a mission type in [`MISSION_TYPES`] (None for MAV_MISSION_TYPE_ALL).
+pub fn type_index(t: MavMissionType) -> Option<usize> {
+    MISSION_TYPES.iter().position(|m| *m == t)
+}
+
+/// A mission type's name as a person reads it ("mission", "fence", "rally", "all").
+pub fn type_name(t: MavMissionType) -> &'static str {
+    match t {
+        MavMissionType::MAV_MISSION_TYPE_MISSION => "mission",
+        MavMissionType::MAV_MISSION_TYPE_FENCE => "fence",
+        MavMissionType::MAV_MISSION_TYPE_RALLY => "rally",
+        MavMissionType::MAV_MISSION_TYPE_ALL => "all",
+    }
+}
+
+/// Whether two items are the same item of a mission: everything but the addressing
+/// (`target_system`, `target_component`) compared, floats bit for bit.
+pub fn same_item(a: &Item, b: &Item) -> bool {
+    let floats = |i: &Item| [i.param1, i.param2, i.param3, i.param4, i.z].map(f32::to_bits);
+    floats(a) == floats(b)
+        && (a.x, a.y, a.seq, a.command, a.current, a.autocontinue)
+            == (b.x, b.y, b.seq, b.command, b.current, b.autocontinue)
+        && a.frame == b.frame
+        && a.mission_type == b.mission_type
+}
+
+/// An old MISSION_ITEM (latitude and longitude in float degrees) as a MISSION_ITEM_INT
+/// (degrees x 10^7), as ArduPilot converts it. Coordinates are converted only for the global
+/// frames; elsewhere x and y are local metres or plain numbers, rounded.
+#[allow(deprecated)]
+pub fn item_from_float(m: &MISSION_ITEM_DATA) -> Item {
+    let scale = if is_global(m.frame) { 1e7 } else { 1.0 };
+    let int = |v: f32| (f64::from(v) * scale).round().clamp(-2.147e9, 2.147e9) as i32;
+    Item {
+        param1: m.param1,
+        param2: m.param2,
+        param3: m.param3,
+        param4: m.param4,
+        x: int(m.x),
+        y: int(m.y),
+        z: m.z,
+        seq: m.seq,
+        command: m.command,
+        target_system: m.target_system,
+        target_component: m.target_component,
+        frame: m.frame,
+        current: m.current,
+        autocontinue: m.autocontinue,
+        mission_type: m.mission_type,
+    }
+}
+
+/// A MISSION_ITEM_INT as an old MISSION_ITEM (the answer to a MISSION_REQUEST).
+#[allow(deprecated)]
+pub fn item_to_float(i: &Item) -> MISSION_ITEM_DATA {
+    let scale = if is_global(i.frame) { 1e-7 } else { 1.0 };
+    let float = |v: i32| (f64::from(v) * scale) as f32;
+    MISSION_ITEM_DATA {
+        param1: i.param1,
+        param2: i.param2,
+        param3: i.param3,
+        param4: i.param4,
+        x: float(i.x),
+        y: float(i.y),
+        z: i.z,
+        seq: i.seq,
+        command: i.command,
+        target_system: i.target_system,
+        target_component: i.target_component,
+        frame: i.frame,
+        current: i.current,
+        autocontinue: i.autocontinue,
+        mission_type: i.mission_type,
+    }
+}
+
+/// Whether x and y of an item in `frame` are a latitude and a longitude.
+fn is_global(frame: crate::dialect::generated::MavFrame) -> bool {
+    use crate::dialect::generated::MavFrame as F;
+    #[allow(deprecated)]
+    let global = matches!(
+        frame,
+        F::MAV_FRAME_GLOBAL
+            | F::MAV_FRAME_GLOBAL_RELATIVE_ALT
+            | F::MAV_FRAME_GLOBAL_INT
+            | F::MAV_FRAME_GLOBAL_RELATIVE_ALT_INT
+            | F::MAV_FRAME_GLOBAL_TERRAIN_ALT
+            | F::MAV_FRAME_GLOBAL_TERRAIN_ALT_INT
+    );
+    global
+}
+
+/// The answer frames a mission message costs the boat when it is a request to `system_id`
+/// (None when it is no mission request to us): one each (a count, an item, a request, an
+/// acknowledgement), so a download of n items costs n + 1 frames of the asker's budget.
+pub fn request_cost(msg: &Message, system_id: u8) -> Option<usize> {
+    let us = |target: u8| target == 0 || target == system_id;
+    let Message::Common(m) = msg else {
+        return None;
+    };
+    #[allow(deprecated)]
+    let target = match m.as_ref() {
+        MavMessage::MISSION_REQUEST_LIST(m) => m.target_system,
+        MavMessage::MISSION_REQUEST_INT(m) => m.target_system,
+        MavMessage::MISSION_REQUEST(m) => m.target_system,
+        MavMessage::MISSION_COUNT(m) => m.target_system,
+        MavMessage::MISSION_ITEM_INT(m) => m.target_system,
+        MavMessage::MISSION_ITEM(m) => m.target_system,
+        MavMessage::MISSION_CLEAR_ALL(m) => m.target_system,
+        _ => return None,
+    };
+    us(target).then_some(1)
+}
+
+/// A MISSION_ACK to (`sysid`, `compid`).
+pub fn ack(sysid: u8, compid: u8, t: MavMissionType, result: MavMissionResult) -> MavMessage {
+    MavMessage::MISSION_ACK(MISSION_ACK_DATA {
+        target_system: sysid,
+        target_component: compid,
+        mavtype: result,
+        mission_type: t,
+        opaque_id: 0,
+    })
+}
+
+/// A MISSION_COUNT to (`sysid`, `compid`).
+pub fn count(sysid: u8, compid: u8, t: MavMissionType, count: u16) -> MavMessage {
+    MavMessage::MISSION_COUNT(MISSION_COUNT_DATA {
+        count,
+        target_system: sysid,
+        target_component: compid,
+        mission_type: t,
+        opaque_id: 0,
+    })
+}
+
+/// A MISSION_REQUEST_INT for item `seq`, to (`sysid`, `compid`).
+pub fn request(sysid: u8, compid: u8, t: MavMissionType, seq: u16) -> MavMessage {
+    MavMessage::MISSION_REQUEST_INT(MISSION_REQUEST_INT_DATA {
+        seq,
+        target_system: sysid,
+        target_component: compid,
+        mission_type: t,
+    })
+}
+
+/// `item` addressed to (`sysid`, `compid`), as a MISSION_ITEM_INT.
+pub fn item_to(sysid: u8, compid: u8, item: &Item) -> MavMessage {
+    MavMessage::MISSION_ITEM_INT(Item {
+        target_system: sysid,
+        target_component: compid,
+        ..item.clone()
+    })
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use crate::dialect::generated::MavFrame;
+
+    /// A waypoint item of `t` at `seq`.
+    pub(crate) fn waypoint(t: MavMissionType, seq: u16) -> Item {
+        Item {
+            param2: 3.0,
+            x: 503_000_000 + i32::from(seq) * 1000,
+            y: -14_000_000 - i32::from(seq) * 1000,
+            seq,
+            command: 16,
+            frame: MavFrame::MAV_FRAME_GLOBAL_RELATIVE_ALT,
+            autocontinue: 1,
+            mission_type: t,
+            ..Item::default()
+        }
+    }
+
+    #[test]
+    fn items_are_the_same_whatever_their_addressing() {
+        let a = waypoint(MavMissionType::MAV_MISSION_TYPE_MISSION, 2);
+        let b = Item {
+            target_system: 255,
+            target_component: 190,
+            ..a.clone()
+        };
+        assert!(same_item(&a, &b));
+        let c = Item {
+            x: a.x + 1,
+            ..a.clone()
+        };
+        assert!(!same_item(&a, &c));
+        let d = Item {
+            mission_type: MavMissionType::MAV_MISSION_TYPE_FENCE,
+            ..a.clone()
+        };
+        assert!(!same_item(&a, &d));
+    }
+
+    #[test]
+    #[allow(deprecated)]
+    fn float_items_convert_their_coordinates_in_global_frames_only() {
+        let a = waypoint(MavMissionType::MAV_MISSION_TYPE_MISSION, 1);
+        let f = item_to_float(&a);
+        assert!((f64::from(f.x) - 50.3001).abs() < 1e-5, "{}", f.x);
+        let back = item_from_float(&f);
+        // A float carries 24 bits: near 50 degrees, within 4e-6 degrees (about 0.4 m).
+        assert!((back.x - a.x).abs() <= 40 && (back.y - a.y).abs() <= 40);
+        let local = MISSION_ITEM_DATA {
+            x: 12.4,
+            frame: MavFrame::MAV_FRAME_LOCAL_NED,
+            ..MISSION_ITEM_DATA::default()
+        };
+        assert_eq!(item_from_float(&local).x, 12);
+    }
+
+    #[test]
+    fn mission_requests_to_us_cost_one_frame_and_others_none() {
+        let to = |target_system| {
+            Message::from(MavMessage::MISSION_REQUEST_LIST(
+                crate::dialect::generated::MISSION_REQUEST_LIST_DATA {
+                    target_system,
+                    ..Default::default()
+                },
+            ))
+        };
+        assert_eq!(request_cost(&to(1), 1), Some(1));
+        assert_eq!(request_cost(&to(0), 1), Some(1));
+        assert_eq!(request_cost(&to(7), 1), None);
+        let ack = Message::from(ack(
+            1,
+            1,
+            MISSION_TYPES[0],
+            MavMissionResult::MAV_MISSION_ACCEPTED,
+        ));
+        assert_eq!(request_cost(&ack, 1), None);
+    }
+}
