@@ -87,7 +87,7 @@ pub enum Output<R> {
         /// To whom.
         to: Partner<R>,
         /// The message.
-        msg: MavMessage,
+        msg: Box<MavMessage>,
     },
     /// A decision for the owner.
     Event(ServerEvent),
@@ -196,7 +196,10 @@ impl<R: Copy + PartialEq> MissionServer<R> {
     }
 
     fn send(&mut self, to: Partner<R>, msg: MavMessage) {
-        self.out.push(Output::Send { to, msg });
+        self.out.push(Output::Send {
+            to,
+            msg: Box::new(msg),
+        });
     }
 
     fn send_ack(&mut self, to: Partner<R>, t: MavMissionType, result: MavMissionResult) {

@@ -31,7 +31,7 @@ fn sent(server: &mut MissionServer<u8>) -> Vec<(Partner<u8>, MavMessage)> {
         .take_output()
         .into_iter()
         .filter_map(|o| match o {
-            Output::Send { to, msg } => Some((to, msg)),
+            Output::Send { to, msg } => Some((to, *msg)),
             Output::Event(_) => None,
         })
         .collect()
@@ -125,7 +125,7 @@ fn an_upload_requests_every_item_in_order_and_the_owner_decides() {
             asked.extend(requests(
                 &out.iter()
                     .filter_map(|o| match o {
-                        Output::Send { to, msg } => Some((*to, msg.clone())),
+                        Output::Send { to, msg } => Some((*to, (**msg).clone())),
                         Output::Event(_) => None,
                     })
                     .collect::<Vec<_>>(),
@@ -282,7 +282,7 @@ fn a_lost_item_is_requested_again_then_the_upload_is_cancelled_and_nothing_kept(
     let msgs: Vec<_> = out
         .into_iter()
         .filter_map(|o| match o {
-            Output::Send { to, msg } => Some((to, msg)),
+            Output::Send { to, msg } => Some((to, *msg)),
             Output::Event(_) => None,
         })
         .collect();
