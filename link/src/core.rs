@@ -16,6 +16,8 @@
 use std::collections::VecDeque;
 use std::time::Duration;
 
+mod mission;
+
 use crate::dialect::generated::MavType;
 use crate::dialect::generated::{MavMessage, MavParamType, PARAM_VALUE_DATA};
 
@@ -94,6 +96,30 @@ pub enum Downlink {
     },
     /// Any other message, sent as is.
     Message(Message),
+    /// The owner's verdict on an [`Uplink::MissionUpload`] or [`Uplink::MissionClear`]: the
+    /// MISSION_ACK `result` to the ground station that asked, after `text` (why, naming the
+    /// item) as a STATUSTEXT to it alone. Accepted: the uploaded items are in force.
+    MissionAnswer {
+        /// The decision answered.
+        decision: crate::mission::protocol::server::Decision,
+        /// MAV_MISSION_ACCEPTED, or why not.
+        result: crate::dialect::generated::MavMissionResult,
+        /// A text for the asker (None: nothing to say).
+        text: Option<String>,
+    },
+    /// The items of `mission_type` the boat has in force (what a download returns): at start,
+    /// and whenever the owner changes them itself.
+    MissionInForce {
+        /// The mission type.
+        mission_type: crate::dialect::generated::MavMissionType,
+        /// The items, in order.
+        items: Vec<crate::mission::protocol::Item>,
+    },
+    /// A mission item reached: MISSION_ITEM_REACHED to everyone.
+    MissionItemReached {
+        /// The item's seq.
+        seq: u16,
+    },
 }
 
 impl CommandRequest {
@@ -175,6 +201,7 @@ pub struct LinkCore {
     recent_acks: VecDeque<(AckTarget, Route)>,
     rc: RcOverrideState,
     gcs: GcsTracker,
+    mission: crate::mission::protocol::server::MissionServer<Route>,
     stats: LinkStats,
     rates: RateMeter,
     status_id: u16,
@@ -214,6 +241,7 @@ impl LinkCore {
             recent_acks: VecDeque::new(),
             rc: RcOverrideState::new(config.rc_channels),
             gcs: GcsTracker::new(),
+            mission: crate::mission::protocol::server::MissionServer::new(),
             stats: LinkStats::default(),
             rates: RateMeter::default(),
             status_id: 0,
@@ -396,7 +424,7 @@ impl LinkCore {
             },
             _ => None,
         };
-        cost
+        cost.or_else(|| crate::mission::protocol::request_cost(msg, self.system_id))
     }
 
     fn dispatch(&mut self, now: Now, route: Route, h: Header, signed: bool, msg: Message) {
@@ -411,6 +439,11 @@ impl LinkCore {
             sysid: h.sysid,
             compid: h.compid,
         };
+        if let Message::Common(m) = &msg
+            && self.mission_message(now, route, h, m)
+        {
+            return;
+        }
         let to = Dest::To(route);
         match msg {
             Message::CommandLong(c) if for_us(c.target_system, us) => {
@@ -678,6 +711,9 @@ impl LinkCore {
                 Err(e) => self.status(now, Dest::All, Severity::Error, &e.to_string()),
             },
             Downlink::Message(m) => self.send(now, &m),
+            d @ (Downlink::MissionAnswer { .. }
+            | Downlink::MissionInForce { .. }
+            | Downlink::MissionItemReached { .. }) => self.mission_downlink(now, d),
         }
     }
 
@@ -696,6 +732,7 @@ impl LinkCore {
             }
         }
         self.stream_params(now);
+        self.mission_poll(now);
         self.stats.gcs = self.gcs.silences(now.mono);
         if let Some(s) = &mut self.signing {
             self.stats.refused = s.refusals();

@@ -10,6 +10,7 @@
 //! | MAV_CMD_WINDWARD_RESET_SELECTOR (44101) | [`Command::ResetSelector`] |
 //! | PARAM_SET within the table's type and range | [`Uplink::ParamSet`], answered by the owner's `Downlink::ParamAnswer` |
 //! | HEARTBEAT of a MAV_TYPE_GCS | [`Uplink::GcsHeartbeat`], and [`Uplink::GcsConnected`] the first time its system id is heard |
+//! | a whole mission upload (MISSION_COUNT, every MISSION_ITEM_INT), MISSION_CLEAR_ALL | [`Uplink::MissionUpload`], [`Uplink::MissionClear`] (`crate::mission::protocol`), answered by the owner's `Downlink::MissionAnswer` |
 //!
 //! The link reports what arrived, not what it means for control: RC override expiry and
 //! ground-station loss are decided by the owner, on its own clock, from these items.
@@ -89,6 +90,24 @@ pub enum Uplink {
     GcsConnected {
         /// Its system id.
         sysid: u8,
+    },
+    /// A complete upload of a mission type (the mission protocol's, every item received in
+    /// order): the owner validates it and answers `Downlink::MissionAnswer` with `decision`.
+    /// Nothing of it is in force until then; a partial upload never comes up.
+    MissionUpload {
+        /// Answer with this.
+        decision: crate::mission::protocol::server::Decision,
+        /// The mission type.
+        mission_type: crate::dialect::generated::MavMissionType,
+        /// The items, in order (none: the type emptied).
+        items: Vec<crate::mission::protocol::Item>,
+    },
+    /// A MISSION_CLEAR_ALL: the owner answers `Downlink::MissionAnswer` with `decision`.
+    MissionClear {
+        /// Answer with this.
+        decision: crate::mission::protocol::server::Decision,
+        /// The mission type (MAV_MISSION_TYPE_ALL: every type).
+        mission_type: crate::dialect::generated::MavMissionType,
     },
 }
 

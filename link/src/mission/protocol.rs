@@ -136,16 +136,10 @@ fn is_global(frame: crate::dialect::generated::MavFrame) -> bool {
     global
 }
 
-/// The answer frames a mission message costs the boat when it is a request to `system_id`
-/// (None when it is no mission request to us): one each (a count, an item, a request, an
-/// acknowledgement), so a download of n items costs n + 1 frames of the asker's budget.
-pub fn request_cost(msg: &Message, system_id: u8) -> Option<usize> {
-    let us = |target: u8| target == 0 || target == system_id;
-    let Message::Common(m) = msg else {
-        return None;
-    };
+/// The system a mission message is addressed to (None: no mission message).
+pub fn target_of(m: &MavMessage) -> Option<u8> {
     #[allow(deprecated)]
-    let target = match m.as_ref() {
+    let target = match m {
         MavMessage::MISSION_REQUEST_LIST(m) => m.target_system,
         MavMessage::MISSION_REQUEST_INT(m) => m.target_system,
         MavMessage::MISSION_REQUEST(m) => m.target_system,
@@ -153,9 +147,26 @@ pub fn request_cost(msg: &Message, system_id: u8) -> Option<usize> {
         MavMessage::MISSION_ITEM_INT(m) => m.target_system,
         MavMessage::MISSION_ITEM(m) => m.target_system,
         MavMessage::MISSION_CLEAR_ALL(m) => m.target_system,
+        MavMessage::MISSION_ACK(m) => m.target_system,
         _ => return None,
     };
-    us(target).then_some(1)
+    Some(target)
+}
+
+/// The answer frames a mission message costs the boat when it is a request to `system_id`
+/// (None when it is no mission request to us): one each (a count, an item, a request, an
+/// acknowledgement), so a download of n items costs n + 1 frames of the asker's budget. A
+/// MISSION_ACK is answered by nothing and costs nothing.
+pub fn request_cost(msg: &Message, system_id: u8) -> Option<usize> {
+    let Message::Common(m) = msg else {
+        return None;
+    };
+    if matches!(m.as_ref(), MavMessage::MISSION_ACK(_)) {
+        return None;
+    }
+    target_of(m)
+        .filter(|&t| t == 0 || t == system_id)
+        .map(|_| 1)
 }
 
 /// A MISSION_ACK to (`sysid`, `compid`).

@@ -386,6 +386,14 @@ impl<R: Copy + PartialEq> MissionServer<R> {
         }));
     }
 
+    /// The partner who asked for `decision`, while it is pending.
+    pub fn partner_of(&self, decision: Decision) -> Option<Partner<R>> {
+        self.pending
+            .iter()
+            .find(|p| p.decision == decision)
+            .map(|p| p.partner)
+    }
+
     /// The owner's verdict on `decision`: the MISSION_ACK `result` to the partner who asked;
     /// on acceptance the uploaded items are in force (a clear empties the type). Returns the
     /// partner answered (None when the decision is not pending: answered, or timed out).
