@@ -8,11 +8,12 @@ use std::time::Duration;
 use link::core::{Downlink, LinkConfig, LinkCore, Now};
 use link::dialect::Message;
 use link::dialect::generated::{
-    MISSION_REQUEST_LIST_DATA, MavFrame, MavMessage, MavMissionResult, MavMissionType,
+    MISSION_REQUEST_LIST_DATA, MavMessage, MavMissionResult, MavMissionType,
 };
 use link::frame::{Header, encode_v2};
+use link::mission::Item;
+use link::mission::items::{NAV_WAYPOINT, POSITION_FRAME};
 use link::mission::protocol::client::{ClientError, ClientEvent, MissionClient};
-use link::mission::protocol::{Item, same_item};
 use link::signing::EPOCH_2015_UNIX_S;
 use link::{Dest, FrameParser, Route, Uplink};
 
@@ -44,15 +45,12 @@ fn header(sysid: u8) -> Header {
 
 fn item(t: MavMissionType, seq: u16) -> Item {
     Item {
-        param2: 2.5,
+        seq,
+        frame: POSITION_FRAME,
+        params: [0.0, 2.5, 0.0, 0.0],
         x: 501_234_567 + i32::from(seq) * 100,
         y: -11_234_567,
-        seq,
-        command: 16,
-        frame: MavFrame::MAV_FRAME_GLOBAL_RELATIVE_ALT,
-        autocontinue: 1,
-        mission_type: t,
-        ..Item::default()
+        ..Item::new(t, NAV_WAYPOINT)
     }
 }
 
@@ -229,8 +227,7 @@ fn an_upload_is_sailed_only_when_whole_and_accepted_then_downloads_identical() {
     st[0].client.download(MISSION, at(boat.now).mono).unwrap();
     match boat.run(&mut st, 1000, accept).as_slice() {
         [(0, ClientEvent::Downloaded { items, .. })] => {
-            assert_eq!(items.len(), sent.len());
-            assert!(items.iter().zip(&sent).all(|(a, b)| same_item(a, b)));
+            assert_eq!(items, &sent);
         }
         other => panic!("{other:?}"),
     }

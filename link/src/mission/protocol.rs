@@ -11,9 +11,8 @@
 //! - [`client`]: a ground station's end ([`client::MissionClient`]): download, upload and clear,
 //!   each message resent after [`ITEM_TIMEOUT`] up to [`RETRIES`] times.
 //!
-//! The items are the generated [`Item`]s (`MISSION_ITEM_INT`), whatever they mean: the mapping
-//! to Windward's missions is not the protocol's business. [`same_item`] compares two items as
-//! the protocol carries them (the addressing fields aside).
+//! The items are [`Item`]s (MISSION_ITEM_INT without its addressing), whatever they mean: the
+//! mapping to Windward's missions ([`crate::mission::items`]) is not the protocol's business.
 
 pub mod client;
 pub mod server;
@@ -23,12 +22,11 @@ use std::time::Duration;
 use crate::dialect::Message;
 #[allow(deprecated)]
 use crate::dialect::generated::{
-    MISSION_ACK_DATA, MISSION_COUNT_DATA, MISSION_ITEM_DATA, MISSION_ITEM_INT_DATA,
-    MISSION_REQUEST_INT_DATA, MavMessage, MavMissionResult, MavMissionType,
+    MISSION_ACK_DATA, MISSION_COUNT_DATA, MISSION_ITEM_DATA, MISSION_REQUEST_INT_DATA, MavMessage,
+    MavMissionResult, MavMissionType,
 };
-
-/// One mission item as the protocol carries it.
-pub type Item = MISSION_ITEM_INT_DATA;
+pub use crate::mission::items::Item;
+use crate::mission::items::is_global;
 
 /// How long either end waits for the next message of a transfer before it sends its last one
 /// again (1.5 s, as QGroundControl waits).
@@ -59,17 +57,6 @@ pub fn type_name(t: MavMissionType) -> &'static str {
     }
 }
 
-/// Whether two items are the same item of a mission: everything but the addressing
-/// (`target_system`, `target_component`) compared, floats bit for bit.
-pub fn same_item(a: &Item, b: &Item) -> bool {
-    let floats = |i: &Item| [i.param1, i.param2, i.param3, i.param4, i.z].map(f32::to_bits);
-    floats(a) == floats(b)
-        && (a.x, a.y, a.seq, a.command, a.current, a.autocontinue)
-            == (b.x, b.y, b.seq, b.command, b.current, b.autocontinue)
-        && a.frame == b.frame
-        && a.mission_type == b.mission_type
-}
-
 /// An old MISSION_ITEM (latitude and longitude in float degrees) as a MISSION_ITEM_INT
 /// (degrees x 10^7), as ArduPilot converts it. Coordinates are converted only for the global
 /// frames; elsewhere x and y are local metres or plain numbers, rounded.
@@ -78,62 +65,42 @@ pub fn item_from_float(m: &MISSION_ITEM_DATA) -> Item {
     let scale = if is_global(m.frame) { 1e7 } else { 1.0 };
     let int = |v: f32| (f64::from(v) * scale).round().clamp(-2.147e9, 2.147e9) as i32;
     Item {
-        param1: m.param1,
-        param2: m.param2,
-        param3: m.param3,
-        param4: m.param4,
+        seq: m.seq,
+        frame: m.frame,
+        command: m.command,
+        current: m.current != 0,
+        autocontinue: m.autocontinue != 0,
+        params: [m.param1, m.param2, m.param3, m.param4],
         x: int(m.x),
         y: int(m.y),
         z: m.z,
-        seq: m.seq,
-        command: m.command,
-        target_system: m.target_system,
-        target_component: m.target_component,
-        frame: m.frame,
-        current: m.current,
-        autocontinue: m.autocontinue,
         mission_type: m.mission_type,
     }
 }
 
-/// A MISSION_ITEM_INT as an old MISSION_ITEM (the answer to a MISSION_REQUEST).
+/// `item` as an old MISSION_ITEM to (`sysid`, `compid`) (the answer to a MISSION_REQUEST).
 #[allow(deprecated)]
-pub fn item_to_float(i: &Item) -> MISSION_ITEM_DATA {
-    let scale = if is_global(i.frame) { 1e-7 } else { 1.0 };
+pub fn item_to_float(sysid: u8, compid: u8, item: &Item) -> MISSION_ITEM_DATA {
+    let scale = if is_global(item.frame) { 1e-7 } else { 1.0 };
     let float = |v: i32| (f64::from(v) * scale) as f32;
+    let [param1, param2, param3, param4] = item.params;
     MISSION_ITEM_DATA {
-        param1: i.param1,
-        param2: i.param2,
-        param3: i.param3,
-        param4: i.param4,
-        x: float(i.x),
-        y: float(i.y),
-        z: i.z,
-        seq: i.seq,
-        command: i.command,
-        target_system: i.target_system,
-        target_component: i.target_component,
-        frame: i.frame,
-        current: i.current,
-        autocontinue: i.autocontinue,
-        mission_type: i.mission_type,
+        param1,
+        param2,
+        param3,
+        param4,
+        x: float(item.x),
+        y: float(item.y),
+        z: item.z,
+        seq: item.seq,
+        command: item.command,
+        target_system: sysid,
+        target_component: compid,
+        frame: item.frame,
+        current: u8::from(item.current),
+        autocontinue: u8::from(item.autocontinue),
+        mission_type: item.mission_type,
     }
-}
-
-/// Whether x and y of an item in `frame` are a latitude and a longitude.
-fn is_global(frame: crate::dialect::generated::MavFrame) -> bool {
-    use crate::dialect::generated::MavFrame as F;
-    #[allow(deprecated)]
-    let global = matches!(
-        frame,
-        F::MAV_FRAME_GLOBAL
-            | F::MAV_FRAME_GLOBAL_RELATIVE_ALT
-            | F::MAV_FRAME_GLOBAL_INT
-            | F::MAV_FRAME_GLOBAL_RELATIVE_ALT_INT
-            | F::MAV_FRAME_GLOBAL_TERRAIN_ALT
-            | F::MAV_FRAME_GLOBAL_TERRAIN_ALT_INT
-    );
-    global
 }
 
 /// The system a mission message is addressed to (None: no mission message).
@@ -203,63 +170,45 @@ pub fn request(sysid: u8, compid: u8, t: MavMissionType, seq: u16) -> MavMessage
 
 /// `item` addressed to (`sysid`, `compid`), as a MISSION_ITEM_INT.
 pub fn item_to(sysid: u8, compid: u8, item: &Item) -> MavMessage {
-    MavMessage::MISSION_ITEM_INT(Item {
-        target_system: sysid,
-        target_component: compid,
-        ..item.clone()
-    })
+    MavMessage::MISSION_ITEM_INT(item.to_message(sysid, compid))
 }
 
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
     use crate::dialect::generated::MavFrame;
+    use crate::mission::items::{NAV_WAYPOINT, POSITION_FRAME};
 
     /// A waypoint item of `t` at `seq`.
     pub(crate) fn waypoint(t: MavMissionType, seq: u16) -> Item {
         Item {
-            param2: 3.0,
+            seq,
+            frame: POSITION_FRAME,
+            params: [0.0, 3.0, 0.0, 0.0],
             x: 503_000_000 + i32::from(seq) * 1000,
             y: -14_000_000 - i32::from(seq) * 1000,
-            seq,
-            command: 16,
-            frame: MavFrame::MAV_FRAME_GLOBAL_RELATIVE_ALT,
-            autocontinue: 1,
-            mission_type: t,
-            ..Item::default()
+            ..Item::new(t, NAV_WAYPOINT)
         }
-    }
-
-    #[test]
-    fn items_are_the_same_whatever_their_addressing() {
-        let a = waypoint(MavMissionType::MAV_MISSION_TYPE_MISSION, 2);
-        let b = Item {
-            target_system: 255,
-            target_component: 190,
-            ..a.clone()
-        };
-        assert!(same_item(&a, &b));
-        let c = Item {
-            x: a.x + 1,
-            ..a.clone()
-        };
-        assert!(!same_item(&a, &c));
-        let d = Item {
-            mission_type: MavMissionType::MAV_MISSION_TYPE_FENCE,
-            ..a.clone()
-        };
-        assert!(!same_item(&a, &d));
     }
 
     #[test]
     #[allow(deprecated)]
     fn float_items_convert_their_coordinates_in_global_frames_only() {
         let a = waypoint(MavMissionType::MAV_MISSION_TYPE_MISSION, 1);
-        let f = item_to_float(&a);
+        let f = item_to_float(255, 190, &a);
         assert!((f64::from(f.x) - 50.3001).abs() < 1e-5, "{}", f.x);
+        assert_eq!((f.target_system, f.target_component), (255, 190));
         let back = item_from_float(&f);
         // A float carries 24 bits: near 50 degrees, within 4e-6 degrees (about 0.4 m).
         assert!((back.x - a.x).abs() <= 40 && (back.y - a.y).abs() <= 40);
+        assert_eq!(
+            Item {
+                x: a.x,
+                y: a.y,
+                ..back
+            },
+            a
+        );
         let local = MISSION_ITEM_DATA {
             x: 12.4,
             frame: MavFrame::MAV_FRAME_LOCAL_NED,

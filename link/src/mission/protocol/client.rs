@@ -264,7 +264,7 @@ impl MissionClient {
                 MavMessage::MISSION_ITEM_INT(m),
             ) if m.mission_type == mission_type && usize::from(m.seq) == items.len() => {
                 let n = *n;
-                items.push(m.clone());
+                items.push(Item::from(m));
                 let got = items.len() as u16;
                 if got < n {
                     return self.send(now, request(ts, tc, mission_type, got));

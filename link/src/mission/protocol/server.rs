@@ -182,8 +182,6 @@ impl<R: Copy + PartialEq> MissionServer<R> {
                 .map(|(seq, item)| Item {
                     seq: seq as u16,
                     mission_type,
-                    target_system: 0,
-                    target_component: 0,
                     ..item
                 })
                 .collect();
@@ -229,7 +227,7 @@ impl<R: Copy + PartialEq> MissionServer<R> {
             }
             MavMessage::MISSION_REQUEST(m) => self.request_item(from, m.mission_type, m.seq, false),
             MavMessage::MISSION_COUNT(m) => self.count(now, from, m.mission_type, m.count),
-            MavMessage::MISSION_ITEM_INT(m) => self.item(now, from, m.clone()),
+            MavMessage::MISSION_ITEM_INT(m) => self.item(now, from, Item::from(m)),
             MavMessage::MISSION_ITEM(m) => self.item(now, from, item_from_float(m)),
             MavMessage::MISSION_CLEAR_ALL(m) => self.clear(now, from, m.mission_type),
             // The end of a download: nothing is held for it.
@@ -264,9 +262,7 @@ impl<R: Copy + PartialEq> MissionServer<R> {
         let msg = if int {
             item_to(from.sysid, from.compid, item)
         } else {
-            let mut f = item_to_float(item);
-            (f.target_system, f.target_component) = (from.sysid, from.compid);
-            MavMessage::MISSION_ITEM(f)
+            MavMessage::MISSION_ITEM(item_to_float(from.sysid, from.compid, item))
         };
         self.send(from, msg);
     }
@@ -356,11 +352,7 @@ impl<R: Copy + PartialEq> MissionServer<R> {
             }
             return self.send_ack(from, t, MavMissionResult::MAV_MISSION_INVALID_SEQUENCE);
         }
-        u.items.push(Item {
-            target_system: 0,
-            target_component: 0,
-            ..item
-        });
+        u.items.push(item);
         u.last_sent = now;
         u.retries = 0;
         let next = next + 1;

@@ -1,6 +1,5 @@
 use super::*;
 use crate::dialect::Message;
-use crate::mission::protocol::same_item;
 use crate::mission::protocol::server::{MissionServer, Output, Partner, ServerEvent};
 use crate::mission::protocol::tests::waypoint;
 
@@ -90,10 +89,6 @@ fn items(t: MavMissionType, n: u16) -> Vec<Item> {
     (0..n).map(|seq| waypoint(t, seq)).collect()
 }
 
-fn all_same(a: &[Item], b: &[Item]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| same_item(x, y))
-}
-
 #[test]
 fn upload_then_download_reads_back_identical() {
     let mut w = Wire::new();
@@ -106,7 +101,7 @@ fn upload_then_download_reads_back_identical() {
             mission_type: MISSION
         }]
     );
-    assert!(all_same(w.server.in_force(MISSION), &sent));
+    assert_eq!(w.server.in_force(MISSION), &sent[..]);
     w.client.download(MISSION, w.now).unwrap();
     match w.run(1.0, |_| false, |_| false).as_slice() {
         [
@@ -116,7 +111,7 @@ fn upload_then_download_reads_back_identical() {
             },
         ] => {
             assert_eq!(*mission_type, MISSION);
-            assert!(all_same(items, &sent), "{items:?}");
+            assert_eq!(items, &sent[..]);
         }
         other => panic!("{other:?}"),
     }
@@ -136,12 +131,12 @@ fn lost_messages_both_ways_are_sent_again_and_the_transfer_completes() {
             }],
             "message {lost} lost"
         );
-        assert!(all_same(w.server.in_force(FENCE), &sent));
+        assert_eq!(w.server.in_force(FENCE), &sent[..]);
         w.client.download(FENCE, w.now).unwrap();
         let (up, down) = (w.up, w.down);
         let ev = w.run(8.0, |n| n == up + lost, |n| n == down + lost);
         match ev.as_slice() {
-            [ClientEvent::Downloaded { items, .. }] => assert!(all_same(items, &sent)),
+            [ClientEvent::Downloaded { items, .. }] => assert_eq!(items, &sent),
             other => panic!("message {lost} lost: {other:?}"),
         }
     }

@@ -4,7 +4,6 @@ use crate::dialect::generated::{
     MISSION_CLEAR_ALL_DATA, MISSION_COUNT_DATA, MISSION_REQUEST_DATA, MISSION_REQUEST_INT_DATA,
     MISSION_REQUEST_LIST_DATA,
 };
-use crate::mission::protocol::same_item;
 use crate::mission::protocol::tests::waypoint;
 
 const MISSION: MavMissionType = MavMissionType::MAV_MISSION_TYPE_MISSION;
@@ -83,11 +82,7 @@ fn list_msg(t: MavMissionType) -> MavMessage {
 }
 
 fn item_msg(t: MavMissionType, seq: u16) -> MavMessage {
-    MavMessage::MISSION_ITEM_INT(Item {
-        target_system: 1,
-        target_component: 1,
-        ..waypoint(t, seq)
-    })
+    MavMessage::MISSION_ITEM_INT(waypoint(t, seq).to_message(1, 1))
 }
 
 /// Uploads `n` waypoints of `t` from GCS, in order, and returns the server's output of the
@@ -142,7 +137,7 @@ fn an_upload_requests_every_item_in_order_and_the_owner_decides() {
                 ] => {
                     assert_eq!(*mission_type, MISSION);
                     assert_eq!(items.len(), 3);
-                    assert!(same_item(&items[2], &waypoint(MISSION, 2)));
+                    assert_eq!(items[2], waypoint(MISSION, 2));
                     // Not in force until the owner accepts it.
                     assert!(server.in_force(MISSION).is_empty());
                     assert_eq!(
@@ -208,7 +203,7 @@ fn a_download_returns_the_items_in_force_to_the_asker() {
     server.handle(s(0.0), OTHER, &req(1));
     match sent(&mut server).as_slice() {
         [(_, MavMessage::MISSION_ITEM_INT(i))] => {
-            assert!(same_item(i, &waypoint(FENCE, 1)));
+            assert_eq!(Item::from(i), waypoint(FENCE, 1));
             assert_eq!((i.target_system, i.target_component), (254, 1));
         }
         other => panic!("{other:?}"),
