@@ -56,6 +56,10 @@ pub enum Command {
         /// after every recorded attempt).
         #[arg(long, value_name = "FILE")]
         statistics: Option<PathBuf>,
+        /// With --realtime: where a mission uploaded by a ground station persists (written
+        /// atomically); one found there at start is sailed instead of --mission.
+        #[arg(long, value_name = "FILE")]
+        mission_store: Option<PathBuf>,
         /// With --realtime: simulated seconds per wall second, within [0.01, 1000].
         #[arg(long, default_value = "1", value_parser = limits::speed)]
         speed: f64,
@@ -148,6 +152,7 @@ pub fn run(cli: Cli) -> Result<(), String> {
             signing_key,
             tlog,
             statistics,
+            mission_store,
             speed,
             json,
             strategy,
@@ -164,9 +169,16 @@ pub fn run(cli: Cli) -> Result<(), String> {
                     signing_key,
                     tlog,
                     statistics,
+                    mission_store,
                     speed,
                     strategy,
                 });
+            }
+            if mission_store.is_some() {
+                return Err(
+                    "--mission-store: needs --realtime (a batch run hears no ground station)"
+                        .into(),
+                );
             }
             let boat = BoatConfig::load(&config).map_err(|e| e.to_string())?;
             let strategy = boat.strategy_flag(&strategy)?;

@@ -308,6 +308,23 @@ impl Vessel {
         Ok(())
     }
 
+    /// Sails `mission` from the next step on (a mission uploaded by a ground station, or the
+    /// one persisted from such an upload): its `[tack]` overrides are applied over the
+    /// parameters in force, the selector keeps what it learned of the procedures that remain,
+    /// the navigation starts at the mission's first task. Refused without a change when the
+    /// mission and the parameters do not build together.
+    pub fn set_mission(&mut self, mission: Mission) -> Result<(), String> {
+        let boat = self.params.boat.with_mission_overrides(&mission)?;
+        let learned = self.learned();
+        let params = boat.pilot_params().with_strategy(self.strategy);
+        self.pilot.replace_mission(&params, &mission)?;
+        // The same strategy's own states: none is refused.
+        let _ = learned.restore(self.pilot.helm_mut());
+        self.params.boat = boat;
+        self.mission = mission;
+        Ok(())
+    }
+
     /// One control step with the boat's readings.
     pub fn step(&mut self, readings: &Readings) -> VesselStep {
         self.now = readings.time;

@@ -112,8 +112,9 @@ impl Boat {
         self.link
             .receive_bytes(now, &mut FrameParser::new(), &bytes, true);
         self.link.poll(now);
+        let mut missions = autopilot::runtime::mission_store::MissionStore::in_memory(&self.vessel);
         for u in self.link.take_uplink() {
-            handle_uplink(&mut self.vessel, u);
+            handle_uplink(&mut self.vessel, &mut missions, u);
         }
     }
 

@@ -6,6 +6,7 @@ use autopilot::config::BoatConfig;
 use autopilot::helm::Strategy;
 use autopilot::modes::ModeConfig;
 use autopilot::navigation::mission::Mission;
+use autopilot::runtime::mission_store::MissionStore;
 use autopilot::runtime::{handle_uplink, params_table::param_table};
 use autopilot::vessel::Vessel;
 use link::core::{LinkConfig, LinkCore, Now};
@@ -63,8 +64,9 @@ impl Boat {
         let now = self.now();
         self.link
             .receive_bytes(now, &mut FrameParser::new(), &bytes, true);
+        let mut missions = MissionStore::in_memory(&self.vessel);
         for u in self.link.take_uplink() {
-            for d in handle_uplink(&mut self.vessel, u) {
+            for d in handle_uplink(&mut self.vessel, &mut missions, u) {
                 let now = self.now();
                 self.link.downlink(now, d);
             }

@@ -207,8 +207,9 @@ fn a_changed_timeout_parameter_is_the_vessels_alone() {
         value,
     };
     // The one answer, and nothing else for the link: it times nothing.
+    let mut missions = autopilot::runtime::mission_store::MissionStore::in_memory(&rig.vessel);
     assert_eq!(
-        handle_uplink(&mut rig.vessel, set("FS_GCS_TIMEOUT", 8.0)),
+        handle_uplink(&mut rig.vessel, &mut missions, set("FS_GCS_TIMEOUT", 8.0)),
         vec![link::Downlink::ParamAnswer {
             request: link::ParamRequest(1),
             values: vec![("FS_GCS_TIMEOUT".into(), 8.0)],
@@ -224,7 +225,7 @@ fn a_changed_timeout_parameter_is_the_vessels_alone() {
     let steps = rig.run(1.0);
     assert!(steps.iter().any(|s| s.modes.gcs_lost));
     // A refused value changes nothing: the old value goes back.
-    let out = handle_uplink(&mut rig.vessel, set("FS_GCS_TIMEOUT", -3.0));
+    let out = handle_uplink(&mut rig.vessel, &mut missions, set("FS_GCS_TIMEOUT", -3.0));
     assert!(!out.is_empty());
     assert_eq!(rig.vessel.params().modes.gcs_timeout_s, 8.0);
 }
@@ -239,8 +240,10 @@ fn a_refused_command_is_answered_to_its_sender_with_the_reason() {
         sysid: 255,
         compid: 190,
     };
+    let mut missions = autopilot::runtime::mission_store::MissionStore::in_memory(&rig.vessel);
     let out = handle_uplink(
         &mut rig.vessel,
+        &mut missions,
         Uplink::Command(CommandRequest {
             command: link::Command::SetMode(RoverMode::Loiter),
             ack: Some(target),

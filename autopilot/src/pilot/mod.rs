@@ -138,6 +138,27 @@ impl Autopilot {
         Ok(())
     }
 
+    /// Sails another mission from now on (one uploaded by a ground station): a new helm
+    /// built from `params` takes over from the old one (the caller restores what it had
+    /// learned) and a new navigation in the mission's own frame starts at its first task;
+    /// the planning wind, the sensor health and the random stream go on. Refused without a
+    /// change when the mission or the parameters do not build.
+    pub fn replace_mission(
+        &mut self,
+        params: &PilotParams,
+        mission: &Mission,
+    ) -> Result<(), String> {
+        let mut helm = Helm::new(&params.helm).map_err(|e| e.to_string())?;
+        let navigator = Navigator::new(mission, params.nav).map_err(|e| e.to_string())?;
+        helm.take_over(&self.helm);
+        self.helm = helm;
+        self.navigator = navigator;
+        self.frame = mission.frame();
+        self.safe_pid =
+            crate::helm::pid::HeadingPid::new(params.helm.pid, params.helm.rudder_limit_deg);
+        Ok(())
+    }
+
     /// The helm, for its selector's statistics.
     pub fn helm(&self) -> &Helm {
         &self.helm

@@ -27,6 +27,8 @@ pub struct RealtimeArgs {
     pub tlog: Option<PathBuf>,
     /// Selector statistics file.
     pub statistics: Option<PathBuf>,
+    /// Where an uploaded mission persists (sailed instead of `mission` when it holds one).
+    pub mission_store: Option<PathBuf>,
     /// Boat seconds per wall second.
     pub speed: f64,
     /// Selection strategy.
@@ -136,6 +138,7 @@ pub fn sim_realtime(a: RealtimeArgs) -> Result<(), String> {
             statistics: a.statistics.clone(),
             report_saves: a.statistics.is_some(),
             clock: Some(clock),
+            mission_store: a.mission_store.clone(),
         };
         control_loop(&mut vessel, &mut boat, &mut handle, &loop_opts, stop).await;
         let _ = stop_tx.send(());
@@ -226,6 +229,7 @@ async fn serve<B: super::Backend>(
         statistics: c.statistics.clone(),
         report_saves: false,
         clock: Some(clock),
+        mission_store: c.mission_store.clone(),
     };
     control_loop(vessel, backend, &mut handle, &loop_opts, stop).await;
     let _ = stop_tx.send(());
@@ -427,6 +431,7 @@ mod tests {
             signing_key: None,
             tlog: None,
             statistics: None,
+            mission_store: None,
             speed: 1.0,
             strategy: "config".into(),
         }

@@ -7,6 +7,7 @@
 pub mod boat_time;
 pub mod cli;
 pub mod hil;
+pub mod mission_store;
 pub mod params_table;
 pub mod run_config;
 pub mod statistics;
@@ -24,6 +25,7 @@ use link::{
     CommandRequest, CommandResult, Downlink, LinkAddress, LinkConfig, LinkHandle, LinkServer,
     RcChannels, Severity, Signing, SigningConfig, SigningKey, Transport, Uplink,
 };
+use mission_store::MissionStore;
 use statistics::{AtomicFile, SaveReport, SaveStatistics, Snapshot, StatisticsWriter};
 use std::future::Future;
 use std::net::SocketAddr;
@@ -257,8 +259,9 @@ fn channel_demand(f: link::RcField) -> ChannelDemand<u16> {
 
 /// Applies one uplink item to the vessel, at the time of its last step (the boat's clock);
 /// returns what to send back. RC overrides and heartbeats only feed the vessel's mode logic,
-/// which alone decides their expiry and the ground station's loss.
-pub fn handle_uplink(vessel: &mut Vessel, u: Uplink) -> Vec<Downlink> {
+/// which alone decides their expiry and the ground station's loss. Mission uploads and clears
+/// are decided by `missions` ([`MissionStore`]), which also names the task of a mission item.
+pub fn handle_uplink(vessel: &mut Vessel, missions: &mut MissionStore, u: Uplink) -> Vec<Downlink> {
     match u {
         Uplink::RcOverride(o) => {
             vessel.command(GroundCommand::RcOverride {
@@ -289,7 +292,15 @@ pub fn handle_uplink(vessel: &mut Vessel, u: Uplink) -> Vec<Downlink> {
                 },
                 link::Command::TackNow => GroundCommand::TackNow,
                 link::Command::RestartMission => GroundCommand::RestartMission,
-                link::Command::JumpToTask(n) => GroundCommand::JumpToTask(usize::from(n)),
+                link::Command::JumpToTask(seq) => match missions.task_of_seq(seq) {
+                    Some(task) => GroundCommand::JumpToTask(task),
+                    None => {
+                        return ack(
+                            &req,
+                            &CommandOutcome::Refused(format!("no task at mission item {seq}")),
+                        );
+                    }
+                },
                 link::Command::ResetSelector => GroundCommand::ResetSelector,
             };
             let outcome = vessel.command(cmd);
@@ -301,6 +312,15 @@ pub fn handle_uplink(vessel: &mut Vessel, u: Uplink) -> Vec<Downlink> {
             value,
             ..
         } => param_answer(vessel, request, &name, value),
+        Uplink::MissionUpload {
+            decision,
+            mission_type,
+            items,
+        } => vec![missions.upload(vessel, decision, mission_type, items)],
+        Uplink::MissionClear {
+            decision,
+            mission_type,
+        } => vec![missions.clear(vessel, decision, mission_type)],
     }
 }
 
@@ -347,6 +367,9 @@ pub struct LoopOptions {
     pub report_saves: bool,
     /// The link's boat clock, fed the backend's GPS time at each tick (None: not fed).
     pub clock: Option<BoatClock>,
+    /// Where a mission uploaded by a ground station persists ([`MissionStore`]); one found
+    /// there at start is sailed instead of the vessel's. None: uploads are sailed, not kept.
+    pub mission_store: Option<PathBuf>,
 }
 
 impl Default for LoopOptions {
@@ -357,6 +380,7 @@ impl Default for LoopOptions {
             statistics: None,
             report_saves: false,
             clock: None,
+            mission_store: None,
         }
     }
 }
@@ -463,6 +487,13 @@ pub async fn control_loop_with<B: Backend, S: SaveStatistics>(
     // A save failing now, told again to a ground station that connects.
     let mut save_failing: Option<Downlink> = None;
     let mut tack_events = telemetry::EventEncoder::new();
+    let mut missions = match &opts.mission_store {
+        Some(path) => MissionStore::open(path, vessel),
+        None => MissionStore::in_memory(vessel),
+    };
+    for d in missions.in_force() {
+        link.downlink.send(d);
+    }
     for n in vessel.notices() {
         link.downlink.send(notice_text(n));
     }
@@ -481,7 +512,7 @@ pub async fn control_loop_with<B: Backend, S: SaveStatistics>(
                     link.downlink.send(d.clone());
                 }
             }
-            for d in handle_uplink(vessel, u) {
+            for d in handle_uplink(vessel, &mut missions, u) {
                 link.downlink.send(d);
             }
         }
@@ -543,10 +574,12 @@ pub async fn control_loop_with<B: Backend, S: SaveStatistics>(
                 link.downlink.send(d);
             }
         }
-        link.downlink
-            .send(Downlink::Telemetry(Box::new(telemetry::telemetry(
-                vessel, &r, &step,
-            ))));
+        let mut t = telemetry::telemetry(vessel, &r, &step);
+        missions.report(&mut t, vessel);
+        link.downlink.send(Downlink::Telemetry(Box::new(t)));
+        for d in missions.reached(&step) {
+            link.downlink.send(d);
+        }
         for d in tack_events.events(r.time, &step) {
             log_event(r.time, &d);
             link.downlink.send(d);

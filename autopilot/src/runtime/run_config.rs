@@ -55,6 +55,10 @@ pub struct RunConfig {
     /// Where the selector's statistics persist.
     #[serde(default)]
     pub statistics: Option<PathBuf>,
+    /// Where a mission uploaded by a ground station persists; one found there at start is
+    /// sailed instead of `mission` (`runtime::mission_store`).
+    #[serde(default)]
+    pub mission_store: Option<PathBuf>,
     /// Control steps per second.
     #[serde(default = "default_hz")]
     pub control_hz: f64,
@@ -109,6 +113,9 @@ impl RunConfig {
         fix(&mut c.boat);
         fix(&mut c.mission);
         if let Some(s) = &mut c.statistics {
+            fix(s);
+        }
+        if let Some(s) = &mut c.mission_store {
             fix(s);
         }
         if let Some(k) = &mut c.link.signing_key {
