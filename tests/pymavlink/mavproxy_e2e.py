@@ -3,11 +3,10 @@
 `param fetch`, `mode MANUAL`, `rc 1 1800` (seen in `status SERVO_OUTPUT_RAW`), `mode AUTO`,
 `wp load FILE` (a `QGC WPL 110` file written by `autopilot mission convert`) and `wp list`.
 MAVProxy's own output is checked (parameters received, mode changes, the waypoints listed
-back), and how long each step took is printed ('time STEP: S s'). The waypoint upload and
-listing need the boat's mission protocol; without it they say SKIPPED and why.
+back), and how long each step took is printed ('time STEP: S s').
 
 Usage: mavproxy_e2e.py AUTOPILOT_BINARY REPO_ROOT.  Prints one line per check, then
-'N passed, 0 failed, K skipped'.
+'N passed, 0 failed'.
 """
 import json
 import os
@@ -22,7 +21,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import wwlink  # noqa: E402
-from wwlink import check, skip  # noqa: E402
+from wwlink import check  # noqa: E402
 
 AUTOPILOT, ROOT = sys.argv[1], sys.argv[2]
 TIMES = []
@@ -34,9 +33,10 @@ class Mavproxy:
     def __init__(self, port, tmp):
         exe = shutil.which("mavproxy.py")
         self.proc = subprocess.Popen(
-            [exe, f"--master=udpout:127.0.0.1:{port}", f"--state-basedir={tmp}"],
+            [exe, f"--master=udpout:127.0.0.1:{port}", f"--state-basedir={tmp}",
+             "--dialect=windward"],
             cwd=tmp, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-            stderr=subprocess.STDOUT, text=True, bufsize=1)
+            stderr=subprocess.STDOUT, text=True, bufsize=1, env=windward_dialect(tmp))
         self.lines = []
         self.lock = threading.Lock()
         threading.Thread(target=self._read, daemon=True).start()
@@ -77,6 +77,26 @@ class Mavproxy:
         except (BrokenPipeError, subprocess.TimeoutExpired):
             self.proc.kill()
             self.proc.wait()
+
+
+def windward_dialect(tmp):
+    """The environment of a MAVProxy that knows Windward's dialect (`--dialect=windward`), as
+    a user gets by generating it into pymavlink's dialects (assets/mavlink/README.md): here
+    generated into `tmp` and added to `pymavlink.dialects.v20` by a sitecustomize, leaving
+    the installed pymavlink untouched. Without it MAVProxy sends the position of a command
+    its dialect lacks as whole degrees (MAVProxy's wp_to_mission_item_int)."""
+    dialect = os.path.join(tmp, "dialect")
+    hook = os.path.join(tmp, "hook")
+    os.makedirs(dialect)
+    os.makedirs(hook)
+    wwlink.generate_dialect(ROOT, dialect)
+    with open(os.path.join(hook, "sitecustomize.py"), "w") as f:
+        f.write("import pymavlink.dialects.v20 as v20\n"
+                f"v20.__path__.append({dialect!r})\n")
+    env = dict(os.environ)
+    env["PYTHONPATH"] = hook + os.pathsep + env.get("PYTHONPATH", "")
+    env["MAVLINK20"] = "1"
+    return env
 
 
 def step(mp, name, command, pattern, timeout):
@@ -134,17 +154,19 @@ def main():
             mp.send("rc 1 0")
             step(mp, "mode change seen", "mode AUTO", r"Mode AUTO", 10)
             step(mp, "file read", f"wp load {wpl}", r"Loaded 7 waypoints", 10)
-            sent = mp.expect(r"Sent all 7 waypoints|MISSION_ACK.*ACCEPTED", 15)
-            if sent is None:
-                skip("MAVProxy `wp load` upload and `wp list`",
-                     "the boat did not take the waypoints: the mission protocol (branch "
-                     "mission-proto) is not in this build")
-            else:
-                check("MAVProxy `wp load`: uploaded", True)
-                step(mp, "the waypoints listed back", "wp list", r"Saved 7 waypoints", 20)
-                listed = mp.output()
-                check("MAVProxy lists the marks A and B",
-                      "50.935" in listed and "50.9351799" in listed, listed)
+            t0 = time.time()
+            sent = mp.expect(r"Sent all 7 waypoints", 15)
+            check("MAVProxy `wp load`: the waypoints sent", sent is not None, mp.output())
+            accepted = mp.expect(r"MISSION_ACK: TYPE_MISSION: ACCEPTED", 15)
+            check("MAVProxy `wp load`: the boat accepts the mission", accepted is not None,
+                  mp.output())
+            TIMES.append(("wp load (upload)", time.time() - t0))
+            time.sleep(1)
+            step(mp, "the waypoints listed back", "wp list", r"Saved 7 waypoints", 20)
+            listed = mp.output()
+            check("MAVProxy lists the marks A and B",
+                  "50.9350000000 -1.3960000000" in listed
+                  and "50.9351799000 -1.3960000000" in listed, listed)
         finally:
             if mp is not None:
                 mp.quit()

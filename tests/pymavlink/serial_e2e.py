@@ -8,10 +8,8 @@ pseudo-terminal pair at 57,600 baud, pymavlink on the other:
   3. a `.plan` written as QGroundControl writes one: converted to TOML by `autopilot mission
      convert`, then its mission and fence uploaded as QGroundControl uploads them and read back;
      an item Windward cannot sail refused with its MAV_MISSION_RESULT.
-Steps 2 and 3 need the boat's mission protocol; without it they say SKIPPED and why.
-
 Usage: serial_e2e.py AUTOPILOT_BINARY REPO_ROOT.  Prints one line per check, then
-'N passed, 0 failed, K skipped'.
+'N passed, 0 failed'.
 """
 import json
 import os
@@ -21,7 +19,7 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import wwlink  # noqa: E402
-from wwlink import check, mavutil, skip  # noqa: E402
+from wwlink import check, mavutil  # noqa: E402
 from pymavlink import mavwp  # noqa: E402
 
 AUTOPILOT, ROOT = sys.argv[1], sys.argv[2]
@@ -108,16 +106,9 @@ def main():
                                               source_component=190)
             done = wwlink.heartbeats(conn)
             wwlink.session_checks(conn, "serial 57600")
-            if wwlink.protocol_present(conn):
-                wpl_mission(conn, tmp)
-                qgc_plan(conn, tmp)
-            else:
-                why = ("the boat does not answer MISSION_REQUEST_LIST: the mission protocol "
-                       "(branch mission-proto) is not in this build")
-                skip("serial: mission upload and read back", why)
-                skip("serial: QGroundControl .plan upload", why)
-                convert(os.path.join(ROOT, "tests", "data", "qgc", "three-marks.plan"),
-                        os.path.join(tmp, "three-marks.toml"))
+            check("the boat answers MISSION_REQUEST_LIST", wwlink.protocol_present(conn))
+            wpl_mission(conn, tmp)
+            qgc_plan(conn, tmp)
             done.set()
             conn.close()
         finally:

@@ -15,7 +15,6 @@ from pymavlink import mavutil  # noqa: E402
 from pymavlink.generator import mavgen  # noqa: E402
 
 PASSED = []
-SKIPPED = []
 
 
 def check(name, ok, detail=""):
@@ -28,14 +27,8 @@ def check(name, ok, detail=""):
     print(f"ok   {name}", flush=True)
 
 
-def skip(name, why):
-    """A check that cannot run here, said so: 'SKIPPED NAME: WHY'."""
-    SKIPPED.append(name)
-    print(f"SKIPPED {name}: {why}", flush=True)
-
-
 def summary():
-    print(f"{len(PASSED)} passed, 0 failed, {len(SKIPPED)} skipped", flush=True)
+    print(f"{len(PASSED)} passed, 0 failed", flush=True)
 
 
 def generate_dialect(root, out_dir):

@@ -107,7 +107,7 @@ pub fn have_python(module: &str, install: &str) -> bool {
 }
 
 /// Runs one of the Python checks of `tests/pymavlink/` against the `autopilot` binary; fails
-/// with its output unless it ends with `N passed, 0 failed, K skipped`. Returns its output.
+/// with its output unless it ends with `N passed, 0 failed`. Returns its output.
 pub fn python_check(script: &str) -> String {
     let autopilot = binary("autopilot", "autopilot");
     let out = std::process::Command::new("python3")
@@ -120,10 +120,7 @@ pub fn python_check(script: &str) -> String {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{script} failed:\n{stdout}\n{stderr}");
     let last = stdout.lines().last().unwrap_or_default();
-    assert!(
-        last.contains(" passed, 0 failed, ") && last.ends_with(" skipped"),
-        "{script}: {stdout}"
-    );
+    assert!(last.ends_with(" passed, 0 failed"), "{script}: {stdout}");
     println!("{stdout}");
     stdout
 }

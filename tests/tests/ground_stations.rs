@@ -29,7 +29,11 @@ fn serial_radio_with_pymavlink() {
         "ok   serial 57600: parameters listed",
         "ok   serial 57600: mode changed to Manual",
         "ok   serial 57600: RC override moves SERVO_OUTPUT_RAW",
-        "ok   autopilot mission convert three-marks.plan -> three-marks.toml",
+        "ok   mission uploaded over the radio",
+        "ok   mission read back identical",
+        "ok   the .plan converts with its tasks and fence",
+        "ok   .plan mission read back: the same tasks",
+        "ok   an item Windward cannot sail is refused INVALID_PARAM1",
     ] {
         assert!(out.contains(step), "{step}:\n{out}");
     }
@@ -48,6 +52,8 @@ fn mavproxy_scripted() {
         "ok   MAVProxy `mode MANUAL`: mode change seen",
         "ok   MAVProxy `rc 1 1800`: the rudder servo at 1800 us",
         "ok   MAVProxy `mode AUTO`: mode change seen",
+        "ok   MAVProxy `wp load`: the boat accepts the mission",
+        "ok   MAVProxy lists the marks A and B",
     ] {
         assert!(out.contains(step), "{step}:\n{out}");
     }
