@@ -14,49 +14,15 @@ from assets/mavlink/windward.xml by pymavlink's own mavgen:
 Usage: e2e.py AUTOPILOT_BINARY REPO_ROOT.  Prints one line per check, then 'N passed, 0 failed'.
 """
 import os
-import socket
-import subprocess
 import sys
 import tempfile
-import threading
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import wwlink  # noqa: E402
+from wwlink import check, free_port, generate_dialect, mavutil, set_mode, wait  # noqa: E402
+
 AUTOPILOT, ROOT = sys.argv[1], sys.argv[2]
-os.environ["MAVLINK20"] = "1"
-
-from pymavlink import mavutil  # noqa: E402
-from pymavlink.generator import mavgen  # noqa: E402
-
-PASSED = []
-
-
-def check(name, ok, detail=""):
-    if not ok:
-        print(f"FAIL {name}: {detail}", flush=True)
-        print(f"{len(PASSED)} passed, 1 failed", flush=True)
-        sys.exit(1)
-    PASSED.append(name)
-    print(f"ok   {name}", flush=True)
-
-
-def generate_dialect(out_dir):
-    xml = os.path.join(ROOT, "assets", "mavlink", "windward.xml")
-    opts = mavgen.Opts(out_dir + "/windward.py", wire_protocol="2.0", language="Python3",
-                       validate=False, strict_units=False)
-    mavgen.mavgen(opts, [xml])
-    sys.path.insert(0, out_dir)
-    import windward  # noqa: F401
-    mavutil.mavlink = windward
-    mavutil.current_dialect = "windward"
-    return windward
-
-
-def free_port():
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
 
 
 def read_tlog(path):
@@ -73,41 +39,13 @@ def read_tlog(path):
 
 
 def start(port, extra=()):
-    cmd = [AUTOPILOT, "sim", "--realtime", "--duration", "300",
-           "--scenario", "assets/scenarios/medium-flat.toml",
-           "--mission", "assets/missions/paper-trial.toml",
-           "--link", f"udpin:127.0.0.1:{port}", *extra]
-    return subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    return wwlink.start_boat(AUTOPILOT, ROOT, [f"udpin:127.0.0.1:{port}"], extra=extra)
 
 
 def connect(port):
     conn = mavutil.mavlink_connection(f"udpout:127.0.0.1:{port}", source_system=255,
                                       source_component=190)
-    stop = threading.Event()
-
-    def beat():
-        while not stop.is_set():
-            conn.mav.heartbeat_send(mavutil.mavlink.MAV_TYPE_GCS,
-                                    mavutil.mavlink.MAV_AUTOPILOT_INVALID, 0, 0, 0)
-            time.sleep(0.5)
-
-    threading.Thread(target=beat, daemon=True).start()
-    return conn, stop
-
-
-def wait(conn, mtype, cond=lambda m: True, timeout=10.0):
-    end = time.time() + timeout
-    while time.time() < end:
-        m = conn.recv_match(type=mtype, blocking=True, timeout=0.5)
-        if m is not None and m.get_srcSystem() == 1 and cond(m):
-            return m
-    return None
-
-
-def set_mode(conn, mode):
-    conn.mav.command_long_send(1, 1, mavutil.mavlink.MAV_CMD_DO_SET_MODE, 0,
-                               mavutil.mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, mode,
-                               0, 0, 0, 0, 0)
+    return conn, wwlink.heartbeats(conn)
 
 
 def unsigned_session(port):
@@ -200,7 +138,7 @@ def signed_session(port, key):
 
 def main():
     with tempfile.TemporaryDirectory() as tmp:
-        generate_dialect(tmp)
+        generate_dialect(ROOT, tmp)
         port = free_port()
         tlog = os.path.join(tmp, "flight.tlog")
         p = start(port, ["--tlog", tlog])
@@ -222,7 +160,7 @@ def main():
         finally:
             p.terminate()
             p.wait(timeout=10)
-    print(f"{len(PASSED)} passed, 0 failed", flush=True)
+    wwlink.summary()
 
 
 if __name__ == "__main__":

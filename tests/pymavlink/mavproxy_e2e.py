@@ -12,7 +12,6 @@ import json
 import os
 import re
 import shutil
-import socket
 import subprocess
 import sys
 import tempfile
@@ -110,14 +109,6 @@ def step(mp, name, command, pattern, timeout):
     return line
 
 
-def free_port():
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
-
-
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         wpl = os.path.join(tmp, "paper-trial.waypoints")
@@ -125,7 +116,7 @@ def main():
                               wpl], cwd=ROOT, capture_output=True, text=True)
         check("autopilot mission convert writes the waypoint file", out.returncode == 0,
               out.stderr)
-        port = free_port()
+        port = wwlink.free_port()
         boat = wwlink.start_boat(AUTOPILOT, ROOT, [f"udpin:127.0.0.1:{port}"])
         mp = None
         try:

@@ -4,6 +4,7 @@ the boat started as `autopilot sim --realtime`, a socat pseudo-terminal pair, a 
 heartbeats, and the mission protocol as a ground station speaks it."""
 import os
 import shutil
+import socket
 import subprocess
 import sys
 import threading
@@ -44,12 +45,23 @@ def generate_dialect(root, out_dir):
     return windward
 
 
-def start_boat(autopilot, root, links, duration=300, mission="assets/missions/paper-trial.toml"):
+def free_port():
+    """A UDP port free on loopback."""
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def start_boat(autopilot, root, links, extra=(), duration=300,
+               mission="assets/missions/paper-trial.toml"):
     """`autopilot sim --realtime` on the medium-flat scenario, serving `links`."""
     cmd = [autopilot, "sim", "--realtime", "--duration", str(duration),
            "--scenario", "assets/scenarios/medium-flat.toml", "--mission", mission]
     for link in links:
         cmd += ["--link", link]
+    cmd += list(extra)
     return subprocess.Popen(cmd, cwd=root, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
 
 

@@ -76,32 +76,32 @@ pub fn binary(package: &str, name: &str) -> PathBuf {
 /// one fails the test that needs it (`.ci/run` installs it); elsewhere the test says so and
 /// checks nothing.
 pub fn have(program: &str, arg: &str, install: &str) -> bool {
-    let ok = std::process::Command::new(program)
-        .arg(arg)
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !ok {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "CI must have {program} ({install})"
-        );
-        eprintln!("{program} not installed ({install}): not checked here");
-    }
-    ok
+    available(
+        std::process::Command::new(program).arg(arg),
+        program,
+        install,
+    )
 }
 
 /// Whether python3 imports `module` (see [`have`] for CI).
 pub fn have_python(module: &str, install: &str) -> bool {
-    let ok = std::process::Command::new("python3")
-        .args(["-c", &format!("import {module}")])
-        .output()
-        .is_ok_and(|o| o.status.success());
+    let import = format!("import {module}");
+    let what = format!("Python's {module}");
+    available(
+        std::process::Command::new("python3").args(["-c", &import]),
+        &what,
+        install,
+    )
+}
+
+fn available(probe: &mut std::process::Command, what: &str, install: &str) -> bool {
+    let ok = probe.output().is_ok_and(|o| o.status.success());
     if !ok {
         assert!(
             std::env::var_os("CI").is_none(),
-            "CI must have Python's {module} ({install})"
+            "CI must have {what} ({install})"
         );
-        eprintln!("python3 {module} not installed ({install}): not checked here");
+        eprintln!("{what} not installed ({install}): not checked here");
     }
     ok
 }
