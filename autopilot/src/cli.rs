@@ -1,4 +1,5 @@
-//! The command line: `autopilot sim`, `autopilot eval` and `autopilot params`.
+//! The command line: `autopilot sim`, `autopilot eval`, `autopilot params` and
+//! `autopilot mission convert`.
 
 use crate::config::BoatConfig;
 use crate::eval::{self, EvalOptions};
@@ -56,6 +57,10 @@ pub enum Command {
         /// after every recorded attempt).
         #[arg(long, value_name = "FILE")]
         statistics: Option<PathBuf>,
+        /// With --realtime: where a mission uploaded by a ground station persists (written
+        /// atomically); one found there at start is sailed instead of --mission.
+        #[arg(long, value_name = "FILE")]
+        mission_store: Option<PathBuf>,
         /// With --realtime: simulated seconds per wall second, within [0.01, 1000].
         #[arg(long, default_value = "1", value_parser = limits::speed)]
         speed: f64,
@@ -107,6 +112,13 @@ pub enum Command {
         #[arg(long)]
         metadata: Option<PathBuf>,
     },
+    /// Mission files: `convert IN OUT` between Windward's TOML, QGroundControl's `.plan` and
+    /// the `QGC WPL 110` waypoint file of MAVProxy and Mission Planner.
+    Mission {
+        /// What to do with missions.
+        #[command(subcommand)]
+        action: MissionCommand,
+    },
     /// Monte Carlo comparison of selection strategies over scenarios and seeds.
     Eval {
         /// Folder of scenario files.
@@ -133,6 +145,55 @@ pub enum Command {
     },
 }
 
+/// The `autopilot mission` subcommands.
+#[derive(Debug, Subcommand)]
+pub enum MissionCommand {
+    /// Convert a mission file: read IN, check it as the boat checks an upload, write OUT.
+    /// Formats by extension (.toml, .plan, .waypoints/.wpl/.txt) or by --from/--to.
+    Convert {
+        /// The mission to read.
+        input: PathBuf,
+        /// The file to write.
+        output: PathBuf,
+        /// IN's format: toml, plan or waypoints (default: by its extension).
+        #[arg(long, value_parser = mission_format)]
+        from: Option<link::mission::Format>,
+        /// OUT's format: toml, plan or waypoints (default: by its extension).
+        #[arg(long, value_parser = mission_format)]
+        to: Option<link::mission::Format>,
+    },
+}
+
+fn mission_format(name: &str) -> Result<link::mission::Format, String> {
+    link::mission::Format::from_name(name).ok_or_else(|| {
+        format!(
+            "`{name}` is not a mission format ({})",
+            link::mission::Format::NAMES
+        )
+    })
+}
+
+/// Runs `autopilot mission convert` and says what was converted.
+fn mission_convert(
+    input: &std::path::Path,
+    from: Option<link::mission::Format>,
+    output: &std::path::Path,
+    to: Option<link::mission::Format>,
+) -> Result<(), String> {
+    let m = link::mission::format::convert(input, from, output, to).map_err(|e| e.to_string())?;
+    let zone = m.safety_zone().map_or(String::new(), |z| {
+        format!(", a safety zone of {} corners", z.points.len())
+    });
+    println!(
+        "{} -> {}: {} tasks, {} marks{zone}",
+        input.display(),
+        output.display(),
+        m.tasks().len(),
+        m.waypoints().len()
+    );
+    Ok(())
+}
+
 /// Runs a parsed command line.
 pub fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
@@ -148,6 +209,7 @@ pub fn run(cli: Cli) -> Result<(), String> {
             signing_key,
             tlog,
             statistics,
+            mission_store,
             speed,
             json,
             strategy,
@@ -164,9 +226,16 @@ pub fn run(cli: Cli) -> Result<(), String> {
                     signing_key,
                     tlog,
                     statistics,
+                    mission_store,
                     speed,
                     strategy,
                 });
+            }
+            if mission_store.is_some() {
+                return Err(
+                    "--mission-store: needs --realtime (a batch run hears no ground station)"
+                        .into(),
+                );
             }
             let boat = BoatConfig::load(&config).map_err(|e| e.to_string())?;
             let strategy = boat.strategy_flag(&strategy)?;
@@ -215,6 +284,15 @@ pub fn run(cli: Cli) -> Result<(), String> {
                 Ok(())
             }
         },
+        Command::Mission {
+            action:
+                MissionCommand::Convert {
+                    input,
+                    output,
+                    from,
+                    to,
+                },
+        } => mission_convert(&input, from, &output, to),
         Command::Eval {
             scenarios,
             seeds,
