@@ -9,12 +9,17 @@ from assets/mavlink/windward.xml by pymavlink's own mavgen:
   4. back to Auto, a tack command, and the tack events it produces;
   5. with signing on: a station that does not sign hears nothing; an unsigned and a replayed
      command are refused, a signed one obeyed;
-  6. pymavlink reads the .tlog the boat wrote of everything it sent and received.
+  6. pymavlink reads the .tlog the boat wrote of everything it sent and received;
+  7. the mission protocol, with pymavlink's mission tools (mavwp): the boat's mission, fence
+     and rally lists downloaded, saved and loaded as a QGC WPL 110 file by mavwp, a mark moved,
+     uploaded as MAVProxy's `wp load` does, downloaded again and read back identical; a mission
+     the boat refuses is answered with its MAV_MISSION_RESULT and a STATUSTEXT naming the item.
 
 Usage: e2e.py AUTOPILOT_BINARY REPO_ROOT.  Prints one line per check, then 'N passed, 0 failed'.
 """
 import os
 import socket
+import struct
 import subprocess
 import sys
 import tempfile
@@ -25,6 +30,7 @@ AUTOPILOT, ROOT = sys.argv[1], sys.argv[2]
 os.environ["MAVLINK20"] = "1"
 
 from pymavlink import mavutil  # noqa: E402
+from pymavlink import mavwp  # noqa: E402
 from pymavlink.generator import mavgen  # noqa: E402
 
 PASSED = []
@@ -198,6 +204,115 @@ def signed_session(port, key):
     conn.close()
 
 
+GLOBAL_FRAMES = (0, 3, 5, 6, 10, 11)  # MAV_FRAME_GLOBAL*: x and y are degrees
+
+
+def download(conn, mission_type, timeout=15.0):
+    """The boat's items of `mission_type`, as a ground station downloads them (None on failure)."""
+    conn.mav.mission_request_list_send(1, 1, mission_type)
+    count = wait(conn, "MISSION_COUNT", lambda m: m.mission_type == mission_type, timeout=5)
+    if count is None:
+        return None
+    items, end = [], time.time() + timeout
+    while len(items) < count.count and time.time() < end:
+        conn.mav.mission_request_int_send(1, 1, len(items), mission_type)
+        m = wait(conn, "MISSION_ITEM_INT",
+                 lambda m: m.seq == len(items) and m.mission_type == mission_type, timeout=1.5)
+        if m is not None:
+            items.append(m)
+    conn.mav.mission_ack_send(1, 1, mavutil.mavlink.MAV_MISSION_ACCEPTED, mission_type)
+    return items if len(items) == count.count else None
+
+
+def to_int(w):
+    """A mavwp item (MISSION_ITEM, degrees) as a MISSION_ITEM_INT, as MAVProxy sends it."""
+    scale = 1e7 if w.frame in GLOBAL_FRAMES else 1
+    return mavutil.mavlink.MAVLink_mission_item_int_message(
+        1, 1, w.seq, w.frame, w.command, w.current, w.autocontinue, w.param1, w.param2,
+        w.param3, w.param4, int(round(w.x * scale)), int(round(w.y * scale)), w.z,
+        w.mission_type)
+
+
+def upload(conn, loader, timeout=20.0):
+    """Uploads mavwp's items as MAVProxy's `wp load` does: the boat's MISSION_ACK (or None)
+    and the texts it said meanwhile."""
+    conn.mav.mission_count_send(1, 1, loader.count(), mavutil.mavlink.MAV_MISSION_TYPE_MISSION)
+    said, end = "", time.time() + timeout
+    while time.time() < end:
+        m = conn.recv_match(type=["MISSION_REQUEST_INT", "MISSION_REQUEST", "MISSION_ACK",
+                                  "STATUSTEXT"], blocking=True, timeout=0.5)
+        if m is None or m.get_srcSystem() != 1:
+            continue
+        if m.get_type() == "STATUSTEXT":
+            said += m.text
+        elif m.get_type() == "MISSION_ACK":
+            return m, said
+        else:
+            conn.mav.send(to_int(loader.wp(m.seq)))
+    return None, said
+
+
+def same(a, b):
+    """Two items the same as the wire carries them, field by field (floats as float32, a NaN
+    param equal to a NaN)."""
+    def f32(v):
+        return struct.unpack("<f", struct.pack("<f", v))[0] if isinstance(v, float) else v
+
+    def eq(x, y):
+        x, y = f32(x), f32(y)
+        return x == y or (x != x and y != y)
+    fields = ("seq", "frame", "command", "current", "autocontinue", "param1", "param2",
+              "param3", "param4", "x", "y", "z", "mission_type")
+    return all(eq(getattr(a, f), getattr(b, f)) for f in fields)
+
+
+def mission_session(port, tmp):
+    conn, stop = connect(port)
+    check("boat heard for the mission protocol", wait(conn, "HEARTBEAT", timeout=15) is not None)
+    items = download(conn, mavutil.mavlink.MAV_MISSION_TYPE_MISSION)
+    check("wp list: the mission downloaded", items is not None and len(items) >= 3, items)
+    current = wait(conn, "MISSION_CURRENT", timeout=5)
+    check("MISSION_CURRENT counts the items downloaded",
+          current is not None and current.total == len(items), current)
+    for t, name in ((mavutil.mavlink.MAV_MISSION_TYPE_FENCE, "fence"),
+                    (mavutil.mavlink.MAV_MISSION_TYPE_RALLY, "rally")):
+        check(f"{name} list answered", download(conn, t) == [], t)
+
+    # Saved and loaded by mavwp as a QGC WPL 110 file, mark B moved about 10 m east.
+    loader = mavwp.MAVWPLoader(target_system=1, target_component=1)
+    for m in items:
+        scale = 1e-7 if m.frame in GLOBAL_FRAMES else 1
+        loader.add(mavutil.mavlink.MAVLink_mission_item_message(
+            1, 1, m.seq, m.frame, m.command, m.current, m.autocontinue, m.param1, m.param2,
+            m.param3, m.param4, m.x * scale, m.y * scale, m.z, m.mission_type))
+    path = os.path.join(tmp, "mission.waypoints")
+    loader.save(path)
+    loaded = mavwp.MAVWPLoader(target_system=1, target_component=1)
+    check("mavwp loads the saved mission", loaded.load(path) == len(items), loaded.count())
+    waypoints = [w for w in loaded.wpoints if w.command == mavutil.mavlink.MAV_CMD_NAV_WAYPOINT]
+    waypoints[2].y += 0.000142
+    ack, _ = upload(conn, loaded)
+    check("wp load: uploaded and accepted",
+          ack is not None and ack.type == mavutil.mavlink.MAV_MISSION_ACCEPTED, ack)
+    back = download(conn, mavutil.mavlink.MAV_MISSION_TYPE_MISSION)
+    sent = [to_int(w) for w in loaded.wpoints]
+    check("read back identical", back is not None and len(back) == len(sent)
+          and all(same(a, b) for a, b in zip(back, sent)),
+          [(str(a), str(b)) for a, b in zip(back or [], sent) if not same(a, b)][:2])
+
+    # An acceptance radius of 5 km on item 1: refused with INVALID_PARAM2, the item named.
+    loaded.wp(1).param2 = 5000.0
+    ack, said = upload(conn, loaded)
+    check("refused mission: its code", ack is not None
+          and ack.type == mavutil.mavlink.MAV_MISSION_INVALID_PARAM2, ack)
+    check("refused mission: the item named", "MISSION item 1" in said, said)
+    after = download(conn, mavutil.mavlink.MAV_MISSION_TYPE_MISSION)
+    check("refused mission: the accepted one still in force", after is not None
+          and all(same(a, b) for a, b in zip(after, sent)), after)
+    stop.set()
+    conn.close()
+
+
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         generate_dialect(tmp)
@@ -210,6 +325,13 @@ def main():
             p.terminate()
             p.wait(timeout=10)
         read_tlog(tlog)
+        port = free_port()
+        p = start(port)
+        try:
+            mission_session(port, tmp)
+        finally:
+            p.terminate()
+            p.wait(timeout=10)
         key = os.urandom(32)
         key_path = os.path.join(tmp, "signing.key")
         fd = os.open(key_path, os.O_WRONLY | os.O_CREAT, 0o600)
