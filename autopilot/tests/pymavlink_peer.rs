@@ -35,5 +35,5 @@ fn pymavlink_drives_the_simulated_boat() {
         out.status.success(),
         "pymavlink end-to-end failed:\n{stdout}\n{stderr}"
     );
-    assert!(stdout.contains("19 passed, 0 failed"), "{stdout}");
+    assert!(stdout.contains("30 passed, 0 failed"), "{stdout}");
 }

@@ -2,8 +2,7 @@
 //! [`MissionClient`] against the boat's [`LinkCore`] and a scripted owner. Answers go to the
 //! route that asked; the owner sees only whole uploads and decides them.
 
-use std::net::SocketAddr;
-use std::time::Duration;
+mod support;
 
 use link::core::{Downlink, LinkConfig, LinkCore, Now};
 use link::dialect::Message;
@@ -14,26 +13,12 @@ use link::frame::{Header, encode_v2};
 use link::mission::Item;
 use link::mission::items::{NAV_WAYPOINT, POSITION_FRAME};
 use link::mission::protocol::client::{ClientError, ClientEvent, MissionClient};
-use link::signing::EPOCH_2015_UNIX_S;
 use link::{Dest, FrameParser, Route, Uplink};
+use support::{at, udp};
 
 const MISSION: MavMissionType = MavMissionType::MAV_MISSION_TYPE_MISSION;
 const FENCE: MavMissionType = MavMissionType::MAV_MISSION_TYPE_FENCE;
 const RALLY: MavMissionType = MavMissionType::MAV_MISSION_TYPE_RALLY;
-
-fn at(ms: u64) -> Now {
-    Now {
-        mono: Duration::from_millis(ms),
-        unix: Duration::from_secs(EPOCH_2015_UNIX_S + 100_000) + Duration::from_millis(ms),
-    }
-}
-
-fn udp(port: u16) -> Route {
-    Route::Udp {
-        transport: 0,
-        addr: SocketAddr::from(([127, 0, 0, 1], port)),
-    }
-}
 
 fn header(sysid: u8) -> Header {
     Header {
@@ -104,6 +89,15 @@ impl Boat {
         boat
     }
 
+    /// The owner says `n` waypoints of `t` are in force.
+    fn in_force(&mut self, t: MavMissionType, n: u16) {
+        let d = Downlink::MissionInForce {
+            mission_type: t,
+            items: items(t, n),
+        };
+        self.core.downlink(at(self.now), d);
+    }
+
     /// Runs `ms` in 20 ms steps; the owner answers every decision with `verdict`.
     fn run(
         &mut self,
@@ -167,6 +161,15 @@ impl Boat {
     }
 }
 
+/// A MISSION_REQUEST_LIST of `t` to the boat.
+fn list(t: MavMissionType) -> MavMessage {
+    MavMessage::MISSION_REQUEST_LIST(MISSION_REQUEST_LIST_DATA {
+        target_system: 1,
+        target_component: 1,
+        mission_type: t,
+    })
+}
+
 fn accept(_: &[Item]) -> (MavMissionResult, Option<String>) {
     (MavMissionResult::MAV_MISSION_ACCEPTED, None)
 }
@@ -176,19 +179,9 @@ fn every_mission_type_is_listed_not_met_with_silence() {
     // The fault: MISSION_REQUEST_LIST, of any type, got no answer at all.
     let mut st = [Station::new(14550, 255)];
     let mut boat = Boat::new(&mut st);
-    boat.core.downlink(
-        at(0),
-        Downlink::MissionInForce {
-            mission_type: MISSION,
-            items: items(MISSION, 2),
-        },
-    );
+    boat.in_force(MISSION, 2);
     for t in [MISSION, FENCE, RALLY] {
-        let list = MavMessage::MISSION_REQUEST_LIST(MISSION_REQUEST_LIST_DATA {
-            target_system: 1,
-            target_component: 1,
-            mission_type: t,
-        });
+        let list = list(t);
         st[0].send(&mut boat.core, at(0), &list.into());
         boat.run(&mut st, 20, accept);
         let counts: Vec<_> = st[0]
@@ -237,13 +230,7 @@ fn an_upload_is_sailed_only_when_whole_and_accepted_then_downloads_identical() {
 fn a_refused_upload_gets_the_owners_code_and_text_at_the_asker_alone() {
     let mut st = [Station::new(14550, 255), Station::new(14551, 254)];
     let mut boat = Boat::new(&mut st);
-    boat.core.downlink(
-        at(0),
-        Downlink::MissionInForce {
-            mission_type: MISSION,
-            items: items(MISSION, 2),
-        },
-    );
+    boat.in_force(MISSION, 2);
     st[0]
         .client
         .upload(MISSION, items(MISSION, 3), at(0).mono)
@@ -398,13 +385,7 @@ fn item_reached_goes_to_everyone() {
 fn a_download_is_paid_from_the_askers_budget() {
     let mut st = [Station::new(14550, 255)];
     let mut boat = Boat::new(&mut st);
-    boat.core.downlink(
-        at(0),
-        Downlink::MissionInForce {
-            mission_type: MISSION,
-            items: items(MISSION, 3),
-        },
-    );
+    boat.in_force(MISSION, 3);
     let before = boat.core.stats().requests_limited;
     let list = Message::from(MavMessage::MISSION_REQUEST_LIST(
         MISSION_REQUEST_LIST_DATA {

@@ -1,36 +1,22 @@
 //! Where the sans-IO core sends what: telemetry to every peer, answers to who asked; who earns a
 //! peer's place (a valid frame, signed when signing is on); the answer budgets.
 
-use std::net::SocketAddr;
-use std::time::Duration;
+mod support;
 
 use link::core::{Downlink, LinkConfig, LinkCore, Now};
 use link::dialect::command::{CommandLong, MAV_CMD_WINDWARD_TACK_NOW};
 use link::dialect::generated::{MavMessage, PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA};
 use link::dialect::{CommandResult, Message};
 use link::frame::{Header, encode_v2};
-use link::signing::{EPOCH_2015_UNIX_S, MemoryTimestampStore, Signing, SigningConfig, SigningKey};
+use link::signing::{MemoryTimestampStore, Signing, SigningConfig, SigningKey};
 use link::{Dest, FrameParser, ParamDef, ParamTable, ParamType, Route, Severity, Uplink};
+use support::{at, udp};
 
 const GCS: Header = Header {
     seq: 0,
     sysid: 255,
     compid: 190,
 };
-
-fn at(ms: u64) -> Now {
-    Now {
-        mono: Duration::from_millis(ms),
-        unix: Duration::from_secs(EPOCH_2015_UNIX_S + 100_000) + Duration::from_millis(ms),
-    }
-}
-
-fn udp(port: u16) -> Route {
-    Route::Udp {
-        transport: 0,
-        addr: SocketAddr::from(([127, 0, 0, 1], port)),
-    }
-}
 
 fn core(signing: Option<Signing>) -> LinkCore {
     let mut t = ParamTable::new();

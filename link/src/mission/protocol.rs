@@ -47,16 +47,6 @@ pub fn type_index(t: MavMissionType) -> Option<usize> {
     MISSION_TYPES.iter().position(|m| *m == t)
 }
 
-/// A mission type's name as a person reads it ("mission", "fence", "rally", "all").
-pub fn type_name(t: MavMissionType) -> &'static str {
-    match t {
-        MavMissionType::MAV_MISSION_TYPE_MISSION => "mission",
-        MavMissionType::MAV_MISSION_TYPE_FENCE => "fence",
-        MavMissionType::MAV_MISSION_TYPE_RALLY => "rally",
-        MavMissionType::MAV_MISSION_TYPE_ALL => "all",
-    }
-}
-
 /// An old MISSION_ITEM (latitude and longitude in float degrees) as a MISSION_ITEM_INT
 /// (degrees x 10^7), as ArduPilot converts it. Coordinates are converted only for the global
 /// frames; elsewhere x and y are local metres or plain numbers, rounded.

@@ -20,10 +20,11 @@
 
 use std::time::Duration;
 
-use super::{ITEM_TIMEOUT, Item, RETRIES, ack, count, item_to, request, type_name};
+use super::{ITEM_TIMEOUT, Item, RETRIES, ack, count, item_to, request};
 use crate::dialect::generated::{
     MISSION_CLEAR_ALL_DATA, MISSION_REQUEST_LIST_DATA, MavMessage, MavMissionResult, MavMissionType,
 };
+use crate::mission::items::list_name;
 
 /// Why a transfer failed.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
@@ -142,26 +143,39 @@ impl MissionClient {
         });
     }
 
+    /// Starts a transfer whose first message `first` builds for the boat's ids.
+    fn begin(
+        &mut self,
+        now: Duration,
+        mission_type: MavMissionType,
+        op: Op,
+        first: impl FnOnce(u8, u8) -> MavMessage,
+    ) -> Result<(), ClientError> {
+        if self.busy() {
+            return Err(ClientError::Busy);
+        }
+        let msg = first(self.target_system, self.target_component);
+        self.start(now, mission_type, op, msg);
+        Ok(())
+    }
+
     /// Starts downloading `mission_type` (MISSION_REQUEST_LIST).
     pub fn download(
         &mut self,
         mission_type: MavMissionType,
         now: Duration,
     ) -> Result<(), ClientError> {
-        if self.busy() {
-            return Err(ClientError::Busy);
-        }
-        let list = MavMessage::MISSION_REQUEST_LIST(MISSION_REQUEST_LIST_DATA {
-            target_system: self.target_system,
-            target_component: self.target_component,
-            mission_type,
-        });
         let op = Op::Download {
             count: None,
             items: Vec::new(),
         };
-        self.start(now, mission_type, op, list);
-        Ok(())
+        self.begin(now, mission_type, op, |target_system, target_component| {
+            MavMessage::MISSION_REQUEST_LIST(MISSION_REQUEST_LIST_DATA {
+                target_system,
+                target_component,
+                mission_type,
+            })
+        })
     }
 
     /// Starts uploading `items` of `mission_type` (MISSION_COUNT); the items must be of that
@@ -172,9 +186,6 @@ impl MissionClient {
         items: Vec<Item>,
         now: Duration,
     ) -> Result<(), ClientError> {
-        if self.busy() {
-            return Err(ClientError::Busy);
-        }
         let ordered = items
             .iter()
             .enumerate()
@@ -183,9 +194,9 @@ impl MissionClient {
         if !ordered {
             return Err(ClientError::BadItems);
         }
-        let msg = count(self.target_system, self.target_component, mission_type, n);
-        self.start(now, mission_type, Op::Upload { items }, msg);
-        Ok(())
+        self.begin(now, mission_type, Op::Upload { items }, |ts, tc| {
+            count(ts, tc, mission_type, n)
+        })
     }
 
     /// Starts clearing `mission_type` (MISSION_CLEAR_ALL; MAV_MISSION_TYPE_ALL: every type).
@@ -194,16 +205,18 @@ impl MissionClient {
         mission_type: MavMissionType,
         now: Duration,
     ) -> Result<(), ClientError> {
-        if self.busy() {
-            return Err(ClientError::Busy);
-        }
-        let msg = MavMessage::MISSION_CLEAR_ALL(MISSION_CLEAR_ALL_DATA {
-            target_system: self.target_system,
-            target_component: self.target_component,
+        self.begin(
+            now,
             mission_type,
-        });
-        self.start(now, mission_type, Op::Clear, msg);
-        Ok(())
+            Op::Clear,
+            |target_system, target_component| {
+                MavMessage::MISSION_CLEAR_ALL(MISSION_CLEAR_ALL_DATA {
+                    target_system,
+                    target_component,
+                    mission_type,
+                })
+            },
+        )
     }
 
     fn send(&mut self, now: Duration, msg: MavMessage) {
@@ -350,17 +363,17 @@ pub fn describe(event: &ClientEvent) -> String {
             items,
         } => format!(
             "{} downloaded: {} items",
-            type_name(*mission_type),
+            list_name(*mission_type),
             items.len()
         ),
         ClientEvent::Uploaded { mission_type } => {
-            format!("{} upload accepted", type_name(*mission_type))
+            format!("{} upload accepted", list_name(*mission_type))
         }
-        ClientEvent::Cleared { mission_type } => format!("{} cleared", type_name(*mission_type)),
+        ClientEvent::Cleared { mission_type } => format!("{} cleared", list_name(*mission_type)),
         ClientEvent::Failed {
             mission_type,
             error,
-        } => format!("{} transfer failed: {error}", type_name(*mission_type)),
+        } => format!("{} transfer failed: {error}", list_name(*mission_type)),
     }
 }
 

@@ -275,6 +275,6 @@ fn a_busy_boat_denies_a_second_ground_station() {
         describe(&ClientEvent::Uploaded {
             mission_type: FENCE
         }),
-        "fence upload accepted"
+        "FENCE upload accepted"
     );
 }

@@ -54,6 +54,14 @@ fn acks(msgs: &[(Partner<u8>, MavMessage)]) -> Vec<(u8, MavMissionResult)> {
         .collect()
 }
 
+/// The one message sent, a MISSION_ACK: to which route, with what result.
+fn only_ack(server: &mut MissionServer<u8>) -> (u8, MavMissionResult) {
+    match acks(&sent(server)).as_slice() {
+        [one] => *one,
+        other => panic!("one MISSION_ACK expected: {other:?}"),
+    }
+}
+
 fn requests(msgs: &[(Partner<u8>, MavMessage)]) -> Vec<u16> {
     msgs.iter()
         .filter_map(|(_, m)| match m {
@@ -211,8 +219,8 @@ fn a_download_returns_the_items_in_force_to_the_asker() {
     // Beyond the count.
     server.handle(s(0.0), OTHER, &req(2));
     assert_eq!(
-        acks(&sent(&mut server)),
-        vec![(2, MavMissionResult::MAV_MISSION_INVALID_SEQUENCE)]
+        only_ack(&mut server),
+        (2, MavMissionResult::MAV_MISSION_INVALID_SEQUENCE)
     );
     // The old MISSION_REQUEST gets the old MISSION_ITEM, in float degrees.
     #[allow(deprecated)]
@@ -242,8 +250,8 @@ fn every_mission_type_is_answered_and_an_empty_one_has_count_zero() {
     }
     server.handle(s(0.0), GCS, &list_msg(MavMissionType::MAV_MISSION_TYPE_ALL));
     assert_eq!(
-        acks(&sent(&mut server)),
-        vec![(1, MavMissionResult::MAV_MISSION_UNSUPPORTED)]
+        only_ack(&mut server),
+        (1, MavMissionResult::MAV_MISSION_UNSUPPORTED)
     );
 }
 
@@ -296,8 +304,8 @@ fn an_item_out_of_order_is_invalid_sequence_and_the_upload_goes_on() {
     sent(&mut server);
     server.handle(s(0.1), GCS, &item_msg(MISSION, 2));
     assert_eq!(
-        acks(&sent(&mut server)),
-        vec![(1, MavMissionResult::MAV_MISSION_INVALID_SEQUENCE)]
+        only_ack(&mut server),
+        (1, MavMissionResult::MAV_MISSION_INVALID_SEQUENCE)
     );
     assert!(server.uploading(MISSION));
     server.handle(s(0.2), GCS, &item_msg(MISSION, 0));
@@ -345,8 +353,8 @@ fn too_many_items_is_no_space() {
     let mut server = MissionServer::<u8>::new();
     server.handle(s(0.0), GCS, &count_msg(MISSION, MAX_ITEMS_PER_TYPE + 1));
     assert_eq!(
-        acks(&sent(&mut server)),
-        vec![(1, MavMissionResult::MAV_MISSION_NO_SPACE)]
+        only_ack(&mut server),
+        (1, MavMissionResult::MAV_MISSION_NO_SPACE)
     );
     assert!(!server.uploading(MISSION));
 }
@@ -356,16 +364,16 @@ fn an_item_with_no_upload_is_an_error_but_the_last_one_again_gets_its_ack_again(
     let mut server = MissionServer::new();
     server.handle(s(0.0), GCS, &item_msg(MISSION, 0));
     assert_eq!(
-        acks(&sent(&mut server)),
-        vec![(1, MavMissionResult::MAV_MISSION_ERROR)]
+        only_ack(&mut server),
+        (1, MavMissionResult::MAV_MISSION_ERROR)
     );
     let d = decision(&upload(&mut server, MISSION, 2));
     server.answer(d, MavMissionResult::MAV_MISSION_ACCEPTED);
     sent(&mut server);
     server.handle(s(1.0), GCS, &item_msg(MISSION, 1));
     assert_eq!(
-        acks(&sent(&mut server)),
-        vec![(1, MavMissionResult::MAV_MISSION_ACCEPTED)]
+        only_ack(&mut server),
+        (1, MavMissionResult::MAV_MISSION_ACCEPTED)
     );
 }
 
@@ -408,8 +416,8 @@ fn a_count_of_zero_and_a_clear_are_the_owners_to_decide() {
     sent(&mut server);
     server.handle(s(0.0), OTHER, &clear(MISSION));
     assert_eq!(
-        acks(&sent(&mut server)),
-        vec![(2, MavMissionResult::MAV_MISSION_DENIED)]
+        only_ack(&mut server),
+        (2, MavMissionResult::MAV_MISSION_DENIED)
     );
 }
 
@@ -419,8 +427,8 @@ fn an_owner_that_never_decides_is_taken_for_an_error() {
     let d = decision(&upload(&mut server, MISSION, 1));
     server.poll(s(0.1) + DECISION_TIMEOUT);
     assert_eq!(
-        acks(&sent(&mut server)),
-        vec![(1, MavMissionResult::MAV_MISSION_ERROR)]
+        only_ack(&mut server),
+        (1, MavMissionResult::MAV_MISSION_ERROR)
     );
     assert!(!server.uploading(MISSION));
     assert_eq!(
