@@ -16,7 +16,8 @@
 //! come within [`ITEM_TIMEOUT`], up to [`RETRIES`] times; then the transfer fails
 //! ([`ClientError::TimedOut`]). A MISSION_ACK other than ACCEPTED ends it
 //! ([`ClientError::Refused`]), except INVALID_SEQUENCE during an upload (the boat requests the
-//! item it expects again). A download ends with our MISSION_ACK ACCEPTED to the boat.
+//! item it expects again). A download ends with our MISSION_ACK ACCEPTED to the boat; an
+//! upload given up, with our MISSION_ACK OPERATION_CANCELLED.
 
 use std::time::Duration;
 
@@ -347,6 +348,16 @@ impl MissionClient {
                 Op::Upload { .. } => "MISSION_REQUEST_INT or MISSION_ACK",
                 Op::Clear => "MISSION_ACK",
             };
+            if matches!(t.op, Op::Upload { .. }) {
+                // Tell the boat, so that it frees the upload now rather than at its timeout.
+                let (ts, tc, mt) = (self.target_system, self.target_component, t.mission_type);
+                self.out.push(ack(
+                    ts,
+                    tc,
+                    mt,
+                    MavMissionResult::MAV_MISSION_OPERATION_CANCELLED,
+                ));
+            }
             return self.fail(ClientError::TimedOut(waiting));
         }
         t.retries += 1;

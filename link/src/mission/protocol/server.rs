@@ -21,7 +21,8 @@
 //!   acceptance the uploaded items are in force (downloads return them as uploaded). An owner
 //!   silent for [`DECISION_TIMEOUT`] is taken for a refusal (MISSION_ACK ERROR);
 //! - the last item of a finished upload sent again (its acknowledgement was lost) is answered
-//!   by the same acknowledgement again.
+//!   by the same acknowledgement again; a MISSION_ACK from the partner uploading gives its
+//!   upload up (nothing of it is kept).
 
 use std::time::Duration;
 
@@ -230,8 +231,7 @@ impl<R: Copy + PartialEq> MissionServer<R> {
             MavMessage::MISSION_ITEM_INT(m) => self.item(now, from, Item::from(m)),
             MavMessage::MISSION_ITEM(m) => self.item(now, from, item_from_float(m)),
             MavMessage::MISSION_CLEAR_ALL(m) => self.clear(now, from, m.mission_type),
-            // The end of a download: nothing is held for it.
-            MavMessage::MISSION_ACK(_) => {}
+            MavMessage::MISSION_ACK(m) => self.partner_ack(from, m.mission_type),
             _ => return false,
         }
         true
@@ -361,6 +361,18 @@ impl<R: Copy + PartialEq> MissionServer<R> {
         }
         let (n, items) = (u.count, std::mem::take(&mut u.items));
         self.complete(now, i, from, t, n, items);
+    }
+
+    /// A MISSION_ACK from a partner: the end of its download (nothing is held for one), or,
+    /// from the partner uploading, its upload given up: nothing of it is kept.
+    fn partner_ack(&mut self, from: Partner<R>, t: MavMissionType) {
+        if let Some(i) = type_index(t)
+            && let Some(u) = &self.types[i].upload
+            && u.partner.same(&from)
+            && u.phase == Phase::Receiving
+        {
+            self.types[i].upload = None;
+        }
     }
 
     fn clear(&mut self, now: Duration, from: Partner<R>, t: MavMissionType) {

@@ -185,6 +185,26 @@ fn a_client_gone_silent_mid_upload_is_cancelled_by_the_boat_and_nothing_applied(
 }
 
 #[test]
+fn an_upload_given_up_by_the_client_frees_the_boat_at_once() {
+    let mut w = Wire::new();
+    w.client.upload(MISSION, items(MISSION, 4), w.now).unwrap();
+    // Nothing the boat says reaches the client: it retries, gives up and says so.
+    let ev = w.run(1.5 * (RETRIES + 1) as f64 + 0.2, |_| false, |_| true);
+    assert_eq!(
+        ev,
+        vec![ClientEvent::Failed {
+            mission_type: MISSION,
+            error: ClientError::TimedOut("MISSION_REQUEST_INT or MISSION_ACK"),
+        }]
+    );
+    assert!(
+        !w.server.uploading(MISSION),
+        "freed by the client's MISSION_ACK"
+    );
+    assert!(w.server.in_force(MISSION).is_empty());
+}
+
+#[test]
 fn a_refused_upload_is_reported_with_the_boats_result() {
     let mut w = Wire::new();
     w.verdict = MavMissionResult::MAV_MISSION_INVALID_PARAM2;
