@@ -18,51 +18,16 @@ from assets/mavlink/windward.xml by pymavlink's own mavgen:
 Usage: e2e.py AUTOPILOT_BINARY REPO_ROOT.  Prints one line per check, then 'N passed, 0 failed'.
 """
 import os
-import socket
-import struct
-import subprocess
 import sys
 import tempfile
-import threading
 import time
 
-AUTOPILOT, ROOT = sys.argv[1], sys.argv[2]
-os.environ["MAVLINK20"] = "1"
-
-from pymavlink import mavutil  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import wwlink  # noqa: E402
 from pymavlink import mavwp  # noqa: E402
-from pymavlink.generator import mavgen  # noqa: E402
+from wwlink import check, free_port, generate_dialect, mavutil, set_mode, wait  # noqa: E402
 
-PASSED = []
-
-
-def check(name, ok, detail=""):
-    if not ok:
-        print(f"FAIL {name}: {detail}", flush=True)
-        print(f"{len(PASSED)} passed, 1 failed", flush=True)
-        sys.exit(1)
-    PASSED.append(name)
-    print(f"ok   {name}", flush=True)
-
-
-def generate_dialect(out_dir):
-    xml = os.path.join(ROOT, "assets", "mavlink", "windward.xml")
-    opts = mavgen.Opts(out_dir + "/windward.py", wire_protocol="2.0", language="Python3",
-                       validate=False, strict_units=False)
-    mavgen.mavgen(opts, [xml])
-    sys.path.insert(0, out_dir)
-    import windward  # noqa: F401
-    mavutil.mavlink = windward
-    mavutil.current_dialect = "windward"
-    return windward
-
-
-def free_port():
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
+AUTOPILOT, ROOT = sys.argv[1], sys.argv[2]
 
 
 def read_tlog(path):
@@ -79,41 +44,13 @@ def read_tlog(path):
 
 
 def start(port, extra=()):
-    cmd = [AUTOPILOT, "sim", "--realtime", "--duration", "300",
-           "--scenario", "assets/scenarios/medium-flat.toml",
-           "--mission", "assets/missions/paper-trial.toml",
-           "--link", f"udpin:127.0.0.1:{port}", *extra]
-    return subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    return wwlink.start_boat(AUTOPILOT, ROOT, [f"udpin:127.0.0.1:{port}"], extra=extra)
 
 
 def connect(port):
     conn = mavutil.mavlink_connection(f"udpout:127.0.0.1:{port}", source_system=255,
                                       source_component=190)
-    stop = threading.Event()
-
-    def beat():
-        while not stop.is_set():
-            conn.mav.heartbeat_send(mavutil.mavlink.MAV_TYPE_GCS,
-                                    mavutil.mavlink.MAV_AUTOPILOT_INVALID, 0, 0, 0)
-            time.sleep(0.5)
-
-    threading.Thread(target=beat, daemon=True).start()
-    return conn, stop
-
-
-def wait(conn, mtype, cond=lambda m: True, timeout=10.0):
-    end = time.time() + timeout
-    while time.time() < end:
-        m = conn.recv_match(type=mtype, blocking=True, timeout=0.5)
-        if m is not None and m.get_srcSystem() == 1 and cond(m):
-            return m
-    return None
-
-
-def set_mode(conn, mode):
-    conn.mav.command_long_send(1, 1, mavutil.mavlink.MAV_CMD_DO_SET_MODE, 0,
-                               mavutil.mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, mode,
-                               0, 0, 0, 0, 0)
+    return conn, wwlink.heartbeats(conn)
 
 
 def unsigned_session(port):
@@ -205,78 +142,27 @@ def signed_session(port, key):
 
 
 GLOBAL_FRAMES = (0, 3, 5, 6, 10, 11)  # MAV_FRAME_GLOBAL*: x and y are degrees
+MISSION = 0
 
 
-def download(conn, mission_type, timeout=15.0):
-    """The boat's items of `mission_type`, as a ground station downloads them (None on failure)."""
-    conn.mav.mission_request_list_send(1, 1, mission_type)
-    count = wait(conn, "MISSION_COUNT", lambda m: m.mission_type == mission_type, timeout=5)
-    if count is None:
-        return None
-    items, end = [], time.time() + timeout
-    while len(items) < count.count and time.time() < end:
-        conn.mav.mission_request_int_send(1, 1, len(items), mission_type)
-        m = wait(conn, "MISSION_ITEM_INT",
-                 lambda m: m.seq == len(items) and m.mission_type == mission_type, timeout=1.5)
-        if m is not None:
-            items.append(m)
-    conn.mav.mission_ack_send(1, 1, mavutil.mavlink.MAV_MISSION_ACCEPTED, mission_type)
-    return items if len(items) == count.count else None
-
-
-def to_int(w):
-    """A mavwp item (MISSION_ITEM, degrees) as a MISSION_ITEM_INT, as MAVProxy sends it."""
-    scale = 1e7 if w.frame in GLOBAL_FRAMES else 1
-    return mavutil.mavlink.MAVLink_mission_item_int_message(
-        1, 1, w.seq, w.frame, w.command, w.current, w.autocontinue, w.param1, w.param2,
-        w.param3, w.param4, int(round(w.x * scale)), int(round(w.y * scale)), w.z,
-        w.mission_type)
-
-
-def upload(conn, loader, timeout=20.0):
-    """Uploads mavwp's items as MAVProxy's `wp load` does: the boat's MISSION_ACK (or None)
-    and the texts it said meanwhile."""
-    conn.mav.mission_count_send(1, 1, loader.count(), mavutil.mavlink.MAV_MISSION_TYPE_MISSION)
-    said, end = "", time.time() + timeout
-    while time.time() < end:
-        m = conn.recv_match(type=["MISSION_REQUEST_INT", "MISSION_REQUEST", "MISSION_ACK",
-                                  "STATUSTEXT"], blocking=True, timeout=0.5)
-        if m is None or m.get_srcSystem() != 1:
-            continue
-        if m.get_type() == "STATUSTEXT":
-            said += m.text
-        elif m.get_type() == "MISSION_ACK":
-            return m, said
-        else:
-            conn.mav.send(to_int(loader.wp(m.seq)))
-    return None, said
-
-
-def same(a, b):
-    """Two items the same as the wire carries them, field by field (floats as float32, a NaN
-    param equal to a NaN)."""
-    def f32(v):
-        return struct.unpack("<f", struct.pack("<f", v))[0] if isinstance(v, float) else v
-
-    def eq(x, y):
-        x, y = f32(x), f32(y)
-        return x == y or (x != x and y != y)
-    fields = ("seq", "frame", "command", "current", "autocontinue", "param1", "param2",
-              "param3", "param4", "x", "y", "z", "mission_type")
-    return all(eq(getattr(a, f), getattr(b, f)) for f in fields)
+def from_mavwp(w):
+    """A mavwp item (MISSION_ITEM, degrees) as the MISSION_ITEM_INT MAVProxy sends for it."""
+    return wwlink.item(w.seq, w.frame, w.command,
+                       [w.param1, w.param2, w.param3, w.param4, w.x, w.y, w.z],
+                       w.mission_type, w.autocontinue)
 
 
 def mission_session(port, tmp):
     conn, stop = connect(port)
     check("boat heard for the mission protocol", wait(conn, "HEARTBEAT", timeout=15) is not None)
-    items = download(conn, mavutil.mavlink.MAV_MISSION_TYPE_MISSION)
+    items = wwlink.download(conn, MISSION)
     check("wp list: the mission downloaded", items is not None and len(items) >= 3, items)
     current = wait(conn, "MISSION_CURRENT", timeout=5)
     check("MISSION_CURRENT counts the items downloaded",
           current is not None and current.total == len(items), current)
     for t, name in ((mavutil.mavlink.MAV_MISSION_TYPE_FENCE, "fence"),
                     (mavutil.mavlink.MAV_MISSION_TYPE_RALLY, "rally")):
-        check(f"{name} list answered", download(conn, t) == [], t)
+        check(f"{name} list answered", wwlink.download(conn, t) == [], t)
 
     # Saved and loaded by mavwp as a QGC WPL 110 file, mark B moved about 10 m east.
     loader = mavwp.MAVWPLoader(target_system=1, target_component=1)
@@ -291,31 +177,29 @@ def mission_session(port, tmp):
     check("mavwp loads the saved mission", loaded.load(path) == len(items), loaded.count())
     waypoints = [w for w in loaded.wpoints if w.command == mavutil.mavlink.MAV_CMD_NAV_WAYPOINT]
     waypoints[2].y += 0.000142
-    ack, _ = upload(conn, loaded)
+    sent = [from_mavwp(w) for w in loaded.wpoints]
+    ack = wwlink.upload(conn, sent, MISSION)
     check("wp load: uploaded and accepted",
           ack is not None and ack.type == mavutil.mavlink.MAV_MISSION_ACCEPTED, ack)
-    back = download(conn, mavutil.mavlink.MAV_MISSION_TYPE_MISSION)
-    sent = [to_int(w) for w in loaded.wpoints]
-    check("read back identical", back is not None and len(back) == len(sent)
-          and all(same(a, b) for a, b in zip(back, sent)),
-          [(str(a), str(b)) for a, b in zip(back or [], sent) if not same(a, b)][:2])
+    back = wwlink.download(conn, MISSION)
+    check("read back identical", wwlink.same_items(sent, back), back)
 
     # An acceptance radius of 5 km on item 1: refused with INVALID_PARAM2, the item named.
     loaded.wp(1).param2 = 5000.0
-    ack, said = upload(conn, loaded)
+    said = []
+    ack = wwlink.upload(conn, [from_mavwp(w) for w in loaded.wpoints], MISSION, said=said)
     check("refused mission: its code", ack is not None
           and ack.type == mavutil.mavlink.MAV_MISSION_INVALID_PARAM2, ack)
-    check("refused mission: the item named", "MISSION item 1" in said, said)
-    after = download(conn, mavutil.mavlink.MAV_MISSION_TYPE_MISSION)
-    check("refused mission: the accepted one still in force", after is not None
-          and all(same(a, b) for a, b in zip(after, sent)), after)
+    check("refused mission: the item named", "MISSION item 1" in "".join(said), said)
+    check("refused mission: the accepted one still in force",
+          wwlink.same_items(sent, wwlink.download(conn, MISSION)))
     stop.set()
     conn.close()
 
 
 def main():
     with tempfile.TemporaryDirectory() as tmp:
-        generate_dialect(tmp)
+        generate_dialect(ROOT, tmp)
         port = free_port()
         tlog = os.path.join(tmp, "flight.tlog")
         p = start(port, ["--tlog", tlog])
@@ -344,7 +228,7 @@ def main():
         finally:
             p.terminate()
             p.wait(timeout=10)
-    print(f"{len(PASSED)} passed, 0 failed", flush=True)
+    wwlink.summary()
 
 
 if __name__ == "__main__":
