@@ -56,6 +56,14 @@ pub fn at(ms: u64) -> Now {
     }
 }
 
+/// A sender on the first transport's listening socket, at loopback `port`.
+pub fn udp(port: u16) -> crate::Route {
+    crate::Route::Udp {
+        transport: 0,
+        addr: std::net::SocketAddr::from(([127, 0, 0, 1], port)),
+    }
+}
+
 /// A table of REAL32 parameters, `(name, value)` in order, each within `[min, max]`.
 pub fn param_table<N: Into<String>>(
     params: impl IntoIterator<Item = (N, f32)>,

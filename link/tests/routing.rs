@@ -1,24 +1,15 @@
 //! Where the sans-IO core sends what: telemetry to every peer, answers to who asked; who earns a
 //! peer's place (a valid frame, signed when signing is on); the answer budgets.
 
-use std::net::SocketAddr;
-
 use link::core::{Downlink, LinkConfig, LinkCore, Now};
 use link::dialect::command::{CommandLong, MAV_CMD_WINDWARD_TACK_NOW};
 use link::dialect::{CommandResult, Message};
 use link::frame::encode_message;
 use link::signing::{Signing, SigningKey};
 use link::testkit::{
-    GCS, at, frame, numbered_params, param_request_list, param_request_read, signing,
+    GCS, at, frame, numbered_params, param_request_list, param_request_read, signing, udp,
 };
 use link::{Dest, FrameParser, Route, Severity, Uplink};
-
-fn udp(port: u16) -> Route {
-    Route::Udp {
-        transport: 0,
-        addr: SocketAddr::from(([127, 0, 0, 1], port)),
-    }
-}
 
 fn core(signing: Option<Signing>) -> LinkCore {
     LinkCore::new(

@@ -9,7 +9,11 @@ from assets/mavlink/windward.xml by pymavlink's own mavgen:
   4. back to Auto, a tack command, and the tack events it produces;
   5. with signing on: a station that does not sign hears nothing; an unsigned and a replayed
      command are refused, a signed one obeyed;
-  6. pymavlink reads the .tlog the boat wrote of everything it sent and received.
+  6. pymavlink reads the .tlog the boat wrote of everything it sent and received;
+  7. the mission protocol, with pymavlink's mission tools (mavwp): the boat's mission, fence
+     and rally lists downloaded, saved and loaded as a QGC WPL 110 file by mavwp, a mark moved,
+     uploaded as MAVProxy's `wp load` does, downloaded again and read back identical; a mission
+     the boat refuses is answered with its MAV_MISSION_RESULT and a STATUSTEXT naming the item.
 
 Usage: e2e.py AUTOPILOT_BINARY REPO_ROOT.  Prints one line per check, then 'N passed, 0 failed'.
 """
@@ -20,6 +24,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import wwlink  # noqa: E402
+from pymavlink import mavwp  # noqa: E402
 from wwlink import check, free_port, generate_dialect, mavutil, set_mode, wait  # noqa: E402
 
 AUTOPILOT, ROOT = sys.argv[1], sys.argv[2]
@@ -136,6 +141,62 @@ def signed_session(port, key):
     conn.close()
 
 
+GLOBAL_FRAMES = (0, 3, 5, 6, 10, 11)  # MAV_FRAME_GLOBAL*: x and y are degrees
+MISSION = 0
+
+
+def from_mavwp(w):
+    """A mavwp item (MISSION_ITEM, degrees) as the MISSION_ITEM_INT MAVProxy sends for it."""
+    return wwlink.item(w.seq, w.frame, w.command,
+                       [w.param1, w.param2, w.param3, w.param4, w.x, w.y, w.z],
+                       w.mission_type, w.autocontinue)
+
+
+def mission_session(port, tmp):
+    conn, stop = connect(port)
+    check("boat heard for the mission protocol", wait(conn, "HEARTBEAT", timeout=15) is not None)
+    items = wwlink.download(conn, MISSION)
+    check("wp list: the mission downloaded", items is not None and len(items) >= 3, items)
+    current = wait(conn, "MISSION_CURRENT", timeout=5)
+    check("MISSION_CURRENT counts the items downloaded",
+          current is not None and current.total == len(items), current)
+    for t, name in ((mavutil.mavlink.MAV_MISSION_TYPE_FENCE, "fence"),
+                    (mavutil.mavlink.MAV_MISSION_TYPE_RALLY, "rally")):
+        check(f"{name} list answered", wwlink.download(conn, t) == [], t)
+
+    # Saved and loaded by mavwp as a QGC WPL 110 file, mark B moved about 10 m east.
+    loader = mavwp.MAVWPLoader(target_system=1, target_component=1)
+    for m in items:
+        scale = 1e-7 if m.frame in GLOBAL_FRAMES else 1
+        loader.add(mavutil.mavlink.MAVLink_mission_item_message(
+            1, 1, m.seq, m.frame, m.command, m.current, m.autocontinue, m.param1, m.param2,
+            m.param3, m.param4, m.x * scale, m.y * scale, m.z, m.mission_type))
+    path = os.path.join(tmp, "mission.waypoints")
+    loader.save(path)
+    loaded = mavwp.MAVWPLoader(target_system=1, target_component=1)
+    check("mavwp loads the saved mission", loaded.load(path) == len(items), loaded.count())
+    waypoints = [w for w in loaded.wpoints if w.command == mavutil.mavlink.MAV_CMD_NAV_WAYPOINT]
+    waypoints[2].y += 0.000142
+    sent = [from_mavwp(w) for w in loaded.wpoints]
+    ack = wwlink.upload(conn, sent, MISSION)
+    check("wp load: uploaded and accepted",
+          ack is not None and ack.type == mavutil.mavlink.MAV_MISSION_ACCEPTED, ack)
+    back = wwlink.download(conn, MISSION)
+    check("read back identical", wwlink.same_items(sent, back), back)
+
+    # An acceptance radius of 5 km on item 1: refused with INVALID_PARAM2, the item named.
+    loaded.wp(1).param2 = 5000.0
+    said = []
+    ack = wwlink.upload(conn, [from_mavwp(w) for w in loaded.wpoints], MISSION, said=said)
+    check("refused mission: its code", ack is not None
+          and ack.type == mavutil.mavlink.MAV_MISSION_INVALID_PARAM2, ack)
+    check("refused mission: the item named", "MISSION item 1" in "".join(said), said)
+    check("refused mission: the accepted one still in force",
+          wwlink.same_items(sent, wwlink.download(conn, MISSION)))
+    stop.set()
+    conn.close()
+
+
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         generate_dialect(ROOT, tmp)
@@ -148,6 +209,13 @@ def main():
             p.terminate()
             p.wait(timeout=10)
         read_tlog(tlog)
+        port = free_port()
+        p = start(port)
+        try:
+            mission_session(port, tmp)
+        finally:
+            p.terminate()
+            p.wait(timeout=10)
         key = os.urandom(32)
         key_path = os.path.join(tmp, "signing.key")
         fd = os.open(key_path, os.O_WRONLY | os.O_CREAT, 0o600)

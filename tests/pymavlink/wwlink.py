@@ -5,6 +5,7 @@ heartbeats, and the mission protocol as a ground station speaks it."""
 import os
 import shutil
 import socket
+import struct
 import subprocess
 import sys
 import threading
@@ -162,14 +163,19 @@ def protocol_present(conn, timeout=4.0):
     return wait(conn, "MISSION_COUNT", timeout=timeout) is not None
 
 
-def upload(conn, items, mission_type, timeout=20.0):
-    """Uploads MISSION_ITEM_INT messages (as built by `item`); returns the MISSION_ACK."""
+def upload(conn, items, mission_type, timeout=20.0, said=None):
+    """Uploads MISSION_ITEM_INT messages (as built by `item`); returns the MISSION_ACK. The
+    STATUSTEXTs the boat sends meanwhile are appended to `said` when it is a list."""
     conn.mav.mission_count_send(1, 1, len(items), mission_type)
     end = time.time() + timeout
     while time.time() < end:
-        m = conn.recv_match(type=["MISSION_REQUEST_INT", "MISSION_REQUEST", "MISSION_ACK"],
-                            blocking=True, timeout=0.5)
+        m = conn.recv_match(type=["MISSION_REQUEST_INT", "MISSION_REQUEST", "MISSION_ACK",
+                                  "STATUSTEXT"], blocking=True, timeout=0.5)
         if m is None or m.get_srcSystem() != 1:
+            continue
+        if m.get_type() == "STATUSTEXT":
+            if said is not None:
+                said.append(m.text)
             continue
         if m.get_type() == "MISSION_ACK":
             return m
@@ -206,10 +212,12 @@ def item(seq, frame, command, params, mission_type, autocontinue=1):
 
 
 def same_items(sent, got):
-    """Whether two item lists are the same (NaN equal to NaN)."""
+    """Whether two item lists are identical as the wire carries them: every field but the
+    addressing, floats as float32 (a NaN equal to a NaN)."""
     def key(m):
         def f(v):
-            return "nan" if v != v else round(v, 5)
-        return (m.seq, m.frame, m.command, f(m.param1), f(m.param2), f(m.param3), f(m.param4),
-                m.x, m.y, m.mission_type)
+            v = struct.unpack("<f", struct.pack("<f", v))[0]
+            return "nan" if v != v else v
+        return (m.seq, m.frame, m.command, m.current, m.autocontinue, f(m.param1), f(m.param2),
+                f(m.param3), f(m.param4), m.x, m.y, f(m.z), m.mission_type)
     return got is not None and [key(m) for m in sent] == [key(m) for m in got]
