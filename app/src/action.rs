@@ -3,6 +3,8 @@
 
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
+use crate::view_state::ViewAction;
+
 /// What the operator asked for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Action {
@@ -58,6 +60,8 @@ pub enum Action {
     Submit,
     /// Switch the side pane between the map and the charts (compact layout).
     ToggleView,
+    /// Change how the screen is looked at (zoom, pan, focus, scroll, filter): nothing is sent.
+    View(ViewAction),
 }
 
 /// Which keys mean what, by what is on screen.
@@ -75,6 +79,10 @@ pub enum InputMode {
     Params,
     /// Typing a parameter value.
     ParamEdit,
+    /// The map has the keys (Tab): arrows and hjkl pan.
+    Map,
+    /// The messages have the keys (Tab): arrows and jk scroll.
+    Log,
 }
 
 /// The action of a key press in a mode, None for keys that mean nothing there.
@@ -87,7 +95,28 @@ pub fn key_to_action(mode: InputMode, key: KeyEvent) -> Option<Action> {
     }
     use Action as A;
     use KeyCode as K;
+    use ViewAction as V;
     match mode {
+        InputMode::Map => {
+            let pan = |east, north| Some(A::View(V::Pan { east, north }));
+            match key.code {
+                K::Left | K::Char('h') => pan(-1, 0),
+                K::Right | K::Char('l') => pan(1, 0),
+                K::Up | K::Char('k') => pan(0, 1),
+                K::Down | K::Char('j') => pan(0, -1),
+                K::Char('0') => Some(A::View(V::FitMap)),
+                K::Esc => Some(A::View(V::Unfocus)),
+                _ => key_to_action(InputMode::Normal, key),
+            }
+        }
+        InputMode::Log => match key.code {
+            K::Up | K::Char('k') => Some(A::View(V::Scroll(1))),
+            K::Down | K::Char('j') => Some(A::View(V::Scroll(-1))),
+            K::Home => Some(A::View(V::Oldest)),
+            K::End => Some(A::View(V::Newest)),
+            K::Esc => Some(A::View(V::Unfocus)),
+            _ => key_to_action(InputMode::Normal, key),
+        },
         InputMode::Normal => Some(match key.code {
             K::Char('q') => A::Quit,
             K::Char('?') => A::ToggleHelp,
@@ -108,6 +137,13 @@ pub fn key_to_action(mode: InputMode, key: KeyEvent) -> Option<Action> {
             K::Char('R') => A::AskResetSelector,
             K::Char('p') => A::OpenParams,
             K::Char('v') => A::ToggleView,
+            K::Tab => A::View(V::CycleFocus),
+            K::Char('+') | K::Char('=') => A::View(V::ZoomIn),
+            K::Char('-') => A::View(V::ZoomOut),
+            K::Char('f') => A::View(V::ToggleFollow),
+            K::PageUp => A::View(V::Page(1)),
+            K::PageDown => A::View(V::Page(-1)),
+            K::Char('s') => A::View(V::CycleFilter),
             _ => return None,
         }),
         InputMode::Goto => match key.code {
@@ -158,6 +194,16 @@ pub const KEY_HELP: &[(&str, &str)] = &[
     ("p", "parameter editor (j k select, Enter edit, r reload)"),
     ("R", "reset the selector's statistics (asks first)"),
     ("v", "map / charts (compact layout)"),
+    ("Tab", "keys to the map, then the messages, then back (Esc)"),
+    ("+ -  f", "map zoom in / out, follow the boat on / off"),
+    (
+        "h j k l  0",
+        "map focused: pan, 0 fits the mission (not while steering)",
+    ),
+    (
+        "PgUp PgDn  s",
+        "messages: older / newer page, severity filter",
+    ),
     ("?", "this list"),
     ("Esc", "close a dialog"),
     ("q  Ctrl-C", "quit"),
@@ -227,6 +273,39 @@ mod tests {
         assert_eq!(
             key_to_action(InputMode::Params, k(KeyCode::Enter)),
             Some(Action::ParamEdit)
+        );
+    }
+
+    #[test]
+    fn focused_panes_take_the_arrows_and_leave_the_rest() {
+        let pan = key_to_action(InputMode::Map, k(KeyCode::Char('h')));
+        assert_eq!(
+            pan,
+            Some(Action::View(ViewAction::Pan { east: -1, north: 0 }))
+        );
+        assert_eq!(
+            key_to_action(InputMode::Map, k(KeyCode::Up)),
+            Some(Action::View(ViewAction::Pan { east: 0, north: 1 }))
+        );
+        assert_eq!(
+            key_to_action(InputMode::Map, k(KeyCode::Char('m'))),
+            Some(Action::ToggleTakeover)
+        );
+        assert_eq!(
+            key_to_action(InputMode::Log, k(KeyCode::Up)),
+            Some(Action::View(ViewAction::Scroll(1)))
+        );
+        assert_eq!(
+            key_to_action(InputMode::Log, k(KeyCode::Esc)),
+            Some(Action::View(ViewAction::Unfocus))
+        );
+        assert_eq!(
+            key_to_action(InputMode::Normal, k(KeyCode::Char('+'))),
+            Some(Action::View(ViewAction::ZoomIn))
+        );
+        assert_eq!(
+            key_to_action(InputMode::Normal, k(KeyCode::PageUp)),
+            Some(Action::View(ViewAction::Page(1)))
         );
     }
 

@@ -27,9 +27,11 @@ pub mod session;
 #[cfg(feature = "sim")]
 pub mod sim;
 pub mod state;
+pub mod statustext;
 pub mod theme;
 pub mod timefmt;
 pub mod ui;
+pub mod view_state;
 
 pub use action::{Action, InputMode, key_to_action};
 pub use outgoing::Outgoing;

@@ -329,6 +329,10 @@ pub struct App {
     pub quit: bool,
     /// Set in a replay (`windward replay`): the state comes from a log, nothing is sent.
     pub replay: Option<ReplayInfo>,
+    /// How the screen is looked at (zoom, pan, focus, scroll): [`crate::view_state`].
+    pub view: crate::view_state::ViewState,
+    /// STATUSTEXT chunks waiting for the rest of their message: [`crate::statustext`].
+    pub statustext: crate::statustext::Joiner,
     last_heartbeat_sent: Option<Duration>,
     last_rc_sent: Option<Duration>,
     last_chart: Option<Duration>,
@@ -424,6 +428,8 @@ impl App {
             dirty: true,
             quit: false,
             replay: None,
+            view: crate::view_state::ViewState::default(),
+            statustext: crate::statustext::Joiner::default(),
             last_heartbeat_sent: None,
             last_rc_sent: None,
             last_chart: None,
@@ -488,7 +494,7 @@ impl App {
     /// The input mode for the key map.
     pub fn input_mode(&self) -> InputMode {
         match self.overlay {
-            Overlay::None => InputMode::Normal,
+            Overlay::None => self.view.input_mode(self.console_steers()),
             Overlay::Help => InputMode::Help,
             Overlay::Goto => InputMode::Goto,
             Overlay::ConfirmReset => InputMode::Confirm,
@@ -539,6 +545,7 @@ impl App {
     pub fn apply(&mut self, now: Duration, msg: &Message) {
         self.now = self.now.max(now);
         self.dirty = true;
+        self.flush_statustext();
         match msg {
             Message::Common(c) => self.apply_common(c),
             Message::Wind(w) => self.boat.wind = Some((w.direction, w.speed)),
@@ -604,6 +611,13 @@ impl App {
             Message::CommandLong(_) | Message::CommandInt(_) => {}
         }
         self.sample_charts();
+    }
+
+    /// Logs a split STATUSTEXT whose last chunk is overdue ([`crate::statustext::JOIN_TIMEOUT`]).
+    fn flush_statustext(&mut self) {
+        if let Some((level, text)) = self.statustext.flush_stale(self.now) {
+            self.log(level, text);
+        }
     }
 
     fn mode_refused(&mut self) {
@@ -738,8 +752,17 @@ impl App {
                 self.boat.mission = Some((m.seq, m.total));
             }
             MavMessage::STATUSTEXT(t) => {
-                let text = t.text.to_str().unwrap_or("?").to_owned();
-                self.log(severity_level(t.severity), text);
+                let text = t.text.to_str().unwrap_or("?");
+                let chunk = crate::statustext::Chunk {
+                    id: t.id,
+                    seq: t.chunk_seq,
+                    level: severity_level(t.severity),
+                    text,
+                    full: text.len() >= t.text.len(),
+                };
+                for (level, text) in self.statustext.push(self.now, chunk) {
+                    self.log(level, text);
+                }
             }
             MavMessage::PARAM_VALUE(p) => {
                 let name = p.param_id.to_str().unwrap_or_default().to_owned();
@@ -825,6 +848,7 @@ impl App {
     pub fn tick(&mut self, now: Duration) -> Vec<Outgoing> {
         self.now = self.now.max(now);
         let mut out = Vec::new();
+        self.flush_statustext();
         if self
             .last_heartbeat_sent
             .is_none_or(|t| self.now.saturating_sub(t) >= HEARTBEAT_PERIOD)
@@ -1040,6 +1064,7 @@ impl App {
                 }
             }
             Action::ToggleView => self.show_charts = !self.show_charts,
+            Action::View(v) => self.view.apply(v, &self.log),
         }
         out
     }
