@@ -28,6 +28,7 @@ pub mod session;
 pub mod sim;
 pub mod state;
 pub mod statustext;
+pub mod tackstats;
 pub mod theme;
 pub mod timefmt;
 pub mod ui;

@@ -6,6 +6,10 @@ use crate::state::{Level, ModeDisplay};
 
 /// Pane borders.
 pub const BORDER: Style = Style::new().fg(Color::DarkGray);
+/// The border of the pane that has the keys (Tab).
+pub const FOCUS: Style = Style::new()
+    .fg(Color::LightYellow)
+    .add_modifier(Modifier::BOLD);
 /// Pane titles.
 pub const TITLE: Style = Style::new().fg(Color::Cyan).add_modifier(Modifier::BOLD);
 /// Table headers.
@@ -40,10 +44,26 @@ pub const DIALOG: Style = Style::new().fg(Color::White).bg(Color::Black);
 pub const MAP_TRACK: Color = Color::DarkGray;
 /// Map: marks and acceptance circles.
 pub const MAP_MARK: Color = Color::Yellow;
-/// Map: the boat.
-pub const MAP_BOAT: Color = Color::White;
-/// Map: the wind arrow.
-pub const MAP_WIND: Color = Color::Cyan;
+/// Map: the boat's heading line.
+pub const MAP_BOAT: Color = Color::LightRed;
+/// Map: the boat's marker, an arrow along its heading.
+pub const MAP_BOAT_MARK: Style = Style::new()
+    .fg(Color::LightRed)
+    .add_modifier(Modifier::BOLD);
+/// Map: the mark the boat sails to.
+pub const MAP_TARGET: Color = Color::LightYellow;
+/// Map: a mark's label (its task numbers and name).
+pub const MAP_MARK_LABEL: Style = Style::new().fg(Color::Yellow);
+/// Map: the target mark's label.
+pub const MAP_TARGET_LABEL: Style = Style::new()
+    .fg(Color::LightYellow)
+    .add_modifier(Modifier::BOLD);
+/// Map: the wind's arrow and label.
+pub const MAP_WIND_LABEL: Style = Style::new().fg(Color::Cyan).add_modifier(Modifier::BOLD);
+/// Map: the north arrow.
+pub const MAP_NORTH: Style = Style::new().fg(Color::White).add_modifier(Modifier::BOLD);
+/// Map: the scale bar.
+pub const MAP_SCALE: Style = Style::new().fg(Color::Gray);
 /// Map: laylines.
 pub const MAP_LAYLINE: Color = Color::Magenta;
 /// Map: the safety zone.
@@ -86,3 +106,30 @@ pub fn level(l: Level) -> Style {
         Level::Info => TEXT,
     }
 }
+
+/// One colour per procedure in the statistics pane and the report's pictures: the terminal's
+/// colour and the same as SVG hex, in the order the procedures first appear.
+pub const SERIES: [(Color, &str); 6] = [
+    (Color::Cyan, "#1f9bd1"),
+    (Color::LightMagenta, "#c2399a"),
+    (Color::LightYellow, "#d4a017"),
+    (Color::LightGreen, "#2e9e44"),
+    (Color::LightBlue, "#5561d9"),
+    (Color::LightRed, "#d9534f"),
+];
+
+/// The colour of the `i`th series.
+pub fn series(i: usize) -> (Color, &'static str) {
+    SERIES[i % SERIES.len()]
+}
+
+/// Report pictures: a successful tack.
+pub const SVG_SUCCESS: &str = "#2e9e44";
+/// Report pictures: a failed tack.
+pub const SVG_FAILURE: &str = "#d9534f";
+/// Report pictures: the track between tacks.
+pub const SVG_TRACK: &str = "#9a9a9a";
+/// Report pictures: axes and text.
+pub const SVG_INK: &str = "#333333";
+/// Report pictures: grid lines.
+pub const SVG_GRID: &str = "#e4e4e4";

@@ -1,5 +1,9 @@
-//! Each pane, and the whole console at 80x24 and 160x45, rendered with TestBackend from fixed
-//! telemetry.
+//! Each pane, and the whole console, at 80x24, 120x32, 120x40 and 200x55 (and the bench's
+//! 160x45), rendered with TestBackend from a scripted telemetry sequence: a minute of the boat's
+//! encoder, tack events, and long STATUSTEXTs split into chunks as the boat splits them. Each
+//! pane is drawn alone in the rectangle the layout gives it at that size. Also the layout's
+//! faults: names cut short, charts without a plot row, panes that leave wide screens empty,
+//! and a panic at a small size.
 
 mod common;
 
@@ -11,7 +15,12 @@ use ratatui::widgets::Widget;
 use app::action::Action;
 use app::state::App;
 use app::ui::{self, Console};
+use app::view_state::ViewAction;
 use link::RoverMode;
+use link::telemetry::{Severity, status_text};
+
+/// The sizes the issue tried, in tmux.
+const SIZES: [(u16, u16); 4] = [(80, 24), (120, 32), (120, 40), (200, 55)];
 
 fn render<W: Widget>(w: W, width: u16, height: u16) -> TestBackend {
     let mut t = Terminal::new(TestBackend::new(width, height)).expect("terminal");
@@ -20,8 +29,218 @@ fn render<W: Widget>(w: W, width: u16, height: u16) -> TestBackend {
     t.backend().clone()
 }
 
+/// The boat's long messages, each longer than one 50-byte STATUSTEXT.
+const LONG: [(Severity, &str); 3] = [
+    (
+        Severity::Warning,
+        "statistics: /var/lib/windward/selector.json could not be saved (No space left on \
+         device); the last good state is kept",
+    ),
+    (
+        Severity::Info,
+        "mission: paper-trial loaded, 2 tasks, safety zone of 4 corners",
+    ),
+    (
+        Severity::Error,
+        "gps: no fix for 5 s; steering by the compass until a fix of 4 satellites returns",
+    ),
+];
+
+/// [`common::fed_app`] and then the boat's long messages, chunked by the boat's own encoder
+/// and received as frames.
 fn app() -> App {
-    common::fed_app(RoverMode::Auto)
+    let mut a = common::fed_app(RoverMode::Auto);
+    let mut parser = link::FrameParser::new();
+    let mut seq = 200u8;
+    for (i, (sev, text)) in LONG.iter().enumerate() {
+        for m in status_text(*sev, text, 40 + i as u16) {
+            let bytes = common::frame(seq, &m);
+            seq = seq.wrapping_add(1);
+            for f in parser.parse_all(&bytes) {
+                a.receive(a.now, &f.expect("valid frame"));
+            }
+        }
+    }
+    a
+}
+
+/// The rows of a rendered buffer as strings.
+fn rows(t: &TestBackend) -> Vec<String> {
+    let b = t.buffer();
+    (0..b.area.height)
+        .map(|y| {
+            (0..b.area.width)
+                .map(|x| b[(x, y)].symbol().to_owned())
+                .collect()
+        })
+        .collect()
+}
+
+/// One pane of the plan drawn alone in its rectangle's size.
+fn pane(a: &App, name: &str, plan: &ui::layout::Plan, w: u16, h: u16) -> TestBackend {
+    let compact = plan.compact;
+    match name {
+        "status" => render(ui::status::StatusBar(a), w, h),
+        "procedures" => render(ui::procedures::ProcedureList { app: a, compact }, w, h),
+        "history" => render(ui::history::TackHistory { app: a, compact }, w, h),
+        "stats" => render(ui::stats::TackStats(a), w, h),
+        "map" => render(ui::map::MapPane(a), w, h),
+        "charts" => render(ui::charts::Charts(a), w, h),
+        "log" => render(ui::log::LogPane(a), w, h),
+        "footer" => render(ui::footer::Footer(a), w, h),
+        other => panic!("unknown pane {other}"),
+    }
+}
+
+#[test]
+fn every_pane_and_the_console_at_four_sizes() {
+    let a = app();
+    for (w, h) in SIZES {
+        let whole = render(Console(&a), w, h);
+        insta::assert_snapshot!(format!("console_{w}x{h}"), whole);
+        let plan = Console(&a).plan(Rect::new(0, 0, w, h));
+        for (name, r) in plan.panes() {
+            let t = pane(&a, name, &plan, r.width, r.height);
+            insta::assert_snapshot!(format!("{name}_{w}x{h}"), t);
+        }
+    }
+}
+
+#[test]
+fn the_bench_size() {
+    insta::assert_snapshot!(render(Console(&app()), 160, 45));
+}
+
+#[test]
+fn procedure_names_are_never_cut() {
+    // The fault: names cut to `Basic`, `SheetO`.
+    let a = app();
+    for (w, h) in SIZES {
+        let text = rows(&render(Console(&a), w, h)).join("\n");
+        for p in a.procedures.iter().flatten() {
+            let short = ui::names::short(&p.name);
+            assert!(
+                text.contains(&format!(" {short} ")),
+                "{w}x{h}: {short} not shown whole:\n{text}"
+            );
+        }
+        for cut in [" SheetO ", " IncAng ", " TackIncrease "] {
+            assert!(!text.contains(cut), "{w}x{h}: {cut:?}\n{text}");
+        }
+        let basic = text.match_indices(" Basic").map(|(i, _)| &text[i..]);
+        for at in basic {
+            assert!(
+                at.starts_with(" Basic tack") || at.starts_with(" BasicTack"),
+                "{w}x{h}: cut to Basic\n{text}"
+            );
+        }
+    }
+}
+
+#[test]
+fn charts_keep_a_plot_row_between_their_labels() {
+    // The fault: at 120x32 the charts had no plot row and their axis labels overprinted.
+    let a = app();
+    for (w, h) in SIZES {
+        let r = rows(&render(Console(&a), w, h));
+        let top = r.iter().position(|l| l.contains("360│"));
+        let bottom = r.iter().position(|l| l.contains("0  │"));
+        let (Some(top), Some(bottom)) = (top, bottom) else {
+            // The compact layout shows the map (v shows the charts).
+            assert!(
+                w < ui::WIDE.0 || h < ui::WIDE.1,
+                "{w}x{h}: no heading chart"
+            );
+            continue;
+        };
+        assert!(
+            bottom >= top + 2,
+            "{w}x{h}: labels on rows {top} and {bottom}"
+        );
+        for title in ["Heading", "Speed", "Apparent wind (deg)"] {
+            assert!(r.iter().any(|l| l.contains(title)), "{w}x{h}: no {title}");
+        }
+    }
+}
+
+#[test]
+fn wide_screens_are_shared() {
+    // The fault: at 200x55 the left panes took 55 % of the width and stayed mostly empty.
+    let r = rows(&render(Console(&app()), 200, 55));
+    let left_edge = r[3]
+        .chars()
+        .position(|c| c == '┐')
+        .expect("a pane on row 3");
+    assert!(left_edge < 60, "the left panes end at column {left_edge}");
+    let text = r.join("\n");
+    assert!(text.contains("Tack times"), "the statistics pane:\n{text}");
+}
+
+#[test]
+fn nothing_breaks_at_any_size() {
+    let mut a = app();
+    for focus in 0..3 {
+        for w in (1..=130).step_by(7) {
+            for h in (1..=60).step_by(6) {
+                render(Console(&a), w, h);
+            }
+        }
+        a.update(a.now, Action::View(ViewAction::CycleFocus));
+        a.update(a.now, Action::View(ViewAction::ZoomIn));
+        let _ = focus;
+    }
+}
+
+#[test]
+fn long_messages_are_joined_and_wrapped_at_words() {
+    // The fault: the boat's 50-byte chunks were logged as lines of their own, cut mid-word.
+    let a = app();
+    let texts: Vec<&str> = a.log.iter().map(|l| l.text.as_str()).collect();
+    for (_, t) in LONG {
+        assert!(texts.contains(&t), "{t:?} not joined: {texts:?}");
+    }
+    let r = rows(&render(ui::log::LogPane(&a), 60, 12));
+    let shown = r.join("\n");
+    assert!(shown.contains("(No space left on"), "{shown}");
+    for l in &r {
+        let body = l.trim_matches('│').trim_end();
+        assert!(!body.ends_with("selector.js"), "cut mid-word: {l}");
+    }
+}
+
+#[test]
+fn the_message_pane_scrolls_back_and_filters() {
+    let mut a = app();
+    let newest = rows(&render(ui::log::LogPane(&a), 60, 6)).join("\n");
+    assert!(newest.contains("gps: no fix"), "{newest}");
+    a.update(a.now, Action::View(ViewAction::Page(1)));
+    let back = rows(&render(ui::log::LogPane(&a), 60, 6)).join("\n");
+    assert!(
+        !back.contains("gps: no fix") && back.contains("newer"),
+        "{back}"
+    );
+    a.update(a.now, Action::View(ViewAction::Newest));
+    a.update(a.now, Action::View(ViewAction::CycleFilter));
+    a.update(a.now, Action::View(ViewAction::CycleFilter));
+    let errors = rows(&render(ui::log::LogPane(&a), 60, 6)).join("\n");
+    assert!(
+        errors.contains("gps: no fix") && !errors.contains("statistics:"),
+        "{errors}"
+    );
+    insta::assert_snapshot!(render(ui::log::LogPane(&a), 60, 6));
+}
+
+#[test]
+fn the_map_zooms_pans_and_follows() {
+    let mut a = app();
+    let fitted = render(ui::map::MapPane(&a), 50, 20);
+    a.update(a.now, Action::View(ViewAction::ZoomIn));
+    a.update(a.now, Action::View(ViewAction::ZoomIn));
+    let zoomed = render(ui::map::MapPane(&a), 50, 20);
+    assert_ne!(rows(&fitted), rows(&zoomed));
+    assert!(rows(&zoomed)[0].contains("x4"), "{:?}", rows(&zoomed)[0]);
+    a.update(a.now, Action::View(ViewAction::ToggleFollow));
+    insta::assert_snapshot!(render(ui::map::MapPane(&a), 50, 20));
 }
 
 #[test]
@@ -42,82 +261,11 @@ fn status_bar_no_link() {
 }
 
 #[test]
-fn procedure_list() {
-    let a = app();
-    insta::assert_snapshot!(render(
-        ui::procedures::ProcedureList {
-            app: &a,
-            compact: false
-        },
-        72,
-        8
-    ));
-}
-
-#[test]
-fn procedure_list_compact() {
-    let a = app();
-    insta::assert_snapshot!(render(
-        ui::procedures::ProcedureList {
-            app: &a,
-            compact: true
-        },
-        44,
-        7
-    ));
-}
-
-#[test]
-fn tack_history() {
-    let a = app();
-    insta::assert_snapshot!(render(
-        ui::history::TackHistory {
-            app: &a,
-            compact: false
-        },
-        64,
-        8
-    ));
-}
-
-#[test]
-fn map() {
-    insta::assert_snapshot!(render(ui::map::MapPane(&app()), 40, 16));
-}
-
-#[test]
-fn charts() {
-    insta::assert_snapshot!(render(ui::charts::Charts(&app()), 60, 18));
-}
-
-#[test]
-fn log() {
-    insta::assert_snapshot!(render(ui::log::LogPane(&app()), 70, 8));
-}
-
-#[test]
 fn footer_when_steering() {
     let mut a = common::fed_app(RoverMode::Manual);
     a.update(a.now, Action::ToggleTakeover);
     a.update(a.now, Action::Rudder(1));
     insta::assert_snapshot!(render(ui::footer::Footer(&a), 80, 1));
-}
-
-#[test]
-fn console_compact_80x24() {
-    insta::assert_snapshot!(render(Console(&app()), 80, 24));
-}
-
-#[test]
-fn console_compact_charts_80x24() {
-    let mut a = app();
-    a.update(a.now, Action::ToggleView);
-    insta::assert_snapshot!(render(Console(&a), 80, 24));
-}
-
-#[test]
-fn console_wide_160x45() {
-    insta::assert_snapshot!(render(Console(&app()), 160, 45));
 }
 
 #[test]
@@ -191,4 +339,19 @@ pub fn feed_params(a: &mut App) {
         &pv("TACK_EXPLORE", 0.3, 1, MavParamType::MAV_PARAM_TYPE_REAL32),
     );
     a.update(now, Action::Close);
+}
+
+#[test]
+fn console_compact_charts_80x24() {
+    let mut a = app();
+    a.update(a.now, Action::ToggleView);
+    insta::assert_snapshot!(render(Console(&a), 80, 24));
+}
+
+#[test]
+fn console_log_focused_80x24() {
+    let mut a = app();
+    a.update(a.now, Action::View(ViewAction::CycleFocus));
+    a.update(a.now, Action::View(ViewAction::CycleFocus));
+    insta::assert_snapshot!(render(Console(&a), 80, 24));
 }

@@ -29,6 +29,17 @@ pub fn clock(s: f64) -> String {
     }
 }
 
+impl TackHistory<'_> {
+    /// The procedure column's width: the short names' when compact, the longest name's else.
+    fn name_width(&self) -> usize {
+        if self.compact {
+            super::names::SHORT_WIDTH
+        } else {
+            23
+        }
+    }
+}
+
 impl Widget for TackHistory<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let block = super::pane("Tack history");
@@ -51,8 +62,8 @@ impl Widget for TackHistory<'_> {
             let wind = r
                 .wind
                 .map_or("--".into(), |(d, s)| crate::ui::wind_label(d, s));
-            let name = if self.compact {
-                r.procedure.chars().take(12).collect()
+            let name = if self.compact || r.procedure.len() > self.name_width() {
+                super::names::short(&r.procedure)
             } else {
                 r.procedure.clone()
             };
@@ -65,7 +76,7 @@ impl Widget for TackHistory<'_> {
             ])
             .style(style)
         });
-        let name_w = if self.compact { 12 } else { 23 };
+        let name_w = self.name_width() as u16;
         let widths = [
             Constraint::Length(5),
             Constraint::Length(name_w),

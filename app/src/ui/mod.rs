@@ -1,27 +1,28 @@
-//! The screen: one module per pane, each a [`Widget`], and [`Console`], which lays them out.
-//!
-//! At 80x24 (and anything under 120x32) the compact layout shows the status bar, the procedure
-//! list, the tack history, the map or the charts (`v`), the log and a key line; with more room the
-//! map and the charts are both shown and the panes grow.
+//! The screen: one module per pane, each a [`Widget`], and [`Console`], which lays them out
+//! by [`layout::plan`] (compact under 120x32, three columns from there, the tack statistics
+//! from 180x45). The pane that has the keys (Tab) has a highlighted border.
 
 pub mod charts;
 pub mod dialogs;
 pub mod footer;
 pub mod history;
+pub mod layout;
 pub mod log;
 pub mod map;
+pub mod names;
 pub mod procedures;
+pub mod stats;
 pub mod status;
 
 use ratatui::buffer::Buffer;
-use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::layout::Rect;
 use ratatui::widgets::{Block, Borders, Widget};
 
 use crate::state::{App, Overlay};
 use crate::theme;
+use crate::view_state::Focus;
 
-/// Width and height from which the wide layout is used.
-pub const WIDE: (u16, u16) = (120, 32);
+pub use layout::WIDE;
 
 /// A true wind as `DDD@S.S` (direction from, speed m/s), `DDD@-` when the boat cannot measure
 /// its speed (a vane and no anemometer).
@@ -36,9 +37,14 @@ pub fn wind_label(direction: f32, speed: f32) -> String {
 
 /// A bordered pane block with a title.
 pub fn pane(title: &str) -> Block<'_> {
+    pane_with(title, false)
+}
+
+/// A bordered pane block with a title, its border highlighted when it has the keys.
+pub fn pane_with(title: &str, focused: bool) -> Block<'_> {
     Block::default()
         .borders(Borders::ALL)
-        .border_style(theme::BORDER)
+        .border_style(if focused { theme::FOCUS } else { theme::BORDER })
         .title(ratatui::text::Span::styled(
             format!(" {title} "),
             theme::TITLE,
@@ -49,53 +55,40 @@ pub fn pane(title: &str) -> Block<'_> {
 #[derive(Debug, Clone, Copy)]
 pub struct Console<'a>(pub &'a App);
 
+impl Console<'_> {
+    /// Where the panes go at `area`.
+    pub fn plan(&self, area: Rect) -> layout::Plan {
+        let app = self.0;
+        layout::plan(
+            area,
+            layout::Wishes {
+                show_charts: app.show_charts,
+                log_focused: app.view.focus == Focus::Log,
+                procedures: u16::try_from(app.procedures.len()).unwrap_or(u16::MAX),
+            },
+        )
+    }
+}
+
 impl Widget for Console<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let app = self.0;
-        let wide = area.width >= WIDE.0 && area.height >= WIDE.1;
-        let log_h = if wide { 9 } else { 5 };
-        let [status_a, body, log_a, footer_a] = Layout::vertical([
-            Constraint::Length(3),
-            Constraint::Min(6),
-            Constraint::Length(log_h),
-            Constraint::Length(1),
-        ])
-        .areas(area);
-        status::StatusBar(app).render(status_a, buf);
-        let left_w = if wide {
-            body.width * 11 / 20
-        } else {
-            body.width.min(44).max(body.width / 2)
-        };
-        let [left, right] =
-            Layout::horizontal([Constraint::Length(left_w), Constraint::Min(10)]).areas(body);
-        let procs_h =
-            (app.procedures.len().max(4) as u16 + 3).min(left.height.saturating_sub(4).max(3));
-        let [procs_a, hist_a] =
-            Layout::vertical([Constraint::Length(procs_h), Constraint::Min(3)]).areas(left);
-        procedures::ProcedureList {
-            app,
-            compact: !wide,
+        let p = self.plan(area);
+        let compact = p.compact;
+        status::StatusBar(app).render(p.status, buf);
+        procedures::ProcedureList { app, compact }.render(p.procedures, buf);
+        history::TackHistory { app, compact }.render(p.history, buf);
+        if !p.stats.is_empty() {
+            stats::TackStats(app).render(p.stats, buf);
         }
-        .render(procs_a, buf);
-        history::TackHistory {
-            app,
-            compact: !wide,
+        if !p.map.is_empty() {
+            map::MapPane(app).render(p.map, buf);
         }
-        .render(hist_a, buf);
-        if wide {
-            let [map_a, charts_a] =
-                Layout::vertical([Constraint::Percentage(60), Constraint::Percentage(40)])
-                    .areas(right);
-            map::MapPane(app).render(map_a, buf);
-            charts::Charts(app).render(charts_a, buf);
-        } else if app.show_charts {
-            charts::Charts(app).render(right, buf);
-        } else {
-            map::MapPane(app).render(right, buf);
+        if !p.charts.is_empty() {
+            charts::Charts(app).render(p.charts, buf);
         }
-        log::LogPane(app).render(log_a, buf);
-        footer::Footer(app).render(footer_a, buf);
+        log::LogPane(app).render(p.log, buf);
+        footer::Footer(app).render(p.footer, buf);
         match app.overlay {
             Overlay::Help => dialogs::Help.render(area, buf),
             Overlay::ConfirmReset => dialogs::ConfirmReset.render(area, buf),

@@ -1,5 +1,6 @@
 //! The procedure list in the selector's current order: weight, mean, the last times as a
-//! sparkline, attempts / successes / failures; the running one marked.
+//! sparkline, attempts / successes / failures (compact: the last four times, successes out of
+//! attempts); the running one marked. Names are the short ones of [`super::names`].
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Rect};
@@ -38,16 +39,6 @@ pub fn sparkline(times: &[f32]) -> String {
         .collect()
 }
 
-fn short(name: &str) -> String {
-    match name {
-        "BasicTack" => "Basic".into(),
-        "TackSheetOut" => "SheetOut".into(),
-        "TackIncreaseAngleToWind" => "IncAngle".into(),
-        "BasicJibe" => "Jibe".into(),
-        n => n.chars().take(10).collect(),
-    }
-}
-
 fn num(v: f32) -> String {
     if v.is_finite() {
         format!("{v:.1}")
@@ -69,17 +60,22 @@ impl Widget for ProcedureList<'_> {
             .render(inner, buf);
             return;
         }
-        let header = Row::new([
-            "",
-            "procedure",
-            "weight",
-            "mean",
-            "last times",
-            "att",
-            "ok",
-            "fail",
-        ])
+        let header = if self.compact {
+            Row::new(["", "procedure", "weight", "mean", "last", "ok/n"])
+        } else {
+            Row::new([
+                "",
+                "procedure",
+                "weight",
+                "mean",
+                "last times",
+                "att",
+                "ok",
+                "fail",
+            ])
+        }
         .style(theme::HEADER);
+        let last_n = if self.compact { 4 } else { 10 };
         let rows = self
             .app
             .procedures
@@ -88,29 +84,31 @@ impl Widget for ProcedureList<'_> {
             .map(|(i, p)| match p {
                 None => Row::new(vec![Cell::from(format!("{}", i + 1)), Cell::from("?")]),
                 Some(p) => {
-                    let name = if self.compact {
-                        short(&p.name)
-                    } else {
-                        p.name.clone()
-                    };
+                    let name = super::names::short(&p.name);
+                    let last = &p.last_times[p.last_times.len().saturating_sub(last_n)..];
                     let mark = if p.running { "▶" } else { " " };
-                    let row = Row::new(vec![
+                    let mut cells = vec![
                         Cell::from(format!("{mark}{}", i + 1)),
                         Cell::from(name),
                         Cell::from(num(p.weight)),
                         Cell::from(num(p.mean)),
                         Cell::from(Span::styled(
-                            sparkline(&p.last_times),
+                            sparkline(last),
                             if p.running {
                                 theme::RUNNING
                             } else {
                                 theme::SPARK
                             },
                         )),
-                        Cell::from(p.attempts.to_string()),
-                        Cell::from(p.successes.to_string()),
-                        Cell::from(p.failures.to_string()),
-                    ]);
+                    ];
+                    if self.compact {
+                        cells.push(Cell::from(format!("{}/{}", p.successes, p.attempts)));
+                    } else {
+                        cells.push(Cell::from(p.attempts.to_string()));
+                        cells.push(Cell::from(p.successes.to_string()));
+                        cells.push(Cell::from(p.failures.to_string()));
+                    }
+                    let row = Row::new(cells);
                     if p.running {
                         row.style(theme::RUNNING)
                     } else {
@@ -118,19 +116,32 @@ impl Widget for ProcedureList<'_> {
                     }
                 }
             });
-        let name_w = if self.compact { 8 } else { 23 };
-        let widths = [
-            Constraint::Length(2),
-            Constraint::Length(name_w),
-            Constraint::Length(6),
-            Constraint::Length(5),
-            Constraint::Length(10),
-            Constraint::Length(3),
-            Constraint::Length(3),
-            Constraint::Length(4),
-        ];
+        let name_w = super::names::SHORT_WIDTH as u16;
+        let widths: &[Constraint] = if self.compact {
+            &[
+                Constraint::Length(2),
+                Constraint::Length(name_w),
+                Constraint::Length(6),
+                Constraint::Length(5),
+                Constraint::Length(4),
+                Constraint::Length(5),
+            ]
+        } else {
+            &[
+                Constraint::Length(2),
+                Constraint::Length(name_w),
+                Constraint::Length(6),
+                Constraint::Length(5),
+                Constraint::Length(10),
+                Constraint::Length(3),
+                Constraint::Length(3),
+                Constraint::Length(4),
+            ]
+        };
         Widget::render(
-            Table::new(rows, widths).header(header).column_spacing(1),
+            Table::new(rows, widths.iter().copied())
+                .header(header)
+                .column_spacing(1),
             inner,
             buf,
         );
