@@ -74,7 +74,7 @@ pub enum CliCommand {
         #[arg(long)]
         mission: Option<PathBuf>,
     },
-    /// Export a flight log: the tack attempts as CSV, the track as GPX 1.1.
+    /// Export a flight log: the tack attempts as CSV, the track as GPX 1.1, the report as SVG.
     #[command(group = clap::ArgGroup::new("outputs").required(true).multiple(true))]
     Export {
         /// The .tlog file.
@@ -85,6 +85,10 @@ pub enum CliCommand {
         /// Write the track to this GPX file.
         #[arg(long, value_name = "FILE.gpx", group = "outputs")]
         track: Option<PathBuf>,
+        /// Draw the tack report (times against wind and success rate per procedure, the
+        /// track coloured by outcome) to this SVG file.
+        #[arg(long, value_name = "FILE.svg", group = "outputs")]
+        plot: Option<PathBuf>,
     },
 }
 
@@ -152,7 +156,13 @@ mod tests {
         assert_eq!((tacks, track), (None, Some(PathBuf::from("t.gpx"))));
         assert!(
             Cli::try_parse_from(["windward", "export", "x.tlog"]).is_err(),
-            "export needs --tacks or --track"
+            "export needs --tacks, --track or --plot"
         );
+        let c = Cli::try_parse_from(["windward", "export", "x.tlog", "--plot", "r.svg"])
+            .expect("parses");
+        let CliCommand::Export { plot, .. } = c.command else {
+            panic!("export")
+        };
+        assert_eq!(plot, Some(PathBuf::from("r.svg")));
     }
 }

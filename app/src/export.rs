@@ -1,6 +1,7 @@
-//! `windward export FILE.tlog --tacks FILE.csv --track FILE.gpx`: a flight log as a CSV of the
-//! tack attempts and a GPX 1.1 track. The formats are an interface: they are described in the
-//! app's README (`app/README.md`, "Flight data"); change them there first.
+//! `windward export FILE.tlog --tacks FILE.csv --track FILE.gpx --plot FILE.svg`: a flight log
+//! as a CSV of the tack attempts, a GPX 1.1 track and the report's pictures ([`plot`]). The
+//! formats are an interface: they are described in the app's README (`app/README.md`, "Flight
+//! data"); change them there first.
 //!
 //! The log is streamed ([`link::tlog::TlogReader`]), never read whole: only a regular file is
 //! taken (not `/dev/zero`, a pipe or a folder), and no output may be the log itself or the
@@ -17,6 +18,8 @@ use link::dialect::{TackEvent, TackEventKind};
 use link::tlog::TlogRecord;
 
 use crate::timefmt::iso8601_us;
+
+pub mod plot;
 
 /// The CSV header row (without its line end).
 pub const CSV_HEADER: &str = "time_utc,boat_time_s,kind,procedure,duration_s,tack,attempt,\
@@ -227,6 +230,33 @@ pub struct Summary {
     pub tacks: Option<usize>,
     /// GPX points written (None: no GPX asked for).
     pub points: Option<usize>,
+    /// What the picture shows (None: no picture asked for).
+    pub plot: Option<plot::PlotSummary>,
+}
+
+/// The files an export writes; at least one.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Outputs<'a> {
+    /// `--tacks`: the tack attempts as CSV.
+    pub tacks: Option<&'a Path>,
+    /// `--track`: the track as GPX.
+    pub track: Option<&'a Path>,
+    /// `--plot`: the report's pictures as SVG.
+    pub plot: Option<&'a Path>,
+}
+
+impl<'a> Outputs<'a> {
+    /// The outputs asked for, with their flags.
+    fn named(&self) -> Vec<(&'static str, &'a Path)> {
+        [
+            ("--tacks", self.tacks),
+            ("--track", self.track),
+            ("--plot", self.plot),
+        ]
+        .into_iter()
+        .filter_map(|(f, p)| p.map(|p| (f, p)))
+        .collect()
+    }
 }
 
 impl Summary {
@@ -289,26 +319,24 @@ fn place(p: &Path) -> Place {
 }
 
 /// Refuses outputs that are the log or each other.
-fn check_outputs(log: &Path, tacks: Option<&Path>, track: Option<&Path>) -> Result<(), String> {
+fn check_outputs(log: &Path, outputs: &Outputs<'_>) -> Result<(), String> {
     let input = place(log);
-    for (flag, out) in [("--tacks", tacks), ("--track", track)] {
-        if let Some(o) = out
-            && place(o) == input
-        {
+    let named = outputs.named();
+    for (i, (flag, out)) in named.iter().enumerate() {
+        let here = place(out);
+        if here == input {
             return Err(format!(
                 "{flag} {}: is the flight log being exported; refusing to overwrite it",
-                o.display()
+                out.display()
             ));
         }
-    }
-    if let (Some(a), Some(b)) = (tacks, track)
-        && place(a) == place(b)
-    {
-        return Err(format!(
-            "--tacks {} and --track {}: the same file; give each its own",
-            a.display(),
-            b.display()
-        ));
+        if let Some((other, o)) = named[..i].iter().find(|(_, o)| place(o) == here) {
+            return Err(format!(
+                "{other} {} and {flag} {}: the same file; give each its own",
+                o.display(),
+                out.display()
+            ));
+        }
     }
     Ok(())
 }
@@ -326,9 +354,10 @@ fn open_log(log: &Path) -> Result<File, String> {
 }
 
 /// Exports `log` to the files asked for. The log is streamed; nothing is written when it
-/// holds no frame at all, or when an output is the log or the other output.
-pub fn export(log: &Path, tacks: Option<&Path>, track: Option<&Path>) -> Result<Summary, String> {
-    check_outputs(log, tacks, track)?;
+/// holds no frame at all, or when an output is the log or another output.
+pub fn export(log: &Path, outputs: &Outputs<'_>) -> Result<Summary, String> {
+    check_outputs(log, outputs)?;
+    let Outputs { tacks, track, plot } = *outputs;
     let file = open_log(log)?;
     let mut stream = link::tlog::TlogReader::new(BufReader::new(file));
     let mut frames = 0usize;
@@ -353,12 +382,17 @@ pub fn export(log: &Path, tacks: Option<&Path>, track: Option<&Path>) -> Result<
         write_tacks_csv(create(p)?, &flight.tacks).map_err(|e| format!("{}: {e}", p.display()))?;
         summary.tacks = Some(flight.tacks.len());
     }
+    let name = log
+        .file_stem()
+        .map_or_else(|| "windward".into(), |s| s.to_string_lossy());
     if let Some(p) = track {
-        let name = log
-            .file_stem()
-            .map_or_else(|| "windward".into(), |s| s.to_string_lossy());
         write_gpx(create(p)?, &name, &flight.track).map_err(|e| format!("{}: {e}", p.display()))?;
         summary.points = Some(flight.track.len());
+    }
+    if let Some(p) = plot {
+        let shown = plot::write_svg(create(p)?, &name, &flight)
+            .map_err(|e| format!("{}: {e}", p.display()))?;
+        summary.plot = Some(shown);
     }
     Ok(summary)
 }

@@ -65,12 +65,9 @@ async fn replay(
     app::run::run_replay(replay).await
 }
 
-fn export(
-    file: &std::path::Path,
-    tacks: Option<&std::path::Path>,
-    track: Option<&std::path::Path>,
-) -> Result<(), String> {
-    let s = app::export::export(file, tacks, track)?;
+fn export(file: &std::path::Path, outputs: app::export::Outputs<'_>) -> Result<(), String> {
+    let s = app::export::export(file, &outputs)?;
+    let app::export::Outputs { tacks, track, plot } = outputs;
     for w in s.warnings(file) {
         eprintln!("windward: {w}");
     }
@@ -79,6 +76,15 @@ fn export(
     }
     if let (Some(n), Some(p)) = (s.points, track) {
         println!("{n} track points -> {}", p.display());
+    }
+    if let (Some(n), Some(p)) = (s.plot, plot) {
+        println!(
+            "{} procedures, {} tack attempts, {} track points -> {}",
+            n.procedures,
+            n.attempts,
+            n.points,
+            p.display()
+        );
     }
     Ok(())
 }
@@ -170,8 +176,18 @@ fn main() -> ExitCode {
                 tlog,
             } => sim(scenario, mission, seed, config, tlog).await,
             CliCommand::Replay { file, mission } => replay(file, mission).await,
-            CliCommand::Export { file, tacks, track } => {
-                export(&file, tacks.as_deref(), track.as_deref())
+            CliCommand::Export {
+                file,
+                tacks,
+                track,
+                plot,
+            } => {
+                let outputs = app::export::Outputs {
+                    tacks: tacks.as_deref(),
+                    track: track.as_deref(),
+                    plot: plot.as_deref(),
+                };
+                export(&file, outputs)
             }
         }
     });

@@ -10,7 +10,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Chart, Dataset, GraphType, Paragraph, Widget};
 
 use crate::state::App;
-use crate::tackstats::{Outcome, ProcedureStats, by_procedure};
+use crate::tackstats::{Outcome, ProcedureStats, by_procedure, round_up};
 use crate::theme;
 
 /// One procedure's points of one outcome: (procedure's position, outcome, (wind, time)).
@@ -30,19 +30,6 @@ pub fn of_history(app: &App) -> Vec<ProcedureStats> {
             r.wind.map(|(_, s)| f64::from(s)).filter(|s| s.is_finite()),
         )
     }))
-}
-
-/// A round upper bound for an axis: 1, 2 or 5 times a power of ten, at least `v`.
-pub fn round_up(v: f64) -> f64 {
-    if !(v.is_finite() && v > 0.0) {
-        return 1.0;
-    }
-    let p = 10f64.powf(v.log10().floor());
-    [1.0, 2.0, 5.0, 10.0]
-        .iter()
-        .map(|m| m * p)
-        .find(|&b| b >= v)
-        .unwrap_or(10.0 * p)
 }
 
 impl Widget for TackStats<'_> {
@@ -128,20 +115,5 @@ impl Widget for TackStats<'_> {
             })
             .collect();
         Paragraph::new(lines).render(table_a, buf);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::round_up;
-
-    #[test]
-    fn axes_end_on_round_numbers() {
-        assert_eq!(round_up(42.5), 50.0);
-        assert_eq!(round_up(3.1), 5.0);
-        assert_eq!(round_up(1.0), 1.0);
-        assert_eq!(round_up(0.0), 1.0);
-        assert_eq!(round_up(f64::NAN), 1.0);
-        assert_eq!(round_up(101.0), 200.0);
     }
 }
