@@ -18,6 +18,7 @@ pub mod connection;
 pub mod export;
 pub mod flightlog;
 pub mod mission;
+pub mod nice;
 pub mod outgoing;
 pub mod params;
 pub mod replay;

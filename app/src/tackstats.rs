@@ -112,34 +112,10 @@ pub fn by_procedure<'a>(
     out
 }
 
-/// A round upper bound for an axis: 1, 2 or 5 times a power of ten, at least `v` (1 for
-/// nothing to show).
-pub fn round_up(v: f64) -> f64 {
-    if !(v.is_finite() && v > 0.0) {
-        return 1.0;
-    }
-    let p = 10f64.powf(v.log10().floor());
-    [1.0, 2.0, 5.0, 10.0]
-        .iter()
-        .map(|m| m * p)
-        .find(|&b| b >= v)
-        .unwrap_or(10.0 * p)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use TackEventKind as K;
-
-    #[test]
-    fn axes_end_on_round_numbers() {
-        assert_eq!(round_up(42.5), 50.0);
-        assert_eq!(round_up(3.1), 5.0);
-        assert_eq!(round_up(1.0), 1.0);
-        assert_eq!(round_up(0.0), 1.0);
-        assert_eq!(round_up(f64::NAN), 1.0);
-        assert_eq!(round_up(101.0), 200.0);
-    }
 
     #[test]
     fn attempts_are_grouped_and_counted_by_their_end() {

@@ -5,6 +5,7 @@
 mod common;
 
 use std::collections::BTreeMap;
+use std::path::Path;
 use std::process::Command;
 
 use quick_xml::events::{BytesStart, Event};
@@ -113,6 +114,18 @@ fn log() -> Vec<u8> {
     common::tlog_bytes(&records)
 }
 
+/// Runs `windward export LOG ARGS...`: (success, stdout, stderr).
+fn export(log: &Path, args: &[&Path]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_windward"))
+        .arg("export")
+        .arg(log)
+        .args(args)
+        .output()
+        .expect("run windward");
+    let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
+    (out.status.success(), text(&out.stdout), text(&out.stderr))
+}
+
 #[test]
 fn the_report_shows_every_attempt_of_every_procedure() {
     let dir = common::tmp_dir("plot");
@@ -120,21 +133,8 @@ fn the_report_shows_every_attempt_of_every_procedure() {
     std::fs::write(&tlog, log()).expect("write log");
     let svg = dir.join("report.svg");
     let gpx = dir.join("track.gpx");
-    let out = Command::new(env!("CARGO_BIN_EXE_windward"))
-        .arg("export")
-        .arg(&tlog)
-        .arg("--plot")
-        .arg(&svg)
-        .arg("--track")
-        .arg(&gpx)
-        .output()
-        .expect("run windward");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let stdout = String::from_utf8_lossy(&out.stdout);
+    let (ok, stdout, stderr) = export(&tlog, &["--plot".as_ref(), &svg, "--track".as_ref(), &gpx]);
+    assert!(ok, "{stderr}");
     assert!(
         stdout.contains("3 procedures, 10 tack attempts"),
         "{stdout}"
@@ -232,20 +232,8 @@ fn a_report_without_positions_or_tacks_is_still_a_picture() {
     let hb = link::Message::SailingState(SailingState::default());
     std::fs::write(&tlog, common::tlog_bytes(&[(0, hb)])).expect("write");
     let svg = dir.join("r.svg");
-    let out = Command::new(env!("CARGO_BIN_EXE_windward"))
-        .args([
-            "export".as_ref(),
-            tlog.as_os_str(),
-            "--plot".as_ref(),
-            svg.as_os_str(),
-        ])
-        .output()
-        .expect("run");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let (ok, _, stderr) = export(&tlog, &["--plot".as_ref(), &svg]);
+    assert!(ok, "{stderr}");
     let els = parse_svg(&std::fs::read_to_string(&svg).expect("svg"));
     assert!(
         els.iter()
@@ -264,25 +252,16 @@ fn the_plot_may_not_overwrite_the_log_or_another_output() {
     let dir = common::tmp_dir("plot-clash");
     let tlog = dir.join("a.tlog");
     std::fs::write(&tlog, log()).expect("write");
-    let run = |args: &[&std::ffi::OsStr]| {
-        Command::new(env!("CARGO_BIN_EXE_windward"))
-            .arg("export")
-            .arg(&tlog)
-            .args(args)
-            .output()
-            .expect("run")
-    };
-    let out = run(&["--plot".as_ref(), tlog.as_os_str()]);
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--plot"));
+    let (ok, _, stderr) = export(&tlog, &["--plot".as_ref(), &tlog]);
+    assert!(!ok && stderr.contains("--plot"), "{stderr}");
     let same = dir.join("same");
-    let out = run(&[
-        "--track".as_ref(),
-        same.as_os_str(),
-        "--plot".as_ref(),
-        same.as_os_str(),
-    ]);
-    assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("--track") && err.contains("--plot"), "{err}");
+    let (ok, _, stderr) = export(
+        &tlog,
+        &["--track".as_ref(), &same, "--plot".as_ref(), &same],
+    );
+    assert!(!ok, "one file for two outputs");
+    assert!(
+        stderr.contains("--track") && stderr.contains("--plot"),
+        "{stderr}"
+    );
 }

@@ -18,7 +18,8 @@ use std::io::{self, Write};
 use sailing::geo::{LatLon, LocalFrame};
 
 use super::{Flight, TackRow, xml_escape};
-use crate::tackstats::{Outcome, ProcedureStats, by_procedure, round_up};
+use crate::nice::round_up;
+use crate::tackstats::{Outcome, ProcedureStats, by_procedure};
 use crate::theme;
 
 /// The picture's width, px.
@@ -317,7 +318,7 @@ fn track(svg: &mut String, p: Panel, flight: &Flight) {
     }
     svg.push_str("</g>\n");
     // Scale: a round distance about a fifth of the panel.
-    let d = crate::ui::map::round_distance(p.w / k / 5.0);
+    let d = crate::nice::round_down(p.w / k / 5.0);
     let (bx, by) = (p.x + 12.0, p.y + p.h - 14.0);
     let _ = writeln!(
         svg,

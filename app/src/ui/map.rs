@@ -7,7 +7,7 @@
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::style::Style;
+use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Widget;
@@ -31,6 +31,12 @@ pub struct MapPane<'a>(pub &'a App);
 fn along(bearing_deg: f64) -> (f64, f64) {
     let r = bearing_deg.to_radians();
     (r.sin(), r.cos())
+}
+
+/// The line from `from`, `len` metres along a compass bearing.
+fn ray(from: (f64, f64), bearing_deg: f64, len: f64, colour: Color) -> CLine {
+    let (ux, uy) = along(bearing_deg);
+    CLine::new(from.0, from.1, from.0 + ux * len, from.1 + uy * len, colour)
 }
 
 /// Bounds (x, y) that show `points` with a margin, with square metres on a terminal whose cells
@@ -83,19 +89,6 @@ pub fn arrow_glyph(bearing_deg: f64) -> char {
     ARROWS[i]
 }
 
-/// The largest round distance (1, 2 or 5 times a power of ten, m) not over `m`.
-pub fn round_distance(m: f64) -> f64 {
-    if !(m.is_finite() && m > 0.0) {
-        return 1.0;
-    }
-    let p = 10f64.powf(m.log10().floor());
-    [5.0, 2.0, 1.0]
-        .iter()
-        .map(|k| k * p)
-        .find(|&d| d <= m)
-        .unwrap_or(p)
-}
-
 /// A distance as the scale bar labels it: `500 m`, `2 km`, `0.5 m`.
 pub fn distance_label(m: f64) -> String {
     if m >= 1000.0 {
@@ -108,7 +101,7 @@ pub fn distance_label(m: f64) -> String {
 /// The scale bar for `m_per_cell` metres a column, about a quarter of `cols` long:
 /// `├────┤ 20 m`.
 pub fn scale_bar(m_per_cell: f64, cols: u16) -> Option<String> {
-    let d = round_distance(m_per_cell * f64::from(cols) / 4.0);
+    let d = crate::nice::round_down(m_per_cell * f64::from(cols) / 4.0);
     let cells = (d / m_per_cell).round() as usize;
     (cells >= 3).then(|| format!("├{}┤ {}", "─".repeat(cells - 2), distance_label(d)))
 }
@@ -220,14 +213,8 @@ impl Widget for MapPane<'_> {
                 if let (Some(t), Some((twd, _))) = (target, app.boat.wind) {
                     let len = (xb[1] - xb[0]).max(yb[1] - yb[0]);
                     for side in [beat, -beat] {
-                        let (ux, uy) = along(f64::from(twd) + 180.0 + side);
-                        ctx.draw(&CLine::new(
-                            t.0,
-                            t.1,
-                            t.0 + ux * len,
-                            t.1 + uy * len,
-                            theme::MAP_LAYLINE,
-                        ));
+                        let bearing = f64::from(twd) + 180.0 + side;
+                        ctx.draw(&ray(t, bearing, len, theme::MAP_LAYLINE));
                     }
                 }
                 ctx.draw(&Points::new(&track, theme::MAP_TRACK));
@@ -243,15 +230,7 @@ impl Widget for MapPane<'_> {
                     }
                 }
                 if let (Some(p), Some(h)) = (app.boat.position, app.boat.heading) {
-                    let (ux, uy) = along(h);
-                    let len = scale * 3.0;
-                    ctx.draw(&CLine::new(
-                        p.0,
-                        p.1,
-                        p.0 + ux * len,
-                        p.1 + uy * len,
-                        theme::MAP_BOAT,
-                    ));
+                    ctx.draw(&ray(p, h, scale * 3.0, theme::MAP_BOAT));
                 }
                 ctx.layer();
                 for (x, y, label, is_target) in &labels {
@@ -354,9 +333,6 @@ mod tests {
 
     #[test]
     fn the_scale_bar_is_a_round_distance() {
-        assert_eq!(round_distance(37.0), 20.0);
-        assert_eq!(round_distance(7.0), 5.0);
-        assert_eq!(round_distance(0.13), 0.1);
         assert_eq!(distance_label(2000.0), "2 km");
         // 2 m a column, 40 columns: a quarter is 20 m, ten cells.
         assert_eq!(scale_bar(2.0, 40).as_deref(), Some("├────────┤ 20 m"));

@@ -9,8 +9,9 @@ use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Chart, Dataset, GraphType, Paragraph, Widget};
 
+use crate::nice::round_up;
 use crate::state::App;
-use crate::tackstats::{Outcome, ProcedureStats, by_procedure, round_up};
+use crate::tackstats::{Outcome, ProcedureStats, by_procedure};
 use crate::theme;
 
 /// One procedure's points of one outcome: (procedure's position, outcome, (wind, time)).
