@@ -355,3 +355,10 @@ fn console_log_focused_80x24() {
     a.update(a.now, Action::View(ViewAction::CycleFocus));
     insta::assert_snapshot!(render(Console(&a), 80, 24));
 }
+
+#[test]
+fn footer_with_the_map_focused() {
+    let mut a = app();
+    a.update(a.now, Action::View(ViewAction::CycleFocus));
+    insta::assert_snapshot!(render(ui::footer::Footer(&a), 80, 1));
+}

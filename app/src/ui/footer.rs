@@ -1,5 +1,6 @@
-//! The bottom line: the rudder and sheet the console sends when it steers, the `g` prompt, or
-//! the main keys; in a replay, where it is in the log and the replay keys.
+//! The bottom line: the rudder and sheet the console sends when it steers, the `g` prompt, the
+//! focused pane's keys (Tab), or the main keys; in a replay, where it is in the log and the
+//! replay keys.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -10,6 +11,7 @@ use crate::replay::REPLAY_KEYS;
 use crate::state::{App, Overlay};
 use crate::theme;
 use crate::ui::history::clock;
+use crate::view_state::Focus;
 use link::rc::mapping::pulse_fraction;
 
 /// The footer line.
@@ -72,18 +74,38 @@ impl Widget for Footer<'_> {
                 )),
             ])
         } else {
-            let keys = [
-                ("m", "take over"),
-                ("t", "tack"),
-                ("g", "task"),
-                ("p", "params"),
-                ("R", "reset"),
-                ("?", "keys"),
-                ("q", "quit"),
-            ];
+            let keys: &[(&str, &str)] = match app.view.focus {
+                Focus::Map => &[
+                    ("MAP", ""),
+                    ("\u{2190}\u{2193}\u{2191}\u{2192} hjkl", "pan"),
+                    ("+ -", "zoom"),
+                    ("f", "follow"),
+                    ("0", "fit"),
+                    ("Tab", "messages"),
+                    ("Esc", "back"),
+                ],
+                Focus::Log => &[
+                    ("MESSAGES", ""),
+                    ("\u{2191}\u{2193}", "scroll"),
+                    ("PgUp PgDn", "page"),
+                    ("Home End", "ends"),
+                    ("s", "filter"),
+                    ("Esc", "back"),
+                ],
+                Focus::None => &[
+                    ("m", "take over"),
+                    ("t", "tack"),
+                    ("g", "task"),
+                    ("p", "params"),
+                    ("R", "reset"),
+                    ("Tab", "map/msgs"),
+                    ("?", "keys"),
+                    ("q", "quit"),
+                ],
+            };
             let mut spans = vec![Span::raw(" ")];
             for (k, what) in keys {
-                spans.push(Span::styled(k, theme::KEY));
+                spans.push(Span::styled(*k, theme::KEY));
                 spans.push(Span::styled(format!(" {what}  "), theme::LABEL));
             }
             Line::from(spans)
