@@ -1,10 +1,11 @@
 //! Redraw rate and CPU use of the console with telemetry at 50 messages a second.
 //!
-//! `cargo bench -p app --bench redraw [-- SECONDS]`: for SECONDS (default 10) of real time, feeds
-//! 50 MAVLink frames a second of synthetic telemetry (the boat's encoder, plus extra
-//! WINDWARD_SAILING_STATE to make up the rate) into a [`Session`], ticks it every 34 ms and
-//! renders the whole console (160x45) through the crossterm backend into a sink when it is
-//! dirty, as the terminal loop does. Reports redraws per second and the process's CPU time per
+//! `cargo bench -p app --bench redraw [-- SECONDS] [WIDTHxHEIGHT]`: for SECONDS (default 10) of
+//! real time, feeds 50 MAVLink frames a second of synthetic telemetry (the boat's encoder, plus
+//! extra WINDWARD_SAILING_STATE to make up the rate, and every 2 s a STATUSTEXT long enough to
+//! be chunked) into a [`Session`], ticks it every 34 ms and renders the whole console (160x45
+//! by default) through the crossterm backend into a sink when it is dirty, as the terminal loop
+//! does. Reports redraws per second and the process's CPU time per
 //! second of wall time (user + system, from /proc/self/stat).
 
 use std::time::{Duration, Instant};
@@ -68,8 +69,15 @@ fn main() {
         .skip(1)
         .find_map(|a| a.parse().ok())
         .unwrap_or(10);
+    let (width, height) = std::env::args()
+        .skip(1)
+        .find_map(|a| {
+            let (w, h) = a.split_once('x')?;
+            Some((w.parse::<u16>().ok()?, h.parse::<u16>().ok()?))
+        })
+        .unwrap_or((160, 45));
     let backend = CrosstermBackend::new(std::io::sink());
-    let viewport = Viewport::Fixed(Rect::new(0, 0, 160, 45));
+    let viewport = Viewport::Fixed(Rect::new(0, 0, width, height));
     let Ok(mut terminal) = Terminal::with_options(backend, TerminalOptions { viewport }) else {
         eprintln!("no terminal");
         return;
@@ -84,6 +92,7 @@ fn main() {
     let start = Instant::now();
     let cpu0 = cpu_time();
     let (mut next_msg, mut next_tick) = (Duration::ZERO, Duration::ZERO);
+    let (mut next_text, mut texts) = (Duration::ZERO, 0u16);
     let (mut messages, mut redraws) = (0u64, 0u64);
     let mut render_time = Duration::ZERO;
     let mut queue: Vec<Message> = Vec::new();
@@ -98,6 +107,16 @@ fn main() {
             if queue.is_empty() {
                 let t = telemetry(now.as_secs_f64());
                 queue = enc.poll(now, &t);
+                if now >= next_text {
+                    next_text += Duration::from_secs(2);
+                    texts += 1;
+                    queue.extend(link::telemetry::status_text(
+                        link::telemetry::Severity::Warning,
+                        "statistics: /var/lib/windward/selector.json could not be saved \
+                         (No space left on device); the last good state is kept",
+                        texts,
+                    ));
+                }
                 queue.reverse();
             }
             let m = queue.pop().unwrap_or(Message::SailingState(
@@ -130,7 +149,7 @@ fn main() {
     }
     let wall = start.elapsed().as_secs_f64();
     println!(
-        "telemetry: {:.1} msg/s over {wall:.1} s",
+        "telemetry: {:.1} msg/s over {wall:.1} s, console {width}x{height}",
         messages as f64 / wall
     );
     println!("redraws:   {:.1} /s", redraws as f64 / wall);

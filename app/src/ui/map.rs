@@ -82,6 +82,9 @@ pub fn view_bounds(base: Bounds, view: &ViewState, boat: Option<(f64, f64)>) -> 
     )
 }
 
+/// The boat's marker when its heading is unknown.
+pub const NO_HEADING: char = '●';
+
 /// The arrow character nearest a compass bearing (8 directions).
 pub fn arrow_glyph(bearing_deg: f64) -> char {
     const ARROWS: [char; 8] = ['↑', '↗', '→', '↘', '↓', '↙', '←', '↖'];
@@ -104,6 +107,22 @@ pub fn scale_bar(m_per_cell: f64, cols: u16) -> Option<String> {
     let d = crate::nice::round_down(m_per_cell * f64::from(cols) / 4.0);
     let cells = (d / m_per_cell).round() as usize;
     (cells >= 3).then(|| format!("├{}┤ {}", "─".repeat(cells - 2), distance_label(d)))
+}
+
+/// The points of a track at least `step` apart (each from the last kept): a braille dot is
+/// half a column wide, so closer points would light the same dot.
+pub fn thin(points: impl Iterator<Item = (f64, f64)>, step: f64) -> Vec<(f64, f64)> {
+    let step2 = step * step;
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    for p in points {
+        let far = out
+            .last()
+            .is_none_or(|q| (p.0 - q.0).powi(2) + (p.1 - q.1).powi(2) >= step2);
+        if far {
+            out.push(p);
+        }
+    }
+    out
 }
 
 /// Where a task's mark is: the 1-based numbers of the tasks that sail to each mark.
@@ -162,7 +181,7 @@ impl Widget for MapPane<'_> {
             app.boat.position,
         );
         let scale = (xb[1] - xb[0]) / f64::from(inner.width.max(1));
-        let track: Vec<(f64, f64)> = app.track.iter().copied().collect();
+        let track = thin(app.track.iter().copied(), scale / 2.0);
         let beat = app
             .params
             .entries
@@ -218,7 +237,6 @@ impl Widget for MapPane<'_> {
                     }
                 }
                 ctx.draw(&Points::new(&track, theme::MAP_TRACK));
-                ctx.layer();
                 if let Some(m) = &app.mission {
                     for k in &m.marks {
                         let colour = if target_name.as_deref() == Some(&k.name) {
@@ -232,7 +250,6 @@ impl Widget for MapPane<'_> {
                 if let (Some(p), Some(h)) = (app.boat.position, app.boat.heading) {
                     ctx.draw(&ray(p, h, scale * 3.0, theme::MAP_BOAT));
                 }
-                ctx.layer();
                 for (x, y, label, is_target) in &labels {
                     let style = if *is_target {
                         theme::MAP_TARGET_LABEL
@@ -242,7 +259,7 @@ impl Widget for MapPane<'_> {
                     ctx.print(*x + scale * 1.5, *y, Span::styled(label.clone(), style));
                 }
                 if let Some(p) = app.boat.position {
-                    let glyph = app.boat.heading.map_or('●', arrow_glyph);
+                    let glyph = app.boat.heading.map_or(NO_HEADING, arrow_glyph);
                     ctx.print(
                         p.0,
                         p.1,
@@ -293,7 +310,10 @@ impl MapPane<'_> {
             &Line::styled(bar, theme::MAP_SCALE),
         );
         let mut items: Vec<(String, Style)> = vec![
-            ("▲boat".into(), theme::MAP_BOAT_MARK),
+            (
+                format!("{}boat", app.boat.heading.map_or(NO_HEADING, arrow_glyph)),
+                theme::MAP_BOAT_MARK,
+            ),
             ("·track".into(), Style::new().fg(theme::MAP_TRACK)),
         ];
         if let Some(m) = &app.mission {
@@ -337,6 +357,16 @@ mod tests {
         // 2 m a column, 40 columns: a quarter is 20 m, ten cells.
         assert_eq!(scale_bar(2.0, 40).as_deref(), Some("├────────┤ 20 m"));
         assert_eq!(scale_bar(2.0, 4), None);
+    }
+
+    #[test]
+    fn the_track_is_thinned_to_the_dots_it_lights() {
+        let line = (0..100).map(|i| (f64::from(i) * 0.1, 0.0));
+        let t = thin(line, 0.5);
+        assert_eq!(t.len(), 20);
+        assert_eq!(t[0], (0.0, 0.0));
+        assert!(t.windows(2).all(|w| w[1].0 - w[0].0 >= 0.5 - 1e-9));
+        assert_eq!(thin(std::iter::empty(), 1.0), vec![]);
     }
 
     #[test]
