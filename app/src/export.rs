@@ -39,6 +39,8 @@ pub struct TackRow {
     pub wind: Option<(f32, f32)>,
     /// Position (lat, lon, deg) of the latest valid GLOBAL_POSITION_INT before it.
     pub position: Option<(f64, f64)>,
+    /// How many track points came before it (its place in [`Flight::track`]).
+    pub track_len: usize,
 }
 
 /// One track point.
@@ -50,6 +52,8 @@ pub struct TrackPoint {
     pub lat: f64,
     /// Longitude, deg.
     pub lon: f64,
+    /// The boat's time since boot, ms (GLOBAL_POSITION_INT's `time_boot_ms`).
+    pub boot_ms: u32,
 }
 
 /// What an export takes from a log.
@@ -88,6 +92,7 @@ impl Flight {
                     event,
                     wind,
                     position,
+                    track_len: f.track.len(),
                 }),
                 Message::Common(c) => {
                     if let MavMessage::GLOBAL_POSITION_INT(p) = &*c {
@@ -98,6 +103,7 @@ impl Flight {
                                 unix_us: r.unix_us,
                                 lat,
                                 lon,
+                                boot_ms: p.time_boot_ms,
                             });
                         }
                     }

@@ -38,6 +38,8 @@ pub struct Point {
     pub time: f64,
     /// How it ended.
     pub outcome: Outcome,
+    /// Its number among every procedure's attempts, in order, from 1.
+    pub order: usize,
 }
 
 /// One procedure's attempts.
@@ -92,14 +94,17 @@ pub fn by_procedure<'a>(
     events: impl IntoIterator<Item = (&'a str, TackEventKind, f64, Option<f64>)>,
 ) -> Vec<ProcedureStats> {
     let mut out: Vec<ProcedureStats> = Vec::new();
+    let mut order = 0;
     for (name, kind, time, wind) in events {
         let Some(outcome) = Outcome::of(kind) else {
             continue;
         };
+        order += 1;
         let point = Point {
             wind_speed: wind.unwrap_or(f64::NAN),
             time,
             outcome,
+            order,
         };
         match out.iter_mut().find(|s| s.name == name) {
             Some(s) => s.points.push(point),
@@ -136,6 +141,10 @@ mod tests {
         assert_eq!(s[0].success_rate(), Some(0.5));
         assert_eq!(s[0].median_success_time(), Some(15.0));
         assert!(s[0].points[1].wind_speed.is_nan());
+        assert_eq!(
+            s[0].points.iter().map(|p| p.order).collect::<Vec<_>>(),
+            [1, 3, 4, 5]
+        );
         assert_eq!(s[1].success_rate(), Some(1.0));
         assert_eq!(by_procedure([]).len(), 0);
     }

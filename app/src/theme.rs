@@ -108,14 +108,15 @@ pub fn level(l: Level) -> Style {
 }
 
 /// One colour per procedure in the statistics pane and the report's pictures: the terminal's
-/// colour and the same as SVG hex, in the order the procedures first appear.
+/// colour and the same as SVG hex, in the order the procedures first appear. No green nor red:
+/// those mean success and failure.
 pub const SERIES: [(Color, &str); 6] = [
     (Color::Cyan, "#1f9bd1"),
     (Color::LightMagenta, "#c2399a"),
     (Color::LightYellow, "#d4a017"),
-    (Color::LightGreen, "#2e9e44"),
-    (Color::LightBlue, "#5561d9"),
-    (Color::LightRed, "#d9534f"),
+    (Color::Blue, "#3b4cc0"),
+    (Color::Gray, "#7f7f7f"),
+    (Color::Magenta, "#8c2d8c"),
 ];
 
 /// The colour of the `i`th series.

@@ -9,8 +9,9 @@
 //! `data-attempts`, `data-successes`) and `<g id="track">` (the track as one
 //! `polyline class="track"`, each attempt as a `polyline` of `class="tack success"` or
 //! `class="tack failure"` with `data-procedure`). Attempts are counted as
-//! [`crate::tackstats`] counts them; an attempt whose wind is unknown is left out of the
-//! times but counted in the rates.
+//! [`crate::tackstats`] counts them; the times are drawn against the wind speed, an attempt
+//! whose wind is unknown left out (and counted in a note), or, when the log has no wind speed
+//! at all (a vane without an anemometer), against the attempts' order.
 
 use std::fmt::Write as _;
 use std::io::{self, Write};
@@ -81,6 +82,36 @@ fn attempts(flight: &Flight) -> impl Iterator<Item = (&TackRow, Outcome)> {
         .filter_map(|r| Outcome::of(r.event.kind).map(|o| (r, o)))
 }
 
+/// The track points of an attempt: those logged before its end (the first `r.track_len` of
+/// `track`) whose boat time lies within it (from its end minus its duration to its end),
+/// found backwards from its end, so a boat restart (its time going back) ends the search;
+/// with the positions just before and just after it, so an attempt shorter than the
+/// positions' spacing still draws between them. Boat time, not the log's, so a sped-up
+/// simulation's log is drawn right too.
+fn attempt_points(track: &[(u32, f64, f64)], r: &TackRow) -> Vec<(u32, f64, f64)> {
+    let end = r.event.time_boot_ms;
+    let dur_ms = (f64::from(r.event.duration).max(0.0) * 1000.0) as u32;
+    let start = end.saturating_sub(dur_ms);
+    let before = &track[..r.track_len.min(track.len())];
+    // The last point logged at or before the end's boat time (a position logged a little
+    // after the event, a later boat time, is not part of it).
+    let Some(last) = before.iter().rposition(|p| p.0 <= end) else {
+        return Vec::new();
+    };
+    let head = &before[..=last];
+    // Back to the first point outside the attempt: kept when it is the position just before
+    // it, not when it is of another boot (a later boat time).
+    let from = head
+        .iter()
+        .rposition(|p| !(start..=end).contains(&p.0))
+        .map_or(0, |i| if head[i].0 < start { i } else { i + 1 });
+    let mut out = head[from..].to_vec();
+    if let Some(next) = track.get(last + 1).filter(|p| p.0 > end) {
+        out.push(*next);
+    }
+    out
+}
+
 /// The tack statistics of a flight.
 pub fn statistics(flight: &Flight) -> Vec<ProcedureStats> {
     by_procedure(flight.tacks.iter().map(|r| {
@@ -115,11 +146,38 @@ fn tick_label(v: f64) -> String {
 
 /// The times panel: a scatter per procedure, success dots and failure crosses.
 fn times(svg: &mut String, p: Panel, stats: &[ProcedureStats]) {
-    p.title(svg, "Tack time against true wind speed");
     let pts = || stats.iter().flat_map(|s| s.points.iter());
+    // Against the wind when the log has it (a vane without an anemometer gives none), else
+    // against the attempt's number.
+    let by_wind = pts().any(|q| q.wind_speed.is_finite());
+    let x_of = |q: &crate::tackstats::Point| {
+        if by_wind {
+            q.wind_speed
+        } else {
+            q.order as f64
+        }
+    };
+    let unplaced = pts().filter(|q| !x_of(q).is_finite()).count();
+    let (title, x_label) = if by_wind {
+        ("Tack time against true wind speed", "true wind speed (m/s)")
+    } else {
+        (
+            "Tack time per attempt (no wind speed in the log)",
+            "attempt, in order",
+        )
+    };
+    p.title(svg, title);
+    if unplaced > 0 {
+        let _ = writeln!(
+            svg,
+            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="end">{unplaced} without a wind speed not shown</text>"#,
+            p.x + p.w,
+            p.y - 12.0
+        );
+    }
     let xmax = round_up(
         pts()
-            .map(|q| q.wind_speed)
+            .map(x_of)
             .filter(|v| v.is_finite())
             .fold(0.0, f64::max),
     );
@@ -154,7 +212,7 @@ fn times(svg: &mut String, p: Panel, stats: &[ProcedureStats]) {
     p.frame(svg);
     let _ = writeln!(
         svg,
-        r#"<text x="{:.1}" y="{:.1}" font-size="12" text-anchor="middle">true wind speed (m/s)</text>"#,
+        r#"<text x="{:.1}" y="{:.1}" font-size="12" text-anchor="middle">{x_label}</text>"#,
         p.x + p.w / 2.0,
         p.y + p.h + 34.0
     );
@@ -168,8 +226,8 @@ fn times(svg: &mut String, p: Panel, stats: &[ProcedureStats]) {
     for (i, s) in stats.iter().enumerate() {
         let colour = theme::series(i).1;
         let name = xml_escape(&s.name);
-        for q in s.points.iter().filter(|q| q.wind_speed.is_finite()) {
-            let (x, y) = (sx(q.wind_speed), sy(q.time));
+        for q in s.points.iter().filter(|q| x_of(q).is_finite()) {
+            let (x, y) = (sx(x_of(q)), sy(q.time));
             match q.outcome {
                 Outcome::Success => {
                     let _ = writeln!(
@@ -233,22 +291,17 @@ fn rates(svg: &mut String, p: Panel, stats: &[ProcedureStats]) {
             s.successes(),
             s.attempts(),
         );
-        // The count above the bar, or inside it in white when the bar reaches the top.
-        let (label_y, label_fill) = if h > p.h - 20.0 {
-            (p.y + p.h - h + 15.0, "white")
-        } else {
-            (p.y + p.h - h - 5.0, theme::SVG_INK)
-        };
+        // Under the bar: the procedure, then its count.
         let _ = writeln!(
             svg,
-            r#"<text x="{:.1}" y="{label_y:.1}" fill="{label_fill}" font-size="11" text-anchor="middle">{}/{} ({:.0}%)</text><text x="{:.1}" y="{:.1}" font-size="11" text-anchor="middle">{}</text>"#,
-            x + w / 2.0,
+            r#"<text x="{cx:.1}" y="{:.1}" font-size="11" text-anchor="middle">{}</text><text x="{cx:.1}" y="{:.1}" font-size="11" text-anchor="middle">{}/{} ({:.0}%)</text>"#,
+            p.y + p.h + 15.0,
+            xml_escape(&crate::ui::names::short(&s.name)),
+            p.y + p.h + 29.0,
             s.successes(),
             s.attempts(),
             rate * 100.0,
-            x + w / 2.0,
-            p.y + p.h + 15.0,
-            xml_escape(&crate::ui::names::short(&s.name)),
+            cx = x + w / 2.0,
         );
     }
     svg.push_str("</g>\n");
@@ -269,12 +322,12 @@ fn track(svg: &mut String, p: Panel, flight: &Flight) {
         return;
     };
     let frame = LocalFrame::new(LatLon::new(first.lat, first.lon));
-    let local: Vec<(u64, f64, f64)> = flight
+    let local: Vec<(u32, f64, f64)> = flight
         .track
         .iter()
         .map(|t| {
             let q = frame.to_local(LatLon::new(t.lat, t.lon));
-            (t.unix_us, q.x, q.y)
+            (t.boot_ms, q.x, q.y)
         })
         .collect();
     let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
@@ -286,7 +339,7 @@ fn track(svg: &mut String, p: Panel, flight: &Flight) {
     let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
     let px = |x: f64| p.x + p.w / 2.0 + (x - cx) * k;
     let py = |y: f64| p.y + p.h / 2.0 - (y - cy) * k;
-    let polyline = |pts: &mut dyn Iterator<Item = &(u64, f64, f64)>| {
+    let polyline = |pts: &mut dyn Iterator<Item = &(u32, f64, f64)>| {
         pts.map(|&(_, x, y)| format!("{:.1},{:.1}", px(x), py(y)))
             .collect::<Vec<_>>()
             .join(" ")
@@ -299,11 +352,8 @@ fn track(svg: &mut String, p: Panel, flight: &Flight) {
         theme::SVG_TRACK
     );
     for (r, o) in attempts(flight) {
-        let dur_us = (f64::from(r.event.duration).max(0.0) * 1e6) as u64;
-        let start = r.unix_us.saturating_sub(dur_us);
-        let mut part = local
-            .iter()
-            .filter(|(t, _, _)| (start..=r.unix_us).contains(t));
+        let part = attempt_points(&local, r);
+        let mut part = part.iter();
         let colour = match o {
             Outcome::Success => theme::SVG_SUCCESS,
             Outcome::Failure => theme::SVG_FAILURE,
@@ -428,4 +478,60 @@ pub fn write_svg<W: Write>(mut w: W, name: &str, flight: &Flight) -> io::Result<
         attempts: stats.iter().map(ProcedureStats::attempts).sum(),
         points: flight.track.len(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use link::dialect::{TackEvent, TackEventKind};
+
+    fn row(end_ms: u32, duration: f32, track_len: usize) -> TackRow {
+        TackRow {
+            unix_us: 0,
+            event: TackEvent {
+                time_boot_ms: end_ms,
+                duration,
+                kind: TackEventKind::Succeeded,
+                procedure_index: 0,
+                procedure_name: "BasicTack".into(),
+                tack: None,
+                attempt: 1,
+            },
+            wind: None,
+            position: None,
+            track_len,
+        }
+    }
+
+    #[test]
+    fn an_attempt_takes_the_points_of_its_own_boat_time() {
+        // A boot at 0 s to 9 s, a restart, then 1 s to 6 s: one point a second.
+        let boots = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 1, 2, 3, 4, 5, 6];
+        let pts: Vec<(u32, f64, f64)> = boots
+            .iter()
+            .enumerate()
+            .map(|(i, s)| (s * 1000, i as f64, 0.0))
+            .collect();
+        let xs = |r: TackRow| {
+            attempt_points(&pts, &r)
+                .iter()
+                .map(|q| q.1)
+                .collect::<Vec<_>>()
+        };
+        // 3 s ending at 8 s, logged after the point of 8 s: 5 to 8, 4 before and 9 after.
+        assert_eq!(xs(row(8000, 3.0, 9)), [4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
+        // Shorter than the positions' spacing: the positions either side.
+        assert_eq!(xs(row(7500, 0.2, 9)), [7.0, 8.0]);
+        // A position logged after the event with a later boat time is not inside it.
+        assert_eq!(xs(row(8000, 3.0, 10)), [4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
+        // After the restart, 10 s ending at 5 s: only this boot's 1 to 5 s, then 6 s.
+        assert_eq!(
+            xs(row(5000, 10.0, 15)),
+            [10.0, 11.0, 12.0, 13.0, 14.0, 15.0]
+        );
+        // The end of a boot: the position before, and nothing after it of the same boot.
+        assert_eq!(xs(row(9000, 1.0, 10)), [7.0, 8.0, 9.0]);
+        // Nothing logged yet.
+        assert!(xs(row(5000, 10.0, 0)).is_empty());
+    }
 }
