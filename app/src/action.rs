@@ -6,8 +6,12 @@ use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 /// What the operator asked for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Action {
-    /// Leave the console.
+    /// Leave the console (asks first while the console steers).
     Quit,
+    /// Quit after handing the boat back to AUTO.
+    QuitHandBack,
+    /// Quit leaving the boat in MANUAL with the rudder centred.
+    QuitStayManual,
     /// Show or hide the key list.
     ToggleHelp,
     /// Close the dialog or overlay on top.
@@ -28,14 +32,14 @@ pub enum Action {
     TackNow,
     /// Start a `g` + digit jump.
     GotoPrefix,
-    /// Jump to task n.
+    /// Jump to task n, counted from 1 as the console shows tasks.
     GotoTask(u16),
     /// Jump to the previous task.
     PrevTask,
     /// Jump to the next task.
     NextTask,
-    /// Restart the mission from its first task.
-    RestartMission,
+    /// Ask to restart the mission from its first task (opens a confirmation).
+    AskRestartMission,
     /// Ask to reset the selector's statistics (opens a confirmation).
     AskResetSelector,
     /// Confirm the dialog.
@@ -50,14 +54,46 @@ pub enum Action {
     ParamDown,
     /// Edit the selected parameter.
     ParamEdit,
-    /// A character typed into the value being edited.
+    /// A character typed (a value, the filter, a path).
     Input(char),
     /// Erase the last character typed.
     Backspace,
-    /// Send the value being edited.
+    /// Send the value being edited, end the filter, take the path, or send the differences
+    /// shown.
     Submit,
+    /// Start typing the parameter filter.
+    ParamFilter,
+    /// The next of the parameter's named values.
+    NextChoice,
+    /// Save the boat's parameters to a file (asks for its path).
+    ParamSave,
+    /// Load a parameter set from a file and compare it with the boat's (asks for its path).
+    ParamLoad,
+    /// Compare the boat's parameters with the declared defaults.
+    ParamDefaults,
     /// Switch the side pane between the map and the charts (compact layout).
     ToggleView,
+}
+
+impl Action {
+    /// Whether the parameter editor handles it while open.
+    pub fn edits_params(self) -> bool {
+        matches!(
+            self,
+            Self::ParamUp
+                | Self::ParamDown
+                | Self::ParamEdit
+                | Self::ParamFilter
+                | Self::ParamSave
+                | Self::ParamLoad
+                | Self::ParamDefaults
+                | Self::NextChoice
+                | Self::Input(_)
+                | Self::Backspace
+                | Self::Submit
+                | Self::Close
+        )
+    }
 }
 
 /// Which keys mean what, by what is on screen.
@@ -71,10 +107,16 @@ pub enum InputMode {
     Help,
     /// A yes / no question.
     Confirm,
+    /// Quitting while the console steers: hand back, stay manual, or cancel.
+    ConfirmQuit,
     /// The parameter list.
     Params,
     /// Typing a parameter value.
     ParamEdit,
+    /// Typing the parameter filter or a file's path.
+    ParamText,
+    /// Differences between the boat's parameters and a set on show.
+    ParamDiff,
 }
 
 /// The action of a key press in a mode, None for keys that mean nothing there.
@@ -104,14 +146,14 @@ pub fn key_to_action(mode: InputMode, key: KeyEvent) -> Option<Action> {
             K::Char('g') => A::GotoPrefix,
             K::Char('[') => A::PrevTask,
             K::Char(']') => A::NextTask,
-            K::Char('r') => A::RestartMission,
+            K::Char('r') => A::AskRestartMission,
             K::Char('R') => A::AskResetSelector,
             K::Char('p') => A::OpenParams,
             K::Char('v') => A::ToggleView,
             _ => return None,
         }),
         InputMode::Goto => match key.code {
-            K::Char(c) if c.is_ascii_digit() => Some(A::GotoTask(u16::from(c as u8 - b'0'))),
+            K::Char(c @ '1'..='9') => Some(A::GotoTask(u16::from(c as u8 - b'0'))),
             _ => Some(A::Close),
         },
         InputMode::Help => match key.code {
@@ -122,6 +164,11 @@ pub fn key_to_action(mode: InputMode, key: KeyEvent) -> Option<Action> {
             K::Char('y') | K::Char('Y') | K::Enter => Some(A::Confirm),
             _ => Some(A::Close),
         },
+        InputMode::ConfirmQuit => match key.code {
+            K::Char('a') | K::Char('A') => Some(A::QuitHandBack),
+            K::Char('m') | K::Char('M') => Some(A::QuitStayManual),
+            _ => Some(A::Close),
+        },
         InputMode::Params => Some(match key.code {
             K::Esc | K::Char('p') => A::Close,
             K::Char('q') => A::Quit,
@@ -129,18 +176,27 @@ pub fn key_to_action(mode: InputMode, key: KeyEvent) -> Option<Action> {
             K::Down | K::Char('j') => A::ParamDown,
             K::Enter | K::Char('e') => A::ParamEdit,
             K::Char('r') => A::RefreshParams,
+            K::Char('/') => A::ParamFilter,
+            K::Char('w') => A::ParamSave,
+            K::Char('l') => A::ParamLoad,
+            K::Char('d') => A::ParamDefaults,
             K::Char('?') => A::ToggleHelp,
             _ => return None,
         }),
-        InputMode::ParamEdit => Some(match key.code {
+        // Every character reaches the editor, which refuses what is not part of a number
+        // with a message (nothing is dropped silently).
+        InputMode::ParamEdit | InputMode::ParamText => Some(match key.code {
             K::Esc => A::Close,
             K::Enter => A::Submit,
             K::Backspace => A::Backspace,
-            K::Char(c) if c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E') => {
-                A::Input(c)
-            }
+            K::Tab if mode == InputMode::ParamEdit => A::NextChoice,
+            K::Char(c) => A::Input(c),
             _ => return None,
         }),
+        InputMode::ParamDiff => match key.code {
+            K::Enter | K::Char('y') => Some(A::Submit),
+            _ => Some(A::Close),
+        },
     }
 }
 
@@ -151,16 +207,26 @@ pub const KEY_HELP: &[(&str, &str)] = &[
     ("k j  Up Down", "sheet in / out (manual)"),
     ("c", "centre the rudder"),
     ("t", "tack now"),
-    ("g 0-9", "jump to task n"),
+    ("g 1-9", "jump to task n (tasks count from 1)"),
     ("[ ]", "previous / next task"),
-    ("r", "restart the mission"),
+    ("r", "restart the mission (asks first)"),
     ("a  o", "mode AUTO / HOLD"),
-    ("p", "parameter editor (j k select, Enter edit, r reload)"),
+    (
+        "p",
+        "parameters: j k select, Enter edit, Tab named values, / filter,",
+    ),
+    (
+        "",
+        "  w save, l load and compare a file, d compare with defaults, r reload",
+    ),
     ("R", "reset the selector's statistics (asks first)"),
     ("v", "map / charts (compact layout)"),
     ("?", "this list"),
     ("Esc", "close a dialog"),
-    ("q  Ctrl-C", "quit"),
+    (
+        "q  Ctrl-C",
+        "quit (while steering: asks to hand back or stay manual)",
+    ),
 ];
 
 #[cfg(test)]
@@ -222,7 +288,23 @@ mod tests {
         );
         assert_eq!(
             key_to_action(InputMode::ParamEdit, k(KeyCode::Char('q'))),
-            None
+            Some(Action::Input('q'))
+        );
+        assert_eq!(
+            key_to_action(InputMode::ParamEdit, k(KeyCode::Tab)),
+            Some(Action::NextChoice)
+        );
+        assert_eq!(
+            key_to_action(InputMode::ConfirmQuit, k(KeyCode::Char('a'))),
+            Some(Action::QuitHandBack)
+        );
+        assert_eq!(
+            key_to_action(InputMode::ConfirmQuit, k(KeyCode::Esc)),
+            Some(Action::Close)
+        );
+        assert_eq!(
+            key_to_action(InputMode::Goto, k(KeyCode::Char('0'))),
+            Some(Action::Close)
         );
         assert_eq!(
             key_to_action(InputMode::Params, k(KeyCode::Enter)),

@@ -31,6 +31,27 @@ pub struct TlogArgs {
     pub no_tlog: bool,
 }
 
+/// Who the console is on the link.
+#[derive(Debug, Clone, Copy, Default, Args)]
+pub struct IdArgs {
+    /// The console's MAVLink component id (default: one drawn for the session among
+    /// MAV_COMP_ID_USER1..75, 25..=99, so two consoles on one boat differ).
+    #[arg(long, value_name = "ID", value_parser = clap::value_parser!(u8).range(1..=255))]
+    pub component: Option<u8>,
+}
+
+impl IdArgs {
+    /// The console's (system, component) ids: the component given, else one drawn from the
+    /// process id and the start time ([`crate::outgoing::pick_component`]).
+    pub fn ids(&self) -> (u8, u8) {
+        let component = self.component.unwrap_or_else(|| {
+            let t = link::unix_now().as_nanos() as u64;
+            crate::outgoing::pick_component(t ^ (u64::from(std::process::id()) << 32))
+        });
+        (crate::outgoing::GCS_SYSTEM_ID, component)
+    }
+}
+
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum CliCommand {
@@ -47,6 +68,9 @@ pub enum CliCommand {
         /// The flight log.
         #[command(flatten)]
         tlog: TlogArgs,
+        /// The console's ids.
+        #[command(flatten)]
+        ids: IdArgs,
     },
     /// Run the autopilot on the simulated boat in real time and open the console on it.
     Sim {
@@ -65,6 +89,9 @@ pub enum CliCommand {
         /// The flight log.
         #[command(flatten)]
         tlog: TlogArgs,
+        /// The console's ids.
+        #[command(flatten)]
+        ids: IdArgs,
     },
     /// Replay a flight log in the console (space pause, 1 2 3 speed, Left Right seek).
     Replay {
@@ -142,6 +169,14 @@ mod tests {
             Cli::try_parse_from(["windward", "sim", "--tlog", "a", "--no-tlog"]).is_err(),
             "--tlog and --no-tlog conflict"
         );
+        let c = Cli::try_parse_from(["windward", "sim", "--component", "77"]).expect("parses");
+        let CliCommand::Sim { ids, .. } = c.command else {
+            panic!("sim")
+        };
+        assert_eq!(ids.ids(), (255, 77));
+        let drawn = IdArgs::default().ids();
+        assert!(crate::outgoing::COMPONENT_RANGE.contains(&drawn.1));
+        assert!(Cli::try_parse_from(["windward", "sim", "--component", "0"]).is_err());
         let c = Cli::try_parse_from(["windward", "replay", "x.tlog"]).expect("parses");
         assert!(matches!(c.command, CliCommand::Replay { .. }));
         let c = Cli::try_parse_from(["windward", "export", "x.tlog", "--track", "t.gpx"])

@@ -13,12 +13,16 @@
 //! CSV of tack attempts and a GPX track.
 
 pub mod action;
+pub mod boot;
 pub mod cli;
+pub mod commands;
 pub mod connection;
 pub mod export;
 pub mod flightlog;
 pub mod mission;
 pub mod outgoing;
+pub mod param_editor;
+pub mod paramfile;
 pub mod params;
 pub mod replay;
 pub mod ring;
@@ -27,6 +31,8 @@ pub mod session;
 #[cfg(feature = "sim")]
 pub mod sim;
 pub mod state;
+pub mod steer;
+pub mod target;
 pub mod theme;
 pub mod timefmt;
 pub mod ui;

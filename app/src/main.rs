@@ -4,7 +4,7 @@ use std::process::ExitCode;
 
 use clap::Parser;
 
-use app::cli::{Cli, CliCommand, TlogArgs, asset};
+use app::cli::{Cli, CliCommand, IdArgs, TlogArgs, asset};
 use app::mission::MissionMap;
 use app::session::Session;
 use app::state::{App, Level};
@@ -48,11 +48,14 @@ async fn connect(
     mission: Option<std::path::PathBuf>,
     key: Option<std::path::PathBuf>,
     tlog: TlogArgs,
+    ids: IdArgs,
 ) -> Result<(), String> {
     let map = mission.map(|m| MissionMap::load(&m)).transpose()?;
     let signing = signing(key.as_deref())?;
     let io = app::connection::open(&address).await?;
-    let (session, path) = with_tlog(Session::new(App::new(map), signing), tlog)?;
+    let mut app = App::new(map);
+    app.me = ids.ids();
+    let (session, path) = with_tlog(Session::new(app, signing), tlog)?;
     logged(app::run::run(session, io).await, path)
 }
 
@@ -90,10 +93,12 @@ async fn sim(
     seed: u64,
     config: std::path::PathBuf,
     tlog: TlogArgs,
+    ids: IdArgs,
 ) -> Result<(), String> {
     let (scenario, mission, config) = (asset(&scenario), asset(&mission), asset(&config));
     let map = MissionMap::load(&mission)?;
     let mut app = App::new(Some(map));
+    app.me = ids.ids();
     app.log(Level::Info, format!("simulated boat, seed {seed}"));
     let (session, path) = with_tlog(Session::new(app, None), tlog)?;
     let host = app::sim::start(scenario, mission, config, seed).await?;
@@ -114,6 +119,7 @@ async fn sim(
     seed: u64,
     config: std::path::PathBuf,
     tlog: TlogArgs,
+    ids: IdArgs,
 ) -> Result<(), String> {
     let _ = (
         asset(&scenario),
@@ -121,6 +127,7 @@ async fn sim(
         seed,
         asset(&config),
         tlog,
+        ids,
     );
     let _ = (with_tlog, logged);
     Err(
@@ -161,14 +168,16 @@ fn main() -> ExitCode {
                 mission,
                 key,
                 tlog,
-            } => connect(address, mission, key, tlog).await,
+                ids,
+            } => connect(address, mission, key, tlog, ids).await,
             CliCommand::Sim {
                 scenario,
                 mission,
                 seed,
                 config,
                 tlog,
-            } => sim(scenario, mission, seed, config, tlog).await,
+                ids,
+            } => sim(scenario, mission, seed, config, tlog, ids).await,
             CliCommand::Replay { file, mission } => replay(file, mission).await,
             CliCommand::Export { file, tacks, track } => {
                 export(&file, tacks.as_deref(), track.as_deref())

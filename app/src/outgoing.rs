@@ -18,13 +18,29 @@ use link::{Message, RcChannels};
 
 /// The console's system id (255, as ground stations use).
 pub const GCS_SYSTEM_ID: u8 = 255;
-/// The console's component id (MAV_COMP_ID_MISSIONPLANNER).
+/// The component id of a console built without a choice (MAV_COMP_ID_MISSIONPLANNER): the
+/// tests' and the benches'. `windward connect` and `sim` pick their own ([`pick_component`]).
 pub const GCS_COMPONENT_ID: u8 = 190;
+/// The range a console picks its component id from: MAV_COMP_ID_USER1 ..= MAV_COMP_ID_USER75,
+/// the ids MAVLink leaves to privately managed components, so none is a standard one.
+pub const COMPONENT_RANGE: std::ops::RangeInclusive<u8> = 25..=99;
 
-/// The console's end of the link: its ids, its sequence numbers, signed when `signing` is
-/// given.
-pub fn connection(signing: Option<Signing>) -> Connection {
-    Connection::new(GCS_SYSTEM_ID, GCS_COMPONENT_ID, signing)
+/// A component id for a console, from `seed` (the process id and the start time): two
+/// consoles on one boat then send with different ids, and each knows its acknowledgements.
+pub fn pick_component(seed: u64) -> u8 {
+    // SplitMix64's finaliser: nearby seeds (two consoles started together) spread apart.
+    let mut z = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    let span = u64::from(COMPONENT_RANGE.end() - COMPONENT_RANGE.start()) + 1;
+    COMPONENT_RANGE.start() + (z % span) as u8
+}
+
+/// The console's end of the link: its ids (system, component), its sequence numbers, signed
+/// when `signing` is given.
+pub fn connection(ids: (u8, u8), signing: Option<Signing>) -> Connection {
+    Connection::new(ids.0, ids.1, signing)
 }
 
 /// One thing to send to the boat.
@@ -75,6 +91,18 @@ fn command(target: (u8, u8), command: u16, p1: f32, p2: f32) -> Message {
 }
 
 impl Outgoing {
+    /// The MAV_CMD it sends, for the commands a COMMAND_ACK answers.
+    pub fn command(&self) -> Option<u16> {
+        match self {
+            Self::SetMode(_) => Some(MAV_CMD_DO_SET_MODE),
+            Self::TackNow => Some(MAV_CMD_WINDWARD_TACK_NOW),
+            Self::JumpToTask(_) => Some(MAV_CMD_DO_SET_MISSION_CURRENT),
+            Self::RestartMission => Some(MAV_CMD_MISSION_START),
+            Self::ResetSelector => Some(MAV_CMD_WINDWARD_RESET_SELECTOR),
+            _ => None,
+        }
+    }
+
     /// The message, addressed to `target` (system, component), with the rudder and sheet on
     /// the channels `rc`.
     pub fn to_message(&self, target: (u8, u8), rc: RcChannels) -> Message {
@@ -150,7 +178,7 @@ mod tests {
     use std::time::Duration;
 
     fn round_trip(o: &Outgoing) -> Message {
-        let bytes = connection(None)
+        let bytes = connection((GCS_SYSTEM_ID, GCS_COMPONENT_ID), None)
             .send(&o.to_message((1, 1), RcChannels::default()), Duration::ZERO)
             .expect("frames");
         let frames = link::FrameParser::new().parse_all(&bytes);
@@ -238,6 +266,16 @@ mod tests {
         };
         assert_eq!(p.param_id.to_str().unwrap_or_default(), "TACK_TIMEOUT");
         assert_eq!(p.param_value, 25.0);
+    }
+
+    #[test]
+    fn components_are_user_ids_and_spread() {
+        let ids: std::collections::BTreeSet<u8> = (0..40u64)
+            .map(|i| pick_component(1_765_000_000 + i))
+            .collect();
+        assert!(ids.iter().all(|c| COMPONENT_RANGE.contains(c)));
+        assert!(ids.len() > 20, "{ids:?}");
+        assert_ne!(pick_component(1000), pick_component(1001));
     }
 
     #[test]

@@ -1,6 +1,8 @@
 //! The parameter editor's model: the list fed by PARAM_VALUE, local checks by type and by the
 //! parameter's one declaration (`contract::params`: range, named values, description, units),
-//! and the fate of each value sent (accepted, or refused when the boat answers its old value).
+//! and the fate of each value sent: accepted, refused (the boat answers its old value) or
+//! changed (the boat took the request and answers another value in force, as TACK_PROC1 = 0
+//! answered 2 when the procedure list closes up).
 
 use contract::params::ParamSpec;
 
@@ -18,21 +20,62 @@ pub enum ParamStatus {
     Pending {
         /// The value asked for.
         requested: f32,
+        /// The value before.
+        previous: f32,
         /// When it was sent.
         since: Duration,
     },
     /// The boat took it.
     Accepted,
-    /// The boat answered with another value (its old one).
+    /// The boat answered with its old value.
     Refused {
         /// The value asked for.
         requested: f32,
+    },
+    /// The boat answered with a value neither asked for nor the old one: the value in force
+    /// after the request (it took it, and the rules that tie parameters together moved it).
+    Changed {
+        /// The value asked for.
+        requested: f32,
+        /// The value in force.
+        got: f32,
     },
     /// No answer within [`PARAM_SET_TIMEOUT`].
     Unanswered {
         /// The value asked for.
         requested: f32,
+        /// The value before.
+        previous: f32,
     },
+}
+
+fn same(a: f32, b: f32) -> bool {
+    (a - b).abs() <= f32::EPSILON * b.abs().max(1.0)
+}
+
+impl ParamStatus {
+    /// The fate of a value `requested` over `previous` when the boat answers `got`.
+    pub fn answered(requested: f32, previous: f32, got: f32) -> Self {
+        if same(got, requested) {
+            Self::Accepted
+        } else if same(got, previous) {
+            Self::Refused { requested }
+        } else {
+            Self::Changed { requested, got }
+        }
+    }
+
+    /// As the editor shows it (empty when nothing was sent).
+    pub fn label(&self) -> String {
+        match *self {
+            Self::Idle => String::new(),
+            Self::Pending { requested, .. } => format!("sent {requested}"),
+            Self::Accepted => "accepted".into(),
+            Self::Refused { requested } => format!("REFUSED {requested}"),
+            Self::Changed { requested, got } => format!("asked {requested}, changed to {got}"),
+            Self::Unanswered { requested, .. } => format!("no answer {requested}"),
+        }
+    }
 }
 
 /// One parameter as the boat reported it.
@@ -100,6 +143,45 @@ impl ParamEntry {
             line.push_str(&format!("; {} = {name}", self.value));
         }
         Some(line)
+    }
+
+    /// The declared default, its name when it has one: `30`, `1 BasicTack`.
+    pub fn default_text(&self) -> Option<String> {
+        let s = self.spec()?;
+        Some(match s.value_name(s.default) {
+            Some(n) => format!("{} {n}", s.default),
+            None => s.default.to_string(),
+        })
+    }
+
+    /// The value with its name when it has one: `2 TackSheetOut`, `25.5`.
+    pub fn value_text(&self) -> String {
+        let v = crate::paramfile::value_text(self.value, self.ty);
+        match self
+            .spec()
+            .and_then(|s| s.value_name(f64::from(self.value)))
+        {
+            Some(n) => format!("{v} {n}"),
+            None => v,
+        }
+    }
+
+    /// The named values to choose from (`0 none`, `1 BasicTack`, ...), empty when any value
+    /// in the range goes.
+    pub fn choices(&self) -> Vec<(i32, &'static str)> {
+        self.spec().map(|s| s.named_values()).unwrap_or_default()
+    }
+
+    /// The choice after the one `text` holds (the first when it holds none), cycling.
+    pub fn next_choice(&self, text: &str) -> Option<(i32, &'static str)> {
+        let choices = self.choices();
+        let at = text
+            .trim()
+            .parse::<f64>()
+            .ok()
+            .and_then(|v| choices.iter().position(|(c, _)| f64::from(*c) == v));
+        let next = at.map_or(0, |i| (i + 1) % choices.len().max(1));
+        choices.get(next).copied()
     }
 
     /// Checks text typed for this parameter: the value to send, or why it is refused locally.
@@ -186,6 +268,49 @@ mod tests {
             entry("FS_GCS_ACTION", 6).check("7"),
             Err("FS_GCS_ACTION must be one of 0 none, 4 Hold, 10 Auto, got 7".into())
         );
+    }
+
+    #[test]
+    fn an_answer_is_accepted_refused_or_changed() {
+        assert_eq!(
+            ParamStatus::answered(25.0, 30.0, 25.0),
+            ParamStatus::Accepted
+        );
+        assert_eq!(
+            ParamStatus::answered(25.0, 30.0, 30.0),
+            ParamStatus::Refused { requested: 25.0 }
+        );
+        let changed = ParamStatus::answered(0.0, 1.0, 2.0);
+        assert_eq!(
+            changed,
+            ParamStatus::Changed {
+                requested: 0.0,
+                got: 2.0
+            }
+        );
+        assert_eq!(changed.label(), "asked 0, changed to 2");
+        assert!(!changed.label().contains("REFUSED"));
+    }
+
+    #[test]
+    fn named_values_are_offered_in_turn() {
+        let e = entry("FS_GCS_ACTION", 6);
+        assert_eq!(e.choices(), vec![(0, "none"), (4, "Hold"), (10, "Auto")]);
+        assert_eq!(e.next_choice("4"), Some((10, "Auto")));
+        assert_eq!(e.next_choice("10"), Some((0, "none")));
+        assert_eq!(e.next_choice(""), Some((0, "none")));
+        assert_eq!(
+            entry("TACK_PROC2", 6).next_choice("1"),
+            Some((2, "TackSheetOut"))
+        );
+        assert_eq!(entry("TACK_TIMEOUT", 9).next_choice("1"), None);
+        assert_eq!(
+            entry("TACK_PROC1", 6).default_text().as_deref(),
+            Some("1 BasicTack")
+        );
+        let mut p = entry("TACK_PROC1", 6);
+        p.value = 2.0;
+        assert_eq!(p.value_text(), "2 TackSheetOut");
     }
 
     #[test]

@@ -293,6 +293,10 @@ impl Replay {
         let show_charts = self.app.show_charts;
         self.app = App::new(self.mission.clone());
         self.app.show_charts = show_charts;
+        self.next = 0;
+        self.clock_us = self.start_us;
+        // A replay from its first frame: the state knows it has no link.
+        self.sync_info();
         self.app.log(
             Level::Info,
             format!(

@@ -12,6 +12,7 @@ use ratatui::crossterm::event::KeyEvent;
 
 use crate::action::key_to_action;
 use crate::outgoing::{Outgoing, connection};
+use crate::param_editor::FileJob;
 use crate::state::{App, Level};
 
 /// The redraw tick: the screen is redrawn on it when something changed, so at most 30 times a
@@ -30,7 +31,7 @@ pub struct Session {
 impl Session {
     /// A session on `app`, signing what it sends when `signing` is given.
     pub fn new(mut app: App, signing: Option<Signing>) -> Self {
-        let link = connection(signing);
+        let link = connection(app.me, signing);
         app.signing = link.signs();
         Self {
             app,
@@ -114,9 +115,26 @@ impl Session {
         match key_to_action(self.app.input_mode(), key) {
             Some(a) => {
                 let out = self.app.update(now, a);
+                self.file_job();
                 self.frames(&out, unix)
             }
             None => Vec::new(),
+        }
+    }
+
+    /// Carries out the parameter editor's file operation, if one waits (the one place the
+    /// editor's files are read and written).
+    fn file_job(&mut self) {
+        match self.app.params.file_job.take() {
+            Some(FileJob::Save { path, text }) => {
+                let r = std::fs::write(&path, text).map_err(|e| e.to_string());
+                self.app.params_saved(&path, r);
+            }
+            Some(FileJob::Load { path }) => {
+                let r = std::fs::read_to_string(&path).map_err(|e| format!("{path}: {e}"));
+                self.app.params_loaded(&path, r);
+            }
+            None => {}
         }
     }
 

@@ -7,8 +7,7 @@ use std::time::Duration;
 
 use contract::modes::RoverMode;
 use link::dialect::command::{
-    MAV_CMD_DO_SET_MISSION_CURRENT, MAV_CMD_DO_SET_MODE, MAV_CMD_MISSION_START,
-    MAV_CMD_WINDWARD_RESET_SELECTOR, MAV_CMD_WINDWARD_TACK_NOW,
+    MAV_CMD_DO_SET_MODE, MAV_CMD_WINDWARD_RESET_SELECTOR, MAV_CMD_WINDWARD_TACK_NOW,
 };
 use link::dialect::generated::{GpsFixType, MavMessage, MavSeverity, MavType};
 use link::dialect::{CommandResult, Control, HelmState, Procedure, TackEventKind, TaskKind};
@@ -16,11 +15,13 @@ use link::{Frame, Message, RcChannels};
 use sailing::Tack;
 
 use crate::action::{Action, InputMode};
+use crate::boot::BootWatch;
+use crate::commands::{AckFor, Requests, command_name};
 use crate::mission::MissionMap;
-use crate::outgoing::Outgoing;
-use crate::params::{PARAM_SET_TIMEOUT, ParamEntry, ParamStatus};
+use crate::outgoing::{GCS_COMPONENT_ID, GCS_SYSTEM_ID, Outgoing};
+pub use crate::param_editor::ParamEditor;
 use crate::ring::Ring;
-use link::rc::mapping::{SERVO_CENTRE_US as RUDDER_CENTRE_US, sheet_to_us, step_pulse};
+use crate::steer::Steering;
 use link::stats::StreamStats;
 use sailing::geo::{LatLon, LocalFrame};
 
@@ -44,8 +45,9 @@ pub const HEARTBEAT_PERIOD: Duration = Duration::from_secs(1);
 pub const RC_PERIOD: Duration = Duration::from_millis(100);
 /// How long a mode change may wait for the HEARTBEAT that confirms it.
 pub const MODE_TIMEOUT: Duration = Duration::from_secs(5);
-/// Rudder and sheet step per key press, us.
-pub const RC_STEP_US: u16 = 50;
+/// How long after this console's accepted "tack now" a manoeuvre that starts is taken for
+/// the operator's.
+pub const OPERATOR_TACK_WINDOW: Duration = Duration::from_secs(3);
 
 /// Who has the boat, as the console sees it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -83,6 +85,11 @@ pub enum ModeDisplay {
     Manual,
     /// AUTO asked for, not yet confirmed.
     AutoRequested,
+    /// Another mode asked for by the console (`a`, `o`), not yet confirmed.
+    Requested(RoverMode),
+    /// MANUAL steered by another ground station (the boat says a ground station has control,
+    /// and it is not this console).
+    ManualOtherGcs,
     /// HOLD.
     Hold,
     /// Another Rover mode.
@@ -101,6 +108,8 @@ impl ModeDisplay {
             Self::ManualRequested => format!("{manual} (CONSOLE) requested"),
             Self::Manual => manual,
             Self::AutoRequested => format!("{} requested", RoverMode::Auto.name()),
+            Self::Requested(m) => format!("{} requested", m.name()),
+            Self::ManualOtherGcs => format!("{manual} (other GCS)"),
             Self::Hold => RoverMode::Hold.name(),
             Self::Other(n) => RoverMode::from_custom_mode(*n).name(),
         }
@@ -146,6 +155,31 @@ pub struct TackRecord {
     pub tack: Option<Tack>,
     /// True wind (from, deg; speed, m/s) at that moment.
     pub wind: Option<(f32, f32)>,
+    /// Which boot of the boat it belongs to (0 the first the console saw; see [`crate::boot`]).
+    pub boot: u32,
+    /// Who ordered the manoeuvre.
+    pub origin: TackOrigin,
+}
+
+/// Who ordered a manoeuvre, as the console can tell.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TackOrigin {
+    /// This console's operator (`t`, accepted within [`OPERATOR_TACK_WINDOW`] before it
+    /// started).
+    Operator,
+    /// The boat's navigation (any other manoeuvre; another ground station's order would be
+    /// counted here too, the boat does not say).
+    Navigation,
+}
+
+impl TackOrigin {
+    /// As the history shows it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Operator => "operator",
+            Self::Navigation => "nav",
+        }
+    }
 }
 
 /// One chart sample.
@@ -180,6 +214,8 @@ pub struct LinkHealth {
     pub errors: u64,
     /// Sequence loss of the boat's frames, counted as the boat's link counts it.
     pub stream: StreamStats,
+    /// When the boat's last frame came.
+    pub last_frame: Option<Duration>,
     window_start: Duration,
     window_count: u32,
     /// Frames per second over the last second.
@@ -195,12 +231,24 @@ impl LinkHealth {
     fn frame(&mut self, now: Duration, seq: u8) {
         self.frames += 1;
         self.stream.record(seq);
-        if now.saturating_sub(self.window_start) >= Duration::from_secs(1) {
+        self.last_frame = Some(now);
+        self.roll(now);
+        self.window_count += 1;
+    }
+
+    /// Closes the rate's one-second window when it is over, with or without frames in it: a
+    /// silent link reads 0/s, not the last rate it had.
+    fn roll(&mut self, now: Duration) {
+        let since = now.saturating_sub(self.window_start);
+        if since >= Duration::from_secs(2) {
+            self.rate = 0;
+            self.window_start = now;
+            self.window_count = 0;
+        } else if since >= Duration::from_secs(1) {
             self.rate = self.window_count;
             self.window_start = now;
             self.window_count = 0;
         }
-        self.window_count += 1;
     }
 }
 
@@ -248,23 +296,13 @@ pub enum Overlay {
     Goto,
     /// "Reset the selector's statistics?"
     ConfirmReset,
+    /// "Restart the mission from its first task?"
+    ConfirmRestart,
+    /// Quit while the console steers: hand back to AUTO, stay MANUAL with the rudder
+    /// centred, or cancel.
+    ConfirmQuit,
     /// The parameter editor.
     Params,
-}
-
-/// The parameter editor's state.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct ParamEditor {
-    /// Parameters by index.
-    pub entries: Vec<ParamEntry>,
-    /// The boat's parameter count.
-    pub count: u16,
-    /// Selected row.
-    pub selected: usize,
-    /// The value being typed, when editing.
-    pub editing: Option<String>,
-    /// Why the value typed was refused locally.
-    pub error: Option<String>,
 }
 
 /// Where a replay is, for the status bar and the footer (None in a live session).
@@ -307,12 +345,27 @@ pub struct App {
     pub mission: Option<MissionMap>,
     /// The local frame (the mission's, or centred on the first fix).
     pub frame: Option<LocalFrame>,
+    /// This console's MAVLink (system, component) ids.
+    pub me: (u8, u8),
+    /// Commands sent and not yet acknowledged.
+    pub requests: Requests,
+    /// A mode asked for with `a` / `o` and when, until a HEARTBEAT confirms it.
+    pub mode_request: Option<(RoverMode, Duration)>,
+    /// The boat's clock, to notice its restarts.
+    pub boot: BootWatch,
+    /// The procedure list as it was before the boat's latest restart (kept, not shown as
+    /// current).
+    pub procedures_before_restart: Vec<Option<Procedure>>,
+    /// When (console time) the attempt under way started, from its STARTED event.
+    pub attempt_started: Option<Duration>,
+    /// When this console's latest "tack now" was accepted.
+    pub tack_now_accepted: Option<Duration>,
+    /// Who ordered the manoeuvre under way.
+    pub manoeuvre_origin: TackOrigin,
     /// Takeover state.
     pub takeover: Takeover,
-    /// Rudder pulse the console sends, us.
-    pub rudder_us: u16,
-    /// Sheet pulse the console sends, us.
-    pub sheet_us: u16,
+    /// The rudder and sheet the console steers with.
+    pub steering: Steering,
     /// RC channels of the rudder and sheet.
     pub rc_channels: RcChannels,
     /// Dialog on top.
@@ -333,6 +386,7 @@ pub struct App {
     last_rc_sent: Option<Duration>,
     last_chart: Option<Duration>,
     shown_age_s: Option<u64>,
+    shown_attempt_s: Option<u64>,
 }
 
 fn severity_level(s: MavSeverity) -> Level {
@@ -344,18 +398,6 @@ fn severity_level(s: MavSeverity) -> Level {
         | S::MAV_SEVERITY_ERROR => Level::Error,
         S::MAV_SEVERITY_WARNING => Level::Warning,
         _ => Level::Info,
-    }
-}
-
-fn command_name(c: u16) -> String {
-    match c {
-        MAV_CMD_DO_SET_MODE => "set mode".into(),
-        MAV_CMD_WINDWARD_TACK_NOW => "tack now".into(),
-        MAV_CMD_DO_SET_MISSION_CURRENT => "jump to task".into(),
-        MAV_CMD_MISSION_START => "restart mission".into(),
-        MAV_CMD_WINDWARD_RESET_SELECTOR => "reset selector".into(),
-        11 => "set mode".into(),
-        n => format!("command {n}"),
     }
 }
 
@@ -413,9 +455,16 @@ impl App {
             log: Ring::new(LOG_CAP),
             frame: mission.as_ref().map(|m| m.frame),
             mission,
+            me: (GCS_SYSTEM_ID, GCS_COMPONENT_ID),
+            requests: Requests::default(),
+            mode_request: None,
+            boot: BootWatch::default(),
+            procedures_before_restart: Vec::new(),
+            attempt_started: None,
+            tack_now_accepted: None,
+            manoeuvre_origin: TackOrigin::Navigation,
             takeover: Takeover::None,
-            rudder_us: RUDDER_CENTRE_US,
-            sheet_us: RUDDER_CENTRE_US,
+            steering: Steering::default(),
             rc_channels: RcChannels::default(),
             overlay: Overlay::None,
             params: ParamEditor::default(),
@@ -428,6 +477,7 @@ impl App {
             last_rc_sent: None,
             last_chart: None,
             shown_age_s: None,
+            shown_attempt_s: None,
         }
     }
 
@@ -451,6 +501,48 @@ impl App {
         self.heartbeat_age().is_some_and(|a| a < LINK_TIMEOUT)
     }
 
+    /// How old every value from the boat is while the link is lost (nothing from the boat for
+    /// [`LINK_TIMEOUT`]); None while it is up or before anything came.
+    pub fn stale_age(&self) -> Option<Duration> {
+        if self.link_up() {
+            return None;
+        }
+        self.link.last_frame.map(|t| self.now.saturating_sub(t))
+    }
+
+    /// The link's quality: the fraction of the boat's recent frames that arrived, counted from
+    /// their sequence numbers (the link's statistics); None when there is no link (no
+    /// HEARTBEAT within [`LINK_TIMEOUT`]), which is shown as such, never as the last figure.
+    pub fn link_quality(&self) -> Option<f64> {
+        if self.link_up() {
+            self.link.quality()
+        } else {
+            None
+        }
+    }
+
+    /// The rudder limit the boat reads the console's pulses with, degrees: its `HELM_RUD_LIM`
+    /// as it reported it, else the parameter's declared default.
+    pub fn rudder_limit(&self) -> f64 {
+        self.params
+            .entries
+            .iter()
+            .find(|e| e.name == contract::params::HELM_RUD_LIM.name)
+            .map(|e| f64::from(e.value))
+            .filter(|v| v.is_finite() && *v > 0.0)
+            .unwrap_or(contract::params::HELM_RUD_LIM.default)
+    }
+
+    /// The rudder and sheet pulses the console sends, us.
+    pub fn pulses(&self) -> (u16, u16) {
+        self.steering.pulses(self.rudder_limit())
+    }
+
+    /// How long the attempt under way has run (counting up), None when none runs.
+    pub fn attempt_elapsed(&self) -> Option<Duration> {
+        self.attempt_started.map(|t| self.now.saturating_sub(t))
+    }
+
     /// Whether the console sends RC overrides now.
     pub fn console_steers(&self) -> bool {
         matches!(self.takeover, Takeover::Requested { .. } | Takeover::Active)
@@ -462,6 +554,9 @@ impl App {
             Takeover::Requested { .. } => return ModeDisplay::ManualRequested,
             Takeover::HandingBack { .. } => return ModeDisplay::AutoRequested,
             _ => {}
+        }
+        if let Some((m, _)) = self.mode_request {
+            return ModeDisplay::Requested(m);
         }
         if !self.link_up() {
             return ModeDisplay::NoLink;
@@ -475,8 +570,10 @@ impl App {
             Some(RoverMode::Auto) => ModeDisplay::Auto,
             Some(RoverMode::Hold) => ModeDisplay::Hold,
             Some(RoverMode::Manual) => {
-                if self.takeover == Takeover::Active || control == Some(Control::Gcs) {
+                if self.takeover == Takeover::Active {
                     ModeDisplay::ManualConsole
+                } else if control == Some(Control::Gcs) {
+                    ModeDisplay::ManualOtherGcs
                 } else {
                     ModeDisplay::Manual
                 }
@@ -491,21 +588,27 @@ impl App {
             Overlay::None => InputMode::Normal,
             Overlay::Help => InputMode::Help,
             Overlay::Goto => InputMode::Goto,
-            Overlay::ConfirmReset => InputMode::Confirm,
-            Overlay::Params if self.params.editing.is_some() => InputMode::ParamEdit,
-            Overlay::Params => InputMode::Params,
+            Overlay::ConfirmReset | Overlay::ConfirmRestart => InputMode::Confirm,
+            Overlay::ConfirmQuit => InputMode::ConfirmQuit,
+            Overlay::Params => {
+                let p = &self.params;
+                if p.path.is_some() || p.filtering {
+                    InputMode::ParamText
+                } else if p.diff.is_some() {
+                    InputMode::ParamDiff
+                } else if p.editing.is_some() {
+                    InputMode::ParamEdit
+                } else {
+                    InputMode::Params
+                }
+            }
         }
     }
 
     /// Takes in one frame from the link: link health, then the decoded message.
     pub fn receive(&mut self, now: Duration, frame: &Frame) {
         self.now = self.now.max(now);
-        if (frame.header.sysid, frame.header.compid)
-            == (
-                crate::outgoing::GCS_SYSTEM_ID,
-                crate::outgoing::GCS_COMPONENT_ID,
-            )
-        {
+        if (frame.header.sysid, frame.header.compid) == self.me {
             return;
         }
         match frame.message() {
@@ -552,6 +655,8 @@ impl App {
                 }
             }
             Message::TackEvent(e) => {
+                self.boat_time(e.time_boot_ms);
+                self.follow_attempt(e.kind, e.attempt);
                 let rec = TackRecord {
                     time_s: f64::from(e.time_boot_ms) / 1000.0,
                     procedure: e.procedure_name.clone(),
@@ -563,6 +668,8 @@ impl App {
                         .boat
                         .sailing
                         .map(|s| (s.true_wind_direction, s.true_wind_speed))),
+                    boot: self.boot.boot(),
+                    origin: self.manoeuvre_origin,
                 };
                 if e.kind != TackEventKind::Started {
                     let level = if matches!(e.kind, TackEventKind::Failed | TackEventKind::InIrons)
@@ -585,20 +692,15 @@ impl App {
                 self.history.push(rec);
             }
             Message::SailingState(s) => {
+                self.boat_time(s.time_boot_ms);
                 self.boat.sailing = Some(*s);
                 if self.boat.wind.is_none() {
                     self.boat.wind = Some((s.true_wind_direction, s.true_wind_speed));
                 }
             }
             Message::CommandAck(a) => {
-                let name = command_name(a.command);
-                if a.result == CommandResult::Accepted {
-                    self.log(Level::Info, format!("{name}: accepted"));
-                } else {
-                    self.log(Level::Warning, format!("{name}: refused ({:?})", a.result));
-                    if a.command == MAV_CMD_DO_SET_MODE {
-                        self.mode_refused();
-                    }
+                if self.requests.answer(a, self.me) == AckFor::Us {
+                    self.command_answered(a.command, a.result);
                 }
             }
             Message::CommandLong(_) | Message::CommandInt(_) => {}
@@ -606,7 +708,75 @@ impl App {
         self.sample_charts();
     }
 
+    /// This console's command answered.
+    fn command_answered(&mut self, command: u16, result: CommandResult) {
+        let name = command_name(command);
+        if result == CommandResult::Accepted {
+            self.log(Level::Info, format!("{name}: accepted"));
+            match command {
+                MAV_CMD_WINDWARD_TACK_NOW => self.tack_now_accepted = Some(self.now),
+                MAV_CMD_WINDWARD_RESET_SELECTOR => self.forget_procedures(),
+                _ => {}
+            }
+        } else {
+            self.log(Level::Warning, format!("{name}: refused ({result:?})"));
+            if command == MAV_CMD_DO_SET_MODE {
+                self.mode_refused();
+            }
+        }
+    }
+
+    /// The selector's figures shown are no longer the boat's: unknown until it sends them.
+    fn forget_procedures(&mut self) {
+        self.procedures.clear();
+        self.dirty = true;
+    }
+
+    /// A time stamp of the boat's clock: notices a restart (see [`crate::boot`]).
+    fn boat_time(&mut self, time_boot_ms: u32) {
+        if let Some(r) = self.boot.observe(self.now, time_boot_ms) {
+            self.log(
+                Level::Error,
+                format!(
+                    "boat restarted: its clock went from {} back to {}; earlier figures kept apart",
+                    crate::ui::history::clock(f64::from(r.before_ms) / 1000.0),
+                    crate::ui::history::clock(f64::from(r.after_ms) / 1000.0),
+                ),
+            );
+            self.procedures_before_restart = std::mem::take(&mut self.procedures);
+            self.link.stream = StreamStats::default();
+            self.attempt_started = None;
+            self.boat.mission = None;
+        }
+    }
+
+    /// The attempt timer and the manoeuvre's origin, from a tack event.
+    fn follow_attempt(&mut self, kind: TackEventKind, attempt: u8) {
+        match kind {
+            TackEventKind::Started => {
+                // The manoeuvre's first attempt: who ordered it.
+                if attempt <= 1 {
+                    let operator = self
+                        .tack_now_accepted
+                        .is_some_and(|t| self.now.saturating_sub(t) <= OPERATOR_TACK_WINDOW);
+                    self.manoeuvre_origin = if operator {
+                        TackOrigin::Operator
+                    } else {
+                        TackOrigin::Navigation
+                    };
+                }
+                self.attempt_started = Some(self.now);
+            }
+            TackEventKind::Completed => {
+                self.attempt_started = None;
+                self.tack_now_accepted = None;
+            }
+            _ => self.attempt_started = None,
+        }
+    }
+
     fn mode_refused(&mut self) {
+        self.mode_request = None;
         match self.takeover {
             Takeover::Requested { .. } => {
                 self.takeover = Takeover::None;
@@ -623,13 +793,21 @@ impl App {
                 let was_up = self.link_up();
                 self.link.last_heartbeat = Some(self.now);
                 if !was_up {
-                    self.log(Level::Info, "link: boat heartbeat");
+                    let text = if self.replay.is_some() {
+                        "log: boat heartbeat"
+                    } else {
+                        "link: boat heartbeat"
+                    };
+                    self.log(Level::Info, text);
                 }
                 let mode = RoverMode::from_custom_mode(h.custom_mode);
                 if self.boat.mode.is_some_and(|old| old != mode) {
                     self.log(Level::Info, format!("mode: {}", mode_name(mode)));
                 }
                 self.boat.mode = Some(mode);
+                if self.mode_request.is_some_and(|(m, _)| m == mode) {
+                    self.mode_request = None;
+                }
                 self.boat.armed = h.base_mode.bits() & 128 != 0;
                 self.takeover = match (self.takeover, mode) {
                     (Takeover::Requested { .. }, RoverMode::Manual) => Takeover::Active,
@@ -647,6 +825,7 @@ impl App {
                 };
             }
             MavMessage::GLOBAL_POSITION_INT(p) => {
+                self.boat_time(p.time_boot_ms);
                 let lat = f64::from(p.lat) / 1e7;
                 let lon = f64::from(p.lon) / 1e7;
                 let here = LatLon::new(lat, lon);
@@ -675,6 +854,7 @@ impl App {
                 }
             }
             MavMessage::ATTITUDE(a) => {
+                self.boat_time(a.time_boot_ms);
                 self.boat.heading = Some(sailing::wrap_360(f64::from(a.yaw).to_degrees()));
             }
             MavMessage::VFR_HUD(v) => {
@@ -731,15 +911,14 @@ impl App {
                     f64::from(n.wp_dist),
                 ));
             }
-            MavMessage::MISSION_CURRENT(m) => {
-                if self.boat.mission.is_some_and(|(c, _)| c != m.seq) {
-                    self.log(Level::Info, format!("task {}", m.seq));
-                }
-                self.boat.mission = Some((m.seq, m.total));
-            }
+            MavMessage::MISSION_CURRENT(m) => self.task_now(m.seq, Some(m.total)),
             MavMessage::STATUSTEXT(t) => {
                 let text = t.text.to_str().unwrap_or("?").to_owned();
-                self.log(severity_level(t.severity), text);
+                // The boat's own announcement of a task change is the console's one line.
+                match crate::target::task_announcement(&text) {
+                    Some(index) => self.task_now(index, None),
+                    None => self.log(severity_level(t.severity), text),
+                }
             }
             MavMessage::PARAM_VALUE(p) => {
                 let name = p.param_id.to_str().unwrap_or_default().to_owned();
@@ -755,39 +934,17 @@ impl App {
         }
     }
 
-    fn param_value(&mut self, name: String, value: f32, ty: u8, index: u16, count: u16) {
-        self.params.count = count;
-        let pos = self.params.entries.iter().position(|e| e.name == name);
-        let old_status = pos.map_or(ParamStatus::Idle, |i| self.params.entries[i].status);
-        let status = match old_status {
-            ParamStatus::Pending { requested, .. } | ParamStatus::Unanswered { requested } => {
-                if (value - requested).abs() <= f32::EPSILON * requested.abs().max(1.0) {
-                    self.log(Level::Info, format!("param {name} = {value}"));
-                    ParamStatus::Accepted
-                } else {
-                    self.log(
-                        Level::Warning,
-                        format!("param {name}: {requested} refused, still {value}"),
-                    );
-                    ParamStatus::Refused { requested }
-                }
-            }
-            s => s,
-        };
-        let entry = ParamEntry {
-            name,
-            value,
-            ty,
-            index,
-            status,
-        };
-        match pos {
-            Some(i) => self.params.entries[i] = entry,
-            None => {
-                let at = self.params.entries.partition_point(|e| e.index < index);
-                self.params.entries.insert(at, entry);
-            }
+    /// The boat's task is `index` (0-based, of `total` when known): a change is logged once,
+    /// 1-based and with its mark, whichever of MISSION_CURRENT and the boat's STATUSTEXT
+    /// tells it first.
+    fn task_now(&mut self, index: u16, total: Option<u16>) {
+        let known = self.boat.mission;
+        let total = total.or(known.map(|(_, t)| t)).unwrap_or(0);
+        if known.is_some_and(|(c, _)| c != index) || (known.is_none() && total == 0) {
+            let line = crate::target::task_line(self.mission.as_ref(), index, total);
+            self.log(Level::Info, line);
         }
+        self.boat.mission = Some((index, total));
     }
 
     fn sample_charts(&mut self) {
@@ -814,9 +971,10 @@ impl App {
 
     fn rc_now(&mut self) -> Outgoing {
         self.last_rc_sent = Some(self.now);
+        let (rudder_us, sheet_us) = self.pulses();
         Outgoing::RcOverride {
-            rudder_us: self.rudder_us,
-            sheet_us: self.sheet_us,
+            rudder_us,
+            sheet_us,
         }
     }
 
@@ -844,6 +1002,19 @@ impl App {
             }
             _ => {}
         }
+        if let Some((mode, since)) = self.mode_request
+            && self.now.saturating_sub(since) >= MODE_TIMEOUT
+        {
+            self.mode_request = None;
+            self.log(
+                Level::Warning,
+                format!("mode {} not confirmed by the boat", mode_name(mode)),
+            );
+        }
+        for c in self.requests.expire(self.now) {
+            self.log(Level::Warning, format!("{}: no answer", command_name(c)));
+        }
+        self.link.roll(self.now);
         if self.console_steers()
             && self
                 .last_rc_sent
@@ -851,24 +1022,24 @@ impl App {
         {
             out.push(self.rc_now());
         }
-        let mut timed_out = Vec::new();
-        for e in &mut self.params.entries {
-            if let ParamStatus::Pending { requested, since } = e.status
-                && self.now.saturating_sub(since) >= PARAM_SET_TIMEOUT
-            {
-                e.status = ParamStatus::Unanswered { requested };
-                timed_out.push(e.name.clone());
-            }
-        }
-        for n in timed_out {
-            self.log(Level::Warning, format!("param {n}: no answer"));
-        }
+        self.param_timeouts();
+        // Ages and the attempt timer count on the screen once a second.
         let age = self.heartbeat_age().map(|a| a.as_secs());
         if age != self.shown_age_s {
-            if age.is_some_and(|a| a == LINK_TIMEOUT.as_secs()) {
-                self.log(Level::Error, "link lost: no heartbeat for 5 s");
+            if age == Some(LINK_TIMEOUT.as_secs()) {
+                let text = if self.replay.is_some() {
+                    "log: no heartbeat for 5 s"
+                } else {
+                    "link lost: no heartbeat for 5 s"
+                };
+                self.log(Level::Error, text);
             }
             self.shown_age_s = age;
+            self.dirty = true;
+        }
+        let attempt = self.attempt_elapsed().map(|a| a.as_secs());
+        if attempt != self.shown_attempt_s {
+            self.shown_attempt_s = attempt;
             self.dirty = true;
         }
         out
@@ -878,9 +1049,44 @@ impl App {
     pub fn update(&mut self, now: Duration, action: Action) -> Vec<Outgoing> {
         self.now = self.now.max(now);
         self.dirty = true;
+        let out = self.act(action);
+        for c in out.iter().filter_map(Outgoing::command) {
+            self.requests.sent(c, self.now);
+        }
+        out
+    }
+
+    fn act(&mut self, action: Action) -> Vec<Outgoing> {
+        if self.overlay == Overlay::Params && action.edits_params() {
+            return self.param_action(action);
+        }
         let mut out = Vec::new();
         match action {
-            Action::Quit => self.quit = true,
+            Action::Quit => {
+                if self.console_steers() && self.replay.is_none() {
+                    // Never leave the boat steered by nobody without asking.
+                    self.overlay = Overlay::ConfirmQuit;
+                } else {
+                    self.quit = true;
+                }
+            }
+            Action::QuitHandBack => {
+                self.overlay = Overlay::None;
+                self.takeover = Takeover::HandingBack { since: self.now };
+                self.log(Level::Info, "quit: hand back, AUTO requested");
+                out.push(Outgoing::SetMode(RoverMode::Auto));
+                out.push(Outgoing::RcRelease);
+                self.quit = true;
+            }
+            Action::QuitStayManual => {
+                self.overlay = Overlay::None;
+                self.steering.rudder_deg = 0.0;
+                out.push(self.rc_now());
+                // No release: the boat keeps the centred rudder until its own timeouts act.
+                self.takeover = Takeover::None;
+                self.log(Level::Warning, "quit: left in MANUAL, rudder centred");
+                self.quit = true;
+            }
             Action::ToggleHelp => {
                 self.overlay = if self.overlay == Overlay::Help {
                     Overlay::None
@@ -888,21 +1094,12 @@ impl App {
                     Overlay::Help
                 };
             }
-            Action::Close => {
-                if self.overlay == Overlay::Params && self.params.editing.is_some() {
-                    self.params.editing = None;
-                    self.params.error = None;
-                } else {
-                    self.overlay = Overlay::None;
-                }
-            }
+            Action::Close => self.overlay = Overlay::None,
             Action::ToggleTakeover => match self.takeover {
                 Takeover::None | Takeover::HandingBack { .. } => {
-                    self.rudder_us = RUDDER_CENTRE_US;
-                    self.sheet_us = self
-                        .boat
-                        .sailing
-                        .map_or(RUDDER_CENTRE_US, |s| sheet_to_us(f64::from(s.sheet)));
+                    self.steering =
+                        Steering::taking_over(self.boat.sailing.map(|s| f64::from(s.sheet)));
+                    self.mode_request = None;
                     self.takeover = Takeover::Requested { since: self.now };
                     self.log(Level::Info, "take over: MANUAL (CONSOLE) requested");
                     out.push(Outgoing::SetMode(RoverMode::Manual));
@@ -925,24 +1122,25 @@ impl App {
                     out.push(Outgoing::RcRelease);
                 }
                 self.takeover = Takeover::None;
+                self.mode_request = Some((mode, self.now));
                 self.log(Level::Info, format!("mode {} requested", mode_name(mode)));
                 out.push(Outgoing::SetMode(mode));
             }
             Action::Rudder(d) | Action::Sheet(d) => {
                 if self.console_steers() {
-                    let v = if matches!(action, Action::Rudder(_)) {
-                        &mut self.rudder_us
+                    if matches!(action, Action::Rudder(_)) {
+                        let limit = self.rudder_limit();
+                        self.steering.step_rudder(d, limit);
                     } else {
-                        &mut self.sheet_us
-                    };
-                    *v = step_pulse(*v, d, RC_STEP_US);
+                        self.steering.step_sheet(d);
+                    }
                     out.push(self.rc_now());
                 } else {
                     self.log(Level::Warning, "not steering: press m to take over");
                 }
             }
             Action::Centre => {
-                self.rudder_us = RUDDER_CENTRE_US;
+                self.steering.rudder_deg = 0.0;
                 if self.console_steers() {
                     out.push(self.rc_now());
                 }
@@ -954,7 +1152,10 @@ impl App {
             Action::GotoPrefix => self.overlay = Overlay::Goto,
             Action::GotoTask(n) => {
                 self.overlay = Overlay::None;
-                out.extend(self.jump(n));
+                match n.checked_sub(1) {
+                    Some(index) => out.extend(self.jump(index)),
+                    None => self.log(Level::Warning, "tasks count from 1"),
+                }
             }
             Action::PrevTask | Action::NextTask => {
                 let (cur, total) = self.boat.mission.unwrap_or((0, 0));
@@ -974,17 +1175,25 @@ impl App {
                     out.extend(self.jump(n));
                 }
             }
-            Action::RestartMission => {
-                self.log(Level::Info, "restart mission requested");
-                out.push(Outgoing::RestartMission);
-            }
+            Action::AskRestartMission => self.overlay = Overlay::ConfirmRestart,
             Action::AskResetSelector => self.overlay = Overlay::ConfirmReset,
             Action::Confirm => {
-                if self.overlay == Overlay::ConfirmReset {
-                    self.overlay = Overlay::None;
-                    self.log(Level::Info, "reset selector requested");
-                    out.push(Outgoing::ResetSelector);
+                match self.overlay {
+                    Overlay::ConfirmReset => {
+                        self.log(
+                            Level::Info,
+                            "reset selector requested: weights unknown until the boat sends them",
+                        );
+                        self.forget_procedures();
+                        out.push(Outgoing::ResetSelector);
+                    }
+                    Overlay::ConfirmRestart => {
+                        self.log(Level::Info, "restart mission requested");
+                        out.push(Outgoing::RestartMission);
+                    }
+                    _ => {}
                 }
+                self.overlay = Overlay::None;
             }
             Action::OpenParams => {
                 self.overlay = Overlay::Params;
@@ -993,53 +1202,8 @@ impl App {
                 }
             }
             Action::RefreshParams => out.push(Outgoing::ParamRequestList),
-            Action::ParamUp => self.params.selected = self.params.selected.saturating_sub(1),
-            Action::ParamDown => {
-                let last = self.params.entries.len().saturating_sub(1);
-                self.params.selected = (self.params.selected + 1).min(last);
-            }
-            Action::ParamEdit => {
-                if let Some(e) = self.params.entries.get(self.params.selected) {
-                    self.params.editing = Some(format_value(e.value, e.ty));
-                    self.params.error = None;
-                }
-            }
-            Action::Input(c) => {
-                if let Some(s) = &mut self.params.editing
-                    && s.len() < 24
-                {
-                    s.push(c);
-                }
-            }
-            Action::Backspace => {
-                if let Some(s) = &mut self.params.editing {
-                    s.pop();
-                }
-            }
-            Action::Submit => {
-                if let (Some(text), Some(e)) = (
-                    &self.params.editing,
-                    self.params.entries.get_mut(self.params.selected),
-                ) {
-                    match e.check(text) {
-                        Ok(v) => {
-                            e.status = ParamStatus::Pending {
-                                requested: v,
-                                since: self.now,
-                            };
-                            out.push(Outgoing::ParamSet {
-                                name: e.name.clone(),
-                                value: v,
-                                ty: e.ty,
-                            });
-                            self.params.editing = None;
-                            self.params.error = None;
-                        }
-                        Err(why) => self.params.error = Some(why),
-                    }
-                }
-            }
             Action::ToggleView => self.show_charts = !self.show_charts,
+            _ => {}
         }
         out
     }
@@ -1050,9 +1214,10 @@ impl App {
             .as_ref()
             .and_then(|m| m.tasks.get(usize::from(n)))
             .and_then(|t| t.label.clone().or(t.mark.clone()));
+        let shown = u32::from(n) + 1;
         let text = match label {
-            Some(l) => format!("jump to task {n} ({l}) requested"),
-            None => format!("jump to task {n} requested"),
+            Some(l) => format!("jump to task {shown} ({l}) requested"),
+            None => format!("jump to task {shown} requested"),
         };
         self.log(Level::Info, text);
         vec![Outgoing::JumpToTask(n)]
@@ -1071,9 +1236,5 @@ pub fn mode_name(m: RoverMode) -> String {
 
 /// A value shown for editing: integers without a fraction.
 pub fn format_value(v: f32, ty: u8) -> String {
-    if crate::params::type_range(ty).is_some() {
-        format!("{}", v.round() as i64)
-    } else {
-        format!("{v}")
-    }
+    crate::paramfile::value_text(v, ty)
 }

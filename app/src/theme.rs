@@ -33,6 +33,8 @@ pub const SELECTED: Style = Style::new().add_modifier(Modifier::REVERSED);
 pub const SPARK: Style = Style::new().fg(Color::Cyan);
 /// Key names in help and hints.
 pub const KEY: Style = Style::new().fg(Color::Yellow).add_modifier(Modifier::BOLD);
+/// Values no longer current (the link is lost): greyed.
+pub const STALE: Style = Style::new().fg(Color::DarkGray).add_modifier(Modifier::DIM);
 /// Dialog frames.
 pub const DIALOG: Style = Style::new().fg(Color::White).bg(Color::Black);
 
@@ -66,8 +68,10 @@ pub fn mode(m: &ModeDisplay) -> Style {
         ModeDisplay::Auto => Color::Green,
         ModeDisplay::ManualRc => Color::Magenta,
         ModeDisplay::ManualConsole => Color::LightRed,
-        ModeDisplay::ManualRequested | ModeDisplay::AutoRequested => Color::Yellow,
-        ModeDisplay::Manual => Color::LightMagenta,
+        ModeDisplay::ManualRequested | ModeDisplay::AutoRequested | ModeDisplay::Requested(_) => {
+            Color::Yellow
+        }
+        ModeDisplay::Manual | ModeDisplay::ManualOtherGcs => Color::LightMagenta,
         ModeDisplay::Hold => Color::Blue,
         ModeDisplay::NoLink => Color::Red,
         ModeDisplay::Other(_) => Color::Gray,

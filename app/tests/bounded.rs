@@ -24,8 +24,17 @@ fn hundred_thousand_messages_keep_buffers_at_their_caps() {
         );
         // A fresh encoder emits every stream at once: the most messages per step.
         let mut enc = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
-        for m in enc.poll(now, &t).iter().chain(events.iter()) {
-            app.apply(now, m);
+        // The events stamped by the same clock as the telemetry (a clock going back is a
+        // restart).
+        let stamped = events.iter().map(|m| match m {
+            link::Message::TackEvent(e) => link::Message::TackEvent(link::dialect::TackEvent {
+                time_boot_ms: (i * 20) as u32,
+                ..e.clone()
+            }),
+            m => m.clone(),
+        });
+        for m in enc.poll(now, &t).into_iter().chain(stamped) {
+            app.apply(now, &m);
             n += 1;
         }
         app.log(app::state::Level::Info, "x");

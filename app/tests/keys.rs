@@ -99,38 +99,41 @@ fn rc_override_resent_at_10_hz_while_steering_and_heartbeat_at_1_hz() {
     assert!((2..=3).contains(&hb), "{hb} heartbeats in 2 s");
 }
 
+/// Today's fault: each key moved 50 us and nothing said how many degrees. A key is now 5
+/// degrees of rudder (full deflection at the rudder limit) and a tenth of the sheet.
 #[test]
-fn rudder_and_sheet_steps_clamp_and_centre() {
+fn rudder_and_sheet_steps_are_degrees_and_percent_and_clamp() {
     let mut a = auto_app();
     key(&mut a, KeyCode::Char('m'));
     for _ in 0..20 {
         key(&mut a, KeyCode::Right);
     }
-    assert_eq!(a.rudder_us, 2000);
+    assert_eq!(a.steering.rudder_deg, 40.0);
+    assert_eq!(a.pulses().0, 2000);
     let out = key(&mut a, KeyCode::Char('h'));
-    assert_eq!(a.rudder_us, 1950);
+    assert_eq!(a.steering.rudder_deg, 35.0);
     assert!(matches!(
         out[..],
         [Outgoing::RcOverride {
-            rudder_us: 1950,
+            rudder_us: 1938,
             ..
         }]
     ));
     key(&mut a, KeyCode::Char('c'));
-    assert_eq!(a.rudder_us, 1500);
-    let s = a.sheet_us;
+    assert_eq!((a.steering.rudder_deg, a.pulses().0), (0.0, 1500));
+    let s = a.steering.sheet;
     key(&mut a, KeyCode::Char('j'));
-    assert_eq!(a.sheet_us, s + 50);
+    assert!((a.steering.sheet - (s + 0.1)).abs() < 1e-9);
     key(&mut a, KeyCode::Up);
     key(&mut a, KeyCode::Up);
-    assert_eq!(a.sheet_us, s - 50);
+    assert!((a.steering.sheet - (s - 0.1)).abs() < 1e-9);
 }
 
 #[test]
 fn steering_keys_do_nothing_unless_the_console_steers() {
     let mut a = auto_app();
     assert!(key(&mut a, KeyCode::Left).is_empty());
-    assert_eq!(a.rudder_us, 1500);
+    assert_eq!(a.steering.rudder_deg, 0.0);
 }
 
 #[test]
@@ -151,8 +154,9 @@ fn tack_and_task_keys() {
     assert_eq!(key(&mut a, KeyCode::Char('t')), vec![Outgoing::TackNow]);
     assert!(key(&mut a, KeyCode::Char('g')).is_empty());
     assert_eq!(a.input_mode(), InputMode::Goto);
+    // Tasks count from 1 on the screen: g 2 is the second task, index 1.
     assert_eq!(
-        key(&mut a, KeyCode::Char('1')),
+        key(&mut a, KeyCode::Char('2')),
         vec![Outgoing::JumpToTask(1)]
     );
     assert_eq!(a.input_mode(), InputMode::Normal);
@@ -165,8 +169,9 @@ fn tack_and_task_keys() {
         key(&mut a, KeyCode::Char('[')),
         vec![Outgoing::JumpToTask(1)]
     );
+    assert!(key(&mut a, KeyCode::Char('r')).is_empty(), "asks first");
     assert_eq!(
-        key(&mut a, KeyCode::Char('r')),
+        key(&mut a, KeyCode::Char('y')),
         vec![Outgoing::RestartMission]
     );
 }

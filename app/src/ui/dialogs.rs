@@ -6,6 +6,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Borders, Clear, Paragraph, Row, Table, Widget};
 
 use crate::action::KEY_HELP;
+use crate::param_editor::{FileOp, ParamDiff};
 use crate::params::{ParamStatus, type_name};
 use crate::state::App;
 use crate::theme;
@@ -43,27 +44,100 @@ impl Widget for Help {
     }
 }
 
+/// A yes / no question: its two lines, what yes does, the title.
+fn yes_no(area: Rect, buf: &mut Buffer, title: &str, text: [&str; 2], yes: &str) {
+    let r = super::centred(area, 52, 6);
+    Clear.render(r, buf);
+    let lines = vec![
+        Line::raw(format!(" {}", text[0])),
+        Line::raw(format!(" {}", text[1])),
+        Line::raw(""),
+        Line::from(vec![
+            Span::styled(" y", theme::KEY),
+            Span::raw(format!(" / Enter: {yes}    ")),
+            Span::styled("any other key", theme::KEY),
+            Span::raw(": cancel"),
+        ]),
+    ];
+    Paragraph::new(lines).block(dialog(title)).render(r, buf);
+}
+
 /// "Reset the selector's statistics?"
 #[derive(Debug, Clone, Copy)]
 pub struct ConfirmReset;
 
 impl Widget for ConfirmReset {
     fn render(self, area: Rect, buf: &mut Buffer) {
-        let r = super::centred(area, 52, 6);
+        yes_no(
+            area,
+            buf,
+            "Reset the selector",
+            [
+                "Forget every procedure's times and counts?",
+                "The selector starts exploring again.",
+            ],
+            "reset",
+        );
+    }
+}
+
+/// "Restart the mission from its first task?"
+#[derive(Debug, Clone, Copy)]
+pub struct ConfirmRestart;
+
+impl Widget for ConfirmRestart {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        yes_no(
+            area,
+            buf,
+            "Restart the mission",
+            [
+                "Sail the mission again from task 1?",
+                "The task under way is abandoned.",
+            ],
+            "restart",
+        );
+    }
+}
+
+/// Quitting while the console steers.
+#[derive(Debug, Clone, Copy)]
+pub struct ConfirmQuit<'a>(pub &'a App);
+
+impl Widget for ConfirmQuit<'_> {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let r = super::centred(area, 60, 8);
         Clear.render(r, buf);
+        let fs = |name: &str| {
+            self.0
+                .params
+                .entries
+                .iter()
+                .find(|e| e.name == name)
+                .map_or("?".to_owned(), |e| e.value_text())
+        };
         let lines = vec![
-            Line::raw(" Forget every procedure's times and counts?"),
-            Line::raw(" The selector starts exploring again."),
-            Line::raw(""),
+            Line::raw(" The console is steering the boat."),
             Line::from(vec![
-                Span::styled(" y", theme::KEY),
-                Span::raw(" / Enter: reset    "),
-                Span::styled("any other key", theme::KEY),
-                Span::raw(": cancel"),
+                Span::styled(" a", theme::KEY),
+                Span::raw("  hand back to AUTO, then quit"),
+            ]),
+            Line::from(vec![
+                Span::styled(" m", theme::KEY),
+                Span::raw("  stay MANUAL, rudder centred, then quit"),
+            ]),
+            Line::raw(format!(
+                "    (the boat's GCS failsafe: {} after {} s)",
+                fs(contract::params::FS_GCS_ACTION.name),
+                fs(contract::params::FS_GCS_TIMEOUT.name)
+            )),
+            Line::from(vec![
+                Span::styled(" any other key", theme::KEY),
+                Span::raw("  cancel: go on steering"),
             ]),
         ];
         Paragraph::new(lines)
-            .block(dialog("Reset the selector"))
+            .block(dialog("Quit while steering?"))
             .render(r, buf);
     }
 }
@@ -72,12 +146,52 @@ impl Widget for ConfirmReset {
 #[derive(Debug, Clone, Copy)]
 pub struct ParamsDialog<'a>(pub &'a App);
 
+fn status_style(s: &ParamStatus) -> ratatui::style::Style {
+    match s {
+        ParamStatus::Idle => theme::TEXT,
+        ParamStatus::Pending { .. } | ParamStatus::Changed { .. } => theme::WARN,
+        ParamStatus::Accepted => theme::GOOD,
+        ParamStatus::Refused { .. } | ParamStatus::Unanswered { .. } => theme::BAD,
+    }
+}
+
+fn diff_rows(d: &ParamDiff, height: usize) -> Table<'_> {
+    let v = |x: Option<f32>| x.map_or("-".to_owned(), |v| v.to_string());
+    let rows = d.rows.iter().take(height).map(|r| {
+        let (note, st) = match &r.sendable {
+            Ok(()) => ("will be sent".to_owned(), theme::GOOD),
+            Err(why) => (why.clone(), theme::BAD),
+        };
+        Row::new(vec![
+            Span::raw(r.name.clone()),
+            Span::raw(v(r.boat)),
+            Span::raw(v(r.set)),
+            Span::styled(note, st),
+        ])
+    });
+    let widths = [
+        Constraint::Length(16),
+        Constraint::Length(10),
+        Constraint::Length(10),
+        Constraint::Min(10),
+    ];
+    Table::new(rows, widths).header(Row::new(["name", "boat", "set", ""]).style(theme::HEADER))
+}
+
 impl Widget for ParamsDialog<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let p = &self.0.params;
-        let r = super::centred(area, 74, area.height.saturating_sub(2).max(8));
+        let r = super::centred(area, 78, area.height.saturating_sub(2).max(8));
         Clear.render(r, buf);
-        let title = format!("Parameters {}/{}", p.entries.len(), p.count);
+        let visible = p.visible();
+        let mut title = format!("Parameters {}/{}", p.entries.len(), p.count);
+        if !p.filter.is_empty() || p.filtering {
+            title.push_str(&format!(
+                " filter \"{}\" ({} shown)",
+                p.filter,
+                visible.len()
+            ));
+        }
         let block = dialog(&title);
         let inner = block.inner(r);
         block.render(r, buf);
@@ -88,79 +202,123 @@ impl Widget for ParamsDialog<'_> {
             Constraint::Length(1),
         ])
         .areas(inner);
-        // What the selected parameter is, from its declaration.
-        if let Some(text) = p.entries.get(p.selected).and_then(|e| e.about()) {
-            Paragraph::new(Span::styled(format!(" {text}"), theme::LABEL)).render(about, buf);
+        let selected = p.selected_entry();
+        // What the selected parameter is, from its declaration: description, units, default.
+        if let Some(e) = selected
+            && let Some(text) = e.about()
+        {
+            let default = e
+                .default_text()
+                .map_or(String::new(), |d| format!("; default {d}"));
+            Paragraph::new(Span::styled(format!(" {text}{default}"), theme::LABEL))
+                .render(about, buf);
         }
-        if p.entries.is_empty() {
+        if let Some(d) = &p.diff {
+            let n = usize::from(list.height.saturating_sub(1));
+            if d.rows.is_empty() {
+                Paragraph::new(Span::styled(
+                    format!(" the boat's parameters are those of {}", d.source),
+                    theme::GOOD,
+                ))
+                .render(list, buf);
+            } else {
+                Widget::render(diff_rows(d, n), list, buf);
+            }
+        } else if p.entries.is_empty() {
             Paragraph::new(Span::styled(
                 " waiting for PARAM_VALUE (r asks again)",
                 theme::LABEL,
             ))
             .render(list, buf);
         } else {
-            let visible = usize::from(list.height.saturating_sub(1)).max(1);
-            let first = p.selected.saturating_sub(visible - 1);
-            let rows = p
-                .entries
+            let height = usize::from(list.height.saturating_sub(1)).max(1);
+            let first = p.selected.saturating_sub(height - 1);
+            let rows = visible
                 .iter()
                 .enumerate()
                 .skip(first)
-                .take(visible)
-                .map(|(i, e)| {
+                .take(height)
+                .map(|(row, &i)| {
+                    let e = &p.entries[i];
                     let range = e
                         .known_range()
                         .map_or(String::new(), |(lo, hi)| format!("[{lo}, {hi}]"));
-                    let (status, st) = match e.status {
-                        ParamStatus::Idle => (String::new(), theme::TEXT),
-                        ParamStatus::Pending { requested, .. } => {
-                            (format!("sent {requested}"), theme::WARN)
-                        }
-                        ParamStatus::Accepted => ("accepted".into(), theme::GOOD),
-                        ParamStatus::Refused { requested } => {
-                            (format!("REFUSED {requested}"), theme::BAD)
-                        }
-                        ParamStatus::Unanswered { requested } => {
-                            (format!("no answer {requested}"), theme::BAD)
-                        }
-                    };
-                    let row = Row::new(vec![
+                    let units = e.spec().map_or("", |s| s.units);
+                    let r = Row::new(vec![
                         Span::raw(e.name.clone()),
-                        Span::raw(crate::state::format_value(e.value, e.ty)),
-                        Span::raw(type_name(e.ty)),
+                        Span::raw(e.value_text()),
+                        Span::raw(if units.is_empty() {
+                            type_name(e.ty)
+                        } else {
+                            units
+                        }),
                         Span::raw(range),
-                        Span::styled(status, st),
+                        Span::styled(e.status.label(), status_style(&e.status)),
                     ]);
-                    if i == p.selected {
-                        row.style(theme::SELECTED)
+                    if row == p.selected {
+                        r.style(theme::SELECTED)
                     } else {
-                        row
+                        r
                     }
                 });
             let widths = [
                 Constraint::Length(16),
-                Constraint::Length(10),
+                Constraint::Length(16),
                 Constraint::Length(4),
-                Constraint::Length(13),
+                Constraint::Length(11),
                 Constraint::Min(10),
             ];
             let header =
-                Row::new(["name", "value", "type", "range", "last set"]).style(theme::HEADER);
+                Row::new(["name", "value", "unit", "range", "last set"]).style(theme::HEADER);
             Widget::render(Table::new(rows, widths).header(header), list, buf);
         }
-        let edit_line = match (&p.editing, &p.error) {
-            (Some(t), Some(err)) => Line::from(vec![
-                Span::styled(format!(" = {t}_  "), theme::KEY),
-                Span::styled(err.clone(), theme::BAD),
-            ]),
-            (Some(t), None) => Line::from(Span::styled(format!(" = {t}_"), theme::KEY)),
-            (None, _) => Line::raw(""),
+        let edit_line = if let Some((op, path)) = &p.path {
+            let what = match op {
+                FileOp::Save => "save to",
+                FileOp::Load => "load from",
+            };
+            Line::from(Span::styled(format!(" {what}: {path}_"), theme::KEY))
+        } else if p.filtering {
+            Line::from(Span::styled(format!(" /{}_", p.filter), theme::KEY))
+        } else {
+            match (&p.editing, &p.error) {
+                (Some(t), err) => {
+                    let name = selected
+                        .and_then(|e| e.spec())
+                        .and_then(|s| t.trim().parse::<f64>().ok().and_then(|v| s.value_name(v)))
+                        .map_or(String::new(), |n| format!(" {n}"));
+                    let mut spans = vec![Span::styled(format!(" = {t}_{name}  "), theme::KEY)];
+                    if let Some(err) = err {
+                        spans.push(Span::styled(err.clone(), theme::BAD));
+                    } else if let Some(e) = selected
+                        && !e.choices().is_empty()
+                    {
+                        let list: Vec<String> = e
+                            .choices()
+                            .iter()
+                            .map(|(v, n)| format!("{v} {n}"))
+                            .collect();
+                        spans.push(Span::styled(list.join(", "), theme::LABEL));
+                    }
+                    Line::from(spans)
+                }
+                (None, _) => Line::from(Span::styled(
+                    p.notice.clone().unwrap_or_default(),
+                    theme::LABEL,
+                )),
+            }
         };
         Paragraph::new(edit_line).render(edit, buf);
-        let h = if p.editing.is_some() {
-            " Enter send  Esc cancel"
+        let h = if p.path.is_some() {
+            " Enter take the path  Esc cancel"
+        } else if p.filtering {
+            " type to filter by name or description  Enter keep  Esc clear"
+        } else if p.diff.is_some() {
+            " Enter send the values marked  Esc close"
+        } else if p.editing.is_some() {
+            " Enter send  Tab named values  Esc cancel"
         } else {
-            " j k select  Enter edit  r reload  Esc close"
+            " j k select  Enter edit  / filter  w save  l load  d defaults  r reload  Esc"
         };
         Paragraph::new(Span::styled(h, theme::LABEL)).render(hint, buf);
     }

@@ -1,4 +1,5 @@
-//! The bottom line: the rudder and sheet the console sends when it steers, the `g` prompt, or
+//! The bottom line: the rudder (degrees) and sheet (percent out) the console steers with and
+//! the steering keys, the `g` prompt, or
 //! the main keys; in a replay, where it is in the log and the replay keys.
 
 use ratatui::buffer::Buffer;
@@ -57,20 +58,50 @@ impl Widget for Footer<'_> {
                 Span::raw("type a digit (Esc cancels)"),
             ])
         } else if app.console_steers() {
-            Line::from(vec![
+            // In a sailor's units, the steering keys beside them.
+            let (rudder_us, sheet_us) = app.pulses();
+            let deg = app.steering.rudder_deg;
+            let side = if deg > 0.0 {
+                "stbd"
+            } else if deg < 0.0 {
+                "port"
+            } else {
+                ""
+            };
+            // The gauges only where the keys still fit beside them.
+            let gauges = area.width >= 100;
+            let g = |us, n| {
+                if gauges {
+                    format!("[{}] ", gauge(us, n))
+                } else {
+                    String::new()
+                }
+            };
+            let mut spans = vec![
                 Span::styled(" RUDDER ", theme::KEY),
                 Span::raw(format!(
-                    "port [{}] stbd {} us",
-                    gauge(app.rudder_us, 11),
-                    app.rudder_us
+                    "{}{:>2.0}\u{b0}{side:<4}",
+                    g(rudder_us, 11),
+                    deg.abs()
                 )),
-                Span::styled("  SHEET ", theme::KEY),
+                Span::styled(" SHEET ", theme::KEY),
                 Span::raw(format!(
-                    "in [{}] out {} us",
-                    gauge(app.sheet_us, 9),
-                    app.sheet_us
+                    "{}{:>3.0}% out ",
+                    g(sheet_us, 9),
+                    app.steering.sheet_pct()
                 )),
-            ])
+            ];
+            for (k, what) in [
+                ("h l", "\u{b1}5\u{b0}"),
+                ("k j", "\u{b1}10%"),
+                ("c", "ctr"),
+                ("m", "back"),
+                ("q", "quit"),
+            ] {
+                spans.push(Span::styled(format!(" {k}"), theme::KEY));
+                spans.push(Span::styled(format!(" {what}"), theme::LABEL));
+            }
+            Line::from(spans)
         } else {
             let keys = [
                 ("m", "take over"),

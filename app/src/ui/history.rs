@@ -1,4 +1,7 @@
-//! The tack history, newest first: time, procedure, result, duration, the wind at that moment.
+//! The tack history, newest first: time, the attempt's number within its manoeuvre (attempts
+//! grouped by the order they were tried), procedure, result, duration, the tack it goes to,
+//! who ordered it (operator or navigation), the wind at that moment; the boat's earlier boots
+//! below a line.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Rect};
@@ -29,9 +32,22 @@ pub fn clock(s: f64) -> String {
     }
 }
 
+/// The tack a manoeuvre goes to, short: `port`, `stbd`.
+fn to_tack(t: Option<sailing::Tack>) -> &'static str {
+    match t {
+        Some(sailing::Tack::Port) => "port",
+        Some(sailing::Tack::Starboard) => "stbd",
+        None => "-",
+    }
+}
+
 impl Widget for TackHistory<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
-        let block = super::pane("Tack history");
+        let block = super::pane(if self.compact {
+            "Tacks, newest first"
+        } else {
+            "Tack history (newest first, attempts by order)"
+        });
         let inner = block.inner(area);
         block.render(area, buf);
         if self.app.history.is_empty() {
@@ -39,40 +55,103 @@ impl Widget for TackHistory<'_> {
                 .render(inner, buf);
             return;
         }
-        let header = Row::new(["time", "procedure", "result", "dur", "wind"]).style(theme::HEADER);
+        let header = Row::new([
+            "time",
+            "#",
+            "procedure",
+            "result",
+            "dur",
+            "to",
+            "by",
+            "wind",
+        ])
+        .style(theme::HEADER);
+        let header = if self.compact {
+            Row::new(["time", "#", "proc", "result", "dur", "to", "by"]).style(theme::HEADER)
+        } else {
+            header
+        };
         let n = usize::from(inner.height.saturating_sub(1));
-        let rows = self.app.history.iter().rev().take(n).map(|r| {
-            let style = match r.kind {
-                TackEventKind::Succeeded | TackEventKind::Completed => theme::GOOD,
-                TackEventKind::Failed | TackEventKind::InIrons => theme::BAD,
-                TackEventKind::Abandoned => theme::WARN,
-                TackEventKind::Started => theme::TEXT,
+        let stale = self.app.stale_age().is_some();
+        let mut rows = Vec::with_capacity(n);
+        let mut newer_boot: Option<u32> = None;
+        for r in self.app.history.iter().rev() {
+            if rows.len() >= n {
+                break;
+            }
+            // Earlier boots of the boat are kept, below a line: their times restart.
+            if newer_boot.is_some_and(|b| b != r.boot) {
+                rows.push(Row::new(["", "", "-- boat restarted --"]).style(theme::BAD));
+                if rows.len() >= n {
+                    break;
+                }
+            }
+            newer_boot = Some(r.boot);
+            let style = if stale {
+                theme::STALE
+            } else {
+                match r.kind {
+                    TackEventKind::Succeeded | TackEventKind::Completed => theme::GOOD,
+                    TackEventKind::Failed | TackEventKind::InIrons => theme::BAD,
+                    TackEventKind::Abandoned => theme::WARN,
+                    TackEventKind::Started => theme::TEXT,
+                }
             };
             let wind = r
                 .wind
+                .filter(|(d, _)| d.is_finite())
                 .map_or("--".into(), |(d, s)| crate::ui::wind_label(d, s));
-            let name = if self.compact {
-                r.procedure.chars().take(12).collect()
+            let whole = r.kind == TackEventKind::Completed || r.procedure.is_empty();
+            let name = if whole {
+                // The whole manoeuvre: how many attempts it took.
+                format!("whole, {} att", r.attempt)
+            } else if self.compact {
+                r.procedure.chars().take(8).collect()
             } else {
                 r.procedure.clone()
             };
-            Row::new(vec![
+            let attempt = if whole {
+                String::new()
+            } else {
+                r.attempt.to_string()
+            };
+            let dur = if r.kind == TackEventKind::Started {
+                String::new()
+            } else {
+                crate::target::number(f64::from(r.duration), 1)
+            };
+            let by = match (self.compact, r.origin) {
+                (true, crate::state::TackOrigin::Operator) => "op",
+                _ => r.origin.label(),
+            };
+            let mut cells = vec![
                 clock(r.time_s),
+                attempt,
                 name,
                 kind_name(r.kind).to_owned(),
-                format!("{:.1}", r.duration),
-                wind,
-            ])
-            .style(style)
-        });
-        let name_w = if self.compact { 12 } else { 23 };
-        let widths = [
+                dur,
+                to_tack(r.tack).to_owned(),
+                by.to_owned(),
+            ];
+            // Narrow: the wind is the column left out.
+            if !self.compact {
+                cells.push(wind);
+            }
+            rows.push(Row::new(cells).style(style));
+        }
+        let (name_w, by_w) = if self.compact { (8, 3) } else { (23, 8) };
+        let mut widths = vec![
             Constraint::Length(5),
+            Constraint::Length(1),
             Constraint::Length(name_w),
             Constraint::Length(9),
-            Constraint::Length(5),
-            Constraint::Length(7),
+            Constraint::Length(4),
+            Constraint::Length(4),
+            Constraint::Length(by_w),
         ];
+        if !self.compact {
+            widths.push(Constraint::Length(7));
+        }
         Widget::render(
             Table::new(rows, widths).header(header).column_spacing(1),
             inner,

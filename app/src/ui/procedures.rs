@@ -1,5 +1,8 @@
-//! The procedure list in the selector's current order: weight, mean, the last times as a
-//! sparkline, attempts / successes / failures; the running one marked.
+//! The procedure list in the selector's current order (the lowest weight is tried first, the
+//! title says so, with the attempt timeout in force): weight (`untried`, `explore` for an
+//! untried procedure drawn to be explored), mean, the last times as a sparkline, attempts /
+//! successes / failures; the running one marked with its time counting up. Greyed while the
+//! link is lost.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Rect};
@@ -56,9 +59,54 @@ fn num(v: f32) -> String {
     }
 }
 
+/// Below this weight an untried procedure was drawn to be explored: no real tack is this
+/// quick, and the paper's selector draws an explored procedure's weight from [0, 0.1) s.
+pub const EXPLORE_WEIGHT_S: f32 = 1.0;
+
+/// A procedure's weight as the list shows it: `untried` (never attempted, not drawn),
+/// `explore` (never attempted, drawn to be tried), `--` (attempted, not ranked yet: every
+/// weight is 0 before the first order), else the weight.
+pub fn weight_label(p: &link::dialect::Procedure) -> String {
+    if p.attempts == 0 && p.last_times.is_empty() {
+        if p.weight > 0.0 && p.weight < EXPLORE_WEIGHT_S {
+            "explore".into()
+        } else {
+            "untried".into()
+        }
+    } else if p.weight == 0.0 {
+        "--".into()
+    } else {
+        num(p.weight)
+    }
+}
+
 impl Widget for ProcedureList<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
-        let block = super::pane("Procedures (selector order)");
+        let timeout = self
+            .app
+            .boat
+            .sailing
+            .map(|s| s.selector_timeout)
+            .filter(|t| t.is_finite());
+        let configured = self
+            .app
+            .params
+            .entries
+            .iter()
+            .find(|e| e.name == contract::params::TACK_TIMEOUT.name)
+            .map(|e| e.value);
+        let mut title = if self.compact {
+            "lowest weight first".to_owned()
+        } else {
+            "Procedures: lowest weight tried first".to_owned()
+        };
+        if let Some(t) = timeout {
+            title.push_str(&format!(" \u{b7} timeout {t:.0}s"));
+            if let Some(c) = configured.filter(|c| (c - t).abs() >= 0.5) {
+                title.push_str(&format!(" (TACK_TIMEOUT {c:.0})"));
+            }
+        }
+        let block = super::pane(&title);
         let inner = block.inner(area);
         block.render(area, buf);
         if self.app.procedures.is_empty() {
@@ -94,13 +142,19 @@ impl Widget for ProcedureList<'_> {
                         p.name.clone()
                     };
                     let mark = if p.running { "▶" } else { " " };
+                    let mut spark = sparkline(&p.last_times);
+                    if p.running
+                        && let Some(a) = self.app.attempt_elapsed()
+                    {
+                        spark = format!("{:.0}s {spark}", a.as_secs_f64().floor());
+                    }
                     let row = Row::new(vec![
                         Cell::from(format!("{mark}{}", i + 1)),
                         Cell::from(name),
-                        Cell::from(num(p.weight)),
+                        Cell::from(weight_label(p)),
                         Cell::from(num(p.mean)),
                         Cell::from(Span::styled(
-                            sparkline(&p.last_times),
+                            spark,
                             if p.running {
                                 theme::RUNNING
                             } else {
@@ -111,20 +165,22 @@ impl Widget for ProcedureList<'_> {
                         Cell::from(p.successes.to_string()),
                         Cell::from(p.failures.to_string()),
                     ]);
-                    if p.running {
+                    if self.app.stale_age().is_some() {
+                        row.style(theme::STALE)
+                    } else if p.running {
                         row.style(theme::RUNNING)
                     } else {
                         row.style(theme::TEXT)
                     }
                 }
             });
-        let name_w = if self.compact { 8 } else { 23 };
+        let (name_w, mean_w, spark_w) = if self.compact { (8, 4, 4) } else { (23, 5, 10) };
         let widths = [
             Constraint::Length(2),
             Constraint::Length(name_w),
-            Constraint::Length(6),
-            Constraint::Length(5),
-            Constraint::Length(10),
+            Constraint::Length(7),
+            Constraint::Length(mean_w),
+            Constraint::Length(spark_w),
             Constraint::Length(3),
             Constraint::Length(3),
             Constraint::Length(4),
@@ -146,5 +202,20 @@ mod tests {
         assert_eq!(sparkline(&[10.0, 20.0, 40.0]), "▃▅█");
         assert_eq!(sparkline(&[]), "");
         assert_eq!(sparkline(&[0.0, 0.0]), "··");
+    }
+
+    #[test]
+    fn untried_and_explored_are_named_not_zero() {
+        let p = |weight, attempts: u16, times: Vec<f32>| link::dialect::Procedure {
+            weight,
+            attempts,
+            last_times: times,
+            ..link::dialect::Procedure::default()
+        };
+        assert_eq!(weight_label(&p(0.0, 0, vec![])), "untried");
+        assert_eq!(weight_label(&p(30.02, 0, vec![])), "untried");
+        assert_eq!(weight_label(&p(0.04, 0, vec![])), "explore");
+        assert_eq!(weight_label(&p(0.0, 3, vec![12.0])), "--");
+        assert_eq!(weight_label(&p(12.5, 3, vec![12.0])), "12.5");
     }
 }

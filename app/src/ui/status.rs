@@ -9,7 +9,8 @@ use ratatui::widgets::{Paragraph, Widget};
 
 use link::dialect::generated::GpsFixType;
 
-use crate::state::{App, helm_name, task_name};
+use crate::state::{App, helm_name};
+use crate::target;
 use crate::theme;
 use crate::timefmt::Utc;
 
@@ -67,25 +68,40 @@ impl Widget for StatusBar<'_> {
             .render(badge, buf);
 
         let mut l1: Vec<Span> = vec![Span::raw(" ")];
+        // A replay has no link: its word is the log's.
+        let word = if app.replay.is_some() {
+            "LOG "
+        } else {
+            "LINK "
+        };
         match app.heartbeat_age() {
-            None => l1.extend(lv("LINK ", "waiting".into(), theme::WARN)),
+            None => l1.extend(lv(word, "waiting".into(), theme::WARN)),
             Some(age) => {
                 let up = app.link_up();
-                let q = app.link.quality().unwrap_or(0.0);
-                let qs = if q >= 0.95 {
-                    theme::GOOD
-                } else if q >= 0.8 {
-                    theme::WARN
-                } else {
-                    theme::BAD
+                let state = match (up, app.replay.is_some()) {
+                    (true, true) => "heard",
+                    (true, false) => "up",
+                    (false, _) => "LOST",
                 };
                 l1.extend(lv(
-                    "LINK ",
-                    if up { "up".into() } else { "LOST".into() },
+                    word,
+                    state.into(),
                     if up { theme::GOOD } else { theme::BAD },
                 ));
                 l1.push(Span::raw(" "));
-                l1.extend(lv("", format!("{:.0}%", q * 100.0), qs));
+                match app.link_quality() {
+                    Some(q) => {
+                        let qs = if q >= 0.95 {
+                            theme::GOOD
+                        } else if q >= 0.8 {
+                            theme::WARN
+                        } else {
+                            theme::BAD
+                        };
+                        l1.extend(lv("", format!("{:.0}%", q * 100.0), qs));
+                    }
+                    None => l1.extend(lv("", "no link".into(), theme::BAD)),
+                }
                 let a = age.as_secs();
                 let age_s = if a == 0 {
                     "<1s".to_owned()
@@ -108,6 +124,19 @@ impl Widget for StatusBar<'_> {
         };
         l1.push(Span::raw("  "));
         l1.push(Span::styled(sig, sig_style));
+        if app.boot.restarts > 0 {
+            let ago = app.boot.last_restart.map_or(String::new(), |t| {
+                format!(" {}s ago", app.now.saturating_sub(t).as_secs())
+            });
+            l1.push(Span::styled(format!("  BOAT RESTARTED{ago}"), theme::BAD));
+        }
+        // Every value below is as old as the last frame while the link is lost.
+        let stale = app.stale_age();
+        let value = if stale.is_some() {
+            theme::STALE
+        } else {
+            theme::VALUE
+        };
 
         let b = &app.boat;
         let mut l2: Vec<Span> = vec![Span::raw(" ")];
@@ -117,55 +146,86 @@ impl Widget for StatusBar<'_> {
             (None, Some(p)) => format!("{p}%"),
             (None, None) => "--".into(),
         };
-        let batt_style = if b.battery_pct.is_some_and(|p| p < 20) {
+        let batt_style = if stale.is_some() {
+            theme::STALE
+        } else if b.battery_pct.is_some_and(|p| p < 20) {
             theme::BAD
         } else {
             theme::VALUE
         };
+        if let Some(age) = stale {
+            l2.push(Span::styled(format!("{}s old ", age.as_secs()), theme::BAD));
+        }
         l2.extend(lv("BATT ", batt, batt_style));
         l2.push(Span::raw("  "));
         match b.gps {
             Some((fix, sats, hdop)) => {
                 let (n, s) = fix_name(fix);
-                l2.extend(lv("GPS ", n.into(), s));
+                l2.extend(lv(
+                    "GPS ",
+                    n.into(),
+                    if stale.is_some() { value } else { s },
+                ));
                 if let Some(sats) = sats {
-                    l2.extend(lv(" ", format!("{sats} sat"), theme::VALUE));
+                    l2.extend(lv(" ", format!("{sats} sat"), value));
                 }
                 if let Some(h) = hdop {
-                    l2.extend(lv(" hdop ", format!("{h:.1}"), theme::VALUE));
+                    l2.extend(lv(" hdop ", target::number(f64::from(h), 1), value));
                 }
             }
             None => l2.extend(lv("GPS ", "--".into(), theme::LABEL)),
         }
-        if let Some((cur, total)) = b.mission {
-            let kind = b.sailing.map(|s| task_name(s.task_kind)).unwrap_or("");
-            l2.extend(lv("  TASK ", format!("{cur}/{total} {kind}"), theme::VALUE));
+        if let Some(t) = app.target() {
+            // The mark, its distance and bearing first: the kind is the first cut when narrow.
+            let mut text = t.task;
+            if let Some(m) = t.mark {
+                text.push_str(&format!(" \u{2192}{m}"));
+            }
+            if let Some(d) = t.distance_m {
+                text.push_str(&format!(" {}", target::distance(d)));
+            }
+            if let Some(br) = t.bearing_deg {
+                text.push_str(&format!(" @{}", target::bearing(br)));
+            }
+            if let Some(k) = t.kind {
+                text.push_str(&format!(" {k}"));
+            }
+            l2.extend(lv("  TASK ", text, value));
         }
 
         let mut l3: Vec<Span> = vec![Span::raw(" ")];
-        let deg = |v: Option<f64>| {
-            v.map_or("---".to_owned(), |d| {
-                format!("{:03.0}", sailing::wrap_360(d))
-            })
-        };
-        l3.extend(lv("HDG ", deg(b.heading), theme::VALUE));
+        let deg = |v: Option<f64>| v.map_or("---".to_owned(), target::bearing);
+        l3.extend(lv("HDG ", deg(b.heading), value));
         l3.extend(lv(
             " SOG ",
-            b.speed.map_or("--".into(), |s| format!("{s:.2}")),
-            theme::VALUE,
+            b.speed.map_or("--".into(), |s| target::number(s, 2)),
+            value,
         ));
-        if let Some((d, s)) = b.wind {
-            l3.extend(lv(" TW ", crate::ui::wind_label(d, s), theme::VALUE));
+        if let Some((d, s)) = b.wind
+            && d.is_finite()
+        {
+            l3.extend(lv(" TW ", crate::ui::wind_label(d, s), value));
         }
         if let Some(s) = b.sailing {
             l3.extend(lv(
                 " AWA ",
-                format!("{:+.0}", s.apparent_wind_angle),
-                theme::VALUE,
+                target::signed_deg(f64::from(s.apparent_wind_angle)),
+                value,
             ));
-            l3.extend(lv(" helm ", helm_name(s.helm_state).into(), theme::VALUE));
+            l3.extend(lv(" helm ", helm_name(s.helm_state).into(), value));
+            if let Some(a) = app.attempt_elapsed() {
+                l3.extend(lv(
+                    " ",
+                    format!(
+                        "{}s/{}s",
+                        a.as_secs(),
+                        target::number(f64::from(s.selector_timeout), 0)
+                    ),
+                    value,
+                ));
+            }
             if let Some(t) = s.tack {
-                l3.extend(lv(" ", t.name().to_owned(), theme::VALUE));
+                l3.extend(lv(" ", t.name().to_owned(), value));
             }
         }
         Paragraph::new(vec![Line::from(l1), Line::from(l2), Line::from(l3)]).render(info, buf);

@@ -164,6 +164,28 @@ pub fn tack_events() -> Vec<Message> {
     ]
 }
 
+/// The boat's clock of a message (`time_boot_ms`), for the tack events.
+fn boot_ms(m: &Message) -> u32 {
+    match m {
+        Message::TackEvent(e) => e.time_boot_ms,
+        _ => 0,
+    }
+}
+
+/// The tack events of [`tack_events`] due by the boat's clock `t_ms` and not sent yet (the
+/// boat sends each as it happens, so its clock never goes back: the console takes a clock
+/// that goes back for a restart).
+pub fn tack_events_due(sent: &mut usize, t_ms: u32, last: bool) -> Vec<Message> {
+    let all = tack_events();
+    let due: Vec<Message> = all[*sent..]
+        .iter()
+        .take_while(|m| last || boot_ms(m) <= t_ms)
+        .cloned()
+        .collect();
+    *sent += due.len();
+    due
+}
+
 /// An App fed 60 s of telemetry at the encoder's rates plus tack events.
 pub fn fed_app(mode: RoverMode) -> App {
     let mut app = App::new(Some(mission()));
@@ -177,16 +199,16 @@ pub fn fed_app(mode: RoverMode) -> App {
             app.receive(now, &f.expect("valid frame"));
         }
     };
+    let mut sent = 0;
     for i in 0..600u32 {
         let now = Duration::from_millis(u64::from(i) * 100);
-        let t = telemetry(mode, 40_000 + i * 100, -10.0 + f64::from(i) * 0.02);
+        let t_ms = 40_000 + i * 100;
+        let t = telemetry(mode, t_ms, -10.0 + f64::from(i) * 0.02);
         for m in enc.poll(now, &t) {
             feed(&mut app, now, &m);
         }
-        if i == 300 {
-            for m in tack_events() {
-                feed(&mut app, now, &m);
-            }
+        for m in tack_events_due(&mut sent, t_ms, i == 599) {
+            feed(&mut app, now, &m);
         }
     }
     app.tick(Duration::from_secs(60));
@@ -222,10 +244,11 @@ pub fn tlog_bytes(records: &[(u64, Message)]) -> Vec<u8> {
 }
 
 /// Two minutes of a sail at 10 Hz through the boat's telemetry encoder, no fix for the first
-/// second (position 0,0), the tack events of [`tack_events`] at 60 s.
+/// second (position 0,0), the tack events of [`tack_events`] as the boat's clock reaches them.
 pub fn sail_records() -> Vec<(u64, Message)> {
     let mut enc = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
     let mut out = Vec::new();
+    let mut sent = 0;
     for i in 0..1200u32 {
         let now = Duration::from_millis(u64::from(i) * 100);
         let mut t = telemetry(RoverMode::Auto, 40_000 + i * 100, f64::from(i) * 0.05);
@@ -239,10 +262,8 @@ pub fn sail_records() -> Vec<(u64, Message)> {
         for m in enc.poll(now, &t) {
             out.push((us, m));
         }
-        if i == 600 {
-            for m in tack_events() {
-                out.push((us, m));
-            }
+        for m in tack_events_due(&mut sent, 40_000 + i * 100, false) {
+            out.push((us, m));
         }
     }
     out
