@@ -143,6 +143,7 @@ impl App {
                 if let Some(e) = p.selected_entry() {
                     p.editing = Some(paramfile::value_text(e.value, e.ty));
                     p.error = None;
+                    p.notice = None;
                 }
             }
             Action::ParamFilter => {
@@ -207,12 +208,18 @@ impl App {
     fn param_input(&mut self, c: char) {
         let p = &mut self.params;
         let value = p.path.is_none() && !p.filtering;
+        // A decimal comma is read as the decimal point, and the editor says so: 0,25 is
+        // 0.25, never 025.
+        let c = if value && c == ',' {
+            p.notice = Some("',' read as the decimal point".into());
+            '.'
+        } else {
+            c
+        };
         if value && !numeric(c) {
-            p.error = Some(if c == ',' {
-                "',' is not a decimal point: type 0.25, not 0,25".into()
-            } else {
-                format!("{c:?} is not part of a number (digits, '.', '-', 'e'; Tab: named values)")
-            });
+            p.error = Some(format!(
+                "{c:?} is not part of a number (digits, '.', '-', 'e'; Tab: named values)"
+            ));
             return;
         }
         let filtering = p.filtering;

@@ -1,5 +1,7 @@
 //! The console as a person uses it, in tmux: `windward sim` shows the procedure list and a tack
-//! event within a minute; the takeover key shows MANUAL at once and the autopilot reports it.
+//! event within a minute; the takeover key shows MANUAL at once and the autopilot reports it;
+//! `q` while steering asks first (Esc goes on steering); a parameter the boat refuses (a
+//! procedure already in the list) is shown REFUSED; `q` then `a` hands back and quits.
 //!
 //! CI installs tmux (`.ci/run`); there the test fails without it. Elsewhere, without tmux, it
 //! says so and checks nothing.
@@ -97,5 +99,60 @@ fn windward_sim_in_tmux() {
         screen(&name)
     );
 
+    // Quitting while steering asks first; Esc goes on steering.
     tmux(&["send-keys", "-t", &name, "q"]);
+    let asked = wait_for(
+        &name,
+        &|s| s.contains("Quit while steering?") && s.contains("hand back to AUTO"),
+        Duration::from_secs(3),
+    );
+    assert!(asked.is_some(), "no quit confirmation:\n{}", screen(&name));
+    tmux(&["send-keys", "-t", &name, "Escape"]);
+    let steering = wait_for(
+        &name,
+        &|s| !s.contains("Quit while steering?") && s.contains("RUDDER"),
+        Duration::from_secs(3),
+    );
+    assert!(
+        steering.is_some(),
+        "cancel did not go on steering:\n{}",
+        screen(&name)
+    );
+
+    // A value the boat refuses (BasicTack is already procedure 1) is shown refused.
+    tmux(&["send-keys", "-t", &name, "p"]);
+    let listed = wait_for(&name, &|s| s.contains("TACK_PROC2"), Duration::from_secs(5));
+    assert!(listed.is_some(), "no parameter list:\n{}", screen(&name));
+    for k in [
+        "/", "P", "R", "O", "C", "2", "Enter", "Enter", "BSpace", "1", "Enter",
+    ] {
+        tmux(&["send-keys", "-t", &name, k]);
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let refused = wait_for(&name, &|s| s.contains("REFUSED 1"), Duration::from_secs(5));
+    assert!(refused.is_some(), "refusal not shown:\n{}", screen(&name));
+    tmux(&["send-keys", "-t", &name, "Escape"]);
+    tmux(&["send-keys", "-t", &name, "Escape"]);
+
+    // Quit, handing back: the console exits.
+    tmux(&["send-keys", "-t", &name, "q"]);
+    let asked = wait_for(
+        &name,
+        &|s| s.contains("Quit while steering?"),
+        Duration::from_secs(3),
+    );
+    assert!(asked.is_some(), "no quit confirmation:\n{}", screen(&name));
+    tmux(&["send-keys", "-t", &name, "a"]);
+    let start = Instant::now();
+    while start.elapsed() < Duration::from_secs(10) {
+        let alive = Command::new("tmux")
+            .args(["has-session", "-t", &name])
+            .status()
+            .is_ok_and(|s| s.success());
+        if !alive {
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(250));
+    }
+    panic!("the console did not quit after a:\n{}", screen(&name));
 }

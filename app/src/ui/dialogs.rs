@@ -290,6 +290,8 @@ impl Widget for ParamsDialog<'_> {
                     let mut spans = vec![Span::styled(format!(" = {t}_{name}  "), theme::KEY)];
                     if let Some(err) = err {
                         spans.push(Span::styled(err.clone(), theme::BAD));
+                    } else if let Some(n) = &p.notice {
+                        spans.push(Span::styled(n.clone(), theme::WARN));
                     } else if let Some(e) = selected
                         && !e.choices().is_empty()
                     {

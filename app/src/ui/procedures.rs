@@ -96,7 +96,7 @@ impl Widget for ProcedureList<'_> {
             .find(|e| e.name == contract::params::TACK_TIMEOUT.name)
             .map(|e| e.value);
         let mut title = if self.compact {
-            "lowest weight first".to_owned()
+            "Procedures: lowest first".to_owned()
         } else {
             "Procedures: lowest weight tried first".to_owned()
         };
