@@ -423,6 +423,18 @@ pub fn helm_name(h: HelmState) -> &'static str {
     }
 }
 
+/// The selector's strategy by its configuration name, None when the boat does not say.
+pub fn strategy_name(s: link::dialect::Strategy) -> Option<&'static str> {
+    use link::dialect::Strategy as S;
+    match s {
+        S::Unknown => None,
+        S::Aging => Some("aging"),
+        S::Paper => Some("paper"),
+        S::Adaptive => Some("adaptive"),
+        S::Fixed => Some("fixed"),
+    }
+}
+
 /// A task kind, as the status bar shows it.
 pub fn task_name(k: TaskKind) -> &'static str {
     match k {

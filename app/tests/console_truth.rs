@@ -68,6 +68,7 @@ fn sailing(time_boot_ms: u32, control: Control) -> link::Message {
         time_boot_ms,
         control,
         selector_timeout: 15.0,
+        strategy: link::dialect::Strategy::Adaptive,
         ..SailingState::default()
     })
 }
@@ -496,7 +497,10 @@ fn the_procedure_pane_explains_the_order_and_the_timeout() {
         100,
         8,
     );
-    assert!(pane.contains("lowest weight tried first"), "{pane}");
+    assert!(
+        pane.contains("Procedures (adaptive): lowest weight tried first"),
+        "{pane}"
+    );
     assert!(pane.contains("timeout 15s (TACK_TIMEOUT 30)"), "{pane}");
     assert!(pane.contains("untried") && !pane.contains("NaN"), "{pane}");
     let status = screen_line(app::ui::status::StatusBar(&a), 120, 3);

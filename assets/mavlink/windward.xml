@@ -86,6 +86,24 @@
         <description>A ground station took over (RC_CHANNELS_OVERRIDE in manual).</description>
       </entry>
     </enum>
+    <enum name="WINDWARD_STRATEGY">
+      <description>The tack selector's strategy (tack.strategy).</description>
+      <entry value="0" name="WINDWARD_STRATEGY_UNKNOWN">
+        <description>Not said (a sender without the field).</description>
+      </entry>
+      <entry value="1" name="WINDWARD_STRATEGY_AGING">
+        <description>aging: recent times weigh more, old ones are forgotten.</description>
+      </entry>
+      <entry value="2" name="WINDWARD_STRATEGY_PAPER">
+        <description>paper: the paper's Algorithm 1.</description>
+      </entry>
+      <entry value="3" name="WINDWARD_STRATEGY_ADAPTIVE">
+        <description>adaptive: success probabilities and an adaptive timeout.</description>
+      </entry>
+      <entry value="4" name="WINDWARD_STRATEGY_FIXED">
+        <description>fixed:NAME: always the one procedure.</description>
+      </entry>
+    </enum>
     <enum name="MAV_CMD">
       <description>Windward commands, sent with COMMAND_LONG or COMMAND_INT.</description>
       <entry value="44100" name="MAV_CMD_WINDWARD_TACK_NOW" hasLocation="false" isDestination="false">
@@ -132,6 +150,8 @@
       <field type="uint16_t" name="failures">Attempts that timed out.</field>
       <field type="uint8_t" name="initial_position">Position in the configured list (InitPos).</field>
       <field type="uint8_t" name="running">1 while this procedure is the one being attempted.</field>
+      <extensions/>
+      <field type="uint8_t" name="explored">1 when the selector drew this procedure to be explored in its current order (its weight is then the draw, not a time).</field>
     </message>
     <message id="44001" name="WINDWARD_TACK_EVENT">
       <description>A tack manoeuvre event.</description>
@@ -159,6 +179,8 @@
       <field type="uint8_t" name="task_kind" enum="WINDWARD_TASK_KIND">Kind of the current task.</field>
       <field type="uint8_t" name="control" enum="WINDWARD_CONTROL">Who is in control.</field>
       <field type="uint8_t" name="tack" enum="WINDWARD_TACK">Current tack.</field>
+      <extensions/>
+      <field type="uint8_t" name="strategy" enum="WINDWARD_STRATEGY">The tack selector's strategy; selector_timeout is the timeout it has in force.</field>
     </message>
   </messages>
 </mavlink>

@@ -132,6 +132,11 @@ impl Vessel {
         self.strategy.name()
     }
 
+    /// The selection strategy.
+    pub fn strategy(&self) -> Strategy {
+        self.strategy
+    }
+
     /// The statistics file to persist: what was loaded (every other strategy, the entries
     /// refused at load, procedures no longer in the list) with what this strategy has learned.
     pub fn statistics(&self) -> StatisticsFile {

@@ -63,16 +63,21 @@ fn num(v: f32) -> String {
 /// quick, and the paper's selector draws an explored procedure's weight from [0, 0.1) s.
 pub const EXPLORE_WEIGHT_S: f32 = 1.0;
 
-/// A procedure's weight as the list shows it: `untried` (never attempted, not drawn),
-/// `explore` (never attempted, drawn to be tried), `--` (attempted, not ranked yet: every
-/// weight is 0 before the first order), else the weight.
-pub fn weight_label(p: &link::dialect::Procedure) -> String {
-    if p.attempts == 0 && p.last_times.is_empty() {
-        if p.weight > 0.0 && p.weight < EXPLORE_WEIGHT_S {
-            "explore".into()
-        } else {
-            "untried".into()
-        }
+/// A procedure's weight as the list shows it: `explore` (the selector drew it to be explored:
+/// the boat says so, or, from a boat that does not, an untried one weighing under
+/// [`EXPLORE_WEIGHT_S`]), `untried` (never attempted, not drawn), `--` (attempted, not ranked
+/// yet: every weight is 0 before the first order), else the weight.
+pub fn weight_label(p: &link::dialect::Procedure, says_explored: bool) -> String {
+    let untried = p.attempts == 0 && p.last_times.is_empty();
+    let drawn = if says_explored {
+        p.explored
+    } else {
+        untried && p.weight > 0.0 && p.weight < EXPLORE_WEIGHT_S
+    };
+    if drawn {
+        "explore".into()
+    } else if untried {
+        "untried".into()
     } else if p.weight == 0.0 {
         "--".into()
     } else {
@@ -95,10 +100,16 @@ impl Widget for ProcedureList<'_> {
             .iter()
             .find(|e| e.name == contract::params::TACK_TIMEOUT.name)
             .map(|e| e.value);
-        let mut title = if self.compact {
-            "Procedures: lowest first".to_owned()
-        } else {
-            "Procedures: lowest weight tried first".to_owned()
+        let strategy = self
+            .app
+            .boat
+            .sailing
+            .and_then(|s| crate::state::strategy_name(s.strategy));
+        let mut title = match (self.compact, strategy) {
+            (true, Some(s)) => format!("Procedures, {s}, lowest first"),
+            (true, None) => "Procedures, lowest first".to_owned(),
+            (false, Some(s)) => format!("Procedures ({s}): lowest weight tried first"),
+            (false, None) => "Procedures: lowest weight tried first".to_owned(),
         };
         if let Some(t) = timeout {
             title.push_str(&format!(" \u{b7} timeout {t:.0}s"));
@@ -151,7 +162,7 @@ impl Widget for ProcedureList<'_> {
                     let row = Row::new(vec![
                         Cell::from(format!("{mark}{}", i + 1)),
                         Cell::from(name),
-                        Cell::from(weight_label(p)),
+                        Cell::from(weight_label(p, strategy.is_some())),
                         Cell::from(num(p.mean)),
                         Cell::from(Span::styled(
                             spark,
@@ -212,10 +223,17 @@ mod tests {
             last_times: times,
             ..link::dialect::Procedure::default()
         };
-        assert_eq!(weight_label(&p(0.0, 0, vec![])), "untried");
-        assert_eq!(weight_label(&p(30.02, 0, vec![])), "untried");
-        assert_eq!(weight_label(&p(0.04, 0, vec![])), "explore");
-        assert_eq!(weight_label(&p(0.0, 3, vec![12.0])), "--");
-        assert_eq!(weight_label(&p(12.5, 3, vec![12.0])), "12.5");
+        assert_eq!(weight_label(&p(0.0, 0, vec![]), false), "untried");
+        assert_eq!(weight_label(&p(30.02, 0, vec![]), false), "untried");
+        assert_eq!(weight_label(&p(0.04, 0, vec![]), false), "explore");
+        assert_eq!(weight_label(&p(0.0, 3, vec![12.0]), false), "--");
+        assert_eq!(weight_label(&p(12.5, 3, vec![12.0]), false), "12.5");
+        // A boat that says which are explored is taken at its word.
+        assert_eq!(weight_label(&p(0.04, 0, vec![]), true), "untried");
+        let explored = link::dialect::Procedure {
+            explored: true,
+            ..p(14.0, 2, vec![12.0])
+        };
+        assert_eq!(weight_label(&explored, true), "explore");
     }
 }

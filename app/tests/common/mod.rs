@@ -53,6 +53,7 @@ pub fn procedures(running: usize) -> Vec<Procedure> {
             failures: u16::from(i == 1),
             initial_position: [1, 0, 2, 3][i],
             running: i == running,
+            explored: false,
         })
         .collect()
 }
@@ -137,6 +138,7 @@ pub fn telemetry(mode: RoverMode, t_ms: u32, north_m: f64) -> Telemetry {
                 Control::Autopilot
             },
             tack: Some(Tack::Starboard),
+            strategy: link::dialect::Strategy::Adaptive,
         }),
         procedures: procedures(0),
     }

@@ -37,6 +37,17 @@ fn task_kind(k: TaskKind, returning: bool) -> windward::TaskKind {
     }
 }
 
+/// The selection strategy as WINDWARD_SAILING_STATE says it.
+fn strategy(s: crate::helm::Strategy) -> windward::Strategy {
+    use crate::helm::Strategy as S;
+    match s {
+        S::Aging => windward::Strategy::Aging,
+        S::Paper => windward::Strategy::Paper,
+        S::Adaptive => windward::Strategy::Adaptive,
+        S::Fixed(_) => windward::Strategy::Fixed,
+    }
+}
+
 /// The telemetry of one step.
 pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry {
     let pilot = &step.pilot;
@@ -75,6 +86,7 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
                 failures: e.failures.min(u32::from(u16::MAX)) as u16,
                 initial_position: e.procedure as u8,
                 running: running == Some(name),
+                explored: e.explored,
             }
         })
         .collect();
@@ -191,6 +203,7 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
             task_kind: task_kind(nav.task_kind, nav.returning_to_safety_zone),
             control,
             tack: tack.or(nav.tack),
+            strategy: strategy(vessel.strategy()),
         }),
         procedures,
     }
@@ -389,6 +402,25 @@ mod tests {
                 _ => None,
             })
             .collect()
+    }
+
+    /// The console shows the strategy from WINDWARD_SAILING_STATE: every strategy is said,
+    /// none as unknown.
+    #[test]
+    fn every_strategy_is_said_in_the_sailing_state() {
+        use crate::helm::Strategy as S;
+        let said = [
+            strategy(S::Aging),
+            strategy(S::Paper),
+            strategy(S::Adaptive),
+            strategy(S::Fixed(
+                crate::helm::procedure::ProcedureId::from_name("BasicTack").expect("known"),
+            )),
+        ];
+        assert!(!said.contains(&windward::Strategy::Unknown));
+        for (i, a) in said.iter().enumerate() {
+            assert!(said[i + 1..].iter().all(|b| b != a), "{said:?}");
+        }
     }
 
     #[test]

@@ -22,7 +22,7 @@ use mavlink_core::{MavlinkVersion, Message as _, MessageData as _};
 
 pub use command::{CommandAck, CommandInt, CommandLong, CommandResult};
 pub use windward::{
-    Control, HelmState, Procedure, SailingState, TackEvent, TackEventKind, TaskKind, Wind,
+    Control, HelmState, Procedure, SailingState, Strategy, TackEvent, TackEventKind, TaskKind, Wind,
 };
 
 /// Why a payload could not be decoded.

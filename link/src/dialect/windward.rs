@@ -8,7 +8,8 @@ use sailing::Tack;
 
 use super::generated::{
     WIND_DATA, WINDWARD_PROCEDURE_DATA, WINDWARD_SAILING_STATE_DATA, WINDWARD_TACK_EVENT_DATA,
-    WindwardControl, WindwardHelmState, WindwardTack, WindwardTackEventKind, WindwardTaskKind,
+    WindwardControl, WindwardHelmState, WindwardStrategy, WindwardTack, WindwardTackEventKind,
+    WindwardTaskKind,
 };
 use mavlink_core::types::CharArray;
 
@@ -81,6 +82,8 @@ pub struct Procedure {
     pub initial_position: u8,
     /// Whether this procedure is being attempted now.
     pub running: bool,
+    /// Whether the selector drew it to be explored in its current order (extension).
+    pub explored: bool,
 }
 
 impl Procedure {
@@ -110,6 +113,7 @@ impl From<&Procedure> for WINDWARD_PROCEDURE_DATA {
             times_count: times.len() as u8,
             initial_position: p.initial_position,
             running: u8::from(p.running),
+            explored: u8::from(p.explored),
         }
     }
 }
@@ -129,6 +133,7 @@ impl From<WINDWARD_PROCEDURE_DATA> for Procedure {
             failures: m.failures,
             initial_position: m.initial_position,
             running: m.running != 0,
+            explored: m.explored != 0,
         }
     }
 }
@@ -224,6 +229,23 @@ view_enum! {
     }
 }
 
+view_enum! {
+    /// WINDWARD_STRATEGY: the tack selector's strategy.
+    Strategy = WindwardStrategy {
+        /// Not said (a sender without the extension field).
+        #[default]
+        Unknown = WINDWARD_STRATEGY_UNKNOWN,
+        /// `aging`.
+        Aging = WINDWARD_STRATEGY_AGING,
+        /// `paper`.
+        Paper = WINDWARD_STRATEGY_PAPER,
+        /// `adaptive`.
+        Adaptive = WINDWARD_STRATEGY_ADAPTIVE,
+        /// `fixed:NAME`.
+        Fixed = WINDWARD_STRATEGY_FIXED,
+    }
+}
+
 /// WINDWARD_TACK_EVENT (44001).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct TackEvent {
@@ -302,6 +324,8 @@ pub struct SailingState {
     pub control: Control,
     /// Current tack (None: unknown).
     pub tack: Option<Tack>,
+    /// The selector's strategy (extension; `Unknown` from a sender without it).
+    pub strategy: Strategy,
 }
 
 impl From<&SailingState> for WINDWARD_SAILING_STATE_DATA {
@@ -321,6 +345,7 @@ impl From<&SailingState> for WINDWARD_SAILING_STATE_DATA {
             task_kind: s.task_kind.into(),
             control: s.control.into(),
             tack: s.tack.into(),
+            strategy: s.strategy.into(),
         }
     }
 }
@@ -342,6 +367,7 @@ impl From<WINDWARD_SAILING_STATE_DATA> for SailingState {
             task_kind: m.task_kind.into(),
             control: m.control.into(),
             tack: m.tack.into(),
+            strategy: m.strategy.into(),
         }
     }
 }
@@ -374,6 +400,7 @@ mod tests {
             failures: 2,
             initial_position: 2,
             running: true,
+            explored: true,
         };
         let Ok(Message::Procedure(back)) = Message::decode(44000, &p.encode()) else {
             panic!("a procedure")
@@ -388,6 +415,30 @@ mod tests {
                 ..p
             },
             back
+        );
+    }
+
+    /// The strategy travels in an extension field: a sender without it (the payload stops
+    /// before it) is read as `Unknown`, a field after the others.
+    #[test]
+    fn the_strategy_extension_round_trips_and_is_unknown_when_absent() {
+        let s = SailingState {
+            strategy: Strategy::Paper,
+            selector_timeout: 15.0,
+            ..SailingState::default()
+        };
+        let bytes = Message::SailingState(s).encode();
+        let Ok(Message::SailingState(back)) = Message::decode(44002, &bytes) else {
+            panic!("a sailing state")
+        };
+        assert_eq!(back.strategy, Strategy::Paper);
+        let old = &bytes[..bytes.len() - 1];
+        let Ok(Message::SailingState(back)) = Message::decode(44002, old) else {
+            panic!("a sailing state")
+        };
+        assert_eq!(
+            (back.strategy, back.selector_timeout),
+            (Strategy::Unknown, 15.0)
         );
     }
 
