@@ -13,6 +13,7 @@
 //! CSV of tack attempts and a GPX track.
 
 pub mod action;
+pub mod boat_mission;
 pub mod boot;
 pub mod cli;
 pub mod commands;

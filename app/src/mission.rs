@@ -70,6 +70,44 @@ pub struct MissionMap {
     pub obstacles: Vec<Obstacle>,
     /// The task list.
     pub tasks: Vec<TaskInfo>,
+    /// The MISSION item that starts each task, in task order (the boat's MISSION_CURRENT and
+    /// MAV_CMD_DO_SET_MISSION_CURRENT speak in items): the link's mapping of the mission.
+    pub task_seqs: Vec<u16>,
+}
+
+impl MissionMap {
+    /// The task MISSION item `seq` belongs to: the last task starting at or before it (item
+    /// 0, home, is the first task); None without tasks.
+    pub fn task_of_item(&self, seq: u16) -> Option<u16> {
+        if self.task_seqs.is_empty() {
+            return None;
+        }
+        let i = self.task_seqs.iter().rposition(|s| *s <= seq).unwrap_or(0);
+        u16::try_from(i).ok()
+    }
+
+    /// Whether `other` is the same course: the same frame, marks where these are (to a
+    /// centimetre), radii, zone, obstacles and tasks' items (the names, which mission items do
+    /// not carry, aside).
+    pub fn same_course(&self, other: &MissionMap) -> bool {
+        let near = |a: f64, b: f64| (a - b).abs() < 0.01;
+        self.frame == other.frame
+            && self.task_seqs == other.task_seqs
+            && self.tasks.len() == other.tasks.len()
+            && self.marks.len() == other.marks.len()
+            && self
+                .marks
+                .iter()
+                .zip(&other.marks)
+                .all(|(a, b)| near(a.x, b.x) && near(a.y, b.y) && near(a.radius, b.radius))
+            && self.zone == other.zone
+            && self.obstacles == other.obstacles
+    }
+
+    /// The MISSION item that starts task `index`.
+    pub fn item_of_task(&self, index: u16) -> Option<u16> {
+        self.task_seqs.get(usize::from(index)).copied()
+    }
 }
 
 /// The marks a task sails to and the acceptance radius it gives them.
@@ -174,6 +212,7 @@ impl MissionMap {
             zone,
             obstacles,
             tasks,
+            task_seqs: link::mission::to_items(mission).task_seqs(),
         }
     }
 }
@@ -192,6 +231,12 @@ mod tests {
         assert_eq!(m.name, "paper-trial");
         assert_eq!(m.marks.len(), 2);
         assert_eq!(m.tasks.len(), 2);
+        assert_eq!(m.task_seqs.len(), 2);
+        for (i, &seq) in m.task_seqs.iter().enumerate() {
+            assert_eq!(m.task_of_item(seq), Some(i as u16));
+            assert_eq!(m.item_of_task(i as u16), Some(seq));
+        }
+        assert_eq!(m.task_of_item(0), Some(0), "home is the first task");
         let a = &m.marks[0];
         let b = &m.marks[1];
         assert!(((b.y - a.y) - 20.0).abs() < 0.1);

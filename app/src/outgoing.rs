@@ -52,7 +52,7 @@ pub enum Outgoing {
     SetMode(RoverMode),
     /// MAV_CMD_WINDWARD_TACK_NOW.
     TackNow,
-    /// MAV_CMD_DO_SET_MISSION_CURRENT: jump to task n.
+    /// MAV_CMD_DO_SET_MISSION_CURRENT: jump to the task that starts at this MISSION item.
     JumpToTask(u16),
     /// MAV_CMD_MISSION_START from the first task.
     RestartMission,
@@ -69,6 +69,8 @@ pub enum Outgoing {
     RcRelease,
     /// PARAM_REQUEST_LIST.
     ParamRequestList,
+    /// A message of the mission protocol (the mission client's, already addressed).
+    Mission(Box<MavMessage>),
     /// PARAM_SET.
     ParamSet {
         /// Name (at most 16 characters).
@@ -132,6 +134,7 @@ impl Outgoing {
             Self::RcRelease => {
                 rc_override(target, rc, ChannelField::Release, ChannelField::Release)
             }
+            Self::Mission(m) => Message::from((**m).clone()),
             Self::ParamRequestList => MavMessage::PARAM_REQUEST_LIST(PARAM_REQUEST_LIST_DATA {
                 target_system: target.0,
                 target_component: target.1,

@@ -15,6 +15,7 @@ use link::{Frame, Message, RcChannels};
 use sailing::Tack;
 
 use crate::action::{Action, InputMode};
+use crate::boat_mission::{BoatMission, Download, MissionNews};
 use crate::boot::BootWatch;
 use crate::commands::{AckFor, Requests, command_name};
 use crate::mission::MissionMap;
@@ -353,6 +354,8 @@ pub struct App {
     pub mode_request: Option<(RoverMode, Duration)>,
     /// The boat's clock, to notice its restarts.
     pub boot: BootWatch,
+    /// The mission as the boat sends it (downloaded, or read from a log).
+    pub boat_mission: BoatMission,
     /// The procedure list as it was before the boat's latest restart (kept, not shown as
     /// current).
     pub procedures_before_restart: Vec<Option<Procedure>>,
@@ -471,6 +474,7 @@ impl App {
             requests: Requests::default(),
             mode_request: None,
             boot: BootWatch::default(),
+            boat_mission: BoatMission::default(),
             procedures_before_restart: Vec::new(),
             attempt_started: None,
             tack_now_accepted: None,
@@ -637,7 +641,13 @@ impl App {
                     && let MavMessage::HEARTBEAT(h) = &**c
                     && h.mavtype != MavType::MAV_TYPE_GCS
                 {
-                    self.link.boat = Some((frame.header.sysid, frame.header.compid));
+                    let boat = (frame.header.sysid, frame.header.compid);
+                    self.link.boat = Some(boat);
+                    // A live console asks the boat for the mission it sails (a replay reads
+                    // it from the log).
+                    if self.replay.is_none() && self.boat_mission.state == Download::Idle {
+                        self.boat_mission.start(boat, self.now);
+                    }
                 }
                 self.apply(now, &m);
             }
@@ -705,6 +715,7 @@ impl App {
             }
             Message::SailingState(s) => {
                 self.boat_time(s.time_boot_ms);
+                self.task_now(s.task_index, false);
                 self.boat.sailing = Some(*s);
                 if self.boat.wind.is_none() {
                     self.boat.wind = Some((s.true_wind_direction, s.true_wind_speed));
@@ -923,12 +934,28 @@ impl App {
                     f64::from(n.wp_dist),
                 ));
             }
-            MavMessage::MISSION_CURRENT(m) => self.task_now(m.seq, Some(m.total)),
+            // MISSION_CURRENT counts mission items: the task is the one starting at or before.
+            MavMessage::MISSION_CURRENT(m) => {
+                if let Some(index) = self
+                    .mission
+                    .as_ref()
+                    .and_then(|map| map.task_of_item(m.seq))
+                {
+                    self.task_now(index, false);
+                }
+            }
+            MavMessage::MISSION_COUNT(_)
+            | MavMessage::MISSION_ITEM_INT(_)
+            | MavMessage::MISSION_ACK(_)
+            | MavMessage::MISSION_REQUEST_INT(_) => {
+                let news = self.boat_mission.feed(m, self.now);
+                self.mission_news(news);
+            }
             MavMessage::STATUSTEXT(t) => {
                 let text = t.text.to_str().unwrap_or("?").to_owned();
                 // The boat's own announcement of a task change is the console's one line.
                 match crate::target::task_announcement(&text) {
-                    Some(index) => self.task_now(index, None),
+                    Some(index) => self.task_now(index, true),
                     None => self.log(severity_level(t.severity), text),
                 }
             }
@@ -946,13 +973,16 @@ impl App {
         }
     }
 
-    /// The boat's task is `index` (0-based, of `total` when known): a change is logged once,
-    /// 1-based and with its mark, whichever of MISSION_CURRENT and the boat's STATUSTEXT
-    /// tells it first.
-    fn task_now(&mut self, index: u16, total: Option<u16>) {
+    /// The boat's task is `index` (0-based; `announced` by the boat's STATUSTEXT): a change is
+    /// logged once, 1-based, of the mission's task count, with its mark, whichever of
+    /// MISSION_CURRENT, WINDWARD_SAILING_STATE and the boat's STATUSTEXT tells it first.
+    fn task_now(&mut self, index: u16, announced: bool) {
         let known = self.boat.mission;
-        let total = total.or(known.map(|(_, t)| t)).unwrap_or(0);
-        if known.is_some_and(|(c, _)| c != index) || (known.is_none() && total == 0) {
+        let total = self
+            .mission
+            .as_ref()
+            .map_or(0, |m| u16::try_from(m.tasks.len()).unwrap_or(u16::MAX));
+        if known.is_some_and(|(c, _)| c != index) || (known.is_none() && announced) {
             let line = crate::target::task_line(self.mission.as_ref(), index, total);
             self.log(Level::Info, line);
         }
@@ -1023,6 +1053,13 @@ impl App {
                 format!("mode {} not confirmed by the boat", mode_name(mode)),
             );
         }
+        let (mission_out, news) = self.boat_mission.poll(self.now);
+        out.extend(
+            mission_out
+                .into_iter()
+                .map(|m| Outgoing::Mission(Box::new(m))),
+        );
+        self.mission_news(news);
         for c in self.requests.expire(self.now) {
             self.log(Level::Warning, format!("{}: no answer", command_name(c)));
         }
@@ -1220,6 +1257,58 @@ impl App {
         out
     }
 
+    /// The mission from the boat, or why it did not come.
+    fn mission_news(&mut self, news: Option<MissionNews>) {
+        match news {
+            Some(MissionNews::Mission(m)) => {
+                let map = MissionMap::of(&m);
+                // The file given is kept for its names when the boat sails the same course.
+                if let Some(file) = &self.mission
+                    && file.same_course(&map)
+                {
+                    let text = format!("mission from the boat: the course of {}", file.name);
+                    self.log(Level::Info, text);
+                    return;
+                }
+                let mut text = format!("mission from the boat: {} tasks", map.tasks.len());
+                if let Some(file) = &self.mission {
+                    text.push_str(&format!(", not {}'s course: the boat's drawn", file.name));
+                }
+                self.log(Level::Info, text);
+                self.set_mission(map);
+            }
+            Some(MissionNews::Failed(why)) => {
+                self.log(Level::Warning, format!("mission download: {why}"));
+            }
+            None => {}
+        }
+    }
+
+    /// Draws `map`: the track so far is carried into its frame.
+    pub fn set_mission(&mut self, map: MissionMap) {
+        if let Some(old) = self.frame
+            && old != map.frame
+        {
+            let points: Vec<(f64, f64)> = self.track.iter().copied().collect();
+            self.track.clear();
+            for (x, y) in points {
+                let p = map
+                    .frame
+                    .to_local(old.to_latlon(sailing::geo::Point { x, y }));
+                self.track.push((p.x, p.y));
+            }
+            if let Some((x, y)) = self.boat.position {
+                let p = map
+                    .frame
+                    .to_local(old.to_latlon(sailing::geo::Point { x, y }));
+                self.boat.position = Some((p.x, p.y));
+            }
+        }
+        self.frame = Some(map.frame);
+        self.mission = Some(map);
+        self.dirty = true;
+    }
+
     fn jump(&mut self, n: u16) -> Vec<Outgoing> {
         let label = self
             .mission
@@ -1231,8 +1320,20 @@ impl App {
             Some(l) => format!("jump to task {shown} ({l}) requested"),
             None => format!("jump to task {shown} requested"),
         };
-        self.log(Level::Info, text);
-        vec![Outgoing::JumpToTask(n)]
+        // The boat jumps by MISSION item: the one that starts the task.
+        match self.mission.as_ref().and_then(|m| m.item_of_task(n)) {
+            Some(seq) => {
+                self.log(Level::Info, text);
+                vec![Outgoing::JumpToTask(seq)]
+            }
+            None => {
+                self.log(
+                    Level::Warning,
+                    format!("no task {shown} in the mission known"),
+                );
+                Vec::new()
+            }
+        }
     }
 
     /// Marks the screen drawn; returns whether it needed drawing.

@@ -421,8 +421,12 @@ fn the_target_mark_is_named_with_distance_and_bearing_and_tasks_count_from_one()
 fn a_task_change_is_logged_once_from_one() {
     for boat_first in [true, false] {
         let mut a = app_in(RoverMode::Auto);
-        a.apply(S(1), &mission_current(0, 2));
-        let tell = [statustext("task 1 (to_waypoint)"), mission_current(1, 2)];
+        let items = common::mission().task_seqs.len() as u16 + 2;
+        a.apply(S(1), &mission_current(common::task_item(0), items));
+        let tell = [
+            statustext("task 1 (to_waypoint)"),
+            mission_current(common::task_item(1), items),
+        ];
         let order: Vec<&link::Message> = if boat_first {
             tell.iter().collect()
         } else {
@@ -695,4 +699,117 @@ fn a_replay_shows_no_link() {
     assert!(!status.contains("LINK"), "{status}");
     assert!(status.contains("LOG"), "{status}");
     assert!(r.app.log.iter().all(|l| !l.text.starts_with("link")));
+}
+
+// --- The mission from the boat ---
+
+/// The boat's end of the mission protocol (the link's own server) holding `mission`; every
+/// mission message the console sends is answered, the answers fed back and returned (what a
+/// log would hold).
+fn serve(app: &mut App, mission: &contract::mission::Mission, steps: u32) -> Vec<link::Message> {
+    use link::dialect::generated::MavMissionType as T;
+    use link::mission::protocol::server::{MissionServer, Output, Partner};
+    let items = link::mission::to_items(mission);
+    let mut server: MissionServer<()> = MissionServer::new();
+    server.set_in_force(T::MAV_MISSION_TYPE_MISSION, items.mission.clone());
+    server.set_in_force(T::MAV_MISSION_TYPE_FENCE, items.fence.clone());
+    let me = Partner {
+        route: (),
+        sysid: app.me.0,
+        compid: app.me.1,
+    };
+    let mut answers = Vec::new();
+    for i in 0..steps {
+        let now = app.now + Duration::from_millis(50);
+        for o in app.tick(now) {
+            if let Outgoing::Mission(m) = o {
+                server.handle(now, me, &m);
+            }
+        }
+        server.poll(now);
+        for out in server.take_output() {
+            if let Output::Send { msg, .. } = out {
+                let m = link::Message::from(*msg);
+                app.apply(now, &m);
+                answers.push(m);
+            }
+        }
+        if i % 20 == 0 {
+            app.apply(now, &heartbeat(RoverMode::Auto));
+        }
+    }
+    answers
+}
+
+/// The same marks, radii, frame and tasks (names do not travel in mission items: the boat's
+/// marks are `wp1`, `wp2`, ...).
+fn same_course(got: &app::mission::MissionMap, want: &app::mission::MissionMap) {
+    let geo = |m: &app::mission::MissionMap| -> Vec<(f64, f64, f64)> {
+        m.marks.iter().map(|k| (k.x, k.y, k.radius)).collect()
+    };
+    assert_eq!(geo(got), geo(want));
+    assert_eq!((got.frame, &got.task_seqs), (want.frame, &want.task_seqs));
+    assert_eq!(got.tasks.len(), want.tasks.len());
+}
+
+fn boat_frame(app: &mut App, m: &link::Message) {
+    for f in link::FrameParser::new().parse_all(&common::frame(0, m)) {
+        app.receive(app.now, &f.expect("frame"));
+    }
+}
+
+/// Fault: `windward connect` without `--mission` drew no marks; the console now asks the boat.
+#[test]
+fn the_mission_is_downloaded_from_the_boat_and_drawn() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../assets/missions/paper-trial.toml");
+    let mission = contract::mission::Mission::load(&path).expect("mission");
+    let mut a = App::new(None);
+    boat_frame(&mut a, &heartbeat(RoverMode::Auto));
+    assert_eq!(a.boat_mission.state, app::boat_mission::Download::Running);
+    serve(&mut a, &mission, 200);
+    assert_eq!(a.boat_mission.state, app::boat_mission::Download::Done);
+    let map = a.mission.clone().expect("mission drawn");
+    same_course(&map, &app::mission::MissionMap::of(&mission));
+    assert_eq!(logged(&a, "mission from the boat"), 1);
+    // With the same course given as a file, the file's names are kept.
+    let mut named = App::new(Some(common::mission()));
+    boat_frame(&mut named, &heartbeat(RoverMode::Auto));
+    serve(&mut named, &mission, 200);
+    assert_eq!(
+        named.mission.as_ref().map(|m| m.marks[1].name.as_str()),
+        Some("B")
+    );
+    assert_eq!(logged(&named, "the course of paper-trial"), 1);
+    // Tasks are jumped to by the item that starts them, as the boat counts.
+    key(&mut a, KeyCode::Char('g'));
+    assert_eq!(
+        key(&mut a, KeyCode::Char('2')),
+        vec![Outgoing::JumpToTask(map.task_seqs[1])]
+    );
+}
+
+/// A replay draws the mission from the boat's answers in the log, and sends nothing.
+#[test]
+fn a_replay_draws_the_mission_the_log_holds() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../assets/missions/paper-trial.toml");
+    let mission = contract::mission::Mission::load(&path).expect("mission");
+    let mut live = App::new(None);
+    boat_frame(&mut live, &heartbeat(RoverMode::Auto));
+    let answers = serve(&mut live, &mission, 200);
+    let mut records: Vec<(u64, link::Message)> = vec![(0, heartbeat(RoverMode::Auto))];
+    records.extend(answers.into_iter().map(|m| (1000, m)));
+    let r = app::replay::Replay::new(
+        "m.tlog",
+        link::tlog::TlogReader::from_bytes(common::tlog_bytes(&records)),
+        None,
+    );
+    let mut r = r;
+    r.seek_to(common::T0 + 1_000_000);
+    assert_eq!(r.app.boat_mission.state, app::boat_mission::Download::Done);
+    same_course(
+        r.app.mission.as_ref().expect("drawn"),
+        &app::mission::MissionMap::of(&mission),
+    );
 }

@@ -154,20 +154,22 @@ fn tack_and_task_keys() {
     assert_eq!(key(&mut a, KeyCode::Char('t')), vec![Outgoing::TackNow]);
     assert!(key(&mut a, KeyCode::Char('g')).is_empty());
     assert_eq!(a.input_mode(), InputMode::Goto);
-    // Tasks count from 1 on the screen: g 2 is the second task, index 1.
+    // Tasks count from 1 on the screen: g 2 is the second task, index 1, sent as the
+    // MISSION item that starts it (the boat counts items).
+    let second = common::task_item(1);
     assert_eq!(
         key(&mut a, KeyCode::Char('2')),
-        vec![Outgoing::JumpToTask(1)]
+        vec![Outgoing::JumpToTask(second)]
     );
     assert_eq!(a.input_mode(), InputMode::Normal);
     // Two tasks in the mission: from task 0, ] goes to 1 and [ wraps to 1.
     assert_eq!(
         key(&mut a, KeyCode::Char(']')),
-        vec![Outgoing::JumpToTask(1)]
+        vec![Outgoing::JumpToTask(second)]
     );
     assert_eq!(
         key(&mut a, KeyCode::Char('[')),
-        vec![Outgoing::JumpToTask(1)]
+        vec![Outgoing::JumpToTask(second)]
     );
     assert!(key(&mut a, KeyCode::Char('r')).is_empty(), "asks first");
     assert_eq!(

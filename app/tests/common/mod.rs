@@ -22,6 +22,12 @@ pub fn mission() -> MissionMap {
     MissionMap::load(&p).expect("mission")
 }
 
+/// The MISSION item that starts task `index` of [`mission`] (the boat's MISSION_CURRENT).
+pub fn task_item(index: u16) -> u16 {
+    static SEQS: std::sync::OnceLock<Vec<u16>> = std::sync::OnceLock::new();
+    SEQS.get_or_init(|| mission().task_seqs)[usize::from(index)]
+}
+
 pub fn procedures(running: usize) -> Vec<Procedure> {
     let names = [
         "TackSheetOut",
@@ -115,7 +121,8 @@ pub fn telemetry(mode: RoverMode, t_ms: u32, north_m: f64) -> Telemetry {
             xtrack_error_m: 0.5,
         }),
         mission: Some(MissionProgress {
-            current: 1,
+            // The boat counts mission items: the item that starts task 2.
+            current: task_item(1),
             total: 2,
             active: true,
         }),
