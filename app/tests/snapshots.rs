@@ -124,15 +124,29 @@ fn procedure_names_are_never_cut() {
                 "{w}x{h}: {short} not shown whole:\n{text}"
             );
         }
-        for cut in [" SheetO ", " IncAng ", " TackIncrease "] {
-            assert!(!text.contains(cut), "{w}x{h}: {cut:?}\n{text}");
-        }
-        let basic = text.match_indices(" Basic").map(|(i, _)| &text[i..]);
-        for at in basic {
-            assert!(
-                at.starts_with(" Basic tack") || at.starts_with(" BasicTack"),
-                "{w}x{h}: cut to Basic\n{text}"
-            );
+        // No procedure's name cut: a prefix of one followed by a space begins a whole name.
+        let whole: Vec<String> = a
+            .procedures
+            .iter()
+            .flatten()
+            .flat_map(|p| {
+                [
+                    format!(" {} ", p.name),
+                    format!(" {} ", ui::names::short(&p.name)),
+                ]
+            })
+            .collect();
+        for p in a.procedures.iter().flatten() {
+            for k in 5..p.name.len() {
+                let cut = format!(" {} ", &p.name[..k]);
+                for (i, _) in text.match_indices(&cut) {
+                    assert!(
+                        whole.iter().any(|n| text[i..].starts_with(n.as_str())),
+                        "{w}x{h}: {} cut to {cut:?}\n{text}",
+                        p.name
+                    );
+                }
+            }
         }
     }
 }

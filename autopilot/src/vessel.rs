@@ -132,6 +132,11 @@ impl Vessel {
         self.strategy.name()
     }
 
+    /// The selection strategy.
+    pub fn strategy(&self) -> Strategy {
+        self.strategy
+    }
+
     /// The statistics file to persist: what was loaded (every other strategy, the entries
     /// refused at load, procedures no longer in the list) with what this strategy has learned.
     pub fn statistics(&self) -> StatisticsFile {
@@ -305,6 +310,23 @@ impl Vessel {
         self.pilot.reconfigure(&params, &self.mission)?;
         // The same strategy's own states: none is refused.
         let _ = learned.restore(self.pilot.helm_mut());
+        Ok(())
+    }
+
+    /// Sails `mission` from the next step on (a mission uploaded by a ground station, or the
+    /// one persisted from such an upload): its `[tack]` overrides are applied over the
+    /// parameters in force, the selector keeps what it learned of the procedures that remain,
+    /// the navigation starts at the mission's first task. Refused without a change when the
+    /// mission and the parameters do not build together.
+    pub fn set_mission(&mut self, mission: Mission) -> Result<(), String> {
+        let boat = self.params.boat.with_mission_overrides(&mission)?;
+        let learned = self.learned();
+        let params = boat.pilot_params().with_strategy(self.strategy);
+        self.pilot.replace_mission(&params, &mission)?;
+        // The same strategy's own states: none is refused.
+        let _ = learned.restore(self.pilot.helm_mut());
+        self.params.boat = boat;
+        self.mission = mission;
         Ok(())
     }
 

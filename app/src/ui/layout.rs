@@ -19,9 +19,9 @@ pub const WIDE: (u16, u16) = (120, 32);
 /// Width and height from which the tack statistics pane is shown.
 pub const ROOMY: (u16, u16) = (180, 45);
 /// Width of the left column (procedures, history) in the compact layout.
-pub const COMPACT_LEFT: u16 = 42;
+pub const COMPACT_LEFT: u16 = 46;
 /// Width of the left column in the wide layout.
-pub const WIDE_LEFT: u16 = 56;
+pub const WIDE_LEFT: u16 = 60;
 /// The charts column's share of what the left column leaves, percent.
 pub const CHARTS_SHARE: u16 = 45;
 /// Height of the message pane without the focus: compact, wide, tall (from [`ROOMY`]).
@@ -111,7 +111,7 @@ pub fn plan(area: Rect, w: Wishes) -> Plan {
     let left_w = if wide {
         WIDE_LEFT
     } else {
-        COMPACT_LEFT.min(body.width * 11 / 20)
+        COMPACT_LEFT.min(body.width * 3 / 5)
     };
     let [left, right] =
         Layout::horizontal([Constraint::Length(left_w), Constraint::Min(0)]).areas(body);
@@ -176,6 +176,7 @@ mod tests {
         // The fault: at 200x55 the left panes took 55 % of the width and stayed mostly empty.
         let p = plan(Rect::new(0, 0, 200, 55), wishes());
         assert!(p.procedures.width <= 60, "{:?}", p.procedures);
+        assert!(p.map.width >= 70 && p.charts.width >= 55, "{p:?}");
         assert!(p.map.width >= 70 && p.charts.width >= 55, "{p:?}");
         assert!(!p.stats.is_empty(), "the statistics fill the left column");
         let p = plan(Rect::new(0, 0, 120, 32), wishes());
