@@ -31,6 +31,27 @@ pub struct TlogArgs {
     pub no_tlog: bool,
 }
 
+/// Who the console is on the link.
+#[derive(Debug, Clone, Copy, Default, Args)]
+pub struct IdArgs {
+    /// The console's MAVLink component id (default: one drawn for the session among
+    /// MAV_COMP_ID_USER1..75, 25..=99, so two consoles on one boat differ).
+    #[arg(long, value_name = "ID", value_parser = clap::value_parser!(u8).range(1..=255))]
+    pub component: Option<u8>,
+}
+
+impl IdArgs {
+    /// The console's (system, component) ids: the component given, else one drawn from the
+    /// process id and the start time ([`crate::outgoing::pick_component`]).
+    pub fn ids(&self) -> (u8, u8) {
+        let component = self.component.unwrap_or_else(|| {
+            let t = link::unix_now().as_nanos() as u64;
+            crate::outgoing::pick_component(t ^ (u64::from(std::process::id()) << 32))
+        });
+        (crate::outgoing::GCS_SYSTEM_ID, component)
+    }
+}
+
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum CliCommand {
@@ -47,6 +68,9 @@ pub enum CliCommand {
         /// The flight log.
         #[command(flatten)]
         tlog: TlogArgs,
+        /// The console's ids.
+        #[command(flatten)]
+        ids: IdArgs,
     },
     /// Run the autopilot on the simulated boat in real time and open the console on it.
     Sim {
@@ -65,6 +89,9 @@ pub enum CliCommand {
         /// The flight log.
         #[command(flatten)]
         tlog: TlogArgs,
+        /// The console's ids.
+        #[command(flatten)]
+        ids: IdArgs,
     },
     /// Replay a flight log in the console (space pause, 1 2 3 speed, Left Right seek).
     Replay {
@@ -74,7 +101,7 @@ pub enum CliCommand {
         #[arg(long)]
         mission: Option<PathBuf>,
     },
-    /// Export a flight log: the tack attempts as CSV, the track as GPX 1.1.
+    /// Export a flight log: the tack attempts as CSV, the track as GPX 1.1, the report as SVG.
     #[command(group = clap::ArgGroup::new("outputs").required(true).multiple(true))]
     Export {
         /// The .tlog file.
@@ -85,6 +112,10 @@ pub enum CliCommand {
         /// Write the track to this GPX file.
         #[arg(long, value_name = "FILE.gpx", group = "outputs")]
         track: Option<PathBuf>,
+        /// Draw the tack report (times against wind and success rate per procedure, the
+        /// track coloured by outcome) to this SVG file.
+        #[arg(long, value_name = "FILE.svg", group = "outputs")]
+        plot: Option<PathBuf>,
     },
 }
 
@@ -142,6 +173,14 @@ mod tests {
             Cli::try_parse_from(["windward", "sim", "--tlog", "a", "--no-tlog"]).is_err(),
             "--tlog and --no-tlog conflict"
         );
+        let c = Cli::try_parse_from(["windward", "sim", "--component", "77"]).expect("parses");
+        let CliCommand::Sim { ids, .. } = c.command else {
+            panic!("sim")
+        };
+        assert_eq!(ids.ids(), (255, 77));
+        let drawn = IdArgs::default().ids();
+        assert!(crate::outgoing::COMPONENT_RANGE.contains(&drawn.1));
+        assert!(Cli::try_parse_from(["windward", "sim", "--component", "0"]).is_err());
         let c = Cli::try_parse_from(["windward", "replay", "x.tlog"]).expect("parses");
         assert!(matches!(c.command, CliCommand::Replay { .. }));
         let c = Cli::try_parse_from(["windward", "export", "x.tlog", "--track", "t.gpx"])
@@ -152,7 +191,13 @@ mod tests {
         assert_eq!((tacks, track), (None, Some(PathBuf::from("t.gpx"))));
         assert!(
             Cli::try_parse_from(["windward", "export", "x.tlog"]).is_err(),
-            "export needs --tacks or --track"
+            "export needs --tacks, --track or --plot"
         );
+        let c = Cli::try_parse_from(["windward", "export", "x.tlog", "--plot", "r.svg"])
+            .expect("parses");
+        let CliCommand::Export { plot, .. } = c.command else {
+            panic!("export")
+        };
+        assert_eq!(plot, Some(PathBuf::from("r.svg")));
     }
 }

@@ -13,12 +13,18 @@
 //! CSV of tack attempts and a GPX track.
 
 pub mod action;
+pub mod boat_mission;
+pub mod boot;
 pub mod cli;
+pub mod commands;
 pub mod connection;
 pub mod export;
 pub mod flightlog;
 pub mod mission;
+pub mod nice;
 pub mod outgoing;
+pub mod param_editor;
+pub mod paramfile;
 pub mod params;
 pub mod replay;
 pub mod ring;
@@ -27,9 +33,14 @@ pub mod session;
 #[cfg(feature = "sim")]
 pub mod sim;
 pub mod state;
+pub mod statustext;
+pub mod steer;
+pub mod tackstats;
+pub mod target;
 pub mod theme;
 pub mod timefmt;
 pub mod ui;
+pub mod view_state;
 
 pub use action::{Action, InputMode, key_to_action};
 pub use outgoing::Outgoing;

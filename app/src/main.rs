@@ -4,7 +4,7 @@ use std::process::ExitCode;
 
 use clap::Parser;
 
-use app::cli::{Cli, CliCommand, TlogArgs, asset};
+use app::cli::{Cli, CliCommand, IdArgs, TlogArgs, asset};
 use app::mission::MissionMap;
 use app::session::Session;
 use app::state::{App, Level};
@@ -48,11 +48,14 @@ async fn connect(
     mission: Option<std::path::PathBuf>,
     key: Option<std::path::PathBuf>,
     tlog: TlogArgs,
+    ids: IdArgs,
 ) -> Result<(), String> {
     let map = mission.map(|m| MissionMap::load(&m)).transpose()?;
     let signing = signing(key.as_deref())?;
     let io = app::connection::open(&address).await?;
-    let (session, path) = with_tlog(Session::new(App::new(map), signing), tlog)?;
+    let mut app = App::new(map);
+    app.me = ids.ids();
+    let (session, path) = with_tlog(Session::new(app, signing), tlog)?;
     logged(app::run::run(session, io).await, path)
 }
 
@@ -65,12 +68,9 @@ async fn replay(
     app::run::run_replay(replay).await
 }
 
-fn export(
-    file: &std::path::Path,
-    tacks: Option<&std::path::Path>,
-    track: Option<&std::path::Path>,
-) -> Result<(), String> {
-    let s = app::export::export(file, tacks, track)?;
+fn export(file: &std::path::Path, outputs: app::export::Outputs<'_>) -> Result<(), String> {
+    let s = app::export::export(file, &outputs)?;
+    let app::export::Outputs { tacks, track, plot } = outputs;
     for w in s.warnings(file) {
         eprintln!("windward: {w}");
     }
@@ -79,6 +79,15 @@ fn export(
     }
     if let (Some(n), Some(p)) = (s.points, track) {
         println!("{n} track points -> {}", p.display());
+    }
+    if let (Some(n), Some(p)) = (s.plot, plot) {
+        println!(
+            "{} procedures, {} tack attempts, {} track points -> {}",
+            n.procedures,
+            n.attempts,
+            n.points,
+            p.display()
+        );
     }
     Ok(())
 }
@@ -91,12 +100,14 @@ async fn sim(
     seed: u64,
     config: std::path::PathBuf,
     tlog: TlogArgs,
+    ids: IdArgs,
 ) -> Result<(), String> {
     let (scenario, mission, config) = (asset(&scenario), asset(&mission), asset(&config));
     #[cfg(feature = "sim")]
     {
         let map = MissionMap::load(&mission)?;
         let mut app = App::new(Some(map));
+        app.me = ids.ids();
         app.log(Level::Info, format!("simulated boat, seed {seed}"));
         let (session, path) = with_tlog(Session::new(app, None), tlog)?;
         let host = app::sim::start(scenario, mission, config, seed).await?;
@@ -111,7 +122,9 @@ async fn sim(
     }
     #[cfg(not(feature = "sim"))]
     {
-        let _ = (scenario, mission, seed, config, tlog, with_tlog, logged);
+        let _ = (
+            scenario, mission, seed, config, tlog, ids, with_tlog, logged,
+        );
         Err(
             "this windward was built without the `sim` feature (cargo build -p app --features sim)"
                 .into(),
@@ -151,17 +164,29 @@ fn main() -> ExitCode {
                 mission,
                 key,
                 tlog,
-            } => connect(address, mission, key, tlog).await,
+                ids,
+            } => connect(address, mission, key, tlog, ids).await,
             CliCommand::Sim {
                 scenario,
                 mission,
                 seed,
                 config,
                 tlog,
-            } => sim(scenario, mission, seed, config, tlog).await,
+                ids,
+            } => sim(scenario, mission, seed, config, tlog, ids).await,
             CliCommand::Replay { file, mission } => replay(file, mission).await,
-            CliCommand::Export { file, tacks, track } => {
-                export(&file, tacks.as_deref(), track.as_deref())
+            CliCommand::Export {
+                file,
+                tacks,
+                track,
+                plot,
+            } => {
+                let outputs = app::export::Outputs {
+                    tacks: tacks.as_deref(),
+                    track: track.as_deref(),
+                    plot: plot.as_deref(),
+                };
+                export(&file, outputs)
             }
         }
     });

@@ -1,5 +1,6 @@
-//! The bottom line: the rudder and sheet the console sends when it steers, the `g` prompt, or
-//! the main keys; in a replay, where it is in the log and the replay keys.
+//! The bottom line: the rudder (degrees) and sheet (percent out) the console steers with and
+//! the steering keys, the `g` prompt, the focused pane's keys (Tab), or the main keys; in a
+//! replay, where it is in the log and the replay keys.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -10,6 +11,7 @@ use crate::replay::REPLAY_KEYS;
 use crate::state::{App, Overlay};
 use crate::theme;
 use crate::ui::history::clock;
+use crate::view_state::Focus;
 use link::rc::mapping::pulse_fraction;
 
 /// The footer line.
@@ -57,33 +59,83 @@ impl Widget for Footer<'_> {
                 Span::raw("type a digit (Esc cancels)"),
             ])
         } else if app.console_steers() {
-            Line::from(vec![
+            // In a sailor's units, the steering keys beside them.
+            let (rudder_us, sheet_us) = app.pulses();
+            let deg = app.steering.rudder_deg;
+            let side = if deg > 0.0 {
+                "stbd"
+            } else if deg < 0.0 {
+                "port"
+            } else {
+                ""
+            };
+            // The gauges only where the keys still fit beside them.
+            let gauges = area.width >= 100;
+            let g = |us, n| {
+                if gauges {
+                    format!("[{}] ", gauge(us, n))
+                } else {
+                    String::new()
+                }
+            };
+            let mut spans = vec![
                 Span::styled(" RUDDER ", theme::KEY),
                 Span::raw(format!(
-                    "port [{}] stbd {} us",
-                    gauge(app.rudder_us, 11),
-                    app.rudder_us
+                    "{}{:>2.0}\u{b0}{side:<4}",
+                    g(rudder_us, 11),
+                    deg.abs()
                 )),
-                Span::styled("  SHEET ", theme::KEY),
+                Span::styled(" SHEET ", theme::KEY),
                 Span::raw(format!(
-                    "in [{}] out {} us",
-                    gauge(app.sheet_us, 9),
-                    app.sheet_us
+                    "{}{:>3.0}% out ",
+                    g(sheet_us, 9),
+                    app.steering.sheet_pct()
                 )),
-            ])
-        } else {
-            let keys = [
-                ("m", "take over"),
-                ("t", "tack"),
-                ("g", "task"),
-                ("p", "params"),
-                ("R", "reset"),
-                ("?", "keys"),
-                ("q", "quit"),
             ];
+            for (k, what) in [
+                ("h l", "\u{b1}5\u{b0}"),
+                ("k j", "\u{b1}10%"),
+                ("c", "ctr"),
+                ("m", "back"),
+                ("q", "quit"),
+            ] {
+                spans.push(Span::styled(format!(" {k}"), theme::KEY));
+                spans.push(Span::styled(format!(" {what}"), theme::LABEL));
+            }
+            Line::from(spans)
+        } else {
+            let keys: &[(&str, &str)] = match app.view.focus {
+                Focus::Map => &[
+                    ("MAP", ""),
+                    ("\u{2190}\u{2193}\u{2191}\u{2192} hjkl", "pan"),
+                    ("+ -", "zoom"),
+                    ("f", "follow"),
+                    ("0", "fit"),
+                    ("Tab", "messages"),
+                    ("Esc", "back"),
+                ],
+                Focus::Log => &[
+                    ("MESSAGES", ""),
+                    ("\u{2191}\u{2193}", "scroll"),
+                    ("PgUp PgDn", "page"),
+                    ("Home End", "ends"),
+                    ("s", "filter"),
+                    ("Esc", "back"),
+                ],
+                Focus::None => &[
+                    ("m", "take over"),
+                    ("t", "tack"),
+                    ("g", "task"),
+                    ("p", "params"),
+                    ("R", "reset"),
+                    ("Tab", "map/msgs"),
+                    ("?", "keys"),
+                    ("q", "quit"),
+                ],
+            };
             let mut spans = vec![Span::raw(" ")];
             for (k, what) in keys {
-                spans.push(Span::styled(k, theme::KEY));
+                spans.push(Span::styled(*k, theme::KEY));
                 spans.push(Span::styled(format!(" {what}  "), theme::LABEL));
             }
             Line::from(spans)

@@ -1,10 +1,14 @@
-//! The procedure list in the selector's current order: weight, mean, the last times as a
-//! sparkline, attempts / successes / failures; the running one marked.
+//! The procedure list in the selector's current order (the lowest weight is tried first, the
+//! title says so, with the attempt timeout in force): weight (`untried`, `explore` for an
+//! untried procedure drawn to be explored), mean, the last times as a sparkline, attempts /
+//! successes / failures (compact: successes out of attempts); the running one marked with its
+//! time counting up before its last times. Names are the short ones of [`super::names`].
+//! Greyed while the link is lost.
 
 use ratatui::buffer::Buffer;
-use ratatui::layout::Rect;
+use ratatui::layout::{Constraint, Rect};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Cell, Paragraph, Row, Widget};
+use ratatui::widgets::{Cell, Paragraph, Row, Table, Widget};
 
 use crate::state::App;
 use crate::theme;
@@ -38,16 +42,6 @@ pub fn sparkline(times: &[f32]) -> String {
         .collect()
 }
 
-fn short(name: &str) -> String {
-    match name {
-        "BasicTack" => "Basic".into(),
-        "TackSheetOut" => "SheetOut".into(),
-        "TackIncreaseAngleToWind" => "IncAngle".into(),
-        "BasicJibe" => "Jibe".into(),
-        n => n.chars().take(10).collect(),
-    }
-}
-
 fn num(v: f32) -> String {
     if v.is_finite() {
         format!("{v:.1}")
@@ -56,9 +50,67 @@ fn num(v: f32) -> String {
     }
 }
 
+/// Below this weight an untried procedure was drawn to be explored: no real tack is this
+/// quick, and the paper's selector draws an explored procedure's weight from [0, 0.1) s.
+pub const EXPLORE_WEIGHT_S: f32 = 1.0;
+
+/// A procedure's weight as the list shows it: `explore` (the selector drew it to be explored:
+/// the boat says so, or, from a boat that does not, an untried one weighing under
+/// [`EXPLORE_WEIGHT_S`]), `untried` (never attempted, not drawn), `--` (attempted, not ranked
+/// yet: every weight is 0 before the first order), else the weight.
+pub fn weight_label(p: &link::dialect::Procedure, says_explored: bool) -> String {
+    let untried = p.attempts == 0 && p.last_times.is_empty();
+    let drawn = if says_explored {
+        p.explored
+    } else {
+        untried && p.weight > 0.0 && p.weight < EXPLORE_WEIGHT_S
+    };
+    if drawn {
+        "explore".into()
+    } else if untried {
+        "untried".into()
+    } else if p.weight == 0.0 {
+        "--".into()
+    } else {
+        num(p.weight)
+    }
+}
+
 impl Widget for ProcedureList<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
-        let inner = super::draw_pane("Procedures (selector order)", area, buf);
+        let timeout = self
+            .app
+            .boat
+            .sailing
+            .map(|s| s.selector_timeout)
+            .filter(|t| t.is_finite());
+        let configured = self
+            .app
+            .params
+            .entries
+            .iter()
+            .find(|e| e.name == contract::params::TACK_TIMEOUT.name)
+            .map(|e| e.value);
+        let strategy = self
+            .app
+            .boat
+            .sailing
+            .and_then(|s| crate::state::strategy_name(s.strategy));
+        let mut title = match (self.compact, strategy) {
+            (true, Some(s)) => format!("Procedures, {s}, lowest first"),
+            (true, None) => "Procedures, lowest first".to_owned(),
+            (false, Some(s)) => format!("Procedures ({s}): lowest weight tried first"),
+            (false, None) => "Procedures: lowest weight tried first".to_owned(),
+        };
+        if let Some(t) = timeout {
+            title.push_str(&format!(" \u{b7} timeout {t:.0}s"));
+            if let Some(c) = configured.filter(|c| (c - t).abs() >= 0.5) {
+                title.push_str(&format!(" (TACK_TIMEOUT {c:.0})"));
+            }
+        }
+        let block = super::pane(&title);
+        let inner = block.inner(area);
+        block.render(area, buf);
         if self.app.procedures.is_empty() {
             Paragraph::new(Line::from(Span::styled(
                 "waiting for WINDWARD_PROCEDURE",
@@ -67,17 +119,22 @@ impl Widget for ProcedureList<'_> {
             .render(inner, buf);
             return;
         }
-        let header = Row::new([
-            "",
-            "procedure",
-            "weight",
-            "mean",
-            "last times",
-            "att",
-            "ok",
-            "fail",
-        ])
+        let header = if self.compact {
+            Row::new(["", "procedure", "weight", "mean", "last", "ok/n"])
+        } else {
+            Row::new([
+                "",
+                "procedure",
+                "weight",
+                "mean",
+                "last times",
+                "att",
+                "ok",
+                "fail",
+            ])
+        }
         .style(theme::HEADER);
+        let spark_w: u16 = if self.compact { 8 } else { 11 };
         let rows = self
             .app
             .procedures
@@ -86,39 +143,77 @@ impl Widget for ProcedureList<'_> {
             .map(|(i, p)| match p {
                 None => Row::new(vec![Cell::from(format!("{}", i + 1)), Cell::from("?")]),
                 Some(p) => {
-                    let name = if self.compact {
-                        short(&p.name)
-                    } else {
-                        p.name.clone()
-                    };
+                    let name = super::names::short(&p.name);
+                    let last = &p.last_times[..];
                     let mark = if p.running { "▶" } else { " " };
-                    let row = Row::new(vec![
+                    let timer = if p.running {
+                        self.app
+                            .attempt_elapsed()
+                            .map(|a| format!("{:.0}s ", a.as_secs_f64().floor()))
+                    } else {
+                        None
+                    }
+                    .unwrap_or_default();
+                    // As many of the last times as fit beside the timer.
+                    let n = usize::from(spark_w).saturating_sub(timer.chars().count());
+                    let last = &last[last.len().saturating_sub(n)..];
+                    let mut cells = vec![
                         Cell::from(format!("{mark}{}", i + 1)),
                         Cell::from(name),
-                        Cell::from(num(p.weight)),
+                        Cell::from(weight_label(p, strategy.is_some())),
                         Cell::from(num(p.mean)),
                         Cell::from(Span::styled(
-                            sparkline(&p.last_times),
+                            format!("{timer}{}", sparkline(last)),
                             if p.running {
                                 theme::RUNNING
                             } else {
                                 theme::SPARK
                             },
                         )),
-                        Cell::from(p.attempts.to_string()),
-                        Cell::from(p.successes.to_string()),
-                        Cell::from(p.failures.to_string()),
-                    ]);
-                    if p.running {
+                    ];
+                    if self.compact {
+                        cells.push(Cell::from(format!("{}/{}", p.successes, p.attempts)));
+                    } else {
+                        cells.push(Cell::from(p.attempts.to_string()));
+                        cells.push(Cell::from(p.successes.to_string()));
+                        cells.push(Cell::from(p.failures.to_string()));
+                    }
+                    let row = Row::new(cells);
+                    if self.app.stale_age().is_some() {
+                        row.style(theme::STALE)
+                    } else if p.running {
                         row.style(theme::RUNNING)
                     } else {
                         row.style(theme::TEXT)
                     }
                 }
             });
-        let name_w = if self.compact { 8 } else { 23 };
+        let name_w = super::names::SHORT_WIDTH as u16;
+        let widths: &[Constraint] = if self.compact {
+            &[
+                Constraint::Length(2),
+                Constraint::Length(name_w),
+                Constraint::Length(7),
+                Constraint::Length(5),
+                Constraint::Length(spark_w),
+                Constraint::Length(5),
+            ]
+        } else {
+            &[
+                Constraint::Length(2),
+                Constraint::Length(name_w),
+                Constraint::Length(7),
+                Constraint::Length(5),
+                Constraint::Length(spark_w),
+                Constraint::Length(3),
+                Constraint::Length(3),
+                Constraint::Length(4),
+            ]
+        };
         Widget::render(
-            super::table(rows, &[2, name_w, 6, 5, 10, 3, 3, 4], header),
+            Table::new(rows, widths.iter().copied())
+                .header(header)
+                .column_spacing(1),
             inner,
             buf,
         );
@@ -134,5 +229,27 @@ mod tests {
         assert_eq!(sparkline(&[10.0, 20.0, 40.0]), "▃▅█");
         assert_eq!(sparkline(&[]), "");
         assert_eq!(sparkline(&[0.0, 0.0]), "··");
+    }
+
+    #[test]
+    fn untried_and_explored_are_named_not_zero() {
+        let p = |weight, attempts: u16, times: Vec<f32>| link::dialect::Procedure {
+            weight,
+            attempts,
+            last_times: times,
+            ..link::dialect::Procedure::default()
+        };
+        assert_eq!(weight_label(&p(0.0, 0, vec![]), false), "untried");
+        assert_eq!(weight_label(&p(30.02, 0, vec![]), false), "untried");
+        assert_eq!(weight_label(&p(0.04, 0, vec![]), false), "explore");
+        assert_eq!(weight_label(&p(0.0, 3, vec![12.0]), false), "--");
+        assert_eq!(weight_label(&p(12.5, 3, vec![12.0]), false), "12.5");
+        // A boat that says which are explored is taken at its word.
+        assert_eq!(weight_label(&p(0.04, 0, vec![]), true), "untried");
+        let explored = link::dialect::Procedure {
+            explored: true,
+            ..p(14.0, 2, vec![12.0])
+        };
+        assert_eq!(weight_label(&explored, true), "explore");
     }
 }
