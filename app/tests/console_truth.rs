@@ -18,8 +18,8 @@ use app::state::{App, Level, ModeDisplay, Overlay, TackOrigin, Takeover};
 use link::RoverMode;
 use link::dialect::command::{MAV_CMD_DO_SET_MODE, MAV_CMD_WINDWARD_TACK_NOW};
 use link::dialect::generated::{
-    ATTITUDE_DATA, HEARTBEAT_DATA, MISSION_CURRENT_DATA, MavAutopilot, MavMessage, MavModeFlag,
-    MavParamType, MavSeverity, MavState, MavType, PARAM_VALUE_DATA, STATUSTEXT_DATA,
+    ATTITUDE_DATA, MISSION_CURRENT_DATA, MavMessage, MavParamType, MavSeverity, PARAM_VALUE_DATA,
+    STATUSTEXT_DATA,
 };
 use link::dialect::{CommandAck, CommandResult, Control, SailingState, TackEvent, TackEventKind};
 
@@ -37,15 +37,7 @@ fn keys(app: &mut App, text: &str) -> Vec<Outgoing> {
 }
 
 fn heartbeat(mode: RoverMode) -> link::Message {
-    MavMessage::HEARTBEAT(HEARTBEAT_DATA {
-        custom_mode: mode.custom_mode(),
-        mavtype: MavType::MAV_TYPE_SURFACE_BOAT,
-        autopilot: MavAutopilot::MAV_AUTOPILOT_ARDUPILOTMEGA,
-        base_mode: MavModeFlag::from_bits_truncate(mode.base_mode(true)),
-        system_status: MavState::MAV_STATE_ACTIVE,
-        mavlink_version: 3,
-    })
-    .into()
+    common::boat_heartbeat(mode)
 }
 
 fn ack(command: u16, result: CommandResult, to: (u8, u8)) -> link::Message {
@@ -61,6 +53,16 @@ fn param(name: &str, value: f32, ty: MavParamType, index: u16) -> link::Message 
         param_type: ty,
     })
     .into()
+}
+
+/// The editor open on one parameter, its value being typed afresh.
+fn editing(a: &mut App, name: &str, value: f32, ty: MavParamType) {
+    key(a, KeyCode::Char('p'));
+    a.apply(a.now, &param(name, value, ty, 0));
+    key(a, KeyCode::Enter);
+    while a.params.editing.as_deref().is_some_and(|t| !t.is_empty()) {
+        key(a, KeyCode::Backspace);
+    }
 }
 
 fn sailing(time_boot_ms: u32, control: Control) -> link::Message {
@@ -150,13 +152,12 @@ fn screen_line(w: impl Widget, width: u16, height: u16) -> String {
 #[test]
 fn a_value_taken_and_changed_is_shown_changed_not_refused() {
     let mut a = app_in(RoverMode::Auto);
-    key(&mut a, KeyCode::Char('p'));
-    a.apply(
-        a.now,
-        &param("TACK_PROC1", 1.0, MavParamType::MAV_PARAM_TYPE_INT32, 0),
+    editing(
+        &mut a,
+        "TACK_PROC1",
+        1.0,
+        MavParamType::MAV_PARAM_TYPE_INT32,
     );
-    key(&mut a, KeyCode::Enter);
-    key(&mut a, KeyCode::Backspace);
     let out = keys(&mut a, "0");
     assert!(out.is_empty());
     let sent = key(&mut a, KeyCode::Enter);
@@ -538,15 +539,12 @@ fn steering_shows_degrees_percent_and_the_keys() {
 #[test]
 fn a_decimal_comma_is_a_point_and_letters_are_refused_aloud() {
     let mut a = app_in(RoverMode::Auto);
-    key(&mut a, KeyCode::Char('p'));
-    a.apply(
-        a.now,
-        &param("TACK_EXPLORE", 0.3, MavParamType::MAV_PARAM_TYPE_REAL32, 0),
+    editing(
+        &mut a,
+        "TACK_EXPLORE",
+        0.3,
+        MavParamType::MAV_PARAM_TYPE_REAL32,
     );
-    key(&mut a, KeyCode::Enter);
-    for _ in 0..3 {
-        key(&mut a, KeyCode::Backspace);
-    }
     keys(&mut a, "0,25");
     assert_eq!(a.params.editing.as_deref(), Some("0.25"));
     assert!(
@@ -752,6 +750,13 @@ fn same_course(got: &app::mission::MissionMap, want: &app::mission::MissionMap) 
     assert_eq!(got.tasks.len(), want.tasks.len());
 }
 
+/// The paper's trial, as the boat reads it.
+fn paper_trial() -> contract::mission::Mission {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../assets/missions/paper-trial.toml");
+    contract::mission::Mission::load(&path).expect("mission")
+}
+
 fn boat_frame(app: &mut App, m: &link::Message) {
     for f in link::FrameParser::new().parse_all(&common::frame(0, m)) {
         app.receive(app.now, &f.expect("frame"));
@@ -761,9 +766,7 @@ fn boat_frame(app: &mut App, m: &link::Message) {
 /// Fault: `windward connect` without `--mission` drew no marks; the console now asks the boat.
 #[test]
 fn the_mission_is_downloaded_from_the_boat_and_drawn() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../assets/missions/paper-trial.toml");
-    let mission = contract::mission::Mission::load(&path).expect("mission");
+    let mission = paper_trial();
     let mut a = App::new(None);
     boat_frame(&mut a, &heartbeat(RoverMode::Auto));
     assert_eq!(a.boat_mission.state, app::boat_mission::Download::Running);
@@ -792,9 +795,7 @@ fn the_mission_is_downloaded_from_the_boat_and_drawn() {
 /// A replay draws the mission from the boat's answers in the log, and sends nothing.
 #[test]
 fn a_replay_draws_the_mission_the_log_holds() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../assets/missions/paper-trial.toml");
-    let mission = contract::mission::Mission::load(&path).expect("mission");
+    let mission = paper_trial();
     let mut live = App::new(None);
     boat_frame(&mut live, &heartbeat(RoverMode::Auto));
     let answers = serve(&mut live, &mission, 200);

@@ -10,9 +10,7 @@ use app::action::{InputMode, key_to_action};
 use app::outgoing::Outgoing;
 use app::state::{App, ModeDisplay, Overlay, Takeover};
 use link::RoverMode;
-use link::dialect::generated::{
-    HEARTBEAT_DATA, MavAutopilot, MavMessage, MavModeFlag, MavState, MavType,
-};
+use link::dialect::generated::MavMessage;
 use link::dialect::{Control, SailingState};
 
 fn key(app: &mut App, c: KeyCode) -> Vec<Outgoing> {
@@ -21,15 +19,7 @@ fn key(app: &mut App, c: KeyCode) -> Vec<Outgoing> {
 }
 
 fn heartbeat(mode: RoverMode) -> link::Message {
-    MavMessage::HEARTBEAT(HEARTBEAT_DATA {
-        custom_mode: mode.custom_mode(),
-        mavtype: MavType::MAV_TYPE_SURFACE_BOAT,
-        autopilot: MavAutopilot::MAV_AUTOPILOT_ARDUPILOTMEGA,
-        base_mode: MavModeFlag::from_bits_truncate(mode.base_mode(true)),
-        system_status: MavState::MAV_STATE_ACTIVE,
-        mavlink_version: 3,
-    })
-    .into()
+    common::boat_heartbeat(mode)
 }
 
 fn auto_app() -> App {

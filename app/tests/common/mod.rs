@@ -22,6 +22,15 @@ pub fn mission() -> MissionMap {
     MissionMap::load(&p).expect("mission")
 }
 
+/// The boat's HEARTBEAT in `mode`, armed, as its link encodes it.
+pub fn boat_heartbeat(mode: RoverMode) -> Message {
+    link::telemetry::heartbeat(&Status {
+        mode,
+        armed: true,
+        system_status: SystemStatus::Active,
+    })
+}
+
 /// The MISSION item that starts task `index` of [`mission`] (the boat's MISSION_CURRENT).
 pub fn task_item(index: u16) -> u16 {
     static SEQS: std::sync::OnceLock<Vec<u16>> = std::sync::OnceLock::new();
