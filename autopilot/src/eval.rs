@@ -463,6 +463,8 @@ mod tests {
             outcome,
             distance_lost: duration / 10.0,
             wind_speed: 2.0,
+            attempts: Vec::new(),
+            decision: Default::default(),
         }
     }
 

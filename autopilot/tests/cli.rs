@@ -38,7 +38,8 @@ fn sim_json_follows_its_schema() {
         "--json",
     ]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON document");
-    assert_eq!(v["schema"], "windward.sim/1");
+    assert_eq!(v["schema"], "windward.sim/2");
+    assert!(v["course"]["mission_time_s"].as_f64().is_some());
     assert_eq!(v["scenario"], "medium-flat");
     assert_eq!(v["seed"], 3);
     assert_eq!(v["duration_s"], 120.0);

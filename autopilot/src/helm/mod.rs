@@ -156,7 +156,7 @@ enum SteerSource {
 }
 
 /// The helm: holds a heading, trims the sail, and changes tack by its procedures.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct Helm {
     pid: HeadingPid,
     sail: SailTable,
@@ -262,6 +262,16 @@ impl Helm {
             Phase::Manoeuvring(_) => Phase::Holding,
             other => other,
         };
+    }
+
+    /// This helm with the selection strategy `params` names (and that strategy's stall
+    /// watcher), everything else as it is: the heading controller, the procedures, the phase.
+    /// The clairvoyant yardstick branches a sail so at each tack order.
+    pub fn with_strategy_of(&self, params: &HelmParams) -> Result<Helm, HelmError> {
+        let mut helm = self.clone();
+        helm.selector = params.selector.strategy.build(params)?;
+        helm.stall = StallWatcher::of(params);
+        Ok(helm)
     }
 
     /// The selection strategy, for telemetry.

@@ -82,8 +82,8 @@ impl PilotParams {
     }
 }
 
-/// The autopilot core.
-#[derive(Debug)]
+/// The autopilot core (`Clone`: the clairvoyant yardstick forks a sail at each order).
+#[derive(Debug, Clone)]
 pub struct Autopilot {
     helm: Helm,
     navigator: Navigator,

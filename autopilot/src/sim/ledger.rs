@@ -6,7 +6,8 @@
 //! boat would have made at its mean velocity made good of the 10 s before the order, minus what
 //! it made during the manoeuvre.
 
-use crate::helm::HelmEvent;
+use super::records::{AttemptEnd, AttemptRecord, OrderDecision, last_recorded};
+use crate::helm::{HelmEvent, SelectionStrategy};
 use sailing::Tack;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
@@ -33,6 +34,12 @@ pub struct TackOrderRecord {
     pub distance_lost: f64,
     /// True wind speed at the order, m/s.
     pub wind_speed: f64,
+    /// Every attempt, in order (schema `windward.sim/2`).
+    #[serde(default)]
+    pub attempts: Vec<AttemptRecord>,
+    /// The selector's ranking, exploration and timeout at the order's start (`windward.sim/2`).
+    #[serde(default)]
+    pub decision: OrderDecision,
 }
 
 /// How a tack order ended.
@@ -68,6 +75,42 @@ struct Open {
     start: LedgerSample,
     reference_vmg: f64,
     axis: (f64, f64),
+    /// Where the attempt under way started.
+    attempt_start: LedgerSample,
+}
+
+impl Open {
+    /// Distance made good lost between two samples.
+    fn lost(&self, from: LedgerSample, to: LedgerSample) -> f64 {
+        let made = (to.x - from.x) * self.axis.0 + (to.y - from.y) * self.axis.1;
+        self.reference_vmg * (to.time - from.time) - made
+    }
+
+    /// Ends the attempt under way, if any.
+    fn end_attempt(&mut self, s: LedgerSample, end: AttemptEnd, recorded: Option<f64>) {
+        let lost = self.lost(self.attempt_start, s);
+        if let Some(a) = self.record.attempts.last_mut()
+            && a.end_reason == AttemptEnd::Unfinished
+        {
+            a.end = s.time;
+            a.end_reason = end;
+            a.recorded = recorded;
+            a.distance_lost = lost;
+        }
+    }
+}
+
+/// What the ledger still has to ask the selector after the step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Ask {
+    /// The ranking of the order numbered so.
+    Decision { order: usize },
+    /// The value recorded for this attempt (order, attempt, procedure).
+    Recorded {
+        order: usize,
+        attempt: usize,
+        procedure: usize,
+    },
 }
 
 /// Collects the tack orders of one sail.
@@ -76,6 +119,7 @@ pub struct TackLedger {
     history: VecDeque<LedgerSample>,
     open: Option<Open>,
     records: Vec<TackOrderRecord>,
+    asks: Vec<Ask>,
 }
 
 impl TackLedger {
@@ -92,24 +136,61 @@ impl TackLedger {
                     procedure,
                     to,
                     attempt,
+                    index,
                     ..
                 } => {
                     if *attempt == 1 {
                         self.close(s, OrderOutcome::Abandoned);
                         self.open_order(s, *to);
+                        self.asks.push(Ask::Decision {
+                            order: self.records.len(),
+                        });
                     }
                     if let Some(o) = &mut self.open {
                         o.record.procedures.push((*procedure).to_string());
+                        o.attempt_start = s;
+                        o.record.attempts.push(AttemptRecord {
+                            procedure: (*procedure).to_string(),
+                            index: *index,
+                            start: s.time,
+                            end: s.time,
+                            end_reason: AttemptEnd::Unfinished,
+                            recorded: None,
+                            distance_lost: 0.0,
+                        });
                     }
                 }
-                HelmEvent::AttemptFailed { .. } => {
+                HelmEvent::AttemptFailed {
+                    recorded, in_irons, ..
+                } => {
                     if let Some(o) = &mut self.open {
                         o.record.failed_attempts += 1;
+                        let end = if *in_irons {
+                            AttemptEnd::StallSeen
+                        } else {
+                            AttemptEnd::Timeout
+                        };
+                        o.end_attempt(s, end, Some(*recorded));
                     }
                 }
-                HelmEvent::AttemptAbandoned { .. } => self.close(s, OrderOutcome::Abandoned),
+                HelmEvent::AttemptAbandoned { reason, .. } => {
+                    if let Some(o) = &mut self.open {
+                        o.end_attempt(s, AttemptEnd::abandoned(*reason), None);
+                    }
+                    self.close(s, OrderOutcome::Abandoned);
+                }
                 HelmEvent::TackCompleted { .. } => self.close(s, OrderOutcome::Completed),
-                HelmEvent::AttemptSucceeded { .. } => {}
+                HelmEvent::AttemptSucceeded { index, .. } => {
+                    let order = self.records.len();
+                    if let Some(o) = &mut self.open {
+                        o.end_attempt(s, AttemptEnd::Success, None);
+                        self.asks.push(Ask::Recorded {
+                            order,
+                            attempt: o.record.attempts.len().saturating_sub(1),
+                            procedure: *index,
+                        });
+                    }
+                }
             }
         }
         self.history.push_back(s);
@@ -122,8 +203,55 @@ impl TackLedger {
         }
     }
 
+    /// Whether [`TackLedger::observe`] has something to ask the selector (after a step
+    /// that began an order or ended an attempt with a success).
+    pub fn wants_selector(&self) -> bool {
+        !self.asks.is_empty()
+    }
+
+    /// Reads what the events of the last step do not say from the selector after that step:
+    /// the ranking, exploration and timeout of an order just begun, the value recorded for a
+    /// success. `names` are the helm's procedures in their initial order.
+    pub fn observe(&mut self, selector: &dyn SelectionStrategy, names: &[&'static str]) {
+        for ask in std::mem::take(&mut self.asks) {
+            match ask {
+                Ask::Decision { order } => {
+                    if let Some(r) = self.order_mut(order) {
+                        r.decision = OrderDecision::of(selector, names);
+                    }
+                }
+                Ask::Recorded {
+                    order,
+                    attempt,
+                    procedure,
+                } => {
+                    let value = last_recorded(selector, procedure);
+                    if let Some(a) = self
+                        .order_mut(order)
+                        .and_then(|r| r.attempts.get_mut(attempt))
+                    {
+                        a.recorded = value;
+                    }
+                }
+            }
+        }
+    }
+
+    fn order_mut(&mut self, order: usize) -> Option<&mut TackOrderRecord> {
+        if order < self.records.len() {
+            return self.records.get_mut(order);
+        }
+        self.open
+            .as_mut()
+            .filter(|_| order == self.records.len())
+            .map(|o| &mut o.record)
+    }
+
     /// Ends the sail: an order still open is recorded as unfinished. Returns every record.
     pub fn finish(mut self, last: LedgerSample) -> Vec<TackOrderRecord> {
+        if let Some(o) = &mut self.open {
+            o.end_attempt(last, AttemptEnd::Unfinished, None);
+        }
         self.close(last, OrderOutcome::Unfinished);
         self.records
     }
@@ -156,20 +284,21 @@ impl TackLedger {
                 outcome: OrderOutcome::Unfinished,
                 distance_lost: 0.0,
                 wind_speed: s.wind_speed,
+                attempts: Vec::new(),
+                decision: OrderDecision::default(),
             },
             start: s,
             reference_vmg: vmg,
             axis,
+            attempt_start: s,
         });
     }
 
     fn close(&mut self, s: LedgerSample, outcome: OrderOutcome) {
         if let Some(mut o) = self.open.take() {
-            let duration = s.time - o.start.time;
-            let made = (s.x - o.start.x) * o.axis.0 + (s.y - o.start.y) * o.axis.1;
-            o.record.duration = duration;
+            o.record.duration = s.time - o.start.time;
             o.record.outcome = outcome;
-            o.record.distance_lost = o.reference_vmg * duration - made;
+            o.record.distance_lost = o.lost(o.start, s);
             self.records.push(o.record);
         }
     }
@@ -245,11 +374,94 @@ mod tests {
     }
 
     #[test]
+    fn every_attempt_is_recorded_with_its_end_and_the_orders_loss_is_theirs() {
+        let mut l = TackLedger::new();
+        for i in 0..=100 {
+            let t = i as f64 * 0.1;
+            l.step(sample(t, 0.0, 0.5 * t), &[]);
+        }
+        l.step(sample(10.1, 0.0, 5.05), &[started(1)]);
+        assert!(l.wants_selector(), "the order's ranking is asked for");
+        let mut selector = crate::helm::selector::PaperSelector::new(1, 30.0, 0.0);
+        let mut rng = crate::helm::selector::Scripted::new(vec![0.9]);
+        selector.begin_order(&mut rng);
+        l.observe(&selector, &["BasicTack"]);
+        l.step(
+            sample(13.0, 0.0, 5.2),
+            &[
+                HelmEvent::AttemptFailed {
+                    time: 13.0,
+                    procedure: "BasicTack",
+                    index: 0,
+                    duration: 2.9,
+                    recorded: 45.0,
+                    in_irons: true,
+                },
+                started(2),
+            ],
+        );
+        selector.record_failure(crate::helm::selector::Failure::Stalled { elapsed_s: 2.9 });
+        l.step(
+            sample(15.1, 0.0, 5.5),
+            &[
+                HelmEvent::AttemptSucceeded {
+                    time: 15.1,
+                    procedure: "BasicTack",
+                    index: 0,
+                    duration: 2.1,
+                },
+                HelmEvent::TackCompleted {
+                    time: 15.1,
+                    to: Tack::Starboard,
+                    duration: 5.0,
+                    attempts: 2,
+                },
+            ],
+        );
+        selector.record_success(2.1);
+        l.observe(&selector, &["BasicTack"]);
+        assert!(!l.wants_selector());
+        l.step(sample(20.0, 0.0, 6.0), &[started(1)]);
+        l.step(
+            sample(21.0, 0.0, 6.2),
+            &[HelmEvent::AttemptAbandoned {
+                time: 21.0,
+                procedure: "BasicTack",
+                index: 0,
+                elapsed: 1.0,
+                reason: crate::helm::AbandonReason::Manual,
+            }],
+        );
+        let r = l.finish(sample(30.0, 0.0, 0.0));
+        let a = &r[0].attempts;
+        assert_eq!(a.len(), 2);
+        assert_eq!(
+            (a[0].start, a[0].end, a[0].end_reason, a[0].recorded),
+            (10.1, 13.0, AttemptEnd::StallSeen, Some(45.0))
+        );
+        assert_eq!(
+            (a[1].start, a[1].end, a[1].end_reason, a[1].recorded),
+            (13.0, 15.1, AttemptEnd::Success, Some(2.1))
+        );
+        let sum: f64 = a.iter().map(|a| a.distance_lost).sum();
+        assert!((sum - r[0].distance_lost).abs() < 1e-9, "{r:?}");
+        assert_eq!(r[0].decision.timeout_s, 30.0);
+        assert_eq!(r[0].decision.ranking[0].procedure, "BasicTack");
+        let cut = &r[1].attempts[0];
+        assert_eq!(
+            (cut.end_reason, cut.recorded),
+            (AttemptEnd::ManualControl, None)
+        );
+    }
+
+    #[test]
     fn open_orders_end_unfinished() {
         let mut l = TackLedger::new();
         l.step(sample(0.0, 0.0, 0.0), &[started(1)]);
         let r = l.finish(sample(30.0, 0.0, 0.0));
         assert_eq!(r[0].outcome, OrderOutcome::Unfinished);
         assert_eq!(r[0].duration, 30.0);
+        assert_eq!(r[0].attempts[0].end_reason, AttemptEnd::Unfinished);
+        assert_eq!(r[0].attempts[0].end, 30.0);
     }
 }

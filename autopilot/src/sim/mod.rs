@@ -1,14 +1,18 @@
 //! The batch simulator: the autopilot core sailing a mission on the simulated boat, faster than
 //! real time (`--realtime` is the runtime's, not this), and the report of the sail.
 
+pub mod course;
 pub mod ledger;
+pub mod records;
 pub mod report;
 
+pub use course::{CourseFigures, CourseLog};
 pub use ledger::{LedgerSample, OrderOutcome, TackLedger, TackOrderRecord};
+pub use records::{AttemptEnd, AttemptRecord, OrderDecision, RankedLine};
 pub use report::{ProcedureSummary, SimReport};
 
 use crate::config::BoatConfig;
-use crate::helm::Strategy;
+use crate::helm::{HelmEvent, Strategy};
 use crate::navigation::events::NavEvent;
 use crate::navigation::geo::LatLon;
 use crate::navigation::mission::Mission;
@@ -115,12 +119,17 @@ impl Setup {
 }
 
 /// One sail under way, stepped by the caller: the batch loop of [`run`], exposed so that tests
-/// can watch every step.
+/// can watch every step. `Clone`: the clairvoyant yardstick forks a sail, the whole simulated
+/// world and the autopilot with it, at each tack order.
+#[derive(Debug, Clone)]
 pub struct Sail {
     sim: Simulator,
     pilot: Autopilot,
     report: SimReport,
     ledger: TackLedger,
+    course: CourseLog,
+    names: Vec<&'static str>,
+    steps: u64,
     /// The boat's state now (after the last advance).
     last: LedgerSample,
     /// The state the last step's readings came from (where a sail's open order ends).
@@ -156,11 +165,15 @@ impl Sail {
             .collect();
         let report = SimReport::new(setup, opts, &names);
         let last = sample(&sim);
+        let names = pilot.helm().procedure_names();
         Ok(Self {
             sim,
             pilot,
             report,
             ledger: TackLedger::new(),
+            course: CourseLog::default(),
+            names,
+            steps: 0,
             last,
             stepped: last,
             dt: 1.0 / opts.control_hz,
@@ -176,21 +189,56 @@ impl Sail {
         }
         // `last` is the state these readings came from: commands move nothing before `advance`.
         self.ledger.step(self.last, &out.helm_events);
+        if self.ledger.wants_selector() {
+            self.ledger
+                .observe(self.pilot.helm().selector(), &self.names);
+        }
         self.stepped = self.last;
         for e in &out.helm_events {
             self.report.record_helm_event(e);
         }
         for e in &out.nav.events {
-            if let NavEvent::MarkReached { name } = e {
-                self.report.record_mark(readings.time, name);
+            match e {
+                NavEvent::MarkReached { name } => self.report.record_mark(readings.time, name),
+                NavEvent::MissionRestarted => self.course.lap(readings.time),
+                _ => {}
             }
         }
         self.report.faults.extend(out.faults.iter().cloned());
         self.sim.advance(self.dt);
+        self.steps += 1;
         let next = sample(&self.sim);
         self.report.distance_sailed_m += (next.x - self.last.x).hypot(next.y - self.last.y);
+        self.course
+            .advance(&self.last, &next, out.nav.laylines.is_some());
         self.last = next;
         out
+    }
+
+    /// Control steps taken so far.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Whether the last step began a tack order (its first attempt started).
+    pub fn began_order(out: &PilotOutput) -> bool {
+        out.helm_events
+            .iter()
+            .any(|e| matches!(e, HelmEvent::AttemptStarted { attempt: 1, .. }))
+    }
+
+    /// This sail from here on with another selection strategy, everything else (the boat, the
+    /// weather and sea, every random stream, the navigation, the helm's state) as it is: the
+    /// clairvoyant yardstick's branch, taken just before the step that begins an order.
+    pub fn fork_with(&self, setup: &Setup, strategy: Strategy) -> Result<Self, String> {
+        let mut fork = self.clone();
+        let params = setup.boat.pilot_params().with_strategy(strategy);
+        *fork.pilot.helm_mut() = self
+            .pilot
+            .helm()
+            .with_strategy_of(&params.helm)
+            .map_err(|e| e.to_string())?;
+        Ok(fork)
     }
 
     /// The simulated boat's ground truth.
@@ -206,11 +254,13 @@ impl Sail {
     /// Ends the sail and returns its report.
     pub fn finish(self) -> SimReport {
         let mut report = self.report;
+        let duration = self.last.time;
         report.finish(
             self.ledger.finish(self.stepped),
             &self.sim.truth(),
             self.pilot.helm(),
         );
+        report.course = self.course.figures(duration);
         report
     }
 }

@@ -1,6 +1,7 @@
 //! The report of one simulated sail: the summary `autopilot sim` prints, and the JSON document
 //! of `autopilot sim --json` (its schema is documented in README.md; `schema` names its version).
 
+use super::course::CourseFigures;
 use super::ledger::{OrderOutcome, TackOrderRecord};
 use super::{Setup, SimOptions};
 use crate::helm::{Helm, HelmEvent};
@@ -9,8 +10,9 @@ use drivers::sim::TruthState;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;
 
-/// The version of the JSON document.
-pub const SCHEMA: &str = "windward.sim/1";
+/// The version of the JSON document (`windward.sim/1` is replaced; README says how to
+/// migrate).
+pub const SCHEMA: &str = "windward.sim/2";
 
 /// Attempts of one procedure during the sail.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -77,7 +79,7 @@ pub struct FinalState {
 /// The report of one sail.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SimReport {
-    /// `windward.sim/1`.
+    /// `windward.sim/2`.
     pub schema: String,
     /// Scenario name.
     pub scenario: String,
@@ -105,6 +107,8 @@ pub struct SimReport {
     pub faults: Vec<FaultEvent>,
     /// Where the boat ended.
     pub final_state: FinalState,
+    /// The mission's laps and the distance made good upwind.
+    pub course: CourseFigures,
 }
 
 impl SimReport {
@@ -137,6 +141,7 @@ impl SimReport {
             distance_sailed_m: 0.0,
             faults: Vec::new(),
             final_state: FinalState::default(),
+            course: CourseFigures::default(),
         }
     }
 

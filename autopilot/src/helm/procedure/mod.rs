@@ -85,13 +85,32 @@ pub fn jibe_rudder(to: Tack) -> f64 {
 }
 
 /// A tack procedure: a state machine run from the start of an attempt to its end.
-pub trait TackProcedure: std::fmt::Debug + Send {
+pub trait TackProcedure: std::fmt::Debug + Send + CloneProcedure {
     /// The procedure's name as written in the configuration.
     fn name(&self) -> &'static str;
     /// Starts a fresh attempt towards tack `to`, forgetting any earlier attempt.
     fn begin(&mut self, to: Tack);
     /// The demand for one step of the attempt.
     fn step(&mut self, state: &ManoeuvreState) -> Demand;
+}
+
+/// A copy of a boxed procedure, its state included (the clairvoyant yardstick forks a sail):
+/// implemented for every procedure that is `Clone`.
+pub trait CloneProcedure {
+    /// A boxed copy.
+    fn clone_box(&self) -> Box<dyn TackProcedure>;
+}
+
+impl<T: TackProcedure + Clone + 'static> CloneProcedure for T {
+    fn clone_box(&self) -> Box<dyn TackProcedure> {
+        Box::new(self.clone())
+    }
+}
+
+impl Clone for Box<dyn TackProcedure> {
+    fn clone(&self) -> Self {
+        self.clone_box()
+    }
 }
 
 /// Parameters the procedures read from the boat configuration.

@@ -68,7 +68,7 @@ pub struct RankedEntry {
 }
 
 /// A way of ordering the tack procedures from their past attempts.
-pub trait SelectionStrategy: std::fmt::Debug + Send {
+pub trait SelectionStrategy: std::fmt::Debug + Send + CloneStrategy {
     /// A new change of tack is ordered: sort the list and return the procedure to try first.
     fn begin_order(&mut self, rng: &mut dyn UnitRandom) -> usize;
     /// The current attempt succeeded in `duration_s`.
@@ -97,6 +97,25 @@ pub trait SelectionStrategy: std::fmt::Debug + Send {
         procedure: usize,
         state: &serde_json::Value,
     ) -> Result<(), String>;
+}
+
+/// A copy of a boxed strategy, its whole state included (the clairvoyant yardstick forks a
+/// sail at each order): implemented for every strategy that is `Clone`.
+pub trait CloneStrategy {
+    /// A boxed copy.
+    fn clone_box(&self) -> Box<dyn SelectionStrategy>;
+}
+
+impl<T: SelectionStrategy + Clone + 'static> CloneStrategy for T {
+    fn clone_box(&self) -> Box<dyn SelectionStrategy> {
+        Box::new(self.clone())
+    }
+}
+
+impl Clone for Box<dyn SelectionStrategy> {
+    fn clone(&self) -> Self {
+        self.clone_box()
+    }
 }
 
 /// What a selector may know of each of the helm's procedures
