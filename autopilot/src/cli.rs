@@ -108,29 +108,140 @@ pub enum Command {
         metadata: Option<PathBuf>,
     },
     /// Monte Carlo comparison of selection strategies over scenarios and seeds.
+    #[command(args_conflicts_with_subcommands = true)]
     Eval {
-        /// Folder of scenario files.
-        #[arg(long, default_value = "assets/scenarios")]
-        scenarios: PathBuf,
-        /// Seeds per scenario and strategy, within [1, 10000].
-        #[arg(long, default_value = "100", value_parser = limits::seeds)]
-        seeds: u64,
-        /// Mission sailed in every run.
-        #[arg(long, default_value = "assets/missions/paper-trial.toml")]
-        mission: PathBuf,
-        /// Boat configuration (TOML).
-        #[arg(long, default_value = "assets/boat.toml")]
-        config: PathBuf,
-        /// Simulated seconds per run, within [1, 604800] (default: each scenario's `duration`).
-        #[arg(long, value_parser = limits::duration_s)]
-        duration: Option<f64>,
-        /// Worker threads, within [1, 256] (default: every core).
-        #[arg(long, value_parser = limits::threads)]
-        threads: Option<usize>,
+        /// `merge FILES...`: the results of shard files.
+        #[command(subcommand)]
+        action: Option<EvalAction>,
+        /// What to evaluate and how.
+        #[command(flatten)]
+        args: EvalArgs,
+    },
+}
+
+/// `autopilot eval`'s subcommands.
+#[derive(Debug, Subcommand)]
+pub enum EvalAction {
+    /// Merge the files of `eval --shard K/N` (every K of one N) into the results, the same bit
+    /// for bit as one run over the whole plan.
+    Merge {
+        /// The shard files.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
         /// Print the results as one JSON document (schema in README.md).
         #[arg(long)]
         json: bool,
     },
+}
+
+/// The flags of `autopilot eval`.
+#[derive(Debug, clap::Args)]
+pub struct EvalArgs {
+    /// Folder of scenario files.
+    #[arg(long, default_value = "assets/scenarios")]
+    pub scenarios: PathBuf,
+    /// Generated days of this family instead of the folder (repeatable): light-air,
+    /// light-chop, strong-gusty, swell, shifty, mixed.
+    #[arg(long = "family", value_name = "NAME")]
+    pub families: Vec<String>,
+    /// With --family: days per family, within [1, 10000].
+    #[arg(long, default_value = "10", value_parser = limits::seeds)]
+    pub days: u64,
+    /// With --family: the seed the days are drawn from.
+    #[arg(long, default_value_t = 1)]
+    pub day_seed: u64,
+    /// Seeds per scenario and strategy, within [1, 10000].
+    #[arg(long, default_value = "100", value_parser = limits::seeds)]
+    pub seeds: u64,
+    /// The first seed (seeds FIRST ..= FIRST + SEEDS - 1).
+    #[arg(long, default_value_t = 1)]
+    pub first_seed: u64,
+    /// Mission sailed in every run.
+    #[arg(long, default_value = "assets/missions/paper-trial.toml")]
+    pub mission: PathBuf,
+    /// Boat configuration (TOML).
+    #[arg(long, default_value = "assets/boat.toml")]
+    pub config: PathBuf,
+    /// Simulated seconds per run, within [1, 604800] (default: each scenario's `duration`).
+    #[arg(long, value_parser = limits::duration_s)]
+    pub duration: Option<f64>,
+    /// Worker threads, within [1, 256] (default: every core).
+    #[arg(long, value_parser = limits::threads)]
+    pub threads: Option<usize>,
+    /// Measure the learning strategies against the clairvoyant yardstick (every order's
+    /// procedures sailed from its exact state) and print what it cost.
+    #[arg(long)]
+    pub clairvoyant: bool,
+    /// Run only shard K of N (`K/N`) and print its runs as a shard file for `eval merge`.
+    #[arg(long, value_parser = crate::eval::Shard::parse)]
+    pub shard: Option<crate::eval::Shard>,
+    /// Print the results as one JSON document (schema in README.md).
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl EvalArgs {
+    /// The scenarios: the families' days, or the folder's files.
+    pub fn scenarios(&self) -> Result<Vec<drivers::sim::Scenario>, String> {
+        if self.families.is_empty() {
+            return eval::plan::load_folder(&self.scenarios);
+        }
+        let mut days = Vec::new();
+        for name in &self.families {
+            days.extend(drivers::sim::family::family(name)?.days(self.day_seed, self.days));
+        }
+        Ok(days)
+    }
+
+    /// The options.
+    pub fn options(&self) -> EvalOptions {
+        EvalOptions {
+            seeds: self.seeds,
+            first_seed: self.first_seed,
+            duration: self.duration,
+            threads: self.threads.unwrap_or_else(|| {
+                std::thread::available_parallelism()
+                    .map_or(1, |n| n.get())
+                    .min(limits::THREADS.1 as usize)
+            }),
+            progress: !self.json && self.shard.is_none(),
+            clairvoyant: self.clairvoyant,
+            shard: self.shard,
+        }
+    }
+}
+
+fn print_results(results: &eval::EvalResults, json: bool) -> Result<(), String> {
+    if json {
+        let text = serde_json::to_string_pretty(results).map_err(|e| e.to_string())?;
+        println!("{text}");
+    } else {
+        print!("{}", results.table());
+    }
+    Ok(())
+}
+
+/// `autopilot eval`.
+fn eval_command(action: Option<EvalAction>, args: EvalArgs) -> Result<(), String> {
+    if let Some(EvalAction::Merge { files, json }) = action {
+        return print_results(&eval::shard::merge_files(&files)?, json);
+    }
+    let boat = BoatConfig::load(&args.config).map_err(|e| e.to_string())?;
+    let opts = args.options();
+    let plan = eval::plan_of(args.scenarios()?, &args.mission, &boat, &opts)?;
+    let (runs, cost) = eval::execute(&plan, &opts)?;
+    if let Some(shard) = opts.shard {
+        let file = eval::ShardFile::new(shard, plan.header.clone(), runs);
+        let text = serde_json::to_string(&file).map_err(|e| e.to_string())?;
+        println!("{text}");
+        return Ok(());
+    }
+    let runs: Vec<_> = runs.into_iter().map(|(_, r)| r).collect();
+    print_results(&eval::results::aggregate(&plan.header, &runs)?, args.json)?;
+    if !args.json {
+        println!("\n{}", cost.summary());
+    }
+    Ok(())
 }
 
 /// Runs a parsed command line.
@@ -215,34 +326,6 @@ pub fn run(cli: Cli) -> Result<(), String> {
                 Ok(())
             }
         },
-        Command::Eval {
-            scenarios,
-            seeds,
-            mission,
-            config,
-            duration,
-            threads,
-            json,
-        } => {
-            let boat = BoatConfig::load(&config).map_err(|e| e.to_string())?;
-            let opts = EvalOptions {
-                seeds,
-                duration,
-                threads: threads.unwrap_or_else(|| {
-                    std::thread::available_parallelism()
-                        .map_or(1, |n| n.get())
-                        .min(limits::THREADS.1 as usize)
-                }),
-                progress: !json,
-            };
-            let results = eval::run(&scenarios, &mission, &boat, &opts)?;
-            if json {
-                let text = serde_json::to_string_pretty(&results).map_err(|e| e.to_string())?;
-                println!("{text}");
-            } else {
-                print!("{}", results.table());
-            }
-            Ok(())
-        }
+        Command::Eval { action, args } => eval_command(action, args),
     }
 }

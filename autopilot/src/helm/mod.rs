@@ -183,6 +183,9 @@ pub enum HelmError {
     /// A procedure no build knows.
     #[error("unknown procedure {0:?}")]
     UnknownProcedure(&'static str),
+    /// A branch's procedure list does not begin with the helm's ([`Helm::with_strategy_of`]).
+    #[error("procedure list differs from the helm's at {0:?}")]
+    ProcedureMismatch(&'static str),
 }
 
 impl Helm {
@@ -265,10 +268,23 @@ impl Helm {
     }
 
     /// This helm with the selection strategy `params` names (and that strategy's stall
-    /// watcher), everything else as it is: the heading controller, the procedures, the phase.
+    /// watcher), everything else as it is: the heading controller, the procedures and their
+    /// state, the phase. `params`' procedures must begin with this helm's, in the same order;
+    /// any beyond them are added (so a fixed strategy may sail one the helm did not carry).
     /// The clairvoyant yardstick branches a sail so at each tack order.
     pub fn with_strategy_of(&self, params: &HelmParams) -> Result<Helm, HelmError> {
+        let wanted = params.helm_procedures();
         let mut helm = self.clone();
+        for (k, id) in wanted.iter().enumerate() {
+            match self.procedures.get(k) {
+                Some(p) if p.name() == id.name() => {}
+                Some(_) => return Err(HelmError::ProcedureMismatch(id.name())),
+                None => helm.procedures.push(
+                    procedure::build(id.name(), &params.procedure)
+                        .ok_or(HelmError::UnknownProcedure(id.name()))?,
+                ),
+            }
+        }
         helm.selector = params.selector.strategy.build(params)?;
         helm.stall = StallWatcher::of(params);
         Ok(helm)

@@ -12,6 +12,7 @@ pub use records::{AttemptEnd, AttemptRecord, OrderDecision, RankedLine};
 pub use report::{ProcedureSummary, SimReport};
 
 use crate::config::BoatConfig;
+use crate::helm::procedure::ProcedureId;
 use crate::helm::{HelmEvent, Strategy};
 use crate::navigation::events::NavEvent;
 use crate::navigation::geo::LatLon;
@@ -64,6 +65,16 @@ impl Setup {
     /// Loads the files; every error names its file.
     pub fn load(scenario: &Path, mission: &Path, boat: BoatConfig) -> Result<Self, String> {
         let scenario = Scenario::load(scenario).map_err(|e| e.to_string())?;
+        Self::with_scenario(scenario, mission, boat)
+    }
+
+    /// A scenario already made (a generated day), the mission and boat loaded; every error
+    /// names its file.
+    pub fn with_scenario(
+        scenario: Scenario,
+        mission: &Path,
+        boat: BoatConfig,
+    ) -> Result<Self, String> {
         let mission = Mission::load(mission).map_err(|e| e.to_string())?;
         let boat = boat.with_mission_overrides(&mission)?;
         Ok(Self {
@@ -118,121 +129,44 @@ impl Setup {
     }
 }
 
-/// One sail under way, stepped by the caller: the batch loop of [`run`], exposed so that tests
-/// can watch every step. `Clone`: the clairvoyant yardstick forks a sail, the whole simulated
-/// world and the autopilot with it, at each tack order.
+/// The simulated world and the autopilot sailing it: the boat, the weather and sea, the
+/// sensors, every random stream, and the whole autopilot. `Clone`: the clairvoyant yardstick
+/// forks it at each tack order and sails every procedure from the same state.
 #[derive(Debug, Clone)]
-pub struct Sail {
+pub struct World {
     sim: Simulator,
     pilot: Autopilot,
-    report: SimReport,
-    ledger: TackLedger,
-    course: CourseLog,
-    names: Vec<&'static str>,
-    steps: u64,
-    /// The boat's state now (after the last advance).
-    last: LedgerSample,
-    /// The state the last step's readings came from (where a sail's open order ends).
-    stepped: LedgerSample,
     dt: f64,
 }
 
-impl Sail {
-    /// A sail of `setup` with these options (the duration is the caller's to respect).
-    pub fn new(setup: &Setup, opts: &SimOptions) -> Result<Self, String> {
-        if !(opts.control_hz.is_finite() && opts.control_hz > 0.0 && opts.control_hz <= 100.0) {
-            return Err(format!(
-                "--control-hz: must be within (0, 100], got {}",
-                opts.control_hz
-            ));
-        }
-        if !(opts.duration.is_finite() && opts.duration >= 0.0) {
-            return Err(format!(
-                "--duration: must be a number of seconds >= 0, got {}",
-                opts.duration
-            ));
-        }
-        let boat = &setup.boat;
-        let sim = setup.simulator(opts.seed);
-        let params = boat.pilot_params().with_strategy(opts.strategy);
-        let pilot = Autopilot::new(&params, &setup.mission, opts.seed)?;
-        // The helm's procedures: InIronsRecovery too when it carries it.
-        let names: Vec<String> = params
-            .helm
-            .helm_procedures()
-            .iter()
-            .map(|p| p.name().to_string())
-            .collect();
-        let report = SimReport::new(setup, opts, &names);
-        let last = sample(&sim);
-        let names = pilot.helm().procedure_names();
-        Ok(Self {
-            sim,
-            pilot,
-            report,
-            ledger: TackLedger::new(),
-            course: CourseLog::default(),
-            names,
-            steps: 0,
-            last,
-            stepped: last,
-            dt: 1.0 / opts.control_hz,
-        })
-    }
-
+impl World {
     /// One control step: read the boat, run the autopilot, command, advance the physics.
-    pub fn step(&mut self) -> PilotOutput {
+    /// Returns the readings' time and the autopilot's output.
+    pub fn step(&mut self) -> (f64, PilotOutput) {
         let readings = self.sim.readings();
         let out = self.pilot.step(&readings);
         if let Some(c) = out.commands {
             self.sim.command(c);
         }
-        // `last` is the state these readings came from: commands move nothing before `advance`.
-        self.ledger.step(self.last, &out.helm_events);
-        if self.ledger.wants_selector() {
-            self.ledger
-                .observe(self.pilot.helm().selector(), &self.names);
-        }
-        self.stepped = self.last;
-        for e in &out.helm_events {
-            self.report.record_helm_event(e);
-        }
-        for e in &out.nav.events {
-            match e {
-                NavEvent::MarkReached { name } => self.report.record_mark(readings.time, name),
-                NavEvent::MissionRestarted => self.course.lap(readings.time),
-                _ => {}
+        self.sim.advance(self.dt);
+        (readings.time, out)
+    }
+
+    /// This world with the autopilot's selection strategy replaced by `strategy` (built over
+    /// the helm's procedures, then `extra` ones it did not carry), everything else as it is.
+    pub fn with_strategy(
+        &self,
+        setup: &Setup,
+        strategy: Strategy,
+        extra: &[ProcedureId],
+    ) -> Result<Self, String> {
+        let mut params = setup.boat.pilot_params().with_strategy(strategy);
+        for p in extra {
+            if !params.helm.procedures.contains(p) {
+                params.helm.procedures.push(*p);
             }
         }
-        self.report.faults.extend(out.faults.iter().cloned());
-        self.sim.advance(self.dt);
-        self.steps += 1;
-        let next = sample(&self.sim);
-        self.report.distance_sailed_m += (next.x - self.last.x).hypot(next.y - self.last.y);
-        self.course
-            .advance(&self.last, &next, out.nav.laylines.is_some());
-        self.last = next;
-        out
-    }
-
-    /// Control steps taken so far.
-    pub fn steps(&self) -> u64 {
-        self.steps
-    }
-
-    /// Whether the last step began a tack order (its first attempt started).
-    pub fn began_order(out: &PilotOutput) -> bool {
-        out.helm_events
-            .iter()
-            .any(|e| matches!(e, HelmEvent::AttemptStarted { attempt: 1, .. }))
-    }
-
-    /// This sail from here on with another selection strategy, everything else (the boat, the
-    /// weather and sea, every random stream, the navigation, the helm's state) as it is: the
-    /// clairvoyant yardstick's branch, taken just before the step that begins an order.
-    pub fn fork_with(&self, setup: &Setup, strategy: Strategy) -> Result<Self, String> {
         let mut fork = self.clone();
-        let params = setup.boat.pilot_params().with_strategy(strategy);
         *fork.pilot.helm_mut() = self
             .pilot
             .helm()
@@ -250,6 +184,94 @@ impl Sail {
     pub fn pilot(&self) -> &Autopilot {
         &self.pilot
     }
+}
+
+/// One sail under way, stepped by the caller: the batch loop of [`run`], exposed so that tests
+/// can watch every step.
+pub struct Sail {
+    world: World,
+    report: SimReport,
+    ledger: TackLedger,
+    course: CourseLog,
+    names: Vec<&'static str>,
+    steps: u64,
+    order_steps: Vec<u64>,
+    /// The boat's state now (after the last advance).
+    last: LedgerSample,
+    /// The state the last step's readings came from (where a sail's open order ends).
+    stepped: LedgerSample,
+}
+
+impl Sail {
+    /// A sail of `setup` with these options (the duration is the caller's to respect).
+    pub fn new(setup: &Setup, opts: &SimOptions) -> Result<Self, String> {
+        let world = World::new(setup, opts)?;
+        let names = world.pilot.helm().procedure_names();
+        let owned: Vec<String> = names.iter().map(|n| n.to_string()).collect();
+        let report = SimReport::new(setup, opts, &owned);
+        let last = sample(&world.sim);
+        Ok(Self {
+            world,
+            report,
+            ledger: TackLedger::new(),
+            course: CourseLog::default(),
+            names,
+            steps: 0,
+            order_steps: Vec::new(),
+            last,
+            stepped: last,
+        })
+    }
+
+    /// One control step: read the boat, run the autopilot, command, advance the physics.
+    pub fn step(&mut self) -> PilotOutput {
+        let (time, out) = self.world.step();
+        // `last` is the state the readings came from: commands move nothing before `advance`.
+        self.ledger.step(self.last, &out.helm_events);
+        if self.ledger.wants_selector() {
+            self.ledger
+                .observe(self.world.pilot.helm().selector(), &self.names);
+        }
+        if began_order(&out) {
+            self.order_steps.push(self.steps);
+        }
+        self.stepped = self.last;
+        for e in &out.helm_events {
+            self.report.record_helm_event(e);
+        }
+        for e in &out.nav.events {
+            match e {
+                NavEvent::MarkReached { name } => self.report.record_mark(time, name),
+                NavEvent::MissionRestarted => self.course.lap(time),
+                _ => {}
+            }
+        }
+        self.report.faults.extend(out.faults.iter().cloned());
+        self.steps += 1;
+        let next = sample(&self.world.sim);
+        self.report.distance_sailed_m += (next.x - self.last.x).hypot(next.y - self.last.y);
+        self.course
+            .advance(&self.last, &next, out.nav.laylines.is_some());
+        self.last = next;
+        out
+    }
+
+    /// The steps (counted from 0) at which a tack order began: the step whose output carries
+    /// its first `attempt_started`. Replaying the sail to one of them and forking the world
+    /// before it is the clairvoyant yardstick's branch point.
+    pub fn order_steps(&self) -> &[u64] {
+        &self.order_steps
+    }
+
+    /// The simulated boat's ground truth.
+    pub fn truth(&self) -> TruthState {
+        self.world.truth()
+    }
+
+    /// The autopilot.
+    pub fn pilot(&self) -> &Autopilot {
+        self.world.pilot()
+    }
 
     /// Ends the sail and returns its report.
     pub fn finish(self) -> SimReport {
@@ -257,16 +279,55 @@ impl Sail {
         let duration = self.last.time;
         report.finish(
             self.ledger.finish(self.stepped),
-            &self.sim.truth(),
-            self.pilot.helm(),
+            &self.world.truth(),
+            self.world.pilot.helm(),
         );
         report.course = self.course.figures(duration);
         report
     }
 }
 
+impl World {
+    /// The world of `setup` at time 0, the autopilot helming with `opts`' strategy and seed.
+    pub fn new(setup: &Setup, opts: &SimOptions) -> Result<Self, String> {
+        if !(opts.control_hz.is_finite() && opts.control_hz > 0.0 && opts.control_hz <= 100.0) {
+            return Err(format!(
+                "--control-hz: must be within (0, 100], got {}",
+                opts.control_hz
+            ));
+        }
+        if !(opts.duration.is_finite() && opts.duration >= 0.0) {
+            return Err(format!(
+                "--duration: must be a number of seconds >= 0, got {}",
+                opts.duration
+            ));
+        }
+        let sim = setup.simulator(opts.seed);
+        let params = setup.boat.pilot_params().with_strategy(opts.strategy);
+        let pilot = Autopilot::new(&params, &setup.mission, opts.seed)?;
+        Ok(Self {
+            sim,
+            pilot,
+            dt: 1.0 / opts.control_hz,
+        })
+    }
+}
+
+/// Whether a step's output began a tack order (its first attempt started).
+pub fn began_order(out: &PilotOutput) -> bool {
+    out.helm_events
+        .iter()
+        .any(|e| matches!(e, HelmEvent::AttemptStarted { attempt: 1, .. }))
+}
+
 /// Sails the setup once and reports.
 pub fn run(setup: &Setup, opts: &SimOptions) -> Result<SimReport, String> {
+    run_traced(setup, opts).map(|(report, _)| report)
+}
+
+/// Sails the setup once; reports, and says at which steps the tack orders began
+/// ([`Sail::order_steps`]).
+pub fn run_traced(setup: &Setup, opts: &SimOptions) -> Result<(SimReport, Vec<u64>), String> {
     let mut sail = Sail::new(setup, opts)?;
     let steps = (opts.duration * opts.control_hz).round() as u64;
     let mut progress = Progress::new(opts.progress && steps > 0, steps);
@@ -275,7 +336,8 @@ pub fn run(setup: &Setup, opts: &SimOptions) -> Result<SimReport, String> {
         progress.tick(k + 1);
     }
     progress.finish();
-    Ok(sail.finish())
+    let steps = sail.order_steps.clone();
+    Ok((sail.finish(), steps))
 }
 
 fn sample(sim: &Simulator) -> LedgerSample {

@@ -13,6 +13,7 @@
 
 pub mod battery;
 pub mod devices;
+pub mod family;
 pub mod faults;
 pub mod foil;
 pub mod hull;
