@@ -93,7 +93,7 @@ fn eval_json_compares_every_strategy_with_intervals() {
         "--json",
     ]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
-    assert_eq!(v["schema"], "windward.eval/1");
+    assert_eq!(v["schema"], "windward.eval/2");
     let scenarios = v["scenarios"].as_array().expect("scenarios");
     assert!(scenarios.len() >= 6);
     for sc in scenarios {
@@ -112,6 +112,9 @@ fn eval_json_compares_every_strategy_with_intervals() {
         }
         assert_eq!(rows[0]["time_per_order"]["n"], 3);
         assert!(rows[1]["time_vs_paper"]["mean"].is_number());
+        assert!(rows[1]["mission_time_s"]["mean"].is_number());
+        assert!(rows[1]["upwind_per_min"]["n"].is_number());
+        assert!(rows[1]["clairvoyant"].is_null(), "only with --clairvoyant");
     }
 }
 

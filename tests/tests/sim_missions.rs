@@ -252,7 +252,8 @@ fn reports_match_their_recorded_fingerprints() {
             strategy: s.boat.strategy_flag(name).expect("strategy"),
             ..opts(7, 600.0)
         };
-        let r = sim::run(&s, &o).expect("run");
+        // The fingerprint of the report as schema /1 wrote it: /2 only adds records.
+        let r = sim::run(&s, &o).expect("run").as_v1();
         now.push((name, fingerprint(&serde_json::to_string(&r).expect("json"))));
     }
     println!("{now:#x?}");

@@ -16,7 +16,7 @@ pub mod selector;
 pub mod stall;
 
 pub use completion::CompletionWindow;
-pub use event::{AbandonReason, HelmEvent};
+pub use event::{AbandonReason, HelmEvent, HelmEvents};
 pub use mode::Mode;
 pub use order::{HelmState, Order};
 pub use params::{HelmParams, SelectorParams};
@@ -64,7 +64,7 @@ pub struct HelmOutput {
     /// What the helm is doing now.
     pub state: HelmState,
     /// What happened during this step.
-    pub events: Vec<HelmEvent>,
+    pub events: HelmEvents,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -171,7 +171,7 @@ pub struct Helm {
     /// The time of the last step.
     time: f64,
     /// Events to report at the next step (an attempt abandoned by [`Helm::take_over`]).
-    pending: Vec<HelmEvent>,
+    pending: HelmEvents,
 }
 
 /// Parameters a helm cannot be built from.
@@ -222,7 +222,7 @@ impl Helm {
             steer_source: SteerSource::None,
             vmg: None,
             time: 0.0,
-            pending: Vec::new(),
+            pending: HelmEvents::new(),
         })
     }
 
@@ -382,7 +382,7 @@ impl Helm {
         input: &HelmInput,
         to: Tack,
         rng: &mut dyn UnitRandom,
-        events: &mut Vec<HelmEvent>,
+        events: &mut HelmEvents,
     ) -> SteerDemand {
         match self.phase {
             Phase::Manoeuvring(m) if m.to == to => {}
@@ -528,7 +528,7 @@ impl Helm {
         )
     }
 
-    fn start_attempt(&mut self, time: f64, procedure: usize, events: &mut Vec<HelmEvent>) {
+    fn start_attempt(&mut self, time: f64, procedure: usize, events: &mut HelmEvents) {
         let Phase::Manoeuvring(mut m) = self.phase else {
             return;
         };
@@ -548,7 +548,7 @@ impl Helm {
         });
     }
 
-    fn abandon(&mut self, time: f64, reason: AbandonReason, events: &mut Vec<HelmEvent>) {
+    fn abandon(&mut self, time: f64, reason: AbandonReason, events: &mut HelmEvents) {
         if let Phase::Manoeuvring(m) = self.phase {
             if m.recorded {
                 self.selector.abandon();

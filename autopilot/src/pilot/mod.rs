@@ -6,7 +6,7 @@
 
 pub mod health;
 
-use crate::helm::{Helm, HelmEvent, HelmInput, HelmParams, HelmState, Mode};
+use crate::helm::{Helm, HelmInput, HelmParams, HelmState, Mode};
 use crate::navigation::events::Obstacle;
 use crate::navigation::geo::{LatLon, LocalFrame, Point};
 use crate::navigation::mission::Mission;
@@ -47,7 +47,7 @@ pub struct PilotOutput {
     /// The helm's state after this step.
     pub helm_state: HelmState,
     /// The helm's events of this step.
-    pub helm_events: Vec<HelmEvent>,
+    pub helm_events: crate::helm::HelmEvents,
     /// The navigation's output (order, task, events).
     pub nav: NavOutput,
     /// Sensor faults raised or cleared at this step.

@@ -26,6 +26,13 @@ pub struct CourseFigures {
     pub upwind_made_good_per_min: Option<f64>,
 }
 
+impl CourseFigures {
+    /// Whether nothing was measured (the default).
+    pub fn is_empty(&self) -> bool {
+        *self == Self::default()
+    }
+}
+
 /// Collects the course figures step by step.
 #[derive(Debug, Clone, Default)]
 pub struct CourseLog {

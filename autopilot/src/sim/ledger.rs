@@ -34,11 +34,12 @@ pub struct TackOrderRecord {
     pub distance_lost: f64,
     /// True wind speed at the order, m/s.
     pub wind_speed: f64,
-    /// Every attempt, in order (schema `windward.sim/2`).
-    #[serde(default)]
+    /// Every attempt, in order (schema `windward.sim/2`; absent, as in /1, only when empty).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub attempts: Vec<AttemptRecord>,
-    /// The selector's ranking, exploration and timeout at the order's start (`windward.sim/2`).
-    #[serde(default)]
+    /// The selector's ranking, exploration and timeout at the order's start (`windward.sim/2`;
+    /// absent, as in /1, only when never read).
+    #[serde(default, skip_serializing_if = "OrderDecision::is_empty")]
     pub decision: OrderDecision,
 }
 

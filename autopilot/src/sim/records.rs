@@ -99,6 +99,11 @@ pub struct OrderDecision {
 }
 
 impl OrderDecision {
+    /// Whether nothing was read (no ranking).
+    pub fn is_empty(&self) -> bool {
+        self.ranking.is_empty()
+    }
+
     /// What `selector` says now, its positions named from `names`.
     pub fn of(selector: &dyn SelectionStrategy, names: &[&'static str]) -> Self {
         let name = |i: usize| names.get(i).copied().unwrap_or("?").to_string();

@@ -107,7 +107,9 @@ pub struct SimReport {
     pub faults: Vec<FaultEvent>,
     /// Where the boat ended.
     pub final_state: FinalState,
-    /// The mission's laps and the distance made good upwind.
+    /// The mission's laps and the distance made good upwind (`windward.sim/2`; absent, as in
+    /// /1, only when never measured).
+    #[serde(default, skip_serializing_if = "CourseFigures::is_empty")]
     pub course: CourseFigures,
 }
 
@@ -170,6 +172,18 @@ impl SimReport {
             time,
             name: name.to_string(),
         });
+    }
+
+    /// The report as `windward.sim/1` wrote it: the same document without what /2 added.
+    pub fn as_v1(&self) -> Self {
+        let mut r = self.clone();
+        r.schema = "windward.sim/1".to_string();
+        r.course = CourseFigures::default();
+        for o in &mut r.orders {
+            o.attempts.clear();
+            o.decision = Default::default();
+        }
+        r
     }
 
     /// Closes the report with the tack orders, the final state and the selector's weights.

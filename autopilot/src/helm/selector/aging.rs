@@ -136,9 +136,15 @@ impl AgingSelector {
         if self.recent.is_empty() {
             return None;
         }
-        let mut v: Vec<f64> = self.recent.iter().copied().collect();
+        // On the stack: the helm asks for the timeout at every step of a tack.
+        let mut v = [0.0; RECENT_SUCCESSES];
+        let n = self.recent.len().min(RECENT_SUCCESSES);
+        for (slot, t) in v.iter_mut().zip(&self.recent) {
+            *slot = *t;
+        }
+        let v = &mut v[..n];
         v.sort_by(f64::total_cmp);
-        Some(v[v.len() / 2])
+        Some(v[n / 2])
     }
 
     fn current(&self) -> Option<usize> {
@@ -163,7 +169,7 @@ impl AgingSelector {
     /// quickest recent tack (a procedure through the wind at once, its seconds) is no quicker
     /// than the best procedure's weight (its cost): it would have to turn through more than a
     /// tack does, quicker than any tack did.
-    fn worth_exploring(&self) -> Vec<bool> {
+    fn worth_exploring(&self) -> impl Fn(usize) -> bool + use<'_> {
         let quickest = self.recent_tacks.iter().copied().reduce(f64::min);
         let recency = self.params.recency;
         let best = self
@@ -171,13 +177,10 @@ impl AgingSelector {
             .iter()
             .filter_map(|h| h.recency_mean(recency))
             .reduce(f64::min);
-        self.traits
-            .iter()
-            .map(|t| match (quickest, best) {
-                (Some(q), Some(b)) if t.lead_time_s > 0.0 => t.lead_time_s + q < b,
-                _ => true,
-            })
-            .collect()
+        move |p| match (quickest, best, self.traits.get(p)) {
+            (Some(q), Some(b), Some(t)) if t.lead_time_s > 0.0 => t.lead_time_s + q < b,
+            _ => true,
+        }
     }
 
     /// Starts the attempt at this cursor position.
@@ -226,17 +229,23 @@ impl SelectionStrategy for AgingSelector {
         self.orders += 1;
         self.forget_old();
         let recency = self.params.recency;
-        let worth = self.worth_exploring();
-        self.order = algorithm1_order(
+        let mut order = std::mem::take(&mut self.order);
+        let (mut weights, mut explored) = (
+            std::mem::take(&mut self.weights),
+            std::mem::take(&mut self.explored),
+        );
+        algorithm1_order(
             &self.entries,
             |h| h.recency_mean(recency),
-            |p| worth[p],
+            self.worth_exploring(),
             self.base_timeout,
             self.explore_coef,
             rng,
-            &mut self.weights,
-            &mut self.explored,
+            &mut weights,
+            &mut explored,
+            &mut order,
         );
+        (self.order, self.weights, self.explored) = (order, weights, explored);
         self.tried.fill(false);
         self.failed_in_order = 0;
         self.start(0);

@@ -42,7 +42,8 @@ pub fn algorithm1_order(
     rng: &mut dyn UnitRandom,
     weights: &mut [f64],
     explored: &mut [bool],
-) -> Vec<usize> {
+    order: &mut Vec<usize>,
+) {
     let untried = histories
         .iter()
         .enumerate()
@@ -67,9 +68,10 @@ pub fn algorithm1_order(
             }
         };
     }
-    let mut order: Vec<usize> = (0..histories.len()).collect();
+    // Into the caller's buffer: no allocation once it has its length.
+    order.clear();
+    order.extend(0..histories.len());
     order.sort_by(|&a, &b| weights[a].total_cmp(&weights[b]));
-    order
 }
 
 /// The ranking of the last sort, for telemetry.
@@ -161,7 +163,7 @@ impl PaperSelector {
 
 impl SelectionStrategy for PaperSelector {
     fn begin_order(&mut self, rng: &mut dyn UnitRandom) -> usize {
-        self.order = algorithm1_order(
+        algorithm1_order(
             &self.entries,
             History::mean,
             |_| true,
@@ -170,6 +172,7 @@ impl SelectionStrategy for PaperSelector {
             rng,
             &mut self.weights,
             &mut self.explored,
+            &mut self.order,
         );
         self.cursor = Some(0);
         self.order[0]
