@@ -117,6 +117,122 @@ pub enum Command {
         #[command(flatten)]
         args: EvalArgs,
     },
+    /// Search the default strategy's (aging) parameters on training days and seeds, and
+    /// report the best against the configured values on test days and seeds it never saw.
+    Tune(TuneArgs),
+}
+
+/// The flags of `autopilot tune`.
+#[derive(Debug, clap::Args)]
+pub struct TuneArgs {
+    /// Families of generated days, repeatable (default: light-air, light-chop, strong-gusty,
+    /// mixed).
+    #[arg(long = "family", value_name = "NAME")]
+    pub families: Vec<String>,
+    /// Days per family on each side of the split, within [1, 10000].
+    #[arg(long, default_value = "2", value_parser = limits::seeds)]
+    pub days: u64,
+    /// The training days' day seed.
+    #[arg(long, default_value_t = 1)]
+    pub train_day_seed: u64,
+    /// The test days' day seed (must differ from the training one).
+    #[arg(long, default_value_t = 2)]
+    pub test_day_seed: u64,
+    /// Seeds per day on each side, within [1, 10000].
+    #[arg(long, default_value = "3", value_parser = limits::seeds)]
+    pub seeds: u64,
+    /// The first training seed.
+    #[arg(long, default_value_t = 1)]
+    pub train_first_seed: u64,
+    /// The first test seed (the ranges must not overlap).
+    #[arg(long, default_value_t = 100_001)]
+    pub test_first_seed: u64,
+    /// Random candidates besides the configured values, within [1, 10000].
+    #[arg(long, default_value = "8", value_parser = limits::seeds)]
+    pub candidates: u64,
+    /// Seed of the candidates' draws.
+    #[arg(long, default_value_t = 1)]
+    pub search_seed: u64,
+    /// Simulated seconds per run, within [1, 604800] (default: each day's 1800 s).
+    #[arg(long, value_parser = limits::duration_s)]
+    pub duration: Option<f64>,
+    /// Mission sailed in every run.
+    #[arg(long, default_value = "assets/missions/paper-trial.toml")]
+    pub mission: PathBuf,
+    /// Boat configuration (TOML).
+    #[arg(long, default_value = "assets/boat.toml")]
+    pub config: PathBuf,
+    /// Worker threads, within [1, 256] (default: every core).
+    #[arg(long, value_parser = limits::threads)]
+    pub threads: Option<usize>,
+}
+
+fn default_threads() -> usize {
+    std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(limits::THREADS.1 as usize)
+}
+
+/// `autopilot tune`.
+fn tune_command(a: TuneArgs) -> Result<(), String> {
+    use eval::tune::{Split, TuneOptions, tune};
+    if a.train_day_seed == a.test_day_seed {
+        return Err(format!(
+            "--test-day-seed: must differ from --train-day-seed ({}): the test days must be \
+             unseen",
+            a.train_day_seed
+        ));
+    }
+    let (lo, hi) = (
+        a.train_first_seed,
+        a.train_first_seed.saturating_add(a.seeds),
+    );
+    if (lo..hi).contains(&a.test_first_seed)
+        || (a.test_first_seed..a.test_first_seed.saturating_add(a.seeds)).contains(&lo)
+    {
+        return Err(format!(
+            "--test-first-seed: the test seeds {}.. overlap the training seeds {lo}..{hi}",
+            a.test_first_seed
+        ));
+    }
+    let boat = BoatConfig::load(&a.config).map_err(|e| e.to_string())?;
+    let families: Vec<String> = if a.families.is_empty() {
+        ["light-air", "light-chop", "strong-gusty", "mixed"]
+            .map(String::from)
+            .to_vec()
+    } else {
+        a.families.clone()
+    };
+    let split = |day_seed: u64, first: u64| -> Result<Split, String> {
+        let mut setups = Vec::new();
+        for name in &families {
+            for mut d in drivers::sim::family::family(name)?.days(day_seed, a.days) {
+                if let Some(t) = a.duration {
+                    d.duration = t;
+                }
+                setups.push(sim::Setup::with_scenario(d, &a.mission, boat.clone())?);
+            }
+        }
+        Ok(Split {
+            setups,
+            seeds: (first..first + a.seeds).collect(),
+            label: format!(
+                "{} x {} days (day seed {day_seed}), seeds {first}..={}",
+                families.join(", "),
+                a.days,
+                first + a.seeds - 1
+            ),
+        })
+    };
+    let train = split(a.train_day_seed, a.train_first_seed)?;
+    let test = split(a.test_day_seed, a.test_first_seed)?;
+    let opts = TuneOptions {
+        candidates: a.candidates as usize,
+        search_seed: a.search_seed,
+        threads: a.threads.unwrap_or_else(default_threads),
+    };
+    print!("{}", tune(&train, &test, &opts)?.table());
+    Ok(())
 }
 
 /// `autopilot eval`'s subcommands.
@@ -178,6 +294,12 @@ pub struct EvalArgs {
     /// Print the results as one JSON document (schema in README.md).
     #[arg(long)]
     pub json: bool,
+    /// Instead of the evaluation: time the whole loop on one thread (200 sails of 60 s, as a
+    /// real-time factor) and the clairvoyant yardstick beside plain sails (DAYS
+    /// whole days of aging per scenario), for the light-chop and medium-flat scenarios of the
+    /// folder, or the plan's first two scenarios.
+    #[arg(long, value_name = "DAYS", num_args = 0..=1, default_missing_value = "3")]
+    pub bench: Option<u64>,
 }
 
 impl EvalArgs {
@@ -199,11 +321,7 @@ impl EvalArgs {
             seeds: self.seeds,
             first_seed: self.first_seed,
             duration: self.duration,
-            threads: self.threads.unwrap_or_else(|| {
-                std::thread::available_parallelism()
-                    .map_or(1, |n| n.get())
-                    .min(limits::THREADS.1 as usize)
-            }),
+            threads: self.threads.unwrap_or_else(default_threads),
             progress: !self.json && self.shard.is_none(),
             clairvoyant: self.clairvoyant,
             shard: self.shard,
@@ -229,6 +347,23 @@ fn eval_command(action: Option<EvalAction>, args: EvalArgs) -> Result<(), String
     let boat = BoatConfig::load(&args.config).map_err(|e| e.to_string())?;
     let opts = args.options();
     let plan = eval::plan_of(args.scenarios()?, &args.mission, &boat, &opts)?;
+    if let Some(days) = args.bench {
+        let wanted = ["light-chop", "medium-flat"];
+        let mut chosen: Vec<&sim::Setup> = plan
+            .setups
+            .iter()
+            .filter(|s| wanted.contains(&s.scenario.name.as_str()))
+            .collect();
+        if chosen.is_empty() {
+            chosen = plan.setups.iter().take(2).collect();
+        }
+        let figures = chosen
+            .into_iter()
+            .map(|s| eval::bench::bench(s, 60.0, 200, days))
+            .collect::<Result<Vec<_>, _>>()?;
+        print!("{}", eval::bench::table(&figures));
+        return Ok(());
+    }
     let (runs, cost) = eval::execute(&plan, &opts)?;
     if let Some(shard) = opts.shard {
         let file = eval::ShardFile::new(shard, plan.header.clone(), runs);
@@ -327,5 +462,6 @@ pub fn run(cli: Cli) -> Result<(), String> {
             }
         },
         Command::Eval { action, args } => eval_command(action, args),
+        Command::Tune(args) => tune_command(args),
     }
 }

@@ -37,18 +37,25 @@ pub struct RunData {
     pub yardstick: Option<Vec<OrderYardstick>>,
 }
 
+impl OrderData {
+    /// What the evaluation keeps of an order.
+    pub fn of(o: &sim::TackOrderRecord) -> Self {
+        Self {
+            time: o.time,
+            duration: o.duration,
+            failed: o.failed_attempts,
+            distance_lost: o.distance_lost,
+        }
+    }
+}
+
 impl RunData {
     /// The run's data from its report, orders counted against `timeout`.
     pub fn of(report: &SimReport, timeout: f64) -> Self {
         Self {
             orders: counted_orders(&report.orders, timeout)
                 .iter()
-                .map(|o| OrderData {
-                    time: o.time,
-                    duration: o.duration,
-                    failed: o.failed_attempts,
-                    distance_lost: o.distance_lost,
-                })
+                .map(OrderData::of)
                 .collect(),
             mission_time_s: report.course.mission_time_s,
             upwind_per_min: report.course.upwind_made_good_per_min.unwrap_or(f64::NAN),
@@ -174,15 +181,7 @@ mod tests {
     }
 
     fn data(orders: &[TackOrderRecord]) -> Vec<OrderData> {
-        orders
-            .iter()
-            .map(|o| OrderData {
-                time: o.time,
-                duration: o.duration,
-                failed: o.failed_attempts,
-                distance_lost: o.distance_lost,
-            })
-            .collect()
+        orders.iter().map(OrderData::of).collect()
     }
 
     #[test]

@@ -20,12 +20,14 @@
 //! means, intervals, oracles and the table), [`shard`] (`--shard K/N` and the merge),
 //! [`exact`] (numbers that read back bit for bit).
 
+pub mod bench;
 pub mod clairvoyant;
 pub mod exact;
 pub mod figures;
 pub mod plan;
 pub mod results;
 pub mod shard;
+pub mod tune;
 
 pub use figures::{RunData, RunFigures, counted_orders, figures_of};
 pub use plan::{Plan, PlanHeader};
@@ -40,7 +42,6 @@ use std::io::IsTerminal;
 use std::path::Path;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
-use std::time::Instant;
 
 /// Length of the segments in which the oracle picks its procedure, s.
 pub const ORACLE_SEGMENT_S: f64 = 300.0;
@@ -78,7 +79,8 @@ impl Default for EvalOptions {
     }
 }
 
-/// Wall-clock seconds the workers spent, summed over them: in the plain sails, and in the
+/// Seconds the workers spent on a core (wall-clock where the system does not say), summed
+/// over them: in the plain sails, and in the
 /// clairvoyant yardstick's replays and branches (`--clairvoyant`).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct EvalCost {
@@ -210,18 +212,64 @@ fn run_job(plan: &Plan, job: plan::Job, cost: &[AtomicU64; 3]) -> Result<Run, St
         strategy: plan.strategies[job.strategy],
         ..SimOptions::default()
     };
-    let started = Instant::now();
+    let started = bench::Stopwatch::start();
     let (report, steps) = sim::run_traced(setup, &o)?;
-    let plain = started.elapsed().as_nanos() as u64;
+    let plain = (started.seconds() * 1e9) as u64;
     cost[0].fetch_add(plain, Ordering::Relaxed);
     let mut run = Run::of(&report, setup.boat.tack.timeout_s);
     if plan.measures(job.strategy) {
-        let started = Instant::now();
+        let started = bench::Stopwatch::start();
         run.yardstick = Some(clairvoyant::yardstick(setup, &o, &report, &steps)?);
-        cost[1].fetch_add(started.elapsed().as_nanos() as u64, Ordering::Relaxed);
+        cost[1].fetch_add((started.seconds() * 1e9) as u64, Ordering::Relaxed);
         cost[2].fetch_add(plain, Ordering::Relaxed);
     }
     Ok(run)
+}
+
+/// Runs `f` on every job on `threads` threads (no more than there are jobs), and returns the
+/// results in the jobs' order; the first error is returned. `tick` is told how many are done
+/// after each one.
+pub fn parallel_map<J, R, F>(
+    threads: usize,
+    jobs: &[J],
+    tick: &(dyn Fn(usize) + Sync),
+    f: F,
+) -> Result<Vec<R>, String>
+where
+    J: Sync,
+    R: Send,
+    F: Fn(&J) -> Result<R, String> + Sync,
+{
+    let results: Mutex<Vec<Option<Result<R, String>>>> =
+        Mutex::new(std::iter::repeat_with(|| None).take(jobs.len()).collect());
+    let next = AtomicUsize::new(0);
+    let done = AtomicUsize::new(0);
+    let cancel = AtomicBool::new(false);
+    let work = || {
+        while !cancel.load(Ordering::Relaxed) {
+            let i = next.fetch_add(1, Ordering::Relaxed);
+            let Some(job) = jobs.get(i) else {
+                break;
+            };
+            let r = f(job);
+            if let Ok(mut v) = results.lock() {
+                v[i] = Some(r);
+            }
+            tick(done.fetch_add(1, Ordering::Relaxed) + 1);
+        }
+    };
+    run_workers(
+        threads.min(jobs.len()).max(1),
+        std::thread::Builder::new,
+        &cancel,
+        &work,
+    )?;
+    results
+        .into_inner()
+        .map_err(|_| "a worker thread panicked".to_string())?
+        .into_iter()
+        .map(|r| r.unwrap_or_else(|| Err("a run did not finish".to_string())))
+        .collect()
 }
 
 /// Runs the plan's jobs (the shard's share of them with `opts.shard`) on `opts.threads`
@@ -233,46 +281,21 @@ pub fn execute(plan: &Plan, opts: &EvalOptions) -> Result<(Vec<(usize, Run)>, Ev
         .enumerate()
         .filter(|(i, _)| opts.shard.is_none_or(|s| s.takes(*i)))
         .collect();
-    let results: Mutex<Vec<Option<Result<Run, String>>>> = Mutex::new(vec![None; jobs.len()]);
-    let next = AtomicUsize::new(0);
-    let done = AtomicUsize::new(0);
     let cost = [AtomicU64::new(0), AtomicU64::new(0), AtomicU64::new(0)];
     let show = opts.progress && std::io::stderr().is_terminal();
-    let cancel = AtomicBool::new(false);
-    let work = || {
-        while !cancel.load(Ordering::Relaxed) {
-            let i = next.fetch_add(1, Ordering::Relaxed);
-            let Some(&(_, job)) = jobs.get(i) else {
-                break;
-            };
-            let r = run_job(plan, job, &cost);
-            if let Ok(mut v) = results.lock() {
-                v[i] = Some(r);
-            }
-            let d = done.fetch_add(1, Ordering::Relaxed) + 1;
-            if show && (d.is_multiple_of(10) || d == jobs.len()) {
-                eprint!("\reval: {d}/{} runs", jobs.len());
-            }
+    let total = jobs.len();
+    let tick = |d: usize| {
+        if show && (d.is_multiple_of(10) || d == total) {
+            eprint!("\reval: {d}/{total} runs");
         }
     };
-    let workers = opts.threads.min(jobs.len()).max(1);
-    let started = run_workers(workers, std::thread::Builder::new, &cancel, &work);
+    let runs = parallel_map(opts.threads, &jobs, &tick, |&(i, job)| {
+        run_job(plan, job, &cost).map(|r| (i, r))
+    });
     if show {
         eprintln!();
     }
-    started?;
-    let results = results
-        .into_inner()
-        .map_err(|_| "a worker thread panicked".to_string())?;
-    let runs = jobs
-        .iter()
-        .zip(results)
-        .map(|(&(i, _), r)| match r {
-            Some(Ok(run)) => Ok((i, run)),
-            Some(Err(e)) => Err(e),
-            None => Err("a run did not finish".to_string()),
-        })
-        .collect::<Result<Vec<_>, _>>()?;
+    let runs = runs?;
     let secs = |a: &AtomicU64| a.load(Ordering::Relaxed) as f64 * 1e-9;
     Ok((
         runs,
@@ -287,6 +310,27 @@ pub fn execute(plan: &Plan, opts: &EvalOptions) -> Result<(Vec<(usize, Run)>, Ev
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn parallel_map_keeps_the_jobs_order_and_reports_an_error() {
+        let jobs: Vec<u64> = (0..50).collect();
+        let ticks = AtomicUsize::new(0);
+        let tick = |_: usize| {
+            ticks.fetch_add(1, Ordering::Relaxed);
+        };
+        let squares = parallel_map(3, &jobs, &tick, |&j| Ok(j * j)).expect("all ran");
+        assert_eq!(squares, jobs.iter().map(|j| j * j).collect::<Vec<_>>());
+        assert_eq!(ticks.load(Ordering::Relaxed), 50);
+        let e = parallel_map(2, &jobs, &|_| {}, |&j| {
+            if j == 7 {
+                Err(format!("job {j} failed"))
+            } else {
+                Ok(j)
+            }
+        })
+        .expect_err("one failed");
+        assert_eq!(e, "job 7 failed");
+    }
 
     #[test]
     fn a_thread_that_cannot_start_is_an_error_not_a_panic() {
