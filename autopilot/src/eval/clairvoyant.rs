@@ -192,6 +192,24 @@ mod tests {
         .expect("setup")
     }
 
+    /// A sail of `fixed:NAME` on a shipped scenario, traced.
+    fn fixed_sail(
+        scenario: &str,
+        name: &str,
+        seed: u64,
+        duration: f64,
+    ) -> (sim::Setup, SimOptions, SimReport, Vec<u64>) {
+        let s = setup(scenario);
+        let opts = SimOptions {
+            seed,
+            duration,
+            strategy: Strategy::Fixed(ProcedureId::from_name(name).expect("known")),
+            ..SimOptions::default()
+        };
+        let (report, steps) = sim::run_traced(&s, &opts).expect("sail");
+        (s, opts, report, steps)
+    }
+
     #[test]
     fn the_four_come_first_and_every_known_procedure_is_a_candidate() {
         let helm: Vec<ProcedureId> = PAPER_NAMES
@@ -210,15 +228,7 @@ mod tests {
     fn a_fixed_strategys_order_is_no_quicker_than_its_own_branch() {
         // Sailing fixed:BasicTack, the BasicTack branch from each order's state is the same
         // sail, step for step: the same time. The clairvoyant time is never longer.
-        let s = setup("medium-flat.toml");
-        let basic = ProcedureId::from_name("BasicTack").expect("known");
-        let opts = SimOptions {
-            seed: 4,
-            duration: 240.0,
-            strategy: Strategy::Fixed(basic),
-            ..SimOptions::default()
-        };
-        let (report, steps) = sim::run_traced(&s, &opts).expect("sail");
+        let (s, opts, report, steps) = fixed_sail("medium-flat.toml", "BasicTack", 4, 240.0);
         let y = yardstick(&s, &opts, &report, &steps).expect("yardstick");
         assert!(y.len() >= 3, "{} orders", y.len());
         let completed = y.iter().filter(|o| o.actual.is_finite()).count();
@@ -232,15 +242,8 @@ mod tests {
 
     #[test]
     fn the_branch_of_the_strategys_own_procedure_repeats_its_time() {
-        let s = setup("light-flat.toml");
+        let (s, opts, report, steps) = fixed_sail("light-flat.toml", "BasicJibe", 2, 200.0);
         let jibe = ProcedureId::from_name("BasicJibe").expect("known");
-        let opts = SimOptions {
-            seed: 2,
-            duration: 200.0,
-            strategy: Strategy::Fixed(jibe),
-            ..SimOptions::default()
-        };
-        let (report, steps) = sim::run_traced(&s, &opts).expect("sail");
         let candidates = candidates(&s.boat.helm_params().helm_procedures());
         let mut world = World::new(&s, &opts).expect("world");
         let order = report
