@@ -120,25 +120,142 @@ pub enum Command {
         action: MissionCommand,
     },
     /// Monte Carlo comparison of selection strategies over scenarios and seeds.
+    #[command(args_conflicts_with_subcommands = true)]
     Eval {
-        /// Folder of scenario files.
-        #[arg(long, default_value = "assets/scenarios")]
-        scenarios: PathBuf,
-        /// Seeds per scenario and strategy, within [1, 10000].
-        #[arg(long, default_value = "100", value_parser = limits::seeds)]
-        seeds: u64,
-        /// Mission sailed in every run.
-        #[arg(long, default_value = "assets/missions/paper-trial.toml")]
-        mission: PathBuf,
-        /// Boat configuration (TOML).
-        #[arg(long, default_value = "assets/boat.toml")]
-        config: PathBuf,
-        /// Simulated seconds per run, within [1, 604800] (default: each scenario's `duration`).
-        #[arg(long, value_parser = limits::duration_s)]
-        duration: Option<f64>,
-        /// Worker threads, within [1, 256] (default: every core).
-        #[arg(long, value_parser = limits::threads)]
-        threads: Option<usize>,
+        /// `merge FILES...`: the results of shard files.
+        #[command(subcommand)]
+        action: Option<EvalAction>,
+        /// What to evaluate and how.
+        #[command(flatten)]
+        args: EvalArgs,
+    },
+    /// Search the default strategy's (aging) parameters on training days and seeds, and
+    /// report the best against the configured values on test days and seeds it never saw.
+    Tune(TuneArgs),
+}
+
+/// The flags of `autopilot tune`.
+#[derive(Debug, clap::Args)]
+pub struct TuneArgs {
+    /// Families of generated days, repeatable (default: light-air, light-chop, strong-gusty,
+    /// mixed).
+    #[arg(long = "family", value_name = "NAME")]
+    pub families: Vec<String>,
+    /// Days per family on each side of the split, within [1, 10000].
+    #[arg(long, default_value = "2", value_parser = limits::seeds)]
+    pub days: u64,
+    /// The training days' day seed.
+    #[arg(long, default_value_t = 1)]
+    pub train_day_seed: u64,
+    /// The test days' day seed (must differ from the training one).
+    #[arg(long, default_value_t = 2)]
+    pub test_day_seed: u64,
+    /// Seeds per day on each side, within [1, 10000].
+    #[arg(long, default_value = "3", value_parser = limits::seeds)]
+    pub seeds: u64,
+    /// The first training seed.
+    #[arg(long, default_value_t = 1)]
+    pub train_first_seed: u64,
+    /// The first test seed (the ranges must not overlap).
+    #[arg(long, default_value_t = 100_001)]
+    pub test_first_seed: u64,
+    /// Random candidates besides the configured values, within [1, 10000].
+    #[arg(long, default_value = "8", value_parser = limits::seeds)]
+    pub candidates: u64,
+    /// Seed of the candidates' draws.
+    #[arg(long, default_value_t = 1)]
+    pub search_seed: u64,
+    /// Simulated seconds per run, within [1, 604800] (default: each day's 1800 s).
+    #[arg(long, value_parser = limits::duration_s)]
+    pub duration: Option<f64>,
+    /// Mission sailed in every run.
+    #[arg(long, default_value = "assets/missions/paper-trial.toml")]
+    pub mission: PathBuf,
+    /// Boat configuration (TOML).
+    #[arg(long, default_value = "assets/boat.toml")]
+    pub config: PathBuf,
+    /// Worker threads, within [1, 256] (default: every core).
+    #[arg(long, value_parser = limits::threads)]
+    pub threads: Option<usize>,
+}
+
+fn default_threads() -> usize {
+    std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(limits::THREADS.1 as usize)
+}
+
+/// `autopilot tune`.
+fn tune_command(a: TuneArgs) -> Result<(), String> {
+    use eval::tune::{Split, TuneOptions, tune};
+    if a.train_day_seed == a.test_day_seed {
+        return Err(format!(
+            "--test-day-seed: must differ from --train-day-seed ({}): the test days must be \
+             unseen",
+            a.train_day_seed
+        ));
+    }
+    let (lo, hi) = (
+        a.train_first_seed,
+        a.train_first_seed.saturating_add(a.seeds),
+    );
+    if (lo..hi).contains(&a.test_first_seed)
+        || (a.test_first_seed..a.test_first_seed.saturating_add(a.seeds)).contains(&lo)
+    {
+        return Err(format!(
+            "--test-first-seed: the test seeds {}.. overlap the training seeds {lo}..{hi}",
+            a.test_first_seed
+        ));
+    }
+    let boat = BoatConfig::load(&a.config).map_err(|e| e.to_string())?;
+    let families: Vec<String> = if a.families.is_empty() {
+        ["light-air", "light-chop", "strong-gusty", "mixed"]
+            .map(String::from)
+            .to_vec()
+    } else {
+        a.families.clone()
+    };
+    let split = |day_seed: u64, first: u64| -> Result<Split, String> {
+        let mut setups = Vec::new();
+        for name in &families {
+            for mut d in drivers::sim::family::family(name)?.days(day_seed, a.days) {
+                if let Some(t) = a.duration {
+                    d.duration = t;
+                }
+                setups.push(sim::Setup::with_scenario(d, &a.mission, boat.clone())?);
+            }
+        }
+        Ok(Split {
+            setups,
+            seeds: (first..first + a.seeds).collect(),
+            label: format!(
+                "{} x {} days (day seed {day_seed}), seeds {first}..={}",
+                families.join(", "),
+                a.days,
+                first + a.seeds - 1
+            ),
+        })
+    };
+    let train = split(a.train_day_seed, a.train_first_seed)?;
+    let test = split(a.test_day_seed, a.test_first_seed)?;
+    let opts = TuneOptions {
+        candidates: a.candidates as usize,
+        search_seed: a.search_seed,
+        threads: a.threads.unwrap_or_else(default_threads),
+    };
+    print!("{}", tune(&train, &test, &opts)?.table());
+    Ok(())
+}
+
+/// `autopilot eval`'s subcommands.
+#[derive(Debug, Subcommand)]
+pub enum EvalAction {
+    /// Merge the files of `eval --shard K/N` (every K of one N) into the results, the same bit
+    /// for bit as one run over the whole plan.
+    Merge {
+        /// The shard files.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
         /// Print the results as one JSON document (schema in README.md).
         #[arg(long)]
         json: bool,
@@ -191,6 +308,135 @@ fn mission_convert(
         m.tasks().len(),
         m.waypoints().len()
     );
+    Ok(())
+}
+
+/// The flags of `autopilot eval`.
+#[derive(Debug, clap::Args)]
+pub struct EvalArgs {
+    /// Folder of scenario files.
+    #[arg(long, default_value = "assets/scenarios")]
+    pub scenarios: PathBuf,
+    /// Generated days of this family instead of the folder (repeatable): light-air,
+    /// light-chop, strong-gusty, swell, shifty, mixed.
+    #[arg(long = "family", value_name = "NAME")]
+    pub families: Vec<String>,
+    /// With --family: days per family, within [1, 10000].
+    #[arg(long, default_value = "10", value_parser = limits::seeds)]
+    pub days: u64,
+    /// With --family: the seed the days are drawn from.
+    #[arg(long, default_value_t = 1)]
+    pub day_seed: u64,
+    /// Seeds per scenario and strategy, within [1, 10000].
+    #[arg(long, default_value = "100", value_parser = limits::seeds)]
+    pub seeds: u64,
+    /// The first seed (seeds FIRST ..= FIRST + SEEDS - 1).
+    #[arg(long, default_value_t = 1)]
+    pub first_seed: u64,
+    /// Mission sailed in every run.
+    #[arg(long, default_value = "assets/missions/paper-trial.toml")]
+    pub mission: PathBuf,
+    /// Boat configuration (TOML).
+    #[arg(long, default_value = "assets/boat.toml")]
+    pub config: PathBuf,
+    /// Simulated seconds per run, within [1, 604800] (default: each scenario's `duration`).
+    #[arg(long, value_parser = limits::duration_s)]
+    pub duration: Option<f64>,
+    /// Worker threads, within [1, 256] (default: every core).
+    #[arg(long, value_parser = limits::threads)]
+    pub threads: Option<usize>,
+    /// Measure the learning strategies against the clairvoyant yardstick (every order's
+    /// procedures sailed from its exact state) and print what it cost.
+    #[arg(long)]
+    pub clairvoyant: bool,
+    /// Run only shard K of N (`K/N`) and print its runs as a shard file for `eval merge`.
+    #[arg(long, value_parser = crate::eval::Shard::parse)]
+    pub shard: Option<crate::eval::Shard>,
+    /// Print the results as one JSON document (schema in README.md).
+    #[arg(long)]
+    pub json: bool,
+    /// Instead of the evaluation: time the whole loop on one thread (200 sails of 60 s, as a
+    /// real-time factor) and the clairvoyant yardstick beside plain sails (DAYS
+    /// whole days of aging per scenario), for the light-chop and medium-flat scenarios of the
+    /// folder, or the plan's first two scenarios.
+    #[arg(long, value_name = "DAYS", num_args = 0..=1, default_missing_value = "3")]
+    pub bench: Option<u64>,
+}
+
+impl EvalArgs {
+    /// The scenarios: the families' days, or the folder's files.
+    pub fn scenarios(&self) -> Result<Vec<drivers::sim::Scenario>, String> {
+        if self.families.is_empty() {
+            return eval::plan::load_folder(&self.scenarios);
+        }
+        let mut days = Vec::new();
+        for name in &self.families {
+            days.extend(drivers::sim::family::family(name)?.days(self.day_seed, self.days));
+        }
+        Ok(days)
+    }
+
+    /// The options.
+    pub fn options(&self) -> EvalOptions {
+        EvalOptions {
+            seeds: self.seeds,
+            first_seed: self.first_seed,
+            duration: self.duration,
+            threads: self.threads.unwrap_or_else(default_threads),
+            progress: !self.json && self.shard.is_none(),
+            clairvoyant: self.clairvoyant,
+            shard: self.shard,
+        }
+    }
+}
+
+fn print_results(results: &eval::EvalResults, json: bool) -> Result<(), String> {
+    if json {
+        let text = serde_json::to_string_pretty(results).map_err(|e| e.to_string())?;
+        println!("{text}");
+    } else {
+        print!("{}", results.table());
+    }
+    Ok(())
+}
+
+/// `autopilot eval`.
+fn eval_command(action: Option<EvalAction>, args: EvalArgs) -> Result<(), String> {
+    if let Some(EvalAction::Merge { files, json }) = action {
+        return print_results(&eval::shard::merge_files(&files)?, json);
+    }
+    let boat = BoatConfig::load(&args.config).map_err(|e| e.to_string())?;
+    let opts = args.options();
+    let plan = eval::plan_of(args.scenarios()?, &args.mission, &boat, &opts)?;
+    if let Some(days) = args.bench {
+        let wanted = ["light-chop", "medium-flat"];
+        let mut chosen: Vec<&sim::Setup> = plan
+            .setups
+            .iter()
+            .filter(|s| wanted.contains(&s.scenario.name.as_str()))
+            .collect();
+        if chosen.is_empty() {
+            chosen = plan.setups.iter().take(2).collect();
+        }
+        let figures = chosen
+            .into_iter()
+            .map(|s| eval::bench::bench(s, 60.0, 200, days))
+            .collect::<Result<Vec<_>, _>>()?;
+        print!("{}", eval::bench::table(&figures));
+        return Ok(());
+    }
+    let (runs, cost) = eval::execute(&plan, &opts)?;
+    if let Some(shard) = opts.shard {
+        let file = eval::ShardFile::new(shard, plan.header.clone(), runs);
+        let text = serde_json::to_string(&file).map_err(|e| e.to_string())?;
+        println!("{text}");
+        return Ok(());
+    }
+    let runs: Vec<_> = runs.into_iter().map(|(_, r)| r).collect();
+    print_results(&eval::results::aggregate(&plan.header, &runs)?, args.json)?;
+    if !args.json {
+        println!("\n{}", cost.summary());
+    }
     Ok(())
 }
 
@@ -293,34 +539,7 @@ pub fn run(cli: Cli) -> Result<(), String> {
                     to,
                 },
         } => mission_convert(&input, from, &output, to),
-        Command::Eval {
-            scenarios,
-            seeds,
-            mission,
-            config,
-            duration,
-            threads,
-            json,
-        } => {
-            let boat = BoatConfig::load(&config).map_err(|e| e.to_string())?;
-            let opts = EvalOptions {
-                seeds,
-                duration,
-                threads: threads.unwrap_or_else(|| {
-                    std::thread::available_parallelism()
-                        .map_or(1, |n| n.get())
-                        .min(limits::THREADS.1 as usize)
-                }),
-                progress: !json,
-            };
-            let results = eval::run(&scenarios, &mission, &boat, &opts)?;
-            if json {
-                let text = serde_json::to_string_pretty(&results).map_err(|e| e.to_string())?;
-                println!("{text}");
-            } else {
-                print!("{}", results.table());
-            }
-            Ok(())
-        }
+        Command::Eval { action, args } => eval_command(action, args),
+        Command::Tune(args) => tune_command(args),
     }
 }

@@ -38,7 +38,8 @@ fn sim_json_follows_its_schema() {
         "--json",
     ]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON document");
-    assert_eq!(v["schema"], "windward.sim/1");
+    assert_eq!(v["schema"], "windward.sim/2");
+    assert!(v["course"]["mission_time_s"].as_f64().is_some());
     assert_eq!(v["scenario"], "medium-flat");
     assert_eq!(v["seed"], 3);
     assert_eq!(v["duration_s"], 120.0);
@@ -92,7 +93,7 @@ fn eval_json_compares_every_strategy_with_intervals() {
         "--json",
     ]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
-    assert_eq!(v["schema"], "windward.eval/1");
+    assert_eq!(v["schema"], "windward.eval/2");
     let scenarios = v["scenarios"].as_array().expect("scenarios");
     assert!(scenarios.len() >= 6);
     for sc in scenarios {
@@ -111,6 +112,9 @@ fn eval_json_compares_every_strategy_with_intervals() {
         }
         assert_eq!(rows[0]["time_per_order"]["n"], 3);
         assert!(rows[1]["time_vs_paper"]["mean"].is_number());
+        assert!(rows[1]["mission_time_s"]["mean"].is_number());
+        assert!(rows[1]["upwind_per_min"]["n"].is_number());
+        assert!(rows[1]["clairvoyant"].is_null(), "only with --clairvoyant");
     }
 }
 

@@ -16,7 +16,7 @@ pub mod selector;
 pub mod stall;
 
 pub use completion::CompletionWindow;
-pub use event::{AbandonReason, HelmEvent};
+pub use event::{AbandonReason, HelmEvent, HelmEvents};
 pub use mode::Mode;
 pub use order::{HelmState, Order};
 pub use params::{HelmParams, SelectorParams};
@@ -64,7 +64,7 @@ pub struct HelmOutput {
     /// What the helm is doing now.
     pub state: HelmState,
     /// What happened during this step.
-    pub events: Vec<HelmEvent>,
+    pub events: HelmEvents,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -156,7 +156,7 @@ enum SteerSource {
 }
 
 /// The helm: holds a heading, trims the sail, and changes tack by its procedures.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct Helm {
     pid: HeadingPid,
     sail: SailTable,
@@ -171,7 +171,7 @@ pub struct Helm {
     /// The time of the last step.
     time: f64,
     /// Events to report at the next step (an attempt abandoned by [`Helm::take_over`]).
-    pending: Vec<HelmEvent>,
+    pending: HelmEvents,
 }
 
 /// Parameters a helm cannot be built from.
@@ -183,6 +183,9 @@ pub enum HelmError {
     /// A procedure no build knows.
     #[error("unknown procedure {0:?}")]
     UnknownProcedure(&'static str),
+    /// A branch's procedure list does not begin with the helm's ([`Helm::with_strategy_of`]).
+    #[error("procedure list differs from the helm's at {0:?}")]
+    ProcedureMismatch(&'static str),
 }
 
 impl Helm {
@@ -219,7 +222,7 @@ impl Helm {
             steer_source: SteerSource::None,
             vmg: None,
             time: 0.0,
-            pending: Vec::new(),
+            pending: HelmEvents::new(),
         })
     }
 
@@ -262,6 +265,29 @@ impl Helm {
             Phase::Manoeuvring(_) => Phase::Holding,
             other => other,
         };
+    }
+
+    /// This helm with the selection strategy `params` names (and that strategy's stall
+    /// watcher), everything else as it is: the heading controller, the procedures and their
+    /// state, the phase. `params`' procedures must begin with this helm's, in the same order;
+    /// any beyond them are added (so a fixed strategy may sail one the helm did not carry).
+    /// The clairvoyant yardstick branches a sail so at each tack order.
+    pub fn with_strategy_of(&self, params: &HelmParams) -> Result<Helm, HelmError> {
+        let wanted = params.helm_procedures();
+        let mut helm = self.clone();
+        for (k, id) in wanted.iter().enumerate() {
+            match self.procedures.get(k) {
+                Some(p) if p.name() == id.name() => {}
+                Some(_) => return Err(HelmError::ProcedureMismatch(id.name())),
+                None => helm.procedures.push(
+                    procedure::build(id.name(), &params.procedure)
+                        .ok_or(HelmError::UnknownProcedure(id.name()))?,
+                ),
+            }
+        }
+        helm.selector = params.selector.strategy.build(params)?;
+        helm.stall = StallWatcher::of(params);
+        Ok(helm)
     }
 
     /// The selection strategy, for telemetry.
@@ -356,7 +382,7 @@ impl Helm {
         input: &HelmInput,
         to: Tack,
         rng: &mut dyn UnitRandom,
-        events: &mut Vec<HelmEvent>,
+        events: &mut HelmEvents,
     ) -> SteerDemand {
         match self.phase {
             Phase::Manoeuvring(m) if m.to == to => {}
@@ -502,7 +528,7 @@ impl Helm {
         )
     }
 
-    fn start_attempt(&mut self, time: f64, procedure: usize, events: &mut Vec<HelmEvent>) {
+    fn start_attempt(&mut self, time: f64, procedure: usize, events: &mut HelmEvents) {
         let Phase::Manoeuvring(mut m) = self.phase else {
             return;
         };
@@ -522,7 +548,7 @@ impl Helm {
         });
     }
 
-    fn abandon(&mut self, time: f64, reason: AbandonReason, events: &mut Vec<HelmEvent>) {
+    fn abandon(&mut self, time: f64, reason: AbandonReason, events: &mut HelmEvents) {
         if let Phase::Manoeuvring(m) = self.phase {
             if m.recorded {
                 self.selector.abandon();

@@ -1,6 +1,7 @@
 //! The report of one simulated sail: the summary `autopilot sim` prints, and the JSON document
 //! of `autopilot sim --json` (its schema is documented in README.md; `schema` names its version).
 
+use super::course::CourseFigures;
 use super::ledger::{OrderOutcome, TackOrderRecord};
 use super::{Setup, SimOptions};
 use crate::helm::{Helm, HelmEvent};
@@ -9,8 +10,9 @@ use drivers::sim::TruthState;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;
 
-/// The version of the JSON document.
-pub const SCHEMA: &str = "windward.sim/1";
+/// The version of the JSON document (`windward.sim/1` is replaced; README says how to
+/// migrate).
+pub const SCHEMA: &str = "windward.sim/2";
 
 /// Attempts of one procedure during the sail.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -77,7 +79,7 @@ pub struct FinalState {
 /// The report of one sail.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SimReport {
-    /// `windward.sim/1`.
+    /// `windward.sim/2`.
     pub schema: String,
     /// Scenario name.
     pub scenario: String,
@@ -105,6 +107,10 @@ pub struct SimReport {
     pub faults: Vec<FaultEvent>,
     /// Where the boat ended.
     pub final_state: FinalState,
+    /// The mission's laps and the distance made good upwind (`windward.sim/2`; absent, as in
+    /// /1, only when never measured).
+    #[serde(default, skip_serializing_if = "CourseFigures::is_empty")]
+    pub course: CourseFigures,
 }
 
 impl SimReport {
@@ -137,6 +143,7 @@ impl SimReport {
             distance_sailed_m: 0.0,
             faults: Vec::new(),
             final_state: FinalState::default(),
+            course: CourseFigures::default(),
         }
     }
 
@@ -165,6 +172,18 @@ impl SimReport {
             time,
             name: name.to_string(),
         });
+    }
+
+    /// The report as `windward.sim/1` wrote it: the same document without what /2 added.
+    pub fn as_v1(&self) -> Self {
+        let mut r = self.clone();
+        r.schema = "windward.sim/1".to_string();
+        r.course = CourseFigures::default();
+        for o in &mut r.orders {
+            o.attempts.clear();
+            o.decision = Default::default();
+        }
+        r
     }
 
     /// Closes the report with the tack orders, the final state and the selector's weights.

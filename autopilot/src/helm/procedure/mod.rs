@@ -20,6 +20,15 @@ pub use sheet_out::TackSheetOut;
 use sailing::Tack;
 use serde::{Deserialize, Serialize};
 
+/// The paper's four procedures (the yardstick's "over the four" oracle). The default list is
+/// the parameters' (`contract::params::default_procedures`), which a test holds equal to this.
+pub const PAPER_NAMES: &[&str] = &[
+    BasicTack::NAME,
+    TackSheetOut::NAME,
+    TackIncreaseAngleToWind::NAME,
+    BasicJibe::NAME,
+];
+
 /// What a procedure sees of the boat at each step of an attempt.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ManoeuvreState {
@@ -85,13 +94,32 @@ pub fn jibe_rudder(to: Tack) -> f64 {
 }
 
 /// A tack procedure: a state machine run from the start of an attempt to its end.
-pub trait TackProcedure: std::fmt::Debug + Send {
+pub trait TackProcedure: std::fmt::Debug + Send + CloneProcedure {
     /// The procedure's name as written in the configuration.
     fn name(&self) -> &'static str;
     /// Starts a fresh attempt towards tack `to`, forgetting any earlier attempt.
     fn begin(&mut self, to: Tack);
     /// The demand for one step of the attempt.
     fn step(&mut self, state: &ManoeuvreState) -> Demand;
+}
+
+/// A copy of a boxed procedure, its state included (the clairvoyant yardstick forks a sail):
+/// implemented for every procedure that is `Clone`.
+pub trait CloneProcedure {
+    /// A boxed copy.
+    fn clone_box(&self) -> Box<dyn TackProcedure>;
+}
+
+impl<T: TackProcedure + Clone + 'static> CloneProcedure for T {
+    fn clone_box(&self) -> Box<dyn TackProcedure> {
+        Box::new(self.clone())
+    }
+}
+
+impl Clone for Box<dyn TackProcedure> {
+    fn clone(&self) -> Self {
+        self.clone_box()
+    }
 }
 
 /// Parameters the procedures read from the boat configuration.
@@ -225,6 +253,14 @@ pub fn build(name: &str, params: &ProcedureParams) -> Option<Box<dyn TackProcedu
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_papers_four_are_the_default_list() {
+        assert_eq!(
+            PAPER_NAMES,
+            contract::params::default_procedures().as_slice()
+        );
+    }
 
     #[test]
     fn every_name_builds() {
