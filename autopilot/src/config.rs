@@ -354,6 +354,7 @@ impl BoatConfig {
                 bear_away_angle_deg: t.increase_angle_to_wind.angle_deg,
                 bear_away_duration_s: t.increase_angle_to_wind.duration_s,
                 in_irons: t.in_irons,
+                sea_tack: Default::default(),
             },
             procedures: t
                 .procedures

@@ -28,6 +28,7 @@ pub const PROCEDURES: &[&str] = &[
     "TackIncreaseAngleToWind",
     "BasicJibe",
     "InIronsRecovery",
+    "SeaTack",
 ];
 
 /// How a parameter's value is typed.

@@ -16,6 +16,17 @@ pub enum AbandonReason {
     Reconfigured,
 }
 
+/// A success credited to the attempt cut just before it (see `Helm`'s credit after a cut).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Credit {
+    /// The cut procedure's name.
+    pub procedure: &'static str,
+    /// Its initial position.
+    pub index: usize,
+    /// The time recorded for it: the cut attempt's seconds plus this one's.
+    pub duration: f64,
+}
+
 /// One event of the helm, stamped with the step's time.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "event", rename_all = "snake_case")]
@@ -41,8 +52,14 @@ pub enum HelmEvent {
         procedure: &'static str,
         /// Its initial position.
         index: usize,
-        /// Seconds from the attempt's start, the time recorded.
+        /// Seconds from the attempt's start (the time recorded, unless `credit` says
+        /// otherwise).
         duration: f64,
+        /// Credit after a cut: `Some` when this success came so soon after taking over from
+        /// a cut attempt that had crossed head to wind that the strategy recorded the pair as
+        /// one success of the cut procedure, and nothing for this one.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        credit: Option<Credit>,
     },
     /// The attempt timed out (or the strategy gave it up, the boat in irons); the next
     /// procedure starts. The paper's selector records 1.5 x timeout.

@@ -14,9 +14,10 @@ pub mod procedure;
 pub mod sail;
 pub mod selector;
 pub mod stall;
+pub mod turn;
 
 pub use completion::CompletionWindow;
-pub use event::{AbandonReason, HelmEvent};
+pub use event::{AbandonReason, Credit, HelmEvent};
 pub use mode::Mode;
 pub use order::{HelmState, Order};
 pub use params::{HelmParams, SelectorParams};
@@ -26,9 +27,10 @@ pub use selector::{
 pub use stall::{StallRule, StallWatcher};
 
 use pid::HeadingPid;
-use procedure::{Demand, ManoeuvreState, Steer, TackProcedure};
+use procedure::{Demand, ManoeuvreState, Steer, TackProcedure, Traits};
 use sail::SailTable;
 use sailing::{Tack, wrap_360};
+use turn::TurnProgress;
 
 /// The inputs of one helming step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -72,6 +74,20 @@ struct Attempt {
     procedure: usize,
     started: f64,
     progress: Progress,
+    turn: TurnProgress,
+}
+
+/// A success this soon after taking over from a cut attempt more than half way round is
+/// credited to the cut one ([`SelectionStrategy::credit_cut`]), s.
+pub const CREDIT_WINDOW_S: f64 = 3.0;
+
+/// The attempt a failure (timeout or stall) cut, kept for the one that takes over.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Cut {
+    procedure: usize,
+    elapsed: f64,
+    lost: f64,
+    past_halfway: bool,
 }
 
 /// Time constant of the reference velocity made good, s.
@@ -136,6 +152,8 @@ struct Manoeuvre {
     /// Whether the selector records its attempts: false for an order taken over from a helm
     /// whose parameters changed ([`Helm::take_over`]).
     recorded: bool,
+    /// The attempt the last failure of this order cut, if any.
+    cut: Option<Cut>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -163,6 +181,7 @@ pub struct Helm {
     window: CompletionWindow,
     rudder_limit: f64,
     procedures: Vec<Box<dyn TackProcedure>>,
+    traits: Vec<Traits>,
     selector: Box<dyn SelectionStrategy>,
     stall: Option<StallWatcher>,
     phase: Phase,
@@ -213,6 +232,7 @@ impl Helm {
             window: params.window,
             rudder_limit: params.rudder_limit_deg,
             procedures,
+            traits: selector::procedure_traits(params),
             selector,
             stall: StallWatcher::of(params),
             phase: Phase::Off,
@@ -379,8 +399,10 @@ impl Helm {
                             procedure: first,
                             started: input.time,
                             progress: self.progress(input),
+                            turn: TurnProgress::new(),
                         },
                         recorded: true,
+                        cut: None,
                     };
                     self.phase = Phase::Manoeuvring(m);
                     self.start_attempt(input.time, first, events);
@@ -393,6 +415,18 @@ impl Helm {
             m.attempt
                 .progress
                 .step(input.time, input.heading, input.speed);
+            // Tacks are followed through the wind from the end of their lead time.
+            let lead = self
+                .traits
+                .get(m.attempt.procedure)
+                .copied()
+                .unwrap_or(Traits::TACK);
+            let side = stall::new_side_angle(&manoeuvre_state(input, elapsed, to));
+            if let Some(angle) = turn::progress_angle(lead.crossing, side)
+                && elapsed >= lead.lead_time_s
+            {
+                m.attempt.turn.update(elapsed, angle);
+            }
             self.phase = Phase::Manoeuvring(m);
             let state = manoeuvre_state(input, elapsed, to);
             // An order taken over from a reconfigured helm is not watched: its attempts are
@@ -402,17 +436,27 @@ impl Helm {
                     Some(w) => w.stalled(m.attempt.procedure, &state),
                     None => false,
                 };
-            let timeout = self.selector.timeout();
+            // A tack still turning towards the new side runs past the timeout, up to the
+            // strategy's longest: a slow light-air tack is not cut.
+            let timeout = if m.attempt.turn.turning(elapsed) {
+                self.selector.timeout().max(self.selector.longest_timeout())
+            } else {
+                self.selector.timeout()
+            };
             if self.window.is_complete(input.apparent_wind_angle, to) && elapsed <= timeout {
                 if m.recorded {
-                    self.selector
-                        .record_distance_lost(m.attempt.progress.lost());
-                    self.selector.record_success(elapsed);
+                    let credit = self.credit(m.cut, elapsed, m.attempt.progress.lost());
+                    if credit.is_none() {
+                        self.selector
+                            .record_distance_lost(m.attempt.progress.lost());
+                        self.selector.record_success(elapsed);
+                    }
                     events.push(HelmEvent::AttemptSucceeded {
                         time: input.time,
                         procedure: self.procedures[m.attempt.procedure].name(),
                         index: m.attempt.procedure,
                         duration: elapsed,
+                        credit,
                     });
                 }
                 events.push(HelmEvent::TackCompleted {
@@ -454,10 +498,17 @@ impl Helm {
                     });
                     (m.attempt.procedure + 1) % self.procedures.len()
                 };
+                m.cut = m.recorded.then_some(Cut {
+                    procedure: m.attempt.procedure,
+                    elapsed,
+                    lost: m.attempt.progress.lost(),
+                    past_halfway: m.attempt.turn.past_halfway(),
+                });
                 m.attempt = Attempt {
                     procedure: next,
                     started: input.time,
                     progress: self.progress(input),
+                    turn: TurnProgress::new(),
                 };
                 self.phase = Phase::Manoeuvring(m);
                 self.start_attempt(input.time, next, events);
@@ -475,6 +526,25 @@ impl Helm {
                 sheet_offset: 0.0,
             }),
         }
+    }
+
+    /// Credit after a cut: a success within [`CREDIT_WINDOW_S`] of taking over from an
+    /// attempt that was cut after its bow had come more than half way round (a tack through
+    /// head to wind, a jibe past dead downwind: [`TurnProgress::past_halfway`]) is the cut
+    /// attempt's, nearly done when it was cut: when the strategy takes it
+    /// ([`SelectionStrategy::credit_cut`]) the pair is recorded as one success of the cut
+    /// procedure, its time and distance lost the sums of both, and nothing for this one.
+    fn credit(&mut self, cut: Option<Cut>, elapsed: f64, lost: f64) -> Option<Credit> {
+        let c = cut.filter(|c| c.past_halfway && elapsed <= CREDIT_WINDOW_S)?;
+        let duration = c.elapsed + elapsed;
+        self.selector.record_distance_lost(c.lost + lost);
+        self.selector
+            .credit_cut(c.procedure, duration)
+            .then(|| Credit {
+                procedure: self.procedures[c.procedure].name(),
+                index: c.procedure,
+                duration,
+            })
     }
 
     /// Updates the reference velocity made good (outside manoeuvres).

@@ -13,6 +13,7 @@
 use super::params::HelmParams;
 use super::procedure::{Crossing, InIronsParams, ManoeuvreState, Traits};
 use super::selector::{Strategy, procedure_traits};
+use super::turn::{HALFWAY_DEG, TurnProgress};
 use sailing::wrap_180;
 
 /// Which attempts are watched, and for what.
@@ -109,8 +110,6 @@ impl StallWatcher {
 const HEAD_TO_WIND_DEG: f64 = 15.0;
 /// Beyond this angle on the old side the boat has not fallen back but borne away (a jibe).
 const FALL_BACK_LIMIT_DEG: f64 = 100.0;
-/// The new-side wind angle must beat its best by this much to count as progress, degrees.
-const PROGRESS_DEG: f64 = 2.0;
 /// Time out of a stall is taken off the stall time at this rate (a moment of speed in a
 /// gust does not start the count again).
 const UNSTALL_RATE: f64 = 2.0;
@@ -121,7 +120,9 @@ const MIN_STALL_SPEED_MPS: f64 = 0.05;
 ///
 /// - **Stalled in irons** ([`InIronsDetector::update`]): slow (below `speed_fraction` of the
 ///   speed at the order, or `speed_mps` when that is not known) with the apparent wind within
-///   `awa_deg` of the bow and the bow not turning onto the new side, for `dwell_s` in all
+///   `awa_deg` of the bow and the bow not turning onto the new side (no progress within
+///   [`PROGRESS_WINDOW_S`](super::turn::PROGRESS_WINDOW_S): a light-air tack turning at
+///   2 degrees a second is not in irons), for `dwell_s` in all
 ///   after `min_elapsed_s`; a moment out of it takes twice its time off the count.
 /// - **Fallen back** ([`InIronsDetector::fell_back`]): the bow came within 15 degrees of the
 ///   wind, then the wind is back on the old side by more than `fall_back_deg`.
@@ -132,7 +133,7 @@ pub struct InIronsDetector {
     last: Option<f64>,
     counting: bool,
     stalled_for: f64,
-    best_side: f64,
+    turn: TurnProgress,
     reached_wind: bool,
 }
 
@@ -145,7 +146,7 @@ impl InIronsDetector {
             last: None,
             counting: false,
             stalled_for: 0.0,
-            best_side: f64::NAN,
+            turn: TurnProgress::new(),
             reached_wind: false,
         }
     }
@@ -191,11 +192,10 @@ impl InIronsDetector {
         }
         let dt = self.last.map_or(0.0, |t| state.elapsed - t);
         self.last = Some(state.elapsed);
-        let side = new_side_angle(state);
-        let progress = side >= self.best_side + PROGRESS_DEG;
-        if progress || self.best_side.is_nan() {
-            self.best_side = side;
-        }
+        self.turn
+            .update(state.elapsed, HALFWAY_DEG + new_side_angle(state));
+        // Still turning towards the new tack: a slow tack, not a stall.
+        let progress = self.turn.turning(state.elapsed);
         if state.elapsed < self.params.min_elapsed_s {
             self.counting = false;
             self.stalled_for = 0.0;

@@ -413,6 +413,7 @@ mod tests {
                     procedure: "BasicJibe",
                     index: 3,
                     duration: 9.0,
+                    credit: None,
                 },
                 HelmEvent::TackCompleted {
                     time: 1.0,

@@ -182,11 +182,11 @@ mod tests {
         // Port tack sought: the new side is negative. Sailing, it tacks.
         let d = p.step(&state(0.0, 40.0, 0.6));
         assert_eq!(d.steer, Steer::Rudder(tack_rudder(Tack::Port)));
-        // Stalled at 35 deg on the old side for 2.5 s: luff, rudder reversed, sheet out.
+        // Stalled at 40 deg on the old side for 2.5 s: luff, rudder reversed, sheet out.
         for i in 0..=25 {
-            p.step(&state(4.0 + 0.1 * f64::from(i), 35.0, 0.1));
+            p.step(&state(4.0 + 0.1 * f64::from(i), 40.0, 0.1));
         }
-        let d = p.step(&state(6.6, 35.0, 0.1));
+        let d = p.step(&state(6.6, 40.0, 0.1));
         assert_eq!(d.steer, Steer::Rudder(jibe_rudder(Tack::Port)));
         assert_eq!(d.sheet_offset, 1.0);
         // The bow falls off on the old side: jibe.

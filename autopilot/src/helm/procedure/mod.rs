@@ -9,12 +9,14 @@ mod basic_jibe;
 mod basic_tack;
 mod in_irons;
 mod increase_angle;
+mod sea_tack;
 mod sheet_out;
 
 pub use basic_jibe::BasicJibe;
 pub use basic_tack::BasicTack;
 pub use in_irons::{InIronsParams, InIronsRecovery};
 pub use increase_angle::TackIncreaseAngleToWind;
+pub use sea_tack::{SeaTack, SeaTackParams};
 pub use sheet_out::TackSheetOut;
 
 use sailing::Tack;
@@ -107,6 +109,9 @@ pub struct ProcedureParams {
     /// InIronsRecovery: when the boat is in irons and how it sails out.
     #[serde(default)]
     pub in_irons: InIronsParams,
+    /// SeaTack: how it foots, times and turns.
+    #[serde(default)]
+    pub sea_tack: SeaTackParams,
 }
 
 impl Default for ProcedureParams {
@@ -116,6 +121,7 @@ impl Default for ProcedureParams {
             bear_away_angle_deg: 80.0,
             bear_away_duration_s: 4.0,
             in_irons: InIronsParams::default(),
+            sea_tack: SeaTackParams::default(),
         }
     }
 }
@@ -182,10 +188,12 @@ pub fn crossing(name: &str) -> Crossing {
 }
 
 /// Seconds the procedure of this name spends before it starts to turn (TackIncreaseAngleToWind
-/// bears away first), so it can never complete quicker than this plus a plain tack.
+/// bears away first, SeaTack foots at least `foot_min_s`), so it can never complete quicker
+/// than this plus a plain tack.
 pub fn lead_time_s(name: &str, params: &ProcedureParams) -> f64 {
     match name {
         TackIncreaseAngleToWind::NAME => params.bear_away_duration_s.max(0.0),
+        SeaTack::NAME => params.sea_tack.foot_min_s.max(0.0),
         _ => 0.0,
     }
 }
@@ -226,6 +234,7 @@ pub fn build(name: &str, params: &ProcedureParams) -> Option<Box<dyn TackProcedu
         )),
         BasicJibe::NAME => Box::new(BasicJibe::new(params.sheet_out_offset)),
         InIronsRecovery::NAME => Box::new(InIronsRecovery::new(params.in_irons)),
+        SeaTack::NAME => Box::new(SeaTack::new(params.sea_tack)),
         _ => return None,
     })
 }
@@ -262,6 +271,7 @@ mod tests {
             BasicTack::NAME,
             TackSheetOut::NAME,
             TackIncreaseAngleToWind::NAME,
+            SeaTack::NAME,
         ] {
             assert_eq!(crossing(name), Crossing::HeadToWind, "{name}");
         }
@@ -271,6 +281,7 @@ mod tests {
     fn only_bearing_away_first_takes_a_lead_time() {
         let params = ProcedureParams::default();
         assert_eq!(lead_time_s(TackIncreaseAngleToWind::NAME, &params), 4.0);
+        assert_eq!(lead_time_s(SeaTack::NAME, &params), 0.5);
         for name in [BasicTack::NAME, TackSheetOut::NAME, BasicJibe::NAME] {
             assert_eq!(lead_time_s(name, &params), 0.0, "{name}");
         }

@@ -90,6 +90,9 @@ pub struct AgingSelector {
     tried: Vec<bool>,
     orders: u64,
     last_recorded: Vec<u64>,
+    /// The procedure whose failure was the last thing recorded in this order, if any (the
+    /// one a credit after a cut may amend).
+    last_failure: Option<usize>,
 }
 
 impl AgingSelector {
@@ -120,6 +123,7 @@ impl AgingSelector {
             tried: vec![false; count],
             orders: 0,
             last_recorded: vec![0; count],
+            last_failure: None,
         }
     }
 
@@ -130,6 +134,23 @@ impl AgingSelector {
             *slot = *t;
         }
         self
+    }
+
+    /// The cost of a success of `duration_s`: its seconds and the distance made good lost.
+    fn cost(&self, duration_s: f64) -> f64 {
+        duration_s + self.params.distance_weight_s_per_m * self.distance.max(0.0)
+    }
+
+    /// What a success of procedure `p` in `duration_s` teaches besides its cost.
+    fn succeeded(&mut self, p: usize, duration_s: f64) {
+        self.last_recorded[p] = self.orders;
+        self.last_failure = None;
+        push_recent(&mut self.recent, duration_s);
+        let t = self.traits[p];
+        if t.crossing == Crossing::HeadToWind && t.lead_time_s <= 0.0 {
+            push_recent(&mut self.recent_tacks, duration_s);
+        }
+        self.raise = 1.0;
     }
 
     fn median_recent(&self) -> Option<f64> {
@@ -239,23 +260,31 @@ impl SelectionStrategy for AgingSelector {
         );
         self.tried.fill(false);
         self.failed_in_order = 0;
+        self.last_failure = None;
         self.start(0);
         self.order[0]
     }
 
     fn record_success(&mut self, duration_s: f64) {
         if let Some(p) = self.current() {
-            let cost = duration_s + self.params.distance_weight_s_per_m * self.distance.max(0.0);
+            let cost = self.cost(duration_s);
             self.entries[p].record(cost, true);
-            self.last_recorded[p] = self.orders;
-            push_recent(&mut self.recent, duration_s);
-            let t = self.traits[p];
-            if t.crossing == Crossing::HeadToWind && t.lead_time_s <= 0.0 {
-                push_recent(&mut self.recent_tacks, duration_s);
-            }
-            self.raise = 1.0;
+            self.succeeded(p, duration_s);
         }
         self.cursor = None;
+    }
+
+    fn credit_cut(&mut self, procedure: usize, duration_s: f64) -> bool {
+        if self.last_failure != Some(procedure) || self.cursor.is_none() {
+            return false;
+        }
+        let cost = self.cost(duration_s);
+        if !self.entries[procedure].amend_last_failure(cost) {
+            return false;
+        }
+        self.succeeded(procedure, duration_s);
+        self.cursor = None;
+        true
     }
 
     fn record_failure(&mut self, failure: Failure) -> (usize, f64) {
@@ -264,6 +293,7 @@ impl SelectionStrategy for AgingSelector {
         let penalty = 1.5 * self.base_timeout;
         self.entries[p].record(penalty, false);
         self.last_recorded[p] = self.orders;
+        self.last_failure = Some(p);
         self.failed_in_order += 1;
         if self.failed_in_order.is_multiple_of(self.order.len()) {
             // A whole cycle failed: the timeout is too short for today.
@@ -293,6 +323,12 @@ impl SelectionStrategy for AgingSelector {
             ),
         };
         (base * self.raise).min(2.0 * self.base_timeout)
+    }
+
+    /// A tack still turning runs up to the configured timeout (raised as any timeout while
+    /// whole cycles fail), however short the adaptive one is.
+    fn longest_timeout(&self) -> f64 {
+        (self.base_timeout * self.raise).min(2.0 * self.base_timeout)
     }
 
     fn reset_statistics(&mut self) {

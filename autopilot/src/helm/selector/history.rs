@@ -54,6 +54,20 @@ impl History {
         }
     }
 
+    /// Replaces the last value, a failure, by a success of `value` (credit after a cut);
+    /// false, and nothing changed, when the last record is not a failure.
+    pub fn amend_last_failure(&mut self, value: f64) -> bool {
+        match self.times.last_mut() {
+            Some(last) if self.failures > 0 => {
+                *last = value;
+                self.failures -= 1;
+                self.successes += 1;
+                true
+            }
+            _ => false,
+        }
+    }
+
     /// The mean of the values, `None` when never tried (the paper's weight).
     pub fn mean(&self) -> Option<f64> {
         (!self.times.is_empty()).then(|| self.times.iter().sum::<f64>() / self.times.len() as f64)

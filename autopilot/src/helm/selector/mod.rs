@@ -82,6 +82,19 @@ pub trait SelectionStrategy: std::fmt::Debug + Send {
     fn ranking(&self) -> Vec<RankedEntry>;
     /// The timeout of one attempt, seconds.
     fn timeout(&self) -> f64;
+    /// The longest a tack still turning towards the new side (`helm::turn`) may run past
+    /// [`SelectionStrategy::timeout`], seconds; the paper's strategy has one timeout.
+    fn longest_timeout(&self) -> f64 {
+        self.timeout()
+    }
+    /// Credit after a cut: the attempt of `procedure` that the last failure cut, recorded as
+    /// a failure, is recorded instead as a success of `duration_s` (its seconds plus those of
+    /// the attempt that took over and completed at once, whose own success is then not
+    /// recorded). Returns whether the strategy did so; the paper's Algorithm 1 does not (it
+    /// records both as they came), and the helm then records the success as usual.
+    fn credit_cut(&mut self, _procedure: usize, _duration_s: f64) -> bool {
+        false
+    }
     /// Forgets every recorded time and counter.
     fn reset_statistics(&mut self);
     /// The distance made good the attempt now ending lost, m (the helm's estimate); called
