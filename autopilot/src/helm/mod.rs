@@ -12,6 +12,7 @@ pub mod params;
 pub mod pid;
 pub mod procedure;
 pub mod sail;
+pub mod sea;
 pub mod selector;
 pub mod stall;
 pub mod turn;
@@ -30,6 +31,7 @@ use pid::HeadingPid;
 use procedure::{Demand, ManoeuvreState, Steer, TackProcedure, Traits};
 use sail::SailTable;
 use sailing::{Tack, wrap_360};
+use sea::SeaState;
 use turn::TurnProgress;
 
 /// The inputs of one helming step.
@@ -187,6 +189,8 @@ pub struct Helm {
     phase: Phase,
     steer_source: SteerSource,
     vmg: Option<(f64, f64)>,
+    /// The speed and its oscillation outside manoeuvres, told to the strategy at each order.
+    sea: SeaState,
     /// The time of the last step.
     time: f64,
     /// Events to report at the next step (an attempt abandoned by [`Helm::take_over`]).
@@ -238,6 +242,7 @@ impl Helm {
             phase: Phase::Off,
             steer_source: SteerSource::None,
             vmg: None,
+            sea: SeaState::new(),
             time: 0.0,
             pending: Vec::new(),
         })
@@ -253,6 +258,7 @@ impl Helm {
     pub fn take_over(&mut self, previous: &Helm) {
         self.time = previous.time;
         self.vmg = previous.vmg;
+        self.sea = previous.sea;
         self.pending = previous.pending.clone();
         self.phase = match previous.phase {
             Phase::Manoeuvring(m) if !self.procedures.is_empty() => {
@@ -347,9 +353,11 @@ impl Helm {
             // Back in Auto: start clean.
             self.phase = Phase::Holding;
             self.vmg = None;
+            self.sea = SeaState::new();
         }
         if !matches!(self.phase, Phase::Manoeuvring(_)) {
             self.update_vmg(input);
+            self.sea.update(input.time, input.speed);
         }
 
         let demand = match input.order {
@@ -387,6 +395,7 @@ impl Helm {
                     // Already there: nothing to try, nothing to record.
                     self.phase = Phase::OnTack(to);
                 } else {
+                    self.selector.observe(self.sea.conditions());
                     let first = self.selector.begin_order(rng);
                     if let Some(w) = &mut self.stall {
                         w.begin_order();

@@ -30,7 +30,7 @@
 
 use super::history::{restore_into, state_of};
 use super::paper::{algorithm1_order, ranking_of};
-use super::{Failure, History, RankedEntry, SelectionStrategy, UnitRandom};
+use super::{Conditions, Failure, History, RankedEntry, SelectionStrategy, UnitRandom};
 use crate::helm::procedure::{Crossing, Traits};
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
@@ -93,7 +93,19 @@ pub struct AgingSelector {
     /// The procedure whose failure was the last thing recorded in this order, if any (the
     /// one a credit after a cut may amend).
     last_failure: Option<usize>,
+    /// The conditions of the order under way, as the helm measured them.
+    conditions: Conditions,
+    /// The last [`TACK_LOG`] outcomes of tacks (procedures through the wind): the
+    /// conditions of their order and whether they succeeded; a ring, oldest overwritten.
+    tack_log: [Option<(Conditions, bool)>; TACK_LOG],
+    tack_log_next: usize,
 }
+
+/// How many tack outcomes the aging selector remembers with their conditions.
+const TACK_LOG: usize = 8;
+/// Tacks failed in conditions like today's at least this many times, and never succeeded:
+/// an untried tack is not explored, and a failed tack hands over to a jibe.
+const TACKS_FAIL_AFTER: usize = 2;
 
 impl AgingSelector {
     /// The name in configuration files.
@@ -124,6 +136,12 @@ impl AgingSelector {
             orders: 0,
             last_recorded: vec![0; count],
             last_failure: None,
+            conditions: Conditions {
+                speed: f64::NAN,
+                sea: f64::NAN,
+            },
+            tack_log: [None; TACK_LOG],
+            tack_log_next: 0,
         }
     }
 
@@ -143,6 +161,7 @@ impl AgingSelector {
 
     /// What a success of procedure `p` in `duration_s` teaches besides its cost.
     fn succeeded(&mut self, p: usize, duration_s: f64) {
+        self.log_tack(p, true);
         self.last_recorded[p] = self.orders;
         self.last_failure = None;
         push_recent(&mut self.recent, duration_s);
@@ -192,13 +211,38 @@ impl AgingSelector {
             .iter()
             .filter_map(|h| h.recency_mean(recency))
             .reduce(f64::min);
+        let tacks_fail = self.tacks_fail_here();
         self.traits
             .iter()
             .map(|t| match (quickest, best) {
+                _ if t.crossing == Crossing::HeadToWind && tacks_fail => false,
                 (Some(q), Some(b)) if t.lead_time_s > 0.0 => t.lead_time_s + q < b,
                 _ => true,
             })
             .collect()
+    }
+
+    /// Whether tacks fail in conditions like the order's: among the remembered tack outcomes
+    /// of orders whose conditions were alike ([`Conditions::alike`]), at least
+    /// [`TACKS_FAIL_AFTER`] failures and no success. Then an untried tack cannot plausibly
+    /// beat the best: it is not explored (it is still tried when its turn comes in a cycle).
+    fn tacks_fail_here(&self) -> bool {
+        let (mut failed, mut succeeded) = (0, false);
+        for (c, ok) in self.tack_log.iter().flatten() {
+            if c.alike(&self.conditions) {
+                failed += usize::from(!ok);
+                succeeded |= ok;
+            }
+        }
+        !succeeded && failed >= TACKS_FAIL_AFTER
+    }
+
+    /// Remembers the outcome of an attempt of procedure `p` when it is a tack.
+    fn log_tack(&mut self, p: usize, success: bool) {
+        if self.traits[p].crossing == Crossing::HeadToWind {
+            self.tack_log[self.tack_log_next] = Some((self.conditions, success));
+            self.tack_log_next = (self.tack_log_next + 1) % TACK_LOG;
+        }
     }
 
     /// Starts the attempt at this cursor position.
@@ -217,8 +261,15 @@ impl AgingSelector {
                 self.traits[self.order[k]].crossing == want && !self.tried[self.order[k]]
             })
         };
+        let tack_failed = self.traits[self.order[c]].crossing == Crossing::HeadToWind;
         if stalled
             && let Some(k) = untried(Crossing::Recovery).or_else(|| untried(Crossing::Downwind))
+        {
+            return k;
+        }
+        if tack_failed
+            && self.tacks_fail_here()
+            && let Some(k) = untried(Crossing::Downwind)
         {
             return k;
         }
@@ -243,6 +294,10 @@ fn push_recent(recent: &mut VecDeque<f64>, duration_s: f64) {
 }
 
 impl SelectionStrategy for AgingSelector {
+    fn observe(&mut self, conditions: Conditions) {
+        self.conditions = conditions;
+    }
+
     fn begin_order(&mut self, rng: &mut dyn UnitRandom) -> usize {
         self.orders += 1;
         self.forget_old();
@@ -282,6 +337,11 @@ impl SelectionStrategy for AgingSelector {
         if !self.entries[procedure].amend_last_failure(cost) {
             return false;
         }
+        // The failure logged at the cut was not one.
+        if self.traits[procedure].crossing == Crossing::HeadToWind {
+            self.tack_log_next = (self.tack_log_next + TACK_LOG - 1) % TACK_LOG;
+            self.tack_log[self.tack_log_next] = None;
+        }
         self.succeeded(procedure, duration_s);
         self.cursor = None;
         true
@@ -294,6 +354,7 @@ impl SelectionStrategy for AgingSelector {
         self.entries[p].record(penalty, false);
         self.last_recorded[p] = self.orders;
         self.last_failure = Some(p);
+        self.log_tack(p, false);
         self.failed_in_order += 1;
         if self.failed_in_order.is_multiple_of(self.order.len()) {
             // A whole cycle failed: the timeout is too short for today.
@@ -333,6 +394,7 @@ impl SelectionStrategy for AgingSelector {
 
     fn reset_statistics(&mut self) {
         self.entries.fill(History::default());
+        self.tack_log = [None; TACK_LOG];
         self.recent.clear();
         self.recent_tacks.clear();
         self.raise = 1.0;
@@ -504,6 +566,57 @@ mod tests {
         // paper's exploration brings it back.
         assert_eq!(s.begin_order(&mut rng), 0);
         assert!(s.ranking()[0].explored);
+    }
+
+    const CHOP: Conditions = Conditions {
+        speed: 0.7,
+        sea: 0.12,
+    };
+    const FLAT: Conditions = Conditions {
+        speed: 0.8,
+        sea: 0.01,
+    };
+
+    #[test]
+    fn where_tacks_fail_a_failed_tack_jibes_and_no_untried_tack_is_explored() {
+        // Exploration 1: an untried procedure worth it is drawn when rng < 1 / untried.
+        let mut s =
+            AgingSelector::new(4, 30.0, 1.0, AgingParams::default()).with_traits(&TACKS_AND_JIBE);
+        let mut rng = Scripted::new(vec![0.9]);
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut rng), 0);
+        // One tack's timeout says nothing yet: on in order.
+        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
+        // Two tacks failed in this sea: the jibe next, not TackIncreaseAngleToWind.
+        assert_eq!(s.record_failure(TIMED_OUT).0, 3);
+        s.record_success(6.0);
+        // Next order, same sea: TackIncreaseAngleToWind is not explored (it would be: rng
+        // 0.1 < 1 / 1), the jibe goes first.
+        let mut rng = Scripted::new(vec![0.1]);
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut rng), 3);
+        assert!(!s.ranking().iter().any(|r| r.explored), "{:?}", s.ranking());
+        s.record_success(6.0);
+        // On flat water those failures say nothing: it is explored.
+        s.observe(FLAT);
+        s.begin_order(&mut rng);
+        assert!(s.ranking()[0].explored, "{:?}", s.ranking());
+        assert_eq!(s.ranking()[0].procedure, 2);
+    }
+
+    #[test]
+    fn a_tack_that_succeeded_in_this_sea_keeps_the_tacks_in_play() {
+        let mut s = watched(&TACKS_AND_JIBE);
+        let mut rng = Scripted::new(vec![0.9]);
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut rng), 0);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
+        s.record_success(5.0);
+        // TackSheetOut (5 s) first; when it times out, two tack failures but one success in
+        // this sea: the next tack in order, as the paper's.
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut rng), 1);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 2);
     }
 
     #[test]

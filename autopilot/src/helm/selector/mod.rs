@@ -26,6 +26,7 @@ pub use strategy::{Strategy, StrategyError};
 
 use super::params::HelmParams;
 use super::procedure::{Traits, traits};
+pub use super::sea::Conditions;
 use serde::{Deserialize, Serialize};
 
 /// How an attempt failed, as the helm saw it.
@@ -69,6 +70,9 @@ pub struct RankedEntry {
 
 /// A way of ordering the tack procedures from their past attempts.
 pub trait SelectionStrategy: std::fmt::Debug + Send {
+    /// The conditions the helm measured before the order about to begin
+    /// ([`SelectionStrategy::begin_order`] follows). The paper's selector ignores them.
+    fn observe(&mut self, _conditions: Conditions) {}
     /// A new change of tack is ordered: sort the list and return the procedure to try first.
     fn begin_order(&mut self, rng: &mut dyn UnitRandom) -> usize;
     /// The current attempt succeeded in `duration_s`.
