@@ -110,6 +110,8 @@ impl StallWatcher {
 const HEAD_TO_WIND_DEG: f64 = 15.0;
 /// Beyond this angle on the old side the boat has not fallen back but borne away (a jibe).
 const FALL_BACK_LIMIT_DEG: f64 = 100.0;
+/// Progress within this long means the bow is turning, for the stall count, s.
+const STALL_PROGRESS_WINDOW_S: f64 = 0.5;
 /// Time out of a stall is taken off the stall time at this rate (a moment of speed in a
 /// gust does not start the count again).
 const UNSTALL_RATE: f64 = 2.0;
@@ -120,9 +122,9 @@ const MIN_STALL_SPEED_MPS: f64 = 0.05;
 ///
 /// - **Stalled in irons** ([`InIronsDetector::update`]): slow (below `speed_fraction` of the
 ///   speed at the order, or `speed_mps` when that is not known) with the apparent wind within
-///   `awa_deg` of the bow and the bow not turning onto the new side (no progress within
-///   [`PROGRESS_WINDOW_S`](super::turn::PROGRESS_WINDOW_S): a light-air tack turning at
-///   2 degrees a second is not in irons), for `dwell_s` in all
+///   `awa_deg` of the bow and the bow not turning onto the new side (no progress of
+///   [`PROGRESS_DEG`](super::turn::PROGRESS_DEG) within half a second: a light-air tack
+///   turning at 5 degrees a second is not in irons), for `dwell_s` in all
 ///   after `min_elapsed_s`; a moment out of it takes twice its time off the count.
 /// - **Fallen back** ([`InIronsDetector::fell_back`]): the bow came within 15 degrees of the
 ///   wind, then the wind is back on the old side by more than `fall_back_deg`.
@@ -194,8 +196,12 @@ impl InIronsDetector {
         self.last = Some(state.elapsed);
         self.turn
             .update(state.elapsed, HALFWAY_DEG + new_side_angle(state));
-        // Still turning towards the new tack: a slow tack, not a stall.
-        let progress = self.turn.turning(state.elapsed);
+        // Still turning towards the new tack (2 degrees within half a second): a slow tack,
+        // not a stall. A boat crawling towards the wind slower than that while it loses its
+        // way is stalling (in a chop it does, and a longer window only delays the jibe).
+        let progress = self
+            .turn
+            .turning_within(state.elapsed, STALL_PROGRESS_WINDOW_S);
         if state.elapsed < self.params.min_elapsed_s {
             self.counting = false;
             self.stalled_for = 0.0;

@@ -71,7 +71,12 @@ impl TurnProgress {
     /// Whether the bow is still turning towards the new tack at `elapsed`: progress within
     /// the last [`PROGRESS_WINDOW_S`].
     pub fn turning(&self, elapsed: f64) -> bool {
-        elapsed - self.improved_at <= PROGRESS_WINDOW_S
+        self.turning_within(elapsed, PROGRESS_WINDOW_S)
+    }
+
+    /// Whether the measure beat its best within the last `window_s` at `elapsed`.
+    pub fn turning_within(&self, elapsed: f64, window_s: f64) -> bool {
+        elapsed - self.improved_at <= window_s
     }
 
     /// The best new-side angle seen, degrees (NaN before any step).
