@@ -244,7 +244,9 @@ fn reports_match_their_recorded_fingerprints() {
     // moved by the radii's ratio (1.4e-6: 0.2 mm of 400 m sailed, under 6 um per tack).
     let recorded = [
         ("paper", 0xcee7_534d_599c_1767),
-        ("config", 0xcc36_7d33_9090_e7d8),
+        // Re-recorded when the aging helm learned light air, credit after a cut and where
+        // tacks fail (issue 15): the paper's is unchanged.
+        ("config", 0x374f_486c_aa78_2339),
     ];
     let mut now = Vec::new();
     for (name, _) in recorded {
