@@ -3,7 +3,7 @@
 //! straight after a cut attempt that had nearly done the tack is the cut one's.
 
 use autopilot::config::BoatConfig;
-use autopilot::helm::selector::Scripted;
+use autopilot::helm::selector::{RankedEntry, Scripted};
 use autopilot::helm::{Helm, HelmEvent, HelmInput, Mode, Order, Strategy};
 use sailing::{Tack, wrap_180, wrap_360};
 
@@ -124,6 +124,15 @@ fn failures(events: &[HelmEvent]) -> Vec<(&'static str, f64, bool)> {
         .collect()
 }
 
+/// What the strategy recorded of the procedure at `position`.
+fn record(ranking: &[RankedEntry], position: usize) -> RankedEntry {
+    ranking
+        .iter()
+        .find(|r| r.procedure == position)
+        .cloned()
+        .expect("every procedure is ranked")
+}
+
 fn successes(events: &[HelmEvent]) -> Vec<(&'static str, f64)> {
     events
         .iter()
@@ -214,14 +223,7 @@ fn a_success_straight_after_a_cut_is_credited_to_the_tack_that_nearly_did_it() {
     assert_eq!((credit.procedure, credit.index), ("BasicTack", 0));
     assert!((credit.duration - (cut_at + duration)).abs() < 1e-9);
     let ranking = h.selector().ranking();
-    let tack = ranking
-        .iter()
-        .find(|r| r.procedure == 0)
-        .expect("BasicTack");
-    let jibe = ranking
-        .iter()
-        .find(|r| r.procedure == 1)
-        .expect("BasicJibe");
+    let [tack, jibe] = [0, 1].map(|p| record(&ranking, p));
     assert_eq!((tack.successes, tack.failures), (1, 0), "{ranking:?}");
     // Its cost: the summed time and the distance made good lost over both attempts.
     assert_eq!(tack.times.len(), 1);
@@ -240,14 +242,7 @@ fn a_cut_short_of_the_wind_earns_no_credit() {
     };
     let events = boat.tack(&mut h, 40.0);
     let ranking = h.selector().ranking();
-    let tack = ranking
-        .iter()
-        .find(|r| r.procedure == 0)
-        .expect("BasicTack");
-    let jibe = ranking
-        .iter()
-        .find(|r| r.procedure == 1)
-        .expect("BasicJibe");
+    let [tack, jibe] = [0, 1].map(|p| record(&ranking, p));
     assert_eq!((tack.successes, tack.failures), (0, 1), "{events:?}");
     assert_eq!((jibe.successes, jibe.failures), (1, 0), "{events:?}");
 }
@@ -272,10 +267,5 @@ fn the_papers_strategy_gives_no_credit() {
         )),
         "{events:?}"
     );
-    let ranking = h.selector().ranking();
-    let tack = ranking
-        .iter()
-        .find(|r| r.procedure == 0)
-        .expect("BasicTack");
-    assert_eq!(tack.times, vec![45.0]);
+    assert_eq!(record(&h.selector().ranking(), 0).times, vec![45.0]);
 }
