@@ -181,14 +181,21 @@ impl TackLedger {
                     self.close(s, OrderOutcome::Abandoned);
                 }
                 HelmEvent::TackCompleted { .. } => self.close(s, OrderOutcome::Completed),
-                HelmEvent::AttemptSucceeded { index, .. } => {
+                HelmEvent::AttemptSucceeded { index, credit, .. } => {
                     let order = self.records.len();
                     if let Some(o) = &mut self.open {
                         o.end_attempt(s, AttemptEnd::Success, None);
+                        let last = o.record.attempts.len().saturating_sub(1);
+                        // A success credited to the attempt cut just before records nothing
+                        // for itself: the cut attempt's value is amended instead.
+                        let (attempt, procedure) = match credit {
+                            Some(c) => (last.saturating_sub(1), c.index),
+                            None => (last, *index),
+                        };
                         self.asks.push(Ask::Recorded {
                             order,
-                            attempt: o.record.attempts.len().saturating_sub(1),
-                            procedure: *index,
+                            attempt,
+                            procedure,
                         });
                     }
                 }
@@ -410,6 +417,7 @@ mod tests {
                     procedure: "BasicTack",
                     index: 0,
                     duration: 2.1,
+                    credit: None,
                 },
                 HelmEvent::TackCompleted {
                     time: 15.1,

@@ -26,6 +26,7 @@ pub use strategy::{Strategy, StrategyError};
 
 use super::params::HelmParams;
 use super::procedure::{Traits, traits};
+pub use super::sea::Conditions;
 use serde::{Deserialize, Serialize};
 
 /// How an attempt failed, as the helm saw it.
@@ -69,6 +70,9 @@ pub struct RankedEntry {
 
 /// A way of ordering the tack procedures from their past attempts.
 pub trait SelectionStrategy: std::fmt::Debug + Send + CloneStrategy {
+    /// The conditions the helm measured before the order about to begin
+    /// ([`SelectionStrategy::begin_order`] follows). The paper's selector ignores them.
+    fn observe(&mut self, _conditions: Conditions) {}
     /// A new change of tack is ordered: sort the list and return the procedure to try first.
     fn begin_order(&mut self, rng: &mut dyn UnitRandom) -> usize;
     /// The current attempt succeeded in `duration_s`.
@@ -82,6 +86,19 @@ pub trait SelectionStrategy: std::fmt::Debug + Send + CloneStrategy {
     fn ranking(&self) -> Vec<RankedEntry>;
     /// The timeout of one attempt, seconds.
     fn timeout(&self) -> f64;
+    /// The longest a tack still turning towards the new side (`helm::turn`) may run past
+    /// [`SelectionStrategy::timeout`], seconds; the paper's strategy has one timeout.
+    fn longest_timeout(&self) -> f64 {
+        self.timeout()
+    }
+    /// Credit after a cut: the attempt of `procedure` that the last failure cut, recorded as
+    /// a failure, is recorded instead as a success of `duration_s` (its seconds plus those of
+    /// the attempt that took over and completed at once, whose own success is then not
+    /// recorded). Returns whether the strategy did so; the paper's Algorithm 1 does not (it
+    /// records both as they came), and the helm then records the success as usual.
+    fn credit_cut(&mut self, _procedure: usize, _duration_s: f64) -> bool {
+        false
+    }
     /// Forgets every recorded time and counter.
     fn reset_statistics(&mut self);
     /// The distance made good the attempt now ending lost, m (the helm's estimate); called
