@@ -13,8 +13,12 @@
 //! [`Downlink::StatusReply`] go where the command came from (remembered for the last
 //! [`PENDING_ACKS`] commands).
 
+mod services;
+
 use std::collections::VecDeque;
 use std::time::Duration;
+
+pub use services::{VersionInfo, capabilities, ftp_answer, interval_of};
 
 use crate::dialect::generated::MavType;
 use crate::dialect::generated::{MavMessage, MavParamType, PARAM_VALUE_DATA};
@@ -125,6 +129,8 @@ pub struct LinkConfig {
     pub answer_budget: BudgetRate,
     /// Log every frame sent and received to a .tlog.
     pub tlog: Option<crate::tlog::TlogConfig>,
+    /// What AUTOPILOT_VERSION says.
+    pub version: VersionInfo,
 }
 
 impl Default for LinkConfig {
@@ -138,6 +144,7 @@ impl Default for LinkConfig {
             param_burst: 20,
             answer_budget: BudgetRate::default(),
             tlog: None,
+            version: VersionInfo::default(),
         }
     }
 }
@@ -181,6 +188,7 @@ pub struct LinkCore {
     out: Vec<(Dest, Outgoing)>,
     uplink: Vec<Uplink>,
     received: Option<Vec<Vec<u8>>>,
+    version: VersionInfo,
 }
 
 fn for_us(target_system: u8, us: u8) -> bool {
@@ -220,6 +228,7 @@ impl LinkCore {
             out: Vec::new(),
             uplink: Vec::new(),
             received: config.tlog.is_some().then(Vec::new),
+            version: config.version,
         }
     }
 
@@ -396,7 +405,7 @@ impl LinkCore {
             },
             _ => None,
         };
-        cost
+        cost.or_else(|| self.service_cost(msg))
     }
 
     fn dispatch(&mut self, now: Now, route: Route, h: Header, signed: bool, msg: Message) {
@@ -412,7 +421,34 @@ impl LinkCore {
             compid: h.compid,
         };
         let to = Dest::To(route);
+        if self.service_message(now, route, h, &msg) {
+            return;
+        }
         match msg {
+            Message::CommandLong(c)
+                if for_us(c.target_system, us)
+                    && self.service_command(
+                        now,
+                        route,
+                        ack(c.command),
+                        services::CommandParams {
+                            command: c.command,
+                            p: [c.params[0], c.params[1], c.params[2], c.params[3]],
+                            lat_lon: (f64::from(c.params[4]), f64::from(c.params[5])),
+                        },
+                    ) => {}
+            Message::CommandInt(c)
+                if for_us(c.target_system, us)
+                    && self.service_command(
+                        now,
+                        route,
+                        ack(c.command),
+                        services::CommandParams {
+                            command: c.command,
+                            p: c.params,
+                            lat_lon: (f64::from(c.x) / 1e7, f64::from(c.y) / 1e7),
+                        },
+                    ) => {}
             Message::CommandLong(c) if for_us(c.target_system, us) => {
                 self.command(
                     now,
@@ -440,6 +476,10 @@ impl LinkCore {
                 MavMessage::RC_CHANNELS_OVERRIDE(rc) if for_us(rc.target_system, us) => {
                     let o = self.rc.apply(&crate::rc::mapping::fields_of(&rc));
                     self.uplink.push(Uplink::RcOverride(o));
+                }
+                MavMessage::MANUAL_CONTROL(mc) if for_us(mc.target, us) => {
+                    let o = crate::rc::mapping::manual_control(mc.y, mc.z);
+                    self.uplink.push(Uplink::ManualControl(o));
                 }
                 // Superseded messages, still sent by older ground stations.
                 #[allow(deprecated)]
@@ -651,7 +691,15 @@ impl LinkCore {
     /// Handles one item from the owner.
     pub fn downlink(&mut self, now: Now, d: Downlink) {
         match d {
-            Downlink::Telemetry(t) => self.telemetry = Some(*t),
+            Downlink::Telemetry(t) => {
+                let steering = t.steering;
+                self.telemetry = Some(*t);
+                // While a ground station steers, its feedback leaves in the tick that moved
+                // the servos, not at the next poll.
+                if steering {
+                    self.send_telemetry(now);
+                }
+            }
             Downlink::StatusText { severity, text } => self.status(now, Dest::All, severity, &text),
             Downlink::StatusReply {
                 target,
@@ -690,11 +738,7 @@ impl LinkCore {
         self.stats.peers = self.peers.len();
         self.stats.peers_evicted = self.peers.evicted();
         self.stats.rc_pulses_refused = self.rc.refused_pulses();
-        if let Some(t) = &self.telemetry {
-            for m in self.encoder.poll(now.mono, t) {
-                self.send(now, &m);
-            }
-        }
+        self.send_telemetry(now);
         self.stream_params(now);
         self.stats.gcs = self.gcs.silences(now.mono);
         if let Some(s) = &mut self.signing {
@@ -705,6 +749,20 @@ impl LinkCore {
             }
         }
         self.rates.update(now.mono, &mut self.stats);
+    }
+
+    /// Sends the telemetry due now.
+    fn send_telemetry(&mut self, now: Now) {
+        if let Some(t) = &self.telemetry {
+            for m in self.encoder.poll(now.mono, t) {
+                self.send(now, &m);
+            }
+        }
+    }
+
+    /// The telemetry encoder (its intervals in force, its bytes per second).
+    pub fn encoder(&self) -> &TelemetryEncoder {
+        &self.encoder
     }
 
     /// At shutdown: persists the signing timestamp.

@@ -57,6 +57,7 @@ pub mod rc;
 pub mod server;
 pub mod signing;
 pub mod stats;
+pub mod streams;
 pub mod telemetry;
 pub mod tlog;
 pub mod transport;

@@ -22,14 +22,20 @@ use std::time::Duration;
 
 use crate::dialect::generated::{
     ATTITUDE_DATA, BATTERY_STATUS_DATA, GLOBAL_POSITION_INT_DATA, GPS_RAW_INT_DATA, GpsFixType,
-    HEARTBEAT_DATA, MISSION_CURRENT_DATA, MavAutopilot, MavBatteryFault, MavBatteryFunction,
-    MavBatteryType, MavMessage, MavModeFlag, MavSeverity, MavState, MavSysStatusSensor,
-    MavSysStatusSensorExtended, MavType, MissionState, NAV_CONTROLLER_OUTPUT_DATA,
-    SERVO_OUTPUT_RAW_DATA, STATUSTEXT_DATA, SYS_STATUS_DATA, VFR_HUD_DATA,
+    HEARTBEAT_DATA, HOME_POSITION_DATA, MISSION_CURRENT_DATA, MavAutopilot, MavBatteryFault,
+    MavBatteryFunction, MavBatteryType, MavMessage, MavModeFlag, MavSeverity, MavState,
+    MavSysStatusSensor, MavSysStatusSensorExtended, MavType, MissionState,
+    NAV_CONTROLLER_OUTPUT_DATA, RC_CHANNELS_DATA, SERVO_OUTPUT_RAW_DATA, STATUSTEXT_DATA,
+    SYS_STATUS_DATA, SYSTEM_TIME_DATA, VFR_HUD_DATA,
 };
 
+#[allow(deprecated)]
+use crate::dialect::generated::MavDataStream;
 use crate::dialect::{Message, Procedure, SailingState, Wind};
 use crate::rc::RcChannels;
+pub use crate::streams::{
+    DOWNLINK_BUDGET_BYTES_PER_S, STEERING_PERIOD, STREAM_COUNT, Stream, period, rate,
+};
 
 /// A mode, numbered as ArduPilot Rover numbers its modes in HEARTBEAT.custom_mode: declared
 /// once, in the boat–ground contract.
@@ -136,13 +142,45 @@ pub struct Power {
     pub load_pct: f32,
 }
 
-/// Sensor health for SYS_STATUS: each present sensor and whether it is healthy.
+/// Sensor health for SYS_STATUS: for each sensor the boat has, None when it has none, else
+/// whether it is healthy (present and enabled either way).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Health {
-    /// GPS present / healthy.
+    /// GPS (MAV_SYS_STATUS_SENSOR_GPS).
     pub gps: Option<bool>,
-    /// Compass or IMU present / healthy.
+    /// Compass and IMU, one unit on the boat (the 3D_MAG, 3D_GYRO and 3D_ACCEL bits).
     pub compass: Option<bool>,
+    /// Battery monitor (MAV_SYS_STATUS_SENSOR_BATTERY).
+    pub battery: Option<bool>,
+    /// RC receiver: the multiplexer's selector hears the transmitter
+    /// (MAV_SYS_STATUS_SENSOR_RC_RECEIVER).
+    pub rc_receiver: Option<bool>,
+    /// Servo outputs (MAV_SYS_STATUS_SENSOR_MOTOR_OUTPUTS): healthy while armed and driven.
+    pub servos: Option<bool>,
+    /// The safety zone, when the mission has one and the navigation watches it
+    /// (MAV_SYS_STATUS_GEOFENCE): healthy while the boat is inside.
+    pub safety_zone: Option<bool>,
+}
+
+/// Where home is (HOME_POSITION).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Home {
+    /// Latitude, deg.
+    pub lat_deg: f64,
+    /// Longitude, deg.
+    pub lon_deg: f64,
+}
+
+/// What the boat reads of the transmitter (RC_CHANNELS): the RC multiplexer's selector
+/// channel, the only one that reaches the boat (the others drive the servos through the
+/// multiplexer).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct RcInput {
+    /// The selector's channel number (1..=18).
+    pub channel: u8,
+    /// Its latest pulse, us; None while no valid pulse comes (the transmitter is off or out of
+    /// range).
+    pub pulse_us: Option<u16>,
 }
 
 /// Actuator outputs (SERVO_OUTPUT_RAW), pulse widths in us.
@@ -207,9 +245,20 @@ pub struct Telemetry {
     pub sailing: Option<SailingState>,
     /// The selector's procedure list, in its current order (WINDWARD_PROCEDURE each).
     pub procedures: Vec<Procedure>,
+    /// A ground station steers now (Manual, an RC override or MANUAL_CONTROL in force): the
+    /// servo feedback and attitude go out at [`STEERING_PERIOD`].
+    pub steering: bool,
+    /// Home, once known.
+    pub home: Option<Home>,
+    /// The transmitter as the boat reads it.
+    pub rc: Option<RcInput>,
+    /// UTC time, us since the Unix epoch, from the GPS when it has it (SYSTEM_TIME sends 0
+    /// otherwise, MAVLink's "unknown").
+    pub utc_us: Option<u64>,
 }
 
-/// Rates, Hz; 0 turns a stream off.
+/// Rates, Hz; 0 turns a stream off. The defaults a ground station's SET_MESSAGE_INTERVAL
+/// (interval 0) and REQUEST_DATA_STREAM (stop) go back to.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TelemetryRates {
     /// HEARTBEAT.
@@ -238,6 +287,12 @@ pub struct TelemetryRates {
     pub sailing: f32,
     /// WINDWARD_PROCEDURE (the whole list).
     pub procedures: f32,
+    /// HOME_POSITION (besides at once when home changes).
+    pub home: f32,
+    /// RC_CHANNELS.
+    pub rc_channels: f32,
+    /// SYSTEM_TIME.
+    pub system_time: f32,
 }
 
 impl Default for TelemetryRates {
@@ -256,23 +311,84 @@ impl Default for TelemetryRates {
             mission: 1.0,
             sailing: 2.0,
             procedures: 0.2,
+            home: 0.0,
+            rc_channels: 1.0,
+            system_time: 0.2,
         }
     }
 }
 
-const STREAMS: usize = 13;
-
-/// Turns [`Telemetry`] into messages when each stream is due.
-#[derive(Debug, Clone)]
-pub struct TelemetryEncoder {
-    periods: [Option<Duration>; STREAMS],
-    next_due: [Duration; STREAMS],
-    servo_channels: RcChannels,
-    last_procedures: Vec<Vec<u8>>,
+impl TelemetryRates {
+    /// The rate of `stream`, Hz.
+    pub fn of(&self, stream: Stream) -> f32 {
+        match stream {
+            Stream::Heartbeat => self.heartbeat,
+            Stream::Position => self.position,
+            Stream::Gps => self.gps,
+            Stream::Attitude => self.attitude,
+            Stream::VfrHud => self.vfr_hud,
+            Stream::Wind => self.wind,
+            Stream::SysStatus => self.sys_status,
+            Stream::Battery => self.battery,
+            Stream::Servos => self.servos,
+            Stream::Nav => self.nav,
+            Stream::Mission => self.mission,
+            Stream::Sailing => self.sailing,
+            Stream::Procedures => self.procedures,
+            Stream::Home => self.home,
+            Stream::RcChannels => self.rc_channels,
+            Stream::SystemTime => self.system_time,
+        }
+    }
 }
 
-fn period(hz: f32) -> Option<Duration> {
-    (hz.is_finite() && hz > 0.0).then(|| Duration::from_secs_f32(1.0 / hz))
+/// A stream's interval as a ground station asks for it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interval {
+    /// Back to the boat's default rate.
+    Default,
+    /// Not sent.
+    Off,
+    /// Sent at this interval.
+    Every(Duration),
+}
+
+/// Why a rate change was refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum IntervalRefused {
+    /// HEARTBEAT is the link's liveness: it cannot be turned off.
+    #[error("HEARTBEAT cannot be turned off")]
+    Heartbeat,
+    /// The telemetry would take more than the radio's budget.
+    #[error(
+        "{name} at that rate: {needed:.0} B/s of telemetry, over the radio budget of {budget:.0} B/s"
+    )]
+    OverBudget {
+        /// The message's name.
+        name: &'static str,
+        /// Bytes per second it would take, all streams together.
+        needed: f64,
+        /// The budget.
+        budget: f64,
+    },
+}
+
+/// Turns [`Telemetry`] into messages when each stream is due. One table of intervals for the
+/// whole downlink (telemetry goes to every far end); the link lets only the station in control
+/// and the fixed far ends change it.
+#[derive(Debug, Clone)]
+pub struct TelemetryEncoder {
+    defaults: [Option<Duration>; STREAM_COUNT],
+    periods: [Option<Duration>; STREAM_COUNT],
+    /// Set by a ground station's SET_MESSAGE_INTERVAL: the steering rate does not override it.
+    asked: [bool; STREAM_COUNT],
+    next_due: [Duration; STREAM_COUNT],
+    servo_channels: RcChannels,
+    budget: f64,
+    last_procedures: Vec<Vec<u8>>,
+    procedure_count: usize,
+    last_servos: Option<Servos>,
+    last_home: Option<Home>,
 }
 
 fn deg_e7(deg: f64) -> i32 {
@@ -285,112 +401,247 @@ fn cdeg_heading(deg: f32) -> u16 {
 
 impl TelemetryEncoder {
     /// An encoder at `rates`; SERVO_OUTPUT_RAW puts the rudder and sheet on the servo outputs
-    /// numbered like `servo_channels` (1..=16).
+    /// numbered like `servo_channels` (1..=16). Rate changes are held to
+    /// [`DOWNLINK_BUDGET_BYTES_PER_S`].
     pub fn new(rates: TelemetryRates, servo_channels: RcChannels) -> Self {
-        let r = rates;
-        let periods = [
-            r.heartbeat,
-            r.position,
-            r.gps,
-            r.attitude,
-            r.vfr_hud,
-            r.wind,
-            r.sys_status,
-            r.battery,
-            r.servos,
-            r.nav,
-            r.mission,
-            r.sailing,
-            r.procedures,
-        ]
-        .map(period);
+        let defaults = Stream::ALL.map(|s| period(rates.of(s)));
         Self {
-            periods,
-            next_due: [Duration::ZERO; STREAMS],
+            defaults,
+            periods: defaults,
+            asked: [false; STREAM_COUNT],
+            next_due: [Duration::ZERO; STREAM_COUNT],
             servo_channels,
+            budget: DOWNLINK_BUDGET_BYTES_PER_S,
             last_procedures: Vec::new(),
+            procedure_count: 4,
+            last_servos: None,
+            last_home: None,
         }
     }
 
-    /// The messages due at `now` (any monotonic clock) for the telemetry `t`.
+    /// The same with another budget, B/s.
+    pub fn with_budget(mut self, bytes_per_s: f64) -> Self {
+        self.budget = bytes_per_s;
+        self
+    }
+
+    /// The interval of `stream` in force (None: off), while no one steers.
+    pub fn interval(&self, stream: Stream) -> Option<Duration> {
+        self.periods[stream.index()]
+    }
+
+    fn effective(&self, i: usize, steering: bool) -> Option<Duration> {
+        let p = self.periods[i];
+        if steering && Stream::ALL[i].steering_feedback() && !self.asked[i] {
+            Some(p.map_or(STEERING_PERIOD, |p| p.min(STEERING_PERIOD)))
+        } else {
+            p
+        }
+    }
+
+    /// Bytes per second the telemetry takes at the largest signed frames, with `periods`,
+    /// while a ground station steers (the worst case).
+    fn bytes_per_s_of(&self, periods: &[Option<Duration>; STREAM_COUNT]) -> f64 {
+        let trial = Self {
+            periods: *periods,
+            ..self.clone()
+        };
+        Stream::ALL
+            .iter()
+            .enumerate()
+            .map(|(i, s)| {
+                let frames = if *s == Stream::Procedures {
+                    self.procedure_count.max(1)
+                } else {
+                    1
+                };
+                rate(trial.effective(i, true)) * (frames * s.max_frame_len()) as f64
+            })
+            .sum()
+    }
+
+    /// Bytes per second the telemetry takes now at its largest, signed, steering included.
+    pub fn bytes_per_s(&self) -> f64 {
+        self.bytes_per_s_of(&self.periods)
+    }
+
+    /// Sets the interval of `stream` (SET_MESSAGE_INTERVAL): refused when HEARTBEAT would be
+    /// turned off or the total would go over the budget. A rate asked this way holds while a
+    /// ground station steers; [`Interval::Default`] gives the stream back to the defaults.
+    pub fn set_interval(
+        &mut self,
+        stream: Stream,
+        interval: Interval,
+    ) -> Result<(), IntervalRefused> {
+        let i = stream.index();
+        let p = match interval {
+            Interval::Default => self.defaults[i],
+            Interval::Off => None,
+            Interval::Every(d) => Some(d.max(Duration::from_micros(1))),
+        };
+        if stream == Stream::Heartbeat && p.is_none() {
+            return Err(IntervalRefused::Heartbeat);
+        }
+        let mut periods = self.periods;
+        periods[i] = p;
+        let needed = self.bytes_per_s_of(&periods);
+        if needed > self.budget && needed > self.bytes_per_s() {
+            return Err(IntervalRefused::OverBudget {
+                name: stream_name(stream),
+                needed,
+                budget: self.budget,
+            });
+        }
+        self.periods = periods;
+        self.asked[i] = interval != Interval::Default;
+        // The new rate starts now, not at the old schedule's next frame.
+        self.next_due[i] = Duration::ZERO;
+        Ok(())
+    }
+
+    /// REQUEST_DATA_STREAM: every stream of `group` at `hz` (None: stopped, back to off), the
+    /// rate lowered until the total fits the budget. Returns the rate applied (0: off).
+    #[allow(deprecated)]
+    pub fn request_group(&mut self, group: MavDataStream, hz: Option<f32>) -> f32 {
+        let members: Vec<usize> = Stream::ALL
+            .iter()
+            .filter(|s| s.in_group(group))
+            .map(|s| s.index())
+            .collect();
+        let with = |hz: f32| {
+            let mut periods = self.periods;
+            for &i in &members {
+                periods[i] = period(hz);
+            }
+            periods
+        };
+        let asked = hz.unwrap_or(0.0);
+        let fits = |hz: f32| self.bytes_per_s_of(&with(hz)) <= self.budget;
+        // The highest rate up to the one asked that fits (found to a hundredth of a hertz);
+        // none when not even the least does.
+        let hz = if asked <= 0.0 || fits(asked) {
+            asked.max(0.0)
+        } else {
+            let (mut lo, mut hi) = (0.0f32, asked);
+            while hi - lo > 0.01 {
+                let mid = (lo + hi) / 2.0;
+                if fits(mid) { lo = mid } else { hi = mid }
+            }
+            lo
+        };
+        self.periods = with(hz);
+        for &i in &members {
+            self.asked[i] = false;
+            self.next_due[i] = Duration::ZERO;
+        }
+        hz
+    }
+
+    /// Makes `stream` due at the next poll (its message was asked for).
+    pub fn due_now(&mut self, stream: Stream) {
+        self.next_due[stream.index()] = Duration::ZERO;
+    }
+
+    /// The message of `stream` for the telemetry `t`, if it has the data (REQUEST_MESSAGE).
+    pub fn message(&mut self, stream: Stream, t: &Telemetry) -> Vec<Message> {
+        match stream {
+            Stream::Heartbeat => vec![heartbeat(&t.status)],
+            Stream::Position => t
+                .position
+                .map(|p| global_position(t.time_boot_ms, &p))
+                .into_iter()
+                .collect(),
+            Stream::Gps => t
+                .gps
+                .map(|g| gps_raw(t.time_boot_ms, &g))
+                .into_iter()
+                .collect(),
+            Stream::Attitude => t
+                .attitude
+                .map(|a| attitude(t.time_boot_ms, &a))
+                .into_iter()
+                .collect(),
+            Stream::VfrHud => (t.position.is_some() || t.attitude.is_some())
+                .then(|| vfr_hud(t))
+                .into_iter()
+                .collect(),
+            Stream::Wind => t.wind.clone().map(Message::Wind).into_iter().collect(),
+            Stream::SysStatus => vec![sys_status(t)],
+            Stream::Battery => t.power.map(|p| battery(&p)).into_iter().collect(),
+            Stream::Servos => {
+                self.last_servos = t.servos;
+                t.servos
+                    .map(|s| self.servo_output(t.time_boot_ms, &s))
+                    .into_iter()
+                    .collect()
+            }
+            Stream::Nav => t.nav.map(|n| nav(&n)).into_iter().collect(),
+            Stream::Mission => t.mission.map(|m| mission(&m)).into_iter().collect(),
+            Stream::Sailing => t.sailing.map(Message::SailingState).into_iter().collect(),
+            Stream::Procedures => {
+                self.last_procedures = t.procedures.iter().map(Procedure::encode).collect();
+                t.procedures
+                    .iter()
+                    .cloned()
+                    .map(Message::Procedure)
+                    .collect()
+            }
+            Stream::Home => {
+                self.last_home = t.home;
+                t.home.map(|h| home_position(&h)).into_iter().collect()
+            }
+            Stream::RcChannels => {
+                t.rc.map(|rc| rc_channels(t.time_boot_ms, &rc))
+                    .into_iter()
+                    .collect()
+            }
+            Stream::SystemTime => vec![system_time(t)],
+        }
+    }
+
+    /// The messages due at `now` (any monotonic clock) for the telemetry `t`. While a ground
+    /// station steers (`t.steering`), SERVO_OUTPUT_RAW and ATTITUDE are due every
+    /// [`STEERING_PERIOD`] (unless a ground station asked for their interval) and
+    /// SERVO_OUTPUT_RAW at once when the servos moved; HOME_POSITION is due when home changed,
+    /// the procedure list when it changed.
     pub fn poll(&mut self, now: Duration, t: &Telemetry) -> Vec<Message> {
+        if !t.procedures.is_empty() {
+            self.procedure_count = t.procedures.len();
+        }
         let mut out = Vec::new();
-        let mut due = [false; STREAMS];
-        for (i, d) in due.iter_mut().enumerate() {
-            if let Some(p) = self.periods[i]
-                && now >= self.next_due[i]
-            {
-                *d = true;
-                // Keep the schedule, but never queue a burst after a pause.
-                self.next_due[i] = (self.next_due[i] + p).max(now);
+        for (i, stream) in Stream::ALL.into_iter().enumerate() {
+            let scheduled = match self.effective(i, t.steering) {
+                Some(p) if now >= self.next_due[i] => {
+                    // Keep the schedule, but never queue a burst after a pause.
+                    self.next_due[i] = (self.next_due[i] + p).max(now);
+                    true
+                }
+                _ => false,
+            };
+            if scheduled || self.changed(stream, t) {
+                out.extend(self.message(stream, t));
             }
         }
-        if due[0] {
-            out.push(heartbeat(&t.status));
-        }
-        if due[1]
-            && let Some(p) = &t.position
-        {
-            out.push(global_position(t.time_boot_ms, p));
-        }
-        if due[2]
-            && let Some(g) = &t.gps
-        {
-            out.push(gps_raw(t.time_boot_ms, g));
-        }
-        if due[3]
-            && let Some(a) = &t.attitude
-        {
-            out.push(attitude(t.time_boot_ms, a));
-        }
-        if due[4] && (t.position.is_some() || t.attitude.is_some()) {
-            out.push(vfr_hud(t));
-        }
-        if due[5]
-            && let Some(w) = &t.wind
-        {
-            out.push(Message::Wind(w.clone()));
-        }
-        if due[6] {
-            out.push(sys_status(t));
-        }
-        if due[7]
-            && let Some(p) = &t.power
-        {
-            out.push(battery(p));
-        }
-        if due[8]
-            && let Some(s) = &t.servos
-        {
-            out.push(self.servo_output(t.time_boot_ms, s));
-        }
-        if due[9]
-            && let Some(n) = &t.nav
-        {
-            out.push(nav(n));
-        }
-        if due[10]
-            && let Some(m) = &t.mission
-        {
-            out.push(mission(m));
-        }
-        if due[11]
-            && let Some(s) = t.sailing
-        {
-            out.push(Message::SailingState(s));
-        }
-        // Compared as encoded: a NaN mean (never tried) must not count as a change. The list
-        // last sent is kept encoded, so each poll encodes only the current one.
-        let changed = t.procedures.len() != self.last_procedures.len()
-            || t.procedures
-                .iter()
-                .zip(&self.last_procedures)
-                .any(|(a, b)| a.encode() != *b);
-        if (due[12] || changed) && !t.procedures.is_empty() {
-            out.extend(t.procedures.iter().cloned().map(Message::Procedure));
-            self.last_procedures = t.procedures.iter().map(Procedure::encode).collect();
-        }
         out
+    }
+
+    /// Whether `stream` is due because what it says changed.
+    fn changed(&self, stream: Stream, t: &Telemetry) -> bool {
+        match stream {
+            // Compared as encoded: a NaN mean (never tried) must not count as a change. The
+            // list last sent is kept encoded, so each poll encodes only the current one.
+            Stream::Procedures => {
+                !t.procedures.is_empty()
+                    && (t.procedures.len() != self.last_procedures.len()
+                        || t.procedures
+                            .iter()
+                            .zip(&self.last_procedures)
+                            .any(|(a, b)| a.encode() != *b))
+            }
+            Stream::Servos => t.steering && t.servos.is_some() && t.servos != self.last_servos,
+            Stream::Home => t.home.is_some() && t.home != self.last_home,
+            _ => false,
+        }
     }
 
     fn servo_output(&self, time_boot_ms: u32, s: &Servos) -> Message {
@@ -507,7 +758,13 @@ fn vfr_hud(t: &Telemetry) -> Message {
         .or(t.position.and_then(|p| p.heading_deg));
     let throttle = t.sailing.map_or(0.0, |s| s.sheet * 100.0);
     MavMessage::VFR_HUD(VFR_HUD_DATA {
-        airspeed: t.sailing.map_or(0.0, |s| s.apparent_wind_speed),
+        // The apparent wind speed when an anemometer measures it, else 0: VFR_HUD has no
+        // "unknown" (a NaN breaks ground stations' displays).
+        airspeed: t
+            .sailing
+            .map(|s| s.apparent_wind_speed)
+            .filter(|v| v.is_finite())
+            .unwrap_or(0.0),
         groundspeed: speed,
         alt: 0.0,
         climb: 0.0,
@@ -518,14 +775,20 @@ fn vfr_hud(t: &Telemetry) -> Message {
 }
 
 fn sys_status(t: &Telemetry) -> Message {
-    let mut present = MavSysStatusSensor::empty();
-    let mut healthy = MavSysStatusSensor::empty();
+    type S = MavSysStatusSensor;
+    let h = &t.health;
+    let imu = S::MAV_SYS_STATUS_SENSOR_3D_MAG
+        | S::MAV_SYS_STATUS_SENSOR_3D_GYRO
+        | S::MAV_SYS_STATUS_SENSOR_3D_ACCEL;
+    let mut present = S::empty();
+    let mut healthy = S::empty();
     for (flag, state) in [
-        (MavSysStatusSensor::MAV_SYS_STATUS_SENSOR_GPS, t.health.gps),
-        (
-            MavSysStatusSensor::MAV_SYS_STATUS_SENSOR_3D_MAG,
-            t.health.compass,
-        ),
+        (S::MAV_SYS_STATUS_SENSOR_GPS, h.gps),
+        (imu, h.compass),
+        (S::MAV_SYS_STATUS_SENSOR_BATTERY, h.battery),
+        (S::MAV_SYS_STATUS_SENSOR_RC_RECEIVER, h.rc_receiver),
+        (S::MAV_SYS_STATUS_SENSOR_MOTOR_OUTPUTS, h.servos),
+        (S::MAV_SYS_STATUS_GEOFENCE, h.safety_zone),
     ] {
         if let Some(ok) = state {
             present |= flag;
@@ -533,6 +796,11 @@ fn sys_status(t: &Telemetry) -> Message {
                 healthy |= flag;
             }
         }
+    }
+    // As ArduPilot: the fence's health bit says "no breach", so it is set when there is no
+    // fence (a ground station reads a cleared bit as a breach).
+    if h.safety_zone.is_none() {
+        healthy |= S::MAV_SYS_STATUS_GEOFENCE;
     }
     let p = t.power.unwrap_or_default();
     MavMessage::SYS_STATUS(SYS_STATUS_DATA {
@@ -577,6 +845,85 @@ fn battery(p: &Power) -> Message {
         ..Default::default()
     })
     .into()
+}
+
+fn home_position(h: &Home) -> Message {
+    MavMessage::HOME_POSITION(HOME_POSITION_DATA {
+        latitude: deg_e7(h.lat_deg),
+        longitude: deg_e7(h.lon_deg),
+        altitude: 0,
+        // The identity quaternion: the surface is level.
+        q: [1.0, 0.0, 0.0, 0.0],
+        ..Default::default()
+    })
+    .into()
+}
+
+fn rc_channels(time_boot_ms: u32, rc: &RcInput) -> Message {
+    let mut raw = [u16::MAX; 18];
+    if let (Some(slot), Some(us)) = (
+        raw.get_mut(usize::from(rc.channel).wrapping_sub(1)),
+        rc.pulse_us,
+    ) {
+        *slot = us;
+    }
+    MavMessage::RC_CHANNELS(RC_CHANNELS_DATA {
+        time_boot_ms,
+        chan1_raw: raw[0],
+        chan2_raw: raw[1],
+        chan3_raw: raw[2],
+        chan4_raw: raw[3],
+        chan5_raw: raw[4],
+        chan6_raw: raw[5],
+        chan7_raw: raw[6],
+        chan8_raw: raw[7],
+        chan9_raw: raw[8],
+        chan10_raw: raw[9],
+        chan11_raw: raw[10],
+        chan12_raw: raw[11],
+        chan13_raw: raw[12],
+        chan14_raw: raw[13],
+        chan15_raw: raw[14],
+        chan16_raw: raw[15],
+        chan17_raw: raw[16],
+        chan18_raw: raw[17],
+        // Channels up to the selector's are in the message, those not read as UINT16_MAX
+        // ("unused"); none while no pulse comes.
+        chancount: if rc.pulse_us.is_some() { rc.channel } else { 0 },
+        // The multiplexer measures no signal strength.
+        rssi: u8::MAX,
+    })
+    .into()
+}
+
+fn system_time(t: &Telemetry) -> Message {
+    MavMessage::SYSTEM_TIME(SYSTEM_TIME_DATA {
+        time_unix_usec: t.utc_us.unwrap_or(0),
+        time_boot_ms: t.time_boot_ms,
+    })
+    .into()
+}
+
+/// The name of a stream's message.
+pub fn stream_name(s: Stream) -> &'static str {
+    match s {
+        Stream::Heartbeat => "HEARTBEAT",
+        Stream::Position => "GLOBAL_POSITION_INT",
+        Stream::Gps => "GPS_RAW_INT",
+        Stream::Attitude => "ATTITUDE",
+        Stream::VfrHud => "VFR_HUD",
+        Stream::Wind => "WIND",
+        Stream::SysStatus => "SYS_STATUS",
+        Stream::Battery => "BATTERY_STATUS",
+        Stream::Servos => "SERVO_OUTPUT_RAW",
+        Stream::Nav => "NAV_CONTROLLER_OUTPUT",
+        Stream::Mission => "MISSION_CURRENT",
+        Stream::Sailing => "WINDWARD_SAILING_STATE",
+        Stream::Procedures => "WINDWARD_PROCEDURE",
+        Stream::Home => "HOME_POSITION",
+        Stream::RcChannels => "RC_CHANNELS",
+        Stream::SystemTime => "SYSTEM_TIME",
+    }
 }
 
 fn nav(n: &Nav) -> Message {
@@ -719,6 +1066,7 @@ mod tests {
             }),
             sailing: Some(SailingState::default()),
             procedures: vec![Procedure::default(); 4],
+            ..Telemetry::default()
         }
     }
 
@@ -843,7 +1191,7 @@ mod tests {
         let mut e = TelemetryEncoder::new(TelemetryRates::default(), RcChannels::default());
         let mut t = full();
         let first = e.poll(Duration::ZERO, &t);
-        assert_eq!(first.len(), 12 + 4, "{:?}", names(&first));
+        assert_eq!(first.len(), 12 + 4 + 1, "{:?}", names(&first));
         let soon = e.poll(Duration::from_millis(100), &t);
         assert!(soon.is_empty(), "{:?}", names(&soon));
         t.procedures[0].attempts = 1;

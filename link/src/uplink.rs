@@ -10,6 +10,9 @@
 //! | MAV_CMD_WINDWARD_RESET_SELECTOR (44101) | [`Command::ResetSelector`] |
 //! | PARAM_SET within the table's type and range | [`Uplink::ParamSet`], answered by the owner's `Downlink::ParamAnswer` |
 //! | HEARTBEAT of a MAV_TYPE_GCS | [`Uplink::GcsHeartbeat`], and [`Uplink::GcsConnected`] the first time its system id is heard |
+//! | MANUAL_CONTROL | [`Uplink::ManualControl`] (y the rudder, z the sheet, as pulses: `rc::mapping::manual_control`) |
+//! | MAV_CMD_COMPONENT_ARM_DISARM (400), param1 1 / 0, param2 21196 to force | [`Command::Arm`] |
+//! | MAV_CMD_DO_SET_HOME (179), param1 1 (here) or 0 (param5/6 latitude, longitude) | [`Command::SetHome`] |
 //!
 //! The link reports what arrived, not what it means for control: RC override expiry and
 //! ground-station loss are decided by the owner, on its own clock, from these items.
@@ -39,6 +42,15 @@ pub enum Command {
     JumpToTask(u16),
     /// Forget the tack selector's statistics.
     ResetSelector,
+    /// Arm (true) or disarm (false); `force` skips the checks (param2 21196, as ArduPilot).
+    Arm {
+        /// Arm or disarm.
+        arm: bool,
+        /// Skip the arming checks.
+        force: bool,
+    },
+    /// Set home: here (None) or at (latitude, longitude), degrees * 1e7.
+    SetHome(Option<(i32, i32)>),
 }
 
 /// Whom to acknowledge a command to.
@@ -66,6 +78,9 @@ pub struct CommandRequest {
 pub enum Uplink {
     /// What an RC_CHANNELS_OVERRIDE asks of the rudder's and the sheet's channels.
     RcOverride(RcOverride),
+    /// What a MANUAL_CONTROL asks of the rudder's and the sheet's channels, as pulses: obeyed
+    /// like an RC override (and with the same expiry) in Manual only.
+    ManualControl(RcOverride),
     /// A command.
     Command(CommandRequest),
     /// A ground station asks to set a parameter (within the table's type and range; not
@@ -96,7 +111,10 @@ impl Uplink {
     /// Whether the item may be dropped when the owner's channel is full (a newer one follows
     /// soon): RC overrides and heartbeats. Others are queued until delivered.
     pub fn is_lossy(&self) -> bool {
-        matches!(self, Self::RcOverride(_) | Self::GcsHeartbeat { .. })
+        matches!(
+            self,
+            Self::RcOverride(_) | Self::ManualControl(_) | Self::GcsHeartbeat { .. }
+        )
     }
 }
 

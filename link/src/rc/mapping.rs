@@ -49,6 +49,27 @@ pub fn sheet_to_us(sheet: f64) -> u16 {
     (f64::from(SERVO_MIN_US) + RANGE_US * sheet.clamp(0.0, 1.0)).round() as u16
 }
 
+/// What a MANUAL_CONTROL's axes ask of the rudder and the sheet, as the pulses an RC override
+/// would carry (ArduPilot Rover's mapping: y steers, z is the throttle channel): y from -1000
+/// (full to port) to 1000 (full to starboard) onto [`SERVO_MIN_US`]..=[`SERVO_MAX_US`]; z from
+/// 0 (sheet fully in) to 1000 (fully out), a negative z as 0. `i16::MAX` marks an axis
+/// "invalid": its channel is left as it is. x (pitch) and r (yaw) have nothing to drive.
+pub fn manual_control(y: i16, z: i16) -> super::RcOverride {
+    let axis = |v: i16, lo: i32, hi: i32, to_us: &dyn Fn(i32) -> i32| {
+        if v == i16::MAX {
+            super::Field::Ignore
+        } else {
+            super::Field::Pulse(to_us(i32::from(v).clamp(lo, hi)) as u16)
+        }
+    };
+    let centre = i32::from(SERVO_CENTRE_US);
+    let min = i32::from(SERVO_MIN_US);
+    super::RcOverride {
+        rudder: axis(y, -1000, 1000, &|v| centre + v / 2),
+        sheet: axis(z, 0, 1000, &|v| min + v),
+    }
+}
+
 /// Where a pulse lies between [`SERVO_MIN_US`] (0) and [`SERVO_MAX_US`] (1), clamped.
 pub fn pulse_fraction(us: u16) -> f64 {
     f64::from(us.clamp(SERVO_MIN_US, SERVO_MAX_US) - SERVO_MIN_US) / RANGE_US
@@ -211,5 +232,32 @@ mod tests {
             (m.chan9_raw, m.chan2_raw, m.chan1_raw, m.chan10_raw),
             (1700, 0, u16::MAX, 0)
         );
+    }
+}
+
+#[cfg(test)]
+mod manual_control_tests {
+    use super::*;
+    use crate::rc::Field;
+
+    #[test]
+    fn manual_control_axes_are_pulses() {
+        let o = manual_control(0, 0);
+        assert_eq!(
+            (o.rudder, o.sheet),
+            (Field::Pulse(1500), Field::Pulse(1000))
+        );
+        let o = manual_control(-1000, 1000);
+        assert_eq!(
+            (o.rudder, o.sheet),
+            (Field::Pulse(1000), Field::Pulse(2000))
+        );
+        let o = manual_control(i16::MIN, -500);
+        assert_eq!(
+            (o.rudder, o.sheet),
+            (Field::Pulse(1000), Field::Pulse(1000))
+        );
+        let o = manual_control(i16::MAX, i16::MAX);
+        assert_eq!((o.rudder, o.sheet), (Field::Ignore, Field::Ignore));
     }
 }
