@@ -19,6 +19,19 @@
 //! - `Auto`: navigation and helm.
 //! - Ground station lost (no heartbeat for `gcs_timeout_s`) while it steers in `Manual`: the
 //!   configured failsafe action is taken (`Auto` or `Hold`); optionally in every mode.
+//! - MANUAL_CONTROL (a joystick) is an RC override by other means: in `Manual` it sets the same
+//!   channels with the same expiry ([`ModeLogic::manual_control`]); in any other mode it is
+//!   ignored and counted.
+//!
+//! # Armed and disarmed
+//! Armed, the boat sails as its mode says. Disarmed (MAV_CMD_COMPONENT_ARM_DISARM 0, or at
+//! start with `armed_at_start = false`), whatever the mode: rudder centred and sheet fully
+//! eased (the boat luffs and drifts, as in Hold), the helm commands and learns nothing, the
+//! navigation does not advance (no mark reached, no timer counting); the mode can still be
+//! changed, and a human on the transmitter still steers (the multiplexer hands them the
+//! servos). Arming is refused with the reason when a sensor the mode needs is dead
+//! ([`arming_check`]: Auto needs a heading, a GPS position and the wind's angle; Manual and Hold
+//! need none), unless forced (param2 21196, as ArduPilot). Disarming is always obeyed.
 //!
 //! # The boundary rule ([`timed_out`])
 //! Something last heard at `t` has timed out at `now` once `now - t >= timeout`: an override
@@ -107,6 +120,9 @@ pub struct ModeConfig {
     pub gcs_failsafe_in_all_modes: bool,
     /// An RC override expires after this long without a new one, s (1).
     pub rc_override_timeout_s: f64,
+    /// Armed at start (true: the boat sails its mode at once, as before arming existed; false:
+    /// it waits, luffing, for a ground station to arm it).
+    pub armed_at_start: bool,
 }
 
 impl Default for ModeConfig {
@@ -117,7 +133,42 @@ impl Default for ModeConfig {
             gcs_action: FailsafeAction::Auto,
             gcs_failsafe_in_all_modes: false,
             rc_override_timeout_s: 1.0,
+            armed_at_start: true,
         }
+    }
+}
+
+/// What the sensors can give now, for the arming checks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct SensorsReady {
+    /// A heading (the IMU or the GPS course, not a stale one).
+    pub heading: bool,
+    /// A GPS position.
+    pub position: bool,
+    /// The wind's angle (the vane, or the planning wind).
+    pub wind_angle: bool,
+}
+
+/// Whether the boat may be armed in `mode` with the sensors `ready`: Auto needs a heading, a
+/// position and the wind's angle; Manual and Hold need nothing (the ground station or the
+/// drift steers). Err names what is missing.
+pub fn arming_check(mode: VehicleMode, ready: SensorsReady) -> Result<(), String> {
+    if mode != VehicleMode::Auto {
+        return Ok(());
+    }
+    let missing: Vec<&str> = [
+        (ready.heading, "heading (IMU and GPS course)"),
+        (ready.position, "GPS position"),
+        (ready.wind_angle, "wind angle (vane and planning wind)"),
+    ]
+    .into_iter()
+    .filter(|(ok, _)| !ok)
+    .map(|(_, what)| what)
+    .collect();
+    if missing.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("Auto needs: no {}", missing.join(", no ")))
     }
 }
 
@@ -150,6 +201,13 @@ pub enum ModeEvent {
     GcsRegained {
         /// Time, s.
         time: f64,
+    },
+    /// The boat was armed or disarmed.
+    ArmedChanged {
+        /// Time, s.
+        time: f64,
+        /// Armed now.
+        armed: bool,
     },
     /// An RC override channel stopped coming for the timeout while in Manual.
     OverrideExpired {
@@ -221,6 +279,11 @@ pub struct ModeDecision {
     pub in_control: InControl,
     /// Whether the ground station is considered lost.
     pub gcs_lost: bool,
+    /// Whether the boat is armed.
+    pub armed: bool,
+    /// A ground station steers now: it is in control (Manual), the boat is armed, and an
+    /// override (RC or MANUAL_CONTROL) of at least one channel is in force.
+    pub steering: bool,
     /// Events of this step.
     pub events: Vec<ModeEvent>,
 }
@@ -243,6 +306,9 @@ pub struct ModeLogic {
     last_gcs: Option<f64>,
     rudder: Option<Held>,
     sheet: Option<Held>,
+    armed: bool,
+    manual_ignored: u64,
+    pending: Vec<ModeEvent>,
 }
 
 impl ModeLogic {
@@ -257,7 +323,57 @@ impl ModeLogic {
             last_gcs: None,
             rudder: None,
             sheet: None,
+            armed: config.armed_at_start,
+            manual_ignored: 0,
+            pending: Vec::new(),
         }
+    }
+
+    /// Whether the boat is armed.
+    pub fn armed(&self) -> bool {
+        self.armed
+    }
+
+    /// Arms or disarms at `time`: disarming is always obeyed; arming is checked against
+    /// `ready` for the mode in force ([`arming_check`]) unless `force`. Err says why not.
+    pub fn arm(
+        &mut self,
+        time: f64,
+        arm: bool,
+        force: bool,
+        ready: SensorsReady,
+    ) -> Result<(), String> {
+        if arm && !force {
+            arming_check(self.mode, ready)?;
+        }
+        if arm != self.armed {
+            self.armed = arm;
+            self.pending
+                .push(ModeEvent::ArmedChanged { time, armed: arm });
+        }
+        Ok(())
+    }
+
+    /// A MANUAL_CONTROL received at `time`, its axes already as channel demands: in Manual an
+    /// RC override like any other (the same channels, the same expiry); otherwise ignored and
+    /// counted. Returns whether it was taken.
+    pub fn manual_control(
+        &mut self,
+        time: f64,
+        rudder_deg: ChannelDemand<f64>,
+        sheet: ChannelDemand<f64>,
+    ) -> bool {
+        if self.mode != VehicleMode::Manual {
+            self.manual_ignored += 1;
+            return false;
+        }
+        self.rc_override(time, rudder_deg, sheet);
+        true
+    }
+
+    /// MANUAL_CONTROL messages ignored so far (not in Manual).
+    pub fn manual_control_ignored(&self) -> u64 {
+        self.manual_ignored
     }
 
     /// The settings.
@@ -351,7 +467,7 @@ impl ModeLogic {
 
     /// One step.
     pub fn step(&mut self, i: &ModeInputs) -> ModeDecision {
-        let mut events = Vec::new();
+        let mut events = std::mem::take(&mut self.pending);
         if let Some(m) = i.requested
             && m != self.mode
         {
@@ -400,10 +516,16 @@ impl ModeLogic {
             }
             self.in_control = Some(in_control);
         }
+        let d = self.manual_demand(i.time);
+        let steering = in_control == InControl::GroundStation
+            && self.armed
+            && (d.rudder_deg.is_some() || d.sheet.is_some());
         ModeDecision {
             mode: self.mode,
             in_control,
             gcs_lost: lost,
+            armed: self.armed,
+            steering,
             events,
         }
     }
@@ -626,5 +748,55 @@ mod tests {
             m.set_ground_time_scale(bad);
             assert_eq!(m.gcs_timeout(), 5.0, "{bad}");
         }
+    }
+
+    #[test]
+    fn arming_in_auto_needs_its_sensors_disarming_is_always_obeyed() {
+        let mut m = ModeLogic::new(ModeConfig {
+            armed_at_start: false,
+            ..ModeConfig::default()
+        });
+        assert!(
+            !m.step(&inputs(0.0)).armed,
+            "disarmed at start as configured"
+        );
+        let blind = SensorsReady {
+            heading: true,
+            position: false,
+            wind_angle: true,
+        };
+        let e = m.arm(1.0, true, false, blind).expect_err("no GPS");
+        assert_eq!(e, "Auto needs: no GPS position");
+        assert!(!m.armed());
+        m.arm(1.0, true, true, blind).expect("forced");
+        let d = m.step(&inputs(1.0));
+        assert!(d.armed);
+        assert!(d.events.contains(&ModeEvent::ArmedChanged {
+            time: 1.0,
+            armed: true
+        }));
+        m.arm(2.0, false, false, SensorsReady::default())
+            .expect("disarm");
+        assert!(!m.step(&inputs(2.0)).armed);
+        // In Manual nothing is needed.
+        let mut m = manual();
+        m.arm(0.0, false, false, SensorsReady::default())
+            .expect("disarm");
+        assert!(m.arm(0.0, true, false, SensorsReady::default()).is_ok());
+    }
+
+    #[test]
+    fn manual_control_steers_in_manual_with_the_overrides_expiry_and_is_ignored_in_auto() {
+        let mut auto = ModeLogic::new(ModeConfig::default());
+        assert!(!auto.manual_control(0.0, Set(10.0), Keep));
+        assert_eq!(auto.manual_control_ignored(), 1);
+        assert_eq!(auto.manual_demand(0.0), ManualDemand::default());
+        let mut m = manual();
+        assert!(m.manual_control(0.0, Set(10.0), Set(0.3)));
+        assert_eq!(m.manual_demand(1.0 - EPS).rudder_deg, Some(10.0));
+        assert!(m.step(&inputs(0.5)).steering);
+        assert_eq!(m.manual_demand(1.0), ManualDemand::default(), "RC_TIMEOUT");
+        assert!(!m.step(&inputs(1.0)).steering);
+        assert_eq!(m.manual_control_ignored(), 0);
     }
 }

@@ -8,7 +8,9 @@ use crate::config::BoatConfig;
 use crate::helm::Helm;
 use crate::helm::Strategy;
 use crate::modes::VehicleMode;
-use crate::modes::{ChannelDemand, InControl, ModeConfig, ModeDecision, ModeInputs, ModeLogic};
+use crate::modes::{
+    ChannelDemand, InControl, ModeConfig, ModeDecision, ModeInputs, ModeLogic, SensorsReady,
+};
 use crate::navigation::mission::Mission;
 use crate::params::{Affects, Change, ParamError, Params, RcMapping};
 use crate::persist::{LoadedStatistics, Notice, NoticeLevel, SelectorStatistics, StatisticsFile};
@@ -40,6 +42,23 @@ pub enum GroundCommand {
         /// Sheet pulse: 1000 fully in, 2000 fully out.
         sheet: ChannelDemand<u16>,
     },
+    /// A MANUAL_CONTROL, as the pulses an RC override would carry (`link::rc::mapping`):
+    /// obeyed in Manual like an RC override, with its expiry; ignored and counted otherwise.
+    ManualControl {
+        /// Rudder pulse.
+        rudder: ChannelDemand<u16>,
+        /// Sheet pulse.
+        sheet: ChannelDemand<u16>,
+    },
+    /// Arm (true) or disarm; `force` skips the arming checks.
+    Arm {
+        /// Arm or disarm.
+        arm: bool,
+        /// Skip the checks.
+        force: bool,
+    },
+    /// Set home here (None: refused without a GPS position) or at (latitude, longitude).
+    SetHome(Option<(f64, f64)>),
     /// A ground station's heartbeat (the mode logic times the ground station's loss).
     GcsHeartbeat,
     /// Set a parameter.
@@ -92,6 +111,14 @@ pub struct Vessel {
     statistics_file: StatisticsFile,
     statistics_writable: bool,
     notices: Vec<Notice>,
+    /// What the sensors gave at the last step, for the arming checks.
+    ready: SensorsReady,
+    /// The last usable GPS position (latitude, longitude).
+    last_fix: Option<(f64, f64)>,
+    /// Home: the first usable fix, or where a ground station set it.
+    home: Option<(f64, f64)>,
+    /// The RC multiplexer's selector has been heard (a pulse read) since start.
+    rc_heard: bool,
 }
 
 impl Vessel {
@@ -124,6 +151,10 @@ impl Vessel {
             statistics_file: StatisticsFile::default(),
             statistics_writable: true,
             notices: Vec::new(),
+            ready: SensorsReady::default(),
+            last_fix: None,
+            home: None,
+            rc_heard: false,
         })
     }
 
@@ -208,6 +239,27 @@ impl Vessel {
         self.modes.mode()
     }
 
+    /// Whether the boat is armed.
+    pub fn armed(&self) -> bool {
+        self.modes.armed()
+    }
+
+    /// Home (latitude, longitude), once known: the first usable GPS fix, or where a ground
+    /// station set it (MAV_CMD_DO_SET_HOME).
+    pub fn home(&self) -> Option<(f64, f64)> {
+        self.home
+    }
+
+    /// Whether the RC multiplexer's selector has been heard since start (the boat reads one).
+    pub fn rc_selector_heard(&self) -> bool {
+        self.rc_heard
+    }
+
+    /// MANUAL_CONTROL messages ignored (not in Manual).
+    pub fn manual_control_ignored(&self) -> u64 {
+        self.modes.manual_control_ignored()
+    }
+
     /// Boat seconds per ground-station second (the simulation's speed factor; 1 on the boat):
     /// the ground station's timeouts are stretched by it ([`ModeLogic::set_ground_time_scale`]).
     pub fn set_ground_time_scale(&mut self, scale: f64) {
@@ -260,6 +312,28 @@ impl Vessel {
                 );
                 CommandOutcome::Accepted
             }
+            GroundCommand::ManualControl { rudder, sheet } => {
+                let limit = self.params.boat.helm.rudder_limit_deg;
+                self.modes.manual_control(
+                    now,
+                    rudder.map(|us| RcMapping::rudder_from_us(us, limit)),
+                    sheet.map(RcMapping::sheet_from_us),
+                );
+                CommandOutcome::Accepted
+            }
+            GroundCommand::Arm { arm, force } => {
+                match self.modes.arm(now, arm, force, self.ready) {
+                    Ok(()) => CommandOutcome::Accepted,
+                    Err(why) => CommandOutcome::Refused(format!("arming refused: {why}")),
+                }
+            }
+            GroundCommand::SetHome(at) => match at.or(self.last_fix) {
+                Some(home) => {
+                    self.home = Some(home);
+                    CommandOutcome::Accepted
+                }
+                None => CommandOutcome::Refused("home here: no GPS position".into()),
+            },
             GroundCommand::GcsHeartbeat => {
                 self.modes.gcs_heartbeat(now);
                 CommandOutcome::Accepted
@@ -311,18 +385,41 @@ impl Vessel {
     /// One control step with the boat's readings.
     pub fn step(&mut self, readings: &Readings) -> VesselStep {
         self.now = readings.time;
+        self.rc_heard |= readings.rc_selector_us.is_some();
         let decision = self.modes.step(&ModeInputs {
             time: readings.time,
             rc_human: readings.control == Controller::Human,
             requested: self.requested.take(),
         });
-        let autopilot_steers =
-            crate::helm::Mode::of(decision.mode, decision.in_control == InControl::Autopilot)
+        let autopilot_steers = decision.armed
+            && crate::helm::Mode::of(decision.mode, decision.in_control == InControl::Autopilot)
                 == crate::helm::Mode::Auto;
-        // Not the helm's turn (Manual, Hold, the transmitter): it commands and records nothing.
-        let pilot = self.pilot.step_in(readings, autopilot_steers);
+        // Not the helm's turn (Manual, Hold, the transmitter, disarmed): it commands and
+        // records nothing; disarmed, the navigation does not advance either.
+        let pilot = self
+            .pilot
+            .step_with(readings, autopilot_steers, decision.armed);
+        self.ready = SensorsReady {
+            heading: matches!(
+                pilot.heading,
+                Some((_, h)) if h != crate::pilot::health::HeadingSource::Stale
+            ),
+            position: pilot.position.is_some(),
+            wind_angle: pilot.apparent_wind_angle.is_some(),
+        };
+        if pilot.position.is_some()
+            && let Some(f) = &readings.gps
+        {
+            self.last_fix = Some((f.lat, f.lon));
+            self.home = self.home.or(self.last_fix);
+        }
         let commands = match (decision.in_control, decision.mode) {
             (InControl::RcTransmitter, _) => None,
+            // Disarmed: the rudder centred and the sheet eased, whatever the mode.
+            _ if !decision.armed => Some(Commands {
+                rudder_deg: 0.0,
+                sheet: HOLD_SHEET,
+            }),
             (InControl::GroundStation, _) => {
                 // Each channel on its own: a rudder not overridden is centred, a sheet not
                 // overridden stays where it was last commanded.

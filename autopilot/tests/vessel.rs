@@ -23,6 +23,11 @@ impl Rig {
 
     /// The paper's mission in a scenario, with the paper's selector or the configured one.
     fn sailing(scenario: &str, configured: bool) -> Self {
+        Self::with_modes(scenario, configured, ModeConfig::default())
+    }
+
+    /// [`sailing`](Self::sailing) with these mode settings.
+    fn with_modes(scenario: &str, configured: bool, modes: ModeConfig) -> Self {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets");
         let boat = BoatConfig::load(root.join("boat.toml")).expect("boat");
         let setup = Setup::load(
@@ -39,7 +44,7 @@ impl Rig {
         };
         let vessel = Vessel::new(
             setup.boat.clone(),
-            ModeConfig::default(),
+            modes,
             setup.mission.clone(),
             strategy,
             1,
@@ -474,4 +479,157 @@ fn a_parameter_changed_during_a_tack_abandons_the_attempt_and_records_nothing() 
         before,
         "nothing learned of that order"
     );
+}
+
+fn disarmed_at_start() -> Rig {
+    Rig::with_modes(
+        "medium-flat",
+        false,
+        ModeConfig {
+            armed_at_start: false,
+            ..ModeConfig::default()
+        },
+    )
+}
+
+#[test]
+fn disarmed_the_boat_luffs_learns_nothing_and_the_navigation_waits() {
+    let mut rig = disarmed_at_start();
+    let steps = rig.run(120.0);
+    let task = steps[0].pilot.nav.task_index;
+    for s in &steps {
+        let c = s.commands.expect("the autopilot has the servos");
+        assert_eq!((c.rudder_deg, c.sheet), (0.0, 1.0), "centred and eased");
+        assert!(!s.modes.armed);
+        assert_eq!(
+            s.pilot.nav.task_index, task,
+            "the navigation does not advance"
+        );
+        assert!(
+            !s.pilot
+                .nav
+                .events
+                .iter()
+                .any(|e| matches!(e, NavEvent::MarkReached { .. })),
+            "no mark reached"
+        );
+        assert!(s.pilot.helm_events.is_empty(), "the helm does nothing");
+    }
+    assert_eq!(attempts(&rig.vessel), 0, "nothing learned");
+    // Armed, it sails its mission.
+    let armed = rig.vessel.command(GroundCommand::Arm {
+        arm: true,
+        force: false,
+    });
+    assert_eq!(armed, CommandOutcome::Accepted);
+    let steps = rig.run(30.0);
+    assert!(steps.iter().all(|s| s.modes.armed));
+    assert!(
+        steps.iter().any(|s| s
+            .commands
+            .is_some_and(|c| c.rudder_deg != 0.0 || c.sheet != 1.0)),
+        "the helm steers once armed"
+    );
+}
+
+#[test]
+fn arming_in_auto_is_refused_while_the_sensors_it_needs_are_silent() {
+    let mut rig = disarmed_at_start();
+    // Before the first step nothing has been read.
+    let refused = rig.vessel.command(GroundCommand::Arm {
+        arm: true,
+        force: false,
+    });
+    let CommandOutcome::Refused(why) = refused else {
+        panic!("armed blind: {refused:?}")
+    };
+    assert!(
+        why.contains("GPS position") && why.contains("heading"),
+        "{why}"
+    );
+    // Forced, it arms anyway (as ArduPilot's 21196).
+    assert_eq!(
+        rig.vessel.command(GroundCommand::Arm {
+            arm: true,
+            force: true
+        }),
+        CommandOutcome::Accepted
+    );
+    assert!(rig.vessel.armed());
+    rig.vessel.command(GroundCommand::Arm {
+        arm: false,
+        force: false,
+    });
+    rig.run(5.0);
+    assert_eq!(
+        rig.vessel.command(GroundCommand::Arm {
+            arm: true,
+            force: false
+        }),
+        CommandOutcome::Accepted,
+        "with its sensors read"
+    );
+}
+
+#[test]
+fn manual_control_steers_in_manual_and_is_ignored_and_counted_in_auto() {
+    let mut rig = Rig::new();
+    rig.run(2.0);
+    let joystick = GroundCommand::ManualControl {
+        rudder: ChannelDemand::Set(1750),
+        sheet: ChannelDemand::Keep,
+    };
+    rig.vessel.command(joystick.clone());
+    let s = rig.step();
+    assert_eq!(s.modes.mode, VehicleMode::Auto);
+    assert_eq!(rig.vessel.manual_control_ignored(), 1);
+    assert!(!s.modes.steering);
+    rig.vessel
+        .command(GroundCommand::SetMode(VehicleMode::Manual));
+    rig.step();
+    rig.vessel.command(joystick);
+    let s = rig.step();
+    let limit = rig.vessel.params().boat.helm.rudder_limit_deg;
+    assert_eq!(s.commands.map(|c| c.rudder_deg), Some(limit / 2.0));
+    assert!(s.modes.steering, "a ground station steers");
+    // The override's expiry (RC_TIMEOUT, 1 s) ends it.
+    let later = rig.run(1.2);
+    let last = later.last().expect("steps");
+    assert_eq!(last.commands.map(|c| c.rudder_deg), Some(0.0));
+    assert!(!last.modes.steering);
+    assert_eq!(rig.vessel.manual_control_ignored(), 1);
+}
+
+#[test]
+fn telemetry_tells_the_truth_armed_home_battery_and_no_nan() {
+    use autopilot::runtime::telemetry;
+    let mut rig = disarmed_at_start();
+    let mut last = None;
+    for _ in 0..50 {
+        let r = rig.sim.readings();
+        let step = rig.vessel.step(&r);
+        if let Some(c) = step.commands {
+            rig.sim.command(c);
+        }
+        rig.sim.advance(0.1);
+        last = Some(telemetry::telemetry(&rig.vessel, &r, &step));
+    }
+    let t = last.expect("telemetry");
+    assert!(!t.status.armed, "HEARTBEAT's SAFETY_ARMED tells the truth");
+    let home = t.home.expect("home at the first fix");
+    assert!(home.lat_deg.is_finite() && home.lat_deg != 0.0);
+    let pct = t.power.and_then(|p| p.remaining_pct).expect("a percentage");
+    assert!((1..=100).contains(&pct), "{pct}");
+    assert_eq!(t.health.battery, Some(true));
+    assert_eq!(
+        t.health.servos,
+        Some(false),
+        "disarmed: the servos are not driven"
+    );
+    if let Some(w) = &t.wind {
+        assert!(w.speed.is_finite() && w.direction.is_finite(), "{w:?}");
+    }
+    // The sim reads no RC selector pulses: no RC receiver is claimed.
+    assert_eq!(t.health.rc_receiver, None);
+    assert!(t.rc.is_none());
 }

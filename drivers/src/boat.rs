@@ -124,6 +124,11 @@ pub struct Readings {
     pub battery: Option<BatteryReading>,
     /// Who is in control right now.
     pub control: Controller,
+    /// The RC multiplexer's selector channel as last read, us (the transmitter's one channel
+    /// that reaches the boat); `None` without a valid pulse for the selector's timeout, or on
+    /// a boat that reads none (the simulator models the selector's state, not its pulses).
+    #[serde(default)]
+    pub rc_selector_us: Option<u16>,
     /// Obstacles in the latest camera frame (empty before the first frame).
     pub obstacles: Vec<ObstacleSighting>,
 }

@@ -1260,6 +1260,105 @@ mod tests {
         assert!(b.fault_bitmask.is_empty());
     }
 
+    fn sys(t: &Telemetry) -> SYS_STATUS_DATA {
+        let Message::Common(m) = sys_status(t) else {
+            panic!("common")
+        };
+        let MavMessage::SYS_STATUS(s) = *m else {
+            panic!("sys")
+        };
+        s
+    }
+
+    #[test]
+    fn sys_status_claims_every_sensor_and_no_fence_breach_without_a_zone() {
+        type S = MavSysStatusSensor;
+        let mut t = full();
+        t.health = Health {
+            gps: Some(true),
+            compass: Some(false),
+            battery: Some(true),
+            rc_receiver: None,
+            servos: Some(true),
+            safety_zone: None,
+        };
+        let s = sys(&t);
+        let p = s.onboard_control_sensors_present;
+        assert!(p.contains(S::MAV_SYS_STATUS_SENSOR_GPS | S::MAV_SYS_STATUS_SENSOR_3D_GYRO));
+        assert!(
+            p.contains(S::MAV_SYS_STATUS_SENSOR_BATTERY | S::MAV_SYS_STATUS_SENSOR_MOTOR_OUTPUTS)
+        );
+        assert!(!p.contains(S::MAV_SYS_STATUS_SENSOR_RC_RECEIVER));
+        assert!(
+            !p.contains(S::MAV_SYS_STATUS_GEOFENCE),
+            "no zone, no fence claimed"
+        );
+        let h = s.onboard_control_sensors_health;
+        assert!(
+            h.contains(S::MAV_SYS_STATUS_GEOFENCE),
+            "no fence: no breach (MAVProxy)"
+        );
+        assert!(!h.contains(S::MAV_SYS_STATUS_SENSOR_3D_MAG));
+        // A zone the boat has left: present, enabled, unhealthy.
+        t.health.safety_zone = Some(false);
+        let s = sys(&t);
+        assert!(
+            s.onboard_control_sensors_enabled
+                .contains(S::MAV_SYS_STATUS_GEOFENCE)
+        );
+        assert!(
+            !s.onboard_control_sensors_health
+                .contains(S::MAV_SYS_STATUS_GEOFENCE)
+        );
+    }
+
+    #[test]
+    fn vfr_hud_airspeed_is_never_nan() {
+        let mut t = full();
+        t.sailing = Some(SailingState {
+            apparent_wind_speed: f32::NAN,
+            ..SailingState::default()
+        });
+        let Message::Common(m) = vfr_hud(&t) else {
+            panic!("common")
+        };
+        let MavMessage::VFR_HUD(v) = *m else {
+            panic!("vfr")
+        };
+        assert_eq!(v.airspeed, 0.0);
+    }
+
+    #[test]
+    fn rc_channels_say_only_what_the_boat_reads() {
+        let m = rc_channels(
+            0,
+            &RcInput {
+                channel: 5,
+                pulse_us: Some(1900),
+            },
+        );
+        let Message::Common(m) = m else { panic!() };
+        let MavMessage::RC_CHANNELS(rc) = *m else {
+            panic!()
+        };
+        assert_eq!(
+            (rc.chancount, rc.chan5_raw, rc.chan1_raw, rc.rssi),
+            (5, 1900, u16::MAX, 255)
+        );
+        let lost = rc_channels(
+            0,
+            &RcInput {
+                channel: 5,
+                pulse_us: None,
+            },
+        );
+        let Message::Common(m) = lost else { panic!() };
+        let MavMessage::RC_CHANNELS(rc) = *m else {
+            panic!()
+        };
+        assert_eq!((rc.chancount, rc.chan5_raw), (0, u16::MAX));
+    }
+
     #[test]
     fn long_status_text_is_chunked() {
         let long = "x".repeat(120);

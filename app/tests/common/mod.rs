@@ -102,6 +102,7 @@ pub fn telemetry(mode: RoverMode, t_ms: u32, north_m: f64) -> Telemetry {
         health: Health {
             gps: Some(true),
             compass: Some(true),
+            ..Health::default()
         },
         servos: Some(Servos {
             rudder_us: 1480,
@@ -139,6 +140,7 @@ pub fn telemetry(mode: RoverMode, t_ms: u32, north_m: f64) -> Telemetry {
             tack: Some(Tack::Starboard),
         }),
         procedures: procedures(0),
+        ..Telemetry::default()
     }
 }
 

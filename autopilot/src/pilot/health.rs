@@ -270,6 +270,7 @@ mod tests {
             }),
             battery: None,
             control: Controller::Autopilot,
+            rc_selector_us: None,
             obstacles: Vec::new(),
         }
     }

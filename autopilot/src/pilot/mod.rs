@@ -95,6 +95,8 @@ pub struct Autopilot {
     last_heading: Option<f64>,
     last_hold: f64,
     safe_pid: crate::helm::pid::HeadingPid,
+    /// The navigation's last output, held while it may not advance (disarmed).
+    last_nav: Option<NavOutput>,
 }
 
 impl Autopilot {
@@ -119,6 +121,7 @@ impl Autopilot {
                 params.helm.pid,
                 params.helm.rudder_limit_deg,
             ),
+            last_nav: None,
         })
     }
 
@@ -173,6 +176,15 @@ impl Autopilot {
     /// and the sensor health go on, and the helm commands and records nothing: the ground
     /// station's Manual and Hold.
     pub fn step_in(&mut self, r: &Readings, helm_allowed: bool) -> PilotOutput {
+        self.step_with(r, helm_allowed, true)
+    }
+
+    /// [`step_in`](Self::step_in), the navigation advancing only if `navigate`: with it false
+    /// (the boat disarmed) the navigation's last output is held, without its events, so no
+    /// task advances, no mark is reached and no timer counts (its very first step, which
+    /// starts the first task, runs all the same). The sensor health and the planning wind go
+    /// on.
+    pub fn step_with(&mut self, r: &Readings, helm_allowed: bool, navigate: bool) -> PilotOutput {
         let mut faults = Vec::new();
         let usable = self.health.update(r, self.last_heading, &mut faults);
         let mode = match r.control {
@@ -221,15 +233,22 @@ impl Autopilot {
                 range_m: o.range,
             })
             .collect();
-        let nav = self.navigator.step(&NavInput {
-            time_s: r.time,
-            position,
-            heading_deg: heading.map(|(h, _)| h).unwrap_or(0.0),
-            velocity,
-            wind_direction: wind.map(|w| w.direction),
-            obstacles,
-            helm: self.helm_state,
-        });
+        let nav = match (&self.last_nav, navigate) {
+            (Some(last), false) => NavOutput {
+                events: Vec::new(),
+                ..last.clone()
+            },
+            _ => self.navigator.step(&NavInput {
+                time_s: r.time,
+                position,
+                heading_deg: heading.map(|(h, _)| h).unwrap_or(0.0),
+                velocity,
+                wind_direction: wind.map(|w| w.direction),
+                obstacles,
+                helm: self.helm_state,
+            }),
+        };
+        self.last_nav = Some(nav.clone());
         if let crate::helm::Order::Hold { heading } = nav.order {
             self.last_hold = heading;
         }

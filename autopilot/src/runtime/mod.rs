@@ -4,6 +4,7 @@
 //! The control loop never waits on the link: uplink items are drained with `try_recv`, and
 //! telemetry and events go out with `try_send` (dropped and counted when the link is behind).
 
+pub mod battery;
 pub mod boat_time;
 pub mod cli;
 pub mod hil;
@@ -171,6 +172,7 @@ pub async fn open_link(
         },
         params: params_table::param_table(params)?,
         tlog: opts.tlog.as_ref().and_then(|path| flight_log(vessel, path)),
+        version: version_info(opts.system_id),
         ..LinkConfig::default()
     };
     let (handle, task) = LinkServer::start(config, signing, transports, shutdown);
@@ -183,6 +185,27 @@ pub async fn open_link(
         udp_addr,
         clock,
     })
+}
+
+/// What AUTOPILOT_VERSION says: the autopilot crate's version, and a uid stable for this
+/// machine and system id (FNV-1a of `/etc/machine-id` when it can be read, of nothing
+/// otherwise, with the system id in its lowest byte).
+pub fn version_info(system_id: u8) -> link::core::VersionInfo {
+    let part = |s: &str| s.parse::<u8>().unwrap_or(0);
+    let mut v = env!("CARGO_PKG_VERSION").split(['.', '-']);
+    let version = (
+        part(v.next().unwrap_or("0")),
+        part(v.next().unwrap_or("0")),
+        part(v.next().unwrap_or("0")),
+    );
+    let machine = std::fs::read("/etc/machine-id").unwrap_or_default();
+    let hash = machine.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3)
+    });
+    link::core::VersionInfo {
+        version,
+        uid: (hash & !0xff) | u64::from(system_id),
+    }
 }
 
 /// The flight log's configuration, when the file can be opened for appending; otherwise a
@@ -271,6 +294,13 @@ pub fn handle_uplink(vessel: &mut Vessel, u: Uplink) -> Vec<Downlink> {
             vessel.command(GroundCommand::GcsHeartbeat);
             Vec::new()
         }
+        Uplink::ManualControl(o) => {
+            vessel.command(GroundCommand::ManualControl {
+                rudder: channel_demand(o.rudder),
+                sheet: channel_demand(o.sheet),
+            });
+            Vec::new()
+        }
         Uplink::GcsConnected { .. } => Vec::new(),
         Uplink::Command(req) => {
             let cmd = match req.command {
@@ -291,6 +321,10 @@ pub fn handle_uplink(vessel: &mut Vessel, u: Uplink) -> Vec<Downlink> {
                 link::Command::RestartMission => GroundCommand::RestartMission,
                 link::Command::JumpToTask(n) => GroundCommand::JumpToTask(usize::from(n)),
                 link::Command::ResetSelector => GroundCommand::ResetSelector,
+                link::Command::Arm { arm, force } => GroundCommand::Arm { arm, force },
+                link::Command::SetHome(at) => GroundCommand::SetHome(
+                    at.map(|(lat, lon)| (f64::from(lat) / 1e7, f64::from(lon) / 1e7)),
+                ),
             };
             let outcome = vessel.command(cmd);
             ack(&req, &outcome)
@@ -486,7 +520,8 @@ pub async fn control_loop_with<B: Backend, S: SaveStatistics>(
             }
         }
         let r = boat.readings();
-        if let (Some(feed), Some(gps)) = (&mut gps_clock, boat.gps_time())
+        let gps_time = boat.gps_time();
+        if let (Some(feed), Some(gps)) = (&mut gps_clock, gps_time)
             && let Some(line) = feed.feed(gps, link::unix_now())
         {
             tracing::info!("{line}");
@@ -543,10 +578,9 @@ pub async fn control_loop_with<B: Backend, S: SaveStatistics>(
                 link.downlink.send(d);
             }
         }
-        link.downlink
-            .send(Downlink::Telemetry(Box::new(telemetry::telemetry(
-                vessel, &r, &step,
-            ))));
+        let mut t = telemetry::telemetry(vessel, &r, &step);
+        t.utc_us = gps_time.map(|d| u64::try_from(d.as_micros()).unwrap_or(u64::MAX));
+        link.downlink.send(Downlink::Telemetry(Box::new(t)));
         for d in tack_events.events(r.time, &step) {
             log_event(r.time, &d);
             link.downlink.send(d);

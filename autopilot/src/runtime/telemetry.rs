@@ -8,8 +8,8 @@ use crate::pilot::health::FaultEvent;
 use crate::vessel::{Vessel, VesselStep};
 use drivers::boat::{FixQuality, Readings};
 use link::telemetry::{
-    Attitude, GpsFix, GpsRaw, Health, MissionProgress, Nav, Position, Power, Servos, Status,
-    SystemStatus,
+    Attitude, GpsFix, GpsRaw, Health, Home, MissionProgress, Nav, Position, Power, RcInput, Servos,
+    Status, SystemStatus,
 };
 use link::windward::{self, Procedure, SailingState, TackEvent, TackEventKind, Wind};
 use link::{Downlink, Severity, Telemetry};
@@ -37,7 +37,15 @@ fn task_kind(k: TaskKind, returning: bool) -> windward::TaskKind {
     }
 }
 
-/// The telemetry of one step.
+/// The RC multiplexer's selector channel (the transmitter's channel 5).
+pub const RC_SELECTOR_CHANNEL: u8 = 5;
+
+/// A sensor reading older than this is no longer healthy, s.
+const STALE_READING_S: f64 = 5.0;
+
+/// The telemetry of one step. Every field that MAVLink gives no "unknown" value is filled
+/// with a real figure or left out: WIND only with a true wind speed, VFR_HUD's airspeed the
+/// apparent wind speed or 0 (the link's encoder).
 pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry {
     let pilot = &step.pilot;
     let helm = vessel.helm();
@@ -99,9 +107,11 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
         time_boot_ms: (r.time.max(0.0) * 1000.0) as u32,
         status: Status {
             mode: step.modes.mode.rover(),
-            armed: true,
+            armed: step.modes.armed,
             system_status: if pilot.degraded.is_some() || step.modes.gcs_lost {
                 SystemStatus::Critical
+            } else if !step.modes.armed {
+                SystemStatus::Standby
             } else {
                 SystemStatus::Active
             },
@@ -138,16 +148,19 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
             heading_deg: i.heading as f32,
             yaw_rate_dps: i.rate_of_turn as f32,
         }),
-        wind: wind.map(|w| Wind {
-            direction: w.direction as f32,
-            // Unknown without an anemometer: NaN, as MAVLink marks a field it cannot fill.
-            speed: w.speed.unwrap_or(f64::NAN) as f32,
-            speed_z: 0.0,
+        // WIND has no "unknown": sent only with the true wind's speed (which needs an
+        // anemometer); its direction alone is in WINDWARD_SAILING_STATE.
+        wind: wind.and_then(|w| {
+            Some(Wind {
+                direction: w.direction as f32,
+                speed: w.speed.filter(|s| s.is_finite())? as f32,
+                speed_z: 0.0,
+            })
         }),
         power: r.battery.as_ref().map(|b| Power {
             voltage: b.voltage as f32,
             current: Some(b.current as f32),
-            remaining_pct: None,
+            remaining_pct: super::battery::remaining_pct(b.voltage),
             load_pct: 0.0,
         }),
         health: Health {
@@ -156,6 +169,21 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
                 pilot.heading,
                 Some((_, crate::pilot::health::HeadingSource::Imu))
             )),
+            battery: r
+                .battery
+                .as_ref()
+                .map(|b| r.time - b.time < STALE_READING_S),
+            // Present once the selector has been heard; unhealthy while its pulses stop.
+            rc_receiver: vessel
+                .rc_selector_heard()
+                .then_some(r.rc_selector_us.is_some()),
+            // The servos are driven while armed and the autopilot or the ground station has
+            // them; a human on the transmitter has them through the multiplexer.
+            servos: Some(step.modes.armed || commands.is_none()),
+            safety_zone: vessel
+                .mission()
+                .safety_zone()
+                .map(|_| !nav.returning_to_safety_zone),
         },
         servos: commands.map(|c| Servos {
             rudder_us: RcMapping::rudder_to_us(c.rudder_deg, limit),
@@ -193,6 +221,15 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
             tack: tack.or(nav.tack),
         }),
         procedures,
+        steering: step.modes.steering,
+        home: vessel
+            .home()
+            .map(|(lat_deg, lon_deg)| Home { lat_deg, lon_deg }),
+        rc: vessel.rc_selector_heard().then_some(RcInput {
+            channel: RC_SELECTOR_CHANNEL,
+            pulse_us: r.rc_selector_us,
+        }),
+        utc_us: None,
     }
 }
 
@@ -330,6 +367,14 @@ fn status_texts(step: &VesselStep) -> Vec<Downlink> {
                     InControl::Autopilot => "autopilot in control".to_string(),
                     InControl::RcTransmitter => "RC transmitter in control".to_string(),
                     InControl::GroundStation => "ground station in control".to_string(),
+                },
+            ),
+            ModeEvent::ArmedChanged { armed, .. } => text(
+                Severity::Notice,
+                if *armed {
+                    "armed".to_string()
+                } else {
+                    "disarmed: rudder centred, sheet eased".to_string()
                 },
             ),
             ModeEvent::GcsLost { .. } => text(Severity::Critical, "ground station lost".into()),

@@ -326,7 +326,18 @@ impl PiBoat {
         self.gps.receiver()
     }
 
-    /// Who is in control now.
+    /// The selector channel's latest valid pulse, us.
+    pub fn rc_selector_us(&self) -> Option<u16> {
+        let now_us = self.start.elapsed().as_micros() as u64;
+        self.rc
+            .mux
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .pulse_width(now_us)
+            .and_then(|w| u16::try_from(w).ok())
+    }
+
+    /// Who is in control (the selector's state).
     pub fn controller(&self) -> Controller {
         // The interrupt callback maps edges onto the same clock (`start`).
         let now_us = self.start.elapsed().as_micros() as u64;
@@ -475,6 +486,7 @@ impl Boat for PiBoat {
             vane: self.vane_reading,
             battery: self.battery_reading,
             control: self.controller(),
+            rc_selector_us: self.rc_selector_us(),
             obstacles: Vec::new(),
         }
     }

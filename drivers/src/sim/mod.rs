@@ -363,6 +363,7 @@ impl Boat for Simulator {
             vane: self.sensors.vane,
             battery: self.sensors.battery,
             control: self.controller(),
+            rc_selector_us: None,
             obstacles: self.sensors.obstacles.clone(),
         }
     }
