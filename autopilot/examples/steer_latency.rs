@@ -14,7 +14,7 @@
 //! bytes per second in Auto and while steering, against the radio's capacity (5,760 B/s raw)
 //! and the telemetry budget (`link::streams::DOWNLINK_BUDGET_BYTES_PER_S`).
 
-use autopilot::runtime::{LinkOptions, LoopOptions, OpenLink, control_loop, open_link, sim_vessel};
+use autopilot::runtime::{LinkOptions, SimHostOptions, start_sim_with};
 use link::dialect::command::{CommandLong, MAV_CMD_DO_SET_MODE};
 use link::dialect::generated::MavMessage;
 use link::rc::mapping::override_message;
@@ -110,13 +110,6 @@ fn next(state: &mut u64) -> f64 {
 
 async fn run(a: Args) -> Result<(), String> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let (mut vessel, mut boat) = sim_vessel(
-        &root.join("assets/scenarios/medium-flat.toml"),
-        &root.join("assets/missions/paper-trial.toml"),
-        &root.join("assets/boat.toml"),
-        1,
-        "config",
-    )?;
     let dir = std::env::temp_dir().join(format!("windward-steer-{}", std::process::id()));
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let key_path = dir.join("key");
@@ -127,34 +120,22 @@ async fn run(a: Args) -> Result<(), String> {
         std::fs::set_permissions(&key_path, std::fs::Permissions::from_mode(0o600))
             .map_err(|e| e.to_string())?;
     }
-    let (stop_link_tx, stop_link_rx) = tokio::sync::oneshot::channel::<()>();
-    let opts = LinkOptions {
-        addresses: vec!["udpin:127.0.0.1:0".into()],
-        signing_key: Some(key_path),
-        ..LinkOptions::default()
-    };
-    let OpenLink {
-        mut handle,
-        udp_addr,
-        ..
-    } = open_link(&mut vessel, &opts, async {
-        let _ = stop_link_rx.await;
-    })
+    let host = start_sim_with(
+        SimHostOptions {
+            scenario: root.join("assets/scenarios/medium-flat.toml"),
+            mission: root.join("assets/missions/paper-trial.toml"),
+            config: root.join("assets/boat.toml"),
+            seed: 1,
+            links: Vec::new(),
+        },
+        LinkOptions {
+            addresses: vec!["udpin:127.0.0.1:0".into()],
+            signing_key: Some(key_path),
+            ..LinkOptions::default()
+        },
+    )
     .await?;
-    let addr = udp_addr.ok_or("no udp address")?;
-    let (stop_tx, stop_rx) = tokio::sync::oneshot::channel::<()>();
-    let boat_task = tokio::spawn(async move {
-        control_loop(
-            &mut vessel,
-            &mut boat,
-            &mut handle,
-            &LoopOptions::default(),
-            async {
-                let _ = stop_rx.await;
-            },
-        )
-        .await;
-    });
+    let addr = host.udp_addr().ok_or("no udp address")?;
 
     let socket = UdpSocket::bind("127.0.0.1:0")
         .await
@@ -249,9 +230,7 @@ async fn run(a: Args) -> Result<(), String> {
         }
     }
     let steer_rate = (g.bytes_in - steer_bytes.unwrap_or(0)) as f64 / a.seconds;
-    let _ = stop_tx.send(());
-    let _ = boat_task.await;
-    let _ = stop_link_tx.send(());
+    host.shutdown().await;
     let _ = std::fs::remove_dir_all(&dir);
 
     latencies.sort_by(f64::total_cmp);

@@ -304,21 +304,13 @@ impl Vessel {
                 CommandOutcome::Accepted
             }
             GroundCommand::RcOverride { rudder, sheet } => {
-                let limit = self.params.boat.helm.rudder_limit_deg;
-                self.modes.rc_override(
-                    now,
-                    rudder.map(|us| RcMapping::rudder_from_us(us, limit)),
-                    sheet.map(RcMapping::sheet_from_us),
-                );
+                let (rudder, sheet) = self.demands(rudder, sheet);
+                self.modes.rc_override(now, rudder, sheet);
                 CommandOutcome::Accepted
             }
             GroundCommand::ManualControl { rudder, sheet } => {
-                let limit = self.params.boat.helm.rudder_limit_deg;
-                self.modes.manual_control(
-                    now,
-                    rudder.map(|us| RcMapping::rudder_from_us(us, limit)),
-                    sheet.map(RcMapping::sheet_from_us),
-                );
+                let (rudder, sheet) = self.demands(rudder, sheet);
+                self.modes.manual_control(now, rudder, sheet);
                 CommandOutcome::Accepted
             }
             GroundCommand::Arm { arm, force } => {
@@ -343,6 +335,19 @@ impl Vessel {
                 Err(e) => CommandOutcome::Refused(e.to_string()),
             },
         }
+    }
+
+    /// The rudder's and the sheet's pulse demands in the boat's units (degrees, 0..1).
+    fn demands(
+        &self,
+        rudder: ChannelDemand<u16>,
+        sheet: ChannelDemand<u16>,
+    ) -> (ChannelDemand<f64>, ChannelDemand<f64>) {
+        let limit = self.params.boat.helm.rudder_limit_deg;
+        (
+            rudder.map(|us| RcMapping::rudder_from_us(us, limit)),
+            sheet.map(RcMapping::sheet_from_us),
+        )
     }
 
     /// Sets a parameter and applies it: checked by its declaration and every rule that ties

@@ -55,15 +55,16 @@ fn fingerprint(text: &str) -> u64 {
 
 /// What the simulator produces is pinned, not only repeatable: a refactor of the physics or the
 /// sensors that changes one bit of a run fails here. A deliberate change of the model updates
-/// these fingerprints (print them with `--nocapture`) and the figures measured with it.
+/// these fingerprints (print them with `--nocapture`) and the figures measured with it; so does
+/// a new field of the readings (their printed form is fingerprinted: `rc_selector_us` did).
 /// x86-64 only: another target's libm may round a last bit differently.
 #[cfg(target_arch = "x86_64")]
 #[test]
 fn runs_match_their_recorded_fingerprints() {
     let recorded = [
-        ("light-chop", 0xdd30_7792_4434_9802),
-        ("shifty", 0x37f1_99e9_734d_36e3),
-        ("dying-breeze", 0x308e_d657_236c_1c76),
+        ("light-chop", 0xb98b_af81_9528_fcd2),
+        ("shifty", 0xde19_10c7_d500_68fb),
+        ("dying-breeze", 0xbc3d_464d_eaba_153a),
     ];
     let mut now = Vec::new();
     for (name, _) in recorded {

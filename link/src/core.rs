@@ -431,11 +431,7 @@ impl LinkCore {
                         now,
                         route,
                         ack(c.command),
-                        services::CommandParams {
-                            command: c.command,
-                            p: [c.params[0], c.params[1], c.params[2], c.params[3]],
-                            lat_lon: (f64::from(c.params[4]), f64::from(c.params[5])),
-                        },
+                        services::CommandParams::of_long(&c),
                     ) => {}
             Message::CommandInt(c)
                 if for_us(c.target_system, us)
@@ -443,11 +439,7 @@ impl LinkCore {
                         now,
                         route,
                         ack(c.command),
-                        services::CommandParams {
-                            command: c.command,
-                            p: c.params,
-                            lat_lon: (f64::from(c.x) / 1e7, f64::from(c.y) / 1e7),
-                        },
+                        services::CommandParams::of_int(&c),
                     ) => {}
             Message::CommandLong(c) if for_us(c.target_system, us) => {
                 self.command(

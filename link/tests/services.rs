@@ -4,10 +4,11 @@
 
 #![allow(deprecated)]
 
-use std::net::SocketAddr;
+mod support;
+
 use std::time::Duration;
 
-use link::core::{Downlink, LinkConfig, LinkCore, Now, VersionInfo};
+use link::core::{Downlink, LinkConfig, LinkCore, VersionInfo};
 use link::dialect::command::CommandLong;
 use link::dialect::generated::{
     FILE_TRANSFER_PROTOCOL_DATA, MANUAL_CONTROL_DATA, MavDataStream, MavMessage,
@@ -16,29 +17,15 @@ use link::dialect::generated::{
 use link::dialect::{CommandResult, Message};
 use link::frame::{Header, encode_v2};
 use link::peers::{Dest, Route};
-use link::signing::EPOCH_2015_UNIX_S;
 use link::telemetry::{DOWNLINK_BUDGET_BYTES_PER_S, Home, Servos, Stream};
 use link::{Command, FrameParser, RcField, Telemetry, Uplink};
+use support::{at, udp};
 
 const GCS: Header = Header {
     seq: 0,
     sysid: 255,
     compid: 190,
 };
-
-fn at(ms: u64) -> Now {
-    Now {
-        mono: Duration::from_millis(ms),
-        unix: Duration::from_secs(EPOCH_2015_UNIX_S + 100_000) + Duration::from_millis(ms),
-    }
-}
-
-fn udp(port: u16) -> Route {
-    Route::Udp {
-        transport: 0,
-        addr: SocketAddr::from(([127, 0, 0, 1], port)),
-    }
-}
 
 fn core() -> LinkCore {
     LinkCore::new(
@@ -53,7 +40,7 @@ fn core() -> LinkCore {
     )
 }
 
-fn feed(c: &mut LinkCore, now: Now, from: Route, m: Message) {
+fn feed(c: &mut LinkCore, now: link::Now, from: Route, m: Message) {
     let bytes = encode_v2(GCS, m.id(), &m.encode(), None).expect("known");
     c.receive_from(now, from, &mut FrameParser::new(), &bytes, true);
 }
@@ -82,6 +69,16 @@ fn command(cmd: u16, p: [f32; 7]) -> Message {
         confirmation: 0,
         params: p,
     })
+}
+
+/// A COMMAND_LONG `cmd` with param1 and param2 `p` (the rest 0) from `udp(port)` at `ms`.
+fn ask(c: &mut LinkCore, ms: u64, port: u16, cmd: u16, p: [f32; 2]) {
+    feed(
+        c,
+        at(ms),
+        udp(port),
+        command(cmd, [p[0], p[1], 0., 0., 0., 0., 0.]),
+    );
 }
 
 fn acks(ms: &[(Dest, Message)]) -> Vec<CommandResult> {
@@ -134,12 +131,7 @@ fn home_is_failed_until_known_then_sent_and_sent_again_when_it_moves() {
     let mut c = with_station();
     c.downlink(at(0), Downlink::Telemetry(Box::default()));
     routed(&mut c);
-    feed(
-        &mut c,
-        at(10),
-        udp(1),
-        command(512, [242.0, 0., 0., 0., 0., 0., 0.]),
-    );
+    ask(&mut c, 10, 1, 512, [242.0, 0.]);
     assert_eq!(acks(&routed(&mut c)), [CommandResult::Failed]);
     let t = Telemetry {
         home: Some(Home {
@@ -203,12 +195,7 @@ fn only_the_station_in_control_sets_intervals_a_stranger_is_denied() {
     );
     feed(&mut c, at(0), udp(2), link::connection::gcs_heartbeat());
     // A stranger turns SERVO_OUTPUT_RAW off: denied, with a reason, to it alone.
-    feed(
-        &mut c,
-        at(5),
-        udp(2),
-        command(511, [36.0, -1.0, 0., 0., 0., 0., 0.]),
-    );
+    ask(&mut c, 5, 2, 511, [36.0, -1.0]);
     let out = routed(&mut c);
     assert_eq!(acks(&out), [CommandResult::Denied]);
     assert!(out.iter().all(|(d, _)| *d == Dest::To(udp(2))));
@@ -230,21 +217,11 @@ fn only_the_station_in_control_sets_intervals_a_stranger_is_denied() {
         udp(1),
         link::connection::gcs_heartbeat(),
     );
-    feed(
-        &mut c,
-        at(20_020),
-        udp(1),
-        command(511, [36.0, 200_000.0, 0., 0., 0., 0., 0.]),
-    );
+    ask(&mut c, 20_020, 1, 511, [36.0, 200_000.0]);
     assert_eq!(acks(&routed(&mut c)), [CommandResult::Accepted]);
     let n = servo_count(&mut c, 20_030, 30_030);
     assert!(about(n, 50), "{n}");
-    feed(
-        &mut c,
-        at(30_030),
-        udp(1),
-        command(510, [36.0, 0., 0., 0., 0., 0., 0.]),
-    );
+    ask(&mut c, 30_030, 1, 510, [36.0, 0.]);
     let out = routed(&mut c);
     let interval = out.iter().find_map(|(_, m)| match m {
         Message::Common(m) => match m.as_ref() {
@@ -260,29 +237,14 @@ fn only_the_station_in_control_sets_intervals_a_stranger_is_denied() {
 fn intervals_over_the_radio_budget_and_a_silent_heartbeat_are_denied() {
     let mut c = with_station();
     // SYS_STATUS at 1 kHz: far over the budget.
-    feed(
-        &mut c,
-        at(0),
-        udp(1),
-        command(511, [1.0, 1000.0, 0., 0., 0., 0., 0.]),
-    );
+    ask(&mut c, 0, 1, 511, [1.0, 1000.0]);
     let out = routed(&mut c);
     assert_eq!(acks(&out), [CommandResult::Denied]);
     assert!(names(&out).contains(&"STATUSTEXT"), "says why");
-    feed(
-        &mut c,
-        at(0),
-        udp(1),
-        command(511, [0.0, -1.0, 0., 0., 0., 0., 0.]),
-    );
+    ask(&mut c, 0, 1, 511, [0.0, -1.0]);
     assert_eq!(acks(&routed(&mut c)), [CommandResult::Denied]);
     // A message the boat never sends.
-    feed(
-        &mut c,
-        at(0),
-        udp(1),
-        command(511, [105.0, 1e5, 0., 0., 0., 0., 0.]),
-    );
+    ask(&mut c, 0, 1, 511, [105.0, 1e5]);
     assert_eq!(acks(&routed(&mut c)), [CommandResult::Unsupported]);
     assert!(c.encoder().bytes_per_s() <= DOWNLINK_BUDGET_BYTES_PER_S);
 }
@@ -373,18 +335,8 @@ fn manual_control_and_arming_go_up_to_the_owner() {
         ..Default::default()
     });
     feed(&mut c, at(0), udp(1), mc.into());
-    feed(
-        &mut c,
-        at(0),
-        udp(1),
-        command(400, [0.0, 21196.0, 0., 0., 0., 0., 0.]),
-    );
-    feed(
-        &mut c,
-        at(0),
-        udp(1),
-        command(400, [0.5, 0.0, 0., 0., 0., 0., 0.]),
-    );
+    ask(&mut c, 0, 1, 400, [0.0, 21196.0]);
+    ask(&mut c, 0, 1, 400, [0.5, 0.0]);
     let up: Vec<_> = c
         .take_uplink()
         .into_iter()

@@ -709,12 +709,21 @@ pub fn host_vessel(opts: &SimHostOptions) -> Result<(Vessel, SimBackend), String
 
 /// Starts a simulated boat in real time with its link (within a tokio runtime).
 pub async fn start_sim(opts: SimHostOptions) -> Result<SimHost, String> {
-    let (mut vessel, mut boat) = host_vessel(&opts)?;
-    let (stop_link_tx, stop_link_rx) = oneshot::channel::<()>();
     let link_opts = LinkOptions {
         addresses: opts.links.clone(),
         ..LinkOptions::default()
     };
+    start_sim_with(opts, link_opts).await
+}
+
+/// [`start_sim`] with these link options (a signing key, for one); their addresses are the
+/// link's, `opts.links` unused.
+pub async fn start_sim_with(
+    opts: SimHostOptions,
+    link_opts: LinkOptions,
+) -> Result<SimHost, String> {
+    let (mut vessel, mut boat) = host_vessel(&opts)?;
+    let (stop_link_tx, stop_link_rx) = oneshot::channel::<()>();
     let OpenLink {
         mut handle,
         task: link_task,

@@ -93,6 +93,26 @@ pub(super) struct CommandParams {
     pub lat_lon: (f64, f64),
 }
 
+impl CommandParams {
+    /// The parts of a COMMAND_LONG.
+    pub fn of_long(c: &crate::dialect::CommandLong) -> Self {
+        Self {
+            command: c.command,
+            p: [c.params[0], c.params[1], c.params[2], c.params[3]],
+            lat_lon: (f64::from(c.params[4]), f64::from(c.params[5])),
+        }
+    }
+
+    /// The parts of a COMMAND_INT (x, y in 1e-7 degrees).
+    pub fn of_int(c: &crate::dialect::CommandInt) -> Self {
+        Self {
+            command: c.command,
+            p: c.params,
+            lat_lon: (f64::from(c.x) / 1e7, f64::from(c.y) / 1e7),
+        }
+    }
+}
+
 /// FTP opcodes (MAVLink FTP).
 mod ftp {
     pub const TERMINATE_SESSION: u8 = 1;
