@@ -61,6 +61,7 @@ pub mod rc;
 pub mod server;
 pub mod signing;
 pub mod stats;
+pub mod streams;
 pub mod telemetry;
 #[cfg(any(test, feature = "testkit"))]
 pub mod testkit;

@@ -255,6 +255,7 @@ pub fn full_telemetry() -> Telemetry {
         }),
         sailing: Some(SailingState::default()),
         procedures: vec![Procedure::default(); 4],
+        ..Telemetry::default()
     }
 }
 

@@ -118,6 +118,7 @@ pub fn telemetry(mode: RoverMode, t_ms: u32, north_m: f64) -> Telemetry {
         health: Health {
             gps: Some(true),
             compass: Some(true),
+            ..Health::default()
         },
         servos: Some(Servos {
             rudder_us: 1480,
@@ -157,6 +158,7 @@ pub fn telemetry(mode: RoverMode, t_ms: u32, north_m: f64) -> Telemetry {
             strategy: link::dialect::Strategy::Adaptive,
         }),
         procedures: procedures(0),
+        ..Telemetry::default()
     }
 }
 

@@ -4,6 +4,7 @@
 //! The control loop never waits on the link: uplink items are drained with `try_recv`, and
 //! telemetry and events go out with `try_send` (dropped and counted when the link is behind).
 
+pub mod battery;
 pub mod boat_time;
 pub mod cli;
 pub mod hil;
@@ -173,6 +174,7 @@ pub async fn open_link(
         },
         params: params_table::param_table(params)?,
         tlog: opts.tlog.as_ref().and_then(|path| flight_log(vessel, path)),
+        version: version_info(opts.system_id),
         ..LinkConfig::default()
     };
     let (handle, task) = LinkServer::start(config, signing, transports, shutdown);
@@ -185,6 +187,27 @@ pub async fn open_link(
         udp_addr,
         clock,
     })
+}
+
+/// What AUTOPILOT_VERSION says: the autopilot crate's version, and a uid stable for this
+/// machine and system id (FNV-1a of `/etc/machine-id` when it can be read, of nothing
+/// otherwise, with the system id in its lowest byte).
+pub fn version_info(system_id: u8) -> link::core::VersionInfo {
+    let part = |s: &str| s.parse::<u8>().unwrap_or(0);
+    let mut v = env!("CARGO_PKG_VERSION").split(['.', '-']);
+    let version = (
+        part(v.next().unwrap_or("0")),
+        part(v.next().unwrap_or("0")),
+        part(v.next().unwrap_or("0")),
+    );
+    let machine = std::fs::read("/etc/machine-id").unwrap_or_default();
+    let hash = machine.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3)
+    });
+    link::core::VersionInfo {
+        version,
+        uid: (hash & !0xff) | u64::from(system_id),
+    }
 }
 
 /// The flight log's configuration, when the file can be opened for appending; otherwise a
@@ -274,6 +297,13 @@ pub fn handle_uplink(vessel: &mut Vessel, missions: &mut MissionStore, u: Uplink
             vessel.command(GroundCommand::GcsHeartbeat);
             Vec::new()
         }
+        Uplink::ManualControl(o) => {
+            vessel.command(GroundCommand::ManualControl {
+                rudder: channel_demand(o.rudder),
+                sheet: channel_demand(o.sheet),
+            });
+            Vec::new()
+        }
         Uplink::GcsConnected { .. } => Vec::new(),
         Uplink::Command(req) => {
             let cmd = match req.command {
@@ -302,6 +332,10 @@ pub fn handle_uplink(vessel: &mut Vessel, missions: &mut MissionStore, u: Uplink
                     }
                 },
                 link::Command::ResetSelector => GroundCommand::ResetSelector,
+                link::Command::Arm { arm, force } => GroundCommand::Arm { arm, force },
+                link::Command::SetHome(at) => GroundCommand::SetHome(
+                    at.map(|(lat, lon)| (f64::from(lat) / 1e7, f64::from(lon) / 1e7)),
+                ),
             };
             let outcome = vessel.command(cmd);
             ack(&req, &outcome)
@@ -517,7 +551,8 @@ pub async fn control_loop_with<B: Backend, S: SaveStatistics>(
             }
         }
         let r = boat.readings();
-        if let (Some(feed), Some(gps)) = (&mut gps_clock, boat.gps_time())
+        let gps_time = boat.gps_time();
+        if let (Some(feed), Some(gps)) = (&mut gps_clock, gps_time)
             && let Some(line) = feed.feed(gps, link::unix_now())
         {
             tracing::info!("{line}");
@@ -575,6 +610,7 @@ pub async fn control_loop_with<B: Backend, S: SaveStatistics>(
             }
         }
         let mut t = telemetry::telemetry(vessel, &r, &step);
+        t.utc_us = gps_time.map(|d| u64::try_from(d.as_micros()).unwrap_or(u64::MAX));
         missions.report(&mut t, vessel);
         link.downlink.send(Downlink::Telemetry(Box::new(t)));
         for d in missions.reached(&step) {
@@ -708,12 +744,21 @@ pub fn host_vessel(opts: &SimHostOptions) -> Result<(Vessel, SimBackend), String
 
 /// Starts a simulated boat in real time with its link (within a tokio runtime).
 pub async fn start_sim(opts: SimHostOptions) -> Result<SimHost, String> {
-    let (mut vessel, mut boat) = host_vessel(&opts)?;
-    let (stop_link_tx, stop_link_rx) = oneshot::channel::<()>();
     let link_opts = LinkOptions {
         addresses: opts.links.clone(),
         ..LinkOptions::default()
     };
+    start_sim_with(opts, link_opts).await
+}
+
+/// [`start_sim`] with these link options (a signing key, for one); their addresses are the
+/// link's, `opts.links` unused.
+pub async fn start_sim_with(
+    opts: SimHostOptions,
+    link_opts: LinkOptions,
+) -> Result<SimHost, String> {
+    let (mut vessel, mut boat) = host_vessel(&opts)?;
+    let (stop_link_tx, stop_link_rx) = oneshot::channel::<()>();
     let OpenLink {
         mut handle,
         task: link_task,
