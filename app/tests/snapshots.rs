@@ -51,7 +51,8 @@ const LONG: [(Severity, &str); 3] = [
 fn app() -> App {
     let mut a = common::fed_app(RoverMode::Auto);
     let mut parser = link::FrameParser::new();
-    let mut seq = 200u8;
+    // The boat's sequence goes on from the last frame the console heard.
+    let mut seq = a.link.stream.last_seq().map_or(0, |s| s.wrapping_add(1));
     for (i, (sev, text)) in LONG.iter().enumerate() {
         for m in status_text(*sev, text, 40 + i as u16) {
             let bytes = common::frame(seq, &m);

@@ -49,6 +49,11 @@ impl StreamStats {
         }
     }
 
+    /// The sequence number of the last frame heard, None before any.
+    pub fn last_seq(&self) -> Option<u8> {
+        self.last_seq
+    }
+
     /// The fraction of the recent frames that arrived (1 without loss; see
     /// [`RECENT_WINDOW`]), None before any frame.
     pub fn recent_quality(&self) -> Option<f64> {

@@ -8,6 +8,7 @@ pub const SHORT_NAMES: &[(&str, &str)] = &[
     ("TackIncreaseAngleToWind", "Wider angle"),
     ("BasicJibe", "Jibe"),
     ("InIronsRecovery", "Out of irons"),
+    ("SeaTack", "Sea tack"),
 ];
 
 /// The width a column needs for every short name.

@@ -495,15 +495,19 @@ pub fn to_items(mission: &Mission) -> MissionItems {
                 .with(2, opt(t.exploration)),
         );
         if let Some(list) = &t.procedures {
-            let mut item = Item::new(MISSION, WINDWARD_PROCEDURES);
-            for (slot, name) in PROCEDURE_PARAMS.iter().zip(list) {
-                let number = contract::mission::PROCEDURE_NAMES
-                    .iter()
-                    .position(|p| p == name)
-                    .map_or(0.0, |i| (i + 1) as f32);
-                item = item.with(*slot, number);
+            // A list longer than one item's five params goes on in the next item; a full
+            // item followed by none ends the list too.
+            for chunk in list.chunks(PROCEDURE_PARAMS.len()) {
+                let mut item = Item::new(MISSION, WINDWARD_PROCEDURES);
+                for (slot, name) in PROCEDURE_PARAMS.iter().zip(chunk) {
+                    let number = contract::mission::PROCEDURE_NAMES
+                        .iter()
+                        .position(|p| p == name)
+                        .map_or(0.0, |i| (i + 1) as f32);
+                    item = item.with(*slot, number);
+                }
+                items.push(item);
             }
-            items.push(item);
         }
     }
     let n = mission.navigation();

@@ -166,6 +166,9 @@ struct Reader {
     start: Option<Start>,
     seen: BTreeMap<u16, u16>,
     places: Places,
+    /// The seq of the last MAV_CMD_WINDWARD_PROCEDURES item when it was full (its list
+    /// continues in the next item, which must follow it at once).
+    procedures_continue: Option<u16>,
 }
 
 impl Reader {
@@ -365,10 +368,21 @@ impl Reader {
                 Ok(1)
             }
             WINDWARD_PROCEDURES => {
-                self.once(item)?;
-                let mut list = Vec::new();
+                let continues = self
+                    .procedures_continue
+                    .take()
+                    .is_some_and(|prev| item.seq == prev.wrapping_add(1));
+                if !continues {
+                    self.once(item)?;
+                }
+                let mut list = match (continues, self.tack.as_mut()) {
+                    (true, Some(t)) => t.procedures.take().unwrap_or_default(),
+                    _ => Vec::new(),
+                };
+                let first = list.len();
                 let mut ended = false;
-                for (i, index) in PROCEDURE_PARAMS.iter().enumerate() {
+                for (k, index) in PROCEDURE_PARAMS.iter().enumerate() {
+                    let i = first + k;
                     let max = PROCEDURE_NAMES.len() as f64;
                     let n = whole(item, *index, "a procedure number", max)?.unwrap_or(0);
                     match (n, ended) {
@@ -387,6 +401,9 @@ impl Reader {
                     }
                 }
                 self.place("tack.procedures".into(), item, 1);
+                if !ended {
+                    self.procedures_continue = Some(item.seq);
+                }
                 self.tack
                     .get_or_insert_with(TackOverride::default)
                     .procedures = Some(list);
