@@ -283,112 +283,64 @@ mod tests {
         KeyEvent::new(c, KeyModifiers::NONE)
     }
 
+    /// Each `(mode, key, action)`: the key in that mode gives that action.
+    fn expect(cases: &[(InputMode, KeyCode, Option<Action>)]) {
+        for &(mode, code, want) in cases {
+            assert_eq!(key_to_action(mode, k(code)), want, "{mode:?} {code:?}");
+        }
+    }
+
     #[test]
     fn normal_keys() {
+        use KeyCode::{Char, Left, Up};
         let n = InputMode::Normal;
-        assert_eq!(key_to_action(n, k(KeyCode::Char('q'))), Some(Action::Quit));
-        assert_eq!(
-            key_to_action(n, k(KeyCode::Char('m'))),
-            Some(Action::ToggleTakeover)
-        );
-        assert_eq!(key_to_action(n, k(KeyCode::Left)), Some(Action::Rudder(-1)));
-        assert_eq!(
-            key_to_action(n, k(KeyCode::Char('l'))),
-            Some(Action::Rudder(1))
-        );
-        assert_eq!(
-            key_to_action(n, k(KeyCode::Char('j'))),
-            Some(Action::Sheet(1))
-        );
-        assert_eq!(key_to_action(n, k(KeyCode::Up)), Some(Action::Sheet(-1)));
-        assert_eq!(
-            key_to_action(n, k(KeyCode::Char('R'))),
-            Some(Action::AskResetSelector)
-        );
-        assert_eq!(key_to_action(n, k(KeyCode::Char('Z'))), None);
+        expect(&[
+            (n, Char('q'), Some(Action::Quit)),
+            (n, Char('m'), Some(Action::ToggleTakeover)),
+            (n, Left, Some(Action::Rudder(-1))),
+            (n, Char('l'), Some(Action::Rudder(1))),
+            (n, Char('j'), Some(Action::Sheet(1))),
+            (n, Up, Some(Action::Sheet(-1))),
+            (n, Char('R'), Some(Action::AskResetSelector)),
+            (n, Char('Z'), None),
+        ]);
         let ctrl_c = KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL);
         assert_eq!(key_to_action(n, ctrl_c), Some(Action::Quit));
     }
 
     #[test]
     fn modal_keys() {
-        assert_eq!(
-            key_to_action(InputMode::Goto, k(KeyCode::Char('3'))),
-            Some(Action::GotoTask(3))
-        );
-        assert_eq!(
-            key_to_action(InputMode::Goto, k(KeyCode::Char('x'))),
-            Some(Action::Close)
-        );
-        assert_eq!(
-            key_to_action(InputMode::Confirm, k(KeyCode::Char('y'))),
-            Some(Action::Confirm)
-        );
-        assert_eq!(
-            key_to_action(InputMode::Confirm, k(KeyCode::Char('n'))),
-            Some(Action::Close)
-        );
-        assert_eq!(
-            key_to_action(InputMode::ParamEdit, k(KeyCode::Char('4'))),
-            Some(Action::Input('4'))
-        );
-        assert_eq!(
-            key_to_action(InputMode::ParamEdit, k(KeyCode::Char('q'))),
-            Some(Action::Input('q'))
-        );
-        assert_eq!(
-            key_to_action(InputMode::ParamEdit, k(KeyCode::Tab)),
-            Some(Action::NextChoice)
-        );
-        assert_eq!(
-            key_to_action(InputMode::ConfirmQuit, k(KeyCode::Char('a'))),
-            Some(Action::QuitHandBack)
-        );
-        assert_eq!(
-            key_to_action(InputMode::ConfirmQuit, k(KeyCode::Esc)),
-            Some(Action::Close)
-        );
-        assert_eq!(
-            key_to_action(InputMode::Goto, k(KeyCode::Char('0'))),
-            Some(Action::Close)
-        );
-        assert_eq!(
-            key_to_action(InputMode::Params, k(KeyCode::Enter)),
-            Some(Action::ParamEdit)
-        );
+        use InputMode::{Confirm, ConfirmQuit, Goto, ParamEdit, Params};
+        use KeyCode::{Char, Enter, Esc, Tab};
+        expect(&[
+            (Goto, Char('3'), Some(Action::GotoTask(3))),
+            (Goto, Char('x'), Some(Action::Close)),
+            (Confirm, Char('y'), Some(Action::Confirm)),
+            (Confirm, Char('n'), Some(Action::Close)),
+            (ParamEdit, Char('4'), Some(Action::Input('4'))),
+            (ParamEdit, Char('q'), Some(Action::Input('q'))),
+            (ParamEdit, Tab, Some(Action::NextChoice)),
+            (ConfirmQuit, Char('a'), Some(Action::QuitHandBack)),
+            (ConfirmQuit, Esc, Some(Action::Close)),
+            (Goto, Char('0'), Some(Action::Close)),
+            (Params, Enter, Some(Action::ParamEdit)),
+        ]);
     }
 
     #[test]
     fn focused_panes_take_the_arrows_and_leave_the_rest() {
-        let pan = key_to_action(InputMode::Map, k(KeyCode::Char('h')));
-        assert_eq!(
-            pan,
-            Some(Action::View(ViewAction::Pan { east: -1, north: 0 }))
-        );
-        assert_eq!(
-            key_to_action(InputMode::Map, k(KeyCode::Up)),
-            Some(Action::View(ViewAction::Pan { east: 0, north: 1 }))
-        );
-        assert_eq!(
-            key_to_action(InputMode::Map, k(KeyCode::Char('m'))),
-            Some(Action::ToggleTakeover)
-        );
-        assert_eq!(
-            key_to_action(InputMode::Log, k(KeyCode::Up)),
-            Some(Action::View(ViewAction::Scroll(1)))
-        );
-        assert_eq!(
-            key_to_action(InputMode::Log, k(KeyCode::Esc)),
-            Some(Action::View(ViewAction::Unfocus))
-        );
-        assert_eq!(
-            key_to_action(InputMode::Normal, k(KeyCode::Char('+'))),
-            Some(Action::View(ViewAction::ZoomIn))
-        );
-        assert_eq!(
-            key_to_action(InputMode::Normal, k(KeyCode::PageUp)),
-            Some(Action::View(ViewAction::Page(1)))
-        );
+        use InputMode::{Log, Map, Normal};
+        use KeyCode::{Char, Esc, PageUp, Up};
+        let view = |v| Some(Action::View(v));
+        expect(&[
+            (Map, Char('h'), view(ViewAction::Pan { east: -1, north: 0 })),
+            (Map, Up, view(ViewAction::Pan { east: 0, north: 1 })),
+            (Map, Char('m'), Some(Action::ToggleTakeover)),
+            (Log, Up, view(ViewAction::Scroll(1))),
+            (Log, Esc, view(ViewAction::Unfocus)),
+            (Normal, Char('+'), view(ViewAction::ZoomIn)),
+            (Normal, PageUp, view(ViewAction::Page(1))),
+        ]);
     }
 
     #[test]

@@ -4,28 +4,36 @@ use ratatui::style::{Color, Modifier, Style};
 
 use crate::state::{Level, ModeDisplay};
 
+/// Text in colour `c`.
+const fn fg(c: Color) -> Style {
+    Style::new().fg(c)
+}
+
+/// Bold text in colour `c`.
+const fn bold(c: Color) -> Style {
+    fg(c).add_modifier(Modifier::BOLD)
+}
+
 /// Pane borders.
-pub const BORDER: Style = Style::new().fg(Color::DarkGray);
+pub const BORDER: Style = fg(Color::DarkGray);
 /// The border of the pane that has the keys (Tab).
-pub const FOCUS: Style = Style::new()
-    .fg(Color::LightYellow)
-    .add_modifier(Modifier::BOLD);
+pub const FOCUS: Style = bold(Color::LightYellow);
 /// Pane titles.
-pub const TITLE: Style = Style::new().fg(Color::Cyan).add_modifier(Modifier::BOLD);
+pub const TITLE: Style = bold(Color::Cyan);
 /// Table headers.
-pub const HEADER: Style = Style::new().fg(Color::Yellow).add_modifier(Modifier::BOLD);
+pub const HEADER: Style = bold(Color::Yellow);
 /// Plain text.
-pub const TEXT: Style = Style::new().fg(Color::Gray);
+pub const TEXT: Style = fg(Color::Gray);
 /// Labels before values.
-pub const LABEL: Style = Style::new().fg(Color::DarkGray);
+pub const LABEL: Style = fg(Color::DarkGray);
 /// Values.
-pub const VALUE: Style = Style::new().fg(Color::White);
+pub const VALUE: Style = fg(Color::White);
 /// Good news.
-pub const GOOD: Style = Style::new().fg(Color::Green);
+pub const GOOD: Style = fg(Color::Green);
 /// Warnings.
-pub const WARN: Style = Style::new().fg(Color::Yellow);
+pub const WARN: Style = fg(Color::Yellow);
 /// Errors and faults.
-pub const BAD: Style = Style::new().fg(Color::Red).add_modifier(Modifier::BOLD);
+pub const BAD: Style = bold(Color::Red);
 /// The running procedure's row.
 pub const RUNNING: Style = Style::new()
     .fg(Color::Black)
@@ -34,9 +42,9 @@ pub const RUNNING: Style = Style::new()
 /// The selected row.
 pub const SELECTED: Style = Style::new().add_modifier(Modifier::REVERSED);
 /// Sparklines.
-pub const SPARK: Style = Style::new().fg(Color::Cyan);
+pub const SPARK: Style = fg(Color::Cyan);
 /// Key names in help and hints.
-pub const KEY: Style = Style::new().fg(Color::Yellow).add_modifier(Modifier::BOLD);
+pub const KEY: Style = bold(Color::Yellow);
 /// Values no longer current (the link is lost): greyed.
 pub const STALE: Style = Style::new().fg(Color::DarkGray).add_modifier(Modifier::DIM);
 /// Dialog frames.
@@ -49,23 +57,19 @@ pub const MAP_MARK: Color = Color::Yellow;
 /// Map: the boat's heading line.
 pub const MAP_BOAT: Color = Color::LightRed;
 /// Map: the boat's marker, an arrow along its heading.
-pub const MAP_BOAT_MARK: Style = Style::new()
-    .fg(Color::LightRed)
-    .add_modifier(Modifier::BOLD);
+pub const MAP_BOAT_MARK: Style = bold(Color::LightRed);
 /// Map: the mark the boat sails to.
 pub const MAP_TARGET: Color = Color::LightYellow;
 /// Map: a mark's label (its task numbers and name).
-pub const MAP_MARK_LABEL: Style = Style::new().fg(Color::Yellow);
+pub const MAP_MARK_LABEL: Style = fg(Color::Yellow);
 /// Map: the target mark's label.
-pub const MAP_TARGET_LABEL: Style = Style::new()
-    .fg(Color::LightYellow)
-    .add_modifier(Modifier::BOLD);
+pub const MAP_TARGET_LABEL: Style = bold(Color::LightYellow);
 /// Map: the wind's arrow and label.
-pub const MAP_WIND_LABEL: Style = Style::new().fg(Color::Cyan).add_modifier(Modifier::BOLD);
+pub const MAP_WIND_LABEL: Style = bold(Color::Cyan);
 /// Map: the north arrow.
-pub const MAP_NORTH: Style = Style::new().fg(Color::White).add_modifier(Modifier::BOLD);
+pub const MAP_NORTH: Style = bold(Color::White);
 /// Map: the scale bar.
-pub const MAP_SCALE: Style = Style::new().fg(Color::Gray);
+pub const MAP_SCALE: Style = fg(Color::Gray);
 /// Map: laylines.
 pub const MAP_LAYLINE: Color = Color::Magenta;
 /// Map: the safety zone.

@@ -65,6 +65,27 @@ fn app() -> App {
     a
 }
 
+/// [`app`] after the operator's `actions`, in order.
+fn app_after(actions: &[Action]) -> App {
+    let mut a = app();
+    act(&mut a, actions);
+    a
+}
+
+/// Each of `actions` in order, at the app's current time.
+fn act(a: &mut App, actions: &[Action]) {
+    for &action in actions {
+        a.update(a.now, action);
+    }
+}
+
+/// Into the open field: `backspaces` times Backspace, then `text` typed.
+fn retype(a: &mut App, backspaces: usize, text: &str) {
+    act(a, &vec![Action::Backspace; backspaces]);
+    let typed: Vec<Action> = text.chars().map(Action::Input).collect();
+    act(a, &typed);
+}
+
 /// The rows of a rendered buffer as strings.
 fn rows(t: &TestBackend) -> Vec<String> {
     let b = t.buffer();
@@ -265,8 +286,7 @@ fn status_bar() {
 
 #[test]
 fn status_bar_manual_requested() {
-    let mut a = app();
-    a.update(a.now, Action::ToggleTakeover);
+    let a = app_after(&[Action::ToggleTakeover]);
     insta::assert_snapshot!(render(ui::status::StatusBar(&a), 100, 3));
 }
 
@@ -278,22 +298,19 @@ fn status_bar_no_link() {
 #[test]
 fn footer_when_steering() {
     let mut a = common::fed_app(RoverMode::Manual);
-    a.update(a.now, Action::ToggleTakeover);
-    a.update(a.now, Action::Rudder(1));
+    act(&mut a, &[Action::ToggleTakeover, Action::Rudder(1)]);
     insta::assert_snapshot!(render(ui::footer::Footer(&a), 80, 1));
 }
 
 #[test]
 fn help_dialog() {
-    let mut a = app();
-    a.update(a.now, Action::ToggleHelp);
+    let a = app_after(&[Action::ToggleHelp]);
     insta::assert_snapshot!(render(Console(&a), 80, 24));
 }
 
 #[test]
 fn confirm_reset_dialog() {
-    let mut a = app();
-    a.update(a.now, Action::AskResetSelector);
+    let a = app_after(&[Action::AskResetSelector]);
     insta::assert_snapshot!(render(Console(&a), 80, 24));
 }
 
@@ -301,16 +318,12 @@ fn confirm_reset_dialog() {
 fn param_editor_with_refusal() {
     let mut a = app();
     feed_params(&mut a);
-    a.update(a.now, Action::OpenParams);
-    a.update(a.now, Action::ParamDown);
-    a.update(a.now, Action::ParamEdit);
-    for _ in 0..4 {
-        a.update(a.now, Action::Backspace);
-    }
-    for c in "2.5".chars() {
-        a.update(a.now, Action::Input(c));
-    }
-    a.update(a.now, Action::Submit);
+    act(
+        &mut a,
+        &[Action::OpenParams, Action::ParamDown, Action::ParamEdit],
+    );
+    retype(&mut a, 4, "2.5");
+    act(&mut a, &[Action::Submit]);
     insta::assert_snapshot!(render(Console(&a), 80, 24));
 }
 
@@ -339,16 +352,12 @@ pub fn feed_params(a: &mut App) {
         now,
         &pv("TACK_PROC1", 1.0, 2, MavParamType::MAV_PARAM_TYPE_INT32),
     );
-    a.update(now, Action::OpenParams);
-    a.update(now, Action::ParamDown);
-    a.update(now, Action::ParamEdit);
-    for _ in 0..3 {
-        a.update(now, Action::Backspace);
-    }
-    for c in "0.5".chars() {
-        a.update(now, Action::Input(c));
-    }
-    a.update(now, Action::Submit);
+    act(
+        a,
+        &[Action::OpenParams, Action::ParamDown, Action::ParamEdit],
+    );
+    retype(a, 3, "0.5");
+    act(a, &[Action::Submit]);
     a.apply(
         now,
         &pv("TACK_EXPLORE", 0.3, 1, MavParamType::MAV_PARAM_TYPE_REAL32),
@@ -358,22 +367,18 @@ pub fn feed_params(a: &mut App) {
 
 #[test]
 fn console_compact_charts_80x24() {
-    let mut a = app();
-    a.update(a.now, Action::ToggleView);
+    let a = app_after(&[Action::ToggleView]);
     insta::assert_snapshot!(render(Console(&a), 80, 24));
 }
 
 #[test]
 fn console_log_focused_80x24() {
-    let mut a = app();
-    a.update(a.now, Action::View(ViewAction::CycleFocus));
-    a.update(a.now, Action::View(ViewAction::CycleFocus));
+    let a = app_after(&[Action::View(ViewAction::CycleFocus); 2]);
     insta::assert_snapshot!(render(Console(&a), 80, 24));
 }
 
 #[test]
 fn footer_with_the_map_focused() {
-    let mut a = app();
-    a.update(a.now, Action::View(ViewAction::CycleFocus));
+    let a = app_after(&[Action::View(ViewAction::CycleFocus)]);
     insta::assert_snapshot!(render(ui::footer::Footer(&a), 80, 1));
 }

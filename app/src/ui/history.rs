@@ -4,7 +4,7 @@
 //! below a line.
 
 use ratatui::buffer::Buffer;
-use ratatui::layout::{Constraint, Rect};
+use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Row, Table, Widget};
 
@@ -159,20 +159,14 @@ impl Widget for TackHistory<'_> {
         }
         let name_w = name_w as u16;
         let by_w = if self.compact { 3 } else { 8 };
-        let mut widths = vec![
-            Constraint::Length(5),
-            Constraint::Length(1),
-            Constraint::Length(name_w),
-            Constraint::Length(9),
-            Constraint::Length(4),
-            Constraint::Length(4),
-            Constraint::Length(by_w),
-        ];
+        let mut widths = vec![5, 1, name_w, 9, 4, 4, by_w];
         if !self.compact {
-            widths.push(Constraint::Length(7));
+            widths.push(7);
         }
         Widget::render(
-            Table::new(rows, widths).header(header).column_spacing(1),
+            Table::new(rows, super::lengths(&widths))
+                .header(header)
+                .column_spacing(1),
             inner,
             buf,
         );

@@ -15,12 +15,17 @@ pub mod stats;
 pub mod status;
 
 use ratatui::buffer::Buffer;
-use ratatui::layout::Rect;
+use ratatui::layout::{Constraint, Rect};
 use ratatui::widgets::{Block, Borders, Widget};
 
 use crate::state::{App, Overlay};
 use crate::theme;
 use crate::view_state::Focus;
+
+/// A table's column widths, each a fixed length in cells.
+pub(crate) fn lengths(widths: &[u16]) -> Vec<Constraint> {
+    widths.iter().copied().map(Constraint::Length).collect()
+}
 
 pub use layout::WIDE;
 

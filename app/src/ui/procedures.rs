@@ -6,7 +6,7 @@
 //! Greyed while the link is lost.
 
 use ratatui::buffer::Buffer;
-use ratatui::layout::{Constraint, Rect};
+use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Cell, Paragraph, Row, Table, Widget};
 
@@ -189,29 +189,13 @@ impl Widget for ProcedureList<'_> {
                 }
             });
         let name_w = super::names::SHORT_WIDTH as u16;
-        let widths: &[Constraint] = if self.compact {
-            &[
-                Constraint::Length(2),
-                Constraint::Length(name_w),
-                Constraint::Length(7),
-                Constraint::Length(5),
-                Constraint::Length(spark_w),
-                Constraint::Length(5),
-            ]
+        let widths: &[u16] = if self.compact {
+            &[2, name_w, 7, 5, spark_w, 5]
         } else {
-            &[
-                Constraint::Length(2),
-                Constraint::Length(name_w),
-                Constraint::Length(7),
-                Constraint::Length(5),
-                Constraint::Length(spark_w),
-                Constraint::Length(3),
-                Constraint::Length(3),
-                Constraint::Length(4),
-            ]
+            &[2, name_w, 7, 5, spark_w, 3, 3, 4]
         };
         Widget::render(
-            Table::new(rows, widths.iter().copied())
+            Table::new(rows, super::lengths(widths))
                 .header(header)
                 .column_spacing(1),
             inner,
