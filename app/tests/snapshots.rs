@@ -79,11 +79,22 @@ fn act(a: &mut App, actions: &[Action]) {
     }
 }
 
-/// Into the open field: `backspaces` times Backspace, then `text` typed.
-fn retype(a: &mut App, backspaces: usize, text: &str) {
+/// The second parameter edited in the editor: `backspaces` times Backspace, `text` typed,
+/// submitted.
+fn edit_second_param(a: &mut App, backspaces: usize, text: &str) {
+    act(
+        a,
+        &[Action::OpenParams, Action::ParamDown, Action::ParamEdit],
+    );
     act(a, &vec![Action::Backspace; backspaces]);
     let typed: Vec<Action> = text.chars().map(Action::Input).collect();
     act(a, &typed);
+    act(a, &[Action::Submit]);
+}
+
+/// The whole console at 80x24 after [`app_after`]`(actions)`.
+fn console_after(actions: &[Action]) -> TestBackend {
+    render(Console(&app_after(actions)), 80, 24)
 }
 
 /// The rows of a rendered buffer as strings.
@@ -304,26 +315,19 @@ fn footer_when_steering() {
 
 #[test]
 fn help_dialog() {
-    let a = app_after(&[Action::ToggleHelp]);
-    insta::assert_snapshot!(render(Console(&a), 80, 24));
+    insta::assert_snapshot!(console_after(&[Action::ToggleHelp]));
 }
 
 #[test]
 fn confirm_reset_dialog() {
-    let a = app_after(&[Action::AskResetSelector]);
-    insta::assert_snapshot!(render(Console(&a), 80, 24));
+    insta::assert_snapshot!(console_after(&[Action::AskResetSelector]));
 }
 
 #[test]
 fn param_editor_with_refusal() {
     let mut a = app();
     feed_params(&mut a);
-    act(
-        &mut a,
-        &[Action::OpenParams, Action::ParamDown, Action::ParamEdit],
-    );
-    retype(&mut a, 4, "2.5");
-    act(&mut a, &[Action::Submit]);
+    edit_second_param(&mut a, 4, "2.5");
     insta::assert_snapshot!(render(Console(&a), 80, 24));
 }
 
@@ -352,12 +356,7 @@ pub fn feed_params(a: &mut App) {
         now,
         &pv("TACK_PROC1", 1.0, 2, MavParamType::MAV_PARAM_TYPE_INT32),
     );
-    act(
-        a,
-        &[Action::OpenParams, Action::ParamDown, Action::ParamEdit],
-    );
-    retype(a, 3, "0.5");
-    act(a, &[Action::Submit]);
+    edit_second_param(a, 3, "0.5");
     a.apply(
         now,
         &pv("TACK_EXPLORE", 0.3, 1, MavParamType::MAV_PARAM_TYPE_REAL32),
@@ -367,14 +366,12 @@ pub fn feed_params(a: &mut App) {
 
 #[test]
 fn console_compact_charts_80x24() {
-    let a = app_after(&[Action::ToggleView]);
-    insta::assert_snapshot!(render(Console(&a), 80, 24));
+    insta::assert_snapshot!(console_after(&[Action::ToggleView]));
 }
 
 #[test]
 fn console_log_focused_80x24() {
-    let a = app_after(&[Action::View(ViewAction::CycleFocus); 2]);
-    insta::assert_snapshot!(render(Console(&a), 80, 24));
+    insta::assert_snapshot!(console_after(&[Action::View(ViewAction::CycleFocus); 2]));
 }
 
 #[test]
