@@ -10,42 +10,10 @@ use std::path::Path;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-fn tmux(args: &[&str]) -> String {
-    let out = Command::new("tmux").args(args).output().expect("tmux");
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
+#[path = "common/tmux.rs"]
+mod tmux;
 
-fn screen(session: &str) -> String {
-    tmux(&["capture-pane", "-t", session, "-p"])
-}
-
-fn wait_for(session: &str, what: &dyn Fn(&str) -> bool, limit: Duration) -> Option<String> {
-    let start = Instant::now();
-    while start.elapsed() < limit {
-        let s = screen(session);
-        if what(&s) {
-            return Some(s);
-        }
-        std::thread::sleep(Duration::from_millis(250));
-    }
-    None
-}
-
-/// Waits for a screen of which `what` holds; panics with `failure` and the screen when none
-/// comes within `limit`.
-fn expect_screen(session: &str, what: &dyn Fn(&str) -> bool, limit: Duration, failure: &str) {
-    if wait_for(session, what, limit).is_none() {
-        panic!("{failure}:\n{}", screen(session));
-    }
-}
-
-struct Session(String);
-
-impl Drop for Session {
-    fn drop(&mut self) {
-        tmux(&["kill-session", "-t", &self.0]);
-    }
-}
+use tmux::{Session, expect_screen, screen, tmux, wait_for};
 
 #[test]
 fn windward_sim_in_tmux() {
@@ -61,18 +29,7 @@ fn windward_sim_in_tmux() {
         root.display(),
         env!("CARGO_BIN_EXE_windward")
     );
-    tmux(&[
-        "new-session",
-        "-d",
-        "-s",
-        &name,
-        "-x",
-        "100",
-        "-y",
-        "30",
-        &cmd,
-    ]);
-    let _session = Session(name.clone());
+    let _session = Session::start(&name, &cmd);
 
     // The console comes up with the procedure list; a tack follows within a minute. On `m`, at
     // once the console shows the takeover it asked for; then the autopilot's heartbeat confirms

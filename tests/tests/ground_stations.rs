@@ -16,6 +16,11 @@ use std::time::{Duration, Instant};
 
 use windward_tests::{binary, have, have_python, python_check, root};
 
+#[path = "../../app/tests/common/tmux.rs"]
+mod tmux;
+
+use tmux::{Session, expect_screen, tmux};
+
 #[test]
 fn serial_radio_with_pymavlink() {
     if !have("socat", "-V", "apt-get install socat")
@@ -67,32 +72,6 @@ impl Drop for Killed {
         let _ = self.0.kill();
         let _ = self.0.wait();
     }
-}
-
-/// A tmux session closed when the test ends.
-struct Session(String);
-
-impl Drop for Session {
-    fn drop(&mut self) {
-        tmux(&["kill-session", "-t", &self.0]);
-    }
-}
-
-fn tmux(args: &[&str]) -> String {
-    let out = Command::new("tmux").args(args).output().expect("tmux");
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
-
-fn wait_for(session: &str, what: &dyn Fn(&str) -> bool, limit: Duration) -> Option<String> {
-    let start = Instant::now();
-    while start.elapsed() < limit {
-        let s = tmux(&["capture-pane", "-t", session, "-p"]);
-        if what(&s) {
-            return Some(s);
-        }
-        std::thread::sleep(Duration::from_millis(250));
-    }
-    None
 }
 
 /// A socat pseudo-terminal pair at 57,600 baud under `dir`: the boat's end and the station's.
@@ -151,39 +130,20 @@ fn the_console_over_a_serial_radio_in_tmux() {
         windward.display(),
         gcs_end.display()
     );
-    tmux(&[
-        "new-session",
-        "-d",
-        "-s",
-        &name,
-        "-x",
-        "100",
-        "-y",
-        "30",
-        &cmd,
-    ]);
-    let _session = Session(name.clone());
-    let up = wait_for(
+    let _session = Session::start(&name, &cmd);
+    expect_screen(
         &name,
         &|s| s.contains("AUTO") && s.contains("LINK up") && s.contains(" hb "),
         Duration::from_secs(30),
-    );
-    assert!(
-        up.is_some(),
-        "no heartbeat nor mode over the radio:\n{}",
-        tmux(&["capture-pane", "-t", &name, "-p"])
+        "no heartbeat nor mode over the radio",
     );
     // The console steers over the radio too: the takeover is confirmed by the boat.
     tmux(&["send-keys", "-t", &name, "m"]);
-    let confirmed = wait_for(
+    expect_screen(
         &name,
         &|s| s.contains("ground station in control") || s.contains("mode MANUAL"),
         Duration::from_secs(15),
-    );
-    assert!(
-        confirmed.is_some(),
-        "the boat never reported the takeover:\n{}",
-        tmux(&["capture-pane", "-t", &name, "-p"])
+        "the boat never reported the takeover",
     );
     tmux(&["send-keys", "-t", &name, "q"]);
     let _ = std::fs::remove_dir_all(&dir);
