@@ -247,11 +247,11 @@ mod tests {
     fn every_mission_in_the_assets_gives_the_boats_marks() {
         // The console and the boat read one file the same way: the same marks at the same
         // places, the same zone and obstacles.
-        for entry in std::fs::read_dir(missions()).expect("assets/missions") {
-            let path = entry.expect("entry").path();
-            if path.extension().is_none_or(|e| e != "toml") {
-                continue;
-            }
+        let paths = std::fs::read_dir(missions())
+            .expect("assets/missions")
+            .map(|entry| entry.expect("entry").path())
+            .filter(|path| path.extension().is_some_and(|e| e == "toml"));
+        for path in paths {
             let boat = Mission::load(&path).unwrap_or_else(|e| panic!("{e}"));
             let map = MissionMap::load(&path).unwrap_or_else(|e| panic!("{e}"));
             assert_eq!(map.frame, boat.frame(), "{}", path.display());
