@@ -65,6 +65,38 @@ fn app() -> App {
     a
 }
 
+/// [`app`] after the operator's `actions`, in order.
+fn app_after(actions: &[Action]) -> App {
+    let mut a = app();
+    act(&mut a, actions);
+    a
+}
+
+/// Each of `actions` in order, at the app's current time.
+fn act(a: &mut App, actions: &[Action]) {
+    for &action in actions {
+        a.update(a.now, action);
+    }
+}
+
+/// The second parameter edited in the editor: `backspaces` times Backspace, `text` typed,
+/// submitted.
+fn edit_second_param(a: &mut App, backspaces: usize, text: &str) {
+    act(
+        a,
+        &[Action::OpenParams, Action::ParamDown, Action::ParamEdit],
+    );
+    act(a, &vec![Action::Backspace; backspaces]);
+    let typed: Vec<Action> = text.chars().map(Action::Input).collect();
+    act(a, &typed);
+    act(a, &[Action::Submit]);
+}
+
+/// The whole console at 80x24 after [`app_after`]`(actions)`.
+fn console_after(actions: &[Action]) -> TestBackend {
+    render(Console(&app_after(actions)), 80, 24)
+}
+
 /// The rows of a rendered buffer as strings.
 fn rows(t: &TestBackend) -> Vec<String> {
     let b = t.buffer();
@@ -265,8 +297,7 @@ fn status_bar() {
 
 #[test]
 fn status_bar_manual_requested() {
-    let mut a = app();
-    a.update(a.now, Action::ToggleTakeover);
+    let a = app_after(&[Action::ToggleTakeover]);
     insta::assert_snapshot!(render(ui::status::StatusBar(&a), 100, 3));
 }
 
@@ -278,39 +309,25 @@ fn status_bar_no_link() {
 #[test]
 fn footer_when_steering() {
     let mut a = common::fed_app(RoverMode::Manual);
-    a.update(a.now, Action::ToggleTakeover);
-    a.update(a.now, Action::Rudder(1));
+    act(&mut a, &[Action::ToggleTakeover, Action::Rudder(1)]);
     insta::assert_snapshot!(render(ui::footer::Footer(&a), 80, 1));
 }
 
 #[test]
 fn help_dialog() {
-    let mut a = app();
-    a.update(a.now, Action::ToggleHelp);
-    insta::assert_snapshot!(render(Console(&a), 80, 24));
+    insta::assert_snapshot!(console_after(&[Action::ToggleHelp]));
 }
 
 #[test]
 fn confirm_reset_dialog() {
-    let mut a = app();
-    a.update(a.now, Action::AskResetSelector);
-    insta::assert_snapshot!(render(Console(&a), 80, 24));
+    insta::assert_snapshot!(console_after(&[Action::AskResetSelector]));
 }
 
 #[test]
 fn param_editor_with_refusal() {
     let mut a = app();
     feed_params(&mut a);
-    a.update(a.now, Action::OpenParams);
-    a.update(a.now, Action::ParamDown);
-    a.update(a.now, Action::ParamEdit);
-    for _ in 0..4 {
-        a.update(a.now, Action::Backspace);
-    }
-    for c in "2.5".chars() {
-        a.update(a.now, Action::Input(c));
-    }
-    a.update(a.now, Action::Submit);
+    edit_second_param(&mut a, 4, "2.5");
     insta::assert_snapshot!(render(Console(&a), 80, 24));
 }
 
@@ -339,16 +356,7 @@ pub fn feed_params(a: &mut App) {
         now,
         &pv("TACK_PROC1", 1.0, 2, MavParamType::MAV_PARAM_TYPE_INT32),
     );
-    a.update(now, Action::OpenParams);
-    a.update(now, Action::ParamDown);
-    a.update(now, Action::ParamEdit);
-    for _ in 0..3 {
-        a.update(now, Action::Backspace);
-    }
-    for c in "0.5".chars() {
-        a.update(now, Action::Input(c));
-    }
-    a.update(now, Action::Submit);
+    edit_second_param(a, 3, "0.5");
     a.apply(
         now,
         &pv("TACK_EXPLORE", 0.3, 1, MavParamType::MAV_PARAM_TYPE_REAL32),
@@ -358,22 +366,16 @@ pub fn feed_params(a: &mut App) {
 
 #[test]
 fn console_compact_charts_80x24() {
-    let mut a = app();
-    a.update(a.now, Action::ToggleView);
-    insta::assert_snapshot!(render(Console(&a), 80, 24));
+    insta::assert_snapshot!(console_after(&[Action::ToggleView]));
 }
 
 #[test]
 fn console_log_focused_80x24() {
-    let mut a = app();
-    a.update(a.now, Action::View(ViewAction::CycleFocus));
-    a.update(a.now, Action::View(ViewAction::CycleFocus));
-    insta::assert_snapshot!(render(Console(&a), 80, 24));
+    insta::assert_snapshot!(console_after(&[Action::View(ViewAction::CycleFocus); 2]));
 }
 
 #[test]
 fn footer_with_the_map_focused() {
-    let mut a = app();
-    a.update(a.now, Action::View(ViewAction::CycleFocus));
+    let a = app_after(&[Action::View(ViewAction::CycleFocus)]);
     insta::assert_snapshot!(render(ui::footer::Footer(&a), 80, 1));
 }
