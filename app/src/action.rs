@@ -44,6 +44,8 @@ pub enum Action {
     AskRestartMission,
     /// Ask to reset the selector's statistics (opens a confirmation).
     AskResetSelector,
+    /// Ask to upload the mission file of `--upload` (opens a confirmation).
+    AskUpload,
     /// Confirm the dialog.
     Confirm,
     /// Open the parameter editor.
@@ -177,6 +179,7 @@ pub fn key_to_action(mode: InputMode, key: KeyEvent) -> Option<Action> {
             K::Char(']') => A::NextTask,
             K::Char('r') => A::AskRestartMission,
             K::Char('R') => A::AskResetSelector,
+            K::Char('U') => A::AskUpload,
             K::Char('p') => A::OpenParams,
             K::Char('v') => A::ToggleView,
             K::Tab => A::View(V::CycleFocus),
@@ -256,6 +259,7 @@ pub const KEY_HELP: &[(&str, &str)] = &[
         "  w save, l load and compare a file, d compare with defaults, r reload",
     ),
     ("R", "reset the selector's statistics (asks first)"),
+    ("U", "upload the mission file of --upload (asks first)"),
     ("v", "map / charts (compact layout)"),
     ("Tab", "keys to the map, then the messages, then back (Esc)"),
     ("+ -  f", "map zoom in / out, follow the boat on / off"),

@@ -8,7 +8,7 @@
 //! holds the boat's answers, and the same assembly reads them (nothing is sent). Sans-IO: the
 //! time comes in, the messages to send go out.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, VecDeque};
 use std::time::Duration;
 
 use contract::mission::Mission;
@@ -47,6 +47,13 @@ impl List {
     }
 }
 
+/// An upload of the operator's: the lists still to send, and whether one is under way.
+#[derive(Debug, Clone, Default)]
+struct UploadRun {
+    queue: VecDeque<(MavMissionType, Vec<Item>)>,
+    active: bool,
+}
+
 /// The boat's mission, as it arrives.
 #[derive(Debug, Clone)]
 pub struct BoatMission {
@@ -55,6 +62,7 @@ pub struct BoatMission {
     /// Where the download is.
     pub state: Download,
     built: bool,
+    upload: Option<UploadRun>,
 }
 
 impl Default for BoatMission {
@@ -64,6 +72,7 @@ impl Default for BoatMission {
             lists: BTreeMap::new(),
             state: Download::Idle,
             built: false,
+            upload: None,
         }
     }
 }
@@ -75,6 +84,10 @@ pub enum MissionNews {
     Mission(Box<Mission>),
     /// The download failed, or the lists do not make a valid mission: why.
     Failed(String),
+    /// The operator's upload was accepted, every list of it (the mission is downloaded again).
+    Uploaded,
+    /// The operator's upload failed: why (the boat's MISSION_ACK, or no answer).
+    UploadFailed(String),
 }
 
 impl BoatMission {
@@ -90,6 +103,65 @@ impl BoatMission {
         self.client = Some(client);
     }
 
+    /// Whether an upload of the operator's is waiting or under way.
+    pub fn uploading(&self) -> bool {
+        self.upload.is_some()
+    }
+
+    /// Starts uploading `lists` (in order, each a mission type and its items) at `now`, once
+    /// the transfer under way (the download at connect) is over; the messages go out from
+    /// [`Self::poll`]. An error when no boat was heard yet or an upload is under way.
+    pub fn upload(
+        &mut self,
+        lists: Vec<(MavMissionType, Vec<Item>)>,
+        now: Duration,
+    ) -> Result<(), String> {
+        if self.client.is_none() {
+            return Err("no boat heard yet".into());
+        }
+        if self.upload.is_some() {
+            return Err("an upload is under way".into());
+        }
+        self.upload = Some(UploadRun {
+            queue: lists.into(),
+            active: false,
+        });
+        match self.advance_upload(now) {
+            Some(MissionNews::UploadFailed(why)) => Err(why),
+            _ => Ok(()),
+        }
+    }
+
+    /// Sends the next list of the upload when the client is free.
+    fn advance_upload(&mut self, now: Duration) -> Option<MissionNews> {
+        let c = self.client.as_mut()?;
+        let run = self.upload.as_mut()?;
+        if run.active || c.busy() {
+            return None;
+        }
+        let Some((mission_type, items)) = run.queue.pop_front() else {
+            // Every list accepted: download what the boat now sails.
+            self.upload = None;
+            self.lists.clear();
+            self.built = false;
+            self.state = match c.download(LISTS[0], now) {
+                Ok(()) => Download::Running,
+                Err(e) => Download::Failed(e.to_string()),
+            };
+            return Some(MissionNews::Uploaded);
+        };
+        match c.upload(mission_type, items, now) {
+            Ok(()) => {
+                run.active = true;
+                None
+            }
+            Err(e) => {
+                self.upload = None;
+                Some(MissionNews::UploadFailed(e.to_string()))
+            }
+        }
+    }
+
     /// The messages to send at `now` (requests, and their retries on timeouts).
     pub fn poll(&mut self, now: Duration) -> (Vec<MavMessage>, Option<MissionNews>) {
         let Some(c) = &mut self.client else {
@@ -97,6 +169,7 @@ impl BoatMission {
         };
         c.poll(now);
         let news = self.client_events(now);
+        let news = news.or_else(|| self.advance_upload(now));
         let out = self
             .client
             .as_mut()
@@ -133,6 +206,7 @@ impl BoatMission {
         }
         let news = self.client_events(now);
         news.or_else(|| self.build())
+            .or_else(|| self.advance_upload(now))
     }
 
     fn client_events(&mut self, now: Duration) -> Option<MissionNews> {
@@ -149,10 +223,20 @@ impl BoatMission {
                         news = Some(MissionNews::Failed(e.to_string()));
                     }
                 }
+                ClientEvent::Uploaded { .. } => {
+                    if let Some(run) = &mut self.upload {
+                        run.active = false;
+                    }
+                }
                 ClientEvent::Failed { .. } => {
                     let why = describe(&e);
-                    self.state = Download::Failed(why.clone());
-                    news = Some(MissionNews::Failed(why));
+                    if self.upload.as_ref().is_some_and(|r| r.active) {
+                        self.upload = None;
+                        news = Some(MissionNews::UploadFailed(why));
+                    } else {
+                        self.state = Download::Failed(why.clone());
+                        news = Some(MissionNews::Failed(why));
+                    }
                 }
                 _ => {}
             }

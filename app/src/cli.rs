@@ -62,6 +62,10 @@ pub enum CliCommand {
         /// A mission file to draw on the map (marks, zone, obstacles).
         #[arg(long)]
         mission: Option<PathBuf>,
+        /// A mission file to upload to the boat once connected, after a confirmation (`U`
+        /// asks again): TOML, QGroundControl .plan or QGC WPL waypoints, by extension.
+        #[arg(long, value_name = "FILE")]
+        upload: Option<PathBuf>,
         /// A signing key file (32 bytes, hex, or a passphrase): sign what the console sends.
         #[arg(long)]
         key: Option<PathBuf>,

@@ -40,6 +40,7 @@ pub mod target;
 pub mod theme;
 pub mod timefmt;
 pub mod ui;
+pub mod upload;
 pub mod view_state;
 
 pub use action::{Action, InputMode, key_to_action};

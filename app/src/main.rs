@@ -46,15 +46,27 @@ fn logged(result: Result<(), String>, path: Option<std::path::PathBuf>) -> Resul
 async fn connect(
     address: link::LinkAddress,
     mission: Option<std::path::PathBuf>,
+    upload: Option<std::path::PathBuf>,
     key: Option<std::path::PathBuf>,
     tlog: TlogArgs,
     ids: IdArgs,
 ) -> Result<(), String> {
     let map = mission.map(|m| MissionMap::load(&m)).transpose()?;
+    // A file that does not read is refused here, before the link is even opened.
+    let upload = upload
+        .map(|u| app::upload::read(&u).map_err(|e| format!("--upload: {e}")))
+        .transpose()?;
     let signing = signing(key.as_deref())?;
     let io = app::connection::open(&address).await?;
     let mut app = App::new(map);
     app.me = ids.ids();
+    if let Some(u) = upload {
+        app.log(
+            Level::Info,
+            format!("to upload after confirmation: {}", u.summary()),
+        );
+        app.upload = Some(u);
+    }
     let (session, path) = with_tlog(Session::new(app, signing), tlog)?;
     logged(app::run::run(session, io).await, path)
 }
@@ -162,10 +174,11 @@ fn main() -> ExitCode {
             CliCommand::Connect {
                 address,
                 mission,
+                upload,
                 key,
                 tlog,
                 ids,
-            } => connect(address, mission, key, tlog, ids).await,
+            } => connect(address, mission, upload, key, tlog, ids).await,
             CliCommand::Sim {
                 scenario,
                 mission,

@@ -302,6 +302,8 @@ pub enum Overlay {
     /// Quit while the console steers: hand back to AUTO, stay MANUAL with the rudder
     /// centred, or cancel.
     ConfirmQuit,
+    /// "Upload this mission to the boat?" (the file of `--upload`).
+    ConfirmUpload,
     /// The parameter editor.
     Params,
 }
@@ -356,6 +358,13 @@ pub struct App {
     pub boot: BootWatch,
     /// The mission as the boat sends it (downloaded, or read from a log).
     pub boat_mission: BoatMission,
+    /// The mission file offered for upload (`windward connect --upload FILE`), read and
+    /// validated; sent only once the operator confirms.
+    pub upload: Option<crate::upload::MissionUpload>,
+    /// Whether the upload was offered at the boat's first HEARTBEAT already.
+    pub upload_offered: bool,
+    /// The last upload's outcome for the status bar: accepted, and what the log said.
+    pub upload_result: Option<(bool, String)>,
     /// The procedure list as it was before the boat's latest restart (kept, not shown as
     /// current).
     pub procedures_before_restart: Vec<Option<Procedure>>,
@@ -479,6 +488,9 @@ impl App {
             mode_request: None,
             boot: BootWatch::default(),
             boat_mission: BoatMission::default(),
+            upload: None,
+            upload_offered: false,
+            upload_result: None,
             procedures_before_restart: Vec::new(),
             attempt_started: None,
             tack_now_accepted: None,
@@ -610,7 +622,9 @@ impl App {
             Overlay::None => self.view.input_mode(self.console_steers()),
             Overlay::Help => InputMode::Help,
             Overlay::Goto => InputMode::Goto,
-            Overlay::ConfirmReset | Overlay::ConfirmRestart => InputMode::Confirm,
+            Overlay::ConfirmReset | Overlay::ConfirmRestart | Overlay::ConfirmUpload => {
+                InputMode::Confirm
+            }
             Overlay::ConfirmQuit => InputMode::ConfirmQuit,
             Overlay::Params => {
                 let p = &self.params;
@@ -653,6 +667,16 @@ impl App {
                     // it from the log).
                     if self.replay.is_none() && self.boat_mission.state == Download::Idle {
                         self.boat_mission.start(boat, self.now);
+                    }
+                    // The file of `--upload` is offered once, when the boat is first heard.
+                    if self.replay.is_none()
+                        && self.upload.is_some()
+                        && !self.upload_offered
+                        && self.overlay == Overlay::None
+                    {
+                        self.upload_offered = true;
+                        self.overlay = Overlay::ConfirmUpload;
+                        self.dirty = true;
                     }
                 }
                 self.apply(now, &m);
@@ -1167,7 +1191,13 @@ impl App {
                     Overlay::Help
                 };
             }
-            Action::Close => self.overlay = Overlay::None,
+            Action::Close => {
+                if self.overlay == Overlay::ConfirmUpload {
+                    self.log(Level::Info, "mission upload cancelled: nothing sent");
+                }
+                self.overlay = Overlay::None;
+            }
+            Action::AskUpload => self.ask_upload(),
             Action::ToggleTakeover => match self.takeover {
                 Takeover::None | Takeover::HandingBack { .. } => {
                     self.steering =
@@ -1264,6 +1294,7 @@ impl App {
                         self.log(Level::Info, "restart mission requested");
                         out.push(Outgoing::RestartMission);
                     }
+                    Overlay::ConfirmUpload => self.start_upload(),
                     _ => {}
                 }
                 self.overlay = Overlay::None;
@@ -1282,9 +1313,61 @@ impl App {
         out
     }
 
+    /// `U`: the confirmation of the file of `--upload`, when there is one and a boat to send
+    /// it to.
+    fn ask_upload(&mut self) {
+        if self.replay.is_some() {
+            self.log(Level::Warning, "a replay sends nothing");
+        } else if self.upload.is_none() {
+            self.log(
+                Level::Warning,
+                "no mission to upload: give one with windward connect --upload FILE",
+            );
+        } else if self.link.boat.is_none() {
+            self.log(Level::Warning, "mission upload: no boat heard yet");
+        } else {
+            self.overlay = Overlay::ConfirmUpload;
+        }
+    }
+
+    /// The operator confirmed: the upload starts (its messages go out from [`Self::tick`]).
+    fn start_upload(&mut self) {
+        let Some(up) = &self.upload else { return };
+        let (summary, lists) = (up.summary(), up.lists.clone());
+        match self.boat_mission.upload(lists, self.now) {
+            Ok(()) => {
+                self.upload_result = None;
+                self.log(Level::Info, format!("mission upload: {summary}"));
+            }
+            Err(why) => {
+                let text = format!("mission upload not started: {why}");
+                self.upload_result = Some((false, text.clone()));
+                self.log(Level::Warning, text);
+            }
+        }
+    }
+
     /// The mission from the boat, or why it did not come.
     fn mission_news(&mut self, news: Option<MissionNews>) {
         match news {
+            Some(MissionNews::Uploaded) => {
+                let name = self
+                    .upload
+                    .as_ref()
+                    .map_or("the mission", |u| u.map.name.as_str());
+                let text = format!("mission upload accepted: {name}; downloading it back");
+                self.upload_result = Some((true, text.clone()));
+                self.log(Level::Info, text);
+                // The file's names are kept when the boat's course comes back the same.
+                if let Some(u) = &self.upload {
+                    self.mission = Some(u.map.clone());
+                }
+            }
+            Some(MissionNews::UploadFailed(why)) => {
+                let text = format!("mission upload refused: {why}");
+                self.upload_result = Some((false, text.clone()));
+                self.log(Level::Error, text);
+            }
             Some(MissionNews::Mission(m)) => {
                 let map = MissionMap::of(&m);
                 // The file given is kept for its names when the boat sails the same course.

@@ -100,6 +100,64 @@ impl Widget for ConfirmRestart {
     }
 }
 
+/// "Upload this mission to the boat?": the file of `--upload`, its name, tasks and marks.
+#[derive(Debug, Clone, Copy)]
+pub struct ConfirmUpload<'a>(pub &'a App);
+
+impl Widget for ConfirmUpload<'_> {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let Some(up) = &self.0.upload else { return };
+        let m = &up.map;
+        let marks: Vec<&str> = m.marks.iter().map(|k| k.name.as_str()).collect();
+        let mut lines = vec![
+            Line::from(vec![
+                Span::styled(" mission ", theme::LABEL),
+                Span::raw(m.name.clone()),
+            ]),
+            Line::from(vec![
+                Span::styled(" file    ", theme::LABEL),
+                Span::raw(up.file.clone()),
+            ]),
+            Line::from(vec![
+                Span::styled(" marks   ", theme::LABEL),
+                Span::raw(marks.join(" ")),
+            ]),
+            Line::from(vec![
+                Span::styled(" zone    ", theme::LABEL),
+                Span::raw(match &m.zone {
+                    Some(z) => format!("{} corners", z.points.len()),
+                    None => "none".to_owned(),
+                }),
+            ]),
+            Line::styled(format!(" {} tasks:", m.tasks.len()), theme::LABEL),
+        ];
+        let shown = usize::from(area.height.saturating_sub(12)).max(1);
+        for (i, t) in m.tasks.iter().enumerate().take(shown) {
+            let to = t.mark.as_deref().map_or(String::new(), |k| format!(" {k}"));
+            let label = t
+                .label
+                .as_deref()
+                .map_or(String::new(), |l| format!(" ({l})"));
+            lines.push(Line::raw(format!("  {} {}{to}{label}", i + 1, t.kind)));
+        }
+        if m.tasks.len() > shown {
+            lines.push(Line::raw(format!("  ... {} more", m.tasks.len() - shown)));
+        }
+        lines.push(Line::raw(" It replaces the mission the boat sails."));
+        lines.push(Line::from(vec![
+            Span::styled(" y", theme::KEY),
+            Span::raw(" / Enter: upload    "),
+            Span::styled("any other key", theme::KEY),
+            Span::raw(": cancel"),
+        ]));
+        let r = super::centred(area, 64, lines.len() as u16 + 2);
+        Clear.render(r, buf);
+        Paragraph::new(lines)
+            .block(dialog("Upload the mission"))
+            .render(r, buf);
+    }
+}
+
 /// Quitting while the console steers.
 #[derive(Debug, Clone, Copy)]
 pub struct ConfirmQuit<'a>(pub &'a App);

@@ -93,6 +93,7 @@ impl Widget for Console<'_> {
             Overlay::Help => dialogs::Help.render(area, buf),
             Overlay::ConfirmReset => dialogs::ConfirmReset.render(area, buf),
             Overlay::ConfirmRestart => dialogs::ConfirmRestart.render(area, buf),
+            Overlay::ConfirmUpload => dialogs::ConfirmUpload(app).render(area, buf),
             Overlay::ConfirmQuit => dialogs::ConfirmQuit(app).render(area, buf),
             Overlay::Params => dialogs::ParamsDialog(app).render(area, buf),
             Overlay::None | Overlay::Goto => {}
