@@ -20,8 +20,8 @@ pub struct MissionUpload {
     pub file: String,
     /// What it draws (its name, tasks and marks, for the confirmation).
     pub map: MissionMap,
-    /// The lists to upload, in order: MISSION, then FENCE when the mission has a safety zone
-    /// or obstacles.
+    /// The lists to upload, in order: MISSION, then FENCE (the safety zone and obstacles;
+    /// empty when the mission has none).
     pub lists: Vec<(MavMissionType, Vec<Item>)>,
 }
 
@@ -36,10 +36,13 @@ pub fn read(path: &Path) -> Result<MissionUpload, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{file}: {e}"))?;
     let mission = read_mission(&text, &file, format).map_err(|e| e.to_string())?;
     let items = to_items(&mission);
-    let mut lists = vec![(MavMissionType::MAV_MISSION_TYPE_MISSION, items.mission)];
-    if !items.fence.is_empty() {
-        lists.push((MavMissionType::MAV_MISSION_TYPE_FENCE, items.fence));
-    }
+    // The boat reads each list with the others in force: the MISSION first (a refusal then
+    // changes nothing), then the FENCE, empty for a mission without a zone or obstacles, so
+    // the old zone does not stay in force under the new course.
+    let lists = vec![
+        (MavMissionType::MAV_MISSION_TYPE_MISSION, items.mission),
+        (MavMissionType::MAV_MISSION_TYPE_FENCE, items.fence),
+    ];
     Ok(MissionUpload {
         file,
         map: MissionMap::of(&mission),
