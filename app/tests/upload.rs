@@ -127,6 +127,14 @@ fn statustext(text: &str) -> link::Message {
     .into()
 }
 
+/// The status bar as text, 200 columns.
+fn status_line(a: &App) -> String {
+    let area = ratatui::layout::Rect::new(0, 0, 200, 3);
+    let mut buf = ratatui::buffer::Buffer::empty(area);
+    ratatui::widgets::Widget::render(app::ui::status::StatusBar(a), area, &mut buf);
+    buf.content().iter().map(|c| c.symbol()).collect()
+}
+
 fn paper_trial() -> contract::mission::Mission {
     contract::mission::Mission::load(asset("paper-trial.toml")).expect("mission")
 }
@@ -185,6 +193,7 @@ fn confirmed_upload_sends_the_lists_and_shows_acceptance() {
     );
     assert_eq!(logged(&a, "mission upload accepted"), 1);
     assert_eq!(a.upload_result.as_ref().map(|r| r.0), Some(true));
+    assert!(status_line(&a).contains("UPLOAD ACCEPTED"));
     // Downloaded back and drawn, the file's names kept for the same course.
     assert_eq!(a.boat_mission.state, Download::Done);
     assert_eq!(logged(&a, &format!("the course of {}", up.map.name)), 1);
@@ -251,6 +260,7 @@ fn a_refusal_is_shown_with_the_item() {
     assert_eq!(logged(&a, "MAV_MISSION_INVALID_PARAM3"), 1);
     assert_eq!(logged(&a, "item 3: bad radius"), 1);
     assert_eq!(a.upload_result.as_ref().map(|r| r.0), Some(false));
+    assert!(status_line(&a).contains("UPLOAD REFUSED"));
     assert!(!a.boat_mission.uploading());
     assert_eq!(logged(&a, "mission upload accepted"), 0);
 }

@@ -130,6 +130,17 @@ impl Widget for StatusBar<'_> {
             });
             l1.push(Span::styled(format!("  BOAT RESTARTED{ago}"), theme::BAD));
         }
+        // The operator's mission upload: under way, then its outcome (the log has the words).
+        if app.boat_mission.uploading() {
+            l1.push(Span::styled("  UPLOADING MISSION", theme::WARN));
+        } else if let Some((accepted, _)) = &app.upload_result {
+            let (text, style) = if *accepted {
+                ("  UPLOAD ACCEPTED", theme::GOOD)
+            } else {
+                ("  UPLOAD REFUSED", theme::BAD)
+            };
+            l1.push(Span::styled(text, style));
+        }
         // Every value below is as old as the last frame while the link is lost.
         let stale = app.stale_age();
         let value = if stale.is_some() {
