@@ -155,6 +155,18 @@ mod tests {
         assert_eq!(seed, 7);
         assert_eq!(scenario, PathBuf::from("assets/scenarios/light-chop.toml"));
         assert!(Cli::try_parse_from(["windward", "connect", "tcp:1.2.3.4:5"]).is_err());
+        let c = Cli::try_parse_from([
+            "windward",
+            "connect",
+            "udpin:0.0.0.0:14550",
+            "--upload",
+            "m.plan",
+        ])
+        .expect("parses");
+        let CliCommand::Connect { upload, .. } = c.command else {
+            panic!("connect")
+        };
+        assert_eq!(upload, Some(PathBuf::from("m.plan")));
     }
 
     #[test]
