@@ -62,6 +62,10 @@ pub enum CliCommand {
         /// A mission file to draw on the map (marks, zone, obstacles).
         #[arg(long)]
         mission: Option<PathBuf>,
+        /// A mission file to upload to the boat once connected, after a confirmation (`U`
+        /// asks again): TOML, QGroundControl .plan or QGC WPL waypoints, by extension.
+        #[arg(long, value_name = "FILE")]
+        upload: Option<PathBuf>,
         /// A signing key file (32 bytes, hex, or a passphrase): sign what the console sends.
         #[arg(long)]
         key: Option<PathBuf>,
@@ -151,6 +155,18 @@ mod tests {
         assert_eq!(seed, 7);
         assert_eq!(scenario, PathBuf::from("assets/scenarios/light-chop.toml"));
         assert!(Cli::try_parse_from(["windward", "connect", "tcp:1.2.3.4:5"]).is_err());
+        let c = Cli::try_parse_from([
+            "windward",
+            "connect",
+            "udpin:0.0.0.0:14550",
+            "--upload",
+            "m.plan",
+        ])
+        .expect("parses");
+        let CliCommand::Connect { upload, .. } = c.command else {
+            panic!("connect")
+        };
+        assert_eq!(upload, Some(PathBuf::from("m.plan")));
     }
 
     #[test]
