@@ -12,7 +12,7 @@ use std::time::Duration;
 use tokio::sync::oneshot;
 use tokio::task::JoinHandle;
 
-use crate::core::{LinkConfig, Now};
+use crate::core::{LinkConfig, LinkCore, Now};
 use crate::dialect::generated::{
     MavMessage, MavParamType, PARAM_REQUEST_LIST_DATA, PARAM_REQUEST_READ_DATA, PARAM_SET_DATA,
 };
@@ -20,6 +20,7 @@ use crate::dialect::{Message, Procedure, SailingState, Wind};
 use crate::frame::{Header, encode_message};
 use crate::params::{ParamDef, ParamTable, ParamType};
 use crate::parser::FrameParser;
+use crate::peers::Dest;
 use crate::rc::mapping::override_message;
 use crate::server::{LinkHandle, LinkServer};
 use crate::signing::{EPOCH_2015_UNIX_S, MemoryTimestampStore, Signing, SigningConfig, SigningKey};
@@ -151,6 +152,20 @@ pub fn messages(datagrams: &[Vec<u8>]) -> Vec<Message> {
         .iter()
         .flat_map(|b| FrameParser::new().parse_all(b))
         .filter_map(|f| f.ok()?.message().ok())
+        .collect()
+}
+
+/// The messages `c` has routed since it was last asked, each with where it went (what
+/// cannot be decoded is passed over).
+pub fn routed(c: &mut LinkCore) -> Vec<(Dest, Message)> {
+    c.take_routed()
+        .into_iter()
+        .flat_map(|(d, b)| {
+            FrameParser::new()
+                .parse_all(&b)
+                .into_iter()
+                .filter_map(move |f| Some((d, f.ok()?.message().ok()?)))
+        })
         .collect()
 }
 

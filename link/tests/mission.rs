@@ -59,6 +59,13 @@ impl Station {
         }
     }
 
+    /// Starts an upload of `items` at `ms`, which the client must accept.
+    fn upload(&mut self, t: MavMissionType, items: Vec<Item>, ms: u64) {
+        self.client
+            .upload(t, items, at(ms).mono)
+            .expect("the client starts the upload");
+    }
+
     fn send(&self, core: &mut LinkCore, now: Now, m: &Message) {
         let bytes = encode_v2(header(self.sysid), m.id(), &m.encode(), None).expect("known");
         core.receive_from(now, self.route, &mut FrameParser::new(), &bytes, true);
@@ -200,10 +207,7 @@ fn an_upload_is_sailed_only_when_whole_and_accepted_then_downloads_identical() {
     let mut st = [Station::new(14550, 255)];
     let mut boat = Boat::new(&mut st);
     let sent = items(MISSION, 7);
-    st[0]
-        .client
-        .upload(MISSION, sent.clone(), at(0).mono)
-        .unwrap();
+    st[0].upload(MISSION, sent.clone(), 0);
     let ev = boat.run(&mut st, 1000, accept);
     assert_eq!(
         ev,
@@ -229,10 +233,7 @@ fn a_refused_upload_gets_the_owners_code_and_text_at_the_asker_alone() {
     let mut st = [Station::new(14550, 255), Station::new(14551, 254)];
     let mut boat = Boat::new(&mut st);
     boat.in_force(MISSION, 2);
-    st[0]
-        .client
-        .upload(MISSION, items(MISSION, 3), at(0).mono)
-        .unwrap();
+    st[0].upload(MISSION, items(MISSION, 3), 0);
     let ev = boat.run(&mut st, 1000, |_| {
         (
             MavMissionResult::MAV_MISSION_INVALID_PARAM2,
@@ -286,15 +287,9 @@ fn a_refused_upload_gets_the_owners_code_and_text_at_the_asker_alone() {
 fn a_second_station_is_denied_while_the_first_uploads() {
     let mut st = [Station::new(14550, 255), Station::new(14551, 254)];
     let mut boat = Boat::new(&mut st);
-    st[0]
-        .client
-        .upload(FENCE, items(FENCE, 20), at(0).mono)
-        .unwrap();
+    st[0].upload(FENCE, items(FENCE, 20), 0);
     boat.run(&mut st, 40, accept);
-    st[1]
-        .client
-        .upload(FENCE, items(FENCE, 1), at(boat.now).mono)
-        .unwrap();
+    st[1].upload(FENCE, items(FENCE, 1), boat.now);
     let ev = boat.run(&mut st, 1500, accept);
     assert!(
         ev.contains(&(
@@ -320,10 +315,7 @@ fn a_second_station_is_denied_while_the_first_uploads() {
 fn a_station_gone_silent_mid_upload_is_cancelled_and_the_owner_never_asked() {
     let mut st = [Station::new(14550, 255)];
     let mut boat = Boat::new(&mut st);
-    st[0]
-        .client
-        .upload(MISSION, items(MISSION, 5), at(0).mono)
-        .unwrap();
+    st[0].upload(MISSION, items(MISSION, 5), 0);
     boat.run(&mut st, 40, accept);
     // The station stops answering (an idle client hears but sends nothing).
     st[0].client = MissionClient::new(1, 1);

@@ -7,7 +7,7 @@ use link::dialect::{CommandResult, Message};
 use link::frame::encode_message;
 use link::signing::{Signing, SigningKey};
 use link::testkit::{
-    GCS, at, frame, numbered_params, param_request_list, param_request_read, signing, udp,
+    self, GCS, at, frame, numbered_params, param_request_list, param_request_read, signing, udp,
 };
 use link::{Dest, FrameParser, Route, Severity, Uplink};
 
@@ -48,14 +48,9 @@ fn unsigned(m: &Message) -> Vec<u8> {
 
 /// The messages sent, each with where it went.
 fn routed(c: &mut LinkCore) -> Vec<(Dest, &'static str)> {
-    c.take_routed()
+    testkit::routed(c)
         .into_iter()
-        .flat_map(|(d, b)| {
-            FrameParser::new()
-                .parse_all(&b)
-                .into_iter()
-                .filter_map(move |f| Some((d, f.ok()?.message().ok()?.name())))
-        })
+        .map(|(d, m)| (d, m.name()))
         .collect()
 }
 

@@ -16,7 +16,7 @@ use link::dialect::{CommandResult, Message};
 use link::frame::{Header, encode_v2};
 use link::peers::{Dest, Route};
 use link::telemetry::{DOWNLINK_BUDGET_BYTES_PER_S, Home, Servos, Stream};
-use link::testkit::{at, udp};
+use link::testkit::{at, routed, udp};
 use link::{Command, FrameParser, RcField, Telemetry, Uplink};
 
 const GCS: Header = Header {
@@ -41,18 +41,6 @@ fn core() -> LinkCore {
 fn feed(c: &mut LinkCore, now: link::Now, from: Route, m: Message) {
     let bytes = encode_v2(GCS, m.id(), &m.encode(), None).expect("known");
     c.receive_from(now, from, &mut FrameParser::new(), &bytes, true);
-}
-
-fn routed(c: &mut LinkCore) -> Vec<(Dest, Message)> {
-    c.take_routed()
-        .into_iter()
-        .flat_map(|(d, b)| {
-            FrameParser::new()
-                .parse_all(&b)
-                .into_iter()
-                .filter_map(move |f| Some((d, f.ok()?.message().ok()?)))
-        })
-        .collect()
 }
 
 fn names(ms: &[(Dest, Message)]) -> Vec<&'static str> {

@@ -206,20 +206,29 @@ impl PartialEq for Item {
     }
 }
 
+/// An [`Item`] from a MISSION_ITEM or MISSION_ITEM_INT `$m`, with its x and y given as
+/// `$x` and `$y` (the message's own or converted).
+macro_rules! item_from_message {
+    ($m:expr, $x:expr, $y:expr) => {
+        $crate::mission::items::Item {
+            seq: $m.seq,
+            frame: $m.frame,
+            command: $m.command,
+            current: $m.current != 0,
+            autocontinue: $m.autocontinue != 0,
+            params: [$m.param1, $m.param2, $m.param3, $m.param4],
+            x: $x,
+            y: $y,
+            z: $m.z,
+            mission_type: $m.mission_type,
+        }
+    };
+}
+pub(crate) use item_from_message;
+
 impl From<&MISSION_ITEM_INT_DATA> for Item {
     fn from(m: &MISSION_ITEM_INT_DATA) -> Self {
-        Self {
-            seq: m.seq,
-            frame: m.frame,
-            command: m.command,
-            current: m.current != 0,
-            autocontinue: m.autocontinue != 0,
-            params: [m.param1, m.param2, m.param3, m.param4],
-            x: m.x,
-            y: m.y,
-            z: m.z,
-            mission_type: m.mission_type,
-        }
+        item_from_message!(m, m.x, m.y)
     }
 }
 

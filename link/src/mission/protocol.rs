@@ -26,7 +26,7 @@ use crate::dialect::generated::{
     MavMissionResult, MavMissionType,
 };
 pub use crate::mission::items::Item;
-use crate::mission::items::is_global;
+use crate::mission::items::{is_global, item_from_message};
 
 /// How long either end waits for the next message of a transfer before it sends its last one
 /// again (1.5 s, as QGroundControl waits).
@@ -54,18 +54,7 @@ pub fn type_index(t: MavMissionType) -> Option<usize> {
 pub fn item_from_float(m: &MISSION_ITEM_DATA) -> Item {
     let scale = if is_global(m.frame) { 1e7 } else { 1.0 };
     let int = |v: f32| (f64::from(v) * scale).round().clamp(-2.147e9, 2.147e9) as i32;
-    Item {
-        seq: m.seq,
-        frame: m.frame,
-        command: m.command,
-        current: m.current != 0,
-        autocontinue: m.autocontinue != 0,
-        params: [m.param1, m.param2, m.param3, m.param4],
-        x: int(m.x),
-        y: int(m.y),
-        z: m.z,
-        mission_type: m.mission_type,
-    }
+    item_from_message!(m, int(m.x), int(m.y))
 }
 
 /// `item` as an old MISSION_ITEM to (`sysid`, `compid`) (the answer to a MISSION_REQUEST).

@@ -214,30 +214,20 @@ fn plan() -> impl Strategy<Value = Plan> {
         o(51..101),
     )
         .prop_map(|(a, b, c, d, e, f)| [a, b, c, d, e, f]);
-    (
-        base,
-        marks,
-        tasks,
-        zone,
-        obstacles,
-        start,
-        tack,
-        nav,
-        1..4000u32,
+    let layout = (base, marks, tasks, zone);
+    (layout, obstacles, start, tack, nav, 1..4000u32).prop_map(
+        |((base, marks, tasks, zone), obstacles, start, tack, nav, accept)| Plan {
+            base,
+            marks,
+            tasks,
+            zone,
+            obstacles,
+            start,
+            tack,
+            nav,
+            accept,
+        },
     )
-        .prop_map(
-            |(base, marks, tasks, zone, obstacles, start, tack, nav, accept)| Plan {
-                base,
-                marks,
-                tasks,
-                zone,
-                obstacles,
-                start,
-                tack,
-                nav,
-                accept,
-            },
-        )
 }
 
 fn at(base: (i32, i32), d: (i32, i32)) -> LatLon {

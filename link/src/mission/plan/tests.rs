@@ -129,43 +129,42 @@ fn errors_name_the_file_and_the_place() {
 
 #[test]
 fn what_windward_cannot_sail_is_read_and_refused_by_its_place() {
-    let circle = QGC.replacen(
+    let edit = |from: &str, to: &str| QGC.replacen(from, to, 1);
+    let circle = edit(
         "\"circles\": [\n        ]",
         "\"circles\": [ { \"circle\": { \"center\": [50.935, -1.396], \"radius\": 10 }, \
          \"inclusion\": false, \"version\": 1 } ]",
-        1,
     );
-    let e = read_mission(&circle, "c.plan", Format::Plan)
-        .expect_err("refused")
-        .to_string();
-    assert!(
-        e.starts_with("c.plan: geoFence.circles[0]: FENCE item 4: command 5004"),
-        "{e}"
-    );
-    let rally = QGC.replacen(
+    let rally = edit(
         "\"points\": [\n        ]",
         "\"points\": [ [50.935, -1.396, 0] ]",
-        1,
     );
-    let e = read_mission(&rally, "r.plan", Format::Plan)
-        .expect_err("refused")
-        .to_string();
-    assert!(
-        e.starts_with("r.plan: rallyPoints.points[0]: RALLY item 0"),
-        "{e}"
-    );
-    let hold = QGC.replacen(
+    let hold = edit(
         "0,\n                    0,\n                    0,\n                    null",
         "5,\n                    0,\n                    0,\n                    null",
-        1,
     );
-    let e = read_mission(&hold, "h.plan", Format::Plan)
-        .expect_err("refused")
-        .to_string();
-    assert!(
-        e.starts_with("h.plan: mission.items[0]: MISSION item 1: hold time 5 s"),
-        "{e}"
-    );
+    for (text, name, expected) in [
+        (
+            &circle,
+            "c.plan",
+            "c.plan: geoFence.circles[0]: FENCE item 4: command 5004",
+        ),
+        (
+            &rally,
+            "r.plan",
+            "r.plan: rallyPoints.points[0]: RALLY item 0",
+        ),
+        (
+            &hold,
+            "h.plan",
+            "h.plan: mission.items[0]: MISSION item 1: hold time 5 s",
+        ),
+    ] {
+        let e = read_mission(text, name, Format::Plan)
+            .expect_err("refused")
+            .to_string();
+        assert!(e.starts_with(expected), "{e}");
+    }
     let (items, _) = parse(&circle, "c.plan").expect("reads");
     assert!(
         write(&items).contains("\"radius\": 10.0"),
