@@ -457,32 +457,24 @@ impl LinkCore {
         if self.service_message(now, route, h, &msg) {
             return;
         }
-        match msg {
-            Message::CommandLong(c)
-                if for_us(c.target_system, us)
-                    && self.service_command(
-                        now,
-                        route,
-                        ack(c.command),
-                        services::CommandParams::of_long(&c),
-                    ) => {}
-            Message::CommandInt(c)
-                if for_us(c.target_system, us)
-                    && self.service_command(
-                        now,
-                        route,
-                        ack(c.command),
-                        services::CommandParams::of_int(&c),
-                    ) => {}
-            Message::CommandLong(c) if for_us(c.target_system, us) => {
-                let asked = command_from(c.command, c.params[0], c.params[1]);
-                self.command(now, route, ack(c.command), asked);
+        // A COMMAND_LONG or COMMAND_INT for us: a service's, else the owner's.
+        let command = match &msg {
+            Message::CommandLong(c) => Some((c.target_system, services::CommandParams::of_long(c))),
+            Message::CommandInt(c) => Some((c.target_system, services::CommandParams::of_int(c))),
+            _ => None,
+        };
+        if let Some((target, c)) = command
+            && for_us(target, us)
+        {
+            let (command, p) = (c.command, c.p);
+            if !self.service_command(now, route, ack(command), c) {
+                let asked = command_from(command, p[0], p[1]);
+                self.command(now, route, ack(command), asked);
             }
-            Message::CommandInt(c) if for_us(c.target_system, us) => {
-                let asked = command_from(c.command, c.params[0], c.params[1]);
-                self.command(now, route, ack(c.command), asked);
-            }
-            Message::Common(m) => match *m {
+            return;
+        }
+        if let Message::Common(m) = msg {
+            match *m {
                 MavMessage::HEARTBEAT(hb) if hb.mavtype == MavType::MAV_TYPE_GCS && signed => {
                     self.peers.heartbeat(route);
                     self.uplink.push(Uplink::GcsHeartbeat { sysid: h.sysid });
@@ -536,8 +528,7 @@ impl LinkCore {
                     self.param_set(now, to, &name, m.param_value);
                 }
                 _ => {}
-            },
-            _ => {}
+            }
         }
     }
 

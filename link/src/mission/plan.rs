@@ -161,6 +161,21 @@ impl Reader<'_> {
             .ok_or_else(|| self.err(place, format!("no `{key}` (a plan file has one)")))
     }
 
+    /// The command of the fence shape `v` at `place`: `commands.0` if its `inclusion` is true,
+    /// `commands.1` if false.
+    fn fence_command(
+        &self,
+        v: &Value,
+        place: &str,
+        commands: (u16, u16),
+    ) -> Result<u16, FileError> {
+        let inclusion = self
+            .get(v, "inclusion", place)?
+            .as_bool()
+            .ok_or_else(|| self.err(&format!("{place}.inclusion"), "must be true or false"))?;
+        Ok(if inclusion { commands.0 } else { commands.1 })
+    }
+
     fn array<'v>(&self, v: &'v Value, place: &str) -> Result<&'v Vec<Value>, FileError> {
         v.as_array()
             .ok_or_else(|| self.err(place, format!("must be an array, not {v}")))
@@ -351,19 +366,12 @@ fn read_fence(
     if let Some(polygons) = fence.get("polygons") {
         for (p, polygon) in r.array(polygons, "geoFence.polygons")?.iter().enumerate() {
             let place = format!("geoFence.polygons[{p}]");
-            let inclusion = r
-                .get(polygon, "inclusion", &place)?
-                .as_bool()
-                .ok_or_else(|| r.err(&format!("{place}.inclusion"), "must be true or false"))?;
+            let command =
+                r.fence_command(polygon, &place, (POLYGON_INCLUSION, POLYGON_EXCLUSION))?;
             let vertices = r.array(
                 r.get(polygon, "polygon", &place)?,
                 &format!("{place}.polygon"),
             )?;
-            let command = if inclusion {
-                POLYGON_INCLUSION
-            } else {
-                POLYGON_EXCLUSION
-            };
             for (v, vertex) in vertices.iter().enumerate() {
                 let at = format!("{place}.polygon[{v}]");
                 let c = r.coordinate(vertex, &at, 2)?;
@@ -375,10 +383,7 @@ fn read_fence(
     if let Some(circles) = fence.get("circles") {
         for (k, circle) in r.array(circles, "geoFence.circles")?.iter().enumerate() {
             let place = format!("geoFence.circles[{k}]");
-            let inclusion = r
-                .get(circle, "inclusion", &place)?
-                .as_bool()
-                .ok_or_else(|| r.err(&format!("{place}.inclusion"), "must be true or false"))?;
+            let command = r.fence_command(circle, &place, (CIRCLE_INCLUSION, CIRCLE_EXCLUSION))?;
             let shape = r.get(circle, "circle", &place)?;
             let c = r.coordinate(
                 r.get(shape, "center", &place)?,
@@ -390,11 +395,6 @@ fn read_fence(
                 &format!("{place}.circle.radius"),
                 false,
             )?;
-            let command = if inclusion {
-                CIRCLE_INCLUSION
-            } else {
-                CIRCLE_EXCLUSION
-            };
             items.push(r.at(list, items.len(), command, c, radius, &place)?);
             places.push(place);
         }

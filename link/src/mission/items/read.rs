@@ -178,6 +178,13 @@ impl Reader {
             .or_insert((item.mission_type, item.seq, param));
     }
 
+    /// Places `names` at the item's parameters 1, 2, ... in order.
+    fn place_params(&mut self, item: &Item, names: &[&str]) {
+        for (i, name) in names.iter().enumerate() {
+            self.place((*name).to_string(), item, i + 1);
+        }
+    }
+
     fn place_position(&mut self, place: &str, item: &Item) {
         self.place(place.to_string(), item, 0);
         self.place(format!("{place}.lat"), item, 5);
@@ -354,8 +361,7 @@ impl Reader {
                 self.once(item)?;
                 let accept = required(item, 1, "the acceptance radius")?;
                 self.settings = Some((accept, opt(item.params[1])));
-                self.place("accept_radius".into(), item, 1);
-                self.place("safety_zone.margin".into(), item, 2);
+                self.place_params(item, &["accept_radius", "safety_zone.margin"]);
                 Ok(1)
             }
             WINDWARD_TACK => {
@@ -363,8 +369,7 @@ impl Reader {
                 let tack = self.tack.get_or_insert_with(TackOverride::default);
                 tack.timeout_s = opt(item.params[0]);
                 tack.exploration = opt(item.params[1]);
-                self.place("tack.timeout_s".into(), item, 1);
-                self.place("tack.exploration".into(), item, 2);
+                self.place_params(item, &["tack.timeout_s", "tack.exploration"]);
                 Ok(1)
             }
             WINDWARD_PROCEDURES => {
@@ -414,9 +419,14 @@ impl Reader {
                 self.navigation.beating_angle = opt(item.params[0]);
                 self.navigation.tack_hysteresis = opt(item.params[1]);
                 self.navigation.min_tack_interval_s = opt(item.params[2]);
-                self.place("navigation.beating_angle".into(), item, 1);
-                self.place("navigation.tack_hysteresis".into(), item, 2);
-                self.place("navigation.min_tack_interval_s".into(), item, 3);
+                self.place_params(
+                    item,
+                    &[
+                        "navigation.beating_angle",
+                        "navigation.tack_hysteresis",
+                        "navigation.min_tack_interval_s",
+                    ],
+                );
                 Ok(1)
             }
             WINDWARD_TACK_VOTE => {
@@ -425,9 +435,14 @@ impl Reader {
                 self.navigation.tack_vote_samples =
                     whole(item, 2, "the number of samples", 10_000.0)?.map(|n| n as usize);
                 self.navigation.tack_vote_fraction = opt(item.params[2]);
-                self.place("navigation.tack_voting_radius".into(), item, 1);
-                self.place("navigation.tack_vote_samples".into(), item, 2);
-                self.place("navigation.tack_vote_fraction".into(), item, 3);
+                self.place_params(
+                    item,
+                    &[
+                        "navigation.tack_voting_radius",
+                        "navigation.tack_vote_samples",
+                        "navigation.tack_vote_fraction",
+                    ],
+                );
                 Ok(1)
             }
             WINDWARD_SIM_OBSTACLE => {
