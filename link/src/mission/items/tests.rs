@@ -120,27 +120,16 @@ fn every_shipped_mission_goes_through_the_items_and_back() {
 
 #[test]
 fn the_obstacle_mission_maps_its_alternative_and_its_timer() {
-    let m = Mission::load(missions_dir().join("obstacle.toml")).expect("obstacle.toml");
-    let items = to_items(&m);
-    let alt = items
-        .mission
-        .iter()
-        .position(|i| i.command == WINDWARD_OBSTACLE_ALTERNATIVE)
-        .expect("an alternative");
+    let load = |name: &str| to_items(&Mission::load(missions_dir().join(name)).expect(name));
+    let first = |items: &MissionItems, command: u16| {
+        items.mission.iter().position(|i| i.command == command)
+    };
+    let items = load("obstacle.toml");
+    let alt = first(&items, WINDWARD_OBSTACLE_ALTERNATIVE).expect("an alternative");
     assert_eq!(items.mission[alt - 1].command, NAV_WAYPOINT);
-    assert!(
-        items
-            .mission
-            .iter()
-            .any(|i| i.command == WINDWARD_SIM_OBSTACLE)
-    );
-    let timer = Mission::load(missions_dir().join("timer.toml")).expect("timer.toml");
-    let items = to_items(&timer);
-    let t = items
-        .mission
-        .iter()
-        .find(|i| i.command == WINDWARD_START_TIMER)
-        .expect("a timer");
+    assert!(first(&items, WINDWARD_SIM_OBSTACLE).is_some());
+    let items = load("timer.toml");
+    let t = &items.mission[first(&items, WINDWARD_START_TIMER).expect("a timer")];
     let target = t.params[1] as u16;
     assert!(
         items.task_seqs().contains(&target),

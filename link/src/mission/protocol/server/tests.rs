@@ -62,6 +62,13 @@ fn only_ack(server: &mut MissionServer<u8>) -> (u8, MavMissionResult) {
     }
 }
 
+/// Asserts that the server sent exactly one MISSION_ACK since last asked, and that it is
+/// `expected` (the partner's system, the result).
+#[track_caller]
+fn assert_only_ack(server: &mut MissionServer<u8>, expected: (u8, MavMissionResult)) {
+    assert_eq!(only_ack(server), expected);
+}
+
 fn requests(msgs: &[(Partner<u8>, MavMessage)]) -> Vec<u16> {
     msgs.iter()
         .filter_map(|(_, m)| match m {
@@ -218,9 +225,9 @@ fn a_download_returns_the_items_in_force_to_the_asker() {
     }
     // Beyond the count.
     server.handle(s(0.0), OTHER, &req(2));
-    assert_eq!(
-        only_ack(&mut server),
-        (2, MavMissionResult::MAV_MISSION_INVALID_SEQUENCE)
+    assert_only_ack(
+        &mut server,
+        (2, MavMissionResult::MAV_MISSION_INVALID_SEQUENCE),
     );
     // The old MISSION_REQUEST gets the old MISSION_ITEM, in float degrees.
     #[allow(deprecated)]
@@ -249,10 +256,7 @@ fn every_mission_type_is_answered_and_an_empty_one_has_count_zero() {
         }
     }
     server.handle(s(0.0), GCS, &list_msg(MavMissionType::MAV_MISSION_TYPE_ALL));
-    assert_eq!(
-        only_ack(&mut server),
-        (1, MavMissionResult::MAV_MISSION_UNSUPPORTED)
-    );
+    assert_only_ack(&mut server, (1, MavMissionResult::MAV_MISSION_UNSUPPORTED));
 }
 
 #[test]
@@ -303,9 +307,9 @@ fn an_item_out_of_order_is_invalid_sequence_and_the_upload_goes_on() {
     server.handle(s(0.0), GCS, &count_msg(MISSION, 3));
     sent(&mut server);
     server.handle(s(0.1), GCS, &item_msg(MISSION, 2));
-    assert_eq!(
-        only_ack(&mut server),
-        (1, MavMissionResult::MAV_MISSION_INVALID_SEQUENCE)
+    assert_only_ack(
+        &mut server,
+        (1, MavMissionResult::MAV_MISSION_INVALID_SEQUENCE),
     );
     assert!(server.uploading(MISSION));
     server.handle(s(0.2), GCS, &item_msg(MISSION, 0));
@@ -352,10 +356,7 @@ fn a_second_partner_is_denied_while_an_upload_runs_and_downloads_wait() {
 fn too_many_items_is_no_space() {
     let mut server = MissionServer::<u8>::new();
     server.handle(s(0.0), GCS, &count_msg(MISSION, MAX_ITEMS_PER_TYPE + 1));
-    assert_eq!(
-        only_ack(&mut server),
-        (1, MavMissionResult::MAV_MISSION_NO_SPACE)
-    );
+    assert_only_ack(&mut server, (1, MavMissionResult::MAV_MISSION_NO_SPACE));
     assert!(!server.uploading(MISSION));
 }
 
@@ -363,18 +364,12 @@ fn too_many_items_is_no_space() {
 fn an_item_with_no_upload_is_an_error_but_the_last_one_again_gets_its_ack_again() {
     let mut server = MissionServer::new();
     server.handle(s(0.0), GCS, &item_msg(MISSION, 0));
-    assert_eq!(
-        only_ack(&mut server),
-        (1, MavMissionResult::MAV_MISSION_ERROR)
-    );
+    assert_only_ack(&mut server, (1, MavMissionResult::MAV_MISSION_ERROR));
     let d = decision(&upload(&mut server, MISSION, 2));
     server.answer(d, MavMissionResult::MAV_MISSION_ACCEPTED);
     sent(&mut server);
     server.handle(s(1.0), GCS, &item_msg(MISSION, 1));
-    assert_eq!(
-        only_ack(&mut server),
-        (1, MavMissionResult::MAV_MISSION_ACCEPTED)
-    );
+    assert_only_ack(&mut server, (1, MavMissionResult::MAV_MISSION_ACCEPTED));
 }
 
 #[test]
@@ -415,10 +410,7 @@ fn a_count_of_zero_and_a_clear_are_the_owners_to_decide() {
     server.handle(s(0.0), GCS, &count_msg(MISSION, 2));
     sent(&mut server);
     server.handle(s(0.0), OTHER, &clear(MISSION));
-    assert_eq!(
-        only_ack(&mut server),
-        (2, MavMissionResult::MAV_MISSION_DENIED)
-    );
+    assert_only_ack(&mut server, (2, MavMissionResult::MAV_MISSION_DENIED));
 }
 
 #[test]
@@ -426,10 +418,7 @@ fn an_owner_that_never_decides_is_taken_for_an_error() {
     let mut server = MissionServer::new();
     let d = decision(&upload(&mut server, MISSION, 1));
     server.poll(s(0.1) + DECISION_TIMEOUT);
-    assert_eq!(
-        only_ack(&mut server),
-        (1, MavMissionResult::MAV_MISSION_ERROR)
-    );
+    assert_only_ack(&mut server, (1, MavMissionResult::MAV_MISSION_ERROR));
     assert!(!server.uploading(MISSION));
     assert_eq!(
         server.answer(d, MavMissionResult::MAV_MISSION_ACCEPTED),
