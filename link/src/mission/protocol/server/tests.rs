@@ -62,6 +62,21 @@ fn only_ack(server: &mut MissionServer<u8>) -> (u8, MavMissionResult) {
     }
 }
 
+/// A server with one waypoint of `t` in force.
+fn serving_one(t: MavMissionType) -> MissionServer<u8> {
+    let mut server = MissionServer::new();
+    server.set_in_force(t, vec![waypoint(t, 0)]);
+    server
+}
+
+/// A server the GCS has begun to upload `count` mission items to, its first request taken.
+fn upload_begun(count: u16) -> MissionServer<u8> {
+    let mut server = MissionServer::new();
+    server.handle(s(0.0), GCS, &count_msg(MISSION, count));
+    sent(&mut server);
+    server
+}
+
 /// Asserts that the server sent exactly one MISSION_ACK since last asked, and that it is
 /// `expected` (the partner's system, the result).
 #[track_caller]
@@ -176,8 +191,7 @@ fn an_upload_requests_every_item_in_order_and_the_owner_decides() {
 
 #[test]
 fn a_refused_upload_leaves_the_mission_in_force() {
-    let mut server = MissionServer::new();
-    server.set_in_force(MISSION, vec![waypoint(MISSION, 0)]);
+    let mut server = serving_one(MISSION);
     let out = upload(&mut server, MISSION, 2);
     let d = decision(&out);
     server.answer(d, MavMissionResult::MAV_MISSION_INVALID_PARAM2);
@@ -261,8 +275,7 @@ fn every_mission_type_is_answered_and_an_empty_one_has_count_zero() {
 
 #[test]
 fn a_lost_item_is_requested_again_then_the_upload_is_cancelled_and_nothing_kept() {
-    let mut server = MissionServer::new();
-    server.set_in_force(MISSION, vec![waypoint(MISSION, 0)]);
+    let mut server = serving_one(MISSION);
     server.handle(s(0.0), GCS, &count_msg(MISSION, 3));
     server.handle(s(0.1), GCS, &item_msg(MISSION, 0));
     assert_eq!(requests(&sent(&mut server)), vec![0, 1]);
@@ -303,9 +316,7 @@ fn a_lost_item_is_requested_again_then_the_upload_is_cancelled_and_nothing_kept(
 
 #[test]
 fn an_item_out_of_order_is_invalid_sequence_and_the_upload_goes_on() {
-    let mut server = MissionServer::new();
-    server.handle(s(0.0), GCS, &count_msg(MISSION, 3));
-    sent(&mut server);
+    let mut server = upload_begun(3);
     server.handle(s(0.1), GCS, &item_msg(MISSION, 2));
     assert_only_ack(
         &mut server,
@@ -332,9 +343,7 @@ fn an_item_out_of_order_is_invalid_sequence_and_the_upload_goes_on() {
 
 #[test]
 fn a_second_partner_is_denied_while_an_upload_runs_and_downloads_wait() {
-    let mut server = MissionServer::new();
-    server.handle(s(0.0), GCS, &count_msg(MISSION, 2));
-    sent(&mut server);
+    let mut server = upload_begun(2);
     server.handle(s(0.1), OTHER, &count_msg(MISSION, 1));
     server.handle(s(0.1), OTHER, &item_msg(MISSION, 0));
     server.handle(s(0.1), OTHER, &list_msg(MISSION));
@@ -374,8 +383,7 @@ fn an_item_with_no_upload_is_an_error_but_the_last_one_again_gets_its_ack_again(
 
 #[test]
 fn a_count_of_zero_and_a_clear_are_the_owners_to_decide() {
-    let mut server = MissionServer::new();
-    server.set_in_force(RALLY, vec![waypoint(RALLY, 0)]);
+    let mut server = serving_one(RALLY);
     server.handle(s(0.0), GCS, &count_msg(RALLY, 0));
     let out = server.take_output();
     match events(&out).as_slice() {
