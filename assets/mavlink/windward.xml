@@ -26,6 +26,18 @@
         <description>The attempt was given up before its timeout: stalled in irons or fallen back onto the old tack; the next procedure follows.</description>
       </entry>
     </enum>
+    <enum name="WINDWARD_TACK_ORIGIN">
+      <description>Who ordered a change of tack.</description>
+      <entry value="0" name="WINDWARD_TACK_ORIGIN_UNKNOWN">
+        <description>Not said (a sender without the origin field) or not known.</description>
+      </entry>
+      <entry value="1" name="WINDWARD_TACK_ORIGIN_NAVIGATION">
+        <description>The navigation decided it (the mission's task).</description>
+      </entry>
+      <entry value="2" name="WINDWARD_TACK_ORIGIN_GROUND_STATION">
+        <description>A ground station ordered it (MAV_CMD_WINDWARD_TACK_NOW), whichever one.</description>
+      </entry>
+    </enum>
     <enum name="WINDWARD_TACK">
       <description>A tack: which side the wind comes over.</description>
       <entry value="0" name="WINDWARD_TACK_UNKNOWN">
@@ -262,6 +274,8 @@
       <field type="char[24]" name="procedure_name">Procedure name, NUL padded.</field>
       <field type="uint8_t" name="tack" enum="WINDWARD_TACK">The tack the manoeuvre goes to.</field>
       <field type="uint8_t" name="attempt">Attempt number within the manoeuvre, from 1.</field>
+      <extensions/>
+      <field type="uint8_t" name="origin" enum="WINDWARD_TACK_ORIGIN">Who ordered the change of tack this manoeuvre carries out.</field>
     </message>
     <message id="44002" name="WINDWARD_SAILING_STATE">
       <description>Sailing state: wind, helm, task, selector settings, who is in control.</description>

@@ -22,7 +22,8 @@ use mavlink_core::{MavlinkVersion, Message as _, MessageData as _};
 
 pub use command::{CommandAck, CommandInt, CommandLong, CommandResult};
 pub use windward::{
-    Control, HelmState, Procedure, SailingState, Strategy, TackEvent, TackEventKind, TaskKind, Wind,
+    Control, HelmState, Procedure, SailingState, Strategy, TackEvent, TackEventKind, TackOrigin,
+    TaskKind, Wind,
 };
 
 /// Why a payload could not be decoded.

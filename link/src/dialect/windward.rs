@@ -9,7 +9,7 @@ use sailing::Tack;
 use super::generated::{
     WIND_DATA, WINDWARD_PROCEDURE_DATA, WINDWARD_SAILING_STATE_DATA, WINDWARD_TACK_EVENT_DATA,
     WindwardControl, WindwardHelmState, WindwardStrategy, WindwardTack, WindwardTackEventKind,
-    WindwardTaskKind,
+    WindwardTackOrigin, WindwardTaskKind,
 };
 use mavlink_core::types::CharArray;
 
@@ -246,6 +246,19 @@ view_enum! {
     }
 }
 
+view_enum! {
+    /// WINDWARD_TACK_ORIGIN: who ordered a change of tack.
+    TackOrigin = WindwardTackOrigin {
+        /// Not said (a sender without the extension field) or not known.
+        #[default]
+        Unknown = WINDWARD_TACK_ORIGIN_UNKNOWN,
+        /// The navigation decided it.
+        Navigation = WINDWARD_TACK_ORIGIN_NAVIGATION,
+        /// A ground station ordered it (MAV_CMD_WINDWARD_TACK_NOW), whichever one.
+        GroundStation = WINDWARD_TACK_ORIGIN_GROUND_STATION,
+    }
+}
+
 /// WINDWARD_TACK_EVENT (44001).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct TackEvent {
@@ -263,6 +276,8 @@ pub struct TackEvent {
     pub tack: Option<Tack>,
     /// Attempt number within the manoeuvre, from 1.
     pub attempt: u8,
+    /// Who ordered the change of tack (extension; `Unknown` from a sender without it).
+    pub origin: TackOrigin,
 }
 
 impl From<&TackEvent> for WINDWARD_TACK_EVENT_DATA {
@@ -275,6 +290,7 @@ impl From<&TackEvent> for WINDWARD_TACK_EVENT_DATA {
             procedure_name: chars(&e.procedure_name),
             tack: e.tack.into(),
             attempt: e.attempt,
+            origin: e.origin.into(),
         }
     }
 }
@@ -289,6 +305,7 @@ impl From<WINDWARD_TACK_EVENT_DATA> for TackEvent {
             procedure_name: string(&m.procedure_name),
             tack: m.tack.into(),
             attempt: m.attempt,
+            origin: m.origin.into(),
         }
     }
 }
@@ -439,6 +456,39 @@ mod tests {
             (back.strategy, back.selector_timeout),
             (Strategy::Unknown, 15.0)
         );
+    }
+
+    /// The origin travels in an extension field: a boat without it (the payload stops before
+    /// it) is read as `Unknown`, the fields before it unchanged.
+    #[test]
+    fn the_origin_extension_round_trips_and_is_unknown_when_absent() {
+        for origin in [TackOrigin::Navigation, TackOrigin::GroundStation] {
+            let e = TackEvent {
+                kind: TackEventKind::Succeeded,
+                procedure_name: "BasicTack".into(),
+                tack: Some(Tack::Port),
+                attempt: 2,
+                origin,
+                ..TackEvent::default()
+            };
+            let bytes = Message::TackEvent(e.clone()).encode();
+            let Ok(Message::TackEvent(back)) = Message::decode(44001, &bytes) else {
+                panic!("a tack event")
+            };
+            assert_eq!(back, e);
+            let old = &bytes[..bytes.len() - 1];
+            let Ok(Message::TackEvent(back)) = Message::decode(44001, old) else {
+                panic!("a tack event")
+            };
+            assert_eq!(
+                back,
+                TackEvent {
+                    origin: TackOrigin::Unknown,
+                    ..e
+                }
+            );
+        }
+        assert_eq!(WindwardTackOrigin::from(TackOrigin::GroundStation) as u8, 2);
     }
 
     #[test]
