@@ -292,6 +292,75 @@ fn a_tack_given_up_in_irons_goes_down_as_in_irons_not_as_a_timeout() {
     assert!(in_irons.iter().all(|d| *d < 15.0), "{kinds:?}");
 }
 
+/// The tack events of `steps` steps, as the boat sends them.
+fn tack_events(
+    rig: &mut Rig,
+    encoder: &mut autopilot::runtime::telemetry::EventEncoder,
+    steps: usize,
+) -> Vec<link::dialect::TackEvent> {
+    let mut events = Vec::new();
+    for _ in 0..steps {
+        let time = rig.sim.readings().time;
+        let step = rig.step();
+        for d in encoder.events(time, &step) {
+            if let link::Downlink::TackEvent(e) = d {
+                events.push(e);
+            }
+        }
+    }
+    events
+}
+
+/// The boat says who ordered each tack: the navigation's own tacks go down as the
+/// navigation's, a ground station's "tack now" as the ground station's, every event of its
+/// manoeuvre up to the completion.
+#[test]
+fn tack_events_say_who_ordered_the_tack() {
+    use autopilot::runtime::telemetry::EventEncoder;
+    use link::dialect::{TackEventKind, TackOrigin};
+    // The navigation's: light chop tacks within the first two minutes.
+    let mut rig = Rig::sailing("light-chop", true);
+    let mut encoder = EventEncoder::new();
+    let events = tack_events(&mut rig, &mut encoder, 1200);
+    assert!(
+        events.iter().any(|e| e.kind == TackEventKind::Completed),
+        "{events:?}"
+    );
+    assert!(
+        events.iter().all(|e| e.origin == TackOrigin::Navigation),
+        "{events:?}"
+    );
+    // The ground station's.
+    let mut rig = Rig::new();
+    let mut encoder = EventEncoder::new();
+    let mut before = Vec::new();
+    let mut ok = false;
+    for _ in 0..600 {
+        before.extend(tack_events(&mut rig, &mut encoder, 1));
+        if rig.vessel.command(GroundCommand::TackNow) == CommandOutcome::Accepted {
+            ok = true;
+            break;
+        }
+    }
+    assert!(ok, "tack now never accepted");
+    assert!(
+        before.iter().all(|e| e.origin == TackOrigin::Navigation),
+        "{before:?}"
+    );
+    let after = tack_events(&mut rig, &mut encoder, 300);
+    let end = after
+        .iter()
+        .position(|e| e.kind == TackEventKind::Completed)
+        .expect("the ordered tack completes");
+    assert!(after[0].kind == TackEventKind::Started, "{after:?}");
+    assert!(
+        after[..=end]
+            .iter()
+            .all(|e| e.origin == TackOrigin::GroundStation),
+        "{after:?}"
+    );
+}
+
 #[test]
 fn every_tack_event_names_its_attempt_from_1_and_its_tack() {
     use autopilot::runtime::telemetry;

@@ -30,6 +30,6 @@ pub mod wind_estimate;
 pub use events::{Laylines, NavEvent, Obstacle, Target, TaskKind};
 pub use geo::{LatLon, LocalFrame, Point};
 pub use mission::{Mission, MissionError, Problem, TackOverride, TaskSpec};
-pub use runner::{NavError, NavInput, NavOutput, Navigator};
+pub use runner::{NavError, NavInput, NavOutput, Navigator, TackOrigin};
 pub use steering::NavConfig;
 pub use wind_estimate::{WindEstimate, WindEstimator, WindEstimatorConfig, WindSample};

@@ -85,6 +85,8 @@ pub struct NavOutput {
     pub tack: Option<Tack>,
     /// The change of tack ordered and not yet reported done, if any.
     pub tack_pending: Option<Tack>,
+    /// Who ordered that change of tack (`Some` exactly when `tack_pending` is).
+    pub tack_origin: Option<TackOrigin>,
     /// Seconds left on the start timer, if one is running.
     pub timer_remaining_s: Option<f64>,
     /// No position fix: the heading is held.
@@ -100,6 +102,17 @@ impl NavOutput {
     pub fn degraded(&self) -> bool {
         self.position_lost || self.wind_unknown
     }
+}
+
+/// Who ordered a change of tack: the navigation's own decision, or a ground station's "tack
+/// now" ([`Navigator::tack_now`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TackOrigin {
+    /// The navigation decided it for its task.
+    Navigation,
+    /// A ground station ordered it (MAV_CMD_WINDWARD_TACK_NOW).
+    GroundStation,
 }
 
 /// Why the navigation refused something.
@@ -145,6 +158,8 @@ pub struct Navigator {
     safety: ReturnToSafetyZone,
     tack: Option<Tack>,
     pending: Option<Tack>,
+    /// Who ordered `pending` (meaningless while it is `None`).
+    origin: TackOrigin,
     last_decision_s: Option<f64>,
     last_hold: Option<f64>,
     last_heading: Option<f64>,
@@ -198,6 +213,7 @@ impl Navigator {
             safety: ReturnToSafetyZone::new(),
             tack: None,
             pending: None,
+            origin: TackOrigin::Navigation,
             last_decision_s: None,
             last_hold: None,
             last_heading: None,
@@ -218,6 +234,7 @@ impl Navigator {
         let mut next = Self::new(mission, config)?;
         next.tack = self.tack;
         next.pending = self.pending;
+        next.origin = self.origin;
         next.last_decision_s = self.last_decision_s;
         next.last_hold = self.last_hold;
         next.last_heading = self.last_heading;
@@ -299,6 +316,7 @@ impl Navigator {
         }
         let to = self.tack?.opposite();
         self.pending = Some(to);
+        self.origin = TackOrigin::GroundStation;
         self.last_decision_s = Some(now_s);
         self.queued.push(NavEvent::TackDecided { to });
         Some(to)
@@ -412,6 +430,7 @@ impl Navigator {
             laylines: step.laylines,
             tack: self.tack,
             tack_pending: self.pending,
+            tack_origin: self.pending.map(|_| self.origin),
             timer_remaining_s: self.timer.as_ref().map(|t| t.remaining(now)),
             position_lost: self.position_lost,
             wind_unknown: self.wind_unknown,
@@ -577,6 +596,7 @@ impl Navigator {
             });
             if helm != HelmState::Off && interval_over {
                 self.pending = Some(to);
+                self.origin = TackOrigin::Navigation;
                 self.last_decision_s = Some(ctx.time_s);
                 events.push(NavEvent::TackDecided { to });
                 return Order::ChangeTack { to };

@@ -2,6 +2,7 @@
 
 use crate::helm::{HelmEvent, HelmState};
 use crate::modes::{InControl, ModeEvent, Servo, VehicleMode};
+use crate::navigation::TackOrigin;
 use crate::navigation::events::{NavEvent, TaskKind};
 use crate::params::RcMapping;
 use crate::pilot::health::FaultEvent;
@@ -252,10 +253,26 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
 /// both when an attempt starts; the encoder keeps them for the events that end the attempt
 /// (succeeded, failed, in irons, abandoned), so none of those goes down as attempt 0 of an
 /// unknown tack.
+///
+/// Every tack event also says who ordered the change of tack (`origin`): the navigation's
+/// order of the step an attempt starts names it ([`crate::navigation::NavOutput::tack_origin`]),
+/// and the encoder keeps it for the manoeuvre's events up to its completion; an event of no
+/// known order goes down as `Unknown`, never as a guess.
 #[derive(Debug, Clone, Default)]
 pub struct EventEncoder {
     /// The tack and number of the attempt under way, from its `AttemptStarted`.
     attempt: Option<(sailing::Tack, u32)>,
+    /// Who ordered the manoeuvre under way, from the navigation's order when an attempt started.
+    origin: Option<TackOrigin>,
+}
+
+/// The wire's origin of the navigation's.
+fn origin(o: Option<TackOrigin>) -> windward::TackOrigin {
+    match o {
+        None => windward::TackOrigin::Unknown,
+        Some(TackOrigin::Navigation) => windward::TackOrigin::Navigation,
+        Some(TackOrigin::GroundStation) => windward::TackOrigin::GroundStation,
+    }
 }
 
 impl EventEncoder {
@@ -267,14 +284,24 @@ impl EventEncoder {
     /// The downlink messages for the events of one step: tack events, and STATUSTEXT for
     /// faults, modes and navigation.
     pub fn events(&mut self, time: f64, step: &VesselStep) -> Vec<Downlink> {
-        let mut out = self.tack_events(time, &step.pilot.helm_events);
+        let mut out = self.tack_events(time, &step.pilot.helm_events, step.pilot.nav.tack_origin);
         out.extend(status_texts(step));
         out
     }
 
-    fn tack_events(&mut self, time: f64, events: &[HelmEvent]) -> Vec<Downlink> {
+    fn tack_events(
+        &mut self,
+        time: f64,
+        events: &[HelmEvent],
+        ordered_by: Option<TackOrigin>,
+    ) -> Vec<Downlink> {
         let ms = (time.max(0.0) * 1000.0) as u32;
-        let event = |kind, index: usize, name: &str, duration: f64, attempt: Option<(_, u32)>| {
+        let event = |kind,
+                     index: usize,
+                     name: &str,
+                     duration: f64,
+                     attempt: Option<(_, u32)>,
+                     by: Option<TackOrigin>| {
             Downlink::TackEvent(TackEvent {
                 time_boot_ms: ms,
                 duration: duration as f32,
@@ -283,6 +310,7 @@ impl EventEncoder {
                 procedure_name: name.to_string(),
                 tack: attempt.map(|(to, _)| to),
                 attempt: attempt.map_or(0, |(_, n)| n.min(255) as u8),
+                origin: origin(by),
             })
         };
         let mut out = Vec::new();
@@ -296,7 +324,16 @@ impl EventEncoder {
                     ..
                 } => {
                     self.attempt = Some((*to, *attempt));
-                    event(TackEventKind::Started, *index, procedure, 0.0, self.attempt)
+                    self.origin = ordered_by;
+                    let by = self.origin;
+                    event(
+                        TackEventKind::Started,
+                        *index,
+                        procedure,
+                        0.0,
+                        self.attempt,
+                        by,
+                    )
                 }
                 HelmEvent::AttemptSucceeded {
                     procedure,
@@ -309,6 +346,7 @@ impl EventEncoder {
                     procedure,
                     *duration,
                     self.attempt.take(),
+                    self.origin,
                 ),
                 HelmEvent::AttemptFailed {
                     procedure,
@@ -322,7 +360,14 @@ impl EventEncoder {
                     } else {
                         TackEventKind::Failed
                     };
-                    event(kind, *index, procedure, *duration, self.attempt.take())
+                    event(
+                        kind,
+                        *index,
+                        procedure,
+                        *duration,
+                        self.attempt.take(),
+                        self.origin,
+                    )
                 }
                 HelmEvent::AttemptAbandoned {
                     procedure,
@@ -335,6 +380,7 @@ impl EventEncoder {
                     procedure,
                     *elapsed,
                     self.attempt.take(),
+                    self.origin,
                 ),
                 HelmEvent::TackCompleted {
                     to,
@@ -347,6 +393,7 @@ impl EventEncoder {
                     "",
                     *duration,
                     Some((*to, *attempts)),
+                    self.origin.take(),
                 ),
             });
         }
@@ -439,8 +486,16 @@ mod tests {
     }
 
     fn tack_events(encoder: &mut EventEncoder, events: &[HelmEvent]) -> Vec<TackEvent> {
+        tack_events_by(encoder, events, None)
+    }
+
+    fn tack_events_by(
+        encoder: &mut EventEncoder,
+        events: &[HelmEvent],
+        by: Option<TackOrigin>,
+    ) -> Vec<TackEvent> {
         encoder
-            .tack_events(1.0, events)
+            .tack_events(1.0, events, by)
             .into_iter()
             .filter_map(|d| match d {
                 Downlink::TackEvent(e) => Some(e),
@@ -466,6 +521,44 @@ mod tests {
         for (i, a) in said.iter().enumerate() {
             assert!(said[i + 1..].iter().all(|b| b != a), "{said:?}");
         }
+    }
+
+    /// The origin named when the attempt started goes with the manoeuvre's events to its
+    /// completion, even on a step whose order names none; after it, an event of no known
+    /// order is `Unknown`.
+    #[test]
+    fn the_manoeuvres_events_carry_the_origin_of_its_order() {
+        let mut encoder = EventEncoder::new();
+        let by = Some(TackOrigin::GroundStation);
+        let mut seen = tack_events_by(&mut encoder, &[started(1, Tack::Port)], by);
+        seen.extend(tack_events_by(
+            &mut encoder,
+            &[HelmEvent::TackCompleted {
+                time: 1.0,
+                to: Tack::Port,
+                duration: 12.0,
+                attempts: 1,
+            }],
+            None,
+        ));
+        seen.extend(tack_events(
+            &mut encoder,
+            &[HelmEvent::TackCompleted {
+                time: 2.0,
+                to: Tack::Port,
+                duration: 12.0,
+                attempts: 1,
+            }],
+        ));
+        let origins: Vec<_> = seen.iter().map(|e| e.origin).collect();
+        use windward::TackOrigin as O;
+        assert_eq!(origins, [O::GroundStation, O::GroundStation, O::Unknown]);
+        let nav = tack_events_by(
+            &mut encoder,
+            &[started(1, Tack::Starboard)],
+            Some(TackOrigin::Navigation),
+        );
+        assert_eq!(nav[0].origin, O::Navigation);
     }
 
     #[test]
