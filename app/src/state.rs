@@ -46,8 +46,8 @@ pub const HEARTBEAT_PERIOD: Duration = Duration::from_secs(1);
 pub const RC_PERIOD: Duration = Duration::from_millis(100);
 /// How long a mode change may wait for the HEARTBEAT that confirms it.
 pub const MODE_TIMEOUT: Duration = Duration::from_secs(5);
-/// How long after this console's accepted "tack now" a manoeuvre that starts is taken for
-/// the operator's.
+/// How long after this console's accepted "tack now" a manoeuvre that starts is guessed to be
+/// the operator's, from a boat that does not say who ordered it ([`TackOrigin::OperatorGuessed`]).
 pub const OPERATOR_TACK_WINDOW: Duration = Duration::from_secs(3);
 
 /// Who has the boat, as the console sees it.
@@ -162,15 +162,30 @@ pub struct TackRecord {
     pub origin: TackOrigin,
 }
 
-/// Who ordered a manoeuvre, as the console can tell.
+/// Who ordered a manoeuvre, as the boat says (WINDWARD_TACK_EVENT.origin) or, from a boat
+/// that does not say, as far as the console can tell.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TackOrigin {
-    /// This console's operator (`t`, accepted within [`OPERATOR_TACK_WINDOW`] before it
-    /// started).
+    /// A ground station's operator, this console's or another's: the boat says so.
     Operator,
-    /// The boat's navigation (any other manoeuvre; another ground station's order would be
-    /// counted here too, the boat does not say).
+    /// The boat's navigation: the boat says so.
     Navigation,
+    /// The boat does not say and nothing tells: shown as `?`, never guessed.
+    Unknown,
+    /// The boat does not say; this console's `t` was accepted within
+    /// [`OPERATOR_TACK_WINDOW`] before the manoeuvre started: a guess, shown as one.
+    OperatorGuessed,
+}
+
+impl TackOrigin {
+    /// The boat's word; `None` when it says nothing (the field absent or 0).
+    pub fn said(o: link::dialect::TackOrigin) -> Option<Self> {
+        match o {
+            link::dialect::TackOrigin::Unknown => None,
+            link::dialect::TackOrigin::Navigation => Some(Self::Navigation),
+            link::dialect::TackOrigin::GroundStation => Some(Self::Operator),
+        }
+    }
 }
 
 impl TackOrigin {
@@ -179,6 +194,8 @@ impl TackOrigin {
         match self {
             Self::Operator => "operator",
             Self::Navigation => "nav",
+            Self::Unknown => "?",
+            Self::OperatorGuessed => "op?",
         }
     }
 }
@@ -363,7 +380,8 @@ pub struct App {
     pub attempt_started: Option<Duration>,
     /// When this console's latest "tack now" was accepted.
     pub tack_now_accepted: Option<Duration>,
-    /// Who ordered the manoeuvre under way.
+    /// Who this console guesses ordered the manoeuvre under way, for a boat that does not
+    /// say (`Unknown` or `OperatorGuessed`).
     pub manoeuvre_origin: TackOrigin,
     /// Takeover state.
     pub takeover: Takeover,
@@ -482,7 +500,7 @@ impl App {
             procedures_before_restart: Vec::new(),
             attempt_started: None,
             tack_now_accepted: None,
-            manoeuvre_origin: TackOrigin::Navigation,
+            manoeuvre_origin: TackOrigin::Unknown,
             takeover: Takeover::None,
             steering: Steering::default(),
             rc_channels: RcChannels::default(),
@@ -698,7 +716,7 @@ impl App {
                         .sailing
                         .map(|s| (s.true_wind_direction, s.true_wind_speed))),
                     boot: self.boot.boot(),
-                    origin: self.manoeuvre_origin,
+                    origin: TackOrigin::said(e.origin).unwrap_or(self.manoeuvre_origin),
                 };
                 if e.kind != TackEventKind::Started {
                     let level = if matches!(e.kind, TackEventKind::Failed | TackEventKind::InIrons)
@@ -791,15 +809,16 @@ impl App {
     fn follow_attempt(&mut self, kind: TackEventKind, attempt: u8) {
         match kind {
             TackEventKind::Started => {
-                // The manoeuvre's first attempt: who ordered it.
+                // The manoeuvre's first attempt: who ordered it, as far as the console can
+                // tell, for a boat that does not say.
                 if attempt <= 1 {
                     let operator = self
                         .tack_now_accepted
                         .is_some_and(|t| self.now.saturating_sub(t) <= OPERATOR_TACK_WINDOW);
                     self.manoeuvre_origin = if operator {
-                        TackOrigin::Operator
+                        TackOrigin::OperatorGuessed
                     } else {
-                        TackOrigin::Navigation
+                        TackOrigin::Unknown
                     };
                 }
                 self.attempt_started = Some(self.now);

@@ -76,6 +76,16 @@ fn sailing(time_boot_ms: u32, control: Control) -> link::Message {
 }
 
 fn tack_event(t_ms: u32, kind: TackEventKind, attempt: u8) -> link::Message {
+    tack_event_by(t_ms, kind, attempt, link::dialect::TackOrigin::Unknown)
+}
+
+/// A tack event of a boat that says who ordered the tack.
+fn tack_event_by(
+    t_ms: u32,
+    kind: TackEventKind,
+    attempt: u8,
+    origin: link::dialect::TackOrigin,
+) -> link::Message {
     link::Message::TackEvent(TackEvent {
         time_boot_ms: t_ms,
         duration: 0.0,
@@ -84,6 +94,7 @@ fn tack_event(t_ms: u32, kind: TackEventKind, attempt: u8) -> link::Message {
         procedure_name: "BasicTack".into(),
         tack: Some(sailing::Tack::Port),
         attempt,
+        origin,
     })
 }
 
@@ -461,7 +472,9 @@ fn the_attempt_under_way_counts_up() {
     assert_eq!(a.attempt_elapsed(), None);
 }
 
-/// Fault: the history did not say who ordered a tack.
+/// Fault: the history did not say who ordered a tack. From a boat that does not say, a
+/// manoeuvre soon after this console's accepted `t` is a guess shown as one (`op?`), any
+/// other `?`: never `nav` for what may be another console's order.
 #[test]
 fn the_history_says_who_ordered_the_tack() {
     let mut a = app_in(RoverMode::Auto);
@@ -477,11 +490,51 @@ fn the_history_says_who_ordered_the_tack() {
     assert_eq!(
         origins,
         vec![
-            TackOrigin::Navigation,
-            TackOrigin::Navigation,
-            TackOrigin::Operator
+            TackOrigin::Unknown,
+            TackOrigin::Unknown,
+            TackOrigin::OperatorGuessed
         ]
     );
+    let labels: Vec<&str> = a.history.iter().map(|r| r.origin.label()).collect();
+    assert_eq!(labels, ["?", "?", "op?"]);
+}
+
+/// Fault: another console's "tack now" read `nav`. The boat says who ordered each tack: a
+/// ground station's order is an operator's whichever console sent it, and the navigation's
+/// is the navigation's even just after this console's own `t` was accepted.
+#[test]
+fn the_history_shows_the_boats_word_on_who_ordered_the_tack() {
+    use link::dialect::TackOrigin as Said;
+    let mut a = app_in(RoverMode::Auto);
+    // Another console's order: this one sent nothing.
+    a.apply(
+        S(5),
+        &tack_event_by(5_000, TackEventKind::Started, 1, Said::GroundStation),
+    );
+    a.apply(
+        S(9),
+        &tack_event_by(9_000, TackEventKind::Completed, 1, Said::GroundStation),
+    );
+    // This console's `t` accepted, then a tack the navigation ordered.
+    key(&mut a, KeyCode::Char('t'));
+    a.apply(
+        S(20),
+        &ack(MAV_CMD_WINDWARD_TACK_NOW, CommandResult::Accepted, a.me),
+    );
+    a.apply(
+        S(21),
+        &tack_event_by(21_000, TackEventKind::Started, 1, Said::Navigation),
+    );
+    let origins: Vec<TackOrigin> = a.history.iter().map(|r| r.origin).collect();
+    assert_eq!(
+        origins,
+        vec![
+            TackOrigin::Operator,
+            TackOrigin::Operator,
+            TackOrigin::Navigation
+        ]
+    );
+    assert_eq!(origins[0].label(), "operator");
 }
 
 /// Fault: the timeout in force (adaptive, e.g. 15 s while TACK_TIMEOUT is 30) was never

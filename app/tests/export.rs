@@ -48,6 +48,7 @@ fn tack(t_ms: u32, name: &str, kind: TackEventKind, duration: f32, attempt: u8) 
         procedure_name: name.into(),
         tack: if attempt == 9 { None } else { Some(Tack::Port) },
         attempt,
+        origin: link::dialect::TackOrigin::Navigation,
     })
 }
 

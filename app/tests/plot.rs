@@ -98,6 +98,7 @@ fn log() -> Vec<u8> {
                 procedure_name: (*name).into(),
                 tack: Some(Tack::Port),
                 attempt: 1,
+                origin: link::dialect::TackOrigin::Navigation,
             })
         };
         let start = at - (*duration as u64) * 1_000_000;

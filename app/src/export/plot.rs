@@ -496,6 +496,7 @@ mod tests {
                 procedure_name: "BasicTack".into(),
                 tack: None,
                 attempt: 1,
+                origin: link::dialect::TackOrigin::Navigation,
             },
             wind: None,
             position: None,

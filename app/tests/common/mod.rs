@@ -172,6 +172,7 @@ pub fn tack_events() -> Vec<Message> {
             procedure_name: name.into(),
             tack: Some(Tack::Port),
             attempt,
+            origin: link::dialect::TackOrigin::Navigation,
         })
     };
     vec![
