@@ -1,6 +1,7 @@
 //! The tack history, newest first: time, the attempt's number within its manoeuvre (attempts
 //! grouped by the order they were tried), procedure, result, duration, the tack it goes to,
-//! who ordered it (operator or navigation), the wind at that moment; the boat's earlier boots
+//! who ordered it (operator or navigation as the boat says; `?` or the guess `op?` from a boat
+//! that does not), the wind at that moment; the boat's earlier boots
 //! below a line.
 
 use ratatui::buffer::Buffer;
