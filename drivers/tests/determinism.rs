@@ -46,11 +46,9 @@ fn another_seed_another_run() {
     assert_ne!(a.last().map(|x| x.0.x), b.last().map(|x| x.0.x));
 }
 
-/// FNV-1a, 64 bits: a fingerprint of a run's exact text.
+/// A fingerprint of a run's exact text ([`sailing::fingerprint::fnv1a64`]).
 fn fingerprint(text: &str) -> u64 {
-    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
-    })
+    sailing::fingerprint::fnv1a64(text.as_bytes())
 }
 
 /// What the simulator produces is pinned, not only repeatable: a refactor of the physics or the

@@ -12,6 +12,7 @@
 pub mod angle;
 pub mod bounds;
 pub mod calendar;
+pub mod fingerprint;
 pub mod geo;
 pub mod polygon;
 pub mod tack;

@@ -224,11 +224,9 @@ fn scripted_sensor_faults_are_reported_and_the_boat_stays_safe() {
     assert!(marks_after > 0, "no mark reached after the faults cleared");
 }
 
-/// FNV-1a, 64 bits: a fingerprint of a report's exact text.
+/// A fingerprint of a report's exact text ([`sailing::fingerprint::fnv1a64`]).
 fn fingerprint(text: &str) -> u64 {
-    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
-    })
+    sailing::fingerprint::fnv1a64(text.as_bytes())
 }
 
 /// The whole loop's results are pinned, not only repeatable: a refactor of the autopilot that

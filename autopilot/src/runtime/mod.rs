@@ -201,9 +201,7 @@ pub fn version_info(system_id: u8) -> link::core::VersionInfo {
         part(v.next().unwrap_or("0")),
     );
     let machine = std::fs::read("/etc/machine-id").unwrap_or_default();
-    let hash = machine.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
-        (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3)
-    });
+    let hash = sailing::fingerprint::fnv1a64(&machine);
     link::core::VersionInfo {
         version,
         uid: (hash & !0xff) | u64::from(system_id),

@@ -464,6 +464,61 @@ mod tests {
     }
 
     #[test]
+    fn a_credited_success_amends_the_cut_attempts_record_and_records_nothing_itself() {
+        use crate::helm::selector::{AgingParams, AgingSelector, Failure, Scripted};
+        let names = ["BasicTack", "BasicJibe"];
+        let mut l = TackLedger::new();
+        let mut selector = AgingSelector::new(2, 30.0, 0.0, AgingParams::default());
+        l.step(sample(10.0, 0.0, 0.0), &[started(1)]);
+        selector.begin_order(&mut Scripted::new(vec![0.9]));
+        l.observe(&selector, &names);
+        l.step(
+            sample(14.0, 0.0, 1.0),
+            &[
+                HelmEvent::AttemptFailed {
+                    time: 14.0,
+                    procedure: "BasicTack",
+                    index: 0,
+                    duration: 4.0,
+                    recorded: 45.0,
+                    in_irons: true,
+                },
+                HelmEvent::AttemptStarted {
+                    time: 14.0,
+                    procedure: "BasicJibe",
+                    index: 1,
+                    to: Tack::Starboard,
+                    attempt: 2,
+                },
+            ],
+        );
+        selector.record_failure(Failure::Stalled { elapsed_s: 4.0 });
+        l.observe(&selector, &names);
+        l.step(
+            sample(15.0, 0.0, 1.5),
+            &[HelmEvent::AttemptSucceeded {
+                time: 15.0,
+                procedure: "BasicJibe",
+                index: 1,
+                duration: 1.0,
+                credit: Some(crate::helm::Credit {
+                    procedure: "BasicTack",
+                    index: 0,
+                    duration: 5.0,
+                }),
+            }],
+        );
+        assert!(selector.credit_cut(0, 5.0), "the strategy takes the credit");
+        l.observe(&selector, &names);
+        let amended = last_recorded(&selector, 0).expect("the cut tack's record");
+        assert!(amended < 45.0, "{amended}");
+        let r = l.finish(sample(20.0, 0.0, 2.0));
+        let a = &r[0].attempts;
+        assert_eq!(a[0].recorded, Some(amended), "{a:?}");
+        assert_eq!(a[1].recorded, None, "{a:?}");
+    }
+
+    #[test]
     fn open_orders_end_unfinished() {
         let mut l = TackLedger::new();
         l.step(sample(0.0, 0.0, 0.0), &[started(1)]);
