@@ -305,11 +305,17 @@ fn file_of(p: &Plan) -> MissionFile {
         }
     }
     let safety_zone = p.zone.map(|(corners, size, margin)| {
+        // Round in metres, not in degrees: a degree of longitude shrinks with the latitude,
+        // and a zone squashed by it can be too narrow for its margin (the validator refuses it).
+        let stretch = 1.0 / (f64::from(p.base.0) / 1e7).to_radians().cos();
         let points = (0..corners)
             .map(|k| {
                 let a = std::f64::consts::TAU * k as f64 / corners as f64;
                 let d = f64::from(size) * 10.0;
-                at(p.base, ((d * a.cos()) as i32, (d * a.sin()) as i32))
+                at(
+                    p.base,
+                    ((d * a.cos()) as i32, (d * a.sin() * stretch) as i32),
+                )
             })
             .collect();
         SafetyZoneSpec {
