@@ -66,6 +66,9 @@ pub struct HealthLimits {
     pub vane_stuck_after: f64,
     /// How much the boat must have turned meanwhile, degrees.
     pub vane_stuck_turn: f64,
+    /// Oldest battery reading still reported healthy, s (the monitor samples about once a
+    /// second; its health is reported, not steered by).
+    pub battery_max_age: f64,
 }
 
 impl Default for HealthLimits {
@@ -76,6 +79,7 @@ impl Default for HealthLimits {
             vane_max_age: 1.0,
             vane_stuck_after: 5.0,
             vane_stuck_turn: 20.0,
+            battery_max_age: 5.0,
         }
     }
 }
@@ -127,6 +131,16 @@ impl SensorHealth {
             faulty: [None, None, None],
             vane_last: None,
         }
+    }
+
+    /// The limits this health check applies.
+    pub fn limits(&self) -> &HealthLimits {
+        &self.limits
+    }
+
+    /// Whether a battery reading taken at `reading_time` is still fresh at `now`.
+    pub fn battery_fresh(&self, reading_time: f64, now: f64) -> bool {
+        now - reading_time < self.limits.battery_max_age
     }
 
     /// Whether a sensor is faulty now, and why.
@@ -273,6 +287,17 @@ mod tests {
             rc_selector_us: None,
             obstacles: Vec::new(),
         }
+    }
+
+    #[test]
+    fn a_battery_reading_is_fresh_only_within_its_limit() {
+        let h = SensorHealth::new(HealthLimits {
+            battery_max_age: 3.0,
+            ..HealthLimits::default()
+        });
+        assert!(h.battery_fresh(10.0, 12.9));
+        assert!(!h.battery_fresh(10.0, 13.0));
+        assert_eq!(HealthLimits::default().battery_max_age, 5.0);
     }
 
     #[test]

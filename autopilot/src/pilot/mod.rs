@@ -182,6 +182,11 @@ impl Autopilot {
         &self.navigator
     }
 
+    /// The sensor health check, for what telemetry reports of it.
+    pub fn health(&self) -> &SensorHealth {
+        &self.health
+    }
+
     /// The mission's local frame.
     pub fn frame(&self) -> LocalFrame {
         self.frame

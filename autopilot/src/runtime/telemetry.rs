@@ -52,9 +52,6 @@ fn strategy(s: crate::helm::Strategy) -> windward::Strategy {
 /// The RC multiplexer's selector channel (the transmitter's channel 5).
 pub const RC_SELECTOR_CHANNEL: u8 = 5;
 
-/// A sensor reading older than this is no longer healthy, s.
-const STALE_READING_S: f64 = 5.0;
-
 /// The telemetry of one step. Every field that MAVLink gives no "unknown" value is filled
 /// with a real figure or left out: WIND only with a true wind speed, VFR_HUD's airspeed the
 /// apparent wind speed or 0 (the link's encoder).
@@ -185,7 +182,7 @@ pub fn telemetry(vessel: &Vessel, r: &Readings, step: &VesselStep) -> Telemetry 
             battery: r
                 .battery
                 .as_ref()
-                .map(|b| r.time - b.time < STALE_READING_S),
+                .map(|b| vessel.pilot().health().battery_fresh(b.time, r.time)),
             // Present once the selector has been heard; unhealthy while its pulses stop.
             rc_receiver: vessel
                 .rc_selector_heard()
