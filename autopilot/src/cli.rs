@@ -122,7 +122,7 @@ pub enum Command {
     /// Monte Carlo comparison of selection strategies over scenarios and seeds.
     #[command(args_conflicts_with_subcommands = true)]
     Eval {
-        /// `merge FILES...`: the results of shard files.
+        /// `merge FILES...`: the results of shard files; `summary FILES...`: issue 15's targets.
         #[command(subcommand)]
         action: Option<EvalAction>,
         /// What to evaluate and how.
@@ -259,6 +259,14 @@ pub enum EvalAction {
         /// Print the results as one JSON document (schema in README.md).
         #[arg(long)]
         json: bool,
+    },
+    /// Issue 15's targets from eval JSON files (`eval --json` or `eval merge --json`, one or
+    /// more documents each): the per-day table and each target MET or MISSED, by how much,
+    /// on which days, and whether a miss is significant at 95 %.
+    Summary {
+        /// The eval JSON files.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
     },
 }
 
@@ -402,8 +410,16 @@ fn print_results(results: &eval::EvalResults, json: bool) -> Result<(), String> 
 
 /// `autopilot eval`.
 fn eval_command(action: Option<EvalAction>, args: EvalArgs) -> Result<(), String> {
-    if let Some(EvalAction::Merge { files, json }) = action {
-        return print_results(&eval::shard::merge_files(&files)?, json);
+    match action {
+        Some(EvalAction::Merge { files, json }) => {
+            return print_results(&eval::shard::merge_files(&files)?, json);
+        }
+        Some(EvalAction::Summary { files }) => {
+            let docs = eval::summary::read_files(&files)?;
+            print!("{}", eval::summary::summarize(&docs)?.render());
+            return Ok(());
+        }
+        None => {}
     }
     let boat = BoatConfig::load(&args.config).map_err(|e| e.to_string())?;
     let opts = args.options();

@@ -5,9 +5,12 @@ use serde::{Deserialize, Serialize};
 /// A sample's mean with the half width of its 95 % confidence interval (Student's t).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Estimate {
-    /// The sample mean.
+    /// The sample mean (written `null` when there is no value, read back as NaN).
+    #[serde(deserialize_with = "nan_if_null")]
     pub mean: f64,
-    /// Half width of the 95 % confidence interval; infinite with fewer than 2 values.
+    /// Half width of the 95 % confidence interval; infinite with fewer than 2 values (JSON
+    /// has no infinity: written `null`, read back as infinite).
+    #[serde(deserialize_with = "infinite_if_null")]
     pub ci95: f64,
     /// Number of values.
     pub n: usize,
@@ -47,6 +50,16 @@ impl Estimate {
     }
 }
 
+/// Reads a number that JSON wrote as `null` because it was not finite, as NaN.
+fn nan_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
+/// Reads an interval's half width that JSON wrote as `null` (an infinite one).
+fn infinite_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::INFINITY))
+}
+
 /// The two-sided 95 % quantile of Student's t with `df` degrees of freedom.
 pub fn t95(df: usize) -> f64 {
     const TABLE: [f64; 30] = [
@@ -75,6 +88,39 @@ pub fn paired_difference(a: &[f64], b: &[f64]) -> Estimate {
     Estimate::of(&d)
 }
 
+/// The paired ratio of means `sum a / sum b` (common random numbers: the same seed gave
+/// `a[i]` and `b[i]`) as a percentage change, `100 x (ratio - 1)`, over the pairs where both
+/// are finite, with its 95 % interval by the ratio estimator's linearisation: the standard
+/// error of the ratio is that of the residuals `a[i] - ratio x b[i]` over the mean of `b`.
+/// NaN without a pair or when the `b` sum is not positive.
+pub fn paired_ratio_pct(a: &[f64], b: &[f64]) -> Estimate {
+    let pairs: Vec<(f64, f64)> = a
+        .iter()
+        .zip(b)
+        .filter(|(x, y)| x.is_finite() && y.is_finite())
+        .map(|(x, y)| (*x, *y))
+        .collect();
+    let n = pairs.len();
+    let (sa, sb) = pairs
+        .iter()
+        .fold((0.0, 0.0), |(sa, sb), (x, y)| (sa + x, sb + y));
+    if n == 0 || sb <= 0.0 {
+        return Estimate {
+            mean: f64::NAN,
+            ci95: f64::INFINITY,
+            n,
+        };
+    }
+    let ratio = sa / sb;
+    let residuals: Vec<f64> = pairs.iter().map(|(x, y)| x - ratio * y).collect();
+    let spread = Estimate::of(&residuals).ci95;
+    Estimate {
+        mean: 100.0 * (ratio - 1.0),
+        ci95: 100.0 * spread / (sb / n as f64),
+        n,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -99,5 +145,36 @@ mod tests {
         assert!(d.mean > 0.9 && d.excludes_zero(), "{d:?}");
         assert_eq!(t95(1000), 1.96);
         assert!(t95(45) < t95(30) && t95(45) > t95(61));
+    }
+
+    #[test]
+    fn paired_ratio_is_the_ratio_of_sums_with_the_residuals_interval() {
+        let a = [11.0, 9.0, 12.0, 8.0];
+        let b = [10.0, 10.0, 10.0, 10.0];
+        let r = paired_ratio_pct(&a, &b);
+        assert_eq!(r.n, 4);
+        assert!(r.mean.abs() < 1e-12, "{r:?}");
+        // Residuals 1, -1, 2, -2 around a ratio of 1: their interval over the mean of b.
+        let half = Estimate::of(&[1.0, -1.0, 2.0, -2.0]).ci95;
+        assert!((r.ci95 - 100.0 * half / 10.0).abs() < 1e-9, "{r:?}");
+        let r = paired_ratio_pct(&[6.0, 6.0, f64::NAN], &[5.0, 5.0, 1.0]);
+        assert!(
+            (r.mean - 20.0).abs() < 1e-9 && r.ci95 == 0.0 && r.n == 2,
+            "{r:?}"
+        );
+        assert!(paired_ratio_pct(&[1.0], &[0.0]).mean.is_nan());
+        assert!(paired_ratio_pct(&[], &[]).ci95.is_infinite());
+    }
+
+    #[test]
+    fn an_estimate_written_with_nulls_reads_back() {
+        let e = Estimate::of(&[2.0]);
+        let text = serde_json::to_string(&e).expect("written");
+        assert_eq!(text, r#"{"mean":2.0,"ci95":null,"n":1}"#);
+        let back: Estimate = serde_json::from_str(&text).expect("read");
+        assert_eq!((back.mean, back.ci95.is_infinite()), (2.0, true));
+        let none: Estimate =
+            serde_json::from_str(r#"{"mean":null,"ci95":null,"n":0}"#).expect("read");
+        assert!(none.mean.is_nan());
     }
 }

@@ -18,6 +18,7 @@
 //! yardstick as well ([`clairvoyant`]): every order's best procedure sailed from the order's
 //! exact state. Modules: [`plan`] (the jobs), [`figures`] (what a run keeps), [`results`] (the
 //! means, intervals, oracles and the table), [`shard`] (`--shard K/N` and the merge),
+//! [`summary`] (`eval summary`: issue 15's targets judged from results),
 //! [`exact`] (numbers that read back bit for bit).
 
 pub mod bench;
@@ -27,6 +28,7 @@ pub mod figures;
 pub mod plan;
 pub mod results;
 pub mod shard;
+pub mod summary;
 pub mod tune;
 
 pub use figures::{RunData, RunFigures, counted_orders, figures_of};

@@ -39,6 +39,11 @@ pub struct PlanHeader {
     pub strategies: Vec<String>,
     /// Where the fixed strategies begin.
     pub first_fixed: usize,
+    /// The strategy the boat's configuration names (`tack.strategy`, after the mission's
+    /// overrides): the default the results judge against the paper's. Absent from shard files
+    /// written before it was added.
+    #[serde(default)]
+    pub default_strategy: Option<String>,
 }
 
 /// One run of the plan.
@@ -106,6 +111,7 @@ impl Plan {
                 .collect(),
             strategies: strategies.iter().map(Strategy::name).collect(),
             first_fixed,
+            default_strategy: Some(first.boat.tack.strategy.name()),
         };
         Ok(Self {
             setups,

@@ -6,7 +6,8 @@
 use super::ORACLE_SEGMENT_S;
 use super::figures::{OrderData, RunData, RunFigures, figures_of, regret_of};
 use super::plan::PlanHeader;
-use crate::stats::{Estimate, paired_difference};
+use crate::helm::procedure::PAPER_NAMES;
+use crate::stats::{Estimate, paired_difference, paired_ratio_pct};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;
 
@@ -49,6 +50,19 @@ pub struct StrategyResult {
     pub orders_per_run: Estimate,
     /// Paired difference of time per order against the paper's selector, s (negative: faster).
     pub time_vs_paper: Option<Estimate>,
+    /// Time per order against the paper's selector, paired by seed, % (100 x (the ratio of
+    /// the means - 1), [`paired_ratio_pct`]); null for `paper`.
+    #[serde(default)]
+    pub time_vs_paper_pct: Option<Estimate>,
+    /// Time per order against the per-segment oracle over every procedure the plan sails,
+    /// paired by seed, %; null for `oracle`.
+    #[serde(default)]
+    pub time_vs_oracle_pct: Option<Estimate>,
+    /// Time per order against the per-segment oracle over the paper's four procedures
+    /// ([`ScenarioResult::oracle_four`]), paired by seed, %; null for `oracle` and where
+    /// the plan sails none of the four.
+    #[serde(default)]
+    pub time_vs_oracle_four_pct: Option<Estimate>,
     /// Time to sail the whole mission (mean lap), s; null for the segment oracle.
     pub mission_time_s: Option<Estimate>,
     /// Paired difference of the mission time against the paper's selector, s.
@@ -71,6 +85,19 @@ pub struct ScenarioResult {
     pub oracle_segments: Vec<String>,
     /// One row per strategy, then `oracle:static`, then `oracle` last.
     pub strategies: Vec<StrategyResult>,
+    /// The per-segment oracle over the paper's four procedures only (`oracle` picks among
+    /// every procedure the plan sails); null where the plan sails none of the four.
+    #[serde(default)]
+    pub oracle_four: Option<OracleFour>,
+}
+
+/// The per-segment oracle restricted to the paper's four procedures.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OracleFour {
+    /// The procedure it uses in each segment, in time order.
+    pub segments: Vec<String>,
+    /// Mean time per tack order, s.
+    pub time_per_order: Estimate,
 }
 
 /// The document `autopilot eval --json` prints.
@@ -88,6 +115,10 @@ pub struct EvalResults {
     pub duration_s: Option<f64>,
     /// Whether the clairvoyant yardstick ran.
     pub clairvoyant: bool,
+    /// The strategy the configuration names (`tack.strategy`): the default judged against
+    /// the paper's (`eval summary`). Null in documents merged from older shard files.
+    #[serde(default)]
+    pub default_strategy: Option<String>,
     /// Per scenario.
     pub scenarios: Vec<ScenarioResult>,
 }
@@ -113,6 +144,10 @@ fn row(
         orders_per_run: Estimate::of(&col(figures, |r| r.orders)),
         time_vs_paper: (!is_paper)
             .then(|| paired_difference(&time, &col(paper.0, |r| r.time_per_order))),
+        time_vs_paper_pct: (!is_paper)
+            .then(|| paired_ratio_pct(&time, &col(paper.0, |r| r.time_per_order))),
+        time_vs_oracle_pct: None,
+        time_vs_oracle_four_pct: None,
         mission_time_s: mission.as_deref().map(Estimate::of),
         mission_vs_paper: mission
             .as_deref()
@@ -177,58 +212,26 @@ pub fn aggregate(plan: &PlanHeader, runs: &[RunData]) -> Result<EvalResults, Str
                 )
             })
             .collect();
-        let fixed = plan.first_fixed..k_count;
+        let fixed: Vec<usize> = (plan.first_fixed..k_count).collect();
         // The static oracle: the best fixed procedure here.
         let finite = |e: f64| if e.is_finite() { e } else { f64::INFINITY };
-        let best = fixed
-            .clone()
-            .min_by(|&a, &b| {
+        let best_among = |ks: &[usize]| {
+            ks.iter().copied().min_by(|&a, &b| {
                 finite(rows[a].time_per_order.mean).total_cmp(&finite(rows[b].time_per_order.mean))
             })
-            .unwrap_or(0);
-        // The segment oracle: the best fixed procedure of each segment, seed by seed.
-        let segments = ((scenario.duration_s / ORACLE_SEGMENT_S).ceil() as usize).max(1);
-        let segment = |o: &OrderData| {
-            ((o.time / ORACLE_SEGMENT_S).floor().max(0.0) as usize).min(segments - 1)
         };
-        let mut picks = Vec::with_capacity(segments);
-        for g in 0..segments {
-            let mean_in = |k: usize| {
-                let d: Vec<f64> = cell[k]
-                    .iter()
-                    .flat_map(|run| run.orders.iter().filter(|o| segment(o) == g))
-                    .map(|o| o.duration)
-                    .collect();
-                if d.is_empty() {
-                    f64::INFINITY
-                } else {
-                    d.iter().sum::<f64>() / d.len() as f64
-                }
-            };
-            let pick = fixed
-                .clone()
-                .min_by(|&a, &b| mean_in(a).total_cmp(&mean_in(b)))
-                .unwrap_or(best);
-            picks.push(if mean_in(pick).is_finite() {
-                pick
-            } else {
-                best
-            });
-        }
-        let segment_runs: Vec<RunFigures> = (0..seeds)
-            .map(|seed| {
-                let composed: Vec<OrderData> = (0..segments)
-                    .flat_map(|g| {
-                        cell[picks[g]][seed]
-                            .orders
-                            .iter()
-                            .filter(move |o| segment(o) == g)
-                            .copied()
-                    })
-                    .collect();
-                figures_of(&composed)
-            })
+        let best = best_among(&fixed).unwrap_or(0);
+        // The segment oracles: the best fixed procedure of each segment, seed by seed, among
+        // every fixed procedure and among the paper's four.
+        let segments = ((scenario.duration_s / ORACLE_SEGMENT_S).ceil() as usize).max(1);
+        let (picks, segment_runs) = segment_oracle(&cell, &fixed, best, segments);
+        let four: Vec<usize> = fixed
+            .iter()
+            .copied()
+            .filter(|&k| PAPER_NAMES.contains(&strip(&rows[k].strategy).as_str()))
             .collect();
+        let oracle_four =
+            best_among(&four).map(|best_four| segment_oracle(&cell, &four, best_four, segments));
         let mut static_row = row(
             "oracle:static".to_string(),
             &figures[best],
@@ -238,11 +241,28 @@ pub fn aggregate(plan: &PlanHeader, runs: &[RunData]) -> Result<EvalResults, Str
         );
         static_row.clairvoyant = None;
         rows.push(static_row);
+        let times = |f: &[RunFigures]| col(f, |r| r.time_per_order);
+        let oracle_times = times(&segment_runs);
+        let four_times = oracle_four.as_ref().map(|(_, runs)| times(runs));
+        for (k, r) in rows.iter_mut().enumerate() {
+            let own = times(if k < k_count {
+                &figures[k]
+            } else {
+                &figures[best]
+            });
+            r.time_vs_oracle_pct = Some(paired_ratio_pct(&own, &oracle_times));
+            r.time_vs_oracle_four_pct = four_times.as_deref().map(|f| paired_ratio_pct(&own, f));
+        }
         rows.push(row("oracle".to_string(), &segment_runs, None, paper, false));
+        let names = |picks: &[usize]| picks.iter().map(|&k| strip(&rows[k].strategy)).collect();
         out.push(ScenarioResult {
             scenario: scenario.name.clone(),
             oracle: strip(&rows[best].strategy),
-            oracle_segments: picks.iter().map(|&k| strip(&rows[k].strategy)).collect(),
+            oracle_segments: names(&picks),
+            oracle_four: oracle_four.map(|(picks, runs)| OracleFour {
+                segments: names(&picks),
+                time_per_order: Estimate::of(&times(&runs)),
+            }),
             strategies: rows,
         });
     }
@@ -253,8 +273,64 @@ pub fn aggregate(plan: &PlanHeader, runs: &[RunData]) -> Result<EvalResults, Str
         first_seed: plan.first_seed,
         duration_s: plan.duration_s,
         clairvoyant: plan.clairvoyant,
+        default_strategy: plan.default_strategy.clone(),
         scenarios: out,
     })
+}
+
+/// The per-segment oracle among the fixed strategies `candidates` (positions in `cell`, one
+/// run per seed each): in each of `segments` segments of [`ORACLE_SEGMENT_S`] the candidate
+/// with the lowest mean time per order there over every seed (`fallback` where none has an
+/// order), and per seed the figures of the orders so composed.
+fn segment_oracle(
+    cell: &[Vec<&RunData>],
+    candidates: &[usize],
+    fallback: usize,
+    segments: usize,
+) -> (Vec<usize>, Vec<RunFigures>) {
+    let segment =
+        |o: &OrderData| ((o.time / ORACLE_SEGMENT_S).floor().max(0.0) as usize).min(segments - 1);
+    let mut picks = Vec::with_capacity(segments);
+    for g in 0..segments {
+        let mean_in = |k: usize| {
+            let d: Vec<f64> = cell[k]
+                .iter()
+                .flat_map(|run| run.orders.iter().filter(|o| segment(o) == g))
+                .map(|o| o.duration)
+                .collect();
+            if d.is_empty() {
+                f64::INFINITY
+            } else {
+                d.iter().sum::<f64>() / d.len() as f64
+            }
+        };
+        let pick = candidates
+            .iter()
+            .copied()
+            .min_by(|&a, &b| mean_in(a).total_cmp(&mean_in(b)))
+            .unwrap_or(fallback);
+        picks.push(if mean_in(pick).is_finite() {
+            pick
+        } else {
+            fallback
+        });
+    }
+    let seeds = cell.first().map_or(0, Vec::len);
+    let runs = (0..seeds)
+        .map(|seed| {
+            let composed: Vec<OrderData> = (0..segments)
+                .flat_map(|g| {
+                    cell[picks[g]][seed]
+                        .orders
+                        .iter()
+                        .filter(move |o| segment(o) == g)
+                        .copied()
+                })
+                .collect();
+            figures_of(&composed)
+        })
+        .collect();
+    (picks, runs)
 }
 
 impl EvalResults {
@@ -330,5 +406,83 @@ impl EvalResults {
             }
         }
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::plan::ScenarioHead;
+    use super::*;
+
+    fn run(durations: [f64; 2]) -> RunData {
+        let order = |time, duration| OrderData {
+            time,
+            duration,
+            failed: 0,
+            distance_lost: 1.0,
+        };
+        RunData {
+            orders: vec![order(10.0, durations[0]), order(400.0, durations[1])],
+            mission_time_s: 60.0,
+            upwind_per_min: 20.0,
+            yardstick: None,
+        }
+    }
+
+    /// A fifth procedure quicker than the four in the first segment: `oracle` takes it there,
+    /// `oracle_four` does not, and the default's paired % are against each.
+    #[test]
+    fn both_segment_oracles_and_the_paired_percentages_are_written() {
+        let plan = PlanHeader {
+            mission: "m".into(),
+            seeds: 3,
+            first_seed: 1,
+            duration_s: None,
+            clairvoyant: false,
+            scenarios: vec![ScenarioHead {
+                name: "day".into(),
+                duration_s: 600.0,
+            }],
+            strategies: ["paper", "aging", "fixed:BasicTack", "fixed:SeaTack"]
+                .map(String::from)
+                .to_vec(),
+            first_fixed: 2,
+            default_strategy: Some("aging".into()),
+        };
+        let mut runs = Vec::new();
+        for per_strategy in [
+            |_: f64| [8.0, 8.0],
+            |i: f64| [6.0 + i * 0.1, 6.0 + i * 0.1],
+            |_: f64| [5.0, 9.0],
+            |_: f64| [4.0, 10.0],
+        ] {
+            runs.extend((0..3).map(|i| run(per_strategy(f64::from(i)))));
+        }
+        let r = aggregate(&plan, &runs).expect("results");
+        assert_eq!(r.default_strategy.as_deref(), Some("aging"));
+        let sc = &r.scenarios[0];
+        assert_eq!(sc.oracle_segments, ["SeaTack", "BasicTack"]);
+        let four = sc.oracle_four.as_ref().expect("the four");
+        assert_eq!(four.segments, ["BasicTack", "BasicTack"]);
+        assert_eq!(four.time_per_order.mean, 7.0);
+        let aging = &sc.strategies[1];
+        let close = |e: Option<Estimate>, want: f64| {
+            let e = e.expect("written");
+            assert!((e.mean - want).abs() < 1e-9, "{e:?} against {want}");
+            e
+        };
+        close(aging.time_vs_paper_pct, 100.0 * (6.1 / 8.0 - 1.0));
+        close(aging.time_vs_oracle_pct, 100.0 * (6.1 / 6.5 - 1.0));
+        let e = close(aging.time_vs_oracle_four_pct, 100.0 * (6.1 / 7.0 - 1.0));
+        assert!(e.ci95 > 0.0 && e.ci95.is_finite() && e.n == 3, "{e:?}");
+        let oracle = sc.strategies.last().expect("oracle");
+        assert_eq!(oracle.strategy, "oracle");
+        assert!(
+            oracle.time_vs_oracle_pct.is_none() && sc.strategies[0].time_vs_paper_pct.is_none()
+        );
+        // Written and read back: the summary reads what the eval wrote.
+        let text = serde_json::to_string(&r).expect("written");
+        let back: EvalResults = serde_json::from_str(&text).expect("read back");
+        assert_eq!(back.scenarios[0].oracle_four, sc.oracle_four);
     }
 }
