@@ -29,9 +29,9 @@ fn signed(e: &Estimate, digits: usize, sign: bool) -> String {
     }
 }
 
-/// A percentage difference: `+14 ± 3 %`.
-pub fn percent(e: &Estimate) -> String {
-    match difference(e, 0).as_str() {
+/// A percentage difference with `digits` decimals: `+14 ± 3 %`.
+pub fn percent(e: &Estimate, digits: usize) -> String {
+    match difference(e, digits).as_str() {
         "-" => "-".to_string(),
         text => format!("{text} %"),
     }
@@ -67,9 +67,9 @@ fn cells(d: &Day, clairvoyant: bool) -> Vec<String> {
             ),
         },
         estimate(&d.oracle, 2),
-        percent(&d.vs_oracle_pct),
+        percent(&d.vs_oracle_pct, 0),
         opt(&d.oracle_four, &|e| estimate(e, 2)),
-        opt(&d.vs_oracle_four_pct, &percent),
+        opt(&d.vs_oracle_four_pct, &|e| percent(e, 0)),
     ];
     if clairvoyant {
         match &d.clairvoyant {
@@ -142,8 +142,9 @@ mod tests {
         let e = |mean, ci95| Estimate { mean, ci95, n: 10 };
         assert_eq!(estimate(&e(8.166, 0.704), 2), "8.17 ± 0.70");
         assert_eq!(difference(&e(0.54, 1.75), 2), "+0.54 ± 1.75");
-        assert_eq!(percent(&e(-13.6, 2.2)), "-14 ± 2 %");
+        assert_eq!(percent(&e(-13.6, 2.2), 0), "-14 ± 2 %");
+        assert_eq!(percent(&e(8.42, 5.04), 1), "+8.4 ± 5.0 %");
         assert_eq!(estimate(&e(3.0, f64::INFINITY), 1), "3.0 ± inf");
-        assert_eq!(percent(&e(f64::NAN, 1.0)), "-");
+        assert_eq!(percent(&e(f64::NAN, 1.0), 0), "-");
     }
 }

@@ -103,7 +103,7 @@ fn per_day(days: &[&Day], rule: &PerDay) -> Verdict {
         "no day with the figure".to_string()
     } else if misses.is_empty() {
         format!(
-            "on all {judged} days ({surely} significantly); closest: {}",
+            "on all {judged} days, {surely} of them significantly; closest: {}",
             closest.map_or(String::new(), |(_, c)| c)
         )
     } else {
@@ -111,7 +111,7 @@ fn per_day(days: &[&Day], rule: &PerDay) -> Verdict {
             .iter()
             .map(|m| {
                 format!(
-                    "{} {} (past by {:.2}{}; {})",
+                    "{} {} (past the target by {:.2}{}; {})",
                     m.day,
                     m.figure,
                     m.by,
@@ -126,7 +126,7 @@ fn per_day(days: &[&Day], rule: &PerDay) -> Verdict {
             .collect();
         let significant = misses.iter().filter(|m| m.significant).count();
         format!(
-            "missed on {} of {judged} days ({significant} significantly): {}",
+            "missed on {} of {judged} days, {significant} of them significantly: {}",
             misses.len(),
             listed.join(", ")
         )
@@ -234,15 +234,15 @@ pub fn judge(s: &Summary) -> Vec<Verdict> {
         Some((
             d.vs_paper,
             format!(
-                "{} s ({:+.0} %)",
+                "{} s ({:+.1} %)",
                 difference(&d.vs_paper, 2),
                 d.vs_paper_pct.mean
             ),
         ))
     };
-    let vs_oracle = |d: &Day| Some((d.vs_oracle_pct, percent(&d.vs_oracle_pct)));
+    let vs_oracle = |d: &Day| Some((d.vs_oracle_pct, percent(&d.vs_oracle_pct, 1)));
     let mission = |d: &Day| Some((d.mission[2], format!("{} s", difference(&d.mission[2], 1))));
-    let vs_four = |d: &Day| d.vs_oracle_four_pct.map(|e| (e, percent(&e)));
+    let vs_four = |d: &Day| d.vs_oracle_four_pct.map(|e| (e, percent(&e, 1)));
     let mut v = vec![
         per_day(
             &all,
@@ -401,7 +401,7 @@ pub(crate) mod tests {
         assert_eq!(v[4].misses[0].day, "light-chop");
         assert!(
             v[4].detail
-                .contains("missed on 1 of 2 days (1 significantly)")
+                .contains("missed on 1 of 2 days, 1 of them significantly")
         );
     }
 
@@ -461,7 +461,7 @@ pub(crate) mod tests {
         assert_eq!(v.outcome, Outcome::Met);
         assert_eq!(
             v.detail,
-            "on all 3 days (3 significantly); closest: medium-flat -0.10 ± 0.01"
+            "on all 3 days, 3 of them significantly; closest: medium-flat -0.10 ± 0.01"
         );
     }
 
