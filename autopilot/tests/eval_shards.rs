@@ -1,30 +1,10 @@
 //! `autopilot eval --shard K/N` then `autopilot eval merge`: the merged results are the
 //! one-run results byte for byte; a wrong set of shards is refused, naming the file.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+#[path = "support/autopilot_bin.rs"]
+mod autopilot_bin;
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-fn autopilot(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_autopilot"))
-        .current_dir(root())
-        .args(args)
-        .output()
-        .expect("run autopilot")
-}
-
-fn ok(args: &[&str]) -> Vec<u8> {
-    let out = autopilot(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out.stdout
-}
+use autopilot_bin::{autopilot, ok};
 
 const PLAN: &[&str] = &[
     "--family",

@@ -1,32 +1,12 @@
 //! `autopilot eval summary`: the targets judged from what `eval --json` wrote, across two
 //! documents; a file that is not an eval document is refused, naming it.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+#[path = "support/autopilot_bin.rs"]
+mod autopilot_bin;
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
+use autopilot_bin::{autopilot, ok};
 
-fn autopilot(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_autopilot"))
-        .current_dir(root())
-        .args(args)
-        .output()
-        .expect("run autopilot")
-}
-
-fn ok(args: &[&str]) -> String {
-    let out = autopilot(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
-
-fn eval_json(family: &str) -> String {
+fn eval_json(family: &str) -> Vec<u8> {
     ok(&[
         "eval",
         "--family",
@@ -54,18 +34,19 @@ fn two_eval_documents_give_one_table_and_every_verdict() {
     let chop = dir.join("chop.json");
     let shifty = dir.join("shifty.json");
     let written = eval_json("light-chop");
-    let doc: serde_json::Value = serde_json::from_str(&written).expect("eval JSON");
+    let doc: serde_json::Value = serde_json::from_slice(&written).expect("eval JSON");
     assert_eq!(doc["default_strategy"], "aging");
     assert!(doc["scenarios"][0]["oracle_four"]["time_per_order"]["n"].is_number());
     assert!(doc["scenarios"][0]["strategies"][1]["time_vs_oracle_four_pct"]["mean"].is_number());
     std::fs::write(&chop, written).expect("write");
     std::fs::write(&shifty, eval_json("shifty")).expect("write");
-    let text = ok(&[
+    let text = String::from_utf8(ok(&[
         "eval",
         "summary",
         chop.to_str().expect("path"),
         shifty.to_str().expect("path"),
-    ]);
+    ]))
+    .expect("text");
     assert!(text.starts_with("default `aging`"), "{text}");
     assert!(text.contains("| light-chop-3-0 (2, chop) |"), "{text}");
     assert!(text.contains("| shifty-3-0 (2) |"), "{text}");
