@@ -28,18 +28,18 @@ pub fn chop_rule() -> String {
     )
 }
 
-/// Whether a day is a chop day: a shipped chop scenario, or a day `F-S-k` of a chop family.
+/// The family of a generated day (`F-S-k`: family `F`, day seed `S`, day `k`); None for
+/// another name (a shipped scenario).
+pub fn family_of(name: &str) -> Option<&str> {
+    let mut parts = name.rsplitn(3, '-');
+    let (k, seed, family) = (parts.next()?, parts.next()?, parts.next()?);
+    let number = |p: &str| !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit());
+    (number(k) && number(seed) && !family.is_empty()).then_some(family)
+}
+
+/// Whether a day is a chop day: a shipped chop scenario, or a day of a chop family.
 pub fn is_chop_day(name: &str) -> bool {
-    CHOP_DAYS.iter().any(|d| {
-        name == *d
-            || name
-                .strip_prefix(d)
-                .and_then(|rest| rest.strip_prefix('-'))
-                .is_some_and(|rest| {
-                    let parts: Vec<&str> = rest.split('-').collect();
-                    parts.len() == 2 && parts.iter().all(|p| p.parse::<u64>().is_ok())
-                })
-    })
+    CHOP_DAYS.contains(&name) || family_of(name).is_some_and(|f| CHOP_DAYS.contains(&f))
 }
 
 /// One document read, with where it came from.
@@ -309,6 +309,9 @@ mod tests {
         ] {
             assert!(is_chop_day(yes), "{yes}");
         }
+        assert_eq!(family_of("light-air-101-3"), Some("light-air"));
+        assert_eq!(family_of("medium-flat"), None);
+        assert_eq!(family_of("-1-2"), None);
         for no in [
             "light-flat",
             "light-chop-x",

@@ -3,7 +3,7 @@
 //! the target).
 
 use super::table::{difference, percent};
-use super::{Day, Summary};
+use super::{Day, Summary, family_of};
 use crate::stats::Estimate;
 use std::fmt::Write;
 
@@ -211,13 +211,25 @@ fn gain_verdict(days: &[&Day], strategy: &str) -> Verdict {
             ),
         )
     };
+    let (generated, shipped): (Vec<&Day>, Vec<&Day>) =
+        days.iter().partition(|d| family_of(&d.name).is_some());
+    let groups = match (average_gain(&shipped), average_gain(&generated)) {
+        (Some(a), Some(b)) => format!(
+            "; the shipped days {} % ({}), the generated ones {} % ({})",
+            difference(&a, 1),
+            a.n,
+            difference(&b, 1),
+            b.n
+        ),
+        _ => String::new(),
+    };
     Verdict {
         target,
         outcome,
         misses: Vec::new(),
         detail: format!(
             "{} % over {} days (the mean of each day's paired %; its interval from the days' \
-             intervals, days independent), {how}",
+             intervals, days independent), {how}{groups}",
             difference(&avg, 1),
             avg.n
         ),
@@ -426,7 +438,10 @@ pub(crate) mod tests {
         let v = gain_verdict(&days, "aging");
         assert_eq!(v.outcome, Outcome::Missed);
         assert!(
-            v.detail.ends_with("short by 10.9 points (significant)"),
+            v.detail.contains(
+                "short by 10.9 points (significant); the shipped days -18.2 ± 1.7 % \
+                 (2), the generated ones -10.0 ± 1.6 % (2)"
+            ),
             "{}",
             v.detail
         );
@@ -434,7 +449,8 @@ pub(crate) mod tests {
         let v = gain_verdict(&[&s.days[0], &s.days[3]], "aging");
         assert_eq!(v.outcome, Outcome::Met);
         assert!(
-            v.detail.ends_with("by 6.7 points (significant)"),
+            v.detail
+                .contains("by 6.7 points (significant); the shipped days -33.3"),
             "{}",
             v.detail
         );
