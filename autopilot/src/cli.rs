@@ -361,6 +361,12 @@ pub struct EvalArgs {
     /// folder, or the plan's first two scenarios.
     #[arg(long, value_name = "DAYS", num_args = 0..=1, default_missing_value = "3")]
     pub bench: Option<u64>,
+    /// Instead of the evaluation: the share of time inside the station's radius after arrival,
+    /// per day, for the configured strategy and the paper's, sailing MISSION (its first
+    /// keep_station task; `eval::station`).
+    #[arg(long, value_name = "MISSION", num_args = 0..=1,
+          default_missing_value = "assets/missions/station-keeping.toml")]
+    pub station: Option<PathBuf>,
 }
 
 impl EvalArgs {
@@ -407,6 +413,11 @@ fn eval_command(action: Option<EvalAction>, args: EvalArgs) -> Result<(), String
     }
     let boat = BoatConfig::load(&args.config).map_err(|e| e.to_string())?;
     let opts = args.options();
+    if let Some(mission) = &args.station {
+        let r = eval::station::command(args.scenarios()?, mission, &boat, &opts)?;
+        print!("{}", r.render(args.json)?);
+        return Ok(());
+    }
     let plan = eval::plan_of(args.scenarios()?, &args.mission, &boat, &opts)?;
     if let Some(days) = args.bench {
         let wanted = ["light-chop", "medium-flat"];

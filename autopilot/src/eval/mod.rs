@@ -27,6 +27,7 @@ pub mod figures;
 pub mod plan;
 pub mod results;
 pub mod shard;
+pub mod station;
 pub mod tune;
 
 pub use figures::{RunData, RunFigures, counted_orders, figures_of};

@@ -1,0 +1,444 @@
+//! `autopilot eval --station`: how well the boat keeps station, per day.
+//!
+//! Every day (a shipped scenario or a generated one) is sailed with the station-keeping
+//! mission, seed by seed, by the boat configuration's strategy and by the paper's. A run is
+//! watched on the simulator's ground truth (not the GPS): from [`WINDOW_START_S`] after the
+//! boat first came within the first `keep_station` task's radius to [`WINDOW_END_MARGIN_S`]
+//! before its linger time ends, it counts the share of control steps inside the radius and the
+//! farthest the boat strayed from the mark; and over the whole window the changes of tack
+//! ordered and how many of their attempts failed (a timeout or a stall seen). A run that never
+//! reaches the station within [`APPROACH_LIMIT_S`] counts as missing.
+
+use super::EvalOptions;
+use crate::config::BoatConfig;
+use crate::helm::{HelmEvent, Strategy};
+use crate::navigation::events::NavEvent;
+use crate::navigation::geo::Point;
+use crate::navigation::mission::TaskSpec;
+use crate::sim::{Sail, Setup, SimOptions};
+use crate::stats::Estimate;
+use drivers::sim::Scenario;
+use serde::Serialize;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// Schema of `eval --station --json`.
+pub const SCHEMA: &str = "windward.station/1";
+/// The window starts this long after the first arrival within the radius, s.
+pub const WINDOW_START_S: f64 = 20.0;
+/// The window ends this long before the linger time does, s.
+pub const WINDOW_END_MARGIN_S: f64 = 10.0;
+/// A run that has not reached the station this long after the start is counted as missing, s.
+pub const APPROACH_LIMIT_S: f64 = 600.0;
+
+/// The station a mission keeps: its first `keep_station` task.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Station {
+    /// The mark, local metres.
+    pub mark: Point,
+    /// The radius, m.
+    pub radius: f64,
+    /// The linger time, s.
+    pub linger_s: f64,
+}
+
+impl Station {
+    /// The first `keep_station` task of the setup's mission; an error naming the mission when
+    /// it has none, or when its linger time leaves no window to measure.
+    pub fn of(setup: &Setup) -> Result<Self, String> {
+        let mission = &setup.mission;
+        let found = mission.tasks().iter().find_map(|t| match t {
+            TaskSpec::KeepStation {
+                waypoint,
+                linger,
+                radius,
+                ..
+            } => Some((waypoint, *linger, *radius)),
+            _ => None,
+        });
+        let Some((waypoint, linger_s, radius)) = found else {
+            return Err(format!(
+                "--station: mission `{}` has no keep_station task",
+                mission.name()
+            ));
+        };
+        if linger_s <= WINDOW_START_S + WINDOW_END_MARGIN_S {
+            return Err(format!(
+                "--station: mission `{}`: keep_station linger {linger_s} s leaves no window \
+                 to measure (it must be longer than {} s)",
+                mission.name(),
+                WINDOW_START_S + WINDOW_END_MARGIN_S
+            ));
+        }
+        let mark = mission.waypoint_local(waypoint).ok_or_else(|| {
+            format!(
+                "--station: mission `{}`: unknown waypoint `{waypoint}`",
+                mission.name()
+            )
+        })?;
+        Ok(Self {
+            mark,
+            radius,
+            linger_s,
+        })
+    }
+}
+
+/// What one run of station keeping showed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StationRun {
+    /// When the boat first came within the radius, s (`None`: it never did).
+    pub arrived_s: Option<f64>,
+    /// Share of the window's steps inside the radius.
+    pub inside: f64,
+    /// Farthest distance from the mark in the window, m.
+    pub farthest_m: f64,
+    /// Changes of tack begun in the window.
+    pub orders: u32,
+    /// Attempts of those that failed (a timeout or a stall seen).
+    pub failed_attempts: u32,
+}
+
+/// Sails `setup` with `strategy` and `seed` until the station window ends.
+pub fn sail_station(
+    setup: &Setup,
+    station: &Station,
+    strategy: Strategy,
+    seed: u64,
+) -> Result<StationRun, String> {
+    let window = (WINDOW_START_S, station.linger_s - WINDOW_END_MARGIN_S);
+    let opts = SimOptions {
+        seed,
+        duration: APPROACH_LIMIT_S + station.linger_s,
+        strategy,
+        ..SimOptions::default()
+    };
+    let mut sail = Sail::new(setup, &opts)?;
+    let steps = (opts.duration * opts.control_hz).round() as u64;
+    let mut run = StationRun {
+        arrived_s: None,
+        inside: 0.0,
+        farthest_m: 0.0,
+        orders: 0,
+        failed_attempts: 0,
+    };
+    let (mut inside, mut counted) = (0u64, 0u64);
+    for _ in 0..steps {
+        let out = sail.step();
+        let t = sail.truth();
+        if run.arrived_s.is_none() {
+            if out
+                .nav
+                .events
+                .iter()
+                .any(|e| matches!(e, NavEvent::StationReached { .. }))
+            {
+                run.arrived_s = Some(t.time);
+            } else if t.time > APPROACH_LIMIT_S {
+                break;
+            }
+        }
+        let Some(t0) = run.arrived_s else {
+            continue;
+        };
+        let since = t.time - t0;
+        if since >= window.1 {
+            break;
+        }
+        if since <= window.0 {
+            continue;
+        }
+        for e in &out.helm_events {
+            match e {
+                HelmEvent::AttemptStarted { attempt: 1, .. } => run.orders += 1,
+                HelmEvent::AttemptFailed { .. } => run.failed_attempts += 1,
+                _ => {}
+            }
+        }
+        let d = (t.x - station.mark.x).hypot(t.y - station.mark.y);
+        counted += 1;
+        inside += u64::from(d <= station.radius);
+        run.farthest_m = run.farthest_m.max(d);
+    }
+    if counted > 0 {
+        run.inside = inside as f64 / counted as f64;
+    }
+    Ok(run)
+}
+
+/// One day and strategy over its seeds.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StationCell {
+    /// The day's name.
+    pub scenario: String,
+    /// The strategy's name.
+    pub strategy: String,
+    /// Runs that reached the station.
+    pub runs: usize,
+    /// Runs that never did (within [`APPROACH_LIMIT_S`]).
+    pub missing: usize,
+    /// Share of the window inside the radius, over the runs.
+    pub inside: Estimate,
+    /// The lowest run's share.
+    pub worst_inside: f64,
+    /// Farthest from the mark, the mean over runs of each run's farthest, m.
+    pub farthest_m: Estimate,
+    /// The farthest any run strayed, m.
+    pub farthest_max_m: f64,
+    /// Changes of tack per run in the window.
+    pub orders_per_run: Estimate,
+    /// Failed attempts per change of tack (over all runs' orders).
+    pub failed_per_order: f64,
+}
+
+impl StationCell {
+    /// The figures of `runs`, the runs of one day and strategy.
+    pub fn of(scenario: &str, strategy: &str, runs: &[StationRun]) -> Self {
+        let reached: Vec<&StationRun> = runs.iter().filter(|r| r.arrived_s.is_some()).collect();
+        let col = |f: fn(&StationRun) -> f64| reached.iter().map(|r| f(r)).collect::<Vec<_>>();
+        let orders: u32 = reached.iter().map(|r| r.orders).sum();
+        let failed: u32 = reached.iter().map(|r| r.failed_attempts).sum();
+        Self {
+            scenario: scenario.to_string(),
+            strategy: strategy.to_string(),
+            runs: reached.len(),
+            missing: runs.len() - reached.len(),
+            inside: Estimate::of(&col(|r| r.inside)),
+            worst_inside: col(|r| r.inside).into_iter().fold(f64::NAN, f64::min),
+            farthest_m: Estimate::of(&col(|r| r.farthest_m)),
+            farthest_max_m: col(|r| r.farthest_m).into_iter().fold(f64::NAN, f64::max),
+            orders_per_run: Estimate::of(&col(|r| f64::from(r.orders))),
+            failed_per_order: if orders > 0 {
+                f64::from(failed) / f64::from(orders)
+            } else {
+                0.0
+            },
+        }
+    }
+}
+
+/// The whole measurement.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StationResults {
+    /// [`SCHEMA`].
+    pub schema: &'static str,
+    /// The mission's name.
+    pub mission: String,
+    /// The station's radius, m.
+    pub radius_m: f64,
+    /// Seeds per day and strategy.
+    pub seeds: u64,
+    /// The first seed.
+    pub first_seed: u64,
+    /// One per day and strategy, days in order, strategies in order within a day.
+    pub cells: Vec<StationCell>,
+}
+
+/// Measures station keeping on every setup (each with the same mission) for `strategies`,
+/// seeds `first_seed ..`, on `threads` threads.
+pub fn measure(
+    setups: &[Setup],
+    strategies: &[Strategy],
+    (first_seed, seeds): (u64, u64),
+    threads: usize,
+) -> Result<StationResults, String> {
+    let first = setups
+        .first()
+        .ok_or_else(|| "--station: no day to sail".to_string())?;
+    let station = Station::of(first)?;
+    let jobs: Vec<(usize, usize, u64)> = (0..setups.len())
+        .flat_map(|d| {
+            (0..strategies.len())
+                .flat_map(move |s| (first_seed..first_seed + seeds).map(move |k| (d, s, k)))
+        })
+        .collect();
+    let runs = super::parallel_map(threads, &jobs, &|_| {}, |&(d, s, seed)| {
+        sail_station(&setups[d], &station, strategies[s], seed)
+    })?;
+    let per_cell = usize::try_from(seeds).map_err(|e| format!("--seeds: {e}"))?;
+    let cells = jobs
+        .chunks(per_cell)
+        .zip(runs.chunks(per_cell))
+        .map(|(j, r)| {
+            let (d, s, _) = j[0];
+            StationCell::of(&setups[d].scenario.name, &strategies[s].name(), r)
+        })
+        .collect();
+    Ok(StationResults {
+        schema: SCHEMA,
+        mission: first.mission.name().to_string(),
+        radius_m: station.radius,
+        seeds,
+        first_seed,
+        cells,
+    })
+}
+
+/// `eval --station MISSION`: every day of `scenarios` sailed with `mission` by the boat
+/// configuration's strategy and the paper's, over `opts`' seeds and threads.
+pub fn command(
+    scenarios: Vec<Scenario>,
+    mission: &Path,
+    boat: &BoatConfig,
+    opts: &EvalOptions,
+) -> Result<StationResults, String> {
+    super::check(opts)?;
+    let setups = scenarios
+        .into_iter()
+        .map(|s| Setup::with_scenario(s, mission, boat.clone()))
+        .collect::<Result<Vec<_>, _>>()?;
+    let configured = setups
+        .first()
+        .map_or(boat.tack.strategy, |s| s.boat.tack.strategy);
+    let mut strategies = vec![configured];
+    if configured != Strategy::Paper {
+        strategies.push(Strategy::Paper);
+    }
+    measure(
+        &setups,
+        &strategies,
+        (opts.first_seed, opts.seeds),
+        opts.threads,
+    )
+}
+
+impl StationResults {
+    /// The table, or the JSON document (schema [`SCHEMA`]).
+    pub fn render(&self, json: bool) -> Result<String, String> {
+        if json {
+            serde_json::to_string_pretty(self)
+                .map(|t| t + "\n")
+                .map_err(|e| e.to_string())
+        } else {
+            Ok(self.table())
+        }
+    }
+
+    /// The table the command prints.
+    pub fn table(&self) -> String {
+        let mut s = format!(
+            "station keeping, mission {}: share of {WINDOW_START_S}..linger-{WINDOW_END_MARGIN_S} s \
+             after arrival inside {} m (ground truth), seeds {}..={}\n",
+            self.mission,
+            self.radius_m,
+            self.first_seed,
+            self.first_seed + self.seeds - 1
+        );
+        s.push_str(
+            "| day | strategy | runs | inside | worst run | farthest m (mean) | farthest m (max) | orders/run | failed/order |\n\
+             |---|---|---|---|---|---|---|---|---|\n",
+        );
+        for c in &self.cells {
+            let missing = if c.missing > 0 {
+                format!(" ({} missing)", c.missing)
+            } else {
+                String::new()
+            };
+            let _ = writeln!(
+                s,
+                "| {} | {} | {}{missing} | {:.3} ± {:.3} | {:.3} | {:.1} ± {:.1} | {:.1} | {:.1} | {:.2} |",
+                c.scenario,
+                c.strategy,
+                c.runs,
+                c.inside.mean,
+                c.inside.ci95,
+                c.worst_inside,
+                c.farthest_m.mean,
+                c.farthest_m.ci95,
+                c.farthest_max_m,
+                c.orders_per_run.mean,
+                c.failed_per_order,
+            );
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run(inside: f64, farthest_m: f64, orders: u32, failed: u32) -> StationRun {
+        StationRun {
+            arrived_s: Some(10.0),
+            inside,
+            farthest_m,
+            orders,
+            failed_attempts: failed,
+        }
+    }
+
+    #[test]
+    fn a_cell_counts_missing_runs_apart_and_keeps_the_worst() {
+        let missing = StationRun {
+            arrived_s: None,
+            ..run(0.0, 0.0, 0, 0)
+        };
+        let c = StationCell::of(
+            "day",
+            "aging",
+            &[run(0.9, 6.0, 10, 1), missing, run(0.7, 9.0, 10, 3)],
+        );
+        assert_eq!((c.runs, c.missing), (2, 1));
+        assert!((c.inside.mean - 0.8).abs() < 1e-12);
+        assert_eq!(c.worst_inside, 0.7);
+        assert_eq!(c.farthest_max_m, 9.0);
+        assert!((c.failed_per_order - 0.2).abs() < 1e-12);
+        let t = StationResults {
+            schema: SCHEMA,
+            mission: "m".into(),
+            radius_m: 5.0,
+            seeds: 3,
+            first_seed: 1000,
+            cells: vec![c],
+        }
+        .table();
+        assert!(
+            t.contains("| day | aging | 2 (1 missing) | 0.800 ± "),
+            "{t}"
+        );
+    }
+
+    #[test]
+    fn a_mission_without_a_station_is_refused_by_name() {
+        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+        let setup = Setup::load(
+            format!("{root}/assets/scenarios/medium-flat.toml").as_ref(),
+            format!("{root}/assets/missions/paper-trial.toml").as_ref(),
+            crate::config::BoatConfig::default(),
+        )
+        .expect("setup");
+        let e = Station::of(&setup).expect_err("no station");
+        assert!(e.contains("has no keep_station task"), "{e}");
+        let setup = Setup::load(
+            format!("{root}/assets/scenarios/medium-flat.toml").as_ref(),
+            format!("{root}/assets/missions/station-keeping.toml").as_ref(),
+            crate::config::BoatConfig::default(),
+        )
+        .expect("setup");
+        let s = Station::of(&setup).expect("station");
+        assert_eq!((s.radius, s.linger_s), (5.0, 300.0));
+        // S is 40 m north of HOME; the local frame is centred between them.
+        assert!((s.mark.y - 20.0).abs() < 0.1, "{:?}", s.mark);
+    }
+
+    #[test]
+    fn a_run_is_measured_on_the_window_after_arrival() {
+        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+        let setup = Setup::load(
+            format!("{root}/assets/scenarios/medium-flat.toml").as_ref(),
+            format!("{root}/assets/missions/station-keeping.toml").as_ref(),
+            crate::config::BoatConfig::default(),
+        )
+        .expect("setup");
+        let station = Station {
+            linger_s: 60.0,
+            ..Station::of(&setup).expect("station")
+        };
+        let r = sail_station(&setup, &station, Strategy::Aging, 3).expect("sail");
+        let t0 = r.arrived_s.expect("arrived");
+        assert!(t0 > 5.0 && t0 < 200.0, "{t0}");
+        assert!(r.inside > 0.0 && r.inside <= 1.0, "{r:?}");
+        assert!(r.farthest_m > 0.0 && r.farthest_m < 20.0, "{r:?}");
+    }
+}
