@@ -341,8 +341,13 @@ fn station_keeping_stays_inside_the_radius() {
             .map(|r| r.pos.distance_to(centre))
             .fold(0.0, f64::max);
         assert!(max <= 5.0, "wind {wind}: went {max:.2} m from the station");
-        // It does move about: not a degenerate circle round the mark.
-        let changes = decisions(&rec[arrived..done]).len();
+        // It does move about: not a degenerate circle round the mark. Its changes of tack are
+        // ordered to the helm (the way back upwind) or steered through downwind (the way back
+        // downwind): the tack the navigation holds the boat on changes either way.
+        let changes = rec[arrived..done]
+            .windows(2)
+            .filter(|w| w[0].out.tack != w[1].out.tack)
+            .count();
         assert!(changes >= 10, "wind {wind}: {changes} changes of tack");
     }
 }

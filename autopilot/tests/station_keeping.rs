@@ -1,0 +1,37 @@
+//! Station keeping on the real physics (`eval::station`), on generated days never tuned on:
+//! the boat stays inside its 5 m circle far more than three quarters of the time.
+//!
+//! Before the keep_station pattern kept itself upwind, turned back on the position a second
+//! ahead and turned downwind ways back through downwind (4 seeds from 1000, day seed 6):
+//! shifty-6-0 0.786 inside (worst run 0.769), strong-gusty-6-0 0.794 (0.712); after: 0.929
+//! (0.903) and 0.915 (0.886).
+
+use autopilot::config::BoatConfig;
+use autopilot::eval::station::measure;
+use autopilot::helm::Strategy;
+use autopilot::sim::Setup;
+use std::path::Path;
+
+#[test]
+fn the_boat_keeps_inside_its_circle_on_days_it_was_not_tuned_on() {
+    let mission = Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../assets/missions/station-keeping.toml"
+    ));
+    let mut setups = Vec::new();
+    for family in ["shifty", "strong-gusty"] {
+        for day in drivers::sim::family::family(family)
+            .expect("family")
+            .days(6, 1)
+        {
+            setups.push(Setup::with_scenario(day, mission, BoatConfig::default()).expect("setup"));
+        }
+    }
+    let r = measure(&setups, &[Strategy::Aging], (1000, 4), 2).expect("measured");
+    for c in &r.cells {
+        assert_eq!((c.runs, c.missing), (4, 0), "{}", r.table());
+        assert!(c.inside.mean >= 0.86, "{}", r.table());
+        assert!(c.worst_inside >= 0.8, "{}", r.table());
+        assert!(c.farthest_max_m < 12.0, "{}", r.table());
+    }
+}
