@@ -368,6 +368,17 @@ mod tests {
         }
     }
 
+    /// The shipped medium-flat scenario with the shipped mission `mission`.
+    fn medium_flat(mission: &str) -> Setup {
+        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+        Setup::load(
+            format!("{root}/assets/scenarios/medium-flat.toml").as_ref(),
+            format!("{root}/assets/missions/{mission}.toml").as_ref(),
+            BoatConfig::default(),
+        )
+        .expect("setup")
+    }
+
     #[test]
     fn a_cell_counts_missing_runs_apart_and_keeps_the_worst() {
         let missing = StationRun {
@@ -401,22 +412,9 @@ mod tests {
 
     #[test]
     fn a_mission_without_a_station_is_refused_by_name() {
-        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
-        let setup = Setup::load(
-            format!("{root}/assets/scenarios/medium-flat.toml").as_ref(),
-            format!("{root}/assets/missions/paper-trial.toml").as_ref(),
-            crate::config::BoatConfig::default(),
-        )
-        .expect("setup");
-        let e = Station::of(&setup).expect_err("no station");
+        let e = Station::of(&medium_flat("paper-trial")).expect_err("no station");
         assert!(e.contains("has no keep_station task"), "{e}");
-        let setup = Setup::load(
-            format!("{root}/assets/scenarios/medium-flat.toml").as_ref(),
-            format!("{root}/assets/missions/station-keeping.toml").as_ref(),
-            crate::config::BoatConfig::default(),
-        )
-        .expect("setup");
-        let s = Station::of(&setup).expect("station");
+        let s = Station::of(&medium_flat("station-keeping")).expect("station");
         assert_eq!((s.radius, s.linger_s), (5.0, 300.0));
         // S is 40 m north of HOME; the local frame is centred between them.
         assert!((s.mark.y - 20.0).abs() < 0.1, "{:?}", s.mark);
@@ -424,13 +422,7 @@ mod tests {
 
     #[test]
     fn a_run_is_measured_on_the_window_after_arrival() {
-        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
-        let setup = Setup::load(
-            format!("{root}/assets/scenarios/medium-flat.toml").as_ref(),
-            format!("{root}/assets/missions/station-keeping.toml").as_ref(),
-            crate::config::BoatConfig::default(),
-        )
-        .expect("setup");
+        let setup = medium_flat("station-keeping");
         let station = Station {
             linger_s: 60.0,
             ..Station::of(&setup).expect("station")
