@@ -119,6 +119,55 @@ fn eval_json_compares_every_strategy_with_intervals() {
 }
 
 #[test]
+fn eval_station_json_follows_its_schema() {
+    let out = autopilot_ok(&[
+        "eval",
+        "--station",
+        "--family",
+        "shifty",
+        "--days",
+        "1",
+        "--day-seed",
+        "9",
+        "--seeds",
+        "2",
+        "--first-seed",
+        "1000",
+        "--threads",
+        "2",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(v["schema"], "windward.station/1");
+    assert_eq!(v["mission"], "station-keeping");
+    assert_eq!(v["radius_m"], 5.0);
+    let cells = v["cells"].as_array().expect("cells");
+    let names: Vec<&str> = cells
+        .iter()
+        .filter_map(|c| c["strategy"].as_str())
+        .collect();
+    assert_eq!(names, ["aging", "paper"]);
+    for c in cells {
+        assert_eq!(c["scenario"], "shifty-9-0");
+        assert_eq!(
+            c["runs"].as_u64().unwrap_or(0) + c["missing"].as_u64().unwrap_or(0),
+            2
+        );
+        let inside = c["inside"]["mean"].as_f64().expect("inside");
+        assert!((0.0..=1.0).contains(&inside), "{c}");
+        assert!(c["farthest_max_m"].as_f64().expect("farthest") > 0.0, "{c}");
+        assert!(c["orders_per_run"]["n"].is_number() && c["failed_per_order"].is_number());
+    }
+    let out = autopilot(&["eval", "--station", "assets/missions/paper-trial.toml"]);
+    assert!(!out.status.success());
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        e.contains("--station: mission `paper-trial` has no keep_station task"),
+        "{e}"
+    );
+}
+
+#[test]
 fn bad_input_is_refused_with_its_place() {
     let out = autopilot(&[
         "sim",
