@@ -414,6 +414,9 @@ fn eval_command(action: Option<EvalAction>, args: EvalArgs) -> Result<(), String
     let boat = BoatConfig::load(&args.config).map_err(|e| e.to_string())?;
     let opts = args.options();
     if let Some(mission) = &args.station {
+        if args.bench.is_some() {
+            return Err("--station: cannot be combined with --bench".to_string());
+        }
         let r = eval::station::command(args.scenarios()?, mission, &boat, &opts)?;
         print!("{}", r.render(args.json)?);
         return Ok(());

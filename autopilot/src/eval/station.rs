@@ -283,6 +283,7 @@ pub fn command(
     opts: &EvalOptions,
 ) -> Result<StationResults, String> {
     super::check(opts)?;
+    refuse_unused(opts)?;
     let setups = scenarios
         .into_iter()
         .map(|s| Setup::with_scenario(s, mission, boat.clone()))
@@ -300,6 +301,20 @@ pub fn command(
         (opts.first_seed, opts.seeds),
         opts.threads,
     )
+}
+
+/// The evaluation's flags that station keeping does not take are refused, not ignored: its
+/// sails last until the station window ends.
+fn refuse_unused(opts: &EvalOptions) -> Result<(), String> {
+    let unused = [
+        (opts.clairvoyant, "--clairvoyant"),
+        (opts.shard.is_some(), "--shard"),
+        (opts.duration.is_some(), "--duration"),
+    ];
+    match unused.iter().find(|(given, _)| *given) {
+        Some((_, flag)) => Err(format!("--station: cannot be combined with {flag}")),
+        None => Ok(()),
+    }
 }
 
 impl StationResults {
@@ -408,6 +423,34 @@ mod tests {
             t.contains("| day | aging | 2 (1 missing) | 0.800 ± "),
             "{t}"
         );
+    }
+
+    #[test]
+    fn flags_station_keeping_does_not_take_are_refused() {
+        let boat = BoatConfig::default();
+        let mission = Path::new("/nonexistent/mission.toml");
+        let ok = EvalOptions::default();
+        for (opts, flag) in [
+            (
+                EvalOptions {
+                    clairvoyant: true,
+                    ..ok.clone()
+                },
+                "--clairvoyant",
+            ),
+            (
+                EvalOptions {
+                    duration: Some(60.0),
+                    ..ok.clone()
+                },
+                "--duration",
+            ),
+        ] {
+            let e = command(Vec::new(), mission, &boat, &opts).expect_err("refused");
+            assert_eq!(e, format!("--station: cannot be combined with {flag}"));
+        }
+        let e = command(Vec::new(), mission, &boat, &ok).expect_err("no day");
+        assert!(e.contains("no day to sail"), "{e}");
     }
 
     #[test]
