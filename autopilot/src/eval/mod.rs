@@ -28,6 +28,7 @@ pub mod figures;
 pub mod plan;
 pub mod results;
 pub mod shard;
+pub mod station;
 pub mod summary;
 pub mod tune;
 
