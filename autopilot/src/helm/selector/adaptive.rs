@@ -1,4 +1,4 @@
-//! Windward's default selector: discounted Thompson sampling on a censored survival model,
+//! The adaptive selector (`tack.strategy = "adaptive"`): discounted Thompson sampling on a censored survival model,
 //! with an adaptive timeout, a cost that counts distance made good, and in-irons recovery as
 //! the last resort.
 //!
@@ -31,7 +31,6 @@
 use super::survival::{Observation, Outcome, success_counts};
 use super::{Failure, RankedEntry, SelectionStrategy, UnitRandom};
 use serde::{Deserialize, Serialize};
-use std::collections::VecDeque;
 
 /// Observations lighter than this are forgotten.
 const MIN_WEIGHT: f64 = 1e-3;
@@ -112,13 +111,78 @@ impl ArmEstimate {
     }
 }
 
-#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+/// One procedure's records. `obs` keeps room for [`MAX_OBSERVATIONS`] from the start (and in
+/// a copy), so recording never allocates once running; persisted as a plain list.
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Arm {
-    obs: VecDeque<Observation>,
+    obs: Vec<Observation>,
     attempts: u32,
     successes: u32,
     failures: u32,
+}
+
+impl Default for Arm {
+    fn default() -> Self {
+        Self {
+            obs: Vec::with_capacity(MAX_OBSERVATIONS),
+            attempts: 0,
+            successes: 0,
+            failures: 0,
+        }
+    }
+}
+
+impl Clone for Arm {
+    fn clone(&self) -> Self {
+        let mut obs = Vec::with_capacity(MAX_OBSERVATIONS.max(self.obs.len()));
+        obs.extend_from_slice(&self.obs);
+        Self {
+            obs,
+            attempts: self.attempts,
+            successes: self.successes,
+            failures: self.failures,
+        }
+    }
+}
+
+impl Arm {
+    /// Forgets everything, keeping the room.
+    fn clear(&mut self) {
+        self.obs.clear();
+        self.attempts = 0;
+        self.successes = 0;
+        self.failures = 0;
+    }
+}
+
+/// The last successful durations, oldest first, at most [`RECENT_SUCCESSES`], in a fixed array
+/// (the step allocates nothing).
+#[derive(Debug, Clone, Copy, Default)]
+struct RecentSuccesses {
+    times: [f64; RECENT_SUCCESSES],
+    len: usize,
+}
+
+impl RecentSuccesses {
+    /// Adds one, forgetting the oldest when full.
+    fn push(&mut self, duration: f64) {
+        if self.len == RECENT_SUCCESSES {
+            self.times.copy_within(1.., 0);
+            self.len -= 1;
+        }
+        self.times[self.len] = duration;
+        self.len += 1;
+    }
+
+    /// The longest, 0 when empty.
+    fn longest(&self) -> f64 {
+        self.times[..self.len].iter().copied().fold(0.0, f64::max)
+    }
+
+    fn clear(&mut self) {
+        self.len = 0;
+    }
 }
 
 /// The adaptive selector; see the module documentation.
@@ -135,7 +199,7 @@ pub struct AdaptiveSelector {
     tried: Vec<bool>,
     current: Option<usize>,
     distance: f64,
-    recent: VecDeque<f64>,
+    recent: RecentSuccesses,
 }
 
 impl AdaptiveSelector {
@@ -165,7 +229,7 @@ impl AdaptiveSelector {
             tried: vec![false; count],
             current: None,
             distance: 0.0,
-            recent: VecDeque::new(),
+            recent: RecentSuccesses::default(),
         }
     }
 
@@ -183,7 +247,7 @@ impl AdaptiveSelector {
     pub fn observations(&self, procedure: usize) -> Vec<Observation> {
         self.arms
             .get(procedure)
-            .map(|a| a.obs.iter().copied().collect())
+            .map(|a| a.obs.clone())
             .unwrap_or_default()
     }
 
@@ -196,9 +260,9 @@ impl AdaptiveSelector {
             }
             a.obs.retain(|o| o.weight >= MIN_WEIGHT);
             if a.obs.len() == MAX_OBSERVATIONS {
-                a.obs.pop_front();
+                a.obs.remove(0);
             }
-            a.obs.push_back(Observation {
+            a.obs.push(Observation {
                 time: time_s,
                 outcome,
                 cost,
@@ -226,13 +290,9 @@ impl AdaptiveSelector {
 
     /// What the selector believes of `procedure` at the current timeout.
     pub fn estimate(&self, procedure: usize) -> ArmEstimate {
-        let obs: Vec<Observation> = self
-            .arms
-            .get(procedure)
-            .map(|a| a.obs.iter().copied().collect())
-            .unwrap_or_default();
+        let obs: &[Observation] = self.arms.get(procedure).map_or(&[], |a| &a.obs);
         let t = self.timeout;
-        let (succ, fail) = success_counts(&obs, t);
+        let (succ, fail) = success_counts(obs, t);
         let mean = |prior: f64, f: &dyn Fn(&Observation) -> bool| {
             let (sw, sc) = obs.iter().filter(|o| f(o)).fold((0.0, 0.0), |(w, c), o| {
                 (w + o.weight, c + o.weight * o.cost)
@@ -284,11 +344,8 @@ impl AdaptiveSelector {
     }
 
     fn adapt_timeout_after(&mut self, duration: f64) {
-        if self.recent.len() == RECENT_SUCCESSES {
-            self.recent.pop_front();
-        }
-        self.recent.push_back(duration);
-        let longest = self.recent.iter().copied().fold(0.0, f64::max);
+        self.recent.push(duration);
+        let longest = self.recent.longest();
         let target = (self.params.timeout_factor * longest)
             .clamp(self.params.timeout_min_s, self.params.timeout_max_s);
         self.timeout = if target > self.timeout {
@@ -309,11 +366,14 @@ impl SelectionStrategy for AdaptiveSelector {
             self.weights[p] = e.index(q);
             self.explored[p] = q > e.success_probability();
         }
-        let weights = &self.weights;
-        let mut order: Vec<usize> = (0..n).filter(|&p| self.ranked(p)).collect();
+        // The list is rebuilt in place (its room is kept): the step allocates nothing.
+        let mut order = std::mem::take(&mut self.order);
+        order.clear();
+        order.extend((0..n).filter(|&p| self.ranked(p)));
         if order.is_empty() {
-            order = (0..n).collect();
+            order.extend(0..n);
         }
+        let weights = &self.weights;
         order.sort_by(|&a, &b| weights[a].total_cmp(&weights[b]));
         self.order = order;
         self.tried.iter_mut().for_each(|t| *t = false);
@@ -374,7 +434,7 @@ impl SelectionStrategy for AdaptiveSelector {
 
     fn reset_statistics(&mut self) {
         for a in &mut self.arms {
-            *a = Arm::default();
+            a.clear();
         }
         self.recent.clear();
         self.timeout = self.initial_timeout;
@@ -396,7 +456,11 @@ impl SelectionStrategy for AdaptiveSelector {
         procedure: usize,
         state: &serde_json::Value,
     ) -> Result<(), String> {
-        let arm: Arm = serde_json::from_value(state.clone()).map_err(|e| e.to_string())?;
+        let mut arm: Arm = serde_json::from_value(state.clone()).map_err(|e| e.to_string())?;
+        if arm.obs.len() > MAX_OBSERVATIONS {
+            return Err(format!("more than {MAX_OBSERVATIONS} observations"));
+        }
+        arm.obs.reserve_exact(MAX_OBSERVATIONS - arm.obs.len());
         let bad = arm.obs.iter().any(|o| {
             !(o.time.is_finite()
                 && o.time >= 0.0
@@ -461,6 +525,36 @@ fn normal(rng: &mut dyn UnitRandom) -> f64 {
 mod tests {
     use super::*;
     use rand::SeedableRng;
+
+    #[test]
+    fn a_restored_record_longer_than_the_memory_is_refused() {
+        let mut s = AdaptiveSelector::new(2, None, 30.0, AdaptiveParams::default());
+        let o = serde_json::json!({"time": 5.0, "outcome": "success", "cost": 5.0, "weight": 1.0});
+        let state = |n: usize| serde_json::json!({"obs": vec![o.clone(); n], "attempts": n, "successes": n, "failures": 0});
+        assert_eq!(s.restore_procedure(0, &state(MAX_OBSERVATIONS)), Ok(()));
+        assert_eq!(s.observations(0).len(), MAX_OBSERVATIONS);
+        let err = s
+            .restore_procedure(1, &state(MAX_OBSERVATIONS + 1))
+            .expect_err("too long");
+        assert!(err.contains("more than 64 observations"), "{err}");
+        assert!(s.observations(1).is_empty());
+    }
+
+    #[test]
+    fn recent_successes_keep_the_last_ten() {
+        let mut r = RecentSuccesses::default();
+        assert_eq!(r.longest(), 0.0);
+        for d in 1..=12 {
+            r.push(f64::from(d));
+        }
+        assert_eq!(r.len, RECENT_SUCCESSES);
+        assert_eq!(r.times[0], 3.0);
+        assert_eq!(r.longest(), 12.0);
+        r.push(1.0);
+        assert_eq!(r.longest(), 12.0);
+        r.clear();
+        assert_eq!(r.longest(), 0.0);
+    }
 
     #[test]
     fn beta_draws_have_the_right_mean() {

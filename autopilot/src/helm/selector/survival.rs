@@ -44,16 +44,13 @@ impl Observation {
 /// The weighted Kaplan-Meier survival `S(t)`: the probability that an attempt has not
 /// succeeded after `t` seconds. Censored observations are at risk up to their time and then
 /// leave the risk set without an event; stalls stay at risk forever.
+///
+/// Allocates nothing (the helm's step calls it): the distinct success times are visited in
+/// increasing order by a scan for the next one, not sorted into a buffer.
 pub fn survival(obs: &[Observation], t: f64) -> f64 {
-    let mut times: Vec<f64> = obs
-        .iter()
-        .filter(|o| o.outcome == Outcome::Success && o.time <= t)
-        .map(|o| o.time)
-        .collect();
-    times.sort_by(f64::total_cmp);
-    times.dedup();
     let mut s = 1.0;
-    for d in times {
+    let mut after: Option<f64> = None;
+    while let Some(d) = next_success_time(obs, t, after) {
         let at_risk: f64 = obs
             .iter()
             .filter(|o| o.horizon() >= d)
@@ -67,8 +64,21 @@ pub fn survival(obs: &[Observation], t: f64) -> f64 {
         if at_risk > 0.0 {
             s *= 1.0 - (events / at_risk).min(1.0);
         }
+        after = Some(d);
     }
     s
+}
+
+/// The smallest success time no later than `t` and later than `after` (any when `None`).
+fn next_success_time(obs: &[Observation], t: f64, after: Option<f64>) -> Option<f64> {
+    obs.iter()
+        .filter(|o| o.outcome == Outcome::Success && o.time <= t)
+        .map(|o| o.time)
+        .filter(|&d| after.is_none_or(|a| d > a))
+        .fold(None, |best: Option<f64>, d| match best {
+            Some(b) if b <= d => Some(b),
+            _ => Some(d),
+        })
 }
 
 /// Pseudo-counts of success and failure within `timeout`, for a Beta posterior.
@@ -122,6 +132,61 @@ mod tests {
         assert_eq!(survival(&obs, 1.0), 1.0);
         assert_eq!(survival(&obs, 3.0), 0.5);
         assert_eq!(survival(&obs, 4.0), 0.0);
+    }
+
+    /// The estimator as first written: the success times sorted and deduplicated in a buffer.
+    fn survival_by_sorting(obs: &[Observation], t: f64) -> f64 {
+        let mut times: Vec<f64> = obs
+            .iter()
+            .filter(|o| o.outcome == Outcome::Success && o.time <= t)
+            .map(|o| o.time)
+            .collect();
+        times.sort_by(f64::total_cmp);
+        times.dedup();
+        let mut s = 1.0;
+        for d in times {
+            let at_risk: f64 = obs
+                .iter()
+                .filter(|o| o.horizon() >= d)
+                .map(|o| o.weight)
+                .sum();
+            let events: f64 = obs
+                .iter()
+                .filter(|o| o.outcome == Outcome::Success && o.time == d)
+                .map(|o| o.weight)
+                .sum();
+            if at_risk > 0.0 {
+                s *= 1.0 - (events / at_risk).min(1.0);
+            }
+        }
+        s
+    }
+
+    #[test]
+    fn the_allocation_free_scan_gives_the_sorted_estimate_bit_for_bit() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        // Ties (times drawn from a short list, both zeros among them) and weights < 1.
+        let times = [-0.0, 0.0, 1.5, 3.0, 3.0, 4.25, 7.0, 12.0, 30.0];
+        let outcomes = [Outcome::Success, Outcome::Censored, Outcome::Stalled];
+        for _ in 0..2000 {
+            let n = rng.random_range(0..40);
+            let obs: Vec<Observation> = (0..n)
+                .map(|_| Observation {
+                    time: times[rng.random_range(0..times.len())],
+                    outcome: outcomes[rng.random_range(0..outcomes.len())],
+                    cost: 1.0,
+                    weight: rng.random_range(0.001..=1.0),
+                })
+                .collect();
+            for t in [0.0, 2.0, 3.0, 10.0, 45.0, f64::INFINITY] {
+                assert_eq!(
+                    survival(&obs, t).to_bits(),
+                    survival_by_sorting(&obs, t).to_bits(),
+                    "{obs:?} at {t}"
+                );
+            }
+        }
     }
 
     #[test]
