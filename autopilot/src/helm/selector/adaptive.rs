@@ -1,6 +1,6 @@
-//! The adaptive selector (`tack.strategy = "adaptive"`): discounted Thompson sampling on a censored survival model,
-//! with an adaptive timeout, a cost that counts distance made good, and in-irons recovery as
-//! the last resort.
+//! The adaptive selector (`tack.strategy = "adaptive"`): discounted Thompson sampling on a
+//! censored survival model, with an adaptive timeout, a cost that counts distance made good,
+//! and in-irons recovery as the last resort.
 //!
 //! - **Aging**: at every tack order every recorded attempt's weight is multiplied by
 //!   `discount` (by tack count, as discounted Thompson sampling), so a procedure that failed
