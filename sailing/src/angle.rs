@@ -4,6 +4,11 @@
 ///
 /// Non-finite input is returned unchanged so that a fault stays visible downstream.
 pub fn wrap_360(deg: f64) -> f64 {
+    // Already in range (nearly always): the remainder is `deg` itself, minus zero included,
+    // so the division is skipped without changing a bit.
+    if (0.0..360.0).contains(&deg) {
+        return deg;
+    }
     let r = deg.rem_euclid(360.0);
     // rem_euclid can return 360.0 for tiny negative inputs through rounding.
     if r >= 360.0 { 0.0 } else { r }
@@ -203,7 +208,38 @@ mod tests {
         assert!(close(pass.update(123.0, 0.1).expect("value"), 123.0));
     }
 
+    /// `wrap_360` as first written, without the in-range shortcut.
+    fn wrap_360_by_remainder(deg: f64) -> f64 {
+        let r = deg.rem_euclid(360.0);
+        if r >= 360.0 { 0.0 } else { r }
+    }
+
+    #[test]
+    fn the_in_range_shortcut_changes_no_bit() {
+        for a in [
+            0.0,
+            -0.0,
+            1e-300,
+            -1e-300,
+            359.99999999999994,
+            360.0,
+            -1e-20,
+            f64::NAN,
+        ] {
+            assert_eq!(
+                wrap_360(a).to_bits(),
+                wrap_360_by_remainder(a).to_bits(),
+                "{a}"
+            );
+        }
+    }
+
     proptest! {
+        #[test]
+        fn wrap_360_is_the_remainder_bit_for_bit(a in -1e6f64..1e6) {
+            prop_assert_eq!(wrap_360(a).to_bits(), wrap_360_by_remainder(a).to_bits());
+        }
+
         #[test]
         fn wrap_ranges(a in -1e6f64..1e6) {
             let w = wrap_360(a);

@@ -191,6 +191,15 @@ pub struct HullState {
     pub heel: f64,
 }
 
+/// The sines and cosines one hull step needs of its inputs, `(sin, cos)` each.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepTrig {
+    /// Of the heading, rad.
+    pub heading: (f64, f64),
+    /// Of the rudder angle, converted to rad.
+    pub rudder: (f64, f64),
+}
+
 /// What the servos hold.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Controls {
@@ -247,6 +256,17 @@ fn foil_force(foil: &Foil, wx: f64, wy: f64, cos_b: f64, sin_b: f64, scale: f64)
     ]
 }
 
+/// `heading.rem_euclid(2 pi)`, bit for bit, without the division of the remainder when the
+/// heading is already in `[0, 2 pi)` (nearly every step: the remainder is then the heading
+/// itself, minus zero included).
+fn wrap_tau(heading: f64) -> f64 {
+    if (0.0..std::f64::consts::TAU).contains(&heading) {
+        heading
+    } else {
+        heading.rem_euclid(std::f64::consts::TAU)
+    }
+}
+
 /// Hull resistance along the bow for a speed through the water (odd in `u`).
 pub fn hull_resistance(p: &HullParams, u: f64) -> f64 {
     let s = u / p.hull_speed;
@@ -280,7 +300,32 @@ impl HullParams {
         waves: &Waves,
         dt: f64,
     ) -> FlowReport {
-        let (sin_h, cos_h) = s.heading.sin_cos();
+        let trig = StepTrig {
+            heading: s.heading.sin_cos(),
+            rudder: controls.rudder_deg.to_radians().sin_cos(),
+        };
+        self.step_with(s, controls, trig, sail_area, air, waves, dt)
+    }
+
+    /// [`HullParams::step`] with the sines and cosines of the heading and of the rudder
+    /// angle given (`trig`; the simulator keeps them in memos, [`super::memo`]): the same step,
+    /// bit for bit, when they are `s.heading.sin_cos()` and
+    /// `controls.rudder_deg.to_radians().sin_cos()`.
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "the step's inputs, one of them precomputed"
+    )]
+    pub fn step_with(
+        &self,
+        s: &mut HullState,
+        controls: Controls,
+        trig: StepTrig,
+        sail_area: f64,
+        air: (f64, f64),
+        waves: &Waves,
+        dt: f64,
+    ) -> FlowReport {
+        let (sin_h, cos_h) = trig.heading;
         let cos_heel = s.heel.cos();
 
         // Waves at the keel, at the bow and at the stern (where the rudder is too).
@@ -340,7 +385,7 @@ impl HullParams {
 
         // --- Rudder: chord turned by -rudder (trailing edge to starboard turns to starboard).
         let (orx, ory) = body(orb_rudder);
-        let (sin_d, cos_d) = controls.rudder_deg.to_radians().sin_cos();
+        let (sin_d, cos_d) = trig.rudder;
         let rudder = foil_force(
             &self.rudder,
             orx - s.u,
@@ -402,7 +447,7 @@ impl HullParams {
 
         s.x += (s.u * sin_h + s.v * cos_h) * dt;
         s.y += (s.u * cos_h - s.v * sin_h) * dt;
-        s.heading = (s.heading + s.r * dt).rem_euclid(std::f64::consts::TAU);
+        s.heading = wrap_tau(s.heading + s.r * dt);
 
         FlowReport {
             apparent_wind_angle: awa.to_degrees(),
@@ -418,6 +463,29 @@ impl HullParams {
 mod tests {
     use super::*;
     use crate::sim::scenario::WavesConfig;
+
+    #[test]
+    fn the_heading_wraps_as_the_remainder_does_bit_for_bit() {
+        let tau = std::f64::consts::TAU;
+        for h in [
+            0.0,
+            -0.0,
+            1e-300,
+            -1e-300,
+            1.0,
+            tau - 1e-15,
+            tau,
+            tau + 1e-15,
+            -1e-15,
+            -3.0,
+            20.0,
+            -20.0,
+            f64::NAN,
+            f64::INFINITY,
+        ] {
+            assert_eq!(wrap_tau(h).to_bits(), h.rem_euclid(tau).to_bits(), "{h}");
+        }
+    }
 
     fn flat() -> Waves {
         Waves::new(&WavesConfig::default(), &[], 0.0, 1)

@@ -18,6 +18,7 @@ pub mod faults;
 pub mod foil;
 pub mod hull;
 pub mod human;
+pub mod memo;
 pub mod noise;
 pub mod scenario;
 pub mod sensors;
@@ -31,7 +32,7 @@ pub use sensors::SimObstacle;
 use crate::boat::{Boat, Commands, Controller, RUDDER_LIMIT_DEG, Readings};
 use battery::Battery;
 use faults::{FaultSchedule, HumanSchedule};
-use hull::{BLACK_PYTHON, Controls, FlowReport, HullParams, HullState};
+use hull::{BLACK_PYTHON, Controls, FlowReport, HullParams, HullState, StepTrig};
 use human::HumanHelm;
 use sailing::geo::{LatLon, LocalFrame};
 use sailing::{ApparentWind, TrueWind, Velocity, wrap_360};
@@ -137,6 +138,13 @@ pub struct Simulator {
     pending: f64,
     flow: FlowReport,
     wind: TrueWind,
+    /// The heading's sine and cosine, of the state after the last step (the next step and
+    /// the truth ask for them).
+    heading_trig: memo::SinCos,
+    /// The rudder angle's (in radians).
+    rudder_trig: memo::SinCos,
+    /// The air's velocity of the wind now.
+    air: memo::AirVelocity,
 }
 
 impl Simulator {
@@ -192,6 +200,9 @@ impl Simulator {
             steps: 0,
             pending: 0.0,
             flow: FlowReport::default(),
+            heading_trig: memo::SinCos::default(),
+            rudder_trig: memo::SinCos::default(),
+            air: memo::AirVelocity::default(),
         };
         sim.flow = sim.evaluate_flow();
         sim.sample_sensors();
@@ -223,7 +234,7 @@ impl Simulator {
     /// The ground truth now.
     pub fn truth(&self) -> TruthState {
         let s = &self.state;
-        let (sin_h, cos_h) = s.heading.sin_cos();
+        let (sin_h, cos_h) = self.heading_trig.peek(s.heading);
         let t = self.time();
         TruthState {
             time: t,
@@ -287,11 +298,16 @@ impl Simulator {
         };
         self.wind = self.weather.update(t);
         self.waves.advance(t, dt);
-        let air = self.wind.air_velocity();
+        let air = self.air.of(&self.wind);
         let before = self.state;
-        let flow = self.params.step(
+        let trig = StepTrig {
+            heading: self.heading_trig.sin_cos(self.state.heading),
+            rudder: self.rudder_trig.sin_cos(controls.rudder_deg.to_radians()),
+        };
+        let flow = self.params.step_with(
             &mut self.state,
             controls,
+            trig,
             self.sail_area,
             (air.east, air.north),
             &self.waves,
@@ -317,6 +333,8 @@ impl Simulator {
         );
         self.battery.drain(servo_motion, dt);
         self.steps += 1;
+        // The new heading's sine and cosine: the truth and the next step ask for them.
+        self.heading_trig.sin_cos(self.state.heading);
         self.sample_sensors();
     }
 
@@ -331,12 +349,18 @@ impl Simulator {
     fn evaluate_flow(&self) -> FlowReport {
         let mut probe = self.state;
         let air = self.wind.air_velocity();
-        self.params.step(
+        let controls = Controls {
+            rudder_deg: self.rudder.position,
+            sheet: self.sheet.position,
+        };
+        let trig = StepTrig {
+            heading: self.heading_trig.peek(probe.heading),
+            rudder: self.rudder_trig.peek(controls.rudder_deg.to_radians()),
+        };
+        self.params.step_with(
             &mut probe,
-            Controls {
-                rudder_deg: self.rudder.position,
-                sheet: self.sheet.position,
-            },
+            controls,
+            trig,
             self.sail_area,
             (air.east, air.north),
             &self.waves,
