@@ -51,22 +51,28 @@ pub fn survival(obs: &[Observation], t: f64) -> f64 {
     let mut s = 1.0;
     let mut after: Option<f64> = None;
     while let Some(d) = next_success_time(obs, t, after) {
-        let at_risk: f64 = obs
-            .iter()
-            .filter(|o| o.horizon() >= d)
-            .map(|o| o.weight)
-            .sum();
-        let events: f64 = obs
-            .iter()
-            .filter(|o| o.outcome == Outcome::Success && o.time == d)
-            .map(|o| o.weight)
-            .sum();
-        if at_risk > 0.0 {
-            s *= 1.0 - (events / at_risk).min(1.0);
+        if let Some(f) = survival_factor(obs, d) {
+            s *= f;
         }
         after = Some(d);
     }
     s
+}
+
+/// The Kaplan-Meier factor of the success time `d`: one minus the weight of the successes at
+/// `d` over the weight at risk then; `None` when nothing is at risk.
+fn survival_factor(obs: &[Observation], d: f64) -> Option<f64> {
+    let at_risk: f64 = obs
+        .iter()
+        .filter(|o| o.horizon() >= d)
+        .map(|o| o.weight)
+        .sum();
+    let events: f64 = obs
+        .iter()
+        .filter(|o| o.outcome == Outcome::Success && o.time == d)
+        .map(|o| o.weight)
+        .sum();
+    (at_risk > 0.0).then(|| 1.0 - (events / at_risk).min(1.0))
 }
 
 /// The smallest success time no later than `t` and later than `after` (any when `None`).
@@ -134,7 +140,8 @@ mod tests {
         assert_eq!(survival(&obs, 4.0), 0.0);
     }
 
-    /// The estimator as first written: the success times sorted and deduplicated in a buffer.
+    /// The estimator as first written: the success times sorted and deduplicated in a buffer
+    /// (each time's factor as the estimator computes it).
     fn survival_by_sorting(obs: &[Observation], t: f64) -> f64 {
         let mut times: Vec<f64> = obs
             .iter()
@@ -145,18 +152,8 @@ mod tests {
         times.dedup();
         let mut s = 1.0;
         for d in times {
-            let at_risk: f64 = obs
-                .iter()
-                .filter(|o| o.horizon() >= d)
-                .map(|o| o.weight)
-                .sum();
-            let events: f64 = obs
-                .iter()
-                .filter(|o| o.outcome == Outcome::Success && o.time == d)
-                .map(|o| o.weight)
-                .sum();
-            if at_risk > 0.0 {
-                s *= 1.0 - (events / at_risk).min(1.0);
+            if let Some(f) = survival_factor(obs, d) {
+                s *= f;
             }
         }
         s
