@@ -78,7 +78,9 @@ pub struct AgingSelector {
     base_timeout: f64,
     explore_coef: f64,
     raise: f64,
-    recent: VecDeque<f64>,
+    /// The last successes: their seconds and the speed before their order (m/s, NaN when
+    /// unknown), so that the timeout scales with how fast the boat sails now.
+    recent: VecDeque<(f64, f64)>,
     recent_tacks: VecDeque<f64>,
     order: Vec<usize>,
     weights: Vec<f64>,
@@ -104,8 +106,11 @@ pub struct AgingSelector {
 /// How many tack outcomes the aging selector remembers with their conditions.
 const TACK_LOG: usize = 8;
 /// Tacks failed in conditions like today's at least this many times, and never succeeded:
-/// an untried tack is not explored, and a failed tack hands over to a jibe.
-const TACKS_FAIL_AFTER: usize = 2;
+/// an untried tack is not explored, a failed tack hands over to a jibe, and a failed jibe is
+/// sailed again rather than a tack. One: tacks through the wind share their failure mode (in
+/// a chop the boat stops head to wind whichever way the sheet or the approach), so one
+/// stalled tack is evidence against every other.
+const TACKS_FAIL_AFTER: usize = 1;
 
 impl AgingSelector {
     /// The name in configuration files.
@@ -164,7 +169,7 @@ impl AgingSelector {
         self.log_tack(p, true);
         self.last_recorded[p] = self.orders;
         self.last_failure = None;
-        push_recent(&mut self.recent, duration_s);
+        push_recent(&mut self.recent, (duration_s, self.conditions.speed));
         let t = self.traits[p];
         if t.crossing == Crossing::HeadToWind && t.lead_time_s <= 0.0 {
             push_recent(&mut self.recent_tacks, duration_s);
@@ -172,6 +177,8 @@ impl AgingSelector {
         self.raise = 1.0;
     }
 
+    /// The median of the recent successes' seconds, each scaled to the speed before this
+    /// order ([`speed_scaled`]).
     fn median_recent(&self) -> Option<f64> {
         if self.recent.is_empty() {
             return None;
@@ -179,8 +186,8 @@ impl AgingSelector {
         // On the stack: the helm asks for the timeout at every step of a tack.
         let mut v = [0.0; RECENT_SUCCESSES];
         let n = self.recent.len().min(RECENT_SUCCESSES);
-        for (slot, t) in v.iter_mut().zip(&self.recent) {
-            *slot = *t;
+        for (slot, (t, speed)) in v.iter_mut().zip(&self.recent) {
+            *slot = speed_scaled(*t, *speed, self.conditions.speed);
         }
         let v = &mut v[..n];
         v.sort_by(f64::total_cmp);
@@ -256,8 +263,10 @@ impl AgingSelector {
     }
 
     /// Where to go after a failure at cursor `c`: after a stall, the recovery or the best
-    /// jibe not tried in this order; otherwise, or without one, the next untried procedure in
-    /// the order; when every one was tried, the cycle starts again at the top.
+    /// jibe not tried in this order; where tacks fail ([`AgingSelector::tacks_fail_here`]), a
+    /// jibe not tried in this order, else the best-ranked jibe again; otherwise, or without
+    /// one, the next untried procedure in the order; when every one was tried, the cycle
+    /// starts again at the top.
     fn next_after_failure(&mut self, c: usize, stalled: bool) -> usize {
         let untried = |want: Crossing| {
             (0..self.order.len()).find(|&k| {
@@ -270,9 +279,19 @@ impl AgingSelector {
         {
             return k;
         }
+        let tacks_fail = self.tacks_fail_here();
         if tack_failed
-            && self.tacks_fail_here()
+            && tacks_fail
             && let Some(k) = untried(Crossing::Downwind)
+        {
+            return k;
+        }
+        // Where tacks fail, a failed jibe (or a failed tack with every jibe tried) is followed
+        // by the best-ranked jibe again: a slow jibe from a stopped boat still completes, an
+        // untried tack there does not.
+        if tacks_fail
+            && let Some(k) = (0..self.order.len())
+                .find(|&k| self.traits[self.order[k]].crossing == Crossing::Downwind)
         {
             return k;
         }
@@ -288,12 +307,30 @@ impl AgingSelector {
     }
 }
 
-/// Keeps the last [`RECENT_SUCCESSES`] durations.
-fn push_recent(recent: &mut VecDeque<f64>, duration_s: f64) {
+/// A boat turns as fast as the water flows past its rudder: a manoeuvre that took
+/// `duration_s` at `then` m/s takes about `duration_s x then / now` at `now`. The ratio is
+/// kept within [[`SPEED_SCALE_MIN`], [`SPEED_SCALE_MAX`]] (a near standstill says little) and
+/// is 1 when either speed is unknown or below [`SLOW_MPS`].
+fn speed_scaled(duration_s: f64, then: f64, now: f64) -> f64 {
+    if !(then.is_finite() && now.is_finite()) || then.min(now) < SLOW_MPS {
+        return duration_s;
+    }
+    duration_s * (then / now).clamp(SPEED_SCALE_MIN, SPEED_SCALE_MAX)
+}
+
+/// Below this speed before an order, m/s, the timeout is not scaled by speed.
+const SLOW_MPS: f64 = 0.05;
+/// The least a recent success's seconds are scaled by when the boat sails faster now.
+const SPEED_SCALE_MIN: f64 = 0.5;
+/// The most a recent success's seconds are scaled by when the boat sails slower now.
+const SPEED_SCALE_MAX: f64 = 4.0;
+
+/// Keeps the last [`RECENT_SUCCESSES`] values.
+fn push_recent<T>(recent: &mut VecDeque<T>, value: T) {
     if recent.len() == RECENT_SUCCESSES {
         recent.pop_front();
     }
-    recent.push_back(duration_s);
+    recent.push_back(value);
 }
 
 impl SelectionStrategy for AgingSelector {
@@ -594,23 +631,93 @@ mod tests {
         let mut rng = Scripted::new(vec![0.9]);
         s.observe(CHOP);
         assert_eq!(s.begin_order(&mut rng), 0);
-        // One tack's timeout says nothing yet: on in order.
-        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
-        // Two tacks failed in this sea: the jibe next, not TackIncreaseAngleToWind.
+        // A tack timed out in this sea, none succeeded: the jibe next, not TackSheetOut.
         assert_eq!(s.record_failure(TIMED_OUT).0, 3);
         s.record_success(6.0);
-        // Next order, same sea: TackIncreaseAngleToWind is not explored (it would be: rng
-        // 0.1 < 1 / 1), the jibe goes first.
+        // Next order, same sea: neither untried tack is explored (each would be: rng 0.1 <
+        // 1 / 2), the jibe goes first.
         let mut rng = Scripted::new(vec![0.1]);
         s.observe(CHOP);
         assert_eq!(s.begin_order(&mut rng), 3);
         assert!(!s.ranking().iter().any(|r| r.explored), "{:?}", s.ranking());
         s.record_success(6.0);
-        // On flat water those failures say nothing: it is explored.
+        // On flat water those failures say nothing: an untried tack is explored.
         s.observe(FLAT);
         s.begin_order(&mut rng);
-        assert!(s.ranking()[0].explored, "{:?}", s.ranking());
-        assert_eq!(s.ranking()[0].procedure, 2);
+        let first = s.ranking()[0].clone();
+        assert!(first.explored, "{:?}", s.ranking());
+        assert!([1, 2].contains(&first.procedure), "{:?}", s.ranking());
+    }
+
+    #[test]
+    fn one_stalled_tack_stops_the_exploration_of_the_other_tacks_in_alike_conditions() {
+        let mut s =
+            AgingSelector::new(4, 30.0, 1.0, AgingParams::default()).with_traits(&TACKS_AND_JIBE);
+        let mut rng = Scripted::new(vec![0.9]);
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut rng), 0);
+        assert_eq!(s.record_failure(STALLED).0, 3);
+        s.record_success(6.0);
+        // Tacks share their failure mode: after one stall head to wind in this sea, neither
+        // TackSheetOut nor TackIncreaseAngleToWind is explored (rng 0.1 < 1 / 2 would draw
+        // both), and the known jibe sails first.
+        let mut rng = Scripted::new(vec![0.1]);
+        for _ in 0..5 {
+            s.observe(CHOP);
+            assert_eq!(s.begin_order(&mut rng), 3);
+            assert!(!s.ranking().iter().any(|r| r.explored), "{:?}", s.ranking());
+            s.record_success(6.0);
+        }
+    }
+
+    #[test]
+    fn where_tacks_fail_a_timed_out_jibe_is_sailed_again() {
+        let mut s = watched(&TACKS_AND_JIBE);
+        let mut rng = Scripted::new(vec![0.9]);
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut rng), 0);
+        assert_eq!(s.record_failure(STALLED).0, 3);
+        s.record_success(6.0);
+        // The jibe first; when it times out (a lull, the boat stopped), the jibe again, not
+        // the untried tacks nor BasicTack, which stalled here.
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut rng), 3);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 3);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 3);
+        // In other conditions the stall says nothing: the next in order.
+        s.record_success(9.0);
+        s.observe(FLAT);
+        assert_eq!(s.begin_order(&mut rng), 3);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
+    }
+
+    #[test]
+    fn the_timeout_scales_with_the_speed_before_the_order() {
+        let mut s = sel();
+        let mut rng = Scripted::new(vec![0.9]);
+        let at = |speed| Conditions { speed, sea: 0.01 };
+        for _ in 0..3 {
+            s.observe(at(1.0));
+            s.begin_order(&mut rng);
+            s.record_success(4.0);
+        }
+        // Tacks of 4 s at 1 m/s: 3 x 4 s at that speed.
+        s.observe(at(1.0));
+        assert_eq!(s.timeout(), 12.0);
+        // The breeze dies and the boat sails at 0.5 m/s: the same tack takes about twice as
+        // long, and the timeout follows (a 8 s tack is not cut at 12 s).
+        s.observe(at(0.5));
+        assert_eq!(s.timeout(), 24.0);
+        // Within the configured timeout, however slow.
+        s.observe(at(0.1));
+        assert_eq!(s.timeout(), 30.0);
+        // Faster now: shorter, at least 10 s; unknown or stopped: as measured.
+        s.observe(at(2.0));
+        assert_eq!(s.timeout(), 10.0);
+        for speed in [f64::NAN, 0.0] {
+            s.observe(at(speed));
+            assert_eq!(s.timeout(), 12.0);
+        }
     }
 
     #[test]
@@ -619,13 +726,12 @@ mod tests {
         let mut rng = Scripted::new(vec![0.9]);
         s.observe(CHOP);
         assert_eq!(s.begin_order(&mut rng), 0);
-        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
         s.record_success(5.0);
-        // TackSheetOut (5 s) first; when it times out, two tack failures but one success in
-        // this sea: the next tack in order, as the paper's.
+        // BasicTack (5 s) first; when it times out, a tack failure but one success in this
+        // sea: the next tack in order, as the paper's.
         s.observe(CHOP);
-        assert_eq!(s.begin_order(&mut rng), 1);
-        assert_eq!(s.record_failure(TIMED_OUT).0, 2);
+        assert_eq!(s.begin_order(&mut rng), 0);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
     }
 
     #[test]
