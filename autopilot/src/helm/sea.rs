@@ -8,12 +8,8 @@
 
 /// Time constant of the averages, s.
 const TIME_CONSTANT_S: f64 = 10.0;
-/// Below this oscillation, m/s, two seas are both flat (the GPS's own noise).
-const FLAT_SEA_MPS: f64 = 0.03;
 /// Two speeds within this ratio of each other are alike.
 const SPEED_RATIO: f64 = 1.5;
-/// Two seas within this ratio of each other are alike.
-const SEA_RATIO: f64 = 2.0;
 /// Below this speed, m/s, two speeds are both a standstill.
 const STANDSTILL_MPS: f64 = 0.05;
 
@@ -27,18 +23,20 @@ pub struct Conditions {
 }
 
 impl Conditions {
-    /// Whether records made in `other` say something of these: speeds within a ratio of 1.5,
-    /// seas within a ratio of 2 (or both flat). Unknown (not finite) conditions are like
-    /// nothing.
+    /// Whether records made in `other` say something of these: speeds within a ratio of 1.5
+    /// (or both a standstill). Unknown (not finite) conditions are like nothing.
+    ///
+    /// The sea is not compared: measured so (the speed's deviation about a 10 s mean), it is
+    /// the boat's own accelerations as much as the waves, and does not tell chop from flat
+    /// water (generated days, day seed 2, seed 1000: 0.07 to 0.24 m/s before the orders of
+    /// a light-chop day, 0.08 to 0.21 on a shifty day of flat water to 0.08 m waves, 0.24
+    /// to 0.55 at a first order while the boat gathers way); the tacks' own outcomes do.
     pub fn alike(&self, other: &Conditions) -> bool {
-        let near = |a: f64, b: f64, floor: f64, ratio: f64| {
-            a.is_finite()
-                && b.is_finite()
-                && ((a <= floor && b <= floor)
-                    || (a.max(b) <= ratio * a.min(b).max(f64::MIN_POSITIVE)))
-        };
-        near(self.speed, other.speed, STANDSTILL_MPS, SPEED_RATIO)
-            && near(self.sea, other.sea, FLAT_SEA_MPS, SEA_RATIO)
+        let (a, b) = (self.speed, other.speed);
+        a.is_finite()
+            && b.is_finite()
+            && ((a <= STANDSTILL_MPS && b <= STANDSTILL_MPS)
+                || (a.max(b) <= SPEED_RATIO * a.min(b).max(f64::MIN_POSITIVE)))
     }
 }
 
@@ -117,9 +115,11 @@ mod tests {
         let chop = measure(|t| 0.7 + 0.15 * (t * std::f64::consts::TAU / 1.3).sin());
         assert!((chop.speed - 0.7).abs() < 0.02, "{chop:?}");
         assert!((0.08..0.13).contains(&chop.sea), "{chop:?}");
-        assert!(!flat.alike(&chop));
+        // Alike by speed: within 1.5x, whatever the oscillation.
+        assert!(flat.alike(&chop));
         assert!(chop.alike(&measure(|t| 0.8 + 0.1 * (t * 4.0).sin())));
         assert!(!chop.alike(&measure(|t| 0.3 + 0.15 * (t * 4.0).sin())));
+        assert!(!flat.alike(&measure(|_| 0.4)));
     }
 
     #[test]

@@ -115,6 +115,13 @@ const STALL_PROGRESS_WINDOW_S: f64 = 0.5;
 /// Time out of a stall is taken off the stall time at this rate (a moment of speed in a
 /// gust does not start the count again).
 const UNSTALL_RATE: f64 = 2.0;
+/// Below this fraction of the speed at the order the boat is dead in the water: the bow's
+/// progress does not hold the stall count (it is the momentum of the turn and the waves'
+/// swing, not a tack still turning). A light-air BasicTack that succeeds keeps 0.16 to 0.30
+/// of its way at the slowest (generated light-air days, day seed 2, seeds 1000 and 1001,
+/// the simulator's truth); a tack stopped by a chop falls to the GPS's noise. Chosen on
+/// generated days of day seed 2 (0.10, 0.15, 0.20 tried; README, "Beyond the paper").
+const DEAD_FRACTION: f64 = 0.15;
 /// Lowest stall speed whatever the speed at the order, m/s.
 const MIN_STALL_SPEED_MPS: f64 = 0.05;
 
@@ -124,7 +131,8 @@ const MIN_STALL_SPEED_MPS: f64 = 0.05;
 ///   speed at the order, or `speed_mps` when that is not known) with the apparent wind within
 ///   `awa_deg` of the bow and the bow not turning onto the new side (no progress of
 ///   [`PROGRESS_DEG`](super::turn::PROGRESS_DEG) within half a second: a light-air tack
-///   turning at 5 degrees a second is not in irons), for `dwell_s` in all
+///   turning at 5 degrees a second is not in irons, unless the boat is dead in the water,
+///   [`InIronsDetector::dead_in_the_water`]), for `dwell_s` in all
 ///   after `min_elapsed_s`; a moment out of it takes twice its time off the count.
 /// - **Fallen back** ([`InIronsDetector::fell_back`]): the bow came within 15 degrees of the
 ///   wind, then the wind is back on the old side by more than `fall_back_deg`.
@@ -176,6 +184,13 @@ impl InIronsDetector {
         }
     }
 
+    /// Whether the boat has all but stopped: below [`DEAD_FRACTION`] of the speed at the
+    /// order (false when that is not known).
+    pub fn dead_in_the_water(&self, state: &ManoeuvreState) -> bool {
+        self.reference_speed
+            .is_some_and(|v| state.speed.is_finite() && state.speed < DEAD_FRACTION * v)
+    }
+
     /// Whether the state alone (no dwell) looks stalled head to wind.
     pub fn looks_stalled(&self, state: &ManoeuvreState) -> bool {
         state.speed.is_finite()
@@ -198,10 +213,13 @@ impl InIronsDetector {
             .update(state.elapsed, HALFWAY_DEG + new_side_angle(state));
         // Still turning towards the new tack (2 degrees within half a second): a slow tack,
         // not a stall. A boat crawling towards the wind slower than that while it loses its
-        // way is stalling (in a chop it does, and a longer window only delays the jibe).
-        let progress = self
-            .turn
-            .turning_within(state.elapsed, STALL_PROGRESS_WINDOW_S);
+        // way is stalling (in a chop it does, and a longer window only delays the jibe); so
+        // is one dead in the water, whose bow still creeps on its momentum and swings with
+        // the waves ([`DEAD_FRACTION`]).
+        let progress = !self.dead_in_the_water(state)
+            && self
+                .turn
+                .turning_within(state.elapsed, STALL_PROGRESS_WINDOW_S);
         if state.elapsed < self.params.min_elapsed_s {
             self.counting = false;
             self.stalled_for = 0.0;
@@ -496,6 +514,65 @@ mod detector_tests {
         for t in steps(0.0, 9.0) {
             let awa = 40.0 - 10.0 * t;
             assert!(!d.update(&state(t, awa, 0.1)), "at {t}: {awa}");
+        }
+    }
+
+    /// A tack stopped by a chop: ordered at `v0`, the way lost in about 3 s (the GPS reading
+    /// a surge of the waves on top), the bow across the wind by 2.5 s, then creeping on at
+    /// 3 deg/s for 3 s and swinging 6 deg either way with waves of period `p`. When the
+    /// detector first says stalled, if it does within 12 s.
+    fn chop_stall(v0: f64, p: f64) -> Option<f64> {
+        let mut d = InIronsDetector::new(InIronsParams::default());
+        d.set_reference_speed(v0);
+        let tau = std::f64::consts::TAU;
+        steps(0.0, 12.0).into_iter().find(|&t| {
+            let speed = v0 * (-t).exp() + 0.04 * (tau * t / p).sin().abs();
+            let creep = 3.0 * (t - 2.5).clamp(0.0, 3.0);
+            let side = if t < 2.5 {
+                -45.0 + 20.0 * t
+            } else {
+                5.0 + creep + 6.0 * (tau * t / p).sin()
+            };
+            // Port tack sought: the new side is negative apparent wind.
+            d.update(&state(t, -side, speed))
+        })
+    }
+
+    #[test]
+    fn a_tack_dead_in_the_water_is_cut_though_its_bow_still_creeps_and_swings() {
+        for v0 in [0.6, 0.8, 1.0] {
+            for p in [1.1, 1.3, 1.5] {
+                let cut = chop_stall(v0, p);
+                // 3 s before anything is watched, 2 s of stall: cut soon after 5 s (it was
+                // not before 8 s while the creep and the swing counted as turning).
+                assert!(
+                    cut.is_some_and(|t| (4.9..6.0).contains(&t)),
+                    "v0 {v0} period {p}: cut at {cut:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_slow_light_air_tack_keeps_its_way_and_is_not_cut() {
+        // Ordered at 0.25 to 0.5 m/s, through the wind at 0.16 to 0.3 of that (below the
+        // stall speed, a quarter of it, but above the dead-in-the-water fraction), turning at
+        // 3 or 5 deg/s from close hauled to close hauled: 19 to 32 s, never a stall.
+        for v0 in [0.25, 0.35, 0.5] {
+            for f in [0.16, 0.2, 0.3] {
+                for rate in [3.0, 5.0] {
+                    let mut d = InIronsDetector::new(InIronsParams::default());
+                    d.set_reference_speed(v0);
+                    let end = 95.0 / rate;
+                    for t in steps(0.0, end) {
+                        let side = -45.0 + rate * t;
+                        assert!(
+                            !d.update(&state(t, -side, f * v0)),
+                            "v0 {v0} fraction {f} rate {rate}: cut at {t}"
+                        );
+                    }
+                }
+            }
         }
     }
 

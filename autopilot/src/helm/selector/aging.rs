@@ -98,14 +98,15 @@ pub struct AgingSelector {
     /// The conditions of the order under way, as the helm measured them.
     conditions: Conditions,
     /// The last [`TACK_LOG`] outcomes of tacks (procedures through the wind): the
-    /// conditions of their order and whether they succeeded; a ring, oldest overwritten.
-    tack_log: [Option<(Conditions, bool)>; TACK_LOG],
+    /// conditions of their order, whether they succeeded and the order's number; a ring,
+    /// oldest overwritten.
+    tack_log: [Option<(Conditions, bool, u64)>; TACK_LOG],
     tack_log_next: usize,
 }
 
 /// How many tack outcomes the aging selector remembers with their conditions.
 const TACK_LOG: usize = 8;
-/// Tacks failed in conditions like today's at least this many times, and never succeeded:
+/// The newest tacks in conditions like today's failed, at least this many of them:
 /// an untried tack is not explored, a failed tack hands over to a jibe, and a failed jibe is
 /// sailed again rather than a tack. One: tacks through the wind share their failure mode (in
 /// a chop the boat stops head to wind whichever way the sheet or the approach), so one
@@ -233,24 +234,41 @@ impl AgingSelector {
     }
 
     /// Whether tacks fail in conditions like the order's: among the remembered tack outcomes
-    /// of orders whose conditions were alike ([`Conditions::alike`]), at least
-    /// [`TACKS_FAIL_AFTER`] failures and no success. Then an untried tack cannot plausibly
-    /// beat the best: it is not explored (it is still tried when its turn comes in a cycle).
+    /// of orders whose conditions were alike ([`Conditions::alike`]), the newest
+    /// [`TACKS_FAIL_AFTER`] are failures (a success since says tacks work again). Then an
+    /// untried tack cannot plausibly beat the best: it is not explored (it is still tried
+    /// when its turn comes in a cycle). An outcome older than `memory_orders` orders is
+    /// forgotten, as the procedures' records are.
     fn tacks_fail_here(&self) -> bool {
-        let (mut failed, mut succeeded) = (0, false);
-        for (c, ok) in self.tack_log.iter().flatten() {
-            if c.alike(&self.conditions) {
-                failed += usize::from(!ok);
-                succeeded |= ok;
+        let memory = u64::from(self.params.memory_orders);
+        let mut failed = 0;
+        // Newest first.
+        for k in 1..=TACK_LOG {
+            let slot = (self.tack_log_next + TACK_LOG - k) % TACK_LOG;
+            let Some((c, ok, order)) = self.tack_log[slot] else {
+                continue;
+            };
+            if memory > 0 && self.orders.saturating_sub(order) > memory {
+                break;
+            }
+            if !c.alike(&self.conditions) {
+                continue;
+            }
+            if ok {
+                return false;
+            }
+            failed += 1;
+            if failed >= TACKS_FAIL_AFTER {
+                return true;
             }
         }
-        !succeeded && failed >= TACKS_FAIL_AFTER
+        false
     }
 
     /// Remembers the outcome of an attempt of procedure `p` when it is a tack.
     fn log_tack(&mut self, p: usize, success: bool) {
         if self.traits[p].crossing == Crossing::HeadToWind {
-            self.tack_log[self.tack_log_next] = Some((self.conditions, success));
+            self.tack_log[self.tack_log_next] = Some((self.conditions, success, self.orders));
             self.tack_log_next = (self.tack_log_next + 1) % TACK_LOG;
         }
     }
@@ -618,8 +636,9 @@ mod tests {
         speed: 0.7,
         sea: 0.12,
     };
-    const FLAT: Conditions = Conditions {
-        speed: 0.8,
+    /// Other conditions: the boat twice as fast (a breeze on flat water).
+    const BREEZE: Conditions = Conditions {
+        speed: 1.4,
         sea: 0.01,
     };
 
@@ -641,8 +660,8 @@ mod tests {
         assert_eq!(s.begin_order(&mut rng), 3);
         assert!(!s.ranking().iter().any(|r| r.explored), "{:?}", s.ranking());
         s.record_success(6.0);
-        // On flat water those failures say nothing: an untried tack is explored.
-        s.observe(FLAT);
+        // In a breeze those failures say nothing: an untried tack is explored.
+        s.observe(BREEZE);
         s.begin_order(&mut rng);
         let first = s.ranking()[0].clone();
         assert!(first.explored, "{:?}", s.ranking());
@@ -671,6 +690,27 @@ mod tests {
     }
 
     #[test]
+    fn a_tack_success_before_the_newest_stall_does_not_keep_the_tacks_in_play() {
+        let mut s =
+            AgingSelector::new(4, 30.0, 1.0, AgingParams::default()).with_traits(&TACKS_AND_JIBE);
+        let mut rng = Scripted::new(vec![0.9]);
+        // A first tack succeeds (the boat gathering way at the start), the next stalls.
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut rng), 0);
+        s.record_success(4.0);
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut rng), 0);
+        assert_eq!(s.record_failure(STALLED).0, 3);
+        s.record_success(6.0);
+        // The newest tack in this sea failed: no untried tack is explored (rng 0.1 < 1 / 2
+        // would draw both).
+        let mut rng = Scripted::new(vec![0.1]);
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut rng), 3);
+        assert!(!s.ranking().iter().any(|r| r.explored), "{:?}", s.ranking());
+    }
+
+    #[test]
     fn where_tacks_fail_a_timed_out_jibe_is_sailed_again() {
         let mut s = watched(&TACKS_AND_JIBE);
         let mut rng = Scripted::new(vec![0.9]);
@@ -686,7 +726,7 @@ mod tests {
         assert_eq!(s.record_failure(TIMED_OUT).0, 3);
         // In other conditions the stall says nothing: the next in order.
         s.record_success(9.0);
-        s.observe(FLAT);
+        s.observe(BREEZE);
         assert_eq!(s.begin_order(&mut rng), 3);
         assert_eq!(s.record_failure(TIMED_OUT).0, 1);
     }
@@ -722,16 +762,43 @@ mod tests {
 
     #[test]
     fn a_tack_that_succeeded_in_this_sea_keeps_the_tacks_in_play() {
-        let mut s = watched(&TACKS_AND_JIBE);
+        let mut s =
+            AgingSelector::new(4, 30.0, 1.0, AgingParams::default()).with_traits(&TACKS_AND_JIBE);
         let mut rng = Scripted::new(vec![0.9]);
         s.observe(CHOP);
         assert_eq!(s.begin_order(&mut rng), 0);
         s.record_success(5.0);
-        // BasicTack (5 s) first; when it times out, a tack failure but one success in this
-        // sea: the next tack in order, as the paper's.
+        // The newest tack in this sea succeeded: the untried tacks are explored as the
+        // paper's (rng 0.1 < 1 / 3).
+        let mut rng = Scripted::new(vec![0.1]);
+        s.observe(CHOP);
+        s.begin_order(&mut rng);
+        assert!(s.ranking()[0].explored, "{:?}", s.ranking());
+    }
+
+    #[test]
+    fn a_stall_older_than_the_memory_no_longer_stops_the_exploration() {
+        let params = AgingParams {
+            memory_orders: 5,
+            ..AgingParams::default()
+        };
+        let mut s = AgingSelector::new(4, 30.0, 1.0, params).with_traits(&TACKS_AND_JIBE);
+        let mut rng = Scripted::new(vec![0.9]);
         s.observe(CHOP);
         assert_eq!(s.begin_order(&mut rng), 0);
-        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
+        assert_eq!(s.record_failure(STALLED).0, 3);
+        s.record_success(6.0);
+        // Within the memory, the stall keeps the untried tacks unexplored (rng 0.1 would
+        // draw them); older than it, it is forgotten as the procedures' records are.
+        let mut rng = Scripted::new(vec![0.1]);
+        let mut explored = Vec::new();
+        for _ in 0..7 {
+            s.observe(CHOP);
+            s.begin_order(&mut rng);
+            explored.push(s.ranking().iter().any(|r| r.explored));
+            s.abandon();
+        }
+        assert_eq!(explored, [false, false, false, false, false, true, true]);
     }
 
     #[test]
