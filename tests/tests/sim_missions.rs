@@ -243,8 +243,11 @@ fn reports_match_their_recorded_fingerprints() {
     let recorded = [
         ("paper", 0xcee7_534d_599c_1767),
         // Re-recorded when the aging helm learned light air, credit after a cut and where
-        // tacks fail (issue 15): the paper's is unchanged.
-        ("config", 0x374f_486c_aa78_2339),
+        // tacks fail (issue 15), and again when one failed tack at an alike speed stopped
+        // the exploration of the others, the timeout followed the speed and a boat dead in
+        // the water was cut (issue 15, closing the gap to the oracle): the paper's is
+        // unchanged.
+        ("config", 0x9167_314a_db4e_6458),
     ];
     let mut now = Vec::new();
     for (name, _) in recorded {
