@@ -642,25 +642,44 @@ mod tests {
         sea: 0.01,
     };
 
+    /// Three tacks and a jibe with exploration 1: an untried procedure worth it is drawn
+    /// when rng < 1 / untried.
+    fn exploring() -> AgingSelector {
+        AgingSelector::new(4, 30.0, 1.0, AgingParams::default()).with_traits(&TACKS_AND_JIBE)
+    }
+
+    /// An order in `conditions` whose BasicTack stalls and whose jibe then succeeds.
+    fn stall_then_jibe(s: &mut AgingSelector, conditions: Conditions) {
+        let mut rng = Scripted::new(vec![0.9]);
+        s.observe(conditions);
+        assert_eq!(s.begin_order(&mut rng), 0);
+        assert_eq!(s.record_failure(STALLED).0, 3);
+        s.record_success(6.0);
+    }
+
+    /// The next order in `conditions` sails the jibe first and explores nothing, though rng
+    /// 0.1 would draw each untried tack.
+    fn jibes_first_exploring_nothing(s: &mut AgingSelector, conditions: Conditions) {
+        let mut rng = Scripted::new(vec![0.1]);
+        s.observe(conditions);
+        assert_eq!(s.begin_order(&mut rng), 3);
+        assert!(!s.ranking().iter().any(|r| r.explored), "{:?}", s.ranking());
+    }
+
     #[test]
     fn where_tacks_fail_a_failed_tack_jibes_and_no_untried_tack_is_explored() {
-        // Exploration 1: an untried procedure worth it is drawn when rng < 1 / untried.
-        let mut s =
-            AgingSelector::new(4, 30.0, 1.0, AgingParams::default()).with_traits(&TACKS_AND_JIBE);
+        let mut s = exploring();
         let mut rng = Scripted::new(vec![0.9]);
         s.observe(CHOP);
         assert_eq!(s.begin_order(&mut rng), 0);
         // A tack timed out in this sea, none succeeded: the jibe next, not TackSheetOut.
         assert_eq!(s.record_failure(TIMED_OUT).0, 3);
         s.record_success(6.0);
-        // Next order, same sea: neither untried tack is explored (each would be: rng 0.1 <
-        // 1 / 2), the jibe goes first.
-        let mut rng = Scripted::new(vec![0.1]);
-        s.observe(CHOP);
-        assert_eq!(s.begin_order(&mut rng), 3);
-        assert!(!s.ranking().iter().any(|r| r.explored), "{:?}", s.ranking());
+        // Next order, same sea: neither untried tack is explored, the jibe goes first.
+        jibes_first_exploring_nothing(&mut s, CHOP);
         s.record_success(6.0);
         // In a breeze those failures say nothing: an untried tack is explored.
+        let mut rng = Scripted::new(vec![0.1]);
         s.observe(BREEZE);
         s.begin_order(&mut rng);
         let first = s.ranking()[0].clone();
@@ -670,54 +689,35 @@ mod tests {
 
     #[test]
     fn one_stalled_tack_stops_the_exploration_of_the_other_tacks_in_alike_conditions() {
-        let mut s =
-            AgingSelector::new(4, 30.0, 1.0, AgingParams::default()).with_traits(&TACKS_AND_JIBE);
-        let mut rng = Scripted::new(vec![0.9]);
-        s.observe(CHOP);
-        assert_eq!(s.begin_order(&mut rng), 0);
-        assert_eq!(s.record_failure(STALLED).0, 3);
-        s.record_success(6.0);
+        let mut s = exploring();
+        stall_then_jibe(&mut s, CHOP);
         // Tacks share their failure mode: after one stall head to wind in this sea, neither
-        // TackSheetOut nor TackIncreaseAngleToWind is explored (rng 0.1 < 1 / 2 would draw
-        // both), and the known jibe sails first.
-        let mut rng = Scripted::new(vec![0.1]);
+        // TackSheetOut nor TackIncreaseAngleToWind is explored, and the known jibe sails
+        // first.
         for _ in 0..5 {
-            s.observe(CHOP);
-            assert_eq!(s.begin_order(&mut rng), 3);
-            assert!(!s.ranking().iter().any(|r| r.explored), "{:?}", s.ranking());
+            jibes_first_exploring_nothing(&mut s, CHOP);
             s.record_success(6.0);
         }
     }
 
     #[test]
     fn a_tack_success_before_the_newest_stall_does_not_keep_the_tacks_in_play() {
-        let mut s =
-            AgingSelector::new(4, 30.0, 1.0, AgingParams::default()).with_traits(&TACKS_AND_JIBE);
+        let mut s = exploring();
         let mut rng = Scripted::new(vec![0.9]);
         // A first tack succeeds (the boat gathering way at the start), the next stalls.
         s.observe(CHOP);
         assert_eq!(s.begin_order(&mut rng), 0);
         s.record_success(4.0);
-        s.observe(CHOP);
-        assert_eq!(s.begin_order(&mut rng), 0);
-        assert_eq!(s.record_failure(STALLED).0, 3);
-        s.record_success(6.0);
-        // The newest tack in this sea failed: no untried tack is explored (rng 0.1 < 1 / 2
-        // would draw both).
-        let mut rng = Scripted::new(vec![0.1]);
-        s.observe(CHOP);
-        assert_eq!(s.begin_order(&mut rng), 3);
-        assert!(!s.ranking().iter().any(|r| r.explored), "{:?}", s.ranking());
+        stall_then_jibe(&mut s, CHOP);
+        // The newest tack in this sea failed: no untried tack is explored.
+        jibes_first_exploring_nothing(&mut s, CHOP);
     }
 
     #[test]
     fn where_tacks_fail_a_timed_out_jibe_is_sailed_again() {
         let mut s = watched(&TACKS_AND_JIBE);
         let mut rng = Scripted::new(vec![0.9]);
-        s.observe(CHOP);
-        assert_eq!(s.begin_order(&mut rng), 0);
-        assert_eq!(s.record_failure(STALLED).0, 3);
-        s.record_success(6.0);
+        stall_then_jibe(&mut s, CHOP);
         // The jibe first; when it times out (a lull, the boat stopped), the jibe again, not
         // the untried tacks nor BasicTack, which stalled here.
         s.observe(CHOP);
@@ -762,8 +762,7 @@ mod tests {
 
     #[test]
     fn a_tack_that_succeeded_in_this_sea_keeps_the_tacks_in_play() {
-        let mut s =
-            AgingSelector::new(4, 30.0, 1.0, AgingParams::default()).with_traits(&TACKS_AND_JIBE);
+        let mut s = exploring();
         let mut rng = Scripted::new(vec![0.9]);
         s.observe(CHOP);
         assert_eq!(s.begin_order(&mut rng), 0);
@@ -783,11 +782,7 @@ mod tests {
             ..AgingParams::default()
         };
         let mut s = AgingSelector::new(4, 30.0, 1.0, params).with_traits(&TACKS_AND_JIBE);
-        let mut rng = Scripted::new(vec![0.9]);
-        s.observe(CHOP);
-        assert_eq!(s.begin_order(&mut rng), 0);
-        assert_eq!(s.record_failure(STALLED).0, 3);
-        s.record_success(6.0);
+        stall_then_jibe(&mut s, CHOP);
         // Within the memory, the stall keeps the untried tacks unexplored (rng 0.1 would
         // draw them); older than it, it is forgotten as the procedures' records are.
         let mut rng = Scripted::new(vec![0.1]);
