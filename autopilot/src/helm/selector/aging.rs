@@ -78,7 +78,9 @@ pub struct AgingSelector {
     base_timeout: f64,
     explore_coef: f64,
     raise: f64,
-    recent: VecDeque<f64>,
+    /// The last successes: their seconds and the speed before their order (m/s, NaN when
+    /// unknown), so that the timeout scales with how fast the boat sails now.
+    recent: VecDeque<(f64, f64)>,
     recent_tacks: VecDeque<f64>,
     order: Vec<usize>,
     weights: Vec<f64>,
@@ -96,16 +98,20 @@ pub struct AgingSelector {
     /// The conditions of the order under way, as the helm measured them.
     conditions: Conditions,
     /// The last [`TACK_LOG`] outcomes of tacks (procedures through the wind): the
-    /// conditions of their order and whether they succeeded; a ring, oldest overwritten.
-    tack_log: [Option<(Conditions, bool)>; TACK_LOG],
+    /// conditions of their order, whether they succeeded and the order's number; a ring,
+    /// oldest overwritten.
+    tack_log: [Option<(Conditions, bool, u64)>; TACK_LOG],
     tack_log_next: usize,
 }
 
 /// How many tack outcomes the aging selector remembers with their conditions.
 const TACK_LOG: usize = 8;
-/// Tacks failed in conditions like today's at least this many times, and never succeeded:
-/// an untried tack is not explored, and a failed tack hands over to a jibe.
-const TACKS_FAIL_AFTER: usize = 2;
+/// The newest tacks in conditions like today's failed, at least this many of them:
+/// an untried tack is not explored, a failed tack hands over to a jibe, and a failed jibe is
+/// sailed again rather than a tack. One: tacks through the wind share their failure mode (in
+/// a chop the boat stops head to wind whichever way the sheet or the approach), so one
+/// stalled tack is evidence against every other.
+const TACKS_FAIL_AFTER: usize = 1;
 
 impl AgingSelector {
     /// The name in configuration files.
@@ -164,7 +170,7 @@ impl AgingSelector {
         self.log_tack(p, true);
         self.last_recorded[p] = self.orders;
         self.last_failure = None;
-        push_recent(&mut self.recent, duration_s);
+        push_recent(&mut self.recent, (duration_s, self.conditions.speed));
         let t = self.traits[p];
         if t.crossing == Crossing::HeadToWind && t.lead_time_s <= 0.0 {
             push_recent(&mut self.recent_tacks, duration_s);
@@ -172,6 +178,8 @@ impl AgingSelector {
         self.raise = 1.0;
     }
 
+    /// The median of the recent successes' seconds, each scaled to the speed before this
+    /// order ([`speed_scaled`]).
     fn median_recent(&self) -> Option<f64> {
         if self.recent.is_empty() {
             return None;
@@ -179,8 +187,8 @@ impl AgingSelector {
         // On the stack: the helm asks for the timeout at every step of a tack.
         let mut v = [0.0; RECENT_SUCCESSES];
         let n = self.recent.len().min(RECENT_SUCCESSES);
-        for (slot, t) in v.iter_mut().zip(&self.recent) {
-            *slot = *t;
+        for (slot, (t, speed)) in v.iter_mut().zip(&self.recent) {
+            *slot = speed_scaled(*t, *speed, self.conditions.speed);
         }
         let v = &mut v[..n];
         v.sort_by(f64::total_cmp);
@@ -226,24 +234,41 @@ impl AgingSelector {
     }
 
     /// Whether tacks fail in conditions like the order's: among the remembered tack outcomes
-    /// of orders whose conditions were alike ([`Conditions::alike`]), at least
-    /// [`TACKS_FAIL_AFTER`] failures and no success. Then an untried tack cannot plausibly
-    /// beat the best: it is not explored (it is still tried when its turn comes in a cycle).
+    /// of orders whose conditions were alike ([`Conditions::alike`]), the newest
+    /// [`TACKS_FAIL_AFTER`] are failures (a success since says tacks work again). Then an
+    /// untried tack cannot plausibly beat the best: it is not explored (it is still tried
+    /// when its turn comes in a cycle). An outcome older than `memory_orders` orders is
+    /// forgotten, as the procedures' records are.
     fn tacks_fail_here(&self) -> bool {
-        let (mut failed, mut succeeded) = (0, false);
-        for (c, ok) in self.tack_log.iter().flatten() {
-            if c.alike(&self.conditions) {
-                failed += usize::from(!ok);
-                succeeded |= ok;
+        let memory = u64::from(self.params.memory_orders);
+        let mut failed = 0;
+        // Newest first.
+        for k in 1..=TACK_LOG {
+            let slot = (self.tack_log_next + TACK_LOG - k) % TACK_LOG;
+            let Some((c, ok, order)) = self.tack_log[slot] else {
+                continue;
+            };
+            if memory > 0 && self.orders.saturating_sub(order) > memory {
+                break;
+            }
+            if !c.alike(&self.conditions) {
+                continue;
+            }
+            if ok {
+                return false;
+            }
+            failed += 1;
+            if failed >= TACKS_FAIL_AFTER {
+                return true;
             }
         }
-        !succeeded && failed >= TACKS_FAIL_AFTER
+        false
     }
 
     /// Remembers the outcome of an attempt of procedure `p` when it is a tack.
     fn log_tack(&mut self, p: usize, success: bool) {
         if self.traits[p].crossing == Crossing::HeadToWind {
-            self.tack_log[self.tack_log_next] = Some((self.conditions, success));
+            self.tack_log[self.tack_log_next] = Some((self.conditions, success, self.orders));
             self.tack_log_next = (self.tack_log_next + 1) % TACK_LOG;
         }
     }
@@ -256,8 +281,10 @@ impl AgingSelector {
     }
 
     /// Where to go after a failure at cursor `c`: after a stall, the recovery or the best
-    /// jibe not tried in this order; otherwise, or without one, the next untried procedure in
-    /// the order; when every one was tried, the cycle starts again at the top.
+    /// jibe not tried in this order; where tacks fail ([`AgingSelector::tacks_fail_here`]), a
+    /// jibe not tried in this order, else the best-ranked jibe again; otherwise, or without
+    /// one, the next untried procedure in the order; when every one was tried, the cycle
+    /// starts again at the top.
     fn next_after_failure(&mut self, c: usize, stalled: bool) -> usize {
         let untried = |want: Crossing| {
             (0..self.order.len()).find(|&k| {
@@ -270,9 +297,19 @@ impl AgingSelector {
         {
             return k;
         }
+        let tacks_fail = self.tacks_fail_here();
         if tack_failed
-            && self.tacks_fail_here()
+            && tacks_fail
             && let Some(k) = untried(Crossing::Downwind)
+        {
+            return k;
+        }
+        // Where tacks fail, a failed jibe (or a failed tack with every jibe tried) is followed
+        // by the best-ranked jibe again: a slow jibe from a stopped boat still completes, an
+        // untried tack there does not.
+        if tacks_fail
+            && let Some(k) = (0..self.order.len())
+                .find(|&k| self.traits[self.order[k]].crossing == Crossing::Downwind)
         {
             return k;
         }
@@ -288,12 +325,30 @@ impl AgingSelector {
     }
 }
 
-/// Keeps the last [`RECENT_SUCCESSES`] durations.
-fn push_recent(recent: &mut VecDeque<f64>, duration_s: f64) {
+/// A boat turns as fast as the water flows past its rudder: a manoeuvre that took
+/// `duration_s` at `then` m/s takes about `duration_s x then / now` at `now`. The ratio is
+/// kept within [[`SPEED_SCALE_MIN`], [`SPEED_SCALE_MAX`]] (a near standstill says little) and
+/// is 1 when either speed is unknown or below [`SLOW_MPS`].
+fn speed_scaled(duration_s: f64, then: f64, now: f64) -> f64 {
+    if !(then.is_finite() && now.is_finite()) || then.min(now) < SLOW_MPS {
+        return duration_s;
+    }
+    duration_s * (then / now).clamp(SPEED_SCALE_MIN, SPEED_SCALE_MAX)
+}
+
+/// Below this speed before an order, m/s, the timeout is not scaled by speed.
+const SLOW_MPS: f64 = 0.05;
+/// The least a recent success's seconds are scaled by when the boat sails faster now.
+const SPEED_SCALE_MIN: f64 = 0.5;
+/// The most a recent success's seconds are scaled by when the boat sails slower now.
+const SPEED_SCALE_MAX: f64 = 4.0;
+
+/// Keeps the last [`RECENT_SUCCESSES`] values.
+fn push_recent<T>(recent: &mut VecDeque<T>, value: T) {
     if recent.len() == RECENT_SUCCESSES {
         recent.pop_front();
     }
-    recent.push_back(duration_s);
+    recent.push_back(value);
 }
 
 impl SelectionStrategy for AgingSelector {
@@ -581,51 +636,164 @@ mod tests {
         speed: 0.7,
         sea: 0.12,
     };
-    const FLAT: Conditions = Conditions {
-        speed: 0.8,
+    /// Other conditions: the boat twice as fast (a breeze on flat water).
+    const BREEZE: Conditions = Conditions {
+        speed: 1.4,
         sea: 0.01,
     };
 
+    /// Three tacks and a jibe with exploration 1: an untried procedure worth it is drawn
+    /// when rng < 1 / untried.
+    fn exploring() -> AgingSelector {
+        AgingSelector::new(4, 30.0, 1.0, AgingParams::default()).with_traits(&TACKS_AND_JIBE)
+    }
+
+    /// An order in `conditions` whose BasicTack stalls and whose jibe then succeeds.
+    fn stall_then_jibe(s: &mut AgingSelector, conditions: Conditions) {
+        let mut rng = Scripted::new(vec![0.9]);
+        s.observe(conditions);
+        assert_eq!(s.begin_order(&mut rng), 0);
+        assert_eq!(s.record_failure(STALLED).0, 3);
+        s.record_success(6.0);
+    }
+
+    /// The next order in `conditions` sails the jibe first and explores nothing, though rng
+    /// 0.1 would draw each untried tack.
+    fn jibes_first_exploring_nothing(s: &mut AgingSelector, conditions: Conditions) {
+        let mut rng = Scripted::new(vec![0.1]);
+        s.observe(conditions);
+        assert_eq!(s.begin_order(&mut rng), 3);
+        assert!(!s.ranking().iter().any(|r| r.explored), "{:?}", s.ranking());
+    }
+
     #[test]
     fn where_tacks_fail_a_failed_tack_jibes_and_no_untried_tack_is_explored() {
-        // Exploration 1: an untried procedure worth it is drawn when rng < 1 / untried.
-        let mut s =
-            AgingSelector::new(4, 30.0, 1.0, AgingParams::default()).with_traits(&TACKS_AND_JIBE);
+        let mut s = exploring();
         let mut rng = Scripted::new(vec![0.9]);
         s.observe(CHOP);
         assert_eq!(s.begin_order(&mut rng), 0);
-        // One tack's timeout says nothing yet: on in order.
-        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
-        // Two tacks failed in this sea: the jibe next, not TackIncreaseAngleToWind.
+        // A tack timed out in this sea, none succeeded: the jibe next, not TackSheetOut.
         assert_eq!(s.record_failure(TIMED_OUT).0, 3);
         s.record_success(6.0);
-        // Next order, same sea: TackIncreaseAngleToWind is not explored (it would be: rng
-        // 0.1 < 1 / 1), the jibe goes first.
+        // Next order, same sea: neither untried tack is explored, the jibe goes first.
+        jibes_first_exploring_nothing(&mut s, CHOP);
+        s.record_success(6.0);
+        // In a breeze those failures say nothing: an untried tack is explored.
         let mut rng = Scripted::new(vec![0.1]);
+        s.observe(BREEZE);
+        s.begin_order(&mut rng);
+        let first = s.ranking()[0].clone();
+        assert!(first.explored, "{:?}", s.ranking());
+        assert!([1, 2].contains(&first.procedure), "{:?}", s.ranking());
+    }
+
+    #[test]
+    fn one_stalled_tack_stops_the_exploration_of_the_other_tacks_in_alike_conditions() {
+        let mut s = exploring();
+        stall_then_jibe(&mut s, CHOP);
+        // Tacks share their failure mode: after one stall head to wind in this sea, neither
+        // TackSheetOut nor TackIncreaseAngleToWind is explored, and the known jibe sails
+        // first.
+        for _ in 0..5 {
+            jibes_first_exploring_nothing(&mut s, CHOP);
+            s.record_success(6.0);
+        }
+    }
+
+    #[test]
+    fn a_tack_success_before_the_newest_stall_does_not_keep_the_tacks_in_play() {
+        let mut s = exploring();
+        let mut rng = Scripted::new(vec![0.9]);
+        // A first tack succeeds (the boat gathering way at the start), the next stalls.
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut rng), 0);
+        s.record_success(4.0);
+        stall_then_jibe(&mut s, CHOP);
+        // The newest tack in this sea failed: no untried tack is explored.
+        jibes_first_exploring_nothing(&mut s, CHOP);
+    }
+
+    #[test]
+    fn where_tacks_fail_a_timed_out_jibe_is_sailed_again() {
+        let mut s = watched(&TACKS_AND_JIBE);
+        let mut rng = Scripted::new(vec![0.9]);
+        stall_then_jibe(&mut s, CHOP);
+        // The jibe first; when it times out (a lull, the boat stopped), the jibe again, not
+        // the untried tacks nor BasicTack, which stalled here.
         s.observe(CHOP);
         assert_eq!(s.begin_order(&mut rng), 3);
-        assert!(!s.ranking().iter().any(|r| r.explored), "{:?}", s.ranking());
-        s.record_success(6.0);
-        // On flat water those failures say nothing: it is explored.
-        s.observe(FLAT);
-        s.begin_order(&mut rng);
-        assert!(s.ranking()[0].explored, "{:?}", s.ranking());
-        assert_eq!(s.ranking()[0].procedure, 2);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 3);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 3);
+        // In other conditions the stall says nothing: the next in order.
+        s.record_success(9.0);
+        s.observe(BREEZE);
+        assert_eq!(s.begin_order(&mut rng), 3);
+        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
+    }
+
+    #[test]
+    fn the_timeout_scales_with_the_speed_before_the_order() {
+        let mut s = sel();
+        let mut rng = Scripted::new(vec![0.9]);
+        let at = |speed| Conditions { speed, sea: 0.01 };
+        for _ in 0..3 {
+            s.observe(at(1.0));
+            s.begin_order(&mut rng);
+            s.record_success(4.0);
+        }
+        // Tacks of 4 s at 1 m/s: 3 x 4 s at that speed.
+        s.observe(at(1.0));
+        assert_eq!(s.timeout(), 12.0);
+        // The breeze dies and the boat sails at 0.5 m/s: the same tack takes about twice as
+        // long, and the timeout follows (a 8 s tack is not cut at 12 s).
+        s.observe(at(0.5));
+        assert_eq!(s.timeout(), 24.0);
+        // Within the configured timeout, however slow.
+        s.observe(at(0.1));
+        assert_eq!(s.timeout(), 30.0);
+        // Faster now: shorter, at least 10 s; unknown or stopped: as measured.
+        s.observe(at(2.0));
+        assert_eq!(s.timeout(), 10.0);
+        for speed in [f64::NAN, 0.0] {
+            s.observe(at(speed));
+            assert_eq!(s.timeout(), 12.0);
+        }
     }
 
     #[test]
     fn a_tack_that_succeeded_in_this_sea_keeps_the_tacks_in_play() {
-        let mut s = watched(&TACKS_AND_JIBE);
+        let mut s = exploring();
         let mut rng = Scripted::new(vec![0.9]);
         s.observe(CHOP);
         assert_eq!(s.begin_order(&mut rng), 0);
-        assert_eq!(s.record_failure(TIMED_OUT).0, 1);
         s.record_success(5.0);
-        // TackSheetOut (5 s) first; when it times out, two tack failures but one success in
-        // this sea: the next tack in order, as the paper's.
+        // The newest tack in this sea succeeded: the untried tacks are explored as the
+        // paper's (rng 0.1 < 1 / 3).
+        let mut rng = Scripted::new(vec![0.1]);
         s.observe(CHOP);
-        assert_eq!(s.begin_order(&mut rng), 1);
-        assert_eq!(s.record_failure(TIMED_OUT).0, 2);
+        s.begin_order(&mut rng);
+        assert!(s.ranking()[0].explored, "{:?}", s.ranking());
+    }
+
+    #[test]
+    fn a_stall_older_than_the_memory_no_longer_stops_the_exploration() {
+        let params = AgingParams {
+            memory_orders: 5,
+            ..AgingParams::default()
+        };
+        let mut s = AgingSelector::new(4, 30.0, 1.0, params).with_traits(&TACKS_AND_JIBE);
+        stall_then_jibe(&mut s, CHOP);
+        // Within the memory, the stall keeps the untried tacks unexplored (rng 0.1 would
+        // draw them); older than it, it is forgotten as the procedures' records are.
+        let mut rng = Scripted::new(vec![0.1]);
+        let mut explored = Vec::new();
+        for _ in 0..7 {
+            s.observe(CHOP);
+            s.begin_order(&mut rng);
+            explored.push(s.ranking().iter().any(|r| r.explored));
+            s.abandon();
+        }
+        assert_eq!(explored, [false, false, false, false, false, true, true]);
     }
 
     #[test]
