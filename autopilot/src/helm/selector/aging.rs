@@ -124,13 +124,13 @@ impl AgingSelector {
     pub fn new(count: usize, timeout_s: f64, explore_coef: f64, params: AgingParams) -> Self {
         let count = count.max(1);
         Self {
-            entries: vec![History::default(); count],
+            entries: (0..count).map(|_| History::with_room()).collect(),
             params,
             base_timeout: timeout_s,
             explore_coef,
             raise: 1.0,
-            recent: VecDeque::new(),
-            recent_tacks: VecDeque::new(),
+            recent: VecDeque::with_capacity(RECENT_SUCCESSES),
+            recent_tacks: VecDeque::with_capacity(RECENT_SUCCESSES),
             order: (0..count).collect(),
             weights: vec![0.0; count],
             explored: vec![false; count],
@@ -457,7 +457,7 @@ impl SelectionStrategy for AgingSelector {
     }
 
     fn reset_statistics(&mut self) {
-        self.entries.fill(History::default());
+        self.entries.iter_mut().for_each(History::reset);
         self.tack_log = [None; TACK_LOG];
         self.recent.clear();
         self.recent_tacks.clear();

@@ -36,10 +36,30 @@ pub fn restore_into(
         .get_mut(procedure)
         .ok_or_else(|| format!("no procedure {procedure}"))?;
     *slot = h;
+    // Room for every value, so that recording after a restore does not allocate either.
+    slot.times
+        .reserve(HISTORY_LEN.saturating_sub(slot.times.len()));
     Ok(())
 }
 
 impl History {
+    /// An empty record with room for its [`HISTORY_LEN`] values, so that recording never
+    /// allocates once running.
+    pub fn with_room() -> Self {
+        Self {
+            times: Vec::with_capacity(HISTORY_LEN),
+            ..Self::default()
+        }
+    }
+
+    /// Forgets everything, keeping the room the values had.
+    pub fn reset(&mut self) {
+        self.times.clear();
+        self.attempts = 0;
+        self.successes = 0;
+        self.failures = 0;
+    }
+
     /// Records one attempt: its value, and whether it succeeded.
     pub fn record(&mut self, value: f64, success: bool) {
         if self.times.len() == HISTORY_LEN {
@@ -155,5 +175,18 @@ mod tests {
         assert!(History::from_state(&bad).is_err());
         let long = serde_json::json!({"times": vec![1.0; 11], "attempts": 11, "successes": 11, "failures": 0});
         assert!(History::from_state(&long).is_err());
+    }
+
+    #[test]
+    fn a_record_with_room_keeps_it_through_recording_and_reset() {
+        let mut h = History::with_room();
+        let room = h.times.as_ptr();
+        for k in 0..3 * HISTORY_LEN {
+            h.record(k as f64, k % 2 == 0);
+        }
+        h.reset();
+        h.record(1.0, true);
+        assert_eq!(h.times.as_ptr(), room);
+        assert_eq!((h.attempts, h.successes, h.failures), (1, 1, 0));
     }
 }
