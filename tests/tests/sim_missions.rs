@@ -37,22 +37,23 @@ fn the_papers_mission_is_sailed_in_medium_flat() {
     assert_eq!(r.tack_orders.unfinished, 0);
 }
 
-/// Station keeping on the real physics: the boat shuttles inside the 5 m circle, but a tack
-/// from a reach sometimes ends in irons and the boat drifts out until the helm falls back; the
-/// GPS wanders by about 1.5 m too. Measured over 5 seeds (seed: share of the time inside 5 m,
-/// farthest) with the boat configuration's selector, which gives a stalled tack up and jibes:
-/// 0.69 / 8.8 m, 0.76 / 8.4 m, 0.82 / 7.6 m, 0.79 / 8.4 m, 0.75 / 8.2 m; with the paper's,
-/// which waits out its timeouts: 0.76 / 10.5 m, 0.81 / 10.4 m, 0.83 / 9.3 m, 0.82 / 10.3 m,
-/// 0.60 / 14.2 m.
+/// Station keeping on the real physics: the boat shuttles on reaches on the windward side of
+/// the mark and turns back through downwind where that way is no longer (navigation's
+/// `keep_station`); a tack back upwind sometimes ends in irons and the boat drifts until the
+/// helm falls back; the GPS wanders by about 1.5 m too. Measured over 5 seeds (seed: share of
+/// the time inside 5 m, farthest) with the boat configuration's selector: 0.90 / 8.9 m,
+/// 0.90 / 8.2 m, 0.91 / 7.3 m, 0.92 / 11.6 m, 0.90 / 7.4 m; with the paper's, which waits out
+/// its timeouts: 0.88 / 13.0 m, 0.93 / 7.9 m, 0.89 / 12.4 m, 0.91 / 8.4 m, 0.75 / 13.9 m
+/// (before the reaches kept to windward: 0.69-0.82 and 0.60-0.83).
 #[test]
 fn station_keeping_stays_inside_its_radius() {
     let s = setup("medium-flat", "station-keeping");
     let configured = s.boat.tack.strategy;
-    for (strategy, farthest) in [(configured, 11.0), (Strategy::Paper, 15.0)] {
+    for (strategy, farthest, share) in [(configured, 13.0, 0.85), (Strategy::Paper, 16.0, 0.8)] {
         let shares = station_keeping_shares(&s, &strategy, farthest);
         let mean = shares.iter().sum::<f64>() / shares.len() as f64;
         assert!(
-            mean > 0.7,
+            mean > share,
             "{strategy:?}: inside the 5 m radius {mean:.2} of the time: {shares:?}"
         );
     }
