@@ -159,7 +159,7 @@
         <param index="7">Empty</param>
       </entry>
       <entry value="44112" name="MAV_CMD_WINDWARD_PROCEDURES" hasLocation="false" isDestination="false">
-        <description>Mission item (MISSION list): the tack procedures the selector chooses among, in their initial order, numbered as the TACK_PROCn parameters (1 BasicTack, 2 TackSheetOut, 3 TackIncreaseAngleToWind, 4 BasicJibe, 5 InIronsRecovery, 6 SeaTack); 0 ends the list. A list longer than five goes on in the MAV_CMD_WINDWARD_PROCEDURES item that follows a full one.</description>
+        <description>Mission item (MISSION list): the tack procedures the selector chooses among, in their initial order, numbered as the TACK_PROCn parameters (1 BasicTack, 2 TackSheetOut, 3 TackIncreaseAngleToWind, 4 BasicJibe, 5 InIronsRecovery, 6 SeaTack, 7 SeaJibe); 0 ends the list. A list longer than five goes on in the MAV_CMD_WINDWARD_PROCEDURES item that follows a full one.</description>
         <param index="1" label="First">1st procedure.</param>
         <param index="2" label="Second">2nd procedure, 0 none.</param>
         <param index="3" label="Third">3rd procedure, 0 none.</param>

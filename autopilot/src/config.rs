@@ -359,6 +359,7 @@ impl BoatConfig {
                 bear_away_duration_s: t.increase_angle_to_wind.duration_s,
                 in_irons: t.in_irons,
                 sea_tack: Default::default(),
+                sea_jibe: Default::default(),
             },
             procedures: t
                 .procedures

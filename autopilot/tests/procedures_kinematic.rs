@@ -132,3 +132,39 @@ fn tack_sheet_out_eases_the_sheet() {
         b.sheet
     );
 }
+
+#[test]
+fn sea_jibe_crosses_downwind_without_full_lock_at_first() {
+    let mut helm = helm_with(&["SeaJibe"]);
+    let mut boat = KinematicBoat::new(50.0);
+    let mut rng = Scripted::new(vec![0.5]);
+    let order = Order::ChangeTack {
+        to: Tack::Starboard,
+    };
+    let (mut headings, mut rudders, mut events) = (Vec::new(), Vec::new(), Vec::new());
+    let mut state = HelmState::Off;
+    for _ in 0..400 {
+        let out = boat.step(&mut helm, Mode::Auto, order, &mut rng);
+        headings.push(boat.heading);
+        rudders.extend(out.command.map(|c| c.rudder_deg));
+        events.extend(out.events);
+        state = out.state;
+        if matches!(state, HelmState::OnTack { .. }) {
+            break;
+        }
+    }
+    assert_eq!(
+        state,
+        HelmState::OnTack {
+            tack: Tack::Starboard
+        }
+    );
+    // It bears away like BasicJibe: through south (downwind), never through north.
+    assert!(headings.iter().any(|&h| (h - 180.0).abs() < 10.0));
+    assert!(headings.iter().all(|&h| (40.0..=350.0).contains(&h)));
+    // Away from the wind (from port tack to starboard: to starboard), half lock to start,
+    // within the limit throughout.
+    assert_eq!(rudders.first().copied(), Some(20.0));
+    assert!(rudders.iter().all(|&r| r > 0.0 && r <= 40.0), "{rudders:?}");
+    succeeded(&events, "SeaJibe");
+}

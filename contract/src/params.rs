@@ -29,6 +29,7 @@ pub const PROCEDURES: &[&str] = &[
     "BasicJibe",
     "InIronsRecovery",
     "SeaTack",
+    "SeaJibe",
 ];
 
 /// How a parameter's value is typed.

@@ -9,6 +9,7 @@ pub const SHORT_NAMES: &[(&str, &str)] = &[
     ("BasicJibe", "Jibe"),
     ("InIronsRecovery", "Out of irons"),
     ("SeaTack", "Sea tack"),
+    ("SeaJibe", "Sea jibe"),
 ];
 
 /// The width a column needs for every short name.

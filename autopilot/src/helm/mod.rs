@@ -666,6 +666,10 @@ impl Helm {
                 self.set_source(SteerSource::Open);
                 fraction.clamp(-1.0, 1.0) * self.rudder_limit
             }
+            SteerTarget::RudderDeg(deg) => {
+                self.set_source(SteerSource::Open);
+                deg
+            }
         };
         let rudder = if rudder.is_finite() {
             rudder.clamp(-self.rudder_limit, self.rudder_limit)
@@ -687,6 +691,7 @@ enum SteerTarget {
     Heading(f64),
     WindAngle(f64),
     Rudder(f64),
+    RudderDeg(f64),
 }
 
 /// What the procedure and the strategy see of this step of an attempt `elapsed` s old.
@@ -711,6 +716,7 @@ impl From<Demand> for SteerDemand {
         Self {
             steer: match d.steer {
                 Steer::Rudder(f) => SteerTarget::Rudder(f),
+                Steer::RudderDeg(d) => SteerTarget::RudderDeg(d),
                 Steer::WindAngle(a) => SteerTarget::WindAngle(a),
             },
             sheet_offset: d.sheet_offset,

@@ -9,6 +9,7 @@ mod basic_jibe;
 mod basic_tack;
 mod in_irons;
 mod increase_angle;
+mod sea_jibe;
 mod sea_tack;
 mod sheet_out;
 
@@ -16,6 +17,7 @@ pub use basic_jibe::BasicJibe;
 pub use basic_tack::BasicTack;
 pub use in_irons::{InIronsParams, InIronsRecovery};
 pub use increase_angle::TackIncreaseAngleToWind;
+pub use sea_jibe::{SeaJibe, SeaJibeParams};
 pub use sea_tack::{SeaTack, SeaTackParams};
 pub use sheet_out::TackSheetOut;
 
@@ -71,6 +73,9 @@ pub(crate) fn steps(from: f64, to: f64) -> impl Iterator<Item = f64> {
 pub enum Steer {
     /// A rudder angle as a fraction of the rudder limit, `[-1, 1]`, positive to starboard.
     Rudder(f64),
+    /// A rudder angle in degrees, positive to starboard, clamped to the rudder limit (for a
+    /// procedure that sets the rudder's angle to the flow, SeaJibe).
+    RudderDeg(f64),
     /// Hold this signed apparent wind angle with the heading controller.
     WindAngle(f64),
 }
@@ -140,6 +145,9 @@ pub struct ProcedureParams {
     /// SeaTack: how it foots, times and turns.
     #[serde(default)]
     pub sea_tack: SeaTackParams,
+    /// SeaJibe.
+    #[serde(default)]
+    pub sea_jibe: SeaJibeParams,
 }
 
 impl Default for ProcedureParams {
@@ -150,6 +158,7 @@ impl Default for ProcedureParams {
             bear_away_duration_s: 4.0,
             in_irons: InIronsParams::default(),
             sea_tack: SeaTackParams::default(),
+            sea_jibe: SeaJibeParams::default(),
         }
     }
 }
@@ -201,7 +210,7 @@ pub enum Crossing {
 /// How the procedure of this name crosses (a name [`build`] does not know counts as a tack).
 pub fn crossing(name: &str) -> Crossing {
     match name {
-        BasicJibe::NAME => Crossing::Downwind,
+        BasicJibe::NAME | SeaJibe::NAME => Crossing::Downwind,
         InIronsRecovery::NAME => Crossing::Recovery,
         _ => Crossing::HeadToWind,
     }
@@ -255,6 +264,7 @@ pub fn build(name: &str, params: &ProcedureParams) -> Option<Box<dyn TackProcedu
         BasicJibe::NAME => Box::new(BasicJibe::new(params.sheet_out_offset)),
         InIronsRecovery::NAME => Box::new(InIronsRecovery::new(params.in_irons)),
         SeaTack::NAME => Box::new(SeaTack::new(params.sea_tack)),
+        SeaJibe::NAME => Box::new(SeaJibe::new(params.sea_jibe)),
         _ => return None,
     })
 }
@@ -292,8 +302,9 @@ mod tests {
     }
 
     #[test]
-    fn only_the_jibe_crosses_downwind() {
+    fn only_the_jibes_cross_downwind() {
         assert_eq!(crossing(BasicJibe::NAME), Crossing::Downwind);
+        assert_eq!(crossing(SeaJibe::NAME), Crossing::Downwind);
         assert_eq!(crossing(InIronsRecovery::NAME), Crossing::Recovery);
         for name in [
             BasicTack::NAME,
@@ -310,7 +321,12 @@ mod tests {
         let params = ProcedureParams::default();
         assert_eq!(lead_time_s(TackIncreaseAngleToWind::NAME, &params), 4.0);
         assert_eq!(lead_time_s(SeaTack::NAME, &params), 0.5);
-        for name in [BasicTack::NAME, TackSheetOut::NAME, BasicJibe::NAME] {
+        for name in [
+            BasicTack::NAME,
+            TackSheetOut::NAME,
+            BasicJibe::NAME,
+            SeaJibe::NAME,
+        ] {
             assert_eq!(lead_time_s(name, &params), 0.0, "{name}");
         }
     }

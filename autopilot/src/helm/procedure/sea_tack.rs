@@ -174,7 +174,7 @@ mod tests {
     fn turning(d: &Demand) -> Option<f64> {
         match d.steer {
             Steer::Rudder(f) => Some(f),
-            Steer::WindAngle(_) => None,
+            Steer::WindAngle(_) | Steer::RudderDeg(_) => None,
         }
     }
 

@@ -1,0 +1,253 @@
+//! SeaJibe: a jibe that carries its way through the turn, the procedure that wins in chop.
+//!
+//! What limits a change of tack in a chop, in the simulator's physics (`drivers::sim::hull`):
+//! - **A tack** coasts through the 70 deg either side of head to wind where the sail gives no
+//!   drive, against the luffing sail's drag, the windage, and the waves' added resistance,
+//!   largest heading into them (in 0.2 m of chop about 0.2 N, as much as the hull's own
+//!   resistance at close-hauled speed): from 0.8 m/s the boat stops head to wind before the
+//!   bow is through, whatever the rudder does (a rudder held at its best angle of attack
+//!   instead of full fails the same way: measured, 0.9-2.6x the jibe's time).
+//! - **A jibe** never loses its drive, so it always gets round; what makes it slow is the
+//!   speed it sheds on the way, because the turn rate goes with the flow at the rudder. Two
+//!   things shed it: the sail eased 0.2 beyond the table (BasicJibe), which luffs it as the
+//!   boat bears away, and full rudder, which stalls the foil (its angle of attack swings from
+//!   0 to 25 deg with the waves' orbital flow at the rudder): stalled, its drag is several
+//!   times the hull's, a brake, and its lift no more than at the stall angle.
+//!
+//! SeaJibe keeps the sail drawing (the table's trim while it bears away,
+//! `sheet_offset_after` once past dead downwind) and holds the rudder near its best angle of
+//! attack instead of full: the flow meets the rudder at about `atan(lever x turn rate /
+//! speed)` when the bow swings, so the rudder is set at that angle plus `rudder_lead_deg`
+//! (at least `min_rudder_deg`, at most the helm's limit), the turn rate measured from the
+//! compass. The boat keeps its speed, the rudder its grip, and the apparent wind comes
+//! forward sooner on the new side (the completion window reads the apparent angle).
+//!
+//! It reads what the helm has: heading, speed, apparent wind angle and time. The helm's
+//! input carries no rate of turn (the IMU's is not passed to the helm), so it differentiates
+//! the compass; the simulated IMU has no pitch or heave.
+
+use super::{Demand, ManoeuvreState, Steer, TackProcedure, jibe_rudder};
+use sailing::{Tack, wrap_180};
+use serde::{Deserialize, Serialize};
+
+/// SeaJibe's parameters (tuned on generated chop days only: `light-chop`, `strong-gusty` and
+/// `swell` of day seeds 2 and 3, seeds 1000-1002).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SeaJibeParams {
+    /// Rudder angle beyond the flow's angle at the rudder, deg (16).
+    pub rudder_lead_deg: f64,
+    /// Distance from the turning point to the rudder used for the flow's angle, m (0.4).
+    pub rudder_lever_m: f64,
+    /// Least rudder, deg (20): what the turn starts with, before the bow swings.
+    pub min_rudder_deg: f64,
+    /// Sheet offset from the sail table while bearing away (0: the sail keeps drawing).
+    pub sheet_offset: f64,
+    /// Sheet offset once past dead downwind, luffing to the new course (-0.1: a little
+    /// harder than the table).
+    pub sheet_offset_after: f64,
+    /// The speed the flow's angle is computed with at least, m/s (0.2), so that a boat all
+    /// but stopped gets full rudder, not a division by zero.
+    pub speed_floor: f64,
+    /// Time constant of the turn rate's low-pass filter, s (0.15).
+    pub rate_time_constant_s: f64,
+}
+
+impl Default for SeaJibeParams {
+    fn default() -> Self {
+        Self {
+            rudder_lead_deg: 16.0,
+            rudder_lever_m: 0.4,
+            min_rudder_deg: 20.0,
+            sheet_offset: 0.0,
+            sheet_offset_after: -0.1,
+            speed_floor: 0.2,
+            rate_time_constant_s: 0.15,
+        }
+    }
+}
+
+/// A jibe that carries its way: see the module documentation.
+#[derive(Debug, Clone, Copy)]
+pub struct SeaJibe {
+    params: SeaJibeParams,
+    /// The last step's time into the attempt and heading.
+    last: Option<(f64, f64)>,
+    /// Filtered turn rate, deg/s, positive to starboard.
+    rate: f64,
+    /// Past dead downwind: the apparent wind more than 90 deg on the new side.
+    past_downwind: bool,
+}
+
+impl SeaJibe {
+    /// The name in configuration files.
+    pub const NAME: &'static str = "SeaJibe";
+
+    /// A SeaJibe with these parameters.
+    pub fn new(params: SeaJibeParams) -> Self {
+        Self {
+            params,
+            last: None,
+            rate: 0.0,
+            past_downwind: false,
+        }
+    }
+
+    /// Updates the turn rate from this step's heading.
+    fn measure_rate(&mut self, state: &ManoeuvreState) {
+        if !(state.heading.is_finite() && state.elapsed.is_finite()) {
+            return;
+        }
+        if let Some((t, h)) = self.last {
+            let dt = state.elapsed - t;
+            if dt <= 0.0 {
+                return;
+            }
+            let rate = wrap_180(state.heading - h) / dt;
+            let a = (dt / self.params.rate_time_constant_s.max(1e-3)).min(1.0);
+            self.rate += a * (rate - self.rate);
+        }
+        self.last = Some((state.elapsed, state.heading));
+    }
+
+    /// The rudder angle, deg, unsigned: the flow's angle at the rudder plus the lead.
+    fn rudder_deg(&self, state: &ManoeuvreState) -> f64 {
+        let p = &self.params;
+        // The turn's rate in the jibe's direction, rad/s; turning the wrong way counts as none.
+        let rate = (self.rate * jibe_rudder(state.to)).max(0.0).to_radians();
+        let speed = if state.speed.is_finite() {
+            state.speed.max(p.speed_floor)
+        } else {
+            p.speed_floor
+        };
+        let flow = (p.rudder_lever_m * rate).atan2(speed).to_degrees();
+        (flow + p.rudder_lead_deg).max(p.min_rudder_deg)
+    }
+}
+
+impl TackProcedure for SeaJibe {
+    fn name(&self) -> &'static str {
+        Self::NAME
+    }
+
+    fn begin(&mut self, _to: Tack) {
+        self.last = None;
+        self.rate = 0.0;
+        self.past_downwind = false;
+    }
+
+    fn step(&mut self, state: &ManoeuvreState) -> Demand {
+        self.measure_rate(state);
+        if wrap_180(state.apparent_wind_angle) * state.to.sign() > 90.0 {
+            self.past_downwind = true;
+        }
+        Demand {
+            // The helm clamps it to its rudder limit.
+            steer: Steer::RudderDeg(self.rudder_deg(state) * jibe_rudder(state.to)),
+            sheet_offset: if self.past_downwind {
+                self.params.sheet_offset_after
+            } else {
+                self.params.sheet_offset
+            },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::helm::procedure::{port_step, steps};
+
+    fn rudder(d: &Demand) -> f64 {
+        match d.steer {
+            Steer::RudderDeg(deg) => deg,
+            other => panic!("not a rudder angle: {other:?}"),
+        }
+    }
+
+    /// A step towards port (turning to port, heading decreasing, in a jibe) at `rate` deg/s.
+    fn turning(elapsed: f64, rate: f64, awa: f64, speed: f64) -> ManoeuvreState {
+        ManoeuvreState {
+            heading: sailing::wrap_360(100.0 - rate * elapsed),
+            ..port_step(elapsed, awa, speed)
+        }
+    }
+
+    #[test]
+    fn starts_with_the_least_rudder_away_from_the_wind() {
+        let mut j = SeaJibe::new(SeaJibeParams::default());
+        // Towards port from starboard tack: away from the wind over starboard, the bow to port.
+        j.begin(Tack::Port);
+        let d = j.step(&port_step(0.0, 45.0, 0.8));
+        assert_eq!(rudder(&d), 20.0 * jibe_rudder(Tack::Port));
+        let mut j = SeaJibe::new(SeaJibeParams::default());
+        j.begin(Tack::Starboard);
+        let d = j.step(&ManoeuvreState {
+            to: Tack::Starboard,
+            ..port_step(0.0, -45.0, 0.8)
+        });
+        assert_eq!(rudder(&d), 20.0 * jibe_rudder(Tack::Starboard));
+    }
+
+    #[test]
+    fn the_rudder_follows_the_flow_at_the_rudder_not_full_lock() {
+        let p = SeaJibeParams::default();
+        let settled = |rate: f64, speed: f64| {
+            let mut j = SeaJibe::new(p);
+            j.begin(Tack::Port);
+            let mut last = 0.0;
+            for e in steps(0.0, 2.0) {
+                last = rudder(&j.step(&turning(e, rate, 100.0, speed))).abs();
+            }
+            last
+        };
+        // 20 deg/s at 0.5 m/s: the flow meets the rudder at atan(0.4 x 0.349 / 0.5) = 15.6
+        // deg, so 31.6 deg of rudder.
+        let expected = (0.4 * 20f64.to_radians()).atan2(0.5).to_degrees() + 16.0;
+        let got = settled(20.0, 0.5);
+        assert!((got - expected).abs() < 0.5, "{got} against {expected}");
+        // Slower through the water, the same turn meets the rudder wider: more rudder.
+        assert!(settled(20.0, 0.3) > got + 5.0);
+        // Turning slowly, the least rudder.
+        assert_eq!(settled(1.0, 0.8), 20.0);
+        // Stopped: the floor keeps it finite (and large); the helm clamps it to its limit.
+        let stopped = settled(40.0, 0.0);
+        assert!(stopped.is_finite() && stopped > 40.0, "{stopped}");
+        // Turning the wrong way is no turn.
+        assert_eq!(settled(-30.0, 0.5), 20.0);
+    }
+
+    #[test]
+    fn keeps_the_sail_drawing_then_trims_harder_past_dead_downwind() {
+        let mut j = SeaJibe::new(SeaJibeParams::default());
+        j.begin(Tack::Port);
+        // Bearing away on starboard tack (positive angles): the table's trim.
+        for (e, awa) in [(0.0, 45.0), (1.0, 120.0), (2.0, 179.0)] {
+            assert_eq!(j.step(&port_step(e, awa, 0.6)).sheet_offset, 0.0, "{awa}");
+        }
+        // Through dead downwind onto port (negative angles): a little harder, kept so.
+        for (e, awa) in [(2.5, -170.0), (3.0, -130.0), (3.5, -85.0)] {
+            assert_eq!(j.step(&port_step(e, awa, 0.6)).sheet_offset, -0.1, "{awa}");
+        }
+        // A new attempt starts over, its turn rate forgotten.
+        j.begin(Tack::Port);
+        let d = j.step(&port_step(0.0, 45.0, 0.6));
+        assert_eq!(d.sheet_offset, 0.0);
+        assert_eq!(rudder(&d).abs(), 20.0);
+    }
+
+    #[test]
+    fn a_reading_that_is_not_a_number_changes_nothing() {
+        let mut j = SeaJibe::new(SeaJibeParams::default());
+        j.begin(Tack::Port);
+        j.step(&turning(0.0, 20.0, 100.0, 0.5));
+        let d = j.step(&ManoeuvreState {
+            heading: f64::NAN,
+            speed: f64::NAN,
+            ..turning(0.1, 20.0, 100.0, 0.5)
+        });
+        assert!(rudder(&d).is_finite());
+        let d = j.step(&turning(0.2, 20.0, 100.0, 0.5));
+        assert!(rudder(&d).is_finite());
+    }
+}
