@@ -18,25 +18,44 @@ fn helm_with(procedures: &[&str]) -> Helm {
 /// Sails a change to starboard tack from close hauled on port tack (wind from the north,
 /// heading 050) and returns the headings seen and the events.
 fn sail(procedure: &str) -> (Vec<f64>, Vec<HelmEvent>, HelmState) {
+    let (headings, _, events, state) = sail_with_rudder(procedure);
+    (headings, events, state)
+}
+
+/// [`sail`], with the rudder angles commanded too.
+fn sail_with_rudder(procedure: &str) -> (Vec<f64>, Vec<f64>, Vec<HelmEvent>, HelmState) {
     let mut helm = helm_with(&[procedure]);
     let mut boat = KinematicBoat::new(50.0);
     let mut rng = Scripted::new(vec![0.5]);
     let order = Order::ChangeTack {
         to: Tack::Starboard,
     };
-    let mut headings = Vec::new();
-    let mut events = Vec::new();
+    let (mut headings, mut rudders, mut events) = (Vec::new(), Vec::new(), Vec::new());
     let mut state = HelmState::Off;
     for _ in 0..400 {
         let out = boat.step(&mut helm, Mode::Auto, order, &mut rng);
         headings.push(boat.heading);
+        rudders.extend(out.command.map(|c| c.rudder_deg));
         events.extend(out.events);
         state = out.state;
         if matches!(state, HelmState::OnTack { .. }) {
             break;
         }
     }
-    (headings, events, state)
+    (headings, rudders, events, state)
+}
+
+/// The change ended on starboard tack after bearing away: through east and south
+/// (downwind), never through north.
+fn assert_jibed(headings: &[f64], state: HelmState) {
+    assert_eq!(
+        state,
+        HelmState::OnTack {
+            tack: Tack::Starboard
+        }
+    );
+    assert!(headings.iter().any(|&h| (h - 180.0).abs() < 10.0));
+    assert!(headings.iter().all(|&h| (40.0..=350.0).contains(&h)));
 }
 
 fn succeeded(events: &[HelmEvent], name: &str) -> f64 {
@@ -76,15 +95,7 @@ fn basic_tack_crosses_head_to_wind() {
 #[test]
 fn basic_jibe_crosses_downwind() {
     let (headings, events, state) = sail("BasicJibe");
-    assert_eq!(
-        state,
-        HelmState::OnTack {
-            tack: Tack::Starboard
-        }
-    );
-    // It bears away: through east and south (downwind), never through north.
-    assert!(headings.iter().any(|&h| (h - 180.0).abs() < 10.0));
-    assert!(headings.iter().all(|&h| (40.0..=350.0).contains(&h)));
+    assert_jibed(&headings, state);
     succeeded(&events, "BasicJibe");
 }
 
@@ -135,33 +146,8 @@ fn tack_sheet_out_eases_the_sheet() {
 
 #[test]
 fn sea_jibe_crosses_downwind_without_full_lock_at_first() {
-    let mut helm = helm_with(&["SeaJibe"]);
-    let mut boat = KinematicBoat::new(50.0);
-    let mut rng = Scripted::new(vec![0.5]);
-    let order = Order::ChangeTack {
-        to: Tack::Starboard,
-    };
-    let (mut headings, mut rudders, mut events) = (Vec::new(), Vec::new(), Vec::new());
-    let mut state = HelmState::Off;
-    for _ in 0..400 {
-        let out = boat.step(&mut helm, Mode::Auto, order, &mut rng);
-        headings.push(boat.heading);
-        rudders.extend(out.command.map(|c| c.rudder_deg));
-        events.extend(out.events);
-        state = out.state;
-        if matches!(state, HelmState::OnTack { .. }) {
-            break;
-        }
-    }
-    assert_eq!(
-        state,
-        HelmState::OnTack {
-            tack: Tack::Starboard
-        }
-    );
-    // It bears away like BasicJibe: through south (downwind), never through north.
-    assert!(headings.iter().any(|&h| (h - 180.0).abs() < 10.0));
-    assert!(headings.iter().all(|&h| (40.0..=350.0).contains(&h)));
+    let (headings, rudders, events, state) = sail_with_rudder("SeaJibe");
+    assert_jibed(&headings, state);
     // Away from the wind (from port tack to starboard: to starboard), half lock to start,
     // within the limit throughout.
     assert_eq!(rudders.first().copied(), Some(20.0));

@@ -21,6 +21,16 @@
 //! (at least `min_rudder_deg`, at most the helm's limit), the turn rate measured from the
 //! compass. The boat keeps its speed, the rudder its grip, and the apparent wind comes
 //! forward sooner on the new side (the completion window reads the apparent angle).
+//! Three guards, each from a failure seen on tuning days:
+//! - in a breeze (a start faster than `strong_speed`, near hull speed) the sheet is eased
+//!   `strong_sheet_offset`: the heeled, drawing sail's weather helm fights the bear-away;
+//! - past dead downwind a turn faster than `max_rate_after_deg_s` gives up most of the lead,
+//!   so the bow does not swing through the new course into irons once the heading
+//!   controller takes over (in 6-7 m/s it came round at 80-90 deg/s and stopped, blown
+//!   astern, for 40 s);
+//! - a bow that turned less than `stuck_turn_deg` the way of the jibe in the last
+//!   `stuck_check_s` (a boat stopped or blown astern, where a rudder works backwards) gets
+//!   BasicJibe's full lock until it turns again.
 //!
 //! It reads what the helm has: heading, speed, apparent wind angle and time. The helm's
 //! input carries no rate of turn (the IMU's is not passed to the helm), so it differentiates
@@ -31,7 +41,8 @@ use sailing::{Tack, wrap_180};
 use serde::{Deserialize, Serialize};
 
 /// SeaJibe's parameters (tuned on generated chop days only: `light-chop`, `strong-gusty` and
-/// `swell` of day seeds 2 and 3, seeds 1000-1002).
+/// `swell` of day seeds 2 to 4, seeds 1000-1007, never the evaluation's day seed 101 nor its
+/// seeds 1-100, nor the shipped scenarios).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SeaJibeParams {
@@ -51,6 +62,24 @@ pub struct SeaJibeParams {
     pub speed_floor: f64,
     /// Time constant of the turn rate's low-pass filter, s (0.15).
     pub rate_time_constant_s: f64,
+    /// The bow is checked every this many seconds (1): when it turned less than
+    /// `stuck_turn_deg` the way of the jibe since the last check, the rudder goes to full lock
+    /// until a check sees the turn again.
+    pub stuck_check_s: f64,
+    /// The least turn between two checks, deg (15).
+    pub stuck_turn_deg: f64,
+    /// Past dead downwind, the turn rate above which the rudder's lead drops to
+    /// `lead_over_deg`, deg/s (70): the bow reaches the new course without so much swing that
+    /// the heading controller overshoots it into irons (seen in 6-7 m/s).
+    pub max_rate_after_deg_s: f64,
+    /// The rudder's lead when turning faster than that, deg (8).
+    pub lead_over_deg: f64,
+    /// The speed at the start above which the boat is near its hull speed, in a breeze that
+    /// heels it, m/s (1.0).
+    pub strong_speed: f64,
+    /// Sheet offset bearing away from that speed (0.1): eased a little, the heeled sail's
+    /// weather helm does not fight the bear-away.
+    pub strong_sheet_offset: f64,
 }
 
 impl Default for SeaJibeParams {
@@ -63,6 +92,12 @@ impl Default for SeaJibeParams {
             sheet_offset_after: -0.1,
             speed_floor: 0.2,
             rate_time_constant_s: 0.15,
+            stuck_check_s: 1.0,
+            stuck_turn_deg: 15.0,
+            max_rate_after_deg_s: 70.0,
+            lead_over_deg: 8.0,
+            strong_speed: 1.0,
+            strong_sheet_offset: 0.1,
         }
     }
 }
@@ -77,6 +112,14 @@ pub struct SeaJibe {
     rate: f64,
     /// Past dead downwind: the apparent wind more than 90 deg on the new side.
     past_downwind: bool,
+    /// Degrees turned the way of the jibe since the start.
+    turned: f64,
+    /// The last check: its time into the attempt and `turned` then.
+    check: (f64, f64),
+    /// The last check saw the bow stuck: full lock.
+    stuck: bool,
+    /// The speed at the attempt's first step.
+    entry: Option<f64>,
 }
 
 impl SeaJibe {
@@ -90,6 +133,10 @@ impl SeaJibe {
             last: None,
             rate: 0.0,
             past_downwind: false,
+            turned: 0.0,
+            check: (0.0, 0.0),
+            stuck: false,
+            entry: None,
         }
     }
 
@@ -103,11 +150,18 @@ impl SeaJibe {
             if dt <= 0.0 {
                 return;
             }
-            let rate = wrap_180(state.heading - h) / dt;
+            let change = wrap_180(state.heading - h);
+            self.turned += change * jibe_rudder(state.to);
+            let rate = change / dt;
             let a = (dt / self.params.rate_time_constant_s.max(1e-3)).min(1.0);
             self.rate += a * (rate - self.rate);
         }
         self.last = Some((state.elapsed, state.heading));
+        let (at, turned) = self.check;
+        if state.elapsed - at >= self.params.stuck_check_s {
+            self.stuck = self.turned - turned < self.params.stuck_turn_deg;
+            self.check = (state.elapsed, self.turned);
+        }
     }
 
     /// The rudder angle, deg, unsigned: the flow's angle at the rudder plus the lead.
@@ -121,6 +175,9 @@ impl SeaJibe {
             p.speed_floor
         };
         let flow = (p.rudder_lever_m * rate).atan2(speed).to_degrees();
+        if self.past_downwind && rate.to_degrees() > p.max_rate_after_deg_s {
+            return flow + p.lead_over_deg;
+        }
         (flow + p.rudder_lead_deg).max(p.min_rudder_deg)
     }
 }
@@ -131,21 +188,31 @@ impl TackProcedure for SeaJibe {
     }
 
     fn begin(&mut self, _to: Tack) {
-        self.last = None;
-        self.rate = 0.0;
-        self.past_downwind = false;
+        *self = Self::new(self.params);
     }
 
     fn step(&mut self, state: &ManoeuvreState) -> Demand {
         self.measure_rate(state);
+        if self.entry.is_none() && state.speed.is_finite() {
+            self.entry = Some(state.speed);
+        }
         if wrap_180(state.apparent_wind_angle) * state.to.sign() > 90.0 {
             self.past_downwind = true;
         }
-        Demand {
+        let steer = if self.stuck {
+            // The bow does not come round (the boat all but stopped, or blown astern, where
+            // the rudder works backwards): BasicJibe's full lock.
+            Steer::Rudder(jibe_rudder(state.to))
+        } else {
             // The helm clamps it to its rudder limit.
-            steer: Steer::RudderDeg(self.rudder_deg(state) * jibe_rudder(state.to)),
+            Steer::RudderDeg(self.rudder_deg(state) * jibe_rudder(state.to))
+        };
+        Demand {
+            steer,
             sheet_offset: if self.past_downwind {
                 self.params.sheet_offset_after
+            } else if self.entry.unwrap_or(0.0) > self.params.strong_speed {
+                self.params.strong_sheet_offset
             } else {
                 self.params.sheet_offset
             },
@@ -158,19 +225,33 @@ mod tests {
     use super::*;
     use crate::helm::procedure::{port_step, steps};
 
+    /// The rudder in degrees, full lock (a fraction of 1) as `f64::INFINITY`, signed.
     fn rudder(d: &Demand) -> f64 {
         match d.steer {
             Steer::RudderDeg(deg) => deg,
+            Steer::Rudder(f) if f.abs() == 1.0 => f * f64::INFINITY,
             other => panic!("not a rudder angle: {other:?}"),
         }
     }
 
-    /// A step towards port (turning to port, heading decreasing, in a jibe) at `rate` deg/s.
+    /// A step towards port (in a jibe from starboard tack the bow turns to port, the heading
+    /// going down) turning at `rate` deg/s.
     fn turning(elapsed: f64, rate: f64, awa: f64, speed: f64) -> ManoeuvreState {
         ManoeuvreState {
             heading: sailing::wrap_360(100.0 - rate * elapsed),
             ..port_step(elapsed, awa, speed)
         }
+    }
+
+    /// The unsigned rudder after 2 s at this rate and speed, the apparent wind at `awa`.
+    fn settled(rate: f64, speed: f64, awa: f64) -> f64 {
+        let mut j = SeaJibe::new(SeaJibeParams::default());
+        j.begin(Tack::Port);
+        let mut last = 0.0;
+        for e in steps(0.0, 2.0) {
+            last = rudder(&j.step(&turning(e, rate, awa, speed))).abs();
+        }
+        last
     }
 
     #[test]
@@ -191,30 +272,59 @@ mod tests {
 
     #[test]
     fn the_rudder_follows_the_flow_at_the_rudder_not_full_lock() {
-        let p = SeaJibeParams::default();
-        let settled = |rate: f64, speed: f64| {
-            let mut j = SeaJibe::new(p);
-            j.begin(Tack::Port);
-            let mut last = 0.0;
-            for e in steps(0.0, 2.0) {
-                last = rudder(&j.step(&turning(e, rate, 100.0, speed))).abs();
-            }
-            last
-        };
         // 20 deg/s at 0.5 m/s: the flow meets the rudder at atan(0.4 x 0.349 / 0.5) = 15.6
         // deg, so 31.6 deg of rudder.
         let expected = (0.4 * 20f64.to_radians()).atan2(0.5).to_degrees() + 16.0;
-        let got = settled(20.0, 0.5);
+        let got = settled(20.0, 0.5, 100.0);
         assert!((got - expected).abs() < 0.5, "{got} against {expected}");
         // Slower through the water, the same turn meets the rudder wider: more rudder.
-        assert!(settled(20.0, 0.3) > got + 5.0);
-        // Turning slowly, the least rudder.
-        assert_eq!(settled(1.0, 0.8), 20.0);
-        // Stopped: the floor keeps it finite (and large); the helm clamps it to its limit.
-        let stopped = settled(40.0, 0.0);
+        assert!(settled(20.0, 0.3, 100.0) > got + 5.0);
+        // Stopped: the speed floor keeps it finite (and large); the helm clamps it.
+        let stopped = settled(40.0, 0.0, 100.0);
         assert!(stopped.is_finite() && stopped > 40.0, "{stopped}");
-        // Turning the wrong way is no turn.
-        assert_eq!(settled(-30.0, 0.5), 20.0);
+    }
+
+    #[test]
+    fn a_bow_that_does_not_come_round_gets_full_lock_until_it_turns() {
+        // Turning 1 deg/s, or the wrong way: full lock after the first check.
+        assert_eq!(settled(1.0, 0.8, 100.0), f64::INFINITY);
+        assert_eq!(settled(-30.0, 0.5, 100.0), f64::INFINITY);
+        let mut j = SeaJibe::new(SeaJibeParams::default());
+        j.begin(Tack::Port);
+        for e in steps(0.0, 0.9) {
+            assert!(
+                rudder(&j.step(&turning(e, 0.0, 60.0, 0.3))).is_finite(),
+                "{e}"
+            );
+        }
+        assert_eq!(
+            rudder(&j.step(&turning(1.0, 0.0, 60.0, 0.3))),
+            -f64::INFINITY,
+            "towards port"
+        );
+        // The bow comes round (from heading 100 at 30 deg/s): the next check lets go.
+        let mut last = 0.0;
+        for e in steps(1.1, 2.2) {
+            last = rudder(&j.step(&ManoeuvreState {
+                heading: 100.0 - 30.0 * (e - 1.0),
+                ..port_step(e, 80.0, 0.4)
+            }));
+        }
+        assert!(last.is_finite() && last < 0.0, "{last}");
+    }
+
+    #[test]
+    fn past_dead_downwind_a_fast_swing_gives_up_its_lead() {
+        let flow = |rate: f64, speed: f64| (0.4 * rate.to_radians()).atan2(speed).to_degrees();
+        // On the new side (port: negative angles), 80 deg/s: only 8 deg beyond the flow.
+        let got = settled(80.0, 1.2, -150.0);
+        assert!((got - (flow(80.0, 1.2) + 8.0)).abs() < 0.5, "{got}");
+        // 50 deg/s: the whole lead.
+        let got = settled(50.0, 1.2, -150.0);
+        assert!((got - (flow(50.0, 1.2) + 16.0)).abs() < 0.5, "{got}");
+        // Before dead downwind it never gives it up.
+        let got = settled(80.0, 1.2, 150.0);
+        assert!((got - (flow(80.0, 1.2) + 16.0)).abs() < 0.5, "{got}");
     }
 
     #[test]
@@ -234,6 +344,17 @@ mod tests {
         let d = j.step(&port_step(0.0, 45.0, 0.6));
         assert_eq!(d.sheet_offset, 0.0);
         assert_eq!(rudder(&d).abs(), 20.0);
+    }
+
+    #[test]
+    fn in_a_breeze_it_eases_the_sheet_a_little_to_bear_away() {
+        let mut j = SeaJibe::new(SeaJibeParams::default());
+        j.begin(Tack::Port);
+        // Started at 1.2 m/s, near hull speed: eased 0.1, whatever the speed later.
+        for (e, awa, v) in [(0.0, 45.0, 1.2), (1.0, 120.0, 0.9)] {
+            assert_eq!(j.step(&port_step(e, awa, v)).sheet_offset, 0.1, "{awa}");
+        }
+        assert_eq!(j.step(&port_step(2.0, -150.0, 1.1)).sheet_offset, -0.1);
     }
 
     #[test]
