@@ -264,7 +264,7 @@ pub fn build(name: &str, params: &ProcedureParams) -> Option<Box<dyn TackProcedu
         BasicJibe::NAME => Box::new(BasicJibe::new(params.sheet_out_offset)),
         InIronsRecovery::NAME => Box::new(InIronsRecovery::new(params.in_irons)),
         SeaTack::NAME => Box::new(SeaTack::new(params.sea_tack)),
-        SeaJibe::NAME => Box::new(SeaJibe::new(params.sea_jibe)),
+        SeaJibe::NAME => Box::new(SeaJibe::new(params.sea_jibe, params.sheet_out_offset)),
         _ => return None,
     })
 }

@@ -29,8 +29,10 @@
 //!   controller takes over (in 6-7 m/s it came round at 80-90 deg/s and stopped, blown
 //!   astern, for 40 s);
 //! - a bow that turned less than `stuck_turn_deg` the way of the jibe in the last
-//!   `stuck_check_s` (a boat stopped or blown astern, where a rudder works backwards) gets
-//!   BasicJibe's full lock until it turns again.
+//!   `stuck_check_s`, or a start slower than `speed_floor` (a boat stopped in irons after a
+//!   missed tack, or blown astern, where a rudder works backwards), gets BasicJibe's full lock
+//!   and eased sheet until it turns again: sheeted in, a stopped boat's sail holds its bow in
+//!   the wind (aging's fallback jibe timed out so, 20-30 s).
 //!
 //! It reads what the helm has: heading, speed, apparent wind angle and time. The helm's
 //! input carries no rate of turn (the IMU's is not passed to the helm), so it differentiates
@@ -106,6 +108,8 @@ impl Default for SeaJibeParams {
 #[derive(Debug, Clone, Copy)]
 pub struct SeaJibe {
     params: SeaJibeParams,
+    /// BasicJibe's sheet offset, used with its full lock while the bow is stuck.
+    sheet_out_offset: f64,
     /// The last step's time into the attempt and heading.
     last: Option<(f64, f64)>,
     /// Filtered turn rate, deg/s, positive to starboard.
@@ -126,10 +130,12 @@ impl SeaJibe {
     /// The name in configuration files.
     pub const NAME: &'static str = "SeaJibe";
 
-    /// A SeaJibe with these parameters.
-    pub fn new(params: SeaJibeParams) -> Self {
+    /// A SeaJibe with these parameters; `sheet_out_offset` is BasicJibe's (the procedures'
+    /// sheet-out offset), what it eases while the bow is stuck.
+    pub fn new(params: SeaJibeParams, sheet_out_offset: f64) -> Self {
         Self {
             params,
+            sheet_out_offset,
             last: None,
             rate: 0.0,
             past_downwind: false,
@@ -188,13 +194,15 @@ impl TackProcedure for SeaJibe {
     }
 
     fn begin(&mut self, _to: Tack) {
-        *self = Self::new(self.params);
+        *self = Self::new(self.params, self.sheet_out_offset);
     }
 
     fn step(&mut self, state: &ManoeuvreState) -> Demand {
         self.measure_rate(state);
         if self.entry.is_none() && state.speed.is_finite() {
             self.entry = Some(state.speed);
+            // From a boat all but stopped (after a tack missed stays): BasicJibe at once.
+            self.stuck = state.speed < self.params.speed_floor;
         }
         if wrap_180(state.apparent_wind_angle) * state.to.sign() > 90.0 {
             self.past_downwind = true;
@@ -209,7 +217,10 @@ impl TackProcedure for SeaJibe {
         };
         Demand {
             steer,
-            sheet_offset: if self.past_downwind {
+            sheet_offset: if self.stuck {
+                // Eased, the sail's weather helm lets a stopped bow fall off the wind.
+                self.sheet_out_offset
+            } else if self.past_downwind {
                 self.params.sheet_offset_after
             } else if self.entry.unwrap_or(0.0) > self.params.strong_speed {
                 self.params.strong_sheet_offset
@@ -245,7 +256,7 @@ mod tests {
 
     /// The unsigned rudder after 2 s at this rate and speed, the apparent wind at `awa`.
     fn settled(rate: f64, speed: f64, awa: f64) -> f64 {
-        let mut j = SeaJibe::new(SeaJibeParams::default());
+        let mut j = SeaJibe::new(SeaJibeParams::default(), 0.2);
         j.begin(Tack::Port);
         let mut last = 0.0;
         for e in steps(0.0, 2.0) {
@@ -256,12 +267,12 @@ mod tests {
 
     #[test]
     fn starts_with_the_least_rudder_away_from_the_wind() {
-        let mut j = SeaJibe::new(SeaJibeParams::default());
+        let mut j = SeaJibe::new(SeaJibeParams::default(), 0.2);
         // Towards port from starboard tack: away from the wind over starboard, the bow to port.
         j.begin(Tack::Port);
         let d = j.step(&port_step(0.0, 45.0, 0.8));
         assert_eq!(rudder(&d), 20.0 * jibe_rudder(Tack::Port));
-        let mut j = SeaJibe::new(SeaJibeParams::default());
+        let mut j = SeaJibe::new(SeaJibeParams::default(), 0.2);
         j.begin(Tack::Starboard);
         let d = j.step(&ManoeuvreState {
             to: Tack::Starboard,
@@ -279,9 +290,30 @@ mod tests {
         assert!((got - expected).abs() < 0.5, "{got} against {expected}");
         // Slower through the water, the same turn meets the rudder wider: more rudder.
         assert!(settled(20.0, 0.3, 100.0) > got + 5.0);
-        // Stopped: the speed floor keeps it finite (and large); the helm clamps it.
-        let stopped = settled(40.0, 0.0, 100.0);
-        assert!(stopped.is_finite() && stopped > 40.0, "{stopped}");
+        // All but stopped yet turning fast: the speed floor keeps it finite (and large); the
+        // helm clamps it.
+        let slow = settled(40.0, 0.2, 100.0);
+        assert!(slow.is_finite() && slow > 40.0, "{slow}");
+    }
+
+    #[test]
+    fn from_a_stopped_boat_it_is_basic_jibe_until_the_bow_turns() {
+        let mut j = SeaJibe::new(SeaJibeParams::default(), 0.2);
+        j.begin(Tack::Port);
+        // In irons after a missed tack, 0.05 m/s: full lock and the sheet eased at once.
+        let d = j.step(&turning(0.0, 0.0, 25.0, 0.05));
+        assert_eq!(rudder(&d), -f64::INFINITY);
+        assert_eq!(d.sheet_offset, 0.2);
+        // The bow falls off at 30 deg/s: the first check lets go, the sail drawing again.
+        let mut last = Demand {
+            steer: Steer::Rudder(0.0),
+            sheet_offset: f64::NAN,
+        };
+        for e in steps(0.1, 1.2) {
+            last = j.step(&turning(e, 30.0, 60.0, 0.3));
+        }
+        assert!(rudder(&last).is_finite(), "{last:?}");
+        assert_eq!(last.sheet_offset, 0.0);
     }
 
     #[test]
@@ -289,7 +321,7 @@ mod tests {
         // Turning 1 deg/s, or the wrong way: full lock after the first check.
         assert_eq!(settled(1.0, 0.8, 100.0), f64::INFINITY);
         assert_eq!(settled(-30.0, 0.5, 100.0), f64::INFINITY);
-        let mut j = SeaJibe::new(SeaJibeParams::default());
+        let mut j = SeaJibe::new(SeaJibeParams::default(), 0.2);
         j.begin(Tack::Port);
         for e in steps(0.0, 0.9) {
             assert!(
@@ -329,15 +361,23 @@ mod tests {
 
     #[test]
     fn keeps_the_sail_drawing_then_trims_harder_past_dead_downwind() {
-        let mut j = SeaJibe::new(SeaJibeParams::default());
+        let mut j = SeaJibe::new(SeaJibeParams::default(), 0.2);
         j.begin(Tack::Port);
-        // Bearing away on starboard tack (positive angles): the table's trim.
+        // Bearing away at 40 deg/s on starboard tack (positive angles): the table's trim.
         for (e, awa) in [(0.0, 45.0), (1.0, 120.0), (2.0, 179.0)] {
-            assert_eq!(j.step(&port_step(e, awa, 0.6)).sheet_offset, 0.0, "{awa}");
+            assert_eq!(
+                j.step(&turning(e, 40.0, awa, 0.6)).sheet_offset,
+                0.0,
+                "{awa}"
+            );
         }
         // Through dead downwind onto port (negative angles): a little harder, kept so.
         for (e, awa) in [(2.5, -170.0), (3.0, -130.0), (3.5, -85.0)] {
-            assert_eq!(j.step(&port_step(e, awa, 0.6)).sheet_offset, -0.1, "{awa}");
+            assert_eq!(
+                j.step(&turning(e, 40.0, awa, 0.6)).sheet_offset,
+                -0.1,
+                "{awa}"
+            );
         }
         // A new attempt starts over, its turn rate forgotten.
         j.begin(Tack::Port);
@@ -348,18 +388,18 @@ mod tests {
 
     #[test]
     fn in_a_breeze_it_eases_the_sheet_a_little_to_bear_away() {
-        let mut j = SeaJibe::new(SeaJibeParams::default());
+        let mut j = SeaJibe::new(SeaJibeParams::default(), 0.2);
         j.begin(Tack::Port);
         // Started at 1.2 m/s, near hull speed: eased 0.1, whatever the speed later.
         for (e, awa, v) in [(0.0, 45.0, 1.2), (1.0, 120.0, 0.9)] {
-            assert_eq!(j.step(&port_step(e, awa, v)).sheet_offset, 0.1, "{awa}");
+            assert_eq!(j.step(&turning(e, 40.0, awa, v)).sheet_offset, 0.1, "{awa}");
         }
-        assert_eq!(j.step(&port_step(2.0, -150.0, 1.1)).sheet_offset, -0.1);
+        assert_eq!(j.step(&turning(2.0, 40.0, -150.0, 1.1)).sheet_offset, -0.1);
     }
 
     #[test]
     fn a_reading_that_is_not_a_number_changes_nothing() {
-        let mut j = SeaJibe::new(SeaJibeParams::default());
+        let mut j = SeaJibe::new(SeaJibeParams::default(), 0.2);
         j.begin(Tack::Port);
         j.step(&turning(0.0, 20.0, 100.0, 0.5));
         let d = j.step(&ManoeuvreState {
