@@ -42,9 +42,9 @@ use super::{Demand, ManoeuvreState, Steer, TackProcedure, jibe_rudder};
 use sailing::{Tack, wrap_180};
 use serde::{Deserialize, Serialize};
 
-/// SeaJibe's parameters (tuned on generated chop days only: `light-chop`, `strong-gusty` and
-/// `swell` of day seeds 2 to 4, seeds 1000-1007, never the evaluation's day seed 101 nor its
-/// seeds 1-100, nor the shipped scenarios).
+/// SeaJibe's parameters (tuned on generated days only: `light-chop`, `strong-gusty` and
+/// `swell` of day seeds 2 to 4 and 6, seeds 1000-1007; never the evaluation's day seed 101
+/// nor its seeds 1-100, nor the shipped scenarios).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SeaJibeParams {
