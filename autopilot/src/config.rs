@@ -571,7 +571,7 @@ mod tests {
     #[test]
     fn empty_file_takes_defaults() {
         let c = BoatConfig::from_toml_str("", "x.toml").expect("defaults");
-        assert_eq!(c.tack.procedures.len(), 4);
+        assert_eq!(c.tack.procedures.len(), 5);
         assert_eq!(c.helm.pid.kp, 0.5);
     }
 

@@ -43,7 +43,7 @@ fn sim_json_follows_its_schema() {
     assert_eq!(v["scenario"], "medium-flat");
     assert_eq!(v["seed"], 3);
     assert_eq!(v["duration_s"], 120.0);
-    assert_eq!(v["procedures"].as_array().map(Vec::len), Some(4));
+    assert_eq!(v["procedures"].as_array().map(Vec::len), Some(5));
     for key in [
         "count",
         "completed",

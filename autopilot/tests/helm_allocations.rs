@@ -4,6 +4,7 @@
 //! allocation, for every strategy. (The binary's one test: the allocator counts every thread.)
 
 use autopilot::config::BoatConfig;
+use autopilot::helm::procedure::PAPER_NAMES;
 use autopilot::helm::{Helm, HelmEvent, HelmInput, Mode, Order};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -134,26 +135,36 @@ fn allocations_once_running(config: &BoatConfig) -> (usize, Paths) {
 
 #[test]
 fn the_tack_path_of_the_helm_step_allocates_nothing_once_running() {
+    // The paper's four (where aging meets every path: tacks stall, then it jibes), and the
+    // default list with SeaJibe (where aging, once a tack stalled, only jibes: no stall then).
+    let four: Vec<String> = PAPER_NAMES.iter().map(|n| n.to_string()).collect();
+    let default_list = BoatConfig::default().tack.procedures;
     let cases = [
-        ("paper", false),
-        ("aging", false),
-        ("adaptive", false),
+        ("paper", false, &four, true),
+        ("aging", false, &four, true),
+        ("aging", false, &default_list, false),
+        ("adaptive", false, &four, true),
         // adaptive's recovery after a stall and as the last resort.
-        ("adaptive", true),
+        ("adaptive", true, &four, true),
+        ("adaptive", false, &default_list, false),
     ];
-    for (strategy, recovery) in cases {
+    for (strategy, recovery, list, every_path) in cases {
         let mut config = BoatConfig::default();
+        config.tack.procedures = list.clone();
         config.tack.timeout_s = 15.0;
         config.tack.strategy = strategy.parse().expect("strategy");
         config.tack.in_irons_recovery = recovery;
         let (n, paths) = allocations_once_running(&config);
-        println!("{strategy} (in-irons recovery {recovery}): {n} allocations, {paths:?}");
+        println!(
+            "{strategy} (in-irons recovery {recovery}, {} procedures): {n} allocations, {paths:?}",
+            list.len()
+        );
         // The paper's selector watches for no stall: its attempts time out.
         let watched = strategy != "paper";
         assert!(
             paths.successes > 0
                 && paths.timeouts + paths.stalls > 0
-                && (paths.stalls > 0) == watched,
+                && (!every_path || (paths.stalls > 0) == watched),
             "{strategy} (in-irons recovery {recovery}): not every path sailed: {paths:?}"
         );
         assert_eq!(

@@ -179,13 +179,13 @@ fn an_accepted_param_set_has_one_answer_the_new_value() {
     assert_eq!(status_texts(&out).len(), 1);
 }
 
-/// TACK_PROC1=0 then TACK_PROC2=1: main's parameters read [0, 1, 3, 4, 0, 0] while the boat
-/// sailed [TackSheetOut, BasicTack, BasicJibe]; then a refused TACK_PROC1=1 answered 2 where
+/// TACK_PROC1=0 then TACK_PROC2=1: the parameters once read [0, 1, 3, 4, 0, 0] while the boat
+/// sailed [TackSheetOut, BasicTack, BasicJibe] (the default list then the paper's four); then a refused TACK_PROC1=1 answered 2 where
 /// the link's table held 0. Now the slots always read the list the boat sails.
 #[test]
 fn procedure_slots_read_back_the_list_the_boat_sails() {
     let mut boat = Boat::new();
-    assert_eq!(boat.slots(), [1.0, 2.0, 3.0, 4.0, 0.0, 0.0]);
+    assert_eq!(boat.slots(), [1.0, 2.0, 3.0, 4.0, 7.0, 0.0]);
     let out = boat.set("TACK_PROC1", 0.0);
     // The answer first (the value now in force), then the slots that moved up.
     assert_eq!(
@@ -194,16 +194,17 @@ fn procedure_slots_read_back_the_list_the_boat_sails() {
             ("TACK_PROC1".to_string(), 2.0),
             ("TACK_PROC2".to_string(), 3.0),
             ("TACK_PROC3".to_string(), 4.0),
-            ("TACK_PROC4".to_string(), 0.0),
+            ("TACK_PROC4".to_string(), 7.0),
+            ("TACK_PROC5".to_string(), 0.0),
         ]
     );
     boat.set("TACK_PROC2", 1.0);
     assert_eq!(
         boat.vessel.helm().procedure_names(),
-        ["TackSheetOut", "BasicTack", "BasicJibe"]
+        ["TackSheetOut", "BasicTack", "BasicJibe", "SeaJibe"]
     );
-    assert_eq!(boat.slots(), [2.0, 1.0, 4.0, 0.0, 0.0, 0.0]);
+    assert_eq!(boat.slots(), [2.0, 1.0, 4.0, 7.0, 0.0, 0.0]);
     let out = boat.set("TACK_PROC1", 1.0);
     assert_eq!(values(&out), vec![("TACK_PROC1".to_string(), 2.0)]);
-    assert_eq!(boat.slots(), [2.0, 1.0, 4.0, 0.0, 0.0, 0.0]);
+    assert_eq!(boat.slots(), [2.0, 1.0, 4.0, 7.0, 0.0, 0.0]);
 }

@@ -144,16 +144,18 @@ def main():
             TIMES.append(("rc 1 1800", time.time() - t0))
             mp.send("rc 1 0")
             step(mp, "mode change seen", "mode AUTO", r"Mode AUTO", 10)
-            step(mp, "file read", f"wp load {wpl}", r"Loaded 7 waypoints", 10)
+            with open(wpl) as f:
+                count = sum(1 for line in f if line.strip()) - 1
+            step(mp, "file read", f"wp load {wpl}", rf"Loaded {count} waypoints", 10)
             t0 = time.time()
-            sent = mp.expect(r"Sent all 7 waypoints", 15)
+            sent = mp.expect(rf"Sent all {count} waypoints", 15)
             check("MAVProxy `wp load`: the waypoints sent", sent is not None, mp.output())
             accepted = mp.expect(r"MISSION_ACK: TYPE_MISSION: ACCEPTED", 15)
             check("MAVProxy `wp load`: the boat accepts the mission", accepted is not None,
                   mp.output())
             TIMES.append(("wp load (upload)", time.time() - t0))
             time.sleep(1)
-            step(mp, "the waypoints listed back", "wp list", r"Saved 7 waypoints", 20)
+            step(mp, "the waypoints listed back", "wp list", rf"Saved {count} waypoints", 20)
             listed = mp.output()
             check("MAVProxy lists the marks A and B",
                   "50.9350000000 -1.3960000000" in listed

@@ -1,7 +1,7 @@
 //! Missions sailed by the whole autopilot on the simulated boat.
 
 use autopilot::helm::Strategy;
-use autopilot::helm::procedure::ProcedureId;
+use autopilot::helm::procedure::{PAPER_NAMES, ProcedureId};
 use autopilot::navigation::events::NavEvent;
 use autopilot::sim::{self, Sail};
 use windward_tests::{asset, data, opts, setup, setup_paths};
@@ -34,7 +34,8 @@ fn the_papers_mission_is_sailed_in_medium_flat() {
     let b = r.marks_reached.iter().filter(|m| m.name == "B").count();
     assert!(a >= 3 && b >= 3, "{}", r.summary());
     assert!(r.tack_orders.completed >= 5, "{}", r.summary());
-    assert_eq!(r.tack_orders.unfinished, 0);
+    // At most the order the sail's end caught mid-tack.
+    assert!(r.tack_orders.unfinished <= 1, "{}", r.summary());
 }
 
 /// Station keeping on the real physics: the boat shuttles on reaches on the windward side of
@@ -246,18 +247,23 @@ fn reports_match_their_recorded_fingerprints() {
         // Re-recorded when the aging helm learned light air, credit after a cut and where
         // tacks fail (issue 15), and again when one failed tack at an alike speed stopped
         // the exploration of the others, the timeout followed the speed and a boat dead in
-        // the water was cut (issue 15, closing the gap to the oracle): the paper's is
-        // unchanged.
-        ("config", 0x9167_314a_db4e_6458),
+        // the water was cut (issue 15, closing the gap to the oracle), and when the default
+        // list took SeaJibe fifth: the paper's, sailed over its four, is unchanged.
+        ("config", 0xb240_6ad3_9b62_15d8),
     ];
+    // The paper's system sails the paper's four procedures (as eval's `paper` row does), the
+    // configured one the boat's list (the four, then SeaJibe).
+    let mut papers = s.clone();
+    papers.boat.tack.procedures = PAPER_NAMES.iter().map(|n| n.to_string()).collect();
     let mut now = Vec::new();
     for (name, _) in recorded {
         let o = sim::SimOptions {
             strategy: s.boat.strategy_flag(name).expect("strategy"),
             ..opts(7, 600.0)
         };
+        let setup = if name == "paper" { &papers } else { &s };
         // The fingerprint of the report as schema /1 wrote it: /2 only adds records.
-        let r = sim::run(&s, &o).expect("run").as_v1();
+        let r = sim::run(setup, &o).expect("run").as_v1();
         now.push((name, fingerprint(&serde_json::to_string(&r).expect("json"))));
     }
     println!("{now:#x?}");

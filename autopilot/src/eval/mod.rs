@@ -208,7 +208,7 @@ pub fn plan_of(
 
 /// One job: the sail, and the yardstick when the plan measures its strategy.
 fn run_job(plan: &Plan, job: plan::Job, cost: &[AtomicU64; 3]) -> Result<Run, String> {
-    let setup = &plan.setups[job.scenario];
+    let setup = plan.setup(job.scenario, job.strategy);
     let o = SimOptions {
         seed: job.seed,
         duration: plan.header.scenarios[job.scenario].duration_s,

@@ -3,6 +3,7 @@
 
 use crate::config::BoatConfig;
 use crate::helm::Strategy;
+use crate::helm::procedure::PAPER_NAMES;
 use crate::sim;
 use drivers::sim::Scenario;
 use serde::{Deserialize, Serialize};
@@ -62,10 +63,21 @@ pub struct Job {
 pub struct Plan {
     /// One per scenario.
     pub setups: Vec<sim::Setup>,
+    /// One per scenario, the boat carrying the paper's four procedures only: what the `paper`
+    /// row sails (the paper's system, Algorithm 1 over its four procedures, whatever else the
+    /// configured list carries).
+    pub papers: Vec<sim::Setup>,
     /// The strategies.
     pub strategies: Vec<Strategy>,
     /// What the results need.
     pub header: PlanHeader,
+}
+
+/// `setup` with the boat carrying the paper's four procedures, in the paper's order.
+fn papers_setup(setup: &sim::Setup) -> sim::Setup {
+    let mut s = setup.clone();
+    s.boat.tack.procedures = PAPER_NAMES.iter().map(|n| n.to_string()).collect();
+    s
 }
 
 /// The strategies every evaluation compares, the learning ones first.
@@ -113,11 +125,22 @@ impl Plan {
             first_fixed,
             default_strategy: Some(first.boat.tack.strategy.name()),
         };
+        let papers = setups.iter().map(papers_setup).collect();
         Ok(Self {
             setups,
+            papers,
             strategies,
             header,
         })
+    }
+
+    /// The setup strategy `strategy` sails in scenario `scenario`: the paper's four
+    /// procedures for `paper`, the configured list for every other.
+    pub fn setup(&self, scenario: usize, strategy: usize) -> &sim::Setup {
+        match self.strategies[strategy] {
+            Strategy::Paper => &self.papers[scenario],
+            _ => &self.setups[scenario],
+        }
     }
 
     /// Every job, in the one order: scenario, then strategy, then seed.

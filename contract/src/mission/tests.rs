@@ -507,17 +507,8 @@ fn the_paper_trial_is_the_papers() {
     let t = m.tack().expect("[tack]");
     assert_eq!(t.timeout_s, Some(30.0));
     assert_eq!(t.exploration, Some(0.3));
-    assert_eq!(
-        t.procedures.as_deref(),
-        Some(
-            &[
-                "BasicTack".to_string(),
-                "TackSheetOut".into(),
-                "TackIncreaseAngleToWind".into(),
-                "BasicJibe".into()
-            ][..]
-        )
-    );
+    // The procedure list is the boat's; eval's `paper` row sails the paper's four.
+    assert_eq!(t.procedures, None);
 }
 
 #[test]

@@ -274,11 +274,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_papers_four_are_the_default_list() {
-        assert_eq!(
-            PAPER_NAMES,
-            contract::params::default_procedures().as_slice()
-        );
+    fn the_default_list_is_the_papers_four_then_the_sea_jibe() {
+        let list = contract::params::default_procedures();
+        assert_eq!(PAPER_NAMES, &list[..4]);
+        assert_eq!(&list[4..], [SeaJibe::NAME]);
     }
 
     #[test]

@@ -20,7 +20,9 @@ impl FixedSelector {
         Self {
             procedure,
             timeout: timeout_s,
-            entries: vec![History::default(); count.max(procedure + 1)],
+            entries: (0..count.max(procedure + 1))
+                .map(|_| History::with_room())
+                .collect(),
             active: false,
         }
     }
@@ -65,7 +67,7 @@ impl SelectionStrategy for FixedSelector {
     }
 
     fn reset_statistics(&mut self) {
-        self.entries.fill(History::default());
+        self.entries.iter_mut().for_each(History::reset);
         self.active = false;
     }
 

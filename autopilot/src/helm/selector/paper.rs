@@ -109,7 +109,7 @@ impl PaperSelector {
     pub fn new(count: usize, timeout_s: f64, explore_coef: f64) -> Self {
         let count = count.max(1);
         Self {
-            entries: vec![History::default(); count],
+            entries: (0..count).map(|_| History::with_room()).collect(),
             timeout: timeout_s,
             explore_coef,
             order: (0..count).collect(),
@@ -208,7 +208,7 @@ impl SelectionStrategy for PaperSelector {
     }
 
     fn reset_statistics(&mut self) {
-        self.entries.fill(History::default());
+        self.entries.iter_mut().for_each(History::reset);
         self.cursor = None;
     }
 
