@@ -181,3 +181,38 @@ pub fn load_folder(dir: &Path) -> Result<Vec<Scenario>, String> {
         .map(|f| Scenario::load(f).map_err(|e| e.to_string()))
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The `paper` row sails the paper's four whatever else the configured list carries; every
+    /// other row sails the configured list, and the fixed rows are its procedures.
+    #[test]
+    fn the_papers_row_sails_the_papers_four_and_the_others_the_configured_list() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        let scenario =
+            Scenario::load(root.join("assets/scenarios/medium-flat.toml")).expect("scenario");
+        let boat = BoatConfig::default();
+        assert!(boat.tack.procedures.len() > PAPER_NAMES.len());
+        let plan = Plan::new(
+            vec![scenario],
+            &root.join("assets/missions/paper-trial.toml"),
+            &boat,
+            (1, 1),
+            Some(10.0),
+            false,
+        )
+        .expect("plan");
+        for (k, strategy) in plan.strategies.iter().enumerate() {
+            let list = &plan.setup(0, k).boat.tack.procedures;
+            if *strategy == Strategy::Paper {
+                assert_eq!(list, PAPER_NAMES, "{strategy:?}");
+            } else {
+                assert_eq!(list, &boat.tack.procedures, "{strategy:?}");
+            }
+        }
+        let fixed = plan.strategies.len() - plan.header.first_fixed;
+        assert_eq!(fixed, boat.tack.procedures.len());
+    }
+}
