@@ -199,6 +199,18 @@ impl AgingSelector {
         self.cursor.map(|c| self.order[c])
     }
 
+    /// Whether the attempt under way is a jibe taking over after a failure in this order:
+    /// it starts from a boat the failed tack stopped, which must gather way before its
+    /// rudder bites (light air: 15 to 30 s), so the timeout measured on manoeuvres begun at
+    /// speed would cut it, only for the same jibe to be sailed again where tacks fail
+    /// ([`AgingSelector::next_after_failure`]). It runs to the longest timeout instead.
+    fn jibe_taking_over(&self) -> bool {
+        self.failed_in_order > 0
+            && self
+                .current()
+                .is_some_and(|p| self.traits[p].crossing == Crossing::Downwind)
+    }
+
     /// Forgets the procedures not recorded for `memory_orders` orders.
     fn forget_old(&mut self) {
         let memory = u64::from(self.params.memory_orders);
@@ -438,6 +450,9 @@ impl SelectionStrategy for AgingSelector {
     }
 
     fn timeout(&self) -> f64 {
+        if self.jibe_taking_over() {
+            return self.longest_timeout();
+        }
         let base = match self.median_recent() {
             Some(m) => {
                 (self.params.timeout_factor * m).clamp(Self::MIN_TIMEOUT_S, self.base_timeout)
@@ -590,6 +605,30 @@ mod tests {
         // When it times out as well, the untried tacks come next, in order.
         assert_eq!(s.record_failure(TIMED_OUT).0, 1);
         assert_eq!(s.record_failure(TIMED_OUT).0, 2);
+    }
+
+    #[test]
+    fn a_jibe_taking_over_from_a_failed_tack_runs_to_the_longest_timeout() {
+        let mut s = watched(&TACKS_AND_JIBE);
+        let mut rng = Scripted::new(vec![0.9]);
+        // Before any success: the cold-start timeout for the order's first attempt.
+        assert_eq!(s.begin_order(&mut rng), 0);
+        assert_eq!(s.timeout(), 15.0);
+        // The tack stalls and the jibe takes over from a stopped boat: not cut at 15 s.
+        assert_eq!(s.record_failure(STALLED).0, 3);
+        assert_eq!(s.timeout(), 30.0);
+        s.record_success(20.0);
+        // Quick manoeuvres since: the next order's first attempt has the adaptive timeout,
+        // and a tack taking over after a timeout keeps it; a jibe taking over does not.
+        for _ in 0..3 {
+            s.begin_order(&mut rng);
+            s.record_success(3.0);
+        }
+        s.begin_order(&mut rng);
+        assert_eq!(s.timeout(), 10.0);
+        let (next, _) = s.record_failure(TIMED_OUT);
+        assert_eq!(next, 1, "{:?}", s.ranking());
+        assert_eq!(s.timeout(), 10.0);
     }
 
     #[test]
