@@ -224,7 +224,14 @@ impl AgingSelector {
         }
     }
 
-    /// Whether exploring each procedure could pay: not a procedure that spends a lead time
+    /// Whether exploring each procedure could pay: not a tack where a tack's outcome in
+    /// alike conditions is known ([`AgingSelector::newest_alike_tack`]): where the newest
+    /// failed, tacks share its failure mode; where it succeeded, that tack is in the records,
+    /// and another turns the same way through the wind with another trim or approach, which
+    /// cannot be expected much quicker and risks the stall (light air, day seeds 2 to 5: the
+    /// explored TackSheetOut and TackIncreaseAngleToWind stalled or timed out in 46 of 96
+    /// runs, 0.5 s an order with the jibe after each; neither is the per-segment oracle of
+    /// any segment of any family, day seed 4). Nor a procedure that spends a lead time
     /// before it turns (TackIncreaseAngleToWind's bearing away) when that lead plus the
     /// quickest recent tack (a procedure through the wind at once, its seconds) is no quicker
     /// than the best procedure's weight (its cost): it would have to turn through more than a
@@ -237,9 +244,9 @@ impl AgingSelector {
             .iter()
             .filter_map(|h| h.recency_mean(recency))
             .reduce(f64::min);
-        let tacks_fail = self.tacks_fail_here();
+        let tacks_known = self.newest_alike_tack().is_some();
         move |p| match (quickest, best, self.traits.get(p)) {
-            (_, _, Some(t)) if t.crossing == Crossing::HeadToWind && tacks_fail => false,
+            (_, _, Some(t)) if t.crossing == Crossing::HeadToWind && tacks_known => false,
             (Some(q), Some(b), Some(t)) if t.lead_time_s > 0.0 => t.lead_time_s + q < b,
             _ => true,
         }
@@ -275,6 +282,23 @@ impl AgingSelector {
             }
         }
         false
+    }
+
+    /// The outcome (success or not) of the newest remembered tack whose order's conditions
+    /// were alike the order's ([`Conditions::alike`]), not older than `memory_orders` orders.
+    fn newest_alike_tack(&self) -> Option<bool> {
+        let memory = u64::from(self.params.memory_orders);
+        (1..=TACK_LOG)
+            .map(|k| self.tack_log[(self.tack_log_next + TACK_LOG - k) % TACK_LOG])
+            .map_while(|slot| match slot {
+                Some((_, _, order)) if memory > 0 && self.orders.saturating_sub(order) > memory => {
+                    None
+                }
+                other => Some(other),
+            })
+            .flatten()
+            .find(|(c, _, _)| c.alike(&self.conditions))
+            .map(|(_, ok, _)| ok)
     }
 
     /// Remembers the outcome of an attempt of procedure `p` when it is a tack.
@@ -741,7 +765,9 @@ mod tests {
 
     #[test]
     fn a_tack_success_before_the_newest_stall_does_not_keep_the_tacks_in_play() {
-        let mut s = exploring();
+        // Exploration 0.3: the untried jibe is not drawn by rng 0.9 at the second order.
+        let mut s =
+            AgingSelector::new(4, 30.0, 0.3, AgingParams::default()).with_traits(&TACKS_AND_JIBE);
         let mut rng = Scripted::new(vec![0.9]);
         // A first tack succeeds (the boat gathering way at the start), the next stalls.
         s.observe(CHOP);
@@ -800,16 +826,27 @@ mod tests {
     }
 
     #[test]
-    fn a_tack_that_succeeded_in_this_sea_keeps_the_tacks_in_play() {
+    fn a_tack_that_succeeded_in_alike_conditions_is_not_explored_against() {
         let mut s = exploring();
         let mut rng = Scripted::new(vec![0.9]);
         s.observe(CHOP);
         assert_eq!(s.begin_order(&mut rng), 0);
         s.record_success(5.0);
-        // The newest tack in this sea succeeded: the untried tacks are explored as the
-        // paper's (rng 0.1 < 1 / 3).
+        // The newest tack at this speed succeeded: no other tack is explored (rng 0.1 would
+        // draw each, 0.1 < 1 / 3); only the untried jibe is.
         let mut rng = Scripted::new(vec![0.1]);
         s.observe(CHOP);
+        s.begin_order(&mut rng);
+        let explored: Vec<usize> = s
+            .ranking()
+            .iter()
+            .filter(|r| r.explored)
+            .map(|r| r.procedure)
+            .collect();
+        assert_eq!(explored, [3], "{:?}", s.ranking());
+        s.record_success(5.0);
+        // At a speed no tack was sailed at, nothing is known: explored as the paper's.
+        s.observe(BREEZE);
         s.begin_order(&mut rng);
         assert!(s.ranking()[0].explored, "{:?}", s.ranking());
     }
