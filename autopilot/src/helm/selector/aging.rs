@@ -160,21 +160,9 @@ impl AgingSelector {
         self
     }
 
-    /// The cost of a success of `duration_s`: its seconds and the distance made good lost,
-    /// each metre at [`AgingSelector::seconds_per_metre`].
+    /// The cost of a success of `duration_s`: its seconds and the distance made good lost.
     fn cost(&self, duration_s: f64) -> f64 {
-        duration_s + self.seconds_per_metre() * self.distance.max(0.0)
-    }
-
-    /// What a metre of distance made good lost costs, s: `distance_weight_s_per_m`, and more
-    /// when the boat sailed slower than [`LIGHT_AIR_MPS`] before the order, in proportion
-    /// ([`speed_scaled`]'s bounds): a metre lost is sailed again at the speed the boat makes,
-    /// so in light air a jibe's 3 m (a tack's 0.3 m) cost the course a minute or more where
-    /// its second less than the tack is all the order's time shows (light air, day seeds 2
-    /// to 5: twice as many jibes as the paper's and the longer mission).
-    fn seconds_per_metre(&self) -> f64 {
-        self.params.distance_weight_s_per_m
-            * (speed_scaled(1.0, LIGHT_AIR_MPS, self.conditions.speed)).max(1.0)
+        duration_s + self.params.distance_weight_s_per_m * self.distance.max(0.0)
     }
 
     /// What a success of procedure `p` in `duration_s` teaches besides its cost.
@@ -384,9 +372,6 @@ fn speed_scaled(duration_s: f64, then: f64, now: f64) -> f64 {
     duration_s * (then / now).clamp(SPEED_SCALE_MIN, SPEED_SCALE_MAX)
 }
 
-/// Below this speed before an order, m/s, a metre of distance made good lost costs more
-/// ([`AgingSelector::seconds_per_metre`]).
-const LIGHT_AIR_MPS: f64 = 1.0;
 /// Below this speed before an order, m/s, the timeout is not scaled by speed.
 const SLOW_MPS: f64 = 0.05;
 /// The least a recent success's seconds are scaled by when the boat sails faster now.
@@ -629,27 +614,6 @@ mod tests {
         s.record_distance_lost(3.0);
         s.record_success(3.0);
         assert_eq!(s.ranking()[0].times, vec![4.5]);
-    }
-
-    #[test]
-    fn in_light_air_a_metre_lost_costs_more() {
-        let mut s = sel();
-        let mut rng = Scripted::new(vec![0.9]);
-        let mut cost_at = |speed| {
-            s.observe(Conditions { speed, sea: 0.01 });
-            s.begin_order(&mut rng);
-            s.record_distance_lost(3.0);
-            s.record_success(10.0);
-            s.entries[s.order[0]].times.last().copied()
-        };
-        // Sailing at 1 m/s or more: 0.5 s a metre.
-        assert_eq!(cost_at(2.0), Some(11.5));
-        assert_eq!(cost_at(1.0), Some(11.5));
-        // At 0.5 m/s a metre is sailed again in twice the time; at most four times.
-        assert_eq!(cost_at(0.5), Some(13.0));
-        assert_eq!(cost_at(0.1), Some(16.0));
-        // Unknown speed: as configured.
-        assert_eq!(cost_at(f64::NAN), Some(11.5));
     }
 
     #[test]
