@@ -246,10 +246,9 @@ fn reports_match_their_recorded_fingerprints() {
         // tacks fail (issue 15), and again when one failed tack at an alike speed stopped
         // the exploration of the others, the timeout followed the speed and a boat dead in
         // the water was cut (issue 15, closing the gap to the oracle), and again when a
-        // jibe taking over ran to the longest timeout, no tack was explored where an alike
-        // tack's outcome is known and a metre lost cost more in light air (issue 15, light
-        // air): the paper's is unchanged.
-        ("config", 0xbd78_9711_0518_c529),
+        // jibe taking over ran to the longest timeout and no tack was explored where an
+        // alike tack's outcome is known (issue 15, light air): the paper's is unchanged.
+        ("config", 0xb310_f947_5ff1_e40a),
     ];
     let mut now = Vec::new();
     for (name, _) in recorded {
