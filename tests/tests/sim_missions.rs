@@ -247,8 +247,9 @@ fn reports_match_their_recorded_fingerprints() {
         // the exploration of the others, the timeout followed the speed and a boat dead in
         // the water was cut (issue 15, closing the gap to the oracle), and again when a
         // jibe taking over ran to the longest timeout and no tack was explored where an
-        // alike tack's outcome is known (issue 15, light air): the paper's is unchanged.
-        ("config", 0xb310_f947_5ff1_e40a),
+        // alike tack's outcome is known, the jibe drawn as often as before (issue 15,
+        // light air): the paper's is unchanged.
+        ("config", 0x4e99_6541_0336_6509),
     ];
     let mut now = Vec::new();
     for (name, _) in recorded {

@@ -284,6 +284,26 @@ impl AgingSelector {
         false
     }
 
+    /// The exploration coefficient handed to the sort, so that an untried procedure worth
+    /// exploring is drawn as the paper would draw it among every untried one
+    /// (`exploration / untried`): the untried not worth it are not counted by the sort, and
+    /// the few left would otherwise be drawn more often (a jibe three times as often where
+    /// the two other tacks are not explored; in light air a jibe loses 3 m a tack does not).
+    fn explore_coef_for_the_worthy(&self) -> f64 {
+        let worth = self.worth_exploring();
+        let (mut untried, mut worthy) = (0_u32, 0_u32);
+        for (p, h) in self.entries.iter().enumerate() {
+            if h.times.is_empty() {
+                untried += 1;
+                worthy += u32::from(worth(p));
+            }
+        }
+        if untried == 0 {
+            return self.explore_coef;
+        }
+        self.explore_coef * f64::from(worthy) / f64::from(untried)
+    }
+
     /// The outcome (success or not) of the newest remembered tack whose order's conditions
     /// were alike the order's ([`Conditions::alike`]), not older than `memory_orders` orders.
     fn newest_alike_tack(&self) -> Option<bool> {
@@ -401,12 +421,13 @@ impl SelectionStrategy for AgingSelector {
             std::mem::take(&mut self.weights),
             std::mem::take(&mut self.explored),
         );
+        let explore_coef = self.explore_coef_for_the_worthy();
         algorithm1_order(
             &self.entries,
             |h| h.recency_mean(recency),
             self.worth_exploring(),
             self.base_timeout,
-            self.explore_coef,
+            explore_coef,
             rng,
             &mut weights,
             &mut explored,
@@ -761,6 +782,23 @@ mod tests {
             jibes_first_exploring_nothing(&mut s, CHOP);
             s.record_success(6.0);
         }
+    }
+
+    #[test]
+    fn the_tacks_not_explored_do_not_make_the_jibe_likelier_to_be() {
+        let mut s = exploring();
+        let mut rng = Scripted::new(vec![0.9]);
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut rng), 0);
+        s.record_success(5.0);
+        // Three untried, two of them tacks not worth exploring: the jibe is drawn with the
+        // paper's 1 / 3, not 1 / 1 (rng 0.5 draws nothing; 0.3 draws it).
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.5])), 0);
+        assert!(!s.ranking().iter().any(|r| r.explored), "{:?}", s.ranking());
+        s.abandon();
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.3])), 3);
     }
 
     #[test]
