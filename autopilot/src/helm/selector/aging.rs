@@ -229,8 +229,8 @@ impl AgingSelector {
     /// failed, tacks share its failure mode; where it succeeded, that tack is in the records,
     /// and another turns the same way through the wind with another trim or approach, which
     /// cannot be expected much quicker and risks the stall (light air, day seeds 2 to 5: the
-    /// explored TackSheetOut and TackIncreaseAngleToWind stalled or timed out in 46 of 96
-    /// runs, 0.5 s an order with the jibe after each; neither is the per-segment oracle of
+    /// explored TackSheetOut and TackIncreaseAngleToWind stalled or timed out 46 times in
+    /// 96 runs, 0.5 s an order and the jibe after each; neither is the per-segment oracle of
     /// any segment of any family, day seed 4). Nor a procedure that spends a lead time
     /// before it turns (TackIncreaseAngleToWind's bearing away) when that lead plus the
     /// quickest recent tack (a procedure through the wind at once, its seconds) is no quicker
