@@ -732,6 +732,15 @@ mod tests {
         AgingSelector::new(4, 30.0, 1.0, AgingParams::default()).with_traits(&TACKS_AND_JIBE)
     }
 
+    /// An [`exploring`] selector after one order in [`CHOP`] whose BasicTack succeeded.
+    fn tack_succeeds_in_chop() -> AgingSelector {
+        let mut s = exploring();
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0);
+        s.record_success(5.0);
+        s
+    }
+
     /// An order in `conditions` whose BasicTack stalls and whose jibe then succeeds.
     fn stall_then_jibe(s: &mut AgingSelector, conditions: Conditions) {
         let mut rng = Scripted::new(vec![0.9]);
@@ -786,11 +795,7 @@ mod tests {
 
     #[test]
     fn the_tacks_not_explored_do_not_make_the_jibe_likelier_to_be() {
-        let mut s = exploring();
-        let mut rng = Scripted::new(vec![0.9]);
-        s.observe(CHOP);
-        assert_eq!(s.begin_order(&mut rng), 0);
-        s.record_success(5.0);
+        let mut s = tack_succeeds_in_chop();
         // Three untried, two of them tacks not worth exploring: the jibe is drawn with the
         // paper's 1 / 3, not 1 / 1 (rng 0.5 draws nothing; 0.3 draws it).
         s.observe(CHOP);
@@ -865,11 +870,7 @@ mod tests {
 
     #[test]
     fn a_tack_that_succeeded_in_alike_conditions_is_not_explored_against() {
-        let mut s = exploring();
-        let mut rng = Scripted::new(vec![0.9]);
-        s.observe(CHOP);
-        assert_eq!(s.begin_order(&mut rng), 0);
-        s.record_success(5.0);
+        let mut s = tack_succeeds_in_chop();
         // The newest tack at this speed succeeded: no other tack is explored (rng 0.1 would
         // draw each, 0.1 < 1 / 3); only the untried jibe is.
         let mut rng = Scripted::new(vec![0.1]);
