@@ -247,9 +247,12 @@ fn reports_match_their_recorded_fingerprints() {
         // Re-recorded when the aging helm learned light air, credit after a cut and where
         // tacks fail (issue 15), and again when one failed tack at an alike speed stopped
         // the exploration of the others, the timeout followed the speed and a boat dead in
-        // the water was cut (issue 15, closing the gap to the oracle), and when the default
-        // list took SeaJibe fifth: the paper's, sailed over its four, is unchanged.
-        ("config", 0xb240_6ad3_9b62_15d8),
+        // the water was cut (issue 15, closing the gap to the oracle), again when a jibe
+        // taking over ran to the longest timeout and no tack was explored where an alike
+        // tack's outcome is known, the jibe drawn as often as before (issue 15, light air),
+        // and when the default list took SeaJibe fifth: the paper's, sailed over its four,
+        // is unchanged.
+        ("config", 0x9d76_0259_b4a9_7220),
     ];
     // The paper's system sails the paper's four procedures (as eval's `paper` row does), the
     // configured one the boat's list (the four, then SeaJibe).

@@ -199,6 +199,18 @@ impl AgingSelector {
         self.cursor.map(|c| self.order[c])
     }
 
+    /// Whether the attempt under way is a jibe taking over after a failure in this order:
+    /// it starts from a boat the failed tack stopped, which must gather way before its
+    /// rudder bites (light air: 15 to 30 s), so the timeout measured on manoeuvres begun at
+    /// speed would cut it, only for the same jibe to be sailed again where tacks fail
+    /// ([`AgingSelector::next_after_failure`]). It runs to the longest timeout instead.
+    fn jibe_taking_over(&self) -> bool {
+        self.failed_in_order > 0
+            && self
+                .current()
+                .is_some_and(|p| self.traits[p].crossing == Crossing::Downwind)
+    }
+
     /// Forgets the procedures not recorded for `memory_orders` orders.
     fn forget_old(&mut self) {
         let memory = u64::from(self.params.memory_orders);
@@ -212,7 +224,14 @@ impl AgingSelector {
         }
     }
 
-    /// Whether exploring each procedure could pay: not a procedure that spends a lead time
+    /// Whether exploring each procedure could pay: not a tack where a tack's outcome in
+    /// alike conditions is known ([`AgingSelector::newest_alike_tack`]): where the newest
+    /// failed, tacks share its failure mode; where it succeeded, that tack is in the records,
+    /// and another turns the same way through the wind with another trim or approach, which
+    /// cannot be expected much quicker and risks the stall (light air, day seeds 2 to 5: the
+    /// explored TackSheetOut and TackIncreaseAngleToWind stalled or timed out 46 times in
+    /// 96 runs, 0.5 s an order and the jibe after each; neither is the per-segment oracle of
+    /// any segment of any family, day seed 4). Nor a procedure that spends a lead time
     /// before it turns (TackIncreaseAngleToWind's bearing away) when that lead plus the
     /// quickest recent tack (a procedure through the wind at once, its seconds) is no quicker
     /// than the best procedure's weight (its cost): it would have to turn through more than a
@@ -225,9 +244,9 @@ impl AgingSelector {
             .iter()
             .filter_map(|h| h.recency_mean(recency))
             .reduce(f64::min);
-        let tacks_fail = self.tacks_fail_here();
+        let tacks_known = self.newest_alike_tack().is_some();
         move |p| match (quickest, best, self.traits.get(p)) {
-            (_, _, Some(t)) if t.crossing == Crossing::HeadToWind && tacks_fail => false,
+            (_, _, Some(t)) if t.crossing == Crossing::HeadToWind && tacks_known => false,
             (Some(q), Some(b), Some(t)) if t.lead_time_s > 0.0 => t.lead_time_s + q < b,
             _ => true,
         }
@@ -263,6 +282,43 @@ impl AgingSelector {
             }
         }
         false
+    }
+
+    /// The exploration coefficient handed to the sort, so that an untried procedure worth
+    /// exploring is drawn as the paper would draw it among every untried one
+    /// (`exploration / untried`): the untried not worth it are not counted by the sort, and
+    /// the few left would otherwise be drawn more often (a jibe three times as often where
+    /// the two other tacks are not explored; in light air a jibe loses 3 m a tack does not).
+    fn explore_coef_for_the_worthy(&self) -> f64 {
+        let worth = self.worth_exploring();
+        let (mut untried, mut worthy) = (0_u32, 0_u32);
+        for (p, h) in self.entries.iter().enumerate() {
+            if h.times.is_empty() {
+                untried += 1;
+                worthy += u32::from(worth(p));
+            }
+        }
+        if untried == 0 {
+            return self.explore_coef;
+        }
+        self.explore_coef * f64::from(worthy) / f64::from(untried)
+    }
+
+    /// The outcome (success or not) of the newest remembered tack whose order's conditions
+    /// were alike the order's ([`Conditions::alike`]), not older than `memory_orders` orders.
+    fn newest_alike_tack(&self) -> Option<bool> {
+        let memory = u64::from(self.params.memory_orders);
+        (1..=TACK_LOG)
+            .map(|k| self.tack_log[(self.tack_log_next + TACK_LOG - k) % TACK_LOG])
+            .map_while(|slot| match slot {
+                Some((_, _, order)) if memory > 0 && self.orders.saturating_sub(order) > memory => {
+                    None
+                }
+                other => Some(other),
+            })
+            .flatten()
+            .find(|(c, _, _)| c.alike(&self.conditions))
+            .map(|(_, ok, _)| ok)
     }
 
     /// Remembers the outcome of an attempt of procedure `p` when it is a tack.
@@ -365,12 +421,13 @@ impl SelectionStrategy for AgingSelector {
             std::mem::take(&mut self.weights),
             std::mem::take(&mut self.explored),
         );
+        let explore_coef = self.explore_coef_for_the_worthy();
         algorithm1_order(
             &self.entries,
             |h| h.recency_mean(recency),
             self.worth_exploring(),
             self.base_timeout,
-            self.explore_coef,
+            explore_coef,
             rng,
             &mut weights,
             &mut explored,
@@ -438,6 +495,9 @@ impl SelectionStrategy for AgingSelector {
     }
 
     fn timeout(&self) -> f64 {
+        if self.jibe_taking_over() {
+            return self.longest_timeout();
+        }
         let base = match self.median_recent() {
             Some(m) => {
                 (self.params.timeout_factor * m).clamp(Self::MIN_TIMEOUT_S, self.base_timeout)
@@ -593,6 +653,30 @@ mod tests {
     }
 
     #[test]
+    fn a_jibe_taking_over_from_a_failed_tack_runs_to_the_longest_timeout() {
+        let mut s = watched(&TACKS_AND_JIBE);
+        let mut rng = Scripted::new(vec![0.9]);
+        // Before any success: the cold-start timeout for the order's first attempt.
+        assert_eq!(s.begin_order(&mut rng), 0);
+        assert_eq!(s.timeout(), 15.0);
+        // The tack stalls and the jibe takes over from a stopped boat: not cut at 15 s.
+        assert_eq!(s.record_failure(STALLED).0, 3);
+        assert_eq!(s.timeout(), 30.0);
+        s.record_success(20.0);
+        // Quick manoeuvres since: the next order's first attempt has the adaptive timeout,
+        // and a tack taking over after a timeout keeps it; a jibe taking over does not.
+        for _ in 0..3 {
+            s.begin_order(&mut rng);
+            s.record_success(3.0);
+        }
+        s.begin_order(&mut rng);
+        assert_eq!(s.timeout(), 10.0);
+        let (next, _) = s.record_failure(TIMED_OUT);
+        assert_eq!(next, 1, "{:?}", s.ranking());
+        assert_eq!(s.timeout(), 10.0);
+    }
+
+    #[test]
     fn a_timeout_moves_on_in_order() {
         let mut s = watched(&TACKS_AND_JIBE);
         let mut rng = Scripted::new(vec![0.9]);
@@ -648,6 +732,15 @@ mod tests {
         AgingSelector::new(4, 30.0, 1.0, AgingParams::default()).with_traits(&TACKS_AND_JIBE)
     }
 
+    /// An [`exploring`] selector after one order in [`CHOP`] whose BasicTack succeeded.
+    fn tack_succeeds_in_chop() -> AgingSelector {
+        let mut s = exploring();
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0);
+        s.record_success(5.0);
+        s
+    }
+
     /// An order in `conditions` whose BasicTack stalls and whose jibe then succeeds.
     fn stall_then_jibe(s: &mut AgingSelector, conditions: Conditions) {
         let mut rng = Scripted::new(vec![0.9]);
@@ -701,8 +794,23 @@ mod tests {
     }
 
     #[test]
+    fn the_tacks_not_explored_do_not_make_the_jibe_likelier_to_be() {
+        let mut s = tack_succeeds_in_chop();
+        // Three untried, two of them tacks not worth exploring: the jibe is drawn with the
+        // paper's 1 / 3, not 1 / 1 (rng 0.5 draws nothing; 0.3 draws it).
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.5])), 0);
+        assert!(!s.ranking().iter().any(|r| r.explored), "{:?}", s.ranking());
+        s.abandon();
+        s.observe(CHOP);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.3])), 3);
+    }
+
+    #[test]
     fn a_tack_success_before_the_newest_stall_does_not_keep_the_tacks_in_play() {
-        let mut s = exploring();
+        // Exploration 0.3: the untried jibe is not drawn by rng 0.9 at the second order.
+        let mut s =
+            AgingSelector::new(4, 30.0, 0.3, AgingParams::default()).with_traits(&TACKS_AND_JIBE);
         let mut rng = Scripted::new(vec![0.9]);
         // A first tack succeeds (the boat gathering way at the start), the next stalls.
         s.observe(CHOP);
@@ -761,16 +869,23 @@ mod tests {
     }
 
     #[test]
-    fn a_tack_that_succeeded_in_this_sea_keeps_the_tacks_in_play() {
-        let mut s = exploring();
-        let mut rng = Scripted::new(vec![0.9]);
-        s.observe(CHOP);
-        assert_eq!(s.begin_order(&mut rng), 0);
-        s.record_success(5.0);
-        // The newest tack in this sea succeeded: the untried tacks are explored as the
-        // paper's (rng 0.1 < 1 / 3).
+    fn a_tack_that_succeeded_in_alike_conditions_is_not_explored_against() {
+        let mut s = tack_succeeds_in_chop();
+        // The newest tack at this speed succeeded: no other tack is explored (rng 0.1 would
+        // draw each, 0.1 < 1 / 3); only the untried jibe is.
         let mut rng = Scripted::new(vec![0.1]);
         s.observe(CHOP);
+        s.begin_order(&mut rng);
+        let explored: Vec<usize> = s
+            .ranking()
+            .iter()
+            .filter(|r| r.explored)
+            .map(|r| r.procedure)
+            .collect();
+        assert_eq!(explored, [3], "{:?}", s.ranking());
+        s.record_success(5.0);
+        // At a speed no tack was sailed at, nothing is known: explored as the paper's.
+        s.observe(BREEZE);
         s.begin_order(&mut rng);
         assert!(s.ranking()[0].explored, "{:?}", s.ranking());
     }
