@@ -18,8 +18,8 @@
 //! yardstick as well ([`clairvoyant`]): every order's best procedure sailed from the order's
 //! exact state. Modules: [`plan`] (the jobs), [`figures`] (what a run keeps), [`results`] (the
 //! means, intervals, oracles and the table), [`shard`] (`--shard K/N` and the merge),
-//! [`summary`] (`eval summary`: issue 15's targets judged from results),
-//! [`exact`] (numbers that read back bit for bit).
+//! [`summary`] (`eval summary`: issue 15's targets judged from results), [`station`]
+//! (`eval --station`: station keeping per day), [`exact`] (numbers that read back bit for bit).
 
 pub mod bench;
 pub mod clairvoyant;
