@@ -40,7 +40,7 @@ impl Conditions {
     }
 }
 
-/// Running mean and variance of the speed (exponential, [`TIME_CONSTANT_S`]).
+/// Running mean and variance of the speed (exponential, `TIME_CONSTANT_S`, 10 s).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SeaState {
     mean: f64,

@@ -184,7 +184,7 @@ impl InIronsDetector {
         }
     }
 
-    /// Whether the boat has all but stopped: below [`DEAD_FRACTION`] of the speed at the
+    /// Whether the boat has all but stopped: below `DEAD_FRACTION` (0.15) of the speed at the
     /// order (false when that is not known).
     pub fn dead_in_the_water(&self, state: &ManoeuvreState) -> bool {
         self.reference_speed

@@ -4,7 +4,7 @@
 //!
 //! The measure ([`progress_angle`]) is how far the bow has come round, from the apparent wind
 //! angle signed towards the tack sought (positive on the new side,
-//! [`new_side_angle`](super::stall::new_side_angle)): a tack climbs from about 130 degrees
+//! `helm::stall`'s new-side angle): a tack climbs from about 130 degrees
 //! (close hauled on the old tack) through [`HALFWAY_DEG`] (head to wind) to 230 (close hauled
 //! on the new one); a jibe from 50 through 180 (dead downwind) to 240 (the window's far
 //! edge). The bow is *turning* while the measure has beaten its best by [`PROGRESS_DEG`]
