@@ -42,10 +42,11 @@ fn the_papers_mission_is_sailed_in_medium_flat() {
 /// the mark and turns back through downwind where that way is no longer (navigation's
 /// `keep_station`); a tack back upwind sometimes ends in irons and the boat drifts until the
 /// helm falls back; the GPS wanders by about 1.5 m too. Measured over 5 seeds (seed: share of
-/// the time inside 5 m, farthest) with the boat configuration's selector: 0.90 / 8.9 m,
-/// 0.90 / 8.2 m, 0.91 / 7.3 m, 0.92 / 11.6 m, 0.90 / 7.4 m; with the paper's, which waits out
-/// its timeouts: 0.88 / 13.0 m, 0.93 / 7.9 m, 0.89 / 12.4 m, 0.91 / 8.4 m, 0.75 / 13.9 m
-/// (before the reaches kept to windward: 0.69-0.82 and 0.60-0.83).
+/// the time inside 5 m, farthest) with the boat configuration's selector and list (the
+/// paper's four, then SeaJibe): 0.88 / 9.0 m, 0.95 / 11.1 m, 0.92 / 7.3 m, 0.92 / 12.1 m,
+/// 0.87 / 7.5 m; with the paper's selector over the same list, which waits out its timeouts:
+/// 0.85 / 10.0 m, 0.89 / 11.0 m, 0.90 / 8.8 m, 0.95 / 6.2 m, 0.85 / 7.8 m (before the reaches
+/// kept to windward: 0.69-0.82 and 0.60-0.83).
 #[test]
 fn station_keeping_stays_inside_its_radius() {
     let s = setup("medium-flat", "station-keeping");
