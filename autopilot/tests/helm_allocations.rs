@@ -4,7 +4,7 @@
 //! allocation, for every strategy. (The binary's one test: the allocator counts every thread.)
 
 use autopilot::config::BoatConfig;
-use autopilot::helm::procedure::PAPER_NAMES;
+use autopilot::helm::procedure::paper_list;
 use autopilot::helm::{Helm, HelmEvent, HelmInput, Mode, Order};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -137,7 +137,7 @@ fn allocations_once_running(config: &BoatConfig) -> (usize, Paths) {
 fn the_tack_path_of_the_helm_step_allocates_nothing_once_running() {
     // The paper's four (where aging meets every path: tacks stall, then it jibes), and the
     // default list with SeaJibe (where aging, once a tack stalled, only jibes: no stall then).
-    let four: Vec<String> = PAPER_NAMES.iter().map(|n| n.to_string()).collect();
+    let four = paper_list();
     let default_list = BoatConfig::default().tack.procedures;
     let cases = [
         ("paper", false, &four, true),

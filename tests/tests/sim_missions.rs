@@ -1,7 +1,7 @@
 //! Missions sailed by the whole autopilot on the simulated boat.
 
 use autopilot::helm::Strategy;
-use autopilot::helm::procedure::{PAPER_NAMES, ProcedureId};
+use autopilot::helm::procedure::{ProcedureId, paper_list};
 use autopilot::navigation::events::NavEvent;
 use autopilot::sim::{self, Sail};
 use windward_tests::{asset, data, opts, setup, setup_paths};
@@ -258,7 +258,7 @@ fn reports_match_their_recorded_fingerprints() {
     // The paper's system sails the paper's four procedures (as eval's `paper` row does), the
     // configured one the boat's list (the four, then SeaJibe).
     let mut papers = s.clone();
-    papers.boat.tack.procedures = PAPER_NAMES.iter().map(|n| n.to_string()).collect();
+    papers.boat.tack.procedures = paper_list();
     let mut now = Vec::new();
     for (name, _) in recorded {
         let o = sim::SimOptions {

@@ -3,7 +3,7 @@
 
 use crate::config::BoatConfig;
 use crate::helm::Strategy;
-use crate::helm::procedure::PAPER_NAMES;
+use crate::helm::procedure::paper_list;
 use crate::sim;
 use drivers::sim::Scenario;
 use serde::{Deserialize, Serialize};
@@ -76,7 +76,7 @@ pub struct Plan {
 /// `setup` with the boat carrying the paper's four procedures, in the paper's order.
 fn papers_setup(setup: &sim::Setup) -> sim::Setup {
     let mut s = setup.clone();
-    s.boat.tack.procedures = PAPER_NAMES.iter().map(|n| n.to_string()).collect();
+    s.boat.tack.procedures = paper_list();
     s
 }
 
@@ -185,6 +185,7 @@ pub fn load_folder(dir: &Path) -> Result<Vec<Scenario>, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::helm::procedure::PAPER_NAMES;
 
     /// The `paper` row sails the paper's four whatever else the configured list carries; every
     /// other row sails the configured list, and the fixed rows are its procedures.

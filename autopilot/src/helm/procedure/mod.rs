@@ -24,14 +24,20 @@ pub use sheet_out::TackSheetOut;
 use sailing::Tack;
 use serde::{Deserialize, Serialize};
 
-/// The paper's four procedures (the yardstick's "over the four" oracle). The default list is
-/// the parameters' (`contract::params::default_procedures`), which a test holds equal to this.
+/// The paper's four procedures, in the paper's order (what eval's `paper` row sails, and the
+/// yardstick's "over the four" oracle). The default list is the parameters'
+/// (`contract::params::default_procedures`): a test holds it to these four, then SeaJibe.
 pub const PAPER_NAMES: &[&str] = &[
     BasicTack::NAME,
     TackSheetOut::NAME,
     TackIncreaseAngleToWind::NAME,
     BasicJibe::NAME,
 ];
+
+/// [`PAPER_NAMES`] as a configuration's procedure list (`tack.procedures`).
+pub fn paper_list() -> Vec<String> {
+    PAPER_NAMES.iter().map(|n| n.to_string()).collect()
+}
 
 /// What a procedure sees of the boat at each step of an attempt.
 #[derive(Debug, Clone, Copy, PartialEq)]
