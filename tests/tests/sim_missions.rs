@@ -1,5 +1,6 @@
 //! Missions sailed by the whole autopilot on the simulated boat.
 
+use autopilot::eval::station::{Station, sail_station};
 use autopilot::helm::Strategy;
 use autopilot::helm::procedure::{ProcedureId, paper_list};
 use autopilot::navigation::events::NavEvent;
@@ -43,10 +44,11 @@ fn the_papers_mission_is_sailed_in_medium_flat() {
 /// `keep_station`); a tack back upwind sometimes ends in irons and the boat drifts until the
 /// helm falls back; the GPS wanders by about 1.5 m too. Measured over 5 seeds (seed: share of
 /// the time inside 5 m, farthest) with the boat configuration's selector and list (the
-/// paper's four, then SeaJibe): 0.88 / 9.0 m, 0.95 / 11.1 m, 0.92 / 7.3 m, 0.92 / 12.1 m,
+/// paper's four, then SeaJibe): 0.86 / 9.0 m, 0.95 / 8.5 m, 0.84 / 7.3 m, 0.98 / 5.7 m,
 /// 0.87 / 7.5 m; with the paper's selector over the same list, which waits out its timeouts:
-/// 0.85 / 10.0 m, 0.89 / 11.0 m, 0.90 / 8.8 m, 0.95 / 6.2 m, 0.85 / 7.8 m (before the reaches
-/// kept to windward: 0.69-0.82 and 0.60-0.83).
+/// 0.86 / 10.0 m, 0.89 / 8.5 m, 0.87 / 8.8 m, 0.96 / 6.2 m, 0.86 / 7.8 m (before the reaches
+/// kept to windward: 0.69-0.82 and 0.60-0.83). The window opens 20 s after the first arrival
+/// (`eval::station`; this test's own copy of the measure restarted it at every arrival).
 #[test]
 fn station_keeping_stays_inside_its_radius() {
     let s = setup("medium-flat", "station-keeping");
@@ -61,54 +63,26 @@ fn station_keeping_stays_inside_its_radius() {
     }
 }
 
-/// Per seed (1 to 5), the share of the time inside 5 m of the station from 20 s to 290 s
-/// after reaching it, checking the boat never strays `farthest` m or more.
+/// Per seed (1 to 5), the share of the time inside the station's 5 m from 20 s to 290 s
+/// after reaching it (`eval::station`'s window), checking the boat never strays `farthest` m
+/// or more.
 fn station_keeping_shares(s: &sim::Setup, strategy: &Strategy, farthest: f64) -> Vec<f64> {
-    let station = s.mission.waypoint_local("S").expect("S");
-    let mut shares = Vec::new();
-    for seed in 1..=5 {
-        let o = sim::SimOptions {
-            strategy: *strategy,
-            ..opts(seed, 900.0)
-        };
-        let mut sail = Sail::new(s, &o).expect("sail");
-        let mut arrived = None;
-        let (mut inside, mut counted) = (0usize, 0usize);
-        let mut max_out: f64 = 0.0;
-        for _ in 0..9000 {
-            let out = sail.step();
-            let t = sail.truth();
-            if out
-                .nav
-                .events
-                .iter()
-                .any(|e| matches!(e, NavEvent::StationReached { .. }))
-            {
-                arrived = Some(t.time);
-            }
-            if let Some(t0) = arrived
-                && t.time > t0 + 20.0
-                && t.time < t0 + 290.0
-            {
-                let d = (t.x - station.x).hypot(t.y - station.y);
-                counted += 1;
-                if d <= 5.0 {
-                    inside += 1;
-                }
-                max_out = max_out.max(d);
-            }
-        }
-        assert!(
-            arrived.is_some(),
-            "{strategy:?} seed {seed}: never reached the station"
-        );
-        assert!(
-            max_out < farthest,
-            "{strategy:?} seed {seed}: strayed {max_out:.1} m"
-        );
-        shares.push(inside as f64 / counted as f64);
-    }
-    shares
+    let station = Station::of(s).expect("a station");
+    (1..=5)
+        .map(|seed| {
+            let run = sail_station(s, &station, *strategy, seed).expect("sail");
+            assert!(
+                run.arrived_s.is_some(),
+                "{strategy:?} seed {seed}: never reached the station"
+            );
+            assert!(
+                run.farthest_m < farthest,
+                "{strategy:?} seed {seed}: strayed {:.1} m",
+                run.farthest_m
+            );
+            run.inside
+        })
+        .collect()
 }
 
 #[test]
