@@ -23,8 +23,12 @@ pub enum Command {
     /// Sail a mission on the simulated boat and print a summary.
     Sim {
         /// Weather and sea scenario (TOML), e.g. assets/scenarios/light-chop.toml.
-        #[arg(long)]
-        scenario: PathBuf,
+        #[arg(long, required_unless_present = "day", conflicts_with = "day")]
+        scenario: Option<PathBuf>,
+        /// Instead of --scenario: a generated day by its name `FAMILY-DAYSEED-K`, as eval's
+        /// `--family` days are named, e.g. `light-air-101-0` (not with --realtime).
+        #[arg(long, value_name = "NAME")]
+        day: Option<String>,
         /// Mission (TOML), e.g. assets/missions/paper-trial.toml.
         #[arg(long)]
         mission: PathBuf,
@@ -475,6 +479,7 @@ pub fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Sim {
             scenario,
+            day,
             mission,
             config,
             seed,
@@ -491,6 +496,11 @@ pub fn run(cli: Cli) -> Result<(), String> {
             strategy,
         } => {
             if realtime {
+                let Some(scenario) = scenario else {
+                    return Err(
+                        "--day: not with --realtime; give the day as --scenario FILE".into(),
+                    );
+                };
                 return crate::runtime::cli::sim_realtime(crate::runtime::cli::RealtimeArgs {
                     scenario,
                     mission,
@@ -515,7 +525,15 @@ pub fn run(cli: Cli) -> Result<(), String> {
             }
             let boat = BoatConfig::load(&config).map_err(|e| e.to_string())?;
             let strategy = boat.strategy_flag(&strategy)?;
-            let setup = sim::Setup::load(&scenario, &mission, boat)?;
+            let setup = match (&scenario, &day) {
+                (Some(path), _) => sim::Setup::load(path, &mission, boat)?,
+                (None, Some(name)) => sim::Setup::with_scenario(
+                    drivers::sim::family::day_named(name)?,
+                    &mission,
+                    boat,
+                )?,
+                (None, None) => return Err("sim: give --scenario FILE or --day NAME".into()),
+            };
             let opts = SimOptions {
                 seed,
                 duration: duration.unwrap_or(setup.scenario.duration),

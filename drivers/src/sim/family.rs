@@ -116,6 +116,31 @@ pub fn family(name: &str) -> Result<&'static Family, String> {
     })
 }
 
+/// The generated day named `F-S-k` (day `k` of family `F` for day seed `S`, as `--family`
+/// days are named in eval's tables), e.g. `light-air-101-0`; the error names `--day` and says
+/// what was expected.
+pub fn day_named(name: &str) -> Result<Scenario, String> {
+    let bad = || {
+        format!(
+            "--day: {name:?} is not a generated day's name; expected FAMILY-DAYSEED-K, e.g. \
+             light-air-101-0"
+        )
+    };
+    let mut parts = name.rsplitn(3, '-');
+    let k = parts
+        .next()
+        .and_then(|k| k.parse::<u64>().ok())
+        .ok_or_else(bad)?;
+    let seed = parts
+        .next()
+        .and_then(|s| s.parse::<u64>().ok())
+        .ok_or_else(bad)?;
+    let fam = parts.next().ok_or_else(bad)?;
+    Ok(family(fam)
+        .map_err(|e| format!("--day {name:?}: {e}"))?
+        .day(seed, k))
+}
+
 fn within(rng: &mut ChaCha8Rng, (lo, hi): (f64, f64)) -> f64 {
     lo + (hi - lo) * uniform(rng)
 }
@@ -234,6 +259,24 @@ impl Family {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_day_is_found_again_by_its_name() {
+        let d = family("light-air").map(|f| f.day(101, 3)).unwrap();
+        let again = day_named("light-air-101-3").unwrap();
+        assert_eq!(again.name, d.name);
+        assert_eq!(format!("{again:?}"), format!("{d:?}"));
+        for bad in [
+            "light-air",
+            "light-air-101",
+            "light-air-x-0",
+            "nope-1-0",
+            "-1-0",
+        ] {
+            let e = day_named(bad).unwrap_err();
+            assert!(e.contains("--day"), "{bad}: {e}");
+        }
+    }
 
     fn speeds(s: &Scenario) -> Vec<f64> {
         std::iter::once(s.weather.wind.speed)
