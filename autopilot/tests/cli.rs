@@ -24,6 +24,45 @@ fn autopilot_ok(args: &[&str]) -> std::process::Output {
 }
 
 #[test]
+fn sim_sails_a_generated_day_by_its_name_and_says_what_a_bad_name_lacks() {
+    let out = autopilot_ok(&[
+        "sim",
+        "--day",
+        "light-chop-3-1",
+        "--mission",
+        "assets/missions/paper-trial.toml",
+        "--duration",
+        "60",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON document");
+    assert_eq!(v["scenario"], "light-chop-3-1");
+    let bad = autopilot(&[
+        "sim",
+        "--day",
+        "light-chop-3",
+        "--mission",
+        "assets/missions/paper-trial.toml",
+    ]);
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        err.contains("--day") && err.contains("FAMILY-DAYSEED-K"),
+        "{err}"
+    );
+    let both = autopilot(&[
+        "sim",
+        "--day",
+        "light-chop-3-1",
+        "--scenario",
+        "assets/scenarios/medium-flat.toml",
+        "--mission",
+        "assets/missions/paper-trial.toml",
+    ]);
+    assert!(!both.status.success(), "--day and --scenario together");
+}
+
+#[test]
 fn sim_json_follows_its_schema() {
     let out = autopilot_ok(&[
         "sim",
