@@ -1,8 +1,10 @@
 //! `autopilot eval --bench`: the speed of the whole loop (physics, sensors, autopilot) on one
 //! core, in simulated seconds per second on a core, and the clairvoyant yardstick's cost beside a
-//! plain run, measured in one command on one thread.
+//! plain run, measured in one command on one thread: the lock-step yardstick and the sequential
+//! one it replaced, alternated day by day (their figures checked equal), and where the
+//! branches' simulated time goes, per procedure.
 
-use super::clairvoyant;
+use super::clairvoyant::{self, BranchCost, Method};
 use crate::helm::Strategy;
 use crate::sim::{self, Setup, SimOptions};
 use std::fmt::Write;
@@ -24,8 +26,17 @@ pub struct BenchFigures {
     pub plain_s: f64,
     /// Wall seconds of their yardsticks (replay and branches).
     pub yardstick_s: f64,
+    /// Wall seconds of the same yardsticks sailed one branch after another (the sequential
+    /// reference, [`clairvoyant::order_yardstick_sequential`]).
+    pub sequential_s: f64,
     /// Orders measured by the yardstick.
     pub orders: usize,
+    /// The yardstick's steps: replay, and branches per procedure.
+    pub cost: BranchCost,
+    /// The sequential reference's.
+    pub sequential_cost: BranchCost,
+    /// The control step, s.
+    pub dt: f64,
 }
 
 impl BenchFigures {
@@ -88,20 +99,44 @@ pub fn bench(setup: &Setup, loop_s: f64, loops: usize, days: u64) -> Result<Benc
         std::hint::black_box(sim::run(setup, &opts)?);
     }
     let loop_mean_s = t.seconds() / loops as f64;
-    let (mut plain_s, mut yardstick_s, mut orders) = (0.0, 0.0, 0);
+    let (mut plain_s, mut yardstick_s, mut sequential_s, mut orders) = (0.0, 0.0, 0.0, 0);
+    let (mut cost, mut sequential_cost) = (BranchCost::default(), BranchCost::default());
+    let opts_of = |seed| SimOptions {
+        seed,
+        duration: setup.scenario.duration,
+        strategy: Strategy::Aging,
+        ..SimOptions::default()
+    };
     for seed in 1..=days {
-        let opts = SimOptions {
-            seed,
-            duration: setup.scenario.duration,
-            strategy: Strategy::Aging,
-            ..SimOptions::default()
-        };
+        let opts = opts_of(seed);
         let t = Stopwatch::start();
         let (report, steps) = sim::run_traced(setup, &opts)?;
         plain_s += t.seconds();
-        let t = Stopwatch::start();
-        orders += clairvoyant::yardstick(setup, &opts, &report, &steps)?.len();
-        yardstick_s += t.seconds();
+        // Alternated, so that a change in the machine's load falls on both alike.
+        let timed = |method| -> Result<_, String> {
+            let mut c = BranchCost::default();
+            let t = Stopwatch::start();
+            let y = clairvoyant::yardstick_with(setup, &opts, &report, &steps, method, &mut c)?;
+            Ok((y, t.seconds(), c))
+        };
+        let ((lock, lock_s, c), (seq, seq_s, d)) = if seed % 2 == 1 {
+            let a = timed(Method::LockStep)?;
+            (a, timed(Method::Sequential)?)
+        } else {
+            let b = timed(Method::Sequential)?;
+            (timed(Method::LockStep)?, b)
+        };
+        if !clairvoyant::same_bits(&lock, &seq) {
+            return Err(format!(
+                "bench: the lock-step yardstick differs from the sequential one on {} seed {seed}",
+                setup.scenario.name
+            ));
+        }
+        yardstick_s += lock_s;
+        sequential_s += seq_s;
+        orders += lock.len();
+        cost.add(&c);
+        sequential_cost.add(&d);
     }
     Ok(BenchFigures {
         scenario: setup.scenario.name.clone(),
@@ -110,35 +145,51 @@ pub fn bench(setup: &Setup, loop_s: f64, loops: usize, days: u64) -> Result<Benc
         loops,
         plain_s,
         yardstick_s,
+        sequential_s,
         orders,
+        cost,
+        sequential_cost,
+        dt: 1.0 / opts_of(1).control_hz,
     })
 }
 
-/// The printed table.
+/// The printed table, then per scenario the simulated seconds per order of the yardstick's
+/// branches, by procedure.
 pub fn table(figures: &[BenchFigures]) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "{:<16} {:>16} {:>16} {:>12} {:>14} {:>10}",
-        "scenario", "loop mean", "real time x", "plain day s", "yardstick s", "ratio"
+        "{:<16} {:>12} {:>12} {:>12} {:>12} {:>8} {:>14} {:>8}",
+        "scenario",
+        "loop mean",
+        "real time x",
+        "plain day s",
+        "yardstick s",
+        "ratio",
+        "sequential s",
+        "ratio"
     );
     for f in figures {
+        let plain = f.plain_s.max(1e-12);
         let _ = writeln!(
             s,
-            "{:<16} {:>13.2} ms {:>16.0} {:>12.2} {:>14.2} {:>9.2}x",
+            "{:<16} {:>9.2} ms {:>12.0} {:>12.2} {:>12.2} {:>7.2}x {:>14.2} {:>7.2}x",
             f.scenario,
             f.loop_mean_s * 1e3,
             f.real_time_factor(),
             f.plain_s,
             f.yardstick_s,
-            f.yardstick_s / f.plain_s.max(1e-12),
+            f.yardstick_s / plain,
+            f.sequential_s,
+            f.sequential_s / plain,
         );
     }
     let _ = writeln!(
         s,
         "(loop: mean of {} sails of {} s each, the configured strategy; yardstick: every order \
-         of whole-day aging sails forked and each procedure sailed, against those sails plain; \
-         one thread; {})",
+         of whole-day aging sails forked and each procedure sailed, lock-step, against those \
+         sails plain; sequential: the same, one branch after another, alternated with it and \
+         checked equal; one thread; {})",
         figures.first().map_or(0, |f| f.loops),
         figures.first().map_or(0.0, |f| f.loop_s),
         if Stopwatch::on_core() {
@@ -147,6 +198,26 @@ pub fn table(figures: &[BenchFigures]) -> String {
             "wall-clock time"
         }
     );
+    for f in figures {
+        for (method, cost) in [("yardstick", &f.cost), ("sequential", &f.sequential_cost)] {
+            let per = |steps: u64| steps as f64 * f.dt / (cost.orders.max(1)) as f64;
+            let _ = write!(
+                s,
+                "{} {method}: {} orders; simulated s per order: replay {:.1}, branches {:.1} (",
+                f.scenario,
+                cost.orders,
+                per(cost.replay_steps),
+                per(cost.branch_steps()),
+            );
+            let parts: Vec<String> = crate::helm::procedure::NAMES
+                .iter()
+                .zip(&cost.steps)
+                .filter(|(_, n)| **n > 0)
+                .map(|(name, n)| format!("{name} {:.1}", per(*n)))
+                .collect();
+            let _ = writeln!(s, "{})", parts.join(", "));
+        }
+    }
     s
 }
 
@@ -184,9 +255,14 @@ mod tests {
         assert_eq!((f.loops, f.loop_s), (3, 5.0));
         assert!(f.loop_mean_s >= 0.0 && f.plain_s >= 0.0, "{f:?}");
         assert!(f.orders > 0, "{f:?}");
+        assert_eq!(f.cost.orders, f.orders as u64);
+        assert!(
+            f.cost.branch_steps() > 0 && f.cost.replay_steps > 0,
+            "{f:?}"
+        );
         let t = table(&[f]);
         assert!(
-            t.contains("medium-flat") && t.contains("real time x"),
+            t.contains("medium-flat") && t.contains("real time x") && t.contains("branches"),
             "{t}"
         );
     }
