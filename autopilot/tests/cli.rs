@@ -138,7 +138,7 @@ fn eval_station_json_follows_its_schema() {
         "--json",
     ]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
-    assert_eq!(v["schema"], "windward.station/1");
+    assert_eq!(v["schema"], "windward.station/2");
     assert_eq!(v["mission"], "station-keeping");
     assert_eq!(v["radius_m"], 5.0);
     let cells = v["cells"].as_array().expect("cells");
@@ -157,6 +157,13 @@ fn eval_station_json_follows_its_schema() {
         assert!((0.0..=1.0).contains(&inside), "{c}");
         assert!(c["farthest_max_m"].as_f64().expect("farthest") > 0.0, "{c}");
         assert!(c["orders_per_run"]["n"].is_number() && c["failed_per_order"].is_number());
+        // A shifty day beats up well within 600 s: the shortest deadline, nobody late.
+        assert_eq!(c["deadline_s"], 600.0, "{c}");
+        assert_eq!(c["late"], 0, "{c}");
+        assert!(
+            c["arrival_s"]["mean"].as_f64().expect("arrival") < 600.0,
+            "{c}"
+        );
     }
     let out = autopilot(&["eval", "--station", "assets/missions/paper-trial.toml"]);
     assert!(!out.status.success());

@@ -6,8 +6,14 @@
 //! boat first came within the first `keep_station` task's radius to [`WINDOW_END_MARGIN_S`]
 //! before its linger time ends, it counts the share of control steps inside the radius and the
 //! farthest the boat strayed from the mark; and over the whole window the changes of tack
-//! ordered and how many of their attempts failed (a timeout or a stall seen). A run that never
-//! reaches the station within [`APPROACH_LIMIT_S`] counts as missing.
+//! ordered and how many of their attempts failed (a timeout or a stall seen).
+//!
+//! How long the approach may take follows the day, as a race committee's time limit does:
+//! [`APPROACH_LIMIT_S`], or longer when the day's wind is too light for a boat to beat that
+//! far in that time at all, [`DEADLINE_FACTOR`] times the best-case time (the upwind distance
+//! to the circle at [`BEST_VMG_PER_WIND`] of the lightest wind of the approach), within the
+//! day. A run that arrives after [`APPROACH_LIMIT_S`] but by the day's deadline counts as
+//! `late` (and its window is measured); one that never arrives by the deadline as `missing`.
 
 use super::EvalOptions;
 use crate::config::BoatConfig;
@@ -23,13 +29,21 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 /// Schema of `eval --station --json`.
-pub const SCHEMA: &str = "windward.station/1";
+pub const SCHEMA: &str = "windward.station/2";
 /// The window starts this long after the first arrival within the radius, s.
 pub const WINDOW_START_S: f64 = 20.0;
 /// The window ends this long before the linger time does, s.
 pub const WINDOW_END_MARGIN_S: f64 = 10.0;
-/// A run that has not reached the station this long after the start is counted as missing, s.
+/// A run that reaches the station later than this after the start is counted as late; the
+/// shortest deadline of any day, s.
 pub const APPROACH_LIMIT_S: f64 = 600.0;
+/// The best speed made good to windward per m/s of true wind, close hauled without a tack, in
+/// flat water and a steady breeze, measured on the simulated boat (`fixed:BasicTack`, a mark
+/// 300 m upwind, 600 s, steady 0.5 / 0.6 / 0.7 / 0.85 / 1.0 / 1.2 m/s: 0.131 / 0.137 / 0.139 /
+/// 0.140 / 0.141 / 0.143; README, "Station keeping").
+pub const BEST_VMG_PER_WIND: f64 = 0.13;
+/// The approach's deadline allows this many times the best-case time to beat to the circle.
+pub const DEADLINE_FACTOR: f64 = 2.0;
 
 /// The station a mission keeps: its first `keep_station` task.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,6 +54,8 @@ pub struct Station {
     pub radius: f64,
     /// The linger time, s.
     pub linger_s: f64,
+    /// How long after the start the boat may take to arrive, s ([`approach_deadline`]).
+    pub deadline_s: f64,
 }
 
 impl Station {
@@ -76,12 +92,54 @@ impl Station {
                 mission.name()
             )
         })?;
+        let start = setup.start();
+        let deadline_s = approach_deadline(
+            &setup.scenario,
+            Point::new(start.x, start.y),
+            mark,
+            radius,
+            linger_s,
+        );
         Ok(Self {
             mark,
             radius,
             linger_s,
+            deadline_s,
         })
     }
+}
+
+/// The approach's deadline on `scenario` from `start` to the circle of `radius` round `mark`:
+/// [`DEADLINE_FACTOR`] times the time to beat the upwind distance at [`BEST_VMG_PER_WIND`] of
+/// the lightest mean wind the scenario sets within [`APPROACH_LIMIT_S`] (at the start or at a
+/// keyframe), never less than [`APPROACH_LIMIT_S`], and never so late that the linger time
+/// would outlast the day.
+pub fn approach_deadline(
+    scenario: &Scenario,
+    start: Point,
+    mark: Point,
+    radius: f64,
+    linger_s: f64,
+) -> f64 {
+    let wind = &scenario.weather.wind;
+    let lightest = scenario
+        .weather
+        .keyframes
+        .iter()
+        .filter(|k| k.time <= APPROACH_LIMIT_S)
+        .filter_map(|k| k.wind_speed)
+        .fold(wind.speed, f64::min);
+    // Along the wind: positive when the mark lies upwind of the start.
+    let from = wind.direction.to_radians();
+    let upwind = (mark.x - start.x) * from.sin() + (mark.y - start.y) * from.cos() - radius;
+    let latest = (scenario.duration - linger_s).max(APPROACH_LIMIT_S);
+    if upwind <= 0.0 {
+        return APPROACH_LIMIT_S;
+    }
+    if lightest.is_nan() || lightest <= 0.0 {
+        return latest;
+    }
+    (DEADLINE_FACTOR * upwind / (BEST_VMG_PER_WIND * lightest)).clamp(APPROACH_LIMIT_S, latest)
 }
 
 /// What one run of station keeping showed.
@@ -109,7 +167,7 @@ pub fn sail_station(
     let window = (WINDOW_START_S, station.linger_s - WINDOW_END_MARGIN_S);
     let opts = SimOptions {
         seed,
-        duration: APPROACH_LIMIT_S + station.linger_s,
+        duration: station.deadline_s + station.linger_s,
         strategy,
         ..SimOptions::default()
     };
@@ -134,7 +192,7 @@ pub fn sail_station(
                 .any(|e| matches!(e, NavEvent::StationReached { .. }))
             {
                 run.arrived_s = Some(t.time);
-            } else if t.time > APPROACH_LIMIT_S {
+            } else if t.time > station.deadline_s {
                 break;
             }
         }
@@ -173,10 +231,16 @@ pub struct StationCell {
     pub scenario: String,
     /// The strategy's name.
     pub strategy: String,
-    /// Runs that reached the station.
+    /// Runs that reached the station by the day's deadline.
     pub runs: usize,
-    /// Runs that never did (within [`APPROACH_LIMIT_S`]).
+    /// Of those, the runs that arrived after [`APPROACH_LIMIT_S`].
+    pub late: usize,
+    /// Runs that never did (by the deadline).
     pub missing: usize,
+    /// The day's deadline for the approach, s ([`approach_deadline`]).
+    pub deadline_s: f64,
+    /// When the runs that arrived did, s after the start.
+    pub arrival_s: Estimate,
     /// Share of the window inside the radius, over the runs.
     pub inside: Estimate,
     /// The lowest run's share.
@@ -192,8 +256,9 @@ pub struct StationCell {
 }
 
 impl StationCell {
-    /// The figures of `runs`, the runs of one day and strategy.
-    pub fn of(scenario: &str, strategy: &str, runs: &[StationRun]) -> Self {
+    /// The figures of `runs`, the runs of one day and strategy, whose deadline was
+    /// `deadline_s`.
+    pub fn of(scenario: &str, strategy: &str, deadline_s: f64, runs: &[StationRun]) -> Self {
         let reached: Vec<&StationRun> = runs.iter().filter(|r| r.arrived_s.is_some()).collect();
         let col = |f: fn(&StationRun) -> f64| reached.iter().map(|r| f(r)).collect::<Vec<_>>();
         let orders: u32 = reached.iter().map(|r| r.orders).sum();
@@ -202,7 +267,13 @@ impl StationCell {
             scenario: scenario.to_string(),
             strategy: strategy.to_string(),
             runs: reached.len(),
+            late: reached
+                .iter()
+                .filter(|r| r.arrived_s.is_some_and(|t| t > APPROACH_LIMIT_S))
+                .count(),
             missing: runs.len() - reached.len(),
+            deadline_s,
+            arrival_s: Estimate::of(&col(|r| r.arrived_s.unwrap_or(f64::NAN))),
             inside: Estimate::of(&col(|r| r.inside)),
             worst_inside: col(|r| r.inside).into_iter().fold(f64::NAN, f64::min),
             farthest_m: Estimate::of(&col(|r| r.farthest_m)),
@@ -245,7 +316,12 @@ pub fn measure(
     let first = setups
         .first()
         .ok_or_else(|| "--station: no day to sail".to_string())?;
-    let station = Station::of(first)?;
+    // One mission, but each day its own deadline.
+    let stations = setups
+        .iter()
+        .map(Station::of)
+        .collect::<Result<Vec<_>, _>>()?;
+    let station = stations[0];
     let jobs: Vec<(usize, usize, u64)> = (0..setups.len())
         .flat_map(|d| {
             (0..strategies.len())
@@ -253,7 +329,7 @@ pub fn measure(
         })
         .collect();
     let runs = super::parallel_map(threads, &jobs, &|_| {}, |&(d, s, seed)| {
-        sail_station(&setups[d], &station, strategies[s], seed)
+        sail_station(&setups[d], &stations[d], strategies[s], seed)
     })?;
     let per_cell = usize::try_from(seeds).map_err(|e| format!("--seeds: {e}"))?;
     let cells = jobs
@@ -261,7 +337,12 @@ pub fn measure(
         .zip(runs.chunks(per_cell))
         .map(|(j, r)| {
             let (d, s, _) = j[0];
-            StationCell::of(&setups[d].scenario.name, &strategies[s].name(), r)
+            StationCell::of(
+                &setups[d].scenario.name,
+                &strategies[s].name(),
+                stations[d].deadline_s,
+                r,
+            )
         })
         .collect();
     Ok(StationResults {
@@ -339,22 +420,38 @@ impl StationResults {
             self.first_seed,
             self.first_seed + self.seeds - 1
         );
+        let _ = writeln!(
+            s,
+            "arrival by the day's deadline ({APPROACH_LIMIT_S} s, or {DEADLINE_FACTOR} x the \
+             best-case beat at {BEST_VMG_PER_WIND} x the lightest wind); late: after \
+             {APPROACH_LIMIT_S} s; missing: not by the deadline"
+        );
         s.push_str(
-            "| day | strategy | runs | inside | worst run | farthest m (mean) | farthest m (max) | orders/run | failed/order |\n\
-             |---|---|---|---|---|---|---|---|---|\n",
+            "| day | strategy | runs | arrival s | deadline s | inside | worst run | farthest m (mean) | farthest m (max) | orders/run | failed/order |\n\
+             |---|---|---|---|---|---|---|---|---|---|---|\n",
         );
         for c in &self.cells {
-            let missing = if c.missing > 0 {
-                format!(" ({} missing)", c.missing)
-            } else {
+            let mut notes = Vec::new();
+            if c.late > 0 {
+                notes.push(format!("{} late", c.late));
+            }
+            if c.missing > 0 {
+                notes.push(format!("{} missing", c.missing));
+            }
+            let notes = if notes.is_empty() {
                 String::new()
+            } else {
+                format!(" ({})", notes.join(", "))
             };
             let _ = writeln!(
                 s,
-                "| {} | {} | {}{missing} | {:.3} ± {:.3} | {:.3} | {:.1} ± {:.1} | {:.1} | {:.1} | {:.2} |",
+                "| {} | {} | {}{notes} | {:.0} ± {:.0} | {:.0} | {:.3} ± {:.3} | {:.3} | {:.1} ± {:.1} | {:.1} | {:.1} | {:.2} |",
                 c.scenario,
                 c.strategy,
                 c.runs,
+                c.arrival_s.mean,
+                c.arrival_s.ci95,
+                c.deadline_s,
                 c.inside.mean,
                 c.inside.ci95,
                 c.worst_inside,
@@ -400,12 +497,18 @@ mod tests {
             arrived_s: None,
             ..run(0.0, 0.0, 0, 0)
         };
+        let late = StationRun {
+            arrived_s: Some(700.0),
+            ..run(0.7, 9.0, 10, 3)
+        };
         let c = StationCell::of(
             "day",
             "aging",
-            &[run(0.9, 6.0, 10, 1), missing, run(0.7, 9.0, 10, 3)],
+            900.0,
+            &[run(0.9, 6.0, 10, 1), missing, late],
         );
-        assert_eq!((c.runs, c.missing), (2, 1));
+        assert_eq!((c.runs, c.late, c.missing), (2, 1, 1));
+        assert!((c.arrival_s.mean - 355.0).abs() < 1e-12);
         assert!((c.inside.mean - 0.8).abs() < 1e-12);
         assert_eq!(c.worst_inside, 0.7);
         assert_eq!(c.farthest_max_m, 9.0);
@@ -420,8 +523,59 @@ mod tests {
         }
         .table();
         assert!(
-            t.contains("| day | aging | 2 (1 missing) | 0.800 ± "),
+            t.contains("| day | aging | 2 (1 late, 1 missing) | 355 ± 4384 | 900 | 0.800 ± "),
             "{t}"
+        );
+    }
+
+    #[test]
+    fn the_deadline_grows_where_the_wind_is_too_light_to_beat_up_in_time() {
+        let mut day = medium_flat("station-keeping").scenario;
+        let (start, mark) = (Point::new(0.0, -25.0), Point::new(0.0, 20.0));
+        // 40 m upwind to the circle: at 0.13 x 0.5 m/s, 615 s at best; twice that allowed.
+        day.weather.wind.speed = 0.5;
+        let d = approach_deadline(&day, start, mark, 5.0, 300.0);
+        assert!((d - 2.0 * 40.0 / 0.065).abs() < 1e-9, "{d}");
+        // A breeze that beats up in time keeps the floor; so does a mark downwind.
+        day.weather.wind.speed = 3.0;
+        assert_eq!(
+            approach_deadline(&day, start, mark, 5.0, 300.0),
+            APPROACH_LIMIT_S
+        );
+        day.weather.wind.speed = 0.5;
+        assert_eq!(
+            approach_deadline(&day, mark, start, 5.0, 300.0),
+            APPROACH_LIMIT_S
+        );
+        // Never so late that the linger would outlast the day; a calm gets the latest.
+        day.weather.wind.speed = 0.1;
+        assert_eq!(
+            approach_deadline(&day, start, mark, 5.0, 300.0),
+            day.duration - 300.0
+        );
+        day.weather.wind.speed = 0.0;
+        assert_eq!(
+            approach_deadline(&day, start, mark, 5.0, 300.0),
+            day.duration - 300.0
+        );
+        // A lull keyframed within the first 600 s counts; one later does not.
+        day.weather.wind.speed = 3.0;
+        let mut lull = drivers::sim::scenario::Keyframe {
+            time: 400.0,
+            wind_speed: Some(0.5),
+            wind_direction: None,
+            gust_strength: None,
+            shift_amplitude: None,
+            wave_height: None,
+            wave_period: None,
+        };
+        day.weather.keyframes = vec![lull.clone()];
+        assert!(approach_deadline(&day, start, mark, 5.0, 300.0) > 1200.0);
+        lull.time = 700.0;
+        day.weather.keyframes = vec![lull];
+        assert_eq!(
+            approach_deadline(&day, start, mark, 5.0, 300.0),
+            APPROACH_LIMIT_S
         );
     }
 
@@ -470,6 +624,7 @@ mod tests {
             linger_s: 60.0,
             ..Station::of(&setup).expect("station")
         };
+        assert_eq!(station.deadline_s, APPROACH_LIMIT_S);
         let r = sail_station(&setup, &station, Strategy::Aging, 3).expect("sail");
         let t0 = r.arrived_s.expect("arrived");
         assert!(t0 > 5.0 && t0 < 200.0, "{t0}");
