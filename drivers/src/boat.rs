@@ -64,6 +64,14 @@ pub struct ImuReading {
     pub rate_of_turn: f64,
     /// Heel, deg, positive with the starboard side down.
     pub roll: f64,
+    /// Pitch, deg, positive bow up (the Xsens' Euler pitch is positive bow down: converted).
+    #[serde(default)]
+    pub pitch: f64,
+    /// Vertical acceleration with gravity removed (the Xsens' "free acceleration", z), m/s2,
+    /// positive up: the hull's heave on the waves. `None` when the IMU does not report it
+    /// (the helm's sea state is then unknown, never calm).
+    #[serde(default)]
+    pub heave_acceleration: Option<f64>,
 }
 
 /// One sample of the wind vane.

@@ -30,6 +30,69 @@ fn bits(v: &[(TruthState, Readings)]) -> String {
     format!("{v:?}")
 }
 
+/// The printed form of the truth and of the readings as they were before the IMU reported
+/// the sea's motion (pitch and heave acceleration): what the recorded fingerprints hold. The
+/// new fields are a sensor's view drawn from a stream of their own; the physics and every
+/// other reading stay bit for bit, and [`motion_bits`] pins the new fields apart.
+fn bits_before_motion(v: &[(TruthState, Readings)]) -> String {
+    mod before {
+        #![allow(dead_code)]
+        /// `drivers::ImuReading` before pitch and heave (same name: same printed form).
+        #[derive(Debug)]
+        pub struct ImuReading {
+            pub time: f64,
+            pub heading: f64,
+            pub rate_of_turn: f64,
+            pub roll: f64,
+        }
+        /// `drivers::Readings` with that IMU reading.
+        #[derive(Debug)]
+        pub struct Readings {
+            pub time: f64,
+            pub gps: Option<drivers::GpsFix>,
+            pub imu: Option<ImuReading>,
+            pub vane: Option<drivers::VaneReading>,
+            pub battery: Option<drivers::BatteryReading>,
+            pub control: drivers::Controller,
+            pub rc_selector_us: Option<u16>,
+            pub obstacles: Vec<drivers::ObstacleSighting>,
+        }
+    }
+    let old: Vec<(TruthState, before::Readings)> = v
+        .iter()
+        .map(|(t, r)| {
+            (
+                *t,
+                before::Readings {
+                    time: r.time,
+                    gps: r.gps,
+                    imu: r.imu.map(|m| before::ImuReading {
+                        time: m.time,
+                        heading: m.heading,
+                        rate_of_turn: m.rate_of_turn,
+                        roll: m.roll,
+                    }),
+                    vane: r.vane,
+                    battery: r.battery,
+                    control: r.control,
+                    rc_selector_us: r.rc_selector_us,
+                    obstacles: r.obstacles.clone(),
+                },
+            )
+        })
+        .collect();
+    format!("{old:?}")
+}
+
+/// The IMU's pitch and heave acceleration of a run, printed exactly.
+fn motion_bits(v: &[(TruthState, Readings)]) -> String {
+    let m: Vec<_> = v
+        .iter()
+        .filter_map(|(_, r)| r.imu.map(|m| (m.pitch, m.heave_acceleration)))
+        .collect();
+    format!("{m:?}")
+}
+
 #[test]
 fn same_seed_same_run_bit_for_bit() {
     for name in ["light-chop", "shifty", "dying-breeze"] {
@@ -55,6 +118,8 @@ fn fingerprint(text: &str) -> u64 {
 /// sensors that changes one bit of a run fails here. A deliberate change of the model updates
 /// these fingerprints (print them with `--nocapture`) and the figures measured with it; so does
 /// a new field of the readings (their printed form is fingerprinted: `rc_selector_us` did).
+/// The IMU's pitch and heave acceleration (issue 15) are printed apart
+/// ([`bits_before_motion`], [`motion_bits`]): these fingerprints did not move when they came.
 /// x86-64 only: another target's libm may round a last bit differently.
 #[cfg(target_arch = "x86_64")]
 #[test]
@@ -66,7 +131,24 @@ fn runs_match_their_recorded_fingerprints() {
     ];
     let mut now = Vec::new();
     for (name, _) in recorded {
-        now.push((name, fingerprint(&bits(&run(name, 42)))));
+        now.push((name, fingerprint(&bits_before_motion(&run(name, 42)))));
+    }
+    println!("{now:#x?}");
+    assert_eq!(now, recorded);
+}
+
+/// The IMU's view of the sea is pinned too (recorded when it came, issue 15), apart from the
+/// physics' fingerprints above. x86-64 only.
+#[cfg(target_arch = "x86_64")]
+#[test]
+fn the_imu_motion_matches_its_recorded_fingerprints() {
+    let recorded = [
+        ("light-chop", 0xf090_6253_2d55_120d),
+        ("shifty", 0x0401_ae00_fd0e_f5c9),
+    ];
+    let mut now = Vec::new();
+    for (name, _) in recorded {
+        now.push((name, fingerprint(&motion_bits(&run(name, 42)))));
     }
     println!("{now:#x?}");
     assert_eq!(now, recorded);

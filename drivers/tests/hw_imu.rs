@@ -222,3 +222,72 @@ fn heading_conversions() {
     assert_eq!(CoordinateFrame::Nwu.heading_of_yaw(90.0), 270.0);
     assert_eq!(CoordinateFrame::Ned.heading_of_yaw(-10.0), 350.0);
 }
+
+#[test]
+fn free_acceleration_and_pitch_decode_byte_for_byte() {
+    // Euler ENU float32 roll 0, pitch -4 (bow up 4 deg: y points left), yaw 90; rate of turn
+    // 0; free acceleration ENU float32 (0x4030) x 0.5, y 0, z 1.25 m/s2 (up). Spelled out
+    // byte by byte as the MTi sends them.
+    let data: Vec<u8> = vec![
+        0x20, 0x30, 0x0C, // Euler angles, 12 bytes
+        0x00, 0x00, 0x00, 0x00, // roll 0.0
+        0xC0, 0x80, 0x00, 0x00, // pitch -4.0
+        0x42, 0xB4, 0x00, 0x00, // yaw 90.0
+        0x80, 0x20, 0x0C, // rate of turn, 12 bytes
+        0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, //
+        0x40, 0x30, 0x0C, // free acceleration, 12 bytes
+        0x3F, 0x00, 0x00, 0x00, // x 0.5
+        0x00, 0x00, 0x00, 0x00, // y 0.0
+        0x3F, 0xA0, 0x00, 0x00, // z 1.25
+    ];
+    let d = MtData2::parse(&data).unwrap();
+    assert_eq!(
+        d.free_acceleration,
+        Some(([0.5, 0.0, 1.25], CoordinateFrame::Enu))
+    );
+    let r = d.to_reading(2.0).unwrap();
+    assert!(close(r.heading, 0.0, 1e-9), "{r:?}");
+    assert!(close(r.pitch, 4.0, 1e-9), "{r:?}");
+    assert_eq!(r.heave_acceleration, Some(1.25));
+
+    // NED (0x4034): z is down, so z -1.25 is 1.25 up; NED's pitch is bow-up positive.
+    let mut data = packet(data_id::EULER_ANGLES | 0x4, &f32s(&[0.0, 4.0, 0.0]));
+    data.extend(packet(data_id::RATE_OF_TURN | 0x4, &f32s(&[0.0, 0.0, 0.0])));
+    data.extend([0x40, 0x34, 0x0C]);
+    data.extend(f32s(&[0.0, 0.0, -1.25]));
+    let r = MtData2::parse(&data).unwrap().to_reading(0.0).unwrap();
+    assert!(close(r.pitch, 4.0, 1e-9), "{r:?}");
+    assert_eq!(r.heave_acceleration, Some(1.25));
+
+    // Float64 free acceleration (0x4033), NWU: z up.
+    let mut data = packet(data_id::EULER_ANGLES, &f32s(&[0.0, 0.0, 0.0]));
+    data.extend(packet(data_id::RATE_OF_TURN, &f32s(&[0.0, 0.0, 0.0])));
+    data.extend(packet(
+        data_id::FREE_ACCELERATION | 0x8 | 0x3,
+        &[0.0f64, 0.0, -0.75]
+            .iter()
+            .flat_map(|x| x.to_be_bytes())
+            .collect::<Vec<u8>>(),
+    ));
+    let r = MtData2::parse(&data).unwrap().to_reading(0.0).unwrap();
+    assert_eq!(r.heave_acceleration, Some(-0.75));
+
+    // Without the item the heave is unknown, not zero; a short item is refused.
+    let mut data = packet(data_id::EULER_ANGLES, &f32s(&[0.0, 0.0, 0.0]));
+    data.extend(packet(data_id::RATE_OF_TURN, &f32s(&[0.0, 0.0, 0.0])));
+    let r = MtData2::parse(&data).unwrap().to_reading(0.0).unwrap();
+    assert_eq!(r.heave_acceleration, None);
+    assert!(matches!(
+        MtData2::parse(&packet(data_id::FREE_ACCELERATION, &[0; 8])),
+        Err(XbusError::PacketSize { .. })
+    ));
+}
+
+#[test]
+fn windward_asks_for_the_free_acceleration() {
+    assert!(
+        xbus::windward_outputs(20).contains(&(data_id::FREE_ACCELERATION, 20)),
+        "{:?}",
+        xbus::windward_outputs(20)
+    );
+}

@@ -276,6 +276,8 @@ mod tests {
                 heading: 45.0,
                 rate_of_turn: 0.0,
                 roll: 0.0,
+                pitch: 0.0,
+                heave_acceleration: None,
             }),
             vane: Some(VaneReading {
                 time,

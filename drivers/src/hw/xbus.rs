@@ -67,6 +67,9 @@ pub mod data_id {
     pub const EULER_ANGLES: u16 = 0x2030;
     /// Rate of turn about x, y, z, rad/s.
     pub const RATE_OF_TURN: u16 = 0x8020;
+    /// Free acceleration x, y, z (gravity removed), m/s2, in the local earth frame of the
+    /// id's bits 2..3 (z up in ENU and NWU, down in NED).
+    pub const FREE_ACCELERATION: u16 = 0x4030;
     /// Status word, u32.
     pub const STATUS_WORD: u16 = 0xE020;
 }
@@ -284,6 +287,23 @@ impl CoordinateFrame {
         sailing::wrap_360(h)
     }
 
+    /// The bow-up-positive pitch, deg, of an Euler pitch in this frame: about y, which points
+    /// left in ENU and NWU (a positive pitch puts the bow down) and right in NED (bow up).
+    pub fn bow_up_pitch(self, pitch_deg: f64) -> f64 {
+        match self {
+            Self::Enu | Self::Nwu => -pitch_deg,
+            Self::Ned => pitch_deg,
+        }
+    }
+
+    /// The upward acceleration, m/s2, of a free acceleration z value in this frame.
+    pub fn upward(self, z: f64) -> f64 {
+        match self {
+            Self::Enu | Self::Nwu => z,
+            Self::Ned => -z,
+        }
+    }
+
     /// The clockwise-positive rate of turn, deg/s, of a gyroscope z value in rad/s.
     pub fn clockwise_rate(self, gz_rad_s: f64) -> f64 {
         match self {
@@ -317,6 +337,17 @@ pub enum Orientation {
 }
 
 impl Orientation {
+    /// Pitch, degrees, in the frame's own convention (see [`CoordinateFrame::bow_up_pitch`]).
+    pub fn pitch(&self) -> f64 {
+        match *self {
+            Self::Euler { pitch, .. } => pitch,
+            Self::Quaternion { q, .. } => {
+                let [w, x, y, z] = q;
+                (2.0 * (w * y - z * x)).clamp(-1.0, 1.0).asin().to_degrees()
+            }
+        }
+    }
+
     /// Roll and yaw, degrees, and the frame.
     pub fn roll_yaw(&self) -> (f64, f64, CoordinateFrame) {
         match *self {
@@ -346,6 +377,8 @@ pub struct MtData2 {
     pub quaternion: Option<Orientation>,
     /// Rate of turn x, y, z, rad/s, and the frame.
     pub rate_of_turn: Option<([f64; 3], CoordinateFrame)>,
+    /// Free acceleration x, y, z, m/s2 (gravity removed), and the frame.
+    pub free_acceleration: Option<([f64; 3], CoordinateFrame)>,
     /// Status word.
     pub status_word: Option<u32>,
 }
@@ -435,6 +468,11 @@ impl MtData2 {
                     let v = reals(id, p, 3)?;
                     out.rate_of_turn = Some(([v[0], v[1], v[2]], frame));
                 }
+                data_id::FREE_ACCELERATION => {
+                    let frame = CoordinateFrame::of(id).ok_or_else(bad)?;
+                    let v = reals(id, p, 3)?;
+                    out.free_acceleration = Some(([v[0], v[1], v[2]], frame));
+                }
                 _ => {}
             }
             i = start + size;
@@ -443,19 +481,31 @@ impl MtData2 {
     }
 
     /// The reading this sample gives at `time` (s): needs an orientation (Euler angles
-    /// preferred to the quaternion) and the rate of turn, all finite.
+    /// preferred to the quaternion) and the rate of turn, all finite. The heave acceleration
+    /// is the free acceleration's vertical, when the sample carries it (and it is finite);
+    /// otherwise `None`, never zero.
     pub fn to_reading(&self, time: f64) -> Option<ImuReading> {
         let o = self.euler.or(self.quaternion)?;
         let (roll, yaw, frame) = o.roll_yaw();
+        let pitch = frame.bow_up_pitch(o.pitch());
         let (gyr, gframe) = self.rate_of_turn?;
+        let heave_acceleration = self
+            .free_acceleration
+            .map(|(a, aframe)| aframe.upward(a[2]))
+            .filter(|a| a.is_finite());
         let reading = ImuReading {
             time,
             heading: frame.heading_of_yaw(yaw),
             rate_of_turn: gframe.clockwise_rate(gyr[2]),
             roll,
+            pitch,
+            heave_acceleration,
         };
-        (reading.heading.is_finite() && reading.rate_of_turn.is_finite() && roll.is_finite())
-            .then_some(reading)
+        (reading.heading.is_finite()
+            && reading.rate_of_turn.is_finite()
+            && roll.is_finite()
+            && pitch.is_finite())
+        .then_some(reading)
     }
 }
 
@@ -514,14 +564,15 @@ pub fn set_output_configuration(outputs: &[(u16, u16)]) -> XbusFrame {
     XbusFrame::new(mid::SET_OUTPUT_CONFIGURATION, d)
 }
 
-/// Windward's outputs at `hz`: packet counter, sample time, Euler angles and rate of turn,
-/// float32, ENU.
+/// Windward's outputs at `hz`: packet counter, sample time, Euler angles, rate of turn and
+/// free acceleration (the heave), float32, ENU.
 pub fn windward_outputs(hz: u16) -> Vec<(u16, u16)> {
     vec![
         (data_id::PACKET_COUNTER, 0xFFFF),
         (data_id::SAMPLE_TIME_FINE, 0xFFFF),
         (data_id::EULER_ANGLES, hz),
         (data_id::RATE_OF_TURN, hz),
+        (data_id::FREE_ACCELERATION, hz),
     ]
 }
 

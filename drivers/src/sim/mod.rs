@@ -375,7 +375,7 @@ impl Simulator {
         let truth = self.truth();
         let battery = (self.battery.voltage(), self.battery.current());
         self.sensors
-            .sample(&truth, battery, &self.obstacles, &self.faults);
+            .sample(&truth, battery, &self.obstacles, &self.faults, &self.waves);
     }
 }
 

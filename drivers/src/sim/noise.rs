@@ -22,6 +22,10 @@ pub enum Stream {
     Battery = 6,
     /// Camera noise.
     Camera = 7,
+    /// Noise of the IMU's pitch and heave acceleration: a stream of its own, added after the
+    /// others, so that the heading, rate and roll noise (and every other stream) of a seed
+    /// are what they were before the IMU reported the sea.
+    ImuMotion = 8,
 }
 
 /// A generator for one subsystem of a run seeded with `seed`.

@@ -282,6 +282,10 @@ pub struct ImuConfig {
     pub rate_noise: f64,
     /// Standard deviation of the roll noise, deg.
     pub roll_noise: f64,
+    /// Standard deviation of the pitch noise, deg.
+    pub pitch_noise: f64,
+    /// Standard deviation of the heave (free vertical) acceleration noise, m/s2.
+    pub heave_noise: f64,
 }
 
 impl Default for ImuConfig {
@@ -291,6 +295,8 @@ impl Default for ImuConfig {
             heading_noise: 0.5,
             rate_noise: 0.5,
             roll_noise: 0.5,
+            pitch_noise: 0.3,
+            heave_noise: 0.01,
         }
     }
 }
@@ -658,6 +664,8 @@ impl Scenario {
         );
         v.range("sensors.imu.rate_noise", m.rate_noise, 0.0, 1000.0, true);
         v.range("sensors.imu.roll_noise", m.roll_noise, 0.0, 90.0, true);
+        v.range("sensors.imu.pitch_noise", m.pitch_noise, 0.0, 90.0, true);
+        v.range("sensors.imu.heave_noise", m.heave_noise, 0.0, 100.0, true);
         let a = &self.sensors.vane;
         v.range("sensors.vane.rate", a.rate, 0.0, 40.0, false);
         v.range("sensors.vane.angle_noise", a.angle_noise, 0.0, 180.0, true);
@@ -938,6 +946,8 @@ direction = 0.0
             ("sensors.imu.heading_noise", 0.0, 180.0, true, false),
             ("sensors.imu.rate_noise", 0.0, 1000.0, true, false),
             ("sensors.imu.roll_noise", 0.0, 90.0, true, false),
+            ("sensors.imu.pitch_noise", 0.0, 90.0, true, false),
+            ("sensors.imu.heave_noise", 0.0, 100.0, true, false),
             ("sensors.vane.rate", 0.0, 40.0, false, false),
             ("sensors.vane.angle_noise", 0.0, 180.0, true, false),
             ("sensors.vane.speed_noise", 0.0, 100.0, true, false),

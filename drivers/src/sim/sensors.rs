@@ -6,6 +6,7 @@ use super::TruthState;
 use super::faults::FaultSchedule;
 use super::noise::{OrnsteinUhlenbeck, Stream, gaussian, stream_rng, uniform};
 use super::scenario::{FaultKind, SensorConfig};
+use super::waves::Waves;
 use crate::boat::{BatteryReading, FixQuality, GpsFix, ImuReading, ObstacleSighting, VaneReading};
 use rand_chacha::ChaCha8Rng;
 use sailing::geo::{LocalFrame, Point};
@@ -65,6 +66,9 @@ pub struct Sensors {
     camera_due: Schedule,
     gps_rng: ChaCha8Rng,
     imu_rng: ChaCha8Rng,
+    /// The pitch and heave noise: its own stream ([`Stream::ImuMotion`]), so the other
+    /// readings of a seed are what they were before the IMU reported them.
+    imu_motion_rng: ChaCha8Rng,
     vane_rng: ChaCha8Rng,
     battery_rng: ChaCha8Rng,
     camera_rng: ChaCha8Rng,
@@ -100,6 +104,7 @@ impl Sensors {
             camera_due: Schedule::new(config.camera.rate),
             gps_rng,
             imu_rng: stream_rng(seed, Stream::Imu),
+            imu_motion_rng: stream_rng(seed, Stream::ImuMotion),
             vane_rng: stream_rng(seed, Stream::Vane),
             battery_rng: stream_rng(seed, Stream::Battery),
             camera_rng: stream_rng(seed, Stream::Camera),
@@ -126,13 +131,15 @@ impl Sensors {
         .any(|s| s.is_due(t))
     }
 
-    /// Takes the samples due at the truth's time.
+    /// Takes the samples due at the truth's time; the IMU's pitch and heave are those of the
+    /// surface under the hull ([`Waves::surface_at`]).
     pub fn sample(
         &mut self,
         truth: &TruthState,
         battery: (f64, f64),
         obstacles: &[SimObstacle],
         faults: &FaultSchedule,
+        waves: &Waves,
     ) {
         let t = truth.time;
         if self.gps_due.due(t) {
@@ -141,11 +148,20 @@ impl Sensors {
         if self.imu_due.due(t) && !faults.active(FaultKind::ImuLost, t) {
             let c = &self.config.imu;
             let r = &mut self.imu_rng;
+            let heading = wrap_360(truth.heading + c.heading_noise * gaussian(r));
+            let rate_of_turn = truth.yaw_rate + c.rate_noise * gaussian(r);
+            let roll = truth.heel + c.roll_noise * gaussian(r);
+            let h = truth.heading.to_radians();
+            let v = truth.velocity_over_ground;
+            let sea = waves.surface_at(truth.x, truth.y, (h.sin(), h.cos()), (v.east, v.north));
+            let m = &mut self.imu_motion_rng;
             self.imu = Some(ImuReading {
                 time: t,
-                heading: wrap_360(truth.heading + c.heading_noise * gaussian(r)),
-                rate_of_turn: truth.yaw_rate + c.rate_noise * gaussian(r),
-                roll: truth.heel + c.roll_noise * gaussian(r),
+                heading,
+                rate_of_turn,
+                roll,
+                pitch: sea.slope.atan().to_degrees() + c.pitch_noise * gaussian(m),
+                heave_acceleration: Some(sea.vertical_acceleration + c.heave_noise * gaussian(m)),
             });
         }
         if self.vane_due.due(t) {

@@ -57,6 +57,19 @@ pub struct OrbitalVelocity {
     pub north: f64,
 }
 
+/// The water surface under the hull at one instant, as the IMU feels it (a sensor's view:
+/// the hull's dynamics never read it).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SurfaceMotion {
+    /// Elevation of the surface above its mean, m.
+    pub elevation: f64,
+    /// Slope of the surface along the bow, rise per metre forward (positive: the bow lifted).
+    pub slope: f64,
+    /// Vertical acceleration of a point riding the surface at the boat's velocity (each
+    /// component seen at its encounter frequency), m/s2, positive up.
+    pub vertical_acceleration: f64,
+}
+
 impl Waves {
     /// The waves of a scenario; `wind_from` is used when the waves have no direction of their own.
     pub fn new(
@@ -170,6 +183,34 @@ impl Waves {
         self.amplitude * 4.0 * (self.components.len() as f64 / 2.0).sqrt()
     }
 
+    /// The surface at `(x, y)` (m east, north) under a hull whose bow points along the unit
+    /// vector `bow` (east, north) and which moves over the ground at `velocity` (m/s east,
+    /// north). A component `a cos(k d.p - phase)` gives the elevation, its slope
+    /// `-a k (d.bow) sin(..)` along the bow, and, seen from the moving hull at the encounter
+    /// frequency `w_e = w - k d.velocity`, the vertical acceleration `-a w_e^2 cos(..)` (the
+    /// hull's own acceleration neglected). Reads the field only: nothing changes.
+    pub fn surface_at(
+        &self,
+        x: f64,
+        y: f64,
+        bow: (f64, f64),
+        velocity: (f64, f64),
+    ) -> SurfaceMotion {
+        let mut out = SurfaceMotion::default();
+        if self.is_flat() {
+            return out;
+        }
+        for c in &self.components {
+            let theta = c.k * (c.dir.0 * x + c.dir.1 * y) - c.phase;
+            let (sin, cos) = theta.sin_cos();
+            let encounter = c.omega - c.k * (c.dir.0 * velocity.0 + c.dir.1 * velocity.1);
+            out.elevation += self.amplitude * cos;
+            out.slope -= self.amplitude * c.k * (c.dir.0 * bow.0 + c.dir.1 * bow.1) * sin;
+            out.vertical_acceleration -= self.amplitude * encounter * encounter * cos;
+        }
+        out
+    }
+
     /// Horizontal orbital velocity at `(x, y)` (m east, north) and `depth` m below the surface.
     pub fn orbital_velocity(&self, x: f64, y: f64, depth: f64) -> OrbitalVelocity {
         self.orbital_velocities(x, y, &[depth])[0]
@@ -276,5 +317,46 @@ mod tests {
             "{rms_deep} {rms}"
         );
         assert!((w.height() - 0.18).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_surface_under_a_still_hull_has_the_height_and_its_acceleration_the_frequency() {
+        // One component, 0.2 m, 1.3 s, from the north: at a still point the elevation's
+        // deviation is Hs / 4 and the vertical acceleration is -w^2 times the elevation; the
+        // slope along a bow facing north (into the waves) is -k times the elevation's
+        // quadrature, so of deviation k Hs / 4.
+        let c = WavesConfig {
+            height: 0.2,
+            period: 1.3,
+            direction: Some(0.0),
+            components: 1,
+            spread: 0.0,
+        };
+        let mut w = Waves::new(&c, &[], 0.0, 9);
+        let omega = std::f64::consts::TAU / 1.3;
+        let k = omega * omega / G;
+        let (mut z2, mut s2) = (0.0, 0.0);
+        let n = 10_000;
+        for i in 0..n {
+            w.advance(i as f64 * 0.02, 0.02);
+            let m = w.surface_at(0.5, -1.0, (0.0, 1.0), (0.0, 0.0));
+            assert!((m.vertical_acceleration + omega * omega * m.elevation).abs() < 1e-9);
+            z2 += m.elevation * m.elevation;
+            s2 += m.slope * m.slope;
+        }
+        let (sz, ss) = ((z2 / n as f64).sqrt(), (s2 / n as f64).sqrt());
+        assert!((sz - 0.05).abs() < 0.003, "{sz}");
+        assert!((ss - k * 0.05).abs() < 0.003 * k, "{ss}");
+        // Sailing into the waves at 1 m/s raises the encounter frequency: w + k.
+        let m = w.surface_at(0.5, -1.0, (0.0, 1.0), (0.0, 1.0));
+        let fast = omega + k;
+        assert!((m.vertical_acceleration + fast * fast * m.elevation).abs() < 1e-9);
+        // A bow across the waves feels no slope; flat water, nothing.
+        assert!(w.surface_at(0.5, -1.0, (1.0, 0.0), (0.0, 0.0)).slope.abs() < 1e-12);
+        let flat = waves(0.0, 1.3);
+        assert_eq!(
+            flat.surface_at(0.0, 0.0, (0.0, 1.0), (0.0, 1.0)),
+            SurfaceMotion::default()
+        );
     }
 }

@@ -245,6 +245,12 @@ fn yaw_of(id: u16, heading: f64) -> Option<f64> {
     Some(sailing::wrap_180(yaw))
 }
 
+/// The Euler pitch, deg, of a bow-up pitch in the id's frame (y left in ENU and NWU: bow up
+/// is a negative pitch; y right in NED).
+fn pitch_of(id: u16, bow_up: f64) -> f64 {
+    if id & 0x000C == 0x4 { bow_up } else { -bow_up }
+}
+
 /// The gyroscope z value, rad/s, of a clockwise rate of turn (deg/s) in the id's frame.
 fn gyro_z(id: u16, clockwise: f64) -> f64 {
     if id & 0x000C == 0x4 {
@@ -264,15 +270,31 @@ fn packet(id: u16, r: &ImuReading, counter: u16) -> Option<Vec<u8>> {
         data_id::STATUS_WORD => Some(0x0000_0003u32.to_be_bytes().to_vec()),
         data_id::EULER_ANGLES => {
             let yaw = yaw_of(id, r.heading)?;
-            Some(reals(id, &[r.roll, 0.0, yaw]))
+            Some(reals(id, &[r.roll, pitch_of(id, r.pitch), yaw]))
         }
         data_id::QUATERNION => {
+            // Z-Y-X (yaw, pitch, roll), as the decoder reads it back.
             let yaw = yaw_of(id, r.heading)?.to_radians();
             let (sr, cr) = (r.roll.to_radians() / 2.0).sin_cos();
+            let (sp, cp) = (pitch_of(id, r.pitch).to_radians() / 2.0).sin_cos();
             let (sy, cy) = (yaw / 2.0).sin_cos();
-            Some(reals(id, &[cr * cy, sr * cy, sr * sy, cr * sy]))
+            Some(reals(
+                id,
+                &[
+                    cr * cp * cy + sr * sp * sy,
+                    sr * cp * cy - cr * sp * sy,
+                    cr * sp * cy + sr * cp * sy,
+                    cr * cp * sy - sr * sp * cy,
+                ],
+            ))
         }
         data_id::RATE_OF_TURN => Some(reals(id, &[0.0, 0.0, gyro_z(id, r.rate_of_turn)])),
+        // A reading without a heave sends no free acceleration (as an MTi that has none).
+        data_id::FREE_ACCELERATION => {
+            let up = r.heave_acceleration?;
+            let z = if id & 0x000C == 0x4 { -up } else { up };
+            Some(reals(id, &[0.0, 0.0, z]))
+        }
         _ => None,
     }
 }
@@ -296,6 +318,8 @@ mod tests {
             heading: 300.0,
             rate_of_turn: -4.0,
             roll: 12.0,
+            pitch: -3.5,
+            heave_acceleration: Some(1.25),
         }
     }
 
@@ -334,13 +358,18 @@ mod tests {
 
     #[test]
     fn samples_decode_to_the_reading_in_every_frame_and_format() {
-        for frame_bits in [0x0, 0x4, 0x8] {
-            for format in 0..4u16 {
+        for (frame_bits, format, orientation) in [0x0, 0x4, 0x8]
+            .into_iter()
+            .flat_map(|f| (0..4u16).map(move |n| (f, n)))
+            .flat_map(|(f, n)| [(f, n, data_id::EULER_ANGLES), (f, n, data_id::QUATERNION)])
+        {
+            {
                 let mut m = XsensMti3::new();
                 m.receive(&xbus::go_to_config().encode().expect("encode"));
                 let outputs = [
-                    (data_id::EULER_ANGLES | frame_bits | format, 20),
+                    (orientation | frame_bits | format, 20),
                     (data_id::RATE_OF_TURN | frame_bits | format, 20),
+                    (data_id::FREE_ACCELERATION | frame_bits | format, 20),
                 ];
                 m.receive(
                     &xbus::set_output_configuration(&outputs)
@@ -360,11 +389,31 @@ mod tests {
                 assert!(
                     (sailing::wrap_180(r.heading - 300.0)).abs() < tol
                         && (r.rate_of_turn + 4.0).abs() < tol
-                        && (r.roll - 12.0).abs() < tol,
-                    "frame {frame_bits:#x} format {format}: {r:?}"
+                        && (r.roll - 12.0).abs() < tol
+                        && (r.pitch + 3.5).abs() < tol
+                        && r.heave_acceleration.is_some_and(|a| (a - 1.25).abs() < tol),
+                    "frame {frame_bits:#x} format {format} {orientation:#x}: {r:?}"
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_reading_without_heave_sends_no_free_acceleration() {
+        let mut m = configured(20);
+        m.take_output();
+        m.sample(&ImuReading {
+            heave_acceleration: None,
+            ..reading(1.0)
+        });
+        let msgs = messages(&m.take_output());
+        let Some(XbusMessage::MtData2(d)) = msgs.first() else {
+            panic!("MTData2: {msgs:?}");
+        };
+        assert_eq!(d.free_acceleration, None);
+        let r = d.to_reading(1.0).expect("a reading");
+        assert_eq!(r.heave_acceleration, None);
+        assert!((r.pitch + 3.5).abs() < 1e-4, "{r:?}");
     }
 
     #[test]
