@@ -492,6 +492,11 @@ pub fn numeric_rules(c: &BoatConfig) -> Vec<(&'static str, f64, Bounds)> {
             weight,
         ),
         ("tack.aging.cold_start", ag.cold_start, fraction),
+        (
+            "tack.aging.tack_sea_s",
+            ag.tack_sea_s,
+            Bounds::closed(0.0, 10.0),
+        ),
         ("tack.adaptive.discount", ad.discount, fraction),
         (
             "tack.adaptive.attempt_discount",

@@ -31,7 +31,7 @@ use pid::HeadingPid;
 use procedure::{Demand, ManoeuvreState, Steer, TackProcedure, Traits};
 use sail::SailTable;
 use sailing::{Tack, wrap_360};
-use sea::SeaState;
+use sea::{SeaState, WaveMotion};
 use turn::TurnProgress;
 
 /// The inputs of one helming step.
@@ -191,6 +191,9 @@ pub struct Helm {
     vmg: Option<(f64, f64)>,
     /// The speed and its oscillation outside manoeuvres, told to the strategy at each order.
     sea: SeaState,
+    /// The waves from the IMU's heave ([`Helm::feel_heave`]), told to the strategy with the
+    /// speed at each order.
+    waves: WaveMotion,
     /// The time of the last step.
     time: f64,
     /// Events to report at the next step (an attempt abandoned by [`Helm::take_over`]).
@@ -246,6 +249,7 @@ impl Helm {
             steer_source: SteerSource::None,
             vmg: None,
             sea: SeaState::new(),
+            waves: WaveMotion::new(),
             time: 0.0,
             pending: HelmEvents::new(),
         })
@@ -262,6 +266,7 @@ impl Helm {
         self.time = previous.time;
         self.vmg = previous.vmg;
         self.sea = previous.sea;
+        self.waves = previous.waves;
         self.pending = previous.pending.clone();
         self.phase = match previous.phase {
             Phase::Manoeuvring(m) if !self.procedures.is_empty() => {
@@ -359,6 +364,19 @@ impl Helm {
         }
     }
 
+    /// One IMU sample of the heave (free vertical) acceleration, m/s2, at `time` (`None`: the
+    /// IMU reports none); a sample not newer than the last is ignored, so the caller may pass
+    /// the latest reading at every step. The waves it measures go with the conditions of the
+    /// next order ([`sea::Conditions::wave_height`]), in any mode.
+    pub fn feel_heave(&mut self, time: f64, heave: Option<f64>) {
+        self.waves.update(time, heave);
+    }
+
+    /// The significant wave height the heave gives at `now`, m (NaN: unknown).
+    pub fn wave_height(&self, now: f64) -> f64 {
+        self.waves.wave_height(now)
+    }
+
     /// One control step.
     pub fn step(&mut self, input: &HelmInput, rng: &mut dyn UnitRandom) -> HelmOutput {
         let mut events = std::mem::take(&mut self.pending);
@@ -421,7 +439,8 @@ impl Helm {
                     // Already there: nothing to try, nothing to record.
                     self.phase = Phase::OnTack(to);
                 } else {
-                    self.selector.observe(self.sea.conditions());
+                    self.selector
+                        .observe(self.sea.conditions(self.waves.wave_height(input.time)));
                     let first = self.selector.begin_order(rng);
                     if let Some(w) = &mut self.stall {
                         w.begin_order();

@@ -1,6 +1,11 @@
 //! What the helm measures of the day before an order, from the boat's own motion: the speed
-//! it sails at and how much that speed oscillates (the sea state as the hull feels it: in a
-//! chop the boat surges on every wave, on flat water only the sensor's noise moves it).
+//! it sails at and how much that speed oscillates, and the waves it rides, from the IMU's
+//! heave (free vertical) acceleration ([`WaveMotion`]): the significant height
+//! `Hs = 4 sigma_z`, the elevation's deviation `sigma_z = sigma_v^2 / sigma_a` from the
+//! deviations of the heave acceleration and of its integral, the heave velocity (both seen
+//! at the encounter frequency as the boat moves, so their ratio is the height whatever the
+//! boat's speed and course through the waves). The speed's oscillation does not
+//! tell chop from flat water; the heave does (it is the sea's, not the boat's surging).
 //! A strategy is told these at every order ([`SelectionStrategy::observe`]) and may compare
 //! the days its records come from.
 //!
@@ -13,6 +18,17 @@ const SPEED_RATIO: f64 = 1.5;
 /// Below this speed, m/s, two speeds are both a standstill.
 const STANDSTILL_MPS: f64 = 0.05;
 
+/// Time constant of the wave averages, s.
+const WAVE_TIME_CONSTANT_S: f64 = 15.0;
+/// The heave is known after this long of samples, s (a few waves).
+const WAVE_WARM_UP_S: f64 = 6.0;
+/// A heave sample older than this says nothing of the sea now, s.
+const WAVE_STALE_S: f64 = 2.0;
+/// Two wave heights within this ratio of each other are alike...
+const WAVE_RATIO: f64 = 1.5;
+/// ... or within this difference, m (the estimate's own scatter on a flat day).
+const WAVE_DIFFERENCE_M: f64 = 0.06;
+
 /// The conditions of an order, as the helm measured them in the seconds before it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Conditions {
@@ -20,23 +36,142 @@ pub struct Conditions {
     pub speed: f64,
     /// Standard deviation of the speed about that mean, m/s.
     pub sea: f64,
+    /// Significant wave height the IMU's heave gives, m ([`WaveMotion`]); NaN when unknown
+    /// (no free acceleration from the IMU, not yet measured, or the IMU silent): never zero.
+    pub wave_height: f64,
 }
 
 impl Conditions {
+    /// Conditions of a speed only: the sea unknown.
+    pub const fn of_speed(speed: f64) -> Self {
+        Self {
+            speed,
+            sea: f64::NAN,
+            wave_height: f64::NAN,
+        }
+    }
+
     /// Whether records made in `other` say something of these: speeds within a ratio of 1.5
-    /// (or both a standstill). Unknown (not finite) conditions are like nothing.
+    /// (or both a standstill), and, when both wave heights are known, wave heights within a
+    /// ratio of 1.5 or 0.06 m of each other (a tack that succeeded on flat water says nothing
+    /// of one in a 0.18 m chop at the same speed). An unknown wave height does not tell seas
+    /// apart: the speed decides, as it did before the IMU reported the heave. Unknown (not
+    /// finite) speeds are like nothing.
     ///
-    /// The sea is not compared: measured so (the speed's deviation about a 10 s mean), it is
-    /// the boat's own accelerations as much as the waves, and does not tell chop from flat
-    /// water (generated days, day seed 2, seed 1000: 0.07 to 0.24 m/s before the orders of
-    /// a light-chop day, 0.08 to 0.21 on a shifty day of flat water to 0.08 m waves, 0.24
-    /// to 0.55 at a first order while the boat gathers way); the tacks' own outcomes do.
+    /// The speed's oscillation (`sea`) is not compared: it is the boat's own accelerations as
+    /// much as the waves, and does not tell chop from flat water (generated days, day seed 2,
+    /// seed 1000: 0.07 to 0.24 m/s before the orders of a light-chop day, 0.08 to 0.21 on a
+    /// shifty day of flat water to 0.08 m waves); the heave does.
     pub fn alike(&self, other: &Conditions) -> bool {
         let (a, b) = (self.speed, other.speed);
-        a.is_finite()
+        let speeds = a.is_finite()
             && b.is_finite()
             && ((a <= STANDSTILL_MPS && b <= STANDSTILL_MPS)
-                || (a.max(b) <= SPEED_RATIO * a.min(b).max(f64::MIN_POSITIVE)))
+                || (a.max(b) <= SPEED_RATIO * a.min(b).max(f64::MIN_POSITIVE)));
+        speeds && waves_alike(self.wave_height, other.wave_height)
+    }
+}
+
+/// Whether two wave heights are alike ([`Conditions::alike`]); true when either is unknown.
+fn waves_alike(a: f64, b: f64) -> bool {
+    !(a.is_finite() && b.is_finite())
+        || (a - b).abs() <= WAVE_DIFFERENCE_M
+        || a.max(b) <= WAVE_RATIO * a.min(b)
+}
+
+/// The waves as the IMU feels them: running mean and variance of the heave (free vertical)
+/// acceleration `a` and the variance of the heave velocity `v`, `a` integrated with a leak
+/// of [`HEAVE_LEAK_S`] (which removes the drift of the sensor's bias and noise and passes
+/// periods up to 5 s within 1.5 %), all exponential over 15 s (a plain mean over the first
+/// 15 s). For a sea of one frequency `w`, `sigma_v = w sigma_z` and `sigma_a = w^2 sigma_z`,
+/// so the elevation's deviation is `sigma_v^2 / sigma_a` whatever the frequency (the
+/// encounter frequency as the boat moves), and `Hs = 4 sigma_v^2 / sigma_a`; for a spread of
+/// frequencies it is a little under (`m2^2 / m4 <= m0`). The sensor's white noise counts
+/// little: integrated once, it weighs `sigma_n^2 dt tau / 2` in `sigma_v^2` (a 0.01 m/s2
+/// noise sampled at 10 Hz reads as 0.01 m on flat water). Sans-IO: samples come in with their
+/// times; one whose time is not newer than the last is ignored (the helm steps faster than
+/// the IMU may sample).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveMotion {
+    mean: f64,
+    variance: f64,
+    velocity: f64,
+    velocity_variance: f64,
+    last: f64,
+    first: f64,
+    samples: u32,
+}
+
+/// The leak of the heave velocity's integral, s.
+pub const HEAVE_LEAK_S: f64 = 5.0;
+
+impl Default for WaveMotion {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl WaveMotion {
+    /// Nothing measured yet.
+    pub const fn new() -> Self {
+        Self {
+            mean: 0.0,
+            variance: 0.0,
+            velocity: 0.0,
+            velocity_variance: 0.0,
+            last: f64::NAN,
+            first: f64::NAN,
+            samples: 0,
+        }
+    }
+
+    /// One IMU sample at `time` with the heave acceleration `heave` (m/s2, up), if the IMU
+    /// reports one; a sample without adds nothing.
+    pub fn update(&mut self, time: f64, heave: Option<f64>) {
+        let Some(a) = heave else {
+            return;
+        };
+        if !(time.is_finite() && a.is_finite()) || time <= self.last {
+            return;
+        }
+        if self.samples == 0 {
+            *self = Self {
+                mean: a,
+                first: time,
+                last: time,
+                samples: 1,
+                ..Self::new()
+            };
+            return;
+        }
+        let dt = (time - self.last).clamp(0.0, WAVE_TIME_CONSTANT_S);
+        self.samples = self.samples.saturating_add(1);
+        // A plain mean until the average spans its time constant, then exponential.
+        let alpha = (dt / WAVE_TIME_CONSTANT_S).max(1.0 / f64::from(self.samples));
+        let d = a - self.mean;
+        self.mean += alpha * d;
+        self.variance = (1.0 - alpha) * (self.variance + alpha * d * d);
+        self.velocity = self.velocity * (-dt / HEAVE_LEAK_S).exp() + (a - self.mean) * dt;
+        let v2 = self.velocity * self.velocity;
+        self.velocity_variance += alpha * (v2 - self.velocity_variance);
+        self.last = time;
+    }
+
+    /// The significant wave height at `now`, m: NaN before [`WAVE_WARM_UP_S`] of samples,
+    /// or when the last sample is older than [`WAVE_STALE_S`] (the IMU silent, or sending
+    /// no heave).
+    pub fn wave_height(&self, now: f64) -> f64 {
+        if self.samples == 0
+            || self.last - self.first < WAVE_WARM_UP_S
+            || now - self.last > WAVE_STALE_S
+        {
+            return f64::NAN;
+        }
+        let sigma_a = self.variance.max(0.0).sqrt();
+        if sigma_a <= 0.0 {
+            return 0.0;
+        }
+        4.0 * self.velocity_variance.max(0.0) / sigma_a
     }
 }
 
@@ -82,11 +217,13 @@ impl SeaState {
         self.last = time;
     }
 
-    /// The conditions measured so far (NaN speed before any step).
-    pub fn conditions(&self) -> Conditions {
+    /// The conditions measured so far (NaN speed before any step), with the wave height
+    /// `waves` gives (NaN: unknown).
+    pub fn conditions(&self, wave_height: f64) -> Conditions {
         Conditions {
             speed: self.mean,
             sea: self.variance.max(0.0).sqrt(),
+            wave_height,
         }
     }
 }
@@ -101,7 +238,7 @@ mod tests {
             let t = 0.1 * f64::from(i);
             s.update(t, speed(t));
         }
-        s.conditions()
+        s.conditions(f64::NAN)
     }
 
     #[test]
@@ -124,15 +261,12 @@ mod tests {
 
     #[test]
     fn unknown_conditions_are_like_nothing() {
-        let unknown = SeaState::new().conditions();
+        let unknown = SeaState::new().conditions(f64::NAN);
         assert!(unknown.speed.is_nan());
         assert!(!unknown.alike(&unknown));
         let flat = measure(|_| 0.8);
         assert!(flat.alike(&flat) && !flat.alike(&unknown));
-        let stopped = Conditions {
-            speed: 0.0,
-            sea: 0.0,
-        };
+        let stopped = Conditions::of_speed(0.0);
         assert!(stopped.alike(&stopped));
     }
 }

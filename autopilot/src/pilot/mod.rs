@@ -291,6 +291,9 @@ impl Autopilot {
         } else {
             mode
         };
+        if let Some(m) = &r.imu {
+            self.helm.feel_heave(m.time, m.heave_acceleration);
+        }
         let helm_out = self.helm.step(
             &HelmInput {
                 time: r.time,

@@ -96,6 +96,14 @@ pub struct OrderDecision {
     pub explored: Vec<String>,
     /// The timeout of one attempt in force at the order's start, s.
     pub timeout_s: f64,
+    /// The speed the helm measured before the order, m/s, when the strategy keeps the
+    /// conditions it was told (aging); absent otherwise or when unknown.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed_before: Option<f64>,
+    /// The significant wave height the helm measured from the IMU's heave before the order,
+    /// m (`helm::sea::WaveMotion`), when the strategy keeps it; absent when unknown.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wave_height_m: Option<f64>,
 }
 
 impl OrderDecision {
@@ -107,6 +115,7 @@ impl OrderDecision {
     /// What `selector` says now, its positions named from `names`.
     pub fn of(selector: &dyn SelectionStrategy, names: &[&'static str]) -> Self {
         let name = |i: usize| names.get(i).copied().unwrap_or("?").to_string();
+        let conditions = selector.observed();
         let ranking: Vec<RankedLine> = selector
             .ranking()
             .into_iter()
@@ -125,6 +134,8 @@ impl OrderDecision {
                 .collect(),
             ranking,
             timeout_s: selector.timeout(),
+            speed_before: conditions.map(|c| c.speed).filter(|v| v.is_finite()),
+            wave_height_m: conditions.map(|c| c.wave_height).filter(|v| v.is_finite()),
         }
     }
 }

@@ -55,6 +55,10 @@ pub struct AgingParams {
     /// End a tack stalled in irons or fallen back at once (`[tack.in_irons]` says when) and
     /// hand the boat to the recovery or a jibe.
     pub in_irons: bool,
+    /// The sea's prior against tacks: where the wave height the IMU's heave gives, per m/s
+    /// of the speed before the order, is at least this (s; `Hs / speed`), and no tack has
+    /// succeeded in alike conditions since, an untried tack is presumed to fail (0: never).
+    pub tack_sea_s: f64,
 }
 
 impl Default for AgingParams {
@@ -66,6 +70,7 @@ impl Default for AgingParams {
             distance_weight_s_per_m: 0.5,
             cold_start: 0.5,
             in_irons: true,
+            tack_sea_s: 0.2,
         }
     }
 }
@@ -142,10 +147,7 @@ impl AgingSelector {
             orders: 0,
             last_recorded: vec![0; count],
             last_failure: None,
-            conditions: Conditions {
-                speed: f64::NAN,
-                sea: f64::NAN,
-            },
+            conditions: Conditions::of_speed(f64::NAN),
             tack_log: [None; TACK_LOG],
             tack_log_next: 0,
         }
@@ -244,7 +246,7 @@ impl AgingSelector {
             .iter()
             .filter_map(|h| h.recency_mean(recency))
             .reduce(f64::min);
-        let tacks_known = self.newest_alike_tack().is_some();
+        let tacks_known = self.newest_alike_tack().is_some() || self.sea_doubts_tacks();
         move |p| match (quickest, best, self.traits.get(p)) {
             (_, _, Some(t)) if t.crossing == Crossing::HeadToWind && tacks_known => false,
             (Some(q), Some(b), Some(t)) if t.lead_time_s > 0.0 => t.lead_time_s + q < b,
@@ -281,7 +283,51 @@ impl AgingSelector {
                 return true;
             }
         }
-        false
+        self.sea_doubts_tacks()
+    }
+
+    /// Whether the sea says a tack cannot plausibly succeed now, before any tack was sailed
+    /// in alike conditions: the wave height the helm measured from the IMU's heave, per m/s
+    /// of the speed before the order, is at least [`AgingParams::tack_sea_s`] (generated
+    /// days of the six families, day seeds 2 to 5, seeds 1000 and 1001, 1,256 tacks: at
+    /// `Hs / speed` under 0.2 s, 97 % of the tacks succeeded, at 0.2 s and over 33 %; the
+    /// wave height alone does not tell, as a boat at speed carries its way through a chop
+    /// that stops a slow one). The evidence wins over the prior: when the newest tack in
+    /// alike conditions succeeded, the sea doubts nothing. Unknown wave height or speed
+    /// (an IMU without free acceleration): no doubt, as before the IMU told the heave.
+    fn sea_doubts_tacks(&self) -> bool {
+        let c = self.conditions;
+        let limit = self.params.tack_sea_s;
+        limit > 0.0
+            && c.wave_height.is_finite()
+            && c.speed.is_finite()
+            && c.wave_height >= limit * c.speed.max(SLOW_MPS)
+            && self.newest_alike_tack() != Some(true)
+    }
+
+    /// Where the sea doubts tacks ([`AgingSelector::sea_doubts_tacks`]), the untried tacks
+    /// not explored are weighed as failures (`1.5 x timeout`, in their list order), behind
+    /// every untried jibe: the order begins with a jibe, not a doomed tack. A tack with
+    /// records keeps its weight.
+    fn presume_tacks_fail(&mut self) {
+        if !self.sea_doubts_tacks() {
+            return;
+        }
+        let mut moved = false;
+        for (p, h) in self.entries.iter().enumerate() {
+            if h.times.is_empty()
+                && !self.explored[p]
+                && self.traits[p].crossing == Crossing::HeadToWind
+            {
+                self.weights[p] = 1.5 * self.base_timeout + 0.01 * p as f64;
+                moved = true;
+            }
+        }
+        if moved {
+            let weights = &self.weights;
+            self.order
+                .sort_by(|&a, &b| weights[a].total_cmp(&weights[b]));
+        }
     }
 
     /// The exploration coefficient handed to the sort, so that an untried procedure worth
@@ -412,6 +458,10 @@ impl SelectionStrategy for AgingSelector {
         self.conditions = conditions;
     }
 
+    fn observed(&self) -> Option<Conditions> {
+        Some(self.conditions)
+    }
+
     fn begin_order(&mut self, rng: &mut dyn UnitRandom) -> usize {
         self.orders += 1;
         self.forget_old();
@@ -434,6 +484,7 @@ impl SelectionStrategy for AgingSelector {
             &mut order,
         );
         (self.order, self.weights, self.explored) = (order, weights, explored);
+        self.presume_tacks_fail();
         self.tried.fill(false);
         self.failed_in_order = 0;
         self.last_failure = None;
@@ -716,15 +767,9 @@ mod tests {
         assert!(s.ranking()[0].explored);
     }
 
-    const CHOP: Conditions = Conditions {
-        speed: 0.7,
-        sea: 0.12,
-    };
+    const CHOP: Conditions = Conditions::of_speed(0.7);
     /// Other conditions: the boat twice as fast (a breeze on flat water).
-    const BREEZE: Conditions = Conditions {
-        speed: 1.4,
-        sea: 0.01,
-    };
+    const BREEZE: Conditions = Conditions::of_speed(1.4);
 
     /// Three tacks and a jibe with exploration 1: an untried procedure worth it is drawn
     /// when rng < 1 / untried.
@@ -843,7 +888,7 @@ mod tests {
     fn the_timeout_scales_with_the_speed_before_the_order() {
         let mut s = sel();
         let mut rng = Scripted::new(vec![0.9]);
-        let at = |speed| Conditions { speed, sea: 0.01 };
+        let at = Conditions::of_speed;
         for _ in 0..3 {
             s.observe(at(1.0));
             s.begin_order(&mut rng);

@@ -73,6 +73,10 @@ pub trait SelectionStrategy: std::fmt::Debug + Send + CloneStrategy {
     /// The conditions the helm measured before the order about to begin
     /// ([`SelectionStrategy::begin_order`] follows). The paper's selector ignores them.
     fn observe(&mut self, _conditions: Conditions) {}
+    /// The conditions last observed, when the strategy keeps them (for the records).
+    fn observed(&self) -> Option<Conditions> {
+        None
+    }
     /// A new change of tack is ordered: sort the list and return the procedure to try first.
     fn begin_order(&mut self, rng: &mut dyn UnitRandom) -> usize;
     /// The current attempt succeeded in `duration_s`.
