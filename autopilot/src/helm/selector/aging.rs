@@ -70,7 +70,7 @@ impl Default for AgingParams {
             distance_weight_s_per_m: 0.5,
             cold_start: 0.5,
             in_irons: true,
-            tack_sea_s: 0.2,
+            tack_sea_s: 0.15,
         }
     }
 }
@@ -301,6 +301,7 @@ impl AgingSelector {
         limit > 0.0
             && c.wave_height.is_finite()
             && c.speed.is_finite()
+            && c.wave_height >= RIPPLE_M
             && c.wave_height >= limit * c.speed.max(SLOW_MPS)
             && self.newest_alike_tack() != Some(true)
     }
@@ -437,6 +438,10 @@ fn speed_scaled(duration_s: f64, then: f64, now: f64) -> f64 {
     }
     duration_s * (then / now).clamp(SPEED_SCALE_MIN, SPEED_SCALE_MAX)
 }
+
+/// A sea under this significant height, m, never doubts a tack (a ripple: light-air days
+/// with 0.02 to 0.04 m, 19 tacks in 20 succeeded, whatever the speed).
+const RIPPLE_M: f64 = 0.06;
 
 /// Below this speed before an order, m/s, the timeout is not scaled by speed.
 const SLOW_MPS: f64 = 0.05;
