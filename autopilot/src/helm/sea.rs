@@ -269,4 +269,60 @@ mod tests {
         let stopped = Conditions::of_speed(0.0);
         assert!(stopped.alike(&stopped));
     }
+
+    #[test]
+    fn the_heave_gives_the_height_of_one_sine_at_any_encounter_frequency() {
+        // Hs 0.2 m (sigma_z 0.05 m) at 1.3 s and, as the boat sails into it, at 0.9 s:
+        // the acceleration is w^2 larger, the estimate the same, within 10 % (sampled at
+        // 10 Hz, the sum reads the integral 1 % high at 0.9 s).
+        for period in [1.3, 0.9, 4.0] {
+            let w = std::f64::consts::TAU / period;
+            let mut m = WaveMotion::new();
+            for i in 0..1200 {
+                let t = 0.1 * f64::from(i);
+                let a = -w * w * 0.05 * std::f64::consts::SQRT_2 * (w * t).cos();
+                m.update(t, Some(a));
+            }
+            let hs = m.wave_height(119.9);
+            assert!((hs - 0.2).abs() < 0.02, "{period} s: {hs}");
+        }
+    }
+
+    #[test]
+    fn no_heave_is_an_unknown_sea_never_a_calm_one() {
+        let mut m = WaveMotion::new();
+        assert!(m.wave_height(0.0).is_nan());
+        for i in 0..100 {
+            m.update(0.1 * f64::from(i), None);
+        }
+        assert!(m.wave_height(10.0).is_nan());
+        // Measured, then the IMU falls silent: unknown after 2 s.
+        for i in 0..100 {
+            m.update(0.1 * f64::from(i), Some(0.0));
+        }
+        assert_eq!(m.wave_height(9.9), 0.0);
+        assert!(m.wave_height(12.5).is_nan());
+        // A repeated sample (the helm stepping faster than the IMU) counts once.
+        let before = m;
+        m.update(9.9, Some(5.0));
+        assert_eq!(m, before);
+    }
+
+    #[test]
+    fn seas_are_alike_within_a_ratio_or_a_few_centimetres_and_unknown_ones_do_not_differ() {
+        let at = |h: f64| Conditions {
+            wave_height: h,
+            ..Conditions::of_speed(0.8)
+        };
+        assert!(at(0.18).alike(&at(0.14)));
+        assert!(at(0.0).alike(&at(0.05)));
+        assert!(!at(0.02).alike(&at(0.15)));
+        assert!(!at(0.08).alike(&at(0.2)));
+        assert!(at(f64::NAN).alike(&at(0.2)) && at(0.2).alike(&at(f64::NAN)));
+        // The speed still decides first.
+        assert!(!at(0.18).alike(&Conditions {
+            wave_height: 0.18,
+            ..Conditions::of_speed(0.3)
+        }));
+    }
 }

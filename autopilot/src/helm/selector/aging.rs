@@ -990,4 +990,118 @@ mod tests {
         assert_eq!(firsts, vec![0, 0, 0, 1]);
         assert!(s.ranking()[0].explored);
     }
+
+    /// Three tacks, then BasicJibe and SeaJibe (the default list's traits), exploring 0.3.
+    fn default_list() -> AgingSelector {
+        AgingSelector::new(5, 30.0, 0.3, AgingParams::default()).with_traits(&[
+            Traits::TACK,
+            Traits::TACK,
+            Traits::TACK,
+            JIBE,
+            JIBE,
+        ])
+    }
+
+    /// A 0.18 m chop at 0.6 m/s: `Hs / speed` 0.3 s, past `tack_sea_s`.
+    const HEAVY: Conditions = Conditions {
+        speed: 0.6,
+        sea: f64::NAN,
+        wave_height: 0.18,
+    };
+    /// Flat water (a 0.02 m ripple) at the same speed.
+    const FLAT: Conditions = Conditions {
+        speed: 0.6,
+        sea: f64::NAN,
+        wave_height: 0.02,
+    };
+
+    #[test]
+    fn a_cold_start_in_a_heavy_sea_sails_a_jibe_first() {
+        let mut s = default_list();
+        s.observe(HEAVY);
+        // rng 0.01 would explore any untried procedure worth it: only the jibes are.
+        let first = s.begin_order(&mut Scripted::new(vec![0.01]));
+        assert!([3, 4].contains(&first), "{:?}", s.ranking());
+        let r = s.ranking();
+        // The tacks are presumed failed: last, weighed as failures, none explored.
+        for line in &r[2..] {
+            assert!(
+                line.procedure < 3 && line.weight >= 45.0 && !line.explored,
+                "{r:?}"
+            );
+        }
+        // Without exploration too: the first jibe of the list.
+        let mut s = default_list();
+        s.observe(HEAVY);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 3);
+        // A jibe that times out (a lull) is sailed again, not a doomed tack.
+        assert_eq!(s.record_failure(TIMED_OUT).0, 3);
+    }
+
+    #[test]
+    fn in_flat_water_or_an_unknown_sea_a_tack_goes_first() {
+        for c in [FLAT, Conditions::of_speed(0.6)] {
+            let mut s = default_list();
+            s.observe(c);
+            assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0, "{c:?}");
+            assert_eq!(s.ranking()[0].weight, 30.0);
+        }
+        // The prior off (0): as before, whatever the sea.
+        let mut s = AgingSelector::new(
+            5,
+            30.0,
+            0.3,
+            AgingParams {
+                tack_sea_s: 0.0,
+                ..AgingParams::default()
+            },
+        )
+        .with_traits(&[Traits::TACK, Traits::TACK, Traits::TACK, JIBE, JIBE]);
+        s.observe(HEAVY);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0);
+        // A boat at speed in the same sea: 0.18 m at 1.5 m/s is 0.12 s, under 0.15.
+        let mut s = default_list();
+        s.observe(Conditions {
+            speed: 1.5,
+            ..HEAVY
+        });
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0);
+    }
+
+    #[test]
+    fn a_tack_that_succeeded_in_an_alike_sea_is_still_chosen() {
+        let mut s = default_list();
+        // Quick tacks were sailed in this sea (the boat got through): BasicTack succeeded.
+        s.observe(HEAVY);
+        s.abandon();
+        s.entries[0].record(4.0, true);
+        s.log_tack(0, true);
+        s.observe(HEAVY);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0);
+        s.record_success(4.0);
+        s.observe(HEAVY);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0);
+        // The untried tacks keep their untried weight (no prior against them: evidence).
+        let r = s.ranking();
+        assert!(r.iter().all(|l| l.weight < 45.0), "{r:?}");
+        // Success on flat water says nothing of a heavy sea: the prior holds there.
+        let mut s = default_list();
+        s.observe(FLAT);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0);
+        s.record_success(4.0);
+        s.observe(HEAVY);
+        assert_eq!(
+            s.begin_order(&mut Scripted::new(vec![0.9])),
+            0,
+            "known tack"
+        );
+        s.abandon();
+        let r = s.ranking();
+        // BasicTack has records and keeps its weight; the untried tacks are presumed failed.
+        assert!(
+            r.iter()
+                .filter(|l| [1, 2].contains(&l.procedure))
+                .all(|l| l.weight >= 45.0)
+        );
+    }
 }
