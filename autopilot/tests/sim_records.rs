@@ -14,11 +14,21 @@ use std::path::Path;
 const PAPER_HISTORY: usize = 10;
 
 fn sail_json(scenario: &str, seed: u64, duration: f64, strategy: Strategy) -> Value {
+    sail_json_with(scenario, seed, duration, strategy, BoatConfig::default())
+}
+
+fn sail_json_with(
+    scenario: &str,
+    seed: u64,
+    duration: f64,
+    strategy: Strategy,
+    boat: BoatConfig,
+) -> Value {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let setup = sim::Setup::load(
         &root.join("assets/scenarios").join(scenario),
         &root.join("assets/missions/paper-trial.toml"),
-        BoatConfig::default(),
+        boat,
     )
     .expect("setup");
     let opts = SimOptions {
@@ -159,7 +169,11 @@ fn a_document_that_breaks_algorithm1_is_caught() {
 
 #[test]
 fn other_strategies_record_stalls_and_costs() {
-    let doc = sail_json("light-chop.toml", 1, 900.0, Strategy::Aging);
+    // Without the sea's prior against tacks (which, in this chop, jibes from the first order
+    // and never stalls), so that aging tacks and its stall watcher is seen.
+    let mut boat = BoatConfig::default();
+    boat.tack.aging.tack_sea_s = 0.0;
+    let doc = sail_json_with("light-chop.toml", 1, 900.0, Strategy::Aging, boat);
     let attempts: Vec<&Value> = doc["orders"]
         .as_array()
         .expect("orders")

@@ -30,6 +30,12 @@ impl Rig {
     fn with_modes(scenario: &str, configured: bool, modes: ModeConfig) -> Self {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets");
         let boat = BoatConfig::load(root.join("boat.toml")).expect("boat");
+        Self::with_boat(scenario, configured, modes, boat)
+    }
+
+    /// [`with_modes`](Self::with_modes) with this boat configuration.
+    fn with_boat(scenario: &str, configured: bool, modes: ModeConfig, boat: BoatConfig) -> Self {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets");
         let setup = Setup::load(
             &root.join(format!("scenarios/{scenario}.toml")),
             &root.join("missions/paper-trial.toml"),
@@ -269,8 +275,12 @@ fn a_tack_given_up_in_irons_goes_down_as_in_irons_not_as_a_timeout() {
     use autopilot::runtime::telemetry;
     use link::Downlink;
     use link::dialect::TackEventKind;
-    // Light air and chop: the first BasicTack of the default selector stalls head to wind.
-    let mut rig = Rig::sailing("light-chop", true);
+    // Light air and chop: the first BasicTack of the default selector stalls head to wind,
+    // when the sea's prior does not jibe first (`tack_sea_s` 0).
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets");
+    let mut boat = BoatConfig::load(root.join("boat.toml")).expect("boat");
+    boat.tack.aging.tack_sea_s = 0.0;
+    let mut rig = Rig::with_boat("light-chop", true, ModeConfig::default(), boat);
     let mut kinds = Vec::new();
     let mut encoder = telemetry::EventEncoder::new();
     for _ in 0..1200 {

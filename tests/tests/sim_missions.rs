@@ -226,8 +226,10 @@ fn reports_match_their_recorded_fingerprints() {
         // taking over ran to the longest timeout and no tack was explored where an alike
         // tack's outcome is known, the jibe drawn as often as before (issue 15, light air),
         // and when the default list took SeaJibe fifth: the paper's, sailed over its four,
-        // is unchanged.
-        ("config", 0x9d76_0259_b4a9_7220),
+        // is unchanged; and when aging read the sea from the IMU's heave and presumed untried
+        // tacks failed where `Hs / speed >= tack_sea_s` (issue 15, seasense): light-chop's
+        // cold start jibes.
+        ("config", 0x1ef9_d697_e387_d989),
     ];
     // The paper's system sails the paper's four procedures (as eval's `paper` row does), the
     // configured one the boat's list (the four, then SeaJibe).
