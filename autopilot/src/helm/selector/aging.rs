@@ -55,6 +55,10 @@ pub struct AgingParams {
     /// End a tack stalled in irons or fallen back at once (`[tack.in_irons]` says when) and
     /// hand the boat to the recovery or a jibe.
     pub in_irons: bool,
+    /// The sea's prior against tacks: where the wave height the IMU's heave gives, per m/s
+    /// of the speed before the order, is at least this (s; `Hs / speed`), and no tack has
+    /// succeeded in alike conditions since, an untried tack is presumed to fail (0: never).
+    pub tack_sea_s: f64,
 }
 
 impl Default for AgingParams {
@@ -66,6 +70,7 @@ impl Default for AgingParams {
             distance_weight_s_per_m: 0.5,
             cold_start: 0.5,
             in_irons: true,
+            tack_sea_s: 0.15,
         }
     }
 }
@@ -142,10 +147,7 @@ impl AgingSelector {
             orders: 0,
             last_recorded: vec![0; count],
             last_failure: None,
-            conditions: Conditions {
-                speed: f64::NAN,
-                sea: f64::NAN,
-            },
+            conditions: Conditions::of_speed(f64::NAN),
             tack_log: [None; TACK_LOG],
             tack_log_next: 0,
         }
@@ -244,7 +246,7 @@ impl AgingSelector {
             .iter()
             .filter_map(|h| h.recency_mean(recency))
             .reduce(f64::min);
-        let tacks_known = self.newest_alike_tack().is_some();
+        let tacks_known = self.newest_alike_tack().is_some() || self.sea_doubts_tacks();
         move |p| match (quickest, best, self.traits.get(p)) {
             (_, _, Some(t)) if t.crossing == Crossing::HeadToWind && tacks_known => false,
             (Some(q), Some(b), Some(t)) if t.lead_time_s > 0.0 => t.lead_time_s + q < b,
@@ -281,7 +283,52 @@ impl AgingSelector {
                 return true;
             }
         }
-        false
+        self.sea_doubts_tacks()
+    }
+
+    /// Whether the sea says a tack cannot plausibly succeed now, before any tack was sailed
+    /// in alike conditions: the wave height the helm measured from the IMU's heave, per m/s
+    /// of the speed before the order, is at least [`AgingParams::tack_sea_s`] (generated
+    /// days of the six families, day seeds 2 to 5, seeds 1000 and 1001, 1,256 tacks: at
+    /// `Hs / speed` under 0.2 s, 97 % of the tacks succeeded, at 0.2 s and over 33 %; the
+    /// wave height alone does not tell, as a boat at speed carries its way through a chop
+    /// that stops a slow one). The evidence wins over the prior: when the newest tack in
+    /// alike conditions succeeded, the sea doubts nothing. Unknown wave height or speed
+    /// (an IMU without free acceleration): no doubt, as before the IMU told the heave.
+    fn sea_doubts_tacks(&self) -> bool {
+        let c = self.conditions;
+        let limit = self.params.tack_sea_s;
+        limit > 0.0
+            && c.wave_height.is_finite()
+            && c.speed.is_finite()
+            && c.wave_height >= RIPPLE_M
+            && c.wave_height >= limit * c.speed.max(SLOW_MPS)
+            && self.newest_alike_tack() != Some(true)
+    }
+
+    /// Where the sea doubts tacks ([`AgingSelector::sea_doubts_tacks`]), the untried tacks
+    /// not explored are weighed as failures (`1.5 x timeout`, in their list order), behind
+    /// every untried jibe: the order begins with a jibe, not a doomed tack. A tack with
+    /// records keeps its weight.
+    fn presume_tacks_fail(&mut self) {
+        if !self.sea_doubts_tacks() {
+            return;
+        }
+        let mut moved = false;
+        for (p, h) in self.entries.iter().enumerate() {
+            if h.times.is_empty()
+                && !self.explored[p]
+                && self.traits[p].crossing == Crossing::HeadToWind
+            {
+                self.weights[p] = 1.5 * self.base_timeout + 0.01 * p as f64;
+                moved = true;
+            }
+        }
+        if moved {
+            let weights = &self.weights;
+            self.order
+                .sort_by(|&a, &b| weights[a].total_cmp(&weights[b]));
+        }
     }
 
     /// The exploration coefficient handed to the sort, so that an untried procedure worth
@@ -392,6 +439,10 @@ fn speed_scaled(duration_s: f64, then: f64, now: f64) -> f64 {
     duration_s * (then / now).clamp(SPEED_SCALE_MIN, SPEED_SCALE_MAX)
 }
 
+/// A sea under this significant height, m, never doubts a tack (a ripple: light-air days
+/// with 0.02 to 0.04 m, 19 tacks in 20 succeeded, whatever the speed).
+const RIPPLE_M: f64 = 0.06;
+
 /// Below this speed before an order, m/s, the timeout is not scaled by speed.
 const SLOW_MPS: f64 = 0.05;
 /// The least a recent success's seconds are scaled by when the boat sails faster now.
@@ -410,6 +461,10 @@ fn push_recent<T>(recent: &mut VecDeque<T>, value: T) {
 impl SelectionStrategy for AgingSelector {
     fn observe(&mut self, conditions: Conditions) {
         self.conditions = conditions;
+    }
+
+    fn observed(&self) -> Option<Conditions> {
+        Some(self.conditions)
     }
 
     fn begin_order(&mut self, rng: &mut dyn UnitRandom) -> usize {
@@ -434,6 +489,7 @@ impl SelectionStrategy for AgingSelector {
             &mut order,
         );
         (self.order, self.weights, self.explored) = (order, weights, explored);
+        self.presume_tacks_fail();
         self.tried.fill(false);
         self.failed_in_order = 0;
         self.last_failure = None;
@@ -716,15 +772,9 @@ mod tests {
         assert!(s.ranking()[0].explored);
     }
 
-    const CHOP: Conditions = Conditions {
-        speed: 0.7,
-        sea: 0.12,
-    };
+    const CHOP: Conditions = Conditions::of_speed(0.7);
     /// Other conditions: the boat twice as fast (a breeze on flat water).
-    const BREEZE: Conditions = Conditions {
-        speed: 1.4,
-        sea: 0.01,
-    };
+    const BREEZE: Conditions = Conditions::of_speed(1.4);
 
     /// Three tacks and a jibe with exploration 1: an untried procedure worth it is drawn
     /// when rng < 1 / untried.
@@ -843,7 +893,7 @@ mod tests {
     fn the_timeout_scales_with_the_speed_before_the_order() {
         let mut s = sel();
         let mut rng = Scripted::new(vec![0.9]);
-        let at = |speed| Conditions { speed, sea: 0.01 };
+        let at = Conditions::of_speed;
         for _ in 0..3 {
             s.observe(at(1.0));
             s.begin_order(&mut rng);
@@ -939,5 +989,119 @@ mod tests {
         }
         assert_eq!(firsts, vec![0, 0, 0, 1]);
         assert!(s.ranking()[0].explored);
+    }
+
+    /// Three tacks, then BasicJibe and SeaJibe (the default list's traits), exploring 0.3.
+    fn default_list() -> AgingSelector {
+        AgingSelector::new(5, 30.0, 0.3, AgingParams::default()).with_traits(&[
+            Traits::TACK,
+            Traits::TACK,
+            Traits::TACK,
+            JIBE,
+            JIBE,
+        ])
+    }
+
+    /// A 0.18 m chop at 0.6 m/s: `Hs / speed` 0.3 s, past `tack_sea_s`.
+    const HEAVY: Conditions = Conditions {
+        speed: 0.6,
+        sea: f64::NAN,
+        wave_height: 0.18,
+    };
+    /// Flat water (a 0.02 m ripple) at the same speed.
+    const FLAT: Conditions = Conditions {
+        speed: 0.6,
+        sea: f64::NAN,
+        wave_height: 0.02,
+    };
+
+    #[test]
+    fn a_cold_start_in_a_heavy_sea_sails_a_jibe_first() {
+        let mut s = default_list();
+        s.observe(HEAVY);
+        // rng 0.01 would explore any untried procedure worth it: only the jibes are.
+        let first = s.begin_order(&mut Scripted::new(vec![0.01]));
+        assert!([3, 4].contains(&first), "{:?}", s.ranking());
+        let r = s.ranking();
+        // The tacks are presumed failed: last, weighed as failures, none explored.
+        for line in &r[2..] {
+            assert!(
+                line.procedure < 3 && line.weight >= 45.0 && !line.explored,
+                "{r:?}"
+            );
+        }
+        // Without exploration too: the first jibe of the list.
+        let mut s = default_list();
+        s.observe(HEAVY);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 3);
+        // A jibe that times out (a lull) is sailed again, not a doomed tack.
+        assert_eq!(s.record_failure(TIMED_OUT).0, 3);
+    }
+
+    #[test]
+    fn in_flat_water_or_an_unknown_sea_a_tack_goes_first() {
+        for c in [FLAT, Conditions::of_speed(0.6)] {
+            let mut s = default_list();
+            s.observe(c);
+            assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0, "{c:?}");
+            assert_eq!(s.ranking()[0].weight, 30.0);
+        }
+        // The prior off (0): as before, whatever the sea.
+        let mut s = AgingSelector::new(
+            5,
+            30.0,
+            0.3,
+            AgingParams {
+                tack_sea_s: 0.0,
+                ..AgingParams::default()
+            },
+        )
+        .with_traits(&[Traits::TACK, Traits::TACK, Traits::TACK, JIBE, JIBE]);
+        s.observe(HEAVY);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0);
+        // A boat at speed in the same sea: 0.18 m at 1.5 m/s is 0.12 s, under 0.15.
+        let mut s = default_list();
+        s.observe(Conditions {
+            speed: 1.5,
+            ..HEAVY
+        });
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0);
+    }
+
+    #[test]
+    fn a_tack_that_succeeded_in_an_alike_sea_is_still_chosen() {
+        let mut s = default_list();
+        // Quick tacks were sailed in this sea (the boat got through): BasicTack succeeded.
+        s.observe(HEAVY);
+        s.abandon();
+        s.entries[0].record(4.0, true);
+        s.log_tack(0, true);
+        s.observe(HEAVY);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0);
+        s.record_success(4.0);
+        s.observe(HEAVY);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0);
+        // The untried tacks keep their untried weight (no prior against them: evidence).
+        let r = s.ranking();
+        assert!(r.iter().all(|l| l.weight < 45.0), "{r:?}");
+        // Success on flat water says nothing of a heavy sea: the prior holds there.
+        let mut s = default_list();
+        s.observe(FLAT);
+        assert_eq!(s.begin_order(&mut Scripted::new(vec![0.9])), 0);
+        s.record_success(4.0);
+        s.observe(HEAVY);
+        assert_eq!(
+            s.begin_order(&mut Scripted::new(vec![0.9])),
+            0,
+            "known tack"
+        );
+        s.abandon();
+        let r = s.ranking();
+        // BasicTack has records and keeps its weight; the untried tacks are presumed failed.
+        assert!(
+            r.iter()
+                .filter(|l| [1, 2].contains(&l.procedure))
+                .all(|l| l.weight >= 45.0)
+        );
     }
 }
