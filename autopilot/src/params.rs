@@ -302,12 +302,12 @@ mod tests {
     fn the_procedure_order_is_editable() {
         let mut p = params();
         assert_eq!(p.get("TACK_PROC1"), Some(1.0));
-        assert_eq!(p.get("TACK_PROC4"), Some(4.0));
-        assert_eq!(p.get("TACK_PROC5"), Some(7.0));
+        assert_eq!(p.get("TACK_PROC4"), Some(7.0));
+        assert_eq!(p.get("TACK_PROC5"), Some(4.0));
         assert_eq!(p.get("TACK_PROC6"), Some(0.0));
-        // BasicJibe first is refused while it is 4th; remove it, then put it first.
+        // BasicJibe first is refused while it is 5th; remove it, then put it first.
         assert!(p.set("TACK_PROC1", 4.0).is_err());
-        p.set("TACK_PROC4", 0.0).expect("remove");
+        p.set("TACK_PROC5", 0.0).expect("remove");
         p.set("TACK_PROC1", 4.0).expect("BasicJibe first");
         assert_eq!(
             p.boat.tack.procedures,
@@ -386,7 +386,7 @@ mod tests {
                 "must be one of 0 none, 4 Hold, 10 Auto",
             ),
             ("TACK_PROC2", 1.0, "BasicTack is already procedure 1"),
-            ("TACK_PROC6", 7.0, "SeaJibe is already procedure 5"),
+            ("TACK_PROC6", 7.0, "SeaJibe is already procedure 4"),
             ("HELM_DONE_MAX", 60.0, "HELM_DONE_MAX"),
         ];
         for (name, value, why) in cases {
@@ -411,8 +411,8 @@ mod tests {
             vec![
                 ("TACK_PROC1", 2.0),
                 ("TACK_PROC2", 3.0),
-                ("TACK_PROC3", 4.0),
-                ("TACK_PROC4", 7.0),
+                ("TACK_PROC3", 7.0),
+                ("TACK_PROC4", 4.0),
                 ("TACK_PROC5", 0.0)
             ]
         );
@@ -421,10 +421,10 @@ mod tests {
         let slots: Vec<f64> = (1..=PROCEDURE_SLOTS)
             .map(|n| p.get(&format!("TACK_PROC{n}")).expect("slot"))
             .collect();
-        assert_eq!(slots, [2.0, 1.0, 4.0, 7.0, 0.0, 0.0]);
+        assert_eq!(slots, [2.0, 1.0, 7.0, 4.0, 0.0, 0.0]);
         assert_eq!(
             p.boat.tack.procedures,
-            ["TackSheetOut", "BasicTack", "BasicJibe", "SeaJibe"]
+            ["TackSheetOut", "BasicTack", "SeaJibe", "BasicJibe"]
         );
         assert!(p.set("TACK_PROC1", 1.0).is_err(), "BasicTack is 2nd");
         assert_eq!(p.get("TACK_PROC1"), Some(2.0));

@@ -158,7 +158,7 @@ fn timeout_falls_back_to_the_next_procedure() {
             "BasicTack",
             "TackSheetOut",
             "TackIncreaseAngleToWind",
-            "BasicJibe"
+            "SeaJibe"
         ]
     );
     assert_eq!(failed.len(), 3);

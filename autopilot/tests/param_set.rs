@@ -185,7 +185,7 @@ fn an_accepted_param_set_has_one_answer_the_new_value() {
 #[test]
 fn procedure_slots_read_back_the_list_the_boat_sails() {
     let mut boat = Boat::new();
-    assert_eq!(boat.slots(), [1.0, 2.0, 3.0, 4.0, 7.0, 0.0]);
+    assert_eq!(boat.slots(), [1.0, 2.0, 3.0, 7.0, 4.0, 0.0]);
     let out = boat.set("TACK_PROC1", 0.0);
     // The answer first (the value now in force), then the slots that moved up.
     assert_eq!(
@@ -193,18 +193,18 @@ fn procedure_slots_read_back_the_list_the_boat_sails() {
         vec![
             ("TACK_PROC1".to_string(), 2.0),
             ("TACK_PROC2".to_string(), 3.0),
-            ("TACK_PROC3".to_string(), 4.0),
-            ("TACK_PROC4".to_string(), 7.0),
+            ("TACK_PROC3".to_string(), 7.0),
+            ("TACK_PROC4".to_string(), 4.0),
             ("TACK_PROC5".to_string(), 0.0),
         ]
     );
     boat.set("TACK_PROC2", 1.0);
     assert_eq!(
         boat.vessel.helm().procedure_names(),
-        ["TackSheetOut", "BasicTack", "BasicJibe", "SeaJibe"]
+        ["TackSheetOut", "BasicTack", "SeaJibe", "BasicJibe"]
     );
-    assert_eq!(boat.slots(), [2.0, 1.0, 4.0, 7.0, 0.0, 0.0]);
+    assert_eq!(boat.slots(), [2.0, 1.0, 7.0, 4.0, 0.0, 0.0]);
     let out = boat.set("TACK_PROC1", 1.0);
     assert_eq!(values(&out), vec![("TACK_PROC1".to_string(), 2.0)]);
-    assert_eq!(boat.slots(), [2.0, 1.0, 4.0, 7.0, 0.0, 0.0]);
+    assert_eq!(boat.slots(), [2.0, 1.0, 7.0, 4.0, 0.0, 0.0]);
 }

@@ -290,10 +290,10 @@ pub const TACK_PROC2: ParamSpec =
 pub const TACK_PROC3: ParamSpec = procedure("TACK_PROC3", 3.0, "3rd procedure");
 
 /// `TACK_PROC4`.
-pub const TACK_PROC4: ParamSpec = procedure("TACK_PROC4", 4.0, "4th procedure");
+pub const TACK_PROC4: ParamSpec = procedure("TACK_PROC4", 7.0, "4th procedure");
 
 /// `TACK_PROC5`.
-pub const TACK_PROC5: ParamSpec = procedure("TACK_PROC5", 7.0, "5th procedure");
+pub const TACK_PROC5: ParamSpec = procedure("TACK_PROC5", 4.0, "5th procedure");
 
 /// `TACK_PROC6`.
 pub const TACK_PROC6: ParamSpec = procedure("TACK_PROC6", 0.0, "6th procedure");
@@ -507,15 +507,15 @@ mod tests {
     }
 
     #[test]
-    fn the_default_procedures_are_the_papers_four_in_order_then_the_sea_jibe() {
+    fn the_default_procedures_are_the_papers_tacks_then_the_sea_jibe_then_the_papers_jibe() {
         assert_eq!(
             default_procedures(),
             [
                 "BasicTack",
                 "TackSheetOut",
                 "TackIncreaseAngleToWind",
-                "BasicJibe",
-                "SeaJibe"
+                "SeaJibe",
+                "BasicJibe"
             ]
         );
     }

@@ -228,11 +228,12 @@ fn reports_match_their_recorded_fingerprints() {
         // and when the default list took SeaJibe fifth: the paper's, sailed over its four,
         // is unchanged; and when aging read the sea from the IMU's heave and presumed untried
         // tacks failed where `Hs / speed >= tack_sea_s` (issue 15, seasense): light-chop's
-        // cold start jibes.
-        ("config", 0x1ef9_d697_e387_d989),
+        // cold start jibes; and when the default list took SeaJibe fourth, before BasicJibe
+        // (the jibe such a cold start sails first).
+        ("config", 0xd8d9_4ee4_1bfd_d02a),
     ];
     // The paper's system sails the paper's four procedures (as eval's `paper` row does), the
-    // configured one the boat's list (the four, then SeaJibe).
+    // configured one the boat's list (the paper's three tacks, SeaJibe, BasicJibe).
     let mut papers = s.clone();
     papers.boat.tack.procedures = paper_list();
     let mut now = Vec::new();

@@ -447,7 +447,7 @@ mod tests {
                 _ => None,
             })
             .collect();
-        assert_eq!(started.get(..2), Some(&["BasicTack", "BasicJibe"][..]));
+        assert_eq!(started.get(..2), Some(&["BasicTack", "SeaJibe"][..]));
     }
 
     #[test]

@@ -26,7 +26,9 @@ use serde::{Deserialize, Serialize};
 
 /// The paper's four procedures, in the paper's order (what eval's `paper` row sails, and the
 /// yardstick's "over the four" oracle). The default list is the parameters'
-/// (`contract::params::default_procedures`): a test holds it to these four, then SeaJibe.
+/// (`contract::params::default_procedures`): a test holds it to the paper's three tacks, then
+/// SeaJibe, then BasicJibe (SeaJibe is the quicker jibe on every day measured, and an order
+/// that begins with a jibe, where the sea doubts tacks, takes the jibes in list order).
 pub const PAPER_NAMES: &[&str] = &[
     BasicTack::NAME,
     TackSheetOut::NAME,
@@ -280,10 +282,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_default_list_is_the_papers_four_then_the_sea_jibe() {
+    fn the_default_list_is_the_papers_tacks_then_the_sea_jibe_then_the_papers_jibe() {
         let list = contract::params::default_procedures();
-        assert_eq!(PAPER_NAMES, &list[..4]);
-        assert_eq!(&list[4..], [SeaJibe::NAME]);
+        assert_eq!(PAPER_NAMES[..3], list[..3]);
+        assert_eq!(&list[3..], [SeaJibe::NAME, BasicJibe::NAME]);
     }
 
     #[test]
