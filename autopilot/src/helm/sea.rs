@@ -20,8 +20,14 @@ const STANDSTILL_MPS: f64 = 0.05;
 
 /// Time constant of the wave averages, s.
 const WAVE_TIME_CONSTANT_S: f64 = 15.0;
-/// The heave is known after this long of samples, s (a few waves).
+/// The heave is known after this long of the velocity's deviation, s (a few waves).
 const WAVE_WARM_UP_S: f64 = 6.0;
+/// The heave velocity's deviation is counted from this long after the first sample, s (two
+/// leaks of [`HEAVE_LEAK_S`]): the integral starts from rest at a random phase of the waves
+/// and the acceleration's mean from one sample, and their transient read 0.10-0.34 m on the
+/// first orders of the shipped shifty day (0.06 m waves; seeds 1000-1011, 10-19 s after
+/// the start), which sent its cold start to a jibe where tacks succeed.
+const WAVE_SETTLE_S: f64 = 2.0 * HEAVE_LEAK_S;
 /// A heave sample older than this says nothing of the sea now, s.
 const WAVE_STALE_S: f64 = 2.0;
 /// Two wave heights within this ratio of each other are alike...
@@ -97,9 +103,11 @@ pub struct WaveMotion {
     variance: f64,
     velocity: f64,
     velocity_variance: f64,
+    velocity_mean: f64,
     last: f64,
     first: f64,
     samples: u32,
+    velocity_samples: u32,
 }
 
 /// The leak of the heave velocity's integral, s.
@@ -119,9 +127,11 @@ impl WaveMotion {
             variance: 0.0,
             velocity: 0.0,
             velocity_variance: 0.0,
+            velocity_mean: 0.0,
             last: f64::NAN,
             first: f64::NAN,
             samples: 0,
+            velocity_samples: 0,
         }
     }
 
@@ -151,18 +161,28 @@ impl WaveMotion {
         let d = a - self.mean;
         self.mean += alpha * d;
         self.variance = (1.0 - alpha) * (self.variance + alpha * d * d);
-        self.velocity = self.velocity * (-dt / HEAVE_LEAK_S).exp() + (a - self.mean) * dt;
-        let v2 = self.velocity * self.velocity;
-        self.velocity_variance += alpha * (v2 - self.velocity_variance);
+        // The free acceleration has no mean but the sensor's bias: the integral takes it
+        // whole (a mean of the first samples, off by a part of a wave, would integrate into
+        // an offset larger than the waves' velocity), the leak bounds what a bias adds, and
+        // the velocity's deviation is taken about its own mean.
+        self.velocity = self.velocity * (-dt / HEAVE_LEAK_S).exp() + a * dt;
+        if time - self.first >= WAVE_SETTLE_S {
+            self.velocity_samples = self.velocity_samples.saturating_add(1);
+            let beta = (dt / WAVE_TIME_CONSTANT_S).max(1.0 / f64::from(self.velocity_samples));
+            let dv = self.velocity - self.velocity_mean;
+            self.velocity_mean += beta * dv;
+            self.velocity_variance = (1.0 - beta) * (self.velocity_variance + beta * dv * dv);
+        }
         self.last = time;
     }
 
-    /// The significant wave height at `now`, m: NaN before [`WAVE_WARM_UP_S`] of samples,
+    /// The significant wave height at `now`, m: NaN before [`WAVE_SETTLE_S`] and then
+    /// [`WAVE_WARM_UP_S`] of samples,
     /// or when the last sample is older than [`WAVE_STALE_S`] (the IMU silent, or sending
     /// no heave).
     pub fn wave_height(&self, now: f64) -> f64 {
         if self.samples == 0
-            || self.last - self.first < WAVE_WARM_UP_S
+            || self.last - self.first < WAVE_SETTLE_S + WAVE_WARM_UP_S
             || now - self.last > WAVE_STALE_S
         {
             return f64::NAN;
@@ -297,14 +317,14 @@ mod tests {
         }
         assert!(m.wave_height(10.0).is_nan());
         // Measured, then the IMU falls silent: unknown after 2 s.
-        for i in 0..100 {
+        for i in 0..200 {
             m.update(0.1 * f64::from(i), Some(0.0));
         }
-        assert_eq!(m.wave_height(9.9), 0.0);
-        assert!(m.wave_height(12.5).is_nan());
+        assert_eq!(m.wave_height(19.9), 0.0);
+        assert!(m.wave_height(22.5).is_nan());
         // A repeated sample (the helm stepping faster than the IMU) counts once.
         let before = m;
-        m.update(9.9, Some(5.0));
+        m.update(19.9, Some(5.0));
         assert_eq!(m, before);
     }
 
@@ -324,5 +344,32 @@ mod tests {
             wave_height: 0.18,
             ..Conditions::of_speed(0.3)
         }));
+    }
+
+    /// The start-up transient is not read as a sea: on 0.06 m of waves begun at any phase
+    /// the height stays unknown while the integral settles, and its first known values are
+    /// no more than 30 % high (before the settling, 0.10-0.34 m on the shipped shifty day).
+    #[test]
+    fn the_first_heights_known_are_not_the_integrals_start_up() {
+        let (hs, period) = (0.06, 1.0);
+        let w = std::f64::consts::TAU / period;
+        let amplitude = hs / 4.0 * std::f64::consts::SQRT_2;
+        for k in 0..8 {
+            let phase = std::f64::consts::TAU * f64::from(k) / 8.0;
+            let mut m = WaveMotion::new();
+            let mut first_known = None;
+            for i in 0..400 {
+                let t = 0.1 * f64::from(i);
+                m.update(t, Some(-w * w * amplitude * (w * t + phase).cos()));
+                let h = m.wave_height(t);
+                if t < WAVE_SETTLE_S + WAVE_WARM_UP_S - 0.2 {
+                    assert!(h.is_nan(), "phase {phase}: {h} at {t} s");
+                } else if !h.is_nan() {
+                    first_known.get_or_insert(t);
+                    assert!(h < 1.3 * hs, "phase {phase}: {h} m at {t} s");
+                }
+            }
+            assert!(first_known.is_some_and(|t| t < 17.0), "phase {phase}");
+        }
     }
 }
