@@ -15,24 +15,14 @@
 //! a still compass, day seeds 2 to 5, 8 seeds: -0.4 % to +0.8 % per order, noise), and
 //! sheeting in or centring the rudder from the standstill was slower still.
 
-use autopilot::config::BoatConfig;
+mod common;
+
+use autopilot::sim::OrderOutcome;
 use autopilot::sim::{AttemptEnd, SimOptions, TackOrderRecord, run};
-use autopilot::sim::{OrderOutcome, Setup};
-use drivers::sim::family::family;
-use std::path::Path;
 
 /// The orders of `seconds` of light-air-3-1 sailed by the default configuration with `seed`.
 fn orders(seed: u64, seconds: f64) -> Vec<TackOrderRecord> {
-    let scenario = family("light-air").expect("family").day(3, 1);
-    let setup = Setup::with_scenario(
-        scenario,
-        Path::new(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../assets/missions/paper-trial.toml"
-        )),
-        BoatConfig::default(),
-    )
-    .expect("setup");
+    let setup = common::generated_day("light-air", 3, 1);
     let opts = SimOptions {
         seed,
         duration: seconds,

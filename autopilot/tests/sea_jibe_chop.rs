@@ -3,24 +3,14 @@
 //! than the paper's jibe, on generated chop days of a tuning day seed (never the
 //! evaluation's day seed 101 nor its seeds 1-100).
 
-use autopilot::config::BoatConfig;
+mod common;
+
 use autopilot::sim::{Setup, SimOptions, SimReport, run};
-use drivers::sim::family::family;
-use std::path::Path;
 
 /// Day `day` of the family with day seed `day_seed`, the paper's mission, the helm carrying
 /// both jibes.
 fn setup(family_name: &str, day_seed: u64, day: u64) -> Setup {
-    let scenario = family(family_name).expect("family").day(day_seed, day);
-    let mut setup = Setup::with_scenario(
-        scenario,
-        Path::new(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../assets/missions/paper-trial.toml"
-        )),
-        BoatConfig::default(),
-    )
-    .expect("setup");
+    let mut setup = common::generated_day(family_name, day_seed, day);
     setup.boat.tack.procedures = vec!["BasicJibe".to_owned(), "SeaJibe".to_owned()];
     setup
 }

@@ -88,3 +88,20 @@ pub fn shipped_vessel(scenario: &str) -> (Vessel, SimBackend) {
     )
     .expect("the shipped files")
 }
+
+/// Day `day` of the generated family `family_name` for `day_seed`, the paper's mission, the
+/// default boat configuration (what `autopilot sim --day F-S-k` sails).
+pub fn generated_day(family_name: &str, day_seed: u64, day: u64) -> autopilot::sim::Setup {
+    let scenario = drivers::sim::family::family(family_name)
+        .expect("family")
+        .day(day_seed, day);
+    autopilot::sim::Setup::with_scenario(
+        scenario,
+        Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../assets/missions/paper-trial.toml"
+        )),
+        autopilot::config::BoatConfig::default(),
+    )
+    .expect("setup")
+}
