@@ -6,8 +6,10 @@
 //! two documents is refused) and the configured default strategy (the documents'
 //! `default_strategy`, which must agree) is judged against `paper`. Nothing is recomputed
 //! from runs: every figure is one the eval wrote. [`table`] prints the per-day table the
-//! README carries; [`targets`] each target with its verdict.
+//! README carries; [`targets`] each target with its verdict; [`course`] what sailing the
+//! oracle's procedure would do to the course where the default misses its margin.
 
+pub mod course;
 pub mod table;
 pub mod targets;
 
@@ -84,6 +86,9 @@ pub struct Day {
     pub mission: [Estimate; 3],
     /// Distance made good upwind per minute of beating, m: the paper's and the default's.
     pub upwind: [Estimate; 2],
+    /// The day's best fixed procedure and its mission time (None: the document has no
+    /// `oracle:static` mission time).
+    pub oracle_course: Option<course::OracleCourse>,
 }
 
 /// The days of every document, the strategy judged and where they came from.
@@ -222,6 +227,15 @@ fn day_of(at: &str, d: &Document, sc: &ScenarioResult, strategy: &str) -> Result
             .ok_or_else(|| format!("{at}: strategies: no {name:?} row"))
     };
     let (paper, default, oracle) = (row("paper")?, row(strategy)?, row("oracle")?);
+    let oracle_course = sc
+        .strategies
+        .iter()
+        .find(|r| r.strategy == "oracle:static")
+        .and_then(|r| r.mission_time_s)
+        .map(|mission| course::OracleCourse {
+            procedure: sc.oracle.clone(),
+            mission,
+        });
     let need = |r: &StrategyResult, key: &str, e: Option<Estimate>| {
         e.ok_or_else(|| {
             format!(
@@ -260,6 +274,7 @@ fn day_of(at: &str, d: &Document, sc: &ScenarioResult, strategy: &str) -> Result
             need(default, "mission_vs_paper", default.mission_vs_paper)?,
         ],
         upwind: [upwind(paper)?, upwind(default)?],
+        oracle_course,
     })
 }
 
@@ -268,13 +283,14 @@ impl Summary {
     pub fn render(&self) -> String {
         format!(
             "default `{}` (tack.strategy of the eval's configuration) against `paper`, mission \
-             `{}`\ninputs: {}\n{}\n\n{}\n{}",
+             `{}`\ninputs: {}\n{}\n\n{}\n{}{}",
             self.strategy,
             self.mission,
             self.sources.join("; "),
             chop_rule(),
             table::table(self),
-            targets::report(&targets::judge(self))
+            targets::report(&targets::judge(self)),
+            course::report(self)
         )
     }
 }
