@@ -326,22 +326,24 @@ impl HullParams {
         dt: f64,
     ) -> FlowReport {
         let (sin_h, cos_h) = trig.heading;
-        let cos_heel = s.heel.cos();
+        // One `sin_cos` for both: the bits of `sin` and of `cos`, as
+        // `the_heels_sin_cos_is_sin_and_cos_bit_for_bit` checks.
+        let (sin_heel, cos_heel) = s.heel.sin_cos();
 
-        // Waves at the keel, at the bow and at the stern (where the rudder is too).
+        // Waves at the keel, at the bow and at the stern (where the rudder is too), in one
+        // pass over the wave components.
         let hl = self.hull_half_length;
-        let [orb_keel] = waves.orbital_velocities(
-            s.x + sin_h * self.keel_x,
-            s.y + cos_h * self.keel_x,
-            &[self.keel_depth],
-        );
-        let [orb_bow] =
-            waves.orbital_velocities(s.x + sin_h * hl, s.y + cos_h * hl, &[self.hull_depth]);
-        let [orb_stern, orb_rudder] = waves.orbital_velocities(
-            s.x - sin_h * hl,
-            s.y - cos_h * hl,
-            &[self.hull_depth, self.rudder_depth],
-        );
+        let (stern_x, stern_y) = (s.x - sin_h * hl, s.y - cos_h * hl);
+        let [orb_keel, orb_bow, orb_stern, orb_rudder] = waves.orbital_velocities_at(&[
+            (
+                s.x + sin_h * self.keel_x,
+                s.y + cos_h * self.keel_x,
+                self.keel_depth,
+            ),
+            (s.x + sin_h * hl, s.y + cos_h * hl, self.hull_depth),
+            (stern_x, stern_y, self.hull_depth),
+            (stern_x, stern_y, self.rudder_depth),
+        ]);
         let body = |o: OrbitalVelocity| to_body(o.east, o.north, sin_h, cos_h);
 
         // --- Sail and windage.
@@ -426,7 +428,7 @@ impl HullParams {
         let fx = sx + wx + keel[0] + rudder[0] + hx + dx;
         let fy = sy + wy + keel[1] + rudder[1] + hy + dy;
         // Sail centre of effort moves to leeward with heel: drive there turns the bow to windward.
-        let sail_y = self.sail_height * s.heel.sin();
+        let sail_y = self.sail_height * sin_heel;
         let n =
             self.sail_x * sy - sail_y * sx + self.keel_x * keel[1] + self.rudder_x * rudder[1] + hn;
 

@@ -54,6 +54,10 @@ pub fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
 pub struct OrnsteinUhlenbeck {
     /// Current value (zero mean).
     pub value: f64,
+    /// The last step's `(dt, tau)` (by their bits) and its `e^(-dt / tau)` and
+    /// `sqrt(1 - e^(-2 dt / tau))`: every caller steps with the same `dt` and `tau`, so the
+    /// exponential and the root are computed once, the same bits as computed each time.
+    memo: Option<((u64, u64), f64, f64)>,
 }
 
 impl OrnsteinUhlenbeck {
@@ -61,6 +65,7 @@ impl OrnsteinUhlenbeck {
     pub fn new(sigma: f64, rng: &mut ChaCha8Rng) -> Self {
         Self {
             value: sigma * gaussian(rng),
+            memo: None,
         }
     }
 
@@ -70,8 +75,17 @@ impl OrnsteinUhlenbeck {
         if tau <= 0.0 {
             self.value = sigma * n;
         } else {
-            let decay = (-dt / tau).exp();
-            self.value = self.value * decay + sigma * (1.0 - decay * decay).sqrt() * n;
+            let key = (dt.to_bits(), tau.to_bits());
+            let (decay, root) = match self.memo {
+                Some((k, decay, root)) if k == key => (decay, root),
+                _ => {
+                    let decay = (-dt / tau).exp();
+                    let root = (1.0 - decay * decay).sqrt();
+                    self.memo = Some((key, decay, root));
+                    (decay, root)
+                }
+            };
+            self.value = self.value * decay + sigma * root * n;
         }
         self.value
     }

@@ -27,6 +27,10 @@ struct Component {
     omega: f64,
     /// Wavenumber now, rad/m.
     k: f64,
+    /// The field's amplitude times `omega` now (the orbital speed's amplitude at the surface),
+    /// kept by [`Waves::advance`]: the product the orbital velocities multiply their cosine
+    /// by, the same bits as `amplitude * omega` computed there.
+    amp_omega: f64,
     /// `e^(-k z)` at the cached depths.
     decay: [f64; DEPTH_CACHE],
 }
@@ -96,6 +100,7 @@ impl Waves {
                     phase: uniform(&mut rng) * std::f64::consts::TAU,
                     omega: 0.0,
                     k: 0.0,
+                    amp_omega: 0.0,
                     decay: [1.0; DEPTH_CACHE],
                 }
             })
@@ -160,7 +165,9 @@ impl Waves {
             }
             self.update_decay();
         }
+        let amplitude = self.amplitude;
         for c in &mut self.components {
+            c.amp_omega = amplitude * c.omega;
             c.phase += c.omega * dt;
             if c.phase > std::f64::consts::TAU {
                 c.phase -= std::f64::consts::TAU;
@@ -236,8 +243,53 @@ impl Waves {
             }
         }
         for c in &self.components {
-            let u = self.amplitude * c.omega * (c.k * (c.dir.0 * x + c.dir.1 * y) - c.phase).cos();
+            let u = c.amp_omega * (c.k * (c.dir.0 * x + c.dir.1 * y) - c.phase).cos();
             for ((v, depth), slot) in out.iter_mut().zip(depths).zip(&slots) {
+                let decay = match c.decay.get(*slot) {
+                    Some(f) => *f,
+                    None => (-c.k * depth).exp(),
+                };
+                let s = u * decay;
+                v.east += s * c.dir.0;
+                v.north += s * c.dir.1;
+            }
+        }
+        out
+    }
+
+    /// Horizontal orbital velocities at several `(x, y, depth)` points in one pass over the
+    /// components (the hull step's keel, bow, stern and rudder): each answer is the same, bit
+    /// for bit, as [`Waves::orbital_velocities`] at its point and depth, and a point whose
+    /// `x` and `y` have the same bits as the previous one's shares its phase evaluation (one
+    /// cosine per component for both).
+    pub fn orbital_velocities_at<const M: usize>(
+        &self,
+        points: &[(f64, f64, f64); M],
+    ) -> [OrbitalVelocity; M] {
+        let mut out = [OrbitalVelocity::default(); M];
+        if self.is_flat() {
+            return out;
+        }
+        // Cached slot of each depth, if any, and whether the point repeats the previous one.
+        let mut slots = [usize::MAX; M];
+        let mut repeats = [false; M];
+        let mut previous: Option<(u64, u64)> = None;
+        for ((slot, repeat), (x, y, d)) in slots.iter_mut().zip(&mut repeats).zip(points) {
+            if let Some(i) = self.depths.iter().position(|c| c == d) {
+                *slot = i;
+            }
+            let bits = (x.to_bits(), y.to_bits());
+            *repeat = previous == Some(bits);
+            previous = Some(bits);
+        }
+        for c in &self.components {
+            let mut u = 0.0;
+            for (((v, (x, y, depth)), slot), repeat) in
+                out.iter_mut().zip(points).zip(&slots).zip(&repeats)
+            {
+                if !repeat {
+                    u = c.amp_omega * (c.k * (c.dir.0 * x + c.dir.1 * y) - c.phase).cos();
+                }
                 let decay = match c.decay.get(*slot) {
                     Some(f) => *f,
                     None => (-c.k * depth).exp(),
