@@ -384,7 +384,7 @@ impl Boat for Simulator {
         Readings {
             time: self.time(),
             gps: self.sensors.gps,
-            imu: self.sensors.imu,
+            imu: self.sensors.imu(),
             vane: self.sensors.vane,
             battery: self.sensors.battery,
             control: self.controller(),

@@ -42,10 +42,31 @@ pub fn uniform(rng: &mut ChaCha8Rng) -> f64 {
 
 /// A standard normal sample (Box-Muller, one of the pair).
 pub fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
-    // 1 - u is in (0, 1], so the logarithm is finite.
-    let u1 = 1.0 - uniform(rng);
-    let u2 = uniform(rng);
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    GaussianDraw::take(rng).value()
+}
+
+/// The two uniform draws of one [`gaussian`] sample, taken now and turned into the sample
+/// later (or never): the same bits as `gaussian` of the same stream, without its logarithm
+/// and cosine until they are asked for.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GaussianDraw {
+    /// `1 - u`, in (0, 1], so the logarithm is finite.
+    u1: f64,
+    u2: f64,
+}
+
+impl GaussianDraw {
+    /// Draws the pair from `rng` (two uniform samples, as [`gaussian`] does).
+    pub fn take(rng: &mut ChaCha8Rng) -> Self {
+        let u1 = 1.0 - uniform(rng);
+        let u2 = uniform(rng);
+        Self { u1, u2 }
+    }
+
+    /// The standard normal sample (Box-Muller, one of the pair).
+    pub fn value(&self) -> f64 {
+        (-2.0 * self.u1.ln()).sqrt() * (std::f64::consts::TAU * self.u2).cos()
+    }
 }
 
 /// An Ornstein-Uhlenbeck process: a mean-reverting random walk with a stationary standard

@@ -4,9 +4,9 @@
 
 use super::TruthState;
 use super::faults::FaultSchedule;
-use super::noise::{OrnsteinUhlenbeck, Stream, gaussian, stream_rng, uniform};
+use super::noise::{GaussianDraw, OrnsteinUhlenbeck, Stream, gaussian, stream_rng, uniform};
 use super::scenario::{FaultKind, SensorConfig};
-use super::waves::Waves;
+use super::waves::{SurfaceSnapshot, Waves};
 use crate::boat::{BatteryReading, FixQuality, GpsFix, ImuReading, ObstacleSighting, VaneReading};
 use rand_chacha::ChaCha8Rng;
 use sailing::geo::{LocalFrame, Point};
@@ -54,6 +54,56 @@ impl Schedule {
     }
 }
 
+/// An IMU sample as taken: the truth it saw, the noise drawn for it (the streams move on at
+/// once, as if it were evaluated) and the wave field under the hull, turned into an
+/// [`ImuReading`] only when read. The control loop reads the IMU at 10 Hz while it samples at
+/// 20 Hz, so half the samples are overwritten unread and never pay for their logarithms,
+/// cosines and the surface's sines; a read one is the same, bit for bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum ImuSample {
+    /// Evaluated.
+    Ready(ImuReading),
+    /// Not yet.
+    Taken(TakenImu),
+}
+
+/// The inputs of an IMU sample not yet evaluated (see [`ImuSample`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct TakenImu {
+    time: f64,
+    heading: f64,
+    yaw_rate: f64,
+    heel: f64,
+    x: f64,
+    y: f64,
+    velocity: (f64, f64),
+    /// Heading, rate and roll noise (the IMU's stream), then pitch and heave noise (the
+    /// motion stream).
+    noise: [GaussianDraw; 5],
+    sea: SurfaceSnapshot,
+}
+
+impl TakenImu {
+    fn reading(&self, c: &super::scenario::ImuConfig) -> ImuReading {
+        let [n_heading, n_rate, n_roll, n_pitch, n_heave] = self.noise;
+        let heading = wrap_360(self.heading + c.heading_noise * n_heading.value());
+        let rate_of_turn = self.yaw_rate + c.rate_noise * n_rate.value();
+        let roll = self.heel + c.roll_noise * n_roll.value();
+        let h = self.heading.to_radians();
+        let sea = self
+            .sea
+            .surface_at(self.x, self.y, (h.sin(), h.cos()), self.velocity);
+        ImuReading {
+            time: self.time,
+            heading,
+            rate_of_turn,
+            roll,
+            pitch: sea.slope.atan().to_degrees() + c.pitch_noise * n_pitch.value(),
+            heave_acceleration: Some(sea.vertical_acceleration + c.heave_noise * n_heave.value()),
+        }
+    }
+}
+
 /// All the sensors of the boat.
 #[derive(Debug, Clone)]
 pub struct Sensors {
@@ -76,8 +126,8 @@ pub struct Sensors {
     stuck_vane: Option<f64>,
     /// Latest GPS fix.
     pub gps: Option<GpsFix>,
-    /// Latest IMU sample.
-    pub imu: Option<ImuReading>,
+    /// Latest IMU sample, evaluated when asked for ([`Sensors::imu`]).
+    imu: Option<ImuSample>,
     /// Latest vane sample.
     pub vane: Option<VaneReading>,
     /// Latest battery sample.
@@ -118,6 +168,16 @@ impl Sensors {
         }
     }
 
+    /// The latest IMU sample (evaluated now if it was not yet).
+    pub fn imu(&mut self) -> Option<ImuReading> {
+        let reading = match self.imu.as_ref()? {
+            ImuSample::Ready(r) => return Some(*r),
+            ImuSample::Taken(t) => t.reading(&self.config.imu),
+        };
+        self.imu = Some(ImuSample::Ready(reading));
+        Some(reading)
+    }
+
     /// Whether any sensor has a sample due at `t`.
     pub fn any_due(&self, t: f64) -> bool {
         [
@@ -146,23 +206,27 @@ impl Sensors {
             self.sample_gps(truth, faults);
         }
         if self.imu_due.due(t) && !faults.active(FaultKind::ImuLost, t) {
-            let c = &self.config.imu;
-            let r = &mut self.imu_rng;
-            let heading = wrap_360(truth.heading + c.heading_noise * gaussian(r));
-            let rate_of_turn = truth.yaw_rate + c.rate_noise * gaussian(r);
-            let roll = truth.heel + c.roll_noise * gaussian(r);
-            let h = truth.heading.to_radians();
+            let (r, m) = (&mut self.imu_rng, &mut self.imu_motion_rng);
+            let noise = [
+                GaussianDraw::take(r),
+                GaussianDraw::take(r),
+                GaussianDraw::take(r),
+                GaussianDraw::take(m),
+                GaussianDraw::take(m),
+            ];
             let v = truth.velocity_over_ground;
-            let sea = waves.surface_at(truth.x, truth.y, (h.sin(), h.cos()), (v.east, v.north));
-            let m = &mut self.imu_motion_rng;
-            self.imu = Some(ImuReading {
+            let taken = TakenImu {
                 time: t,
-                heading,
-                rate_of_turn,
-                roll,
-                pitch: sea.slope.atan().to_degrees() + c.pitch_noise * gaussian(m),
-                heave_acceleration: Some(sea.vertical_acceleration + c.heave_noise * gaussian(m)),
-            });
+                heading: truth.heading,
+                yaw_rate: truth.yaw_rate,
+                heel: truth.heel,
+                x: truth.x,
+                y: truth.y,
+                velocity: (v.east, v.north),
+                noise,
+                sea: waves.snapshot(),
+            };
+            self.imu = Some(ImuSample::Taken(taken));
         }
         if self.vane_due.due(t) {
             self.sample_vane(truth, faults);

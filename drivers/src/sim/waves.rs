@@ -74,6 +74,55 @@ pub struct SurfaceMotion {
     pub vertical_acceleration: f64,
 }
 
+/// One component of a [`SurfaceSnapshot`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct SnapshotComponent {
+    dir: (f64, f64),
+    phase: f64,
+    omega: f64,
+    k: f64,
+}
+
+/// The wave field at one instant ([`Waves::snapshot`]): what the surface under the hull was
+/// then, to be evaluated when (and if) it is asked for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceSnapshot {
+    amplitude: f64,
+    /// Components in use (none when the sea is flat).
+    len: usize,
+    components: [SnapshotComponent; 8],
+}
+
+impl SurfaceSnapshot {
+    /// The surface at `(x, y)` (m east, north) under a hull whose bow points along the unit
+    /// vector `bow` (east, north) and which moves over the ground at `velocity` (m/s east,
+    /// north). A component `a cos(k d.p - phase)` gives the elevation, its slope
+    /// `-a k (d.bow) sin(..)` along the bow, and, seen from the moving hull at the encounter
+    /// frequency `w_e = w - k d.velocity`, the vertical acceleration `-a w_e^2 cos(..)` (the
+    /// hull's own acceleration neglected).
+    pub fn surface_at(
+        &self,
+        x: f64,
+        y: f64,
+        bow: (f64, f64),
+        velocity: (f64, f64),
+    ) -> SurfaceMotion {
+        let mut out = SurfaceMotion::default();
+        if self.amplitude <= 0.0 {
+            return out;
+        }
+        for c in self.components.iter().take(self.len) {
+            let theta = c.k * (c.dir.0 * x + c.dir.1 * y) - c.phase;
+            let (sin, cos) = theta.sin_cos();
+            let encounter = c.omega - c.k * (c.dir.0 * velocity.0 + c.dir.1 * velocity.1);
+            out.elevation += self.amplitude * cos;
+            out.slope -= self.amplitude * c.k * (c.dir.0 * bow.0 + c.dir.1 * bow.1) * sin;
+            out.vertical_acceleration -= self.amplitude * encounter * encounter * cos;
+        }
+        out
+    }
+}
+
 impl Waves {
     /// The waves of a scenario; `wind_from` is used when the waves have no direction of their own.
     pub fn new(
@@ -192,10 +241,7 @@ impl Waves {
 
     /// The surface at `(x, y)` (m east, north) under a hull whose bow points along the unit
     /// vector `bow` (east, north) and which moves over the ground at `velocity` (m/s east,
-    /// north). A component `a cos(k d.p - phase)` gives the elevation, its slope
-    /// `-a k (d.bow) sin(..)` along the bow, and, seen from the moving hull at the encounter
-    /// frequency `w_e = w - k d.velocity`, the vertical acceleration `-a w_e^2 cos(..)` (the
-    /// hull's own acceleration neglected). Reads the field only: nothing changes.
+    /// north): [`SurfaceSnapshot::surface_at`] of the field now. Reads the field only.
     pub fn surface_at(
         &self,
         x: f64,
@@ -203,17 +249,28 @@ impl Waves {
         bow: (f64, f64),
         velocity: (f64, f64),
     ) -> SurfaceMotion {
-        let mut out = SurfaceMotion::default();
+        self.snapshot().surface_at(x, y, bow, velocity)
+    }
+
+    /// The field's state now, as much of it as [`Waves::surface_at`] reads: a sensor that
+    /// samples now can evaluate the surface later (only if it is read), the same bits.
+    pub fn snapshot(&self) -> SurfaceSnapshot {
+        let mut out = SurfaceSnapshot {
+            amplitude: self.amplitude,
+            len: 0,
+            components: [SnapshotComponent::default(); 8],
+        };
         if self.is_flat() {
             return out;
         }
-        for c in &self.components {
-            let theta = c.k * (c.dir.0 * x + c.dir.1 * y) - c.phase;
-            let (sin, cos) = theta.sin_cos();
-            let encounter = c.omega - c.k * (c.dir.0 * velocity.0 + c.dir.1 * velocity.1);
-            out.elevation += self.amplitude * cos;
-            out.slope -= self.amplitude * c.k * (c.dir.0 * bow.0 + c.dir.1 * bow.1) * sin;
-            out.vertical_acceleration -= self.amplitude * encounter * encounter * cos;
+        for (slot, c) in out.components.iter_mut().zip(&self.components) {
+            *slot = SnapshotComponent {
+                dir: c.dir,
+                phase: c.phase,
+                omega: c.omega,
+                k: c.k,
+            };
+            out.len += 1;
         }
         out
     }
