@@ -489,6 +489,18 @@ mod tests {
         }
     }
 
+    #[test]
+    fn the_heels_sin_cos_is_sin_and_cos_bit_for_bit() {
+        // The step takes the heel's sine and cosine from one `sin_cos`: the same bits as the
+        // separate calls it replaced, over every heel a hull can take and beyond.
+        for i in -200_000..=200_000 {
+            let heel = f64::from(i) * 1e-5 + 1.234_567e-9 * f64::from(i % 7);
+            let (sin, cos) = heel.sin_cos();
+            assert_eq!(sin.to_bits(), heel.sin().to_bits(), "{heel}");
+            assert_eq!(cos.to_bits(), heel.cos().to_bits(), "{heel}");
+        }
+    }
+
     fn flat() -> Waves {
         Waves::new(&WavesConfig::default(), &[], 0.0, 1)
     }

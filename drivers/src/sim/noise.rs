@@ -128,6 +128,40 @@ mod tests {
     }
 
     #[test]
+    fn a_draw_turned_into_a_sample_later_is_the_gaussian_bit_for_bit() {
+        let (mut a, mut b) = (stream_rng(5, Stream::Imu), stream_rng(5, Stream::Imu));
+        let draws: Vec<GaussianDraw> = (0..1000).map(|_| GaussianDraw::take(&mut a)).collect();
+        for d in draws {
+            assert_eq!(d.value().to_bits(), gaussian(&mut b).to_bits());
+        }
+        // Both streams moved on alike.
+        assert_eq!(uniform(&mut a).to_bits(), uniform(&mut b).to_bits());
+    }
+
+    #[test]
+    fn the_remembered_decay_is_the_computed_one_for_every_step() {
+        // The same draws through a process that steps with changing dt and tau (the memo
+        // misses, then hits) and through the formula computed afresh each time.
+        let (mut a, mut b) = (
+            stream_rng(9, Stream::Weather),
+            stream_rng(9, Stream::Weather),
+        );
+        let mut p = OrnsteinUhlenbeck::new(1.0, &mut a);
+        let mut value = gaussian(&mut b);
+        for i in 0..300 {
+            let (dt, tau) = if i % 50 < 25 { (0.1, 5.0) } else { (0.2, 30.0) };
+            let n = gaussian(&mut b);
+            let decay = (-dt / tau).exp();
+            value = value * decay + 1.3 * (1.0 - decay * decay).sqrt() * n;
+            assert_eq!(
+                p.step(1.3, tau, dt, &mut a).to_bits(),
+                value.to_bits(),
+                "{i}"
+            );
+        }
+    }
+
+    #[test]
     fn streams_differ_and_repeat() {
         let a = uniform(&mut stream_rng(1, Stream::Gps));
         let b = uniform(&mut stream_rng(1, Stream::Imu));

@@ -352,6 +352,118 @@ impl Sensors {
 mod tests {
     use super::*;
 
+    use crate::boat::Controller;
+    use crate::sim::scenario::WavesConfig;
+    use sailing::geo::LatLon;
+    use sailing::{ApparentWind, TrueWind, Velocity};
+
+    fn truth(i: u32) -> TruthState {
+        let t = f64::from(i) * 0.02;
+        TruthState {
+            time: t,
+            x: 0.4 * t,
+            y: 5.0 - 0.3 * t,
+            heading: wrap_360(100.0 + 37.0 * t),
+            speed_through_water: 0.5,
+            sway: 0.01,
+            velocity_over_ground: Velocity {
+                east: 0.4,
+                north: -0.3,
+            },
+            yaw_rate: 3.0,
+            heel: 8.0,
+            true_wind: TrueWind {
+                direction: 0.0,
+                speed: 3.0,
+            },
+            apparent_wind: ApparentWind {
+                angle: 40.0,
+                speed: 3.2,
+            },
+            rudder: 0.0,
+            sheet: 0.3,
+            sail_angle_of_attack: 10.0,
+            rudder_inflow: 0.5,
+            rudder_angle_of_attack: 0.0,
+            wave_height: 0.15,
+            controller: Controller::Autopilot,
+        }
+    }
+
+    /// The IMU sample as it was computed when taken, before samples were evaluated when read.
+    fn eager(
+        c: &super::super::scenario::ImuConfig,
+        r: &mut ChaCha8Rng,
+        m: &mut ChaCha8Rng,
+        truth: &TruthState,
+        waves: &Waves,
+    ) -> ImuReading {
+        let heading = wrap_360(truth.heading + c.heading_noise * gaussian(r));
+        let rate_of_turn = truth.yaw_rate + c.rate_noise * gaussian(r);
+        let roll = truth.heel + c.roll_noise * gaussian(r);
+        let h = truth.heading.to_radians();
+        let v = truth.velocity_over_ground;
+        let sea = waves.surface_at(truth.x, truth.y, (h.sin(), h.cos()), (v.east, v.north));
+        ImuReading {
+            time: truth.time,
+            heading,
+            rate_of_turn,
+            roll,
+            pitch: sea.slope.atan().to_degrees() + c.pitch_noise * gaussian(m),
+            heave_acceleration: Some(sea.vertical_acceleration + c.heave_noise * gaussian(m)),
+        }
+    }
+
+    fn reading_bits(r: &ImuReading) -> [u64; 6] {
+        [
+            r.time.to_bits(),
+            r.heading.to_bits(),
+            r.rate_of_turn.to_bits(),
+            r.roll.to_bits(),
+            r.pitch.to_bits(),
+            r.heave_acceleration.unwrap_or(f64::NAN).to_bits(),
+        ]
+    }
+
+    #[test]
+    fn an_imu_sample_read_late_or_never_is_the_one_computed_when_taken() {
+        let waves_config = WavesConfig {
+            height: 0.2,
+            period: 1.3,
+            direction: Some(10.0),
+            components: 4,
+            spread: 20.0,
+        };
+        let mut waves = Waves::new(&waves_config, &[], 0.0, 21);
+        let config = SensorConfig::default();
+        let mut s = Sensors::new(&config, LocalFrame::new(LatLon::new(50.0, -1.0)), 21);
+        let (mut r, mut m) = (
+            stream_rng(21, Stream::Imu),
+            stream_rng(21, Stream::ImuMotion),
+        );
+        let faults = FaultSchedule::new(&[]);
+        let mut read = 0;
+        for i in 0..2000 {
+            let t = truth(i);
+            waves.advance(t.time, 0.02);
+            let due = s.imu_due.is_due(t.time);
+            s.sample(&t, (12.0, 0.5), &[], &faults, &waves);
+            if !due {
+                continue;
+            }
+            let expected = eager(&config.imu, &mut r, &mut m, &t, &waves);
+            // Read one sample in three (and some twice); the others are overwritten unread.
+            if i % 3 == 0 {
+                let got = s.imu().expect("a sample");
+                assert_eq!(reading_bits(&got), reading_bits(&expected), "{i}");
+                let again = s.imu().expect("a sample");
+                assert_eq!(reading_bits(&again), reading_bits(&expected), "{i}");
+                read += 1;
+            }
+        }
+        assert!(read > 100, "{read}");
+    }
+
     #[test]
     fn schedules_land_on_their_period() {
         let mut s = Schedule::new(5.0);

@@ -50,6 +50,9 @@ pub struct Waves {
     travel: (f64, f64),
     /// Depths whose decay factors are cached (NaN: unused slot).
     depths: [f64; DEPTH_CACHE],
+    /// `sqrt(n / 2)` of the `n` components, which the significant height and the amplitude
+    /// relate by (computed once: the same bits every step).
+    root_half_n: f64,
 }
 
 /// The sea at one point of the hull at one instant.
@@ -175,6 +178,7 @@ impl Waves {
             omega: 0.0,
             travel: (towards.sin(), towards.cos()),
             depths: [f64::NAN; DEPTH_CACHE],
+            root_half_n: (n as f64 / 2.0).sqrt(),
         };
         w.advance(0.0, 0.0);
         w
@@ -203,8 +207,7 @@ impl Waves {
     pub fn advance(&mut self, t: f64, dt: f64) {
         let hs = self.height.at(t);
         let period = self.period.at(t).max(0.1);
-        let n = self.components.len() as f64;
-        self.amplitude = hs / (4.0 * (n / 2.0).sqrt());
+        self.amplitude = hs / (4.0 * self.root_half_n);
         let omega = std::f64::consts::TAU / period;
         if omega != self.omega {
             self.omega = omega;
@@ -236,7 +239,7 @@ impl Waves {
 
     /// The significant height now, m.
     pub fn height(&self) -> f64 {
-        self.amplitude * 4.0 * (self.components.len() as f64 / 2.0).sqrt()
+        self.amplitude * 4.0 * self.root_half_n
     }
 
     /// The surface at `(x, y)` (m east, north) under a hull whose bow points along the unit
@@ -385,6 +388,69 @@ mod tests {
         for (a, b) in before.iter().zip(&after) {
             assert!((a.north - b.north).abs() < 1e-12 && (a.east - b.east).abs() < 1e-12);
         }
+    }
+
+    fn bits(v: &OrbitalVelocity) -> (u64, u64) {
+        (v.east.to_bits(), v.north.to_bits())
+    }
+
+    #[test]
+    fn the_hulls_points_in_one_pass_are_each_points_own_bit_for_bit() {
+        let c = WavesConfig {
+            height: 0.2,
+            period: 1.4,
+            direction: Some(30.0),
+            components: 8,
+            spread: 40.0,
+        };
+        let mut w = Waves::new(&c, &[], 0.0, 11);
+        w.cache_depths(&[0.03, 0.2, 0.1]);
+        for i in 0..500 {
+            w.advance(f64::from(i) * 0.02, 0.02);
+            let (x, y) = (f64::from(i) * 0.013 - 3.0, 7.0 - f64::from(i) * 0.021);
+            let stern = (x - 0.3, y + 0.1);
+            let points = [
+                (x, y, 0.2),
+                (x + 0.3, y - 0.1, 0.03),
+                (stern.0, stern.1, 0.03),
+                (stern.0, stern.1, 0.1),
+                // An uncached depth, and a point that differs from the last in y only.
+                (stern.0, stern.1 + 1e-9, 0.5),
+            ];
+            let fused = w.orbital_velocities_at(&points);
+            for (v, (px, py, d)) in fused.iter().zip(&points) {
+                assert_eq!(bits(v), bits(&w.orbital_velocity(*px, *py, *d)), "{i}");
+            }
+        }
+        let flat = waves(0.0, 1.3);
+        assert_eq!(
+            flat.orbital_velocities_at(&[(1.0, 2.0, 0.1), (1.0, 2.0, 0.2)]),
+            [OrbitalVelocity::default(); 2]
+        );
+    }
+
+    #[test]
+    fn a_snapshot_keeps_the_surface_of_its_instant() {
+        let c = WavesConfig {
+            height: 0.15,
+            period: 1.2,
+            direction: Some(200.0),
+            components: 5,
+            spread: 30.0,
+        };
+        let mut w = Waves::new(&c, &[], 0.0, 3);
+        w.advance(1.0, 0.02);
+        let (p, bow, vel) = ((2.0, -1.0), (0.6, 0.8), (0.3, 0.4));
+        let now = w.surface_at(p.0, p.1, bow, vel);
+        let snap = w.snapshot();
+        w.advance(1.02, 0.02);
+        let later = snap.surface_at(p.0, p.1, bow, vel);
+        assert_eq!(now.slope.to_bits(), later.slope.to_bits());
+        assert_eq!(
+            now.vertical_acceleration.to_bits(),
+            later.vertical_acceleration.to_bits()
+        );
+        assert_ne!(w.surface_at(p.0, p.1, bow, vel), now);
     }
 
     #[test]
