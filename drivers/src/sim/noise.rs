@@ -149,7 +149,7 @@ mod tests {
         let mut p = OrnsteinUhlenbeck::new(1.0, &mut a);
         let mut value = gaussian(&mut b);
         for i in 0..300 {
-            let (dt, tau) = if i % 50 < 25 { (0.1, 5.0) } else { (0.2, 30.0) };
+            let (dt, tau): (f64, f64) = if i % 50 < 25 { (0.1, 5.0) } else { (0.2, 30.0) };
             let n = gaussian(&mut b);
             let decay = (-dt / tau).exp();
             value = value * decay + 1.3 * (1.0 - decay * decay).sqrt() * n;
