@@ -60,15 +60,6 @@ impl Schedule {
 /// 20 Hz, so half the samples are overwritten unread and never pay for their logarithms,
 /// cosines and the surface's sines; a read one is the same, bit for bit.
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum ImuSample {
-    /// Evaluated.
-    Ready(ImuReading),
-    /// Not yet.
-    Taken(TakenImu),
-}
-
-/// The inputs of an IMU sample not yet evaluated (see [`ImuSample`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
 struct TakenImu {
     time: f64,
     heading: f64,
@@ -126,8 +117,10 @@ pub struct Sensors {
     stuck_vane: Option<f64>,
     /// Latest GPS fix.
     pub gps: Option<GpsFix>,
-    /// Latest IMU sample, evaluated when asked for ([`Sensors::imu`]).
-    imu: Option<ImuSample>,
+    /// Latest IMU sample, when evaluated ([`Sensors::imu`]).
+    imu: Option<ImuReading>,
+    /// A later IMU sample, taken but not yet evaluated.
+    imu_taken: Option<TakenImu>,
     /// Latest vane sample.
     pub vane: Option<VaneReading>,
     /// Latest battery sample.
@@ -162,6 +155,7 @@ impl Sensors {
             stuck_vane: None,
             gps: None,
             imu: None,
+            imu_taken: None,
             vane: None,
             battery: None,
             obstacles: Vec::new(),
@@ -170,12 +164,10 @@ impl Sensors {
 
     /// The latest IMU sample (evaluated now if it was not yet).
     pub fn imu(&mut self) -> Option<ImuReading> {
-        let reading = match self.imu.as_ref()? {
-            ImuSample::Ready(r) => return Some(*r),
-            ImuSample::Taken(t) => t.reading(&self.config.imu),
-        };
-        self.imu = Some(ImuSample::Ready(reading));
-        Some(reading)
+        if let Some(taken) = self.imu_taken.take() {
+            self.imu = Some(taken.reading(&self.config.imu));
+        }
+        self.imu
     }
 
     /// Whether any sensor has a sample due at `t`.
@@ -226,7 +218,7 @@ impl Sensors {
                 noise,
                 sea: waves.snapshot(),
             };
-            self.imu = Some(ImuSample::Taken(taken));
+            self.imu_taken = Some(taken);
         }
         if self.vane_due.due(t) {
             self.sample_vane(truth, faults);
