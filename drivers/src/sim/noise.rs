@@ -42,10 +42,31 @@ pub fn uniform(rng: &mut ChaCha8Rng) -> f64 {
 
 /// A standard normal sample (Box-Muller, one of the pair).
 pub fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
-    // 1 - u is in (0, 1], so the logarithm is finite.
-    let u1 = 1.0 - uniform(rng);
-    let u2 = uniform(rng);
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    GaussianDraw::take(rng).value()
+}
+
+/// The two uniform draws of one [`gaussian`] sample, taken now and turned into the sample
+/// later (or never): the same bits as `gaussian` of the same stream, without its logarithm
+/// and cosine until they are asked for.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GaussianDraw {
+    /// `1 - u`, in (0, 1], so the logarithm is finite.
+    u1: f64,
+    u2: f64,
+}
+
+impl GaussianDraw {
+    /// Draws the pair from `rng` (two uniform samples, as [`gaussian`] does).
+    pub fn take(rng: &mut ChaCha8Rng) -> Self {
+        let u1 = 1.0 - uniform(rng);
+        let u2 = uniform(rng);
+        Self { u1, u2 }
+    }
+
+    /// The standard normal sample (Box-Muller, one of the pair).
+    pub fn value(&self) -> f64 {
+        (-2.0 * self.u1.ln()).sqrt() * (std::f64::consts::TAU * self.u2).cos()
+    }
 }
 
 /// An Ornstein-Uhlenbeck process: a mean-reverting random walk with a stationary standard
@@ -54,6 +75,10 @@ pub fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
 pub struct OrnsteinUhlenbeck {
     /// Current value (zero mean).
     pub value: f64,
+    /// The last step's `(dt, tau)` (by their bits) and its `e^(-dt / tau)` and
+    /// `sqrt(1 - e^(-2 dt / tau))`: every caller steps with the same `dt` and `tau`, so the
+    /// exponential and the root are computed once, the same bits as computed each time.
+    memo: Option<((u64, u64), f64, f64)>,
 }
 
 impl OrnsteinUhlenbeck {
@@ -61,6 +86,7 @@ impl OrnsteinUhlenbeck {
     pub fn new(sigma: f64, rng: &mut ChaCha8Rng) -> Self {
         Self {
             value: sigma * gaussian(rng),
+            memo: None,
         }
     }
 
@@ -70,8 +96,17 @@ impl OrnsteinUhlenbeck {
         if tau <= 0.0 {
             self.value = sigma * n;
         } else {
-            let decay = (-dt / tau).exp();
-            self.value = self.value * decay + sigma * (1.0 - decay * decay).sqrt() * n;
+            let key = (dt.to_bits(), tau.to_bits());
+            let (decay, root) = match self.memo {
+                Some((k, decay, root)) if k == key => (decay, root),
+                _ => {
+                    let decay = (-dt / tau).exp();
+                    let root = (1.0 - decay * decay).sqrt();
+                    self.memo = Some((key, decay, root));
+                    (decay, root)
+                }
+            };
+            self.value = self.value * decay + sigma * root * n;
         }
         self.value
     }
@@ -90,6 +125,40 @@ mod tests {
         let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
         assert!(mean.abs() < 0.03, "{mean}");
         assert!((var - 1.0).abs() < 0.05, "{var}");
+    }
+
+    #[test]
+    fn a_draw_turned_into_a_sample_later_is_the_gaussian_bit_for_bit() {
+        let (mut a, mut b) = (stream_rng(5, Stream::Imu), stream_rng(5, Stream::Imu));
+        let draws: Vec<GaussianDraw> = (0..1000).map(|_| GaussianDraw::take(&mut a)).collect();
+        for d in draws {
+            assert_eq!(d.value().to_bits(), gaussian(&mut b).to_bits());
+        }
+        // Both streams moved on alike.
+        assert_eq!(uniform(&mut a).to_bits(), uniform(&mut b).to_bits());
+    }
+
+    #[test]
+    fn the_remembered_decay_is_the_computed_one_for_every_step() {
+        // The same draws through a process that steps with changing dt and tau (the memo
+        // misses, then hits) and through the formula computed afresh each time.
+        let (mut a, mut b) = (
+            stream_rng(9, Stream::Weather),
+            stream_rng(9, Stream::Weather),
+        );
+        let mut p = OrnsteinUhlenbeck::new(1.0, &mut a);
+        let mut value = gaussian(&mut b);
+        for i in 0..300 {
+            let (dt, tau): (f64, f64) = if i % 50 < 25 { (0.1, 5.0) } else { (0.2, 30.0) };
+            let n = gaussian(&mut b);
+            let decay = (-dt / tau).exp();
+            value = value * decay + 1.3 * (1.0 - decay * decay).sqrt() * n;
+            assert_eq!(
+                p.step(1.3, tau, dt, &mut a).to_bits(),
+                value.to_bits(),
+                "{i}"
+            );
+        }
     }
 
     #[test]

@@ -4,9 +4,9 @@
 
 use super::TruthState;
 use super::faults::FaultSchedule;
-use super::noise::{OrnsteinUhlenbeck, Stream, gaussian, stream_rng, uniform};
+use super::noise::{GaussianDraw, OrnsteinUhlenbeck, Stream, gaussian, stream_rng, uniform};
 use super::scenario::{FaultKind, SensorConfig};
-use super::waves::Waves;
+use super::waves::{SurfaceSnapshot, Waves};
 use crate::boat::{BatteryReading, FixQuality, GpsFix, ImuReading, ObstacleSighting, VaneReading};
 use rand_chacha::ChaCha8Rng;
 use sailing::geo::{LocalFrame, Point};
@@ -54,6 +54,47 @@ impl Schedule {
     }
 }
 
+/// An IMU sample as taken: the truth it saw, the noise drawn for it (the streams move on at
+/// once, as if it were evaluated) and the wave field under the hull, turned into an
+/// [`ImuReading`] only when read. The control loop reads the IMU at 10 Hz while it samples at
+/// 20 Hz, so half the samples are overwritten unread and never pay for their logarithms,
+/// cosines and the surface's sines; a read one is the same, bit for bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct TakenImu {
+    time: f64,
+    heading: f64,
+    yaw_rate: f64,
+    heel: f64,
+    x: f64,
+    y: f64,
+    velocity: (f64, f64),
+    /// Heading, rate and roll noise (the IMU's stream), then pitch and heave noise (the
+    /// motion stream).
+    noise: [GaussianDraw; 5],
+    sea: SurfaceSnapshot,
+}
+
+impl TakenImu {
+    fn reading(&self, c: &super::scenario::ImuConfig) -> ImuReading {
+        let [n_heading, n_rate, n_roll, n_pitch, n_heave] = self.noise;
+        let heading = wrap_360(self.heading + c.heading_noise * n_heading.value());
+        let rate_of_turn = self.yaw_rate + c.rate_noise * n_rate.value();
+        let roll = self.heel + c.roll_noise * n_roll.value();
+        let h = self.heading.to_radians();
+        let sea = self
+            .sea
+            .surface_at(self.x, self.y, (h.sin(), h.cos()), self.velocity);
+        ImuReading {
+            time: self.time,
+            heading,
+            rate_of_turn,
+            roll,
+            pitch: sea.slope.atan().to_degrees() + c.pitch_noise * n_pitch.value(),
+            heave_acceleration: Some(sea.vertical_acceleration + c.heave_noise * n_heave.value()),
+        }
+    }
+}
+
 /// All the sensors of the boat.
 #[derive(Debug, Clone)]
 pub struct Sensors {
@@ -76,8 +117,10 @@ pub struct Sensors {
     stuck_vane: Option<f64>,
     /// Latest GPS fix.
     pub gps: Option<GpsFix>,
-    /// Latest IMU sample.
-    pub imu: Option<ImuReading>,
+    /// Latest IMU sample, when evaluated ([`Sensors::imu`]).
+    imu: Option<ImuReading>,
+    /// A later IMU sample, taken but not yet evaluated.
+    imu_taken: Option<TakenImu>,
     /// Latest vane sample.
     pub vane: Option<VaneReading>,
     /// Latest battery sample.
@@ -112,10 +155,19 @@ impl Sensors {
             stuck_vane: None,
             gps: None,
             imu: None,
+            imu_taken: None,
             vane: None,
             battery: None,
             obstacles: Vec::new(),
         }
+    }
+
+    /// The latest IMU sample (evaluated now if it was not yet).
+    pub fn imu(&mut self) -> Option<ImuReading> {
+        if let Some(taken) = self.imu_taken.take() {
+            self.imu = Some(taken.reading(&self.config.imu));
+        }
+        self.imu
     }
 
     /// Whether any sensor has a sample due at `t`.
@@ -146,23 +198,27 @@ impl Sensors {
             self.sample_gps(truth, faults);
         }
         if self.imu_due.due(t) && !faults.active(FaultKind::ImuLost, t) {
-            let c = &self.config.imu;
-            let r = &mut self.imu_rng;
-            let heading = wrap_360(truth.heading + c.heading_noise * gaussian(r));
-            let rate_of_turn = truth.yaw_rate + c.rate_noise * gaussian(r);
-            let roll = truth.heel + c.roll_noise * gaussian(r);
-            let h = truth.heading.to_radians();
+            let (r, m) = (&mut self.imu_rng, &mut self.imu_motion_rng);
+            let noise = [
+                GaussianDraw::take(r),
+                GaussianDraw::take(r),
+                GaussianDraw::take(r),
+                GaussianDraw::take(m),
+                GaussianDraw::take(m),
+            ];
             let v = truth.velocity_over_ground;
-            let sea = waves.surface_at(truth.x, truth.y, (h.sin(), h.cos()), (v.east, v.north));
-            let m = &mut self.imu_motion_rng;
-            self.imu = Some(ImuReading {
+            let taken = TakenImu {
                 time: t,
-                heading,
-                rate_of_turn,
-                roll,
-                pitch: sea.slope.atan().to_degrees() + c.pitch_noise * gaussian(m),
-                heave_acceleration: Some(sea.vertical_acceleration + c.heave_noise * gaussian(m)),
-            });
+                heading: truth.heading,
+                yaw_rate: truth.yaw_rate,
+                heel: truth.heel,
+                x: truth.x,
+                y: truth.y,
+                velocity: (v.east, v.north),
+                noise,
+                sea: waves.snapshot(),
+            };
+            self.imu_taken = Some(taken);
         }
         if self.vane_due.due(t) {
             self.sample_vane(truth, faults);
@@ -287,6 +343,118 @@ impl Sensors {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    use crate::boat::Controller;
+    use crate::sim::scenario::WavesConfig;
+    use sailing::geo::LatLon;
+    use sailing::{ApparentWind, TrueWind, Velocity};
+
+    fn truth(i: u32) -> TruthState {
+        let t = f64::from(i) * 0.02;
+        TruthState {
+            time: t,
+            x: 0.4 * t,
+            y: 5.0 - 0.3 * t,
+            heading: wrap_360(100.0 + 37.0 * t),
+            speed_through_water: 0.5,
+            sway: 0.01,
+            velocity_over_ground: Velocity {
+                east: 0.4,
+                north: -0.3,
+            },
+            yaw_rate: 3.0,
+            heel: 8.0,
+            true_wind: TrueWind {
+                direction: 0.0,
+                speed: 3.0,
+            },
+            apparent_wind: ApparentWind {
+                angle: 40.0,
+                speed: 3.2,
+            },
+            rudder: 0.0,
+            sheet: 0.3,
+            sail_angle_of_attack: 10.0,
+            rudder_inflow: 0.5,
+            rudder_angle_of_attack: 0.0,
+            wave_height: 0.15,
+            controller: Controller::Autopilot,
+        }
+    }
+
+    /// The IMU sample as it was computed when taken, before samples were evaluated when read.
+    fn eager(
+        c: &super::super::scenario::ImuConfig,
+        r: &mut ChaCha8Rng,
+        m: &mut ChaCha8Rng,
+        truth: &TruthState,
+        waves: &Waves,
+    ) -> ImuReading {
+        let heading = wrap_360(truth.heading + c.heading_noise * gaussian(r));
+        let rate_of_turn = truth.yaw_rate + c.rate_noise * gaussian(r);
+        let roll = truth.heel + c.roll_noise * gaussian(r);
+        let h = truth.heading.to_radians();
+        let v = truth.velocity_over_ground;
+        let sea = waves.surface_at(truth.x, truth.y, (h.sin(), h.cos()), (v.east, v.north));
+        ImuReading {
+            time: truth.time,
+            heading,
+            rate_of_turn,
+            roll,
+            pitch: sea.slope.atan().to_degrees() + c.pitch_noise * gaussian(m),
+            heave_acceleration: Some(sea.vertical_acceleration + c.heave_noise * gaussian(m)),
+        }
+    }
+
+    fn reading_bits(r: &ImuReading) -> [u64; 6] {
+        [
+            r.time.to_bits(),
+            r.heading.to_bits(),
+            r.rate_of_turn.to_bits(),
+            r.roll.to_bits(),
+            r.pitch.to_bits(),
+            r.heave_acceleration.unwrap_or(f64::NAN).to_bits(),
+        ]
+    }
+
+    #[test]
+    fn an_imu_sample_read_late_or_never_is_the_one_computed_when_taken() {
+        let waves_config = WavesConfig {
+            height: 0.2,
+            period: 1.3,
+            direction: Some(10.0),
+            components: 4,
+            spread: 20.0,
+        };
+        let mut waves = Waves::new(&waves_config, &[], 0.0, 21);
+        let config = SensorConfig::default();
+        let mut s = Sensors::new(&config, LocalFrame::new(LatLon::new(50.0, -1.0)), 21);
+        let (mut r, mut m) = (
+            stream_rng(21, Stream::Imu),
+            stream_rng(21, Stream::ImuMotion),
+        );
+        let faults = FaultSchedule::new(&[]);
+        let mut read = 0;
+        for i in 0..2000 {
+            let t = truth(i);
+            waves.advance(t.time, 0.02);
+            let due = s.imu_due.is_due(t.time);
+            s.sample(&t, (12.0, 0.5), &[], &faults, &waves);
+            if !due {
+                continue;
+            }
+            let expected = eager(&config.imu, &mut r, &mut m, &t, &waves);
+            // Read one sample in three (and some twice); the others are overwritten unread.
+            if i % 3 == 0 {
+                let got = s.imu().expect("a sample");
+                assert_eq!(reading_bits(&got), reading_bits(&expected), "{i}");
+                let again = s.imu().expect("a sample");
+                assert_eq!(reading_bits(&again), reading_bits(&expected), "{i}");
+                read += 1;
+            }
+        }
+        assert!(read > 100, "{read}");
+    }
 
     #[test]
     fn schedules_land_on_their_period() {

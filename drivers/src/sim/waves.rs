@@ -27,6 +27,10 @@ struct Component {
     omega: f64,
     /// Wavenumber now, rad/m.
     k: f64,
+    /// The field's amplitude times `omega` now (the orbital speed's amplitude at the surface),
+    /// kept by [`Waves::advance`]: the product the orbital velocities multiply their cosine
+    /// by, the same bits as `amplitude * omega` computed there.
+    amp_omega: f64,
     /// `e^(-k z)` at the cached depths.
     decay: [f64; DEPTH_CACHE],
 }
@@ -46,6 +50,9 @@ pub struct Waves {
     travel: (f64, f64),
     /// Depths whose decay factors are cached (NaN: unused slot).
     depths: [f64; DEPTH_CACHE],
+    /// `sqrt(n / 2)` of the `n` components, which the significant height and the amplitude
+    /// relate by (computed once: the same bits every step).
+    root_half_n: f64,
 }
 
 /// The sea at one point of the hull at one instant.
@@ -68,6 +75,55 @@ pub struct SurfaceMotion {
     /// Vertical acceleration of a point riding the surface at the boat's velocity (each
     /// component seen at its encounter frequency), m/s2, positive up.
     pub vertical_acceleration: f64,
+}
+
+/// One component of a [`SurfaceSnapshot`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct SnapshotComponent {
+    dir: (f64, f64),
+    phase: f64,
+    omega: f64,
+    k: f64,
+}
+
+/// The wave field at one instant ([`Waves::snapshot`]): what the surface under the hull was
+/// then, to be evaluated when (and if) it is asked for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceSnapshot {
+    amplitude: f64,
+    /// Components in use (none when the sea is flat).
+    len: usize,
+    components: [SnapshotComponent; 8],
+}
+
+impl SurfaceSnapshot {
+    /// The surface at `(x, y)` (m east, north) under a hull whose bow points along the unit
+    /// vector `bow` (east, north) and which moves over the ground at `velocity` (m/s east,
+    /// north). A component `a cos(k d.p - phase)` gives the elevation, its slope
+    /// `-a k (d.bow) sin(..)` along the bow, and, seen from the moving hull at the encounter
+    /// frequency `w_e = w - k d.velocity`, the vertical acceleration `-a w_e^2 cos(..)` (the
+    /// hull's own acceleration neglected).
+    pub fn surface_at(
+        &self,
+        x: f64,
+        y: f64,
+        bow: (f64, f64),
+        velocity: (f64, f64),
+    ) -> SurfaceMotion {
+        let mut out = SurfaceMotion::default();
+        if self.amplitude <= 0.0 {
+            return out;
+        }
+        for c in self.components.iter().take(self.len) {
+            let theta = c.k * (c.dir.0 * x + c.dir.1 * y) - c.phase;
+            let (sin, cos) = theta.sin_cos();
+            let encounter = c.omega - c.k * (c.dir.0 * velocity.0 + c.dir.1 * velocity.1);
+            out.elevation += self.amplitude * cos;
+            out.slope -= self.amplitude * c.k * (c.dir.0 * bow.0 + c.dir.1 * bow.1) * sin;
+            out.vertical_acceleration -= self.amplitude * encounter * encounter * cos;
+        }
+        out
+    }
 }
 
 impl Waves {
@@ -96,6 +152,7 @@ impl Waves {
                     phase: uniform(&mut rng) * std::f64::consts::TAU,
                     omega: 0.0,
                     k: 0.0,
+                    amp_omega: 0.0,
                     decay: [1.0; DEPTH_CACHE],
                 }
             })
@@ -121,6 +178,7 @@ impl Waves {
             omega: 0.0,
             travel: (towards.sin(), towards.cos()),
             depths: [f64::NAN; DEPTH_CACHE],
+            root_half_n: (n as f64 / 2.0).sqrt(),
         };
         w.advance(0.0, 0.0);
         w
@@ -149,8 +207,7 @@ impl Waves {
     pub fn advance(&mut self, t: f64, dt: f64) {
         let hs = self.height.at(t);
         let period = self.period.at(t).max(0.1);
-        let n = self.components.len() as f64;
-        self.amplitude = hs / (4.0 * (n / 2.0).sqrt());
+        self.amplitude = hs / (4.0 * self.root_half_n);
         let omega = std::f64::consts::TAU / period;
         if omega != self.omega {
             self.omega = omega;
@@ -160,7 +217,9 @@ impl Waves {
             }
             self.update_decay();
         }
+        let amplitude = self.amplitude;
         for c in &mut self.components {
+            c.amp_omega = amplitude * c.omega;
             c.phase += c.omega * dt;
             if c.phase > std::f64::consts::TAU {
                 c.phase -= std::f64::consts::TAU;
@@ -180,15 +239,12 @@ impl Waves {
 
     /// The significant height now, m.
     pub fn height(&self) -> f64 {
-        self.amplitude * 4.0 * (self.components.len() as f64 / 2.0).sqrt()
+        self.amplitude * 4.0 * self.root_half_n
     }
 
     /// The surface at `(x, y)` (m east, north) under a hull whose bow points along the unit
     /// vector `bow` (east, north) and which moves over the ground at `velocity` (m/s east,
-    /// north). A component `a cos(k d.p - phase)` gives the elevation, its slope
-    /// `-a k (d.bow) sin(..)` along the bow, and, seen from the moving hull at the encounter
-    /// frequency `w_e = w - k d.velocity`, the vertical acceleration `-a w_e^2 cos(..)` (the
-    /// hull's own acceleration neglected). Reads the field only: nothing changes.
+    /// north): [`SurfaceSnapshot::surface_at`] of the field now. Reads the field only.
     pub fn surface_at(
         &self,
         x: f64,
@@ -196,17 +252,28 @@ impl Waves {
         bow: (f64, f64),
         velocity: (f64, f64),
     ) -> SurfaceMotion {
-        let mut out = SurfaceMotion::default();
+        self.snapshot().surface_at(x, y, bow, velocity)
+    }
+
+    /// The field's state now, as much of it as [`Waves::surface_at`] reads: a sensor that
+    /// samples now can evaluate the surface later (only if it is read), the same bits.
+    pub fn snapshot(&self) -> SurfaceSnapshot {
+        let mut out = SurfaceSnapshot {
+            amplitude: self.amplitude,
+            len: 0,
+            components: [SnapshotComponent::default(); 8],
+        };
         if self.is_flat() {
             return out;
         }
-        for c in &self.components {
-            let theta = c.k * (c.dir.0 * x + c.dir.1 * y) - c.phase;
-            let (sin, cos) = theta.sin_cos();
-            let encounter = c.omega - c.k * (c.dir.0 * velocity.0 + c.dir.1 * velocity.1);
-            out.elevation += self.amplitude * cos;
-            out.slope -= self.amplitude * c.k * (c.dir.0 * bow.0 + c.dir.1 * bow.1) * sin;
-            out.vertical_acceleration -= self.amplitude * encounter * encounter * cos;
+        for (slot, c) in out.components.iter_mut().zip(&self.components) {
+            *slot = SnapshotComponent {
+                dir: c.dir,
+                phase: c.phase,
+                omega: c.omega,
+                k: c.k,
+            };
+            out.len += 1;
         }
         out
     }
@@ -236,8 +303,53 @@ impl Waves {
             }
         }
         for c in &self.components {
-            let u = self.amplitude * c.omega * (c.k * (c.dir.0 * x + c.dir.1 * y) - c.phase).cos();
+            let u = c.amp_omega * (c.k * (c.dir.0 * x + c.dir.1 * y) - c.phase).cos();
             for ((v, depth), slot) in out.iter_mut().zip(depths).zip(&slots) {
+                let decay = match c.decay.get(*slot) {
+                    Some(f) => *f,
+                    None => (-c.k * depth).exp(),
+                };
+                let s = u * decay;
+                v.east += s * c.dir.0;
+                v.north += s * c.dir.1;
+            }
+        }
+        out
+    }
+
+    /// Horizontal orbital velocities at several `(x, y, depth)` points in one pass over the
+    /// components (the hull step's keel, bow, stern and rudder): each answer is the same, bit
+    /// for bit, as [`Waves::orbital_velocities`] at its point and depth, and a point whose
+    /// `x` and `y` have the same bits as the previous one's shares its phase evaluation (one
+    /// cosine per component for both).
+    pub fn orbital_velocities_at<const M: usize>(
+        &self,
+        points: &[(f64, f64, f64); M],
+    ) -> [OrbitalVelocity; M] {
+        let mut out = [OrbitalVelocity::default(); M];
+        if self.is_flat() {
+            return out;
+        }
+        // Cached slot of each depth, if any, and whether the point repeats the previous one.
+        let mut slots = [usize::MAX; M];
+        let mut repeats = [false; M];
+        let mut previous: Option<(u64, u64)> = None;
+        for ((slot, repeat), (x, y, d)) in slots.iter_mut().zip(&mut repeats).zip(points) {
+            if let Some(i) = self.depths.iter().position(|c| c == d) {
+                *slot = i;
+            }
+            let bits = (x.to_bits(), y.to_bits());
+            *repeat = previous == Some(bits);
+            previous = Some(bits);
+        }
+        for c in &self.components {
+            let mut u = 0.0;
+            for (((v, (x, y, depth)), slot), repeat) in
+                out.iter_mut().zip(points).zip(&slots).zip(&repeats)
+            {
+                if !repeat {
+                    u = c.amp_omega * (c.k * (c.dir.0 * x + c.dir.1 * y) - c.phase).cos();
+                }
                 let decay = match c.decay.get(*slot) {
                     Some(f) => *f,
                     None => (-c.k * depth).exp(),
@@ -276,6 +388,69 @@ mod tests {
         for (a, b) in before.iter().zip(&after) {
             assert!((a.north - b.north).abs() < 1e-12 && (a.east - b.east).abs() < 1e-12);
         }
+    }
+
+    fn bits(v: &OrbitalVelocity) -> (u64, u64) {
+        (v.east.to_bits(), v.north.to_bits())
+    }
+
+    #[test]
+    fn the_hulls_points_in_one_pass_are_each_points_own_bit_for_bit() {
+        let c = WavesConfig {
+            height: 0.2,
+            period: 1.4,
+            direction: Some(30.0),
+            components: 8,
+            spread: 40.0,
+        };
+        let mut w = Waves::new(&c, &[], 0.0, 11);
+        w.cache_depths(&[0.03, 0.2, 0.1]);
+        for i in 0..500 {
+            w.advance(f64::from(i) * 0.02, 0.02);
+            let (x, y) = (f64::from(i) * 0.013 - 3.0, 7.0 - f64::from(i) * 0.021);
+            let stern = (x - 0.3, y + 0.1);
+            let points = [
+                (x, y, 0.2),
+                (x + 0.3, y - 0.1, 0.03),
+                (stern.0, stern.1, 0.03),
+                (stern.0, stern.1, 0.1),
+                // An uncached depth, and a point that differs from the last in y only.
+                (stern.0, stern.1 + 1e-9, 0.5),
+            ];
+            let fused = w.orbital_velocities_at(&points);
+            for (v, (px, py, d)) in fused.iter().zip(&points) {
+                assert_eq!(bits(v), bits(&w.orbital_velocity(*px, *py, *d)), "{i}");
+            }
+        }
+        let flat = waves(0.0, 1.3);
+        assert_eq!(
+            flat.orbital_velocities_at(&[(1.0, 2.0, 0.1), (1.0, 2.0, 0.2)]),
+            [OrbitalVelocity::default(); 2]
+        );
+    }
+
+    #[test]
+    fn a_snapshot_keeps_the_surface_of_its_instant() {
+        let c = WavesConfig {
+            height: 0.15,
+            period: 1.2,
+            direction: Some(200.0),
+            components: 5,
+            spread: 30.0,
+        };
+        let mut w = Waves::new(&c, &[], 0.0, 3);
+        w.advance(1.0, 0.02);
+        let (p, bow, vel) = ((2.0, -1.0), (0.6, 0.8), (0.3, 0.4));
+        let now = w.surface_at(p.0, p.1, bow, vel);
+        let snap = w.snapshot();
+        w.advance(1.02, 0.02);
+        let later = snap.surface_at(p.0, p.1, bow, vel);
+        assert_eq!(now.slope.to_bits(), later.slope.to_bits());
+        assert_eq!(
+            now.vertical_acceleration.to_bits(),
+            later.vertical_acceleration.to_bits()
+        );
+        assert_ne!(w.surface_at(p.0, p.1, bow, vel), now);
     }
 
     #[test]
