@@ -31,7 +31,7 @@ use pid::HeadingPid;
 use procedure::{Demand, ManoeuvreState, Steer, TackProcedure, Traits};
 use sail::SailTable;
 use sailing::{Tack, wrap_360};
-use sea::{SeaState, WaveMotion};
+use sea::{SeaState, WaveMotion, WavePhase};
 use turn::TurnProgress;
 
 /// The inputs of one helming step.
@@ -194,6 +194,9 @@ pub struct Helm {
     /// The waves from the IMU's heave ([`Helm::feel_heave`]), told to the strategy with the
     /// speed at each order.
     waves: WaveMotion,
+    /// The wave under the hull from the IMU's pitch and heave ([`Helm::feel_motion`]), told
+    /// to the procedures at every step of an attempt.
+    wave_phase: WavePhase,
     /// The time of the last step.
     time: f64,
     /// Events to report at the next step (an attempt abandoned by [`Helm::take_over`]).
@@ -250,6 +253,7 @@ impl Helm {
             vmg: None,
             sea: SeaState::new(),
             waves: WaveMotion::new(),
+            wave_phase: WavePhase::new(),
             time: 0.0,
             pending: HelmEvents::new(),
         })
@@ -267,6 +271,7 @@ impl Helm {
         self.vmg = previous.vmg;
         self.sea = previous.sea;
         self.waves = previous.waves;
+        self.wave_phase = previous.wave_phase;
         self.pending = previous.pending.clone();
         self.phase = match previous.phase {
             Phase::Manoeuvring(m) if !self.procedures.is_empty() => {
@@ -372,6 +377,20 @@ impl Helm {
         self.waves.update(time, heave);
     }
 
+    /// One IMU sample of the boat's motion at `time`: its pitch, deg bow up, and heave (free
+    /// vertical) acceleration, m/s2 (`None`: the IMU reports none). The heave goes to the
+    /// wave height as [`Helm::feel_heave`]'s does; both go to the wave phase the procedures
+    /// see ([`ManoeuvreState::wave`]). A sample not newer than the last is ignored.
+    pub fn feel_motion(&mut self, time: f64, pitch: f64, heave: Option<f64>) {
+        self.waves.update(time, heave);
+        self.wave_phase.update(time, pitch, heave);
+    }
+
+    /// The wave under the hull at `now` from the pitch and heave ([`Helm::feel_motion`]).
+    pub fn wave_reading(&self, now: f64) -> sea::WaveReading {
+        self.wave_phase.reading(now)
+    }
+
     /// The significant wave height the heave gives at `now`, m (NaN: unknown).
     pub fn wave_height(&self, now: f64) -> f64 {
         self.waves.wave_height(now)
@@ -475,14 +494,19 @@ impl Helm {
                 .get(m.attempt.procedure)
                 .copied()
                 .unwrap_or(Traits::TACK);
-            let side = stall::new_side_angle(&manoeuvre_state(input, elapsed, to));
+            let side = stall::new_side_angle(&manoeuvre_state(
+                input,
+                elapsed,
+                to,
+                self.wave_reading(input.time),
+            ));
             if let Some(angle) = turn::progress_angle(lead.crossing, side)
                 && elapsed >= lead.lead_time_s
             {
                 m.attempt.turn.update(elapsed, angle);
             }
             self.phase = Phase::Manoeuvring(m);
-            let state = manoeuvre_state(input, elapsed, to);
+            let state = manoeuvre_state(input, elapsed, to, self.wave_reading(input.time));
             // An order taken over from a reconfigured helm is not watched: its attempts are
             // not the selector's.
             let stalled = m.recorded
@@ -571,7 +595,12 @@ impl Helm {
 
         match self.phase {
             Phase::Manoeuvring(m) => {
-                let state = manoeuvre_state(input, input.time - m.attempt.started, to);
+                let state = manoeuvre_state(
+                    input,
+                    input.time - m.attempt.started,
+                    to,
+                    self.wave_reading(input.time),
+                );
                 SteerDemand::from(self.procedures[m.attempt.procedure].step(&state))
             }
             // On the new tack, close hauled until the navigation gives a heading.
@@ -714,13 +743,19 @@ enum SteerTarget {
 }
 
 /// What the procedure and the strategy see of this step of an attempt `elapsed` s old.
-fn manoeuvre_state(input: &HelmInput, elapsed: f64, to: Tack) -> ManoeuvreState {
+fn manoeuvre_state(
+    input: &HelmInput,
+    elapsed: f64,
+    to: Tack,
+    wave: sea::WaveReading,
+) -> ManoeuvreState {
     ManoeuvreState {
         heading: input.heading,
         apparent_wind_angle: input.apparent_wind_angle,
         speed: input.speed,
         elapsed,
         to,
+        wave,
     }
 }
 

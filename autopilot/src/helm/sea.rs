@@ -195,6 +195,176 @@ impl WaveMotion {
     }
 }
 
+/// Time constant of the wave phase's running means and deviations, s.
+const PHASE_TIME_CONSTANT_S: f64 = 10.0;
+/// The phase is known after this long of samples of both pitch and heave, s (a few waves).
+const PHASE_WARM_UP_S: f64 = 5.0;
+/// A reading older than this says nothing of the wave under the hull now, s (a third of a
+/// short chop's encounter period).
+const PHASE_STALE_S: f64 = 0.3;
+/// Below this deviation of the heave acceleration the water is flat, m/s2 (five times the
+/// simulated IMU's noise, 0.01; a 2 cm sea at 1 s reads 0.2).
+const HEAVE_FLOOR: f64 = 0.05;
+/// Below this deviation of the pitch the water is flat, deg (the simulated IMU's noise is
+/// 0.3; a 0.25 m swell at 3 s reads 1.5).
+const PITCH_FLOOR_DEG: f64 = 0.6;
+
+/// The wave under the hull now, as the IMU feels it, each reading in its own deviations
+/// (dimensionless, about +-1.4 on a regular sea): what a procedure needs to time a turn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveReading {
+    /// The elevation: the heave acceleration's deviation from its mean, sign reversed (a
+    /// point riding a wave accelerates down under a crest): positive on a crest. NaN when
+    /// unknown.
+    pub elevation: f64,
+    /// The bow's pitch from its mean, positive bow up: heading into the waves, positive as
+    /// the boat climbs to a crest, negative once it is past it. NaN when unknown.
+    pub slope: f64,
+}
+
+impl WaveReading {
+    /// Nothing known of the waves (no IMU, or not yet settled): NaN in both.
+    pub const UNKNOWN: WaveReading = WaveReading {
+        elevation: f64::NAN,
+        slope: f64::NAN,
+    };
+
+    /// Whether both readings are known.
+    pub fn is_known(&self) -> bool {
+        self.elevation.is_finite() && self.slope.is_finite()
+    }
+
+    /// The phase of the encounter, degrees in `[0, 360)`, heading into the waves: 0 on a
+    /// crest, 90 half way down its back (bow pitching down), 180 in the trough, 270 climbing
+    /// the next; NaN when unknown. For a wave from ahead, `z = A cos(w t)` under the hull and
+    /// the slope along the bow is `-k A sin(w t)`, so the phase `w t` is
+    /// `atan2(-slope, elevation)` in deviations.
+    pub fn phase_deg(&self) -> f64 {
+        if !self.is_known() {
+            return f64::NAN;
+        }
+        sailing::wrap_360((-self.slope).atan2(self.elevation).to_degrees())
+    }
+
+    /// The size of the wave under the hull, in deviations: `sqrt(elevation^2 + slope^2)`,
+    /// about 1.4 on a regular sea, smaller in a lull between groups; NaN when unknown.
+    pub fn envelope(&self) -> f64 {
+        self.elevation.hypot(self.slope)
+    }
+}
+
+/// Running mean and deviation of one IMU reading, exponential over
+/// [`PHASE_TIME_CONSTANT_S`] (a plain mean at first), with the time of its first and last
+/// samples.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Deviation {
+    mean: f64,
+    variance: f64,
+    value: f64,
+    first: f64,
+    last: f64,
+    samples: u32,
+}
+
+impl Deviation {
+    const fn new() -> Self {
+        Self {
+            mean: 0.0,
+            variance: 0.0,
+            value: f64::NAN,
+            first: f64::NAN,
+            last: f64::NAN,
+            samples: 0,
+        }
+    }
+
+    fn update(&mut self, time: f64, x: f64) {
+        if !(time.is_finite() && x.is_finite()) || time <= self.last {
+            return;
+        }
+        if self.samples == 0 {
+            *self = Self {
+                mean: x,
+                value: x,
+                first: time,
+                last: time,
+                samples: 1,
+                ..Self::new()
+            };
+            return;
+        }
+        let dt = (time - self.last).clamp(0.0, PHASE_TIME_CONSTANT_S);
+        self.samples = self.samples.saturating_add(1);
+        let alpha = (dt / PHASE_TIME_CONSTANT_S).max(1.0 / f64::from(self.samples));
+        let d = x - self.mean;
+        self.mean += alpha * d;
+        self.variance = (1.0 - alpha) * (self.variance + alpha * d * d);
+        self.value = x;
+        self.last = time;
+    }
+
+    /// The last sample in deviations from the mean, NaN when not settled, stale or flat
+    /// (the deviation under `floor`, the sensor's noise).
+    fn normalised(&self, now: f64, floor: f64) -> f64 {
+        let sigma = self.variance.max(0.0).sqrt();
+        if self.samples == 0
+            || self.last - self.first < PHASE_WARM_UP_S
+            || now - self.last > PHASE_STALE_S
+            || sigma <= floor.max(0.0)
+        {
+            return f64::NAN;
+        }
+        (self.value - self.mean) / sigma
+    }
+}
+
+/// The wave phase from the IMU's pitch and heave acceleration ([`WaveReading`]). Sans-IO:
+/// samples come in with their times; one not newer than the last of its kind is ignored.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WavePhase {
+    heave: Deviation,
+    pitch: Deviation,
+}
+
+impl Default for WavePhase {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl WavePhase {
+    /// Nothing measured yet.
+    pub const fn new() -> Self {
+        Self {
+            heave: Deviation::new(),
+            pitch: Deviation::new(),
+        }
+    }
+
+    /// One IMU sample at `time`: the pitch, deg bow up, and the heave acceleration, m/s2 up
+    /// (`None`: the IMU reports none); a non-finite value adds nothing.
+    pub fn update(&mut self, time: f64, pitch: f64, heave: Option<f64>) {
+        self.pitch.update(time, pitch);
+        if let Some(a) = heave {
+            self.heave.update(time, a);
+        }
+    }
+
+    /// The wave under the hull at `now` ([`WaveReading::UNKNOWN`] until both readings have
+    /// [`PHASE_WARM_UP_S`] of samples, when either is older than [`PHASE_STALE_S`], or on
+    /// flat water: deviations within the sensor's noise, [`HEAVE_FLOOR`] and
+    /// [`PITCH_FLOOR_DEG`]).
+    pub fn reading(&self, now: f64) -> WaveReading {
+        let elevation = -self.heave.normalised(now, HEAVE_FLOOR);
+        let slope = self.pitch.normalised(now, PITCH_FLOOR_DEG);
+        if elevation.is_finite() && slope.is_finite() {
+            WaveReading { elevation, slope }
+        } else {
+            WaveReading::UNKNOWN
+        }
+    }
+}
+
 /// Running mean and variance of the speed (exponential, `TIME_CONSTANT_S`, 10 s).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SeaState {
@@ -371,5 +541,79 @@ mod tests {
             }
             assert!(first_known.is_some_and(|t| t < 17.0), "phase {phase}");
         }
+    }
+    /// A regular head sea: the heave acceleration and the pitch of a wave from ahead, as
+    /// the simulated IMU gives them (`drivers::sim::waves::Waves::surface_at`).
+    fn head_sea(t: f64, period: f64) -> (f64, f64) {
+        let w = std::f64::consts::TAU / period;
+        let (a, k) = (0.05, w * w / 9.81);
+        // z = a cos(w t): the acceleration -w^2 z, the slope along the bow -k a sin(w t).
+        let pitch = (-k * a * (w * t).sin()).atan().to_degrees();
+        (pitch, -w * w * a * (w * t).cos())
+    }
+
+    #[test]
+    fn the_phase_of_a_head_sea_is_its_encounter_phase() {
+        let period = 1.3;
+        let mut m = WavePhase::new();
+        for i in 0..400 {
+            let t = 0.05 * f64::from(i);
+            let (pitch, heave) = head_sea(t, period);
+            m.update(t, pitch, Some(heave));
+            let r = m.reading(t);
+            if t < PHASE_WARM_UP_S {
+                assert!(!r.is_known(), "{t}: {r:?}");
+                continue;
+            }
+            let expected = sailing::wrap_360((t / period * 360.0) % 360.0);
+            let error = sailing::wrap_180(r.phase_deg() - expected).abs();
+            assert!(error < 10.0, "{t} s: {} against {expected}", r.phase_deg());
+            assert!(
+                (r.envelope() - std::f64::consts::SQRT_2).abs() < 0.15,
+                "{r:?}"
+            );
+        }
+        // On a crest the elevation is high; half way down its back the bow points down.
+        let crest = 10.0 * period;
+        m.update(
+            crest,
+            head_sea(crest, period).0,
+            Some(head_sea(crest, period).1),
+        );
+        assert!(m.reading(crest).elevation > 1.2);
+        let back = crest + 0.25 * period;
+        m.update(
+            back,
+            head_sea(back, period).0,
+            Some(head_sea(back, period).1),
+        );
+        assert!(m.reading(back).slope < -1.2);
+    }
+
+    #[test]
+    fn no_imu_or_a_silent_one_is_an_unknown_phase() {
+        let mut m = WavePhase::new();
+        assert!(m.reading(0.0).phase_deg().is_nan());
+        // Pitch alone (no heave from the IMU): unknown.
+        for i in 0..200 {
+            let t = 0.05 * f64::from(i);
+            m.update(t, head_sea(t, 1.3).0, None);
+        }
+        assert!(!m.reading(9.95).is_known());
+        for i in 200..400 {
+            let t = 0.05 * f64::from(i);
+            let (p, h) = head_sea(t, 1.3);
+            m.update(t, p, Some(h));
+        }
+        assert!(m.reading(19.95).is_known());
+        // Silent for more than 0.3 s: unknown again.
+        assert!(!m.reading(20.5).is_known());
+        // Flat water (the sensor's noise only) is no phase either.
+        let mut flat = WavePhase::new();
+        for i in 0..400 {
+            let noise = if i % 2 == 0 { 1.0 } else { -1.0 };
+            flat.update(0.05 * f64::from(i), 0.3 * noise, Some(0.01 * noise));
+        }
+        assert!(!flat.reading(19.95).is_known());
     }
 }

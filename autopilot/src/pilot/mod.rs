@@ -292,7 +292,7 @@ impl Autopilot {
             mode
         };
         if let Some(m) = &r.imu {
-            self.helm.feel_heave(m.time, m.heave_acceleration);
+            self.helm.feel_motion(m.time, m.pitch, m.heave_acceleration);
         }
         let helm_out = self.helm.step(
             &HelmInput {

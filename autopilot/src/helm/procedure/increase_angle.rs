@@ -59,6 +59,7 @@ mod tests {
             speed: 0.7,
             elapsed: 0.0,
             to: Tack::Starboard,
+            wave: crate::helm::procedure::WaveReading::UNKNOWN,
         };
         assert_eq!(p.step(&s).steer, Steer::WindAngle(-80.0));
         s.elapsed = 3.9;

@@ -21,6 +21,7 @@ pub use sea_jibe::{SeaJibe, SeaJibeParams};
 pub use sea_tack::{SeaTack, SeaTackParams};
 pub use sheet_out::TackSheetOut;
 
+pub use super::sea::WaveReading;
 use sailing::Tack;
 use serde::{Deserialize, Serialize};
 
@@ -54,6 +55,9 @@ pub struct ManoeuvreState {
     pub elapsed: f64,
     /// The tack being sought.
     pub to: Tack,
+    /// The wave under the hull from the IMU's pitch and heave ([`WaveReading::UNKNOWN`]
+    /// without them).
+    pub wave: WaveReading,
 }
 
 /// For tests: a step of an attempt towards port tack (the old side's wind angles positive),
@@ -66,6 +70,7 @@ pub(crate) fn port_step(elapsed: f64, awa: f64, speed: f64) -> ManoeuvreState {
         speed,
         elapsed,
         to: Tack::Port,
+        wave: WaveReading::UNKNOWN,
     }
 }
 

@@ -36,7 +36,8 @@
 //!
 //! It reads what the helm has: heading, speed, apparent wind angle and time. The helm's
 //! input carries no rate of turn (the IMU's is not passed to the helm), so it differentiates
-//! the compass; the simulated IMU has no pitch or heave.
+//! the compass. It does not read the wave phase the IMU's pitch and heave give
+//! ([`ManoeuvreState::wave`]).
 
 use super::{Demand, ManoeuvreState, Steer, TackProcedure, jibe_rudder};
 use sailing::{Tack, wrap_180};
