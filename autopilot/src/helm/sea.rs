@@ -574,7 +574,7 @@ mod tests {
             );
         }
         // On a crest the elevation is high; half way down its back the bow points down.
-        let crest = 10.0 * period;
+        let crest = 16.0 * period;
         m.update(
             crest,
             head_sea(crest, period).0,
