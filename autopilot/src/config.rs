@@ -491,6 +491,11 @@ pub fn numeric_rules(c: &BoatConfig) -> Vec<(&'static str, f64, Bounds)> {
             ag.distance_weight_s_per_m,
             weight,
         ),
+        (
+            "tack.aging.distance_vmg_k",
+            ag.distance_vmg_k,
+            Bounds::closed(0.0, 10.0),
+        ),
         ("tack.aging.cold_start", ag.cold_start, fraction),
         (
             "tack.aging.tack_sea_s",

@@ -499,10 +499,17 @@ impl Helm {
             };
             if self.window.is_complete(input.apparent_wind_angle, to) && elapsed <= timeout {
                 if m.recorded {
-                    let credit = self.credit(m.cut, elapsed, m.attempt.progress.lost());
+                    let credit = self.credit(
+                        m.cut,
+                        elapsed,
+                        m.attempt.progress.lost(),
+                        m.attempt.progress.reference,
+                    );
                     if credit.is_none() {
-                        self.selector
-                            .record_distance_lost(m.attempt.progress.lost());
+                        self.selector.record_distance_lost(
+                            m.attempt.progress.lost(),
+                            m.attempt.progress.reference,
+                        );
                         self.selector.record_success(elapsed);
                     }
                     events.push(HelmEvent::AttemptSucceeded {
@@ -523,8 +530,10 @@ impl Helm {
             } else if elapsed >= timeout || stalled {
                 let name = self.procedures[m.attempt.procedure].name();
                 let next = if m.recorded {
-                    self.selector
-                        .record_distance_lost(m.attempt.progress.lost());
+                    self.selector.record_distance_lost(
+                        m.attempt.progress.lost(),
+                        m.attempt.progress.reference,
+                    );
                     let failure = if stalled {
                         Failure::Stalled { elapsed_s: elapsed }
                     } else {
@@ -587,11 +596,19 @@ impl Helm {
     /// head to wind, a jibe past dead downwind: [`TurnProgress::past_halfway`]) is the cut
     /// attempt's, nearly done when it was cut: when the strategy takes it
     /// ([`SelectionStrategy::credit_cut`]) the pair is recorded as one success of the cut
-    /// procedure, its time and distance lost the sums of both, and nothing for this one.
-    fn credit(&mut self, cut: Option<Cut>, elapsed: f64, lost: f64) -> Option<Credit> {
+    /// procedure, its time and distance lost the sums of both (against `reference`, the
+    /// order's reference velocity made good, which both attempts share), and nothing for
+    /// this one.
+    fn credit(
+        &mut self,
+        cut: Option<Cut>,
+        elapsed: f64,
+        lost: f64,
+        reference: f64,
+    ) -> Option<Credit> {
         let c = cut.filter(|c| c.past_halfway && elapsed <= CREDIT_WINDOW_S)?;
         let duration = c.elapsed + elapsed;
-        self.selector.record_distance_lost(c.lost + lost);
+        self.selector.record_distance_lost(c.lost + lost, reference);
         self.selector
             .credit_cut(c.procedure, duration)
             .then(|| Credit {

@@ -441,7 +441,7 @@ impl SelectionStrategy for AdaptiveSelector {
         self.current = None;
     }
 
-    fn record_distance_lost(&mut self, metres: f64) {
+    fn record_distance_lost(&mut self, metres: f64, _reference_vmg: f64) {
         if metres.is_finite() {
             self.distance = metres;
         }

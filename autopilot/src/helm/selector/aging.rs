@@ -19,9 +19,12 @@
 //!   selector hands the boat to the procedure a sailor uses after missing stays: InIronsRecovery when the helm carries it, else the best
 //!   ranked jibe not yet tried in this order. A timeout, or a failed jibe, moves on to the
 //!   next untried procedure of the order, as the paper's.
-//! - **Distance made good**: a success costs its seconds plus `distance_weight_s_per_m` times
-//!   the distance made good the helm estimates it lost; so a jibe as quick as a tack ranks
-//!   behind it.
+//! - **Distance made good**: a success costs its seconds plus a price per metre times the
+//!   distance made good the helm estimates it lost; so a jibe as quick as a tack ranks
+//!   behind it. The price is `distance_weight_s_per_m + distance_vmg_k / max(VMG, 0.2 m/s)`
+//!   s/m, VMG the reference velocity made good the helm measured before the order
+//!   ([`AgingSelector::price_s_per_m`]): a metre lost costs the time to sail it again, long
+//!   in light air and short in a breeze (`distance_vmg_k` 0: the fixed price).
 //! - **Censoring**: a timeout only says "longer than the timeout then in force": it is recorded
 //!   as `1.5 x` the *configured* timeout (the penalty the paper uses) whatever the shorter
 //!   adaptive timeout was, so a cut-short attempt never looks cheaper than a real one (a seen
@@ -47,8 +50,12 @@ pub struct AgingParams {
     pub memory_orders: u32,
     /// An attempt's timeout as a multiple of the median recent successful tack.
     pub timeout_factor: f64,
-    /// Seconds counted per metre of distance made good lost.
+    /// Seconds counted per metre of distance made good lost, whatever the speed.
     pub distance_weight_s_per_m: f64,
+    /// Metres of sailing counted per metre of distance made good lost: the price per metre
+    /// adds this over the reference velocity made good before the order (at least
+    /// [`AgingSelector::VMG_FLOOR_M_S`]), s/m; 0: the fixed price alone.
+    pub distance_vmg_k: f64,
     /// Before any tack has succeeded, attempts get this fraction of the configured timeout
     /// (raised like any timeout while whole cycles fail).
     pub cold_start: f64,
@@ -68,6 +75,7 @@ impl Default for AgingParams {
             memory_orders: 40,
             timeout_factor: 3.0,
             distance_weight_s_per_m: 0.5,
+            distance_vmg_k: 0.0,
             cold_start: 0.5,
             in_irons: true,
             tack_sea_s: 0.15,
@@ -93,6 +101,8 @@ pub struct AgingSelector {
     cursor: Option<usize>,
     failed_in_order: usize,
     distance: f64,
+    /// The reference velocity made good the distance lost was measured against, m/s.
+    reference_vmg: f64,
     traits: Vec<Traits>,
     tried: Vec<bool>,
     orders: u64,
@@ -123,6 +133,11 @@ impl AgingSelector {
     pub const NAME: &'static str = "aging";
     /// The shortest timeout an attempt is given, s.
     pub const MIN_TIMEOUT_S: f64 = 10.0;
+    /// The reference velocity made good below which the price of a metre lost stops rising
+    /// (and the one taken when the helm had none), m/s: a drifter's 0.25 m/s is above it.
+    pub const VMG_FLOOR_M_S: f64 = 0.2;
+    /// The highest price of a metre lost, s/m (the top of `distance_weight_s_per_m`'s range).
+    pub const MAX_PRICE_S_PER_M: f64 = 100.0;
 
     /// A selector over `count` procedures, all taken for tacks; see
     /// [`AgingSelector::with_traits`].
@@ -142,6 +157,7 @@ impl AgingSelector {
             cursor: None,
             failed_in_order: 0,
             distance: 0.0,
+            reference_vmg: 0.0,
             traits: vec![Traits::TACK; count],
             tried: vec![false; count],
             orders: 0,
@@ -162,9 +178,29 @@ impl AgingSelector {
         self
     }
 
-    /// The cost of a success of `duration_s`: its seconds and the distance made good lost.
+    /// The seconds a metre of distance made good lost is counted at, against a reference
+    /// velocity made good of `reference_vmg` m/s: `distance_weight_s_per_m +
+    /// distance_vmg_k / max(reference_vmg, VMG_FLOOR_M_S)`, at most
+    /// [`AgingSelector::MAX_PRICE_S_PER_M`] (a reference not finite counts as the floor).
+    pub fn price_s_per_m(&self, reference_vmg: f64) -> f64 {
+        let k = self.params.distance_vmg_k;
+        let per_vmg = if k > 0.0 {
+            let vmg = if reference_vmg.is_finite() {
+                reference_vmg.max(Self::VMG_FLOOR_M_S)
+            } else {
+                Self::VMG_FLOOR_M_S
+            };
+            k / vmg
+        } else {
+            0.0
+        };
+        (self.params.distance_weight_s_per_m + per_vmg).min(Self::MAX_PRICE_S_PER_M)
+    }
+
+    /// The cost of a success of `duration_s`: its seconds and the distance made good lost,
+    /// at the price of the reference velocity made good it was measured against.
     fn cost(&self, duration_s: f64) -> f64 {
-        duration_s + self.params.distance_weight_s_per_m * self.distance.max(0.0)
+        duration_s + self.price_s_per_m(self.reference_vmg) * self.distance.max(0.0)
     }
 
     /// What a success of procedure `p` in `duration_s` teaches besides its cost.
@@ -381,6 +417,7 @@ impl AgingSelector {
         self.cursor = Some(cursor);
         self.tried[self.order[cursor]] = true;
         self.distance = 0.0;
+        self.reference_vmg = 0.0;
     }
 
     /// Where to go after a failure at cursor `c`: after a stall, the recovery or the best
@@ -581,9 +618,10 @@ impl SelectionStrategy for AgingSelector {
         self.cursor = None;
     }
 
-    fn record_distance_lost(&mut self, metres: f64) {
+    fn record_distance_lost(&mut self, metres: f64, reference_vmg: f64) {
         if metres.is_finite() {
             self.distance = metres;
+            self.reference_vmg = reference_vmg;
         }
     }
 
@@ -688,9 +726,48 @@ mod tests {
         let mut s = sel();
         let mut rng = Scripted::new(vec![0.9]);
         s.begin_order(&mut rng);
-        s.record_distance_lost(3.0);
+        s.record_distance_lost(3.0, 0.3);
         s.record_success(3.0);
         assert_eq!(s.ranking()[0].times, vec![4.5]);
+    }
+
+    #[test]
+    fn the_price_of_a_metre_follows_the_reference_vmg() {
+        let priced = |w: f64, k: f64| {
+            AgingSelector::new(
+                3,
+                30.0,
+                0.3,
+                AgingParams {
+                    distance_weight_s_per_m: w,
+                    distance_vmg_k: k,
+                    ..AgingParams::default()
+                },
+            )
+        };
+        // k = 0: the fixed price at any speed.
+        let fixed = priced(0.5, 0.0);
+        assert_eq!(fixed.price_s_per_m(0.25), 0.5);
+        assert_eq!(fixed.price_s_per_m(f64::NAN), 0.5);
+        // k = 1: the time to sail the metre again, 4 s in a drifter, 1 s at 1 m/s.
+        let physical = priced(0.0, 1.0);
+        assert_eq!(physical.price_s_per_m(0.25), 4.0);
+        assert_eq!(physical.price_s_per_m(1.0), 1.0);
+        // Below the floor, or unknown, it stops at 1 / 0.2 = 5 s/m; the sum is bounded.
+        assert_eq!(physical.price_s_per_m(0.0), 5.0);
+        assert_eq!(physical.price_s_per_m(f64::NAN), 5.0);
+        assert_eq!(priced(99.0, 10.0).price_s_per_m(0.5), 100.0);
+        // The same success costs more in light air than in a breeze.
+        let cost_at = |vmg: f64| {
+            let mut s = priced(0.0, 1.0);
+            let mut rng = Scripted::new(vec![0.9]);
+            s.begin_order(&mut rng);
+            s.record_distance_lost(2.0, vmg);
+            s.record_success(3.0);
+            s.ranking()[0].times.clone()
+        };
+        assert_eq!(cost_at(0.25), vec![11.0]);
+        assert_eq!(cost_at(1.0), vec![5.0]);
     }
 
     #[test]

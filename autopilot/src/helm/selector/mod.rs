@@ -105,10 +105,11 @@ pub trait SelectionStrategy: std::fmt::Debug + Send + CloneStrategy {
     }
     /// Forgets every recorded time and counter.
     fn reset_statistics(&mut self);
-    /// The distance made good the attempt now ending lost, m (the helm's estimate); called
-    /// just before [`SelectionStrategy::record_success`] or
-    /// [`SelectionStrategy::record_failure`]. The paper's selector counts only time.
-    fn record_distance_lost(&mut self, _metres: f64) {}
+    /// The distance made good the attempt now ending lost, m (the helm's estimate), and the
+    /// reference velocity made good it was measured against (m/s, >= 0: the helm's before the
+    /// order; 0 when it had none); called just before [`SelectionStrategy::record_success`]
+    /// or [`SelectionStrategy::record_failure`]. The paper's selector counts only time.
+    fn record_distance_lost(&mut self, _metres: f64, _reference_vmg: f64) {}
     /// What the strategy learned of one procedure (by initial position), to persist it.
     fn procedure_state(&self, procedure: usize) -> Option<serde_json::Value>;
     /// Restores what [`SelectionStrategy::procedure_state`] gave, for one procedure; a state
