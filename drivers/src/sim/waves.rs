@@ -185,7 +185,7 @@ impl Waves {
     }
 
     /// Caches the decay factors of up to four depths that will be asked for at every step
-    /// (the hull's, keel's and rudder's), so that [`Waves::orbital_velocities`] need not
+    /// (the hull's, keel's and rudder's), so that [`Waves::orbital_velocities_at`] need not
     /// compute exponentials for them.
     pub fn cache_depths(&mut self, depths: &[f64]) {
         for (slot, d) in self.depths.iter_mut().zip(depths) {
@@ -278,13 +278,18 @@ impl Waves {
         out
     }
 
-    /// Horizontal orbital velocity at `(x, y)` (m east, north) and `depth` m below the surface.
+    /// Horizontal orbital velocity at `(x, y)` (m east, north) and `depth` m below the surface:
+    /// the per-point reference [`Waves::orbital_velocities_at`] is tested against, bit for bit
+    /// (the hull asks for its four points in one pass).
+    #[cfg(test)]
     pub fn orbital_velocity(&self, x: f64, y: f64, depth: f64) -> OrbitalVelocity {
         self.orbital_velocities(x, y, &[depth])[0]
     }
 
     /// Horizontal orbital velocities at `(x, y)` and several depths below it (one phase
-    /// evaluation per component for all the depths).
+    /// evaluation per component for all the depths): the reference of the tests, as
+    /// [`Waves::orbital_velocity`].
+    #[cfg(test)]
     pub fn orbital_velocities<const N: usize>(
         &self,
         x: f64,
@@ -319,7 +324,7 @@ impl Waves {
 
     /// Horizontal orbital velocities at several `(x, y, depth)` points in one pass over the
     /// components (the hull step's keel, bow, stern and rudder): each answer is the same, bit
-    /// for bit, as [`Waves::orbital_velocities`] at its point and depth, and a point whose
+    /// for bit, as the per-point formula (the tests' `orbital_velocities`) at its point and depth, and a point whose
     /// `x` and `y` have the same bits as the previous one's shares its phase evaluation (one
     /// cosine per component for both).
     pub fn orbital_velocities_at<const M: usize>(
