@@ -324,9 +324,9 @@ impl Waves {
 
     /// Horizontal orbital velocities at several `(x, y, depth)` points in one pass over the
     /// components (the hull step's keel, bow, stern and rudder): each answer is the same, bit
-    /// for bit, as the per-point formula (the tests' `orbital_velocities`) at its point and depth, and a point whose
-    /// `x` and `y` have the same bits as the previous one's shares its phase evaluation (one
-    /// cosine per component for both).
+    /// for bit, as the per-point formula (the tests' `orbital_velocities`) at its point and
+    /// depth, and a point whose `x` and `y` have the same bits as the previous one's shares
+    /// its phase evaluation (one cosine per component for both).
     pub fn orbital_velocities_at<const M: usize>(
         &self,
         points: &[(f64, f64, f64); M],
