@@ -12,9 +12,9 @@ fn scenario(name: &str) -> Scenario {
     Scenario::load(&path).expect("scenario")
 }
 
-/// The estimate after `seconds` of the boat sailing `heading` with the rudder centred and
-/// the sheet half out, the IMU read at 10 Hz (the control rate).
-fn estimate(sc: &Scenario, heading: f64, seed: u64, seconds: u32) -> f64 {
+/// The simulated boat started at 0.6 m/s on `heading`, the rudder centred and the sheet half
+/// out.
+fn sailing(sc: &Scenario, heading: f64, seed: u64) -> Simulator {
     let start = SimStart {
         heading,
         speed: 0.6,
@@ -22,6 +22,13 @@ fn estimate(sc: &Scenario, heading: f64, seed: u64, seconds: u32) -> f64 {
     };
     let mut sim = Simulator::new(sc, start, Vec::new(), seed);
     sim.command(Commands::default());
+    sim
+}
+
+/// The estimate after `seconds` of the boat sailing `heading` with the rudder centred and
+/// the sheet half out, the IMU read at 10 Hz (the control rate).
+fn estimate(sc: &Scenario, heading: f64, seed: u64, seconds: u32) -> f64 {
+    let mut sim = sailing(sc, heading, seed);
     let mut waves = WaveMotion::new();
     for _ in 0..seconds * 10 {
         sim.advance(0.1);
@@ -58,13 +65,7 @@ fn flat_water_reads_flat() {
 /// sailing `heading` at 10 Hz: the share of steps it was known after the first 10 s, and
 /// how many of the four quarters of the encounter it was seen in.
 fn phase_seen(sc: &Scenario, heading: f64, seed: u64) -> (f64, usize) {
-    let start = SimStart {
-        heading,
-        speed: 0.6,
-        ..SimStart::default()
-    };
-    let mut sim = Simulator::new(sc, start, Vec::new(), seed);
-    sim.command(Commands::default());
+    let mut sim = sailing(sc, heading, seed);
     let mut phase = autopilot::helm::sea::WavePhase::new();
     let (mut known, mut steps, mut quarters) = (0, 0, [false; 4]);
     for k in 0..600 {
