@@ -576,7 +576,7 @@ impl Scenario {
             "weather.waves.components",
             f64::from(s.components),
             1.0,
-            8.0,
+            super::waves::MAX_COMPONENTS as f64,
             true,
         );
         v.range("weather.waves.spread", s.spread, 0.0, 90.0, true);

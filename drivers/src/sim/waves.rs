@@ -77,6 +77,10 @@ pub struct SurfaceMotion {
     pub vertical_acceleration: f64,
 }
 
+/// The most components a wave field has (`weather.waves.components` is validated against
+/// it, [`Waves::new`] clamps to it, and a [`SurfaceSnapshot`] holds that many).
+pub const MAX_COMPONENTS: usize = 8;
+
 /// One component of a [`SurfaceSnapshot`].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 struct SnapshotComponent {
@@ -93,7 +97,7 @@ pub struct SurfaceSnapshot {
     amplitude: f64,
     /// Components in use (none when the sea is flat).
     len: usize,
-    components: [SnapshotComponent; 8],
+    components: [SnapshotComponent; MAX_COMPONENTS],
 }
 
 impl SurfaceSnapshot {
@@ -136,7 +140,7 @@ impl Waves {
     ) -> Self {
         let mut rng = stream_rng(seed, Stream::Waves);
         let from = config.direction.unwrap_or(wind_from);
-        let n = config.components.clamp(1, 8) as usize;
+        let n = (config.components as usize).clamp(1, MAX_COMPONENTS);
         let components = (0..n)
             .map(|i| {
                 let off = if n == 1 {
@@ -261,7 +265,7 @@ impl Waves {
         let mut out = SurfaceSnapshot {
             amplitude: self.amplitude,
             len: 0,
-            components: [SnapshotComponent::default(); 8],
+            components: [SnapshotComponent::default(); MAX_COMPONENTS],
         };
         if self.is_flat() {
             return out;
