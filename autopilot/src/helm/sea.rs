@@ -85,6 +85,50 @@ fn waves_alike(a: f64, b: f64) -> bool {
         || a.max(b) <= WAVE_RATIO * a.min(b)
 }
 
+/// Running mean and variance of a reading: a plain mean until the average spans its time
+/// constant, then exponential over it (the weight of a sample is `max(dt / tau, 1 / n)`).
+/// The one kernel of [`WaveMotion`]'s heave acceleration and velocity and of
+/// [`WavePhase`]'s heave and pitch.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct RunningStats {
+    mean: f64,
+    variance: f64,
+    samples: u32,
+}
+
+impl RunningStats {
+    const fn new() -> Self {
+        Self {
+            mean: 0.0,
+            variance: 0.0,
+            samples: 0,
+        }
+    }
+
+    /// Starts again from one sample `x`: its mean `x`, no variance.
+    fn start(&mut self, x: f64) {
+        *self = Self {
+            mean: x,
+            variance: 0.0,
+            samples: 1,
+        };
+    }
+
+    /// Adds `x`, `dt` s after the last sample, averaging over `tau` s.
+    fn add(&mut self, x: f64, dt: f64, tau: f64) {
+        self.samples = self.samples.saturating_add(1);
+        let alpha = (dt / tau).max(1.0 / f64::from(self.samples));
+        let d = x - self.mean;
+        self.mean += alpha * d;
+        self.variance = (1.0 - alpha) * (self.variance + alpha * d * d);
+    }
+
+    /// The standard deviation.
+    fn sigma(&self) -> f64 {
+        self.variance.max(0.0).sqrt()
+    }
+}
+
 /// The waves as the IMU feels them: running mean and variance of the heave (free vertical)
 /// acceleration `a` and the variance of the heave velocity `v`, `a` integrated with a leak
 /// of [`HEAVE_LEAK_S`] (which removes the drift of the sensor's bias and noise and passes
@@ -99,15 +143,13 @@ fn waves_alike(a: f64, b: f64) -> bool {
 /// the IMU may sample).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WaveMotion {
-    mean: f64,
-    variance: f64,
+    /// The heave acceleration's.
+    acceleration: RunningStats,
     velocity: f64,
-    velocity_variance: f64,
-    velocity_mean: f64,
+    /// The heave velocity's, counted from [`WAVE_SETTLE_S`] after the first sample.
+    velocity_stats: RunningStats,
     last: f64,
     first: f64,
-    samples: u32,
-    velocity_samples: u32,
 }
 
 /// The leak of the heave velocity's integral, s.
@@ -123,15 +165,11 @@ impl WaveMotion {
     /// Nothing measured yet.
     pub const fn new() -> Self {
         Self {
-            mean: 0.0,
-            variance: 0.0,
+            acceleration: RunningStats::new(),
             velocity: 0.0,
-            velocity_variance: 0.0,
-            velocity_mean: 0.0,
+            velocity_stats: RunningStats::new(),
             last: f64::NAN,
             first: f64::NAN,
-            samples: 0,
-            velocity_samples: 0,
         }
     }
 
@@ -144,34 +182,25 @@ impl WaveMotion {
         if !(time.is_finite() && a.is_finite()) || time <= self.last {
             return;
         }
-        if self.samples == 0 {
+        if self.acceleration.samples == 0 {
             *self = Self {
-                mean: a,
                 first: time,
                 last: time,
-                samples: 1,
                 ..Self::new()
             };
+            self.acceleration.start(a);
             return;
         }
         let dt = (time - self.last).clamp(0.0, WAVE_TIME_CONSTANT_S);
-        self.samples = self.samples.saturating_add(1);
-        // A plain mean until the average spans its time constant, then exponential.
-        let alpha = (dt / WAVE_TIME_CONSTANT_S).max(1.0 / f64::from(self.samples));
-        let d = a - self.mean;
-        self.mean += alpha * d;
-        self.variance = (1.0 - alpha) * (self.variance + alpha * d * d);
+        self.acceleration.add(a, dt, WAVE_TIME_CONSTANT_S);
         // The free acceleration has no mean but the sensor's bias: the integral takes it
         // whole (a mean of the first samples, off by a part of a wave, would integrate into
         // an offset larger than the waves' velocity), the leak bounds what a bias adds, and
         // the velocity's deviation is taken about its own mean.
         self.velocity = self.velocity * (-dt / HEAVE_LEAK_S).exp() + a * dt;
         if time - self.first >= WAVE_SETTLE_S {
-            self.velocity_samples = self.velocity_samples.saturating_add(1);
-            let beta = (dt / WAVE_TIME_CONSTANT_S).max(1.0 / f64::from(self.velocity_samples));
-            let dv = self.velocity - self.velocity_mean;
-            self.velocity_mean += beta * dv;
-            self.velocity_variance = (1.0 - beta) * (self.velocity_variance + beta * dv * dv);
+            self.velocity_stats
+                .add(self.velocity, dt, WAVE_TIME_CONSTANT_S);
         }
         self.last = time;
     }
@@ -181,17 +210,17 @@ impl WaveMotion {
     /// or when the last sample is older than [`WAVE_STALE_S`] (the IMU silent, or sending
     /// no heave).
     pub fn wave_height(&self, now: f64) -> f64 {
-        if self.samples == 0
+        if self.acceleration.samples == 0
             || self.last - self.first < WAVE_SETTLE_S + WAVE_WARM_UP_S
             || now - self.last > WAVE_STALE_S
         {
             return f64::NAN;
         }
-        let sigma_a = self.variance.max(0.0).sqrt();
+        let sigma_a = self.acceleration.sigma();
         if sigma_a <= 0.0 {
             return 0.0;
         }
-        4.0 * self.velocity_variance.max(0.0) / sigma_a
+        4.0 * self.velocity_stats.variance.max(0.0) / sigma_a
     }
 }
 
@@ -258,23 +287,19 @@ impl WaveReading {
 /// samples.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Deviation {
-    mean: f64,
-    variance: f64,
+    stats: RunningStats,
     value: f64,
     first: f64,
     last: f64,
-    samples: u32,
 }
 
 impl Deviation {
     const fn new() -> Self {
         Self {
-            mean: 0.0,
-            variance: 0.0,
+            stats: RunningStats::new(),
             value: f64::NAN,
             first: f64::NAN,
             last: f64::NAN,
-            samples: 0,
         }
     }
 
@@ -282,23 +307,18 @@ impl Deviation {
         if !(time.is_finite() && x.is_finite()) || time <= self.last {
             return;
         }
-        if self.samples == 0 {
+        if self.stats.samples == 0 {
             *self = Self {
-                mean: x,
                 value: x,
                 first: time,
                 last: time,
-                samples: 1,
                 ..Self::new()
             };
+            self.stats.start(x);
             return;
         }
         let dt = (time - self.last).clamp(0.0, PHASE_TIME_CONSTANT_S);
-        self.samples = self.samples.saturating_add(1);
-        let alpha = (dt / PHASE_TIME_CONSTANT_S).max(1.0 / f64::from(self.samples));
-        let d = x - self.mean;
-        self.mean += alpha * d;
-        self.variance = (1.0 - alpha) * (self.variance + alpha * d * d);
+        self.stats.add(x, dt, PHASE_TIME_CONSTANT_S);
         self.value = x;
         self.last = time;
     }
@@ -306,15 +326,15 @@ impl Deviation {
     /// The last sample in deviations from the mean, NaN when not settled, stale or flat
     /// (the deviation under `floor`, the sensor's noise).
     fn normalised(&self, now: f64, floor: f64) -> f64 {
-        let sigma = self.variance.max(0.0).sqrt();
-        if self.samples == 0
+        let sigma = self.stats.sigma();
+        if self.stats.samples == 0
             || self.last - self.first < PHASE_WARM_UP_S
             || now - self.last > PHASE_STALE_S
             || sigma <= floor.max(0.0)
         {
             return f64::NAN;
         }
-        (self.value - self.mean) / sigma
+        (self.value - self.stats.mean) / sigma
     }
 }
 
