@@ -483,6 +483,8 @@ impl Helm {
             }
         }
 
+        // The wave under the hull this step, read once for every state built below.
+        let wave = self.wave_reading(input.time);
         if let Phase::Manoeuvring(mut m) = self.phase {
             let elapsed = input.time - m.attempt.started;
             m.attempt
@@ -494,19 +496,14 @@ impl Helm {
                 .get(m.attempt.procedure)
                 .copied()
                 .unwrap_or(Traits::TACK);
-            let side = stall::new_side_angle(&manoeuvre_state(
-                input,
-                elapsed,
-                to,
-                self.wave_reading(input.time),
-            ));
+            let side = stall::new_side_angle(&manoeuvre_state(input, elapsed, to, wave));
             if let Some(angle) = turn::progress_angle(lead.crossing, side)
                 && elapsed >= lead.lead_time_s
             {
                 m.attempt.turn.update(elapsed, angle);
             }
             self.phase = Phase::Manoeuvring(m);
-            let state = manoeuvre_state(input, elapsed, to, self.wave_reading(input.time));
+            let state = manoeuvre_state(input, elapsed, to, wave);
             // An order taken over from a reconfigured helm is not watched: its attempts are
             // not the selector's.
             let stalled = m.recorded
@@ -604,12 +601,7 @@ impl Helm {
 
         match self.phase {
             Phase::Manoeuvring(m) => {
-                let state = manoeuvre_state(
-                    input,
-                    input.time - m.attempt.started,
-                    to,
-                    self.wave_reading(input.time),
-                );
+                let state = manoeuvre_state(input, input.time - m.attempt.started, to, wave);
                 SteerDemand::from(self.procedures[m.attempt.procedure].step(&state))
             }
             // On the new tack, close hauled until the navigation gives a heading.
